@@ -1,0 +1,5 @@
+_target_: planner.scenes.make_scene
+name: steep_slope
+# slope angle [deg] and length along the surface [m] (paper section VIII-B: 30 deg, 3 m)
+angle_deg: 30.0
+length: 3.0

@@ -1,0 +1,132 @@
+"""Rubble field and rubble corridor: randomly tilted tiles, walls for palms (section VIII-C, D)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from planner.scenes.base import random_tilts, stance_on, tile, wall
+from planner.terrain import Environment, GoalRegion
+
+
+def _tiles(
+    rng,
+    rows: int,
+    cols: int,
+    pitch_x: float,
+    pitch_y: float,
+    gap: float,
+    max_tilt_deg: float,
+    start_tilt_deg: float,
+    mu: float,
+    first_id: int = 0,
+):
+    tilts = random_tilts(rng, rows * cols, max_tilt_deg)
+    # the start row is tilted less, so that the robot can stand still at the start
+    tilts[:cols] *= start_tilt_deg / max_tilt_deg
+    y0 = -0.5 * (cols - 1) * pitch_y
+    out = []
+    for r in range(rows):
+        for c in range(cols):
+            i = r * cols + c
+            out.append(
+                tile(
+                    first_id + i,
+                    (r * pitch_x, y0 + c * pitch_y, 0.0),
+                    (pitch_x - gap, pitch_y - gap),
+                    roll=tilts[i, 0],
+                    pitch=tilts[i, 1],
+                    mu=mu,
+                )
+            )
+    return out
+
+
+def rubble_field(
+    seed: int = 0,
+    rows: int = 7,
+    cols: int = 2,
+    pitch_x: float = 0.6,
+    pitch_y: float = 0.5,
+    gap: float = 0.02,
+    max_tilt_deg: float = 20.0,
+    start_tilt_deg: float = 5.0,
+    goal_x: float = 3.4,
+    mu: float = 0.5,
+) -> Environment:
+    """``rows`` x ``cols`` (14 by default) tiles, each tilted in x and y within +/- max_tilt_deg.
+
+    The robot starts on the first row at x = 0, whose tiles are tilted within +/- start_tilt_deg
+    only (a standing start must be statically possible); the goal is at x = ``goal_x`` [m]
+    (about 3.4 m away, as in the paper). Reproducible from ``seed``.
+    """
+    rng = np.random.default_rng(seed)
+    surfaces = tuple(
+        _tiles(rng, rows, cols, pitch_x, pitch_y, gap, max_tilt_deg, start_tilt_deg, mu)
+    )
+    meta = {"generator": "rubble_field", "seed": seed, "max_tilt_deg": max_tilt_deg}
+    return Environment(
+        "rubble_field",
+        surfaces,
+        stance_on(surfaces, (0.0, 0.0)),
+        GoalRegion((goal_x, 0.0), 0.25),
+        meta,
+    )
+
+
+def rubble_corridor(
+    seed: int = 0,
+    rows: int = 7,
+    cols: int = 2,
+    pitch_x: float = 0.6,
+    pitch_y: float = 0.5,
+    gap: float = 0.02,
+    max_tilt_deg: float = 20.0,
+    start_tilt_deg: float = 5.0,
+    wall_distance: float = 0.62,
+    wall_segments: int = 3,
+    wall_height: float = 2.0,
+    wall_center_z: float = 1.2,
+    goal_x: float = 3.4,
+    mu: float = 0.5,
+) -> Environment:
+    """The rubble field between two walls at +/- ``wall_distance`` [m] that palms can use.
+
+    Each side has ``wall_segments`` wall panels centred at ``wall_center_z`` [m], each tilted about
+    its normal and leaned within +/- max_tilt_deg.
+    """
+    rng = np.random.default_rng(seed)
+    ground = _tiles(rng, rows, cols, pitch_x, pitch_y, gap, max_tilt_deg, start_tilt_deg, mu)
+    length = rows * pitch_x
+    seg = length / wall_segments
+    walls = []
+    tilts = random_tilts(rng, 2 * wall_segments, max_tilt_deg)
+    for side, (y, yaw) in enumerate(((wall_distance, -np.pi / 2), (-wall_distance, np.pi / 2))):
+        for j in range(wall_segments):
+            k = side * wall_segments + j
+            x = -0.5 * pitch_x + (j + 0.5) * seg
+            walls.append(
+                wall(
+                    len(ground) + k,
+                    (x, y, wall_center_z),
+                    seg - 0.02,
+                    wall_height,
+                    yaw,
+                    tilt=tilts[k, 0],
+                    lean=tilts[k, 1],
+                    mu=mu,
+                )
+            )
+    surfaces = (*ground, *walls)
+    meta = {
+        "generator": "rubble_corridor",
+        "seed": seed,
+        "max_tilt_deg": max_tilt_deg,
+        "wall_distance": wall_distance,
+    }
+    return Environment(
+        "rubble_corridor",
+        surfaces,
+        stance_on(surfaces, (0.0, 0.0)),
+        GoalRegion((goal_x, 0.0), 0.25),
+        meta,
+    )

@@ -1,0 +1,60 @@
+"""Every option of every config group composes and instantiates; entry points stay thin."""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import pytest
+from hydra import compose, initialize_config_dir
+from hydra.utils import instantiate
+from omegaconf import OmegaConf
+
+from tests.conftest import CONF, ROOT
+
+GROUPS = ("env", "robot", "optimizer", "planner", "transitions", "model", "datagen", "train")
+
+
+def options():
+    for group in GROUPS:
+        for f in sorted((CONF / group).glob("*.yaml")) if (CONF / group).is_dir() else []:
+            yield group, f.stem
+
+
+@pytest.mark.parametrize(("group", "option"), list(options()))
+def test_group_option_composes_and_instantiates(group, option):
+    overrides = [f"+{group}={option}", "+seed=0"]
+    if group != "robot":
+        overrides.append("+robot=humanoid")
+    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
+        cfg = compose(overrides=overrides)
+    node = cfg[group]
+    OmegaConf.resolve(cfg)
+    if "_target_" in node:
+        obj = instantiate(node)
+        assert obj is not None
+        assert type(obj).__module__.split(".")[0] in {"planner", "datagen", "models"}
+    else:  # plain parameter groups must still be non-empty mappings
+        assert len(node) > 0
+
+
+def test_every_group_has_options():
+    present = {g for g, _ in options()}
+    assert {"env", "robot"} <= present
+
+
+@pytest.mark.parametrize(
+    "script",
+    sorted(ROOT.glob("*/run.py"))
+    + sorted(ROOT.glob("*/show.py"))
+    + sorted(ROOT.glob("models/*.py")),
+)
+def test_entry_points_are_thin_hydra_wrappers(script: Path):
+    tree = ast.parse(script.read_text())
+    mains = [f for f in tree.body if isinstance(f, ast.FunctionDef) and f.name == "main"]
+    if not mains:
+        pytest.skip(f"{script.name} is not an entry point")
+    (main,) = mains
+    src = ast.unparse(main.decorator_list[0])
+    assert "hydra.main" in src and "version_base='1.3'" in src and "../conf" in src
+    assert len(main.body) <= 12, "entry point should call a plain, importable function"

@@ -1,0 +1,167 @@
+"""Surfaces, environment files and the vectorised terrain queries."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+import yaml
+
+from planner.errors import TerrainError
+from planner.geometry import frame_from_normal, matrix_to_rpy, rot_x, rot_y, rpy_to_matrix
+from planner.scenes import make_scene
+from planner.terrain import Environment, Surface
+from planner.terrain.surface import rectangle
+
+SQUARE = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]]
+
+
+def test_rpy_matrix_round_trip():
+    rng = np.random.default_rng(0)
+    rpy = np.column_stack(
+        [rng.uniform(-3, 3, 50), rng.uniform(-1.5, 1.5, 50), rng.uniform(-3, 3, 50)]
+    )
+    R = rpy_to_matrix(rpy)
+    assert np.allclose(np.einsum("kij,kil->kjl", R, R), np.eye(3), atol=1e-12)
+    assert np.allclose(np.linalg.det(R), 1.0)
+    assert np.allclose(matrix_to_rpy(R), rpy, atol=1e-9)
+
+
+def test_frame_from_normal_keeps_heading():
+    n = rot_y(0.3) @ rot_x(-0.2) @ np.array([0.0, 0.0, 1.0])
+    R = frame_from_normal(n, 0.7)
+    assert np.allclose(R[:, 2], n)
+    assert np.allclose(R.T @ R, np.eye(3), atol=1e-12)
+    heading = np.arctan2(R[1, 0], R[0, 0])
+    assert heading == pytest.approx(0.7, abs=0.1)
+
+
+@pytest.mark.parametrize(
+    ("vertices", "kwargs", "fault"),
+    [
+        ([[0, 0, 0], [1, 0, 0]], {}, "at least 3 vertices"),
+        ([[0, 0, 0], [1, 0, 0], [1, 1, 0.1], [0, 1, 0]], {}, "non-planar"),
+        ([[0, 0, 0], [2, 0, 0], [1, 0.2, 0], [2, 1, 0], [0, 1, 0]], {}, "non-convex"),
+        ([[0, 0, 0], [1, 0, 0], [2, 0, 0]], {}, "zero area"),
+        ([[0, 0, 0], [1, 0, np.nan], [1, 1, 0]], {}, "NaN"),
+        ([[0, 0, 0], [0, 1, 0], [1, 1, 0], [1, 0, 0]], {"normal": [0, 0, 1]}, "wrong winding"),
+        (SQUARE, {"kind": "ceiling"}, "unknown kind 'ceiling'; valid choices: ground, wall"),
+        (SQUARE, {"mu": 0.0}, "friction mu must be finite and > 0"),
+        (SQUARE, {"mu": -1}, "friction mu"),
+    ],
+)
+def test_bad_surfaces_name_the_fault(vertices, kwargs, fault):
+    with pytest.raises(TerrainError) as err:
+        Surface.create("s7", vertices, source="scene.yaml", **kwargs)
+    msg = str(err.value)
+    assert fault in msg
+    assert "scene.yaml" in msg and "'s7'" in msg
+
+
+def test_self_intersecting_pentagram_rejected():
+    t = np.deg2rad(90 + 144 * np.arange(5))
+    star = np.column_stack([np.cos(t), np.sin(t), np.zeros(5)])
+    with pytest.raises(TerrainError, match="self-intersecting"):
+        Surface.create(3, star)
+
+
+def test_bad_file_names_file_surface_and_fault(tmp_path):
+    env = make_scene("wide_gap")
+    data = env.to_dict()
+    data["surfaces"][1]["vertices"][2][2] = 0.3  # lift one vertex: non-planar
+    path = tmp_path / "broken.yaml"
+    path.write_text(yaml.safe_dump(data))
+    with pytest.raises(TerrainError) as err:
+        Environment.load(path)
+    assert str(path) in str(err.value) and "surface 1" in str(err.value)
+    assert "non-planar" in str(err.value)
+    path.write_text("surfaces: [")
+    with pytest.raises(TerrainError, match="not valid YAML"):
+        Environment.load(path)
+
+
+@pytest.mark.parametrize("name", ["wide_gap", "rubble_corridor", "tilted_random"])
+@pytest.mark.parametrize("suffix", [".yaml", ".json"])
+def test_environment_round_trips_exactly(tmp_path, name, suffix):
+    env = make_scene(name)
+    path = env.save(tmp_path / f"env{suffix}")
+    back = Environment.load(path)
+    assert back.to_dict() == env.to_dict()
+    for a, b in zip(env.surfaces, back.surfaces, strict=True):
+        assert np.array_equal(a.vertices, b.vertices) and np.array_equal(a.normal, b.normal)
+    if suffix == ".json":
+        assert json.loads(path.read_text())["schema"] == "dyncontact.env/1"
+
+
+def test_vertical_projection_on_tilted_plane():
+    R = rot_y(0.3) @ rot_x(0.2)
+    s = Surface.create(0, rectangle((0, 0, 0.5), (2.0, 2.0), R))
+    q = (
+        make_scene("wide_gap")
+        .__class__("t", (s,), make_scene("wide_gap").start, make_scene("wide_gap").goal)
+        .queries
+    )
+    rng = np.random.default_rng(1)
+    xy = rng.uniform(-0.5, 0.5, size=(200, 2))
+    idx, z, n = q.project_vertical(xy)
+    assert np.all(idx == 0)
+    pts = np.column_stack([xy, z])
+    # recomputed: the projected points lie on the plane
+    assert np.allclose((pts - s.vertices[0]) @ s.normal, 0.0, atol=1e-12)
+    assert np.allclose(n, s.normal)
+    idx, z, _ = q.project_vertical(np.array([[5.0, 5.0]]))
+    assert idx[0] == -1 and np.isnan(z[0])
+
+
+def test_footprint_inside_any_orientation():
+    env = make_scene("rubble_field")
+    q = env.queries
+    s = env.surfaces[5]
+    rng = np.random.default_rng(2)
+    yaw = rng.uniform(-np.pi, np.pi, 300)
+    offsets = rng.uniform(-0.35, 0.35, size=(300, 2))
+    pos_xy = s.center[:2] + offsets
+    idx, z, n = q.project_vertical(pos_xy)
+    keep = idx == s.id
+    pos = np.column_stack([pos_xy, z])[keep]
+    R = frame_from_normal(n[keep], yaw[keep])
+    got = q.footprint_inside(idx[keep], pos, R, (0.22, 0.135))
+    # brute force: sample the rectangle densely and test each point against the polygon
+    u, v = np.meshgrid(np.linspace(-0.11, 0.11, 9), np.linspace(-0.0675, 0.0675, 7))
+    local = np.column_stack([u.ravel(), v.ravel()])
+    for k in range(len(pos)):
+        pts = pos[k] + local @ R[k][:, :2].T
+        want = np.all(q.points_inside(np.full(len(pts), s.id), pts, margin=-1e-9))
+        assert got[k] == want
+    assert got.any() and (~got).any()
+
+
+def test_raycast_hits_front_of_walls_only():
+    env = make_scene("rubble_corridor")
+    q = env.queries
+    o = np.array([[1.0, 0.2, 1.3], [1.0, -0.2, 1.3], [1.0, 0.0, 1.3]])
+    d = np.array([[0.0, 1.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]])
+    idx, pts, dist = q.raycast(o, d)
+    assert env.surfaces[idx[0]].kind == "wall" and env.surfaces[idx[1]].kind == "wall"
+    assert idx[2] == -1
+    assert np.allclose(q.points_inside(idx[:2], pts[:2], margin=-1e-7), True)
+    assert np.allclose(np.linalg.norm(pts[:2] - o[:2], axis=1), dist[:2])
+    # from behind a wall (outside the corridor) the ray hits no front face
+    idx_b, _, _ = q.raycast(
+        np.array([[1.0, 2.0, 1.3]]), np.array([[0.0, -1.0, 0.0]]), max_distance=1.0
+    )
+    assert idx_b[0] == -1
+
+
+def test_box_collision_against_walls():
+    env = make_scene("rubble_corridor")
+    q = env.queries
+    centers = np.array([[1.8, 0.0, 1.0], [1.8, 0.55, 1.0], [1.8, 3.0, 1.0]])
+    hit = q.box_collides(centers, np.zeros(3), (0.15, 0.2, 0.6), kind="wall")
+    assert hit.tolist() == [False, True, False]
+    # a box rotated 90 degrees is narrower across the corridor
+    hit = q.box_collides(
+        np.array([[1.8, 0.32, 1.0]] * 2), np.array([0.0, np.pi / 2]), (0.05, 0.45, 0.6), kind="wall"
+    )
+    assert hit.tolist() == [True, False]
