@@ -45,15 +45,12 @@ def test_every_group_has_options():
 
 @pytest.mark.parametrize(
     "script",
-    sorted(ROOT.glob("*/run.py"))
-    + sorted(ROOT.glob("*/show.py"))
-    + sorted(ROOT.glob("models/*.py")),
+    [p for p in sorted(ROOT.glob("*/*.py")) if "@hydra.main" in p.read_text()],
 )
 def test_entry_points_are_thin_hydra_wrappers(script: Path):
     tree = ast.parse(script.read_text())
     mains = [f for f in tree.body if isinstance(f, ast.FunctionDef) and f.name == "main"]
-    if not mains:
-        pytest.skip(f"{script.name} is not an entry point")
+    assert len(mains) == 1, f"{script}: a Hydra entry point defines one main()"
     (main,) = mains
     src = ast.unparse(main.decorator_list[0])
     assert "hydra.main" in src and "version_base='1.3'" in src and "../conf" in src
