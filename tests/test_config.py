@@ -45,7 +45,11 @@ def test_every_group_has_options():
 
 @pytest.mark.parametrize(
     "script",
-    [p for p in sorted(ROOT.glob("*/*.py")) if "@hydra.main" in p.read_text()],
+    [
+        p
+        for p in sorted(ROOT.glob("*/*.py"))
+        if p.parent.name != "tests" and "@hydra.main(" in p.read_text()
+    ],
 )
 def test_entry_points_are_thin_hydra_wrappers(script: Path):
     tree = ast.parse(script.read_text())
