@@ -1,0 +1,14 @@
+# How a work unit explores a tilted_random scene (see datagen/collect.py and datasets/README.md).
+_target_: datagen.collect.SamplerConfig
+# rows a unit keeps for the requested category before it stops
+rows_per_unit: 48
+# hard cap on optimizer solves per unit (target rows plus steering transitions)
+max_solves_per_unit: 200
+# target-category candidates solved per expanded state
+targets_per_state: 4
+# probability of expanding a uniformly random frontier state instead of the newest one
+random_expand: 0.3
+# keep only rows whose initial CoM speed is below this [m/s] (rejects runaway states)
+max_com_speed: 1.5
+# scenes drawn per unit until one has the walls a palm category needs
+scene_tries: 20

@@ -1,0 +1,39 @@
+# python datagen/run.py category=7 n=100000 [seed= workers= shard_size= version= out_dir= executor=local|ray]
+# Collects labelled transitions of one category by running the planner's expansion with the
+# optimizer in the loop on random tilted_random scenes (paper section VII, Fig. 3).
+defaults:
+  - env: tilted_random
+  - robot: humanoid
+  - optimizer: ipopt
+  - transitions: paper38
+  - datagen: default
+  - _self_
+
+# transition category 0..9 (Fig. 3)
+category: 0
+# total rows wanted for this category in this version
+n: 1000
+# base seed: work unit u of category k explores scene seed derived from (seed, k, u)
+seed: 0
+# dataset version folder under out_dir; a version is bound to its generator config
+version: v1
+out_dir: datasets
+# rows per Parquet shard (the last one may hold fewer)
+shard_size: 5000
+# local: a process pool of `workers` processes (null: all cores); ray: Ray tasks
+executor: local
+workers: null
+ray:
+  # null starts a local Ray with `workers` CPUs; "auto" joins a running cluster
+  address: null
+progress: true
+
+hydra:
+  run:
+    dir: .
+  sweep:
+    dir: multirun/datagen
+    subdir: category=${category}
+  output_subdir: null
+  job:
+    chdir: false

@@ -1,0 +1,201 @@
+"""One work unit of data generation: explore a random scene with the optimizer in the loop.
+
+How states are sampled (paper section VII): a unit builds one ``tilted_random`` scene from its own
+seed and runs the planner's expansion from the start stance, every edge evaluated by the
+centroidal optimizer. A frontier holds the dynamically feasible states reached so far, each with
+the CoM position and velocity the optimizer returned for the transition into it, so the initial
+CoM states of the rows are those the planner really meets. Each step picks a frontier state (the
+newest, or a random one with probability ``random_expand``), generates every transition of it
+with the planner's transition model, and
+
+- solves up to ``targets_per_state`` random candidates of the requested category: each solve is a
+  row, and each feasible one adds its child state to the frontier (so the walk goes on through
+  target transitions and wastes no solve);
+- when the state offers no target transition, solves one steering transition toward a stance
+  that does: adding a palm when the category needs more palms in contact, breaking one when it
+  needs fewer, else moving a foot.
+
+Steering solves are the only ones not kept as rows; ``UnitResult.solves`` counts all solves so
+that a run reports the fraction that ended in the dataset.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from planner.robot import FEET
+from planner.transitions import FEATURE_DIMS, TransitionModel, encode_batch
+from planner.transitions.categories import poses_to_canonical, vectors_to_canonical
+
+#: palms in contact before a transition of each category (Fig. 3)
+PALMS_BEFORE = (0, 0, 1, 1, 1, 1, 1, 2, 2, 2)
+
+
+@dataclass(frozen=True)
+class SamplerConfig:
+    """Exploration parameters of a work unit (conf/datagen/default.yaml)."""
+
+    rows_per_unit: int = 24
+    max_solves_per_unit: int = 120
+    targets_per_state: int = 4
+    random_expand: float = 0.3
+    max_com_speed: float = 1.5
+    scene_tries: int = 20
+
+
+@dataclass(frozen=True)
+class UnitTask:
+    category: int
+    seed: int
+    unit: int
+    config: dict  # the version's bound generator config (plain JSON types)
+
+
+@dataclass
+class UnitResult:
+    unit: int
+    rows: list[dict]
+    solves: int
+    solve_s: float
+    input_size: int
+    feature_names: list[str] = field(default_factory=list)
+
+
+@dataclass
+class _State:
+    stance: Any
+    com: np.ndarray
+    com_vel: np.ndarray
+
+
+_PROCESS_CACHE: dict[str, tuple] = {}
+
+
+def _robot_and_optimizer(cfg: dict):
+    """Per-process robot and optimizer: the NLP is built once per worker, not per unit."""
+    from hydra.utils import instantiate
+
+    key = json.dumps([cfg["robot"], cfg["optimizer"]], sort_keys=True)
+    if key not in _PROCESS_CACHE:
+        robot = instantiate(cfg["robot"])
+        _PROCESS_CACHE[key] = (robot, instantiate(cfg["optimizer"], robot=robot))
+    return _PROCESS_CACHE[key]
+
+
+def collect_unit(task: UnitTask) -> UnitResult:
+    """Run one unit; deterministic in ``(task.seed, task.category, task.unit)``."""
+    from hydra.utils import instantiate
+
+    from datagen.schema import feature_names
+
+    cfg = task.config
+    sampler = SamplerConfig(**{k: v for k, v in cfg["datagen"].items() if k != "_target_"})
+    rng = np.random.default_rng(np.random.SeedSequence([task.seed, task.category, task.unit]))
+    robot, opt = _robot_and_optimizer(cfg)
+    k = task.category
+    need_palms = PALMS_BEFORE[k]
+    # palm categories need walls: redraw (deterministically) scenes with too few of them
+    need_walls = max(need_palms, 1 if k in (1, 6) else 0) + (1 if k == 6 else 0)
+    for _ in range(sampler.scene_tries):
+        scene_seed = int(rng.integers(2**31 - 1))
+        env = instantiate(cfg["env"], seed=scene_seed)
+        if len(env.walls) >= need_walls:
+            break
+    model = TransitionModel.from_config(env, robot, cfg["transitions"])
+    frontier = [_State(env.start, env.start_com(robot.com_height), np.zeros(3))]
+    rows: list[dict] = []
+    solves, solve_s = 0, 0.0
+    while frontier and len(rows) < sampler.rows_per_unit and solves < sampler.max_solves_per_unit:
+        i = (
+            len(frontier) - 1
+            if rng.uniform() >= sampler.random_expand
+            else rng.integers(len(frontier))
+        )
+        state = frontier[i]
+        cands = model.candidates(state.stance)
+        if len(cands) == 0:
+            frontier.pop(i)
+            continue
+        _, mirrored, groups = encode_batch(state.stance, cands.moves, state.com, state.com_vel)
+        if k in groups:
+            idx, X = groups[k]
+            pick = rng.choice(
+                len(idx), size=min(sampler.targets_per_state, len(idx)), replace=False
+            )
+            for j in pick:
+                c = int(idx[j])
+                res = opt.solve_transition(state.stance, cands.moves[c], state.com, state.com_vel)
+                solves += 1
+                solve_s += res.solve_time_s
+                rows.append(
+                    _row(state, cands.moves[c], bool(mirrored[c]), X[j], res, scene_seed, task.unit)
+                )
+                _extend(frontier, res, cands.stances[c], sampler)
+                if len(rows) >= sampler.rows_per_unit:
+                    break
+            continue
+        # steer toward a stance where the category is available
+        n_palms = len(state.stance.palms)
+        if n_palms < need_palms:
+            want = [
+                c
+                for c, mv in enumerate(cands.moves)
+                if mv[0] not in FEET and mv[1] is not None and mv[0] not in state.stance
+            ]
+        elif n_palms > need_palms:
+            want = [c for c, mv in enumerate(cands.moves) if mv[1] is None]
+        else:
+            want = []
+        if not want:  # walk on: other stances may reach the walls, or offer the category
+            want = [c for c, mv in enumerate(cands.moves) if mv[0] in FEET]
+        if not want:
+            frontier.pop(i)
+            continue
+        c = int(rng.choice(want))
+        res = opt.solve_transition(state.stance, cands.moves[c], state.com, state.com_vel)
+        solves += 1
+        solve_s += res.solve_time_s
+        if not _extend(frontier, res, cands.stances[c], sampler) and rng.uniform() < 0.2:
+            frontier.pop(i)  # a state whose steering keeps failing is eventually dropped
+    return UnitResult(task.unit, rows, solves, solve_s, FEATURE_DIMS[k], feature_names(k))
+
+
+def _extend(frontier: list, res, child_stance, sampler: SamplerConfig) -> bool:
+    ok = bool(res.feasible) and float(np.linalg.norm(res.com_vel)) <= sampler.max_com_speed
+    if ok:
+        frontier.append(_State(child_stance, np.asarray(res.com), np.asarray(res.com_vel)))
+    return ok
+
+
+def _row(state: _State, move, mirrored: bool, x: np.ndarray, res, scene_seed: int, unit: int):
+    origin, yaw = state.stance.feet_mean(), state.stance.feet_yaw()
+    feasible = bool(res.feasible)
+    if feasible:
+        com_c = poses_to_canonical(np.asarray(res.com), np.zeros(3), origin, yaw, mirrored)[0, :3]
+        vel_c = vectors_to_canonical(np.asarray(res.com_vel), yaw, mirrored)[0]
+    eff, new = move
+    return {
+        "x": np.asarray(x, dtype=np.float32),
+        "feasible": feasible,
+        "objective": float(res.objective) if feasible else None,
+        "com": com_c if feasible else None,
+        "com_vel": vel_c if feasible else None,
+        "mirrored": mirrored,
+        "stance_effectors": list(state.stance.effectors),
+        "stance_world": [c.pose6().tolist() for c in state.stance.contacts],
+        "move_effector": eff,
+        "new_pose_world": None if new is None else new.pose6().tolist(),
+        "com0_world": state.com.tolist(),
+        "com_vel0_world": state.com_vel.tolist(),
+        "com_world": np.asarray(res.com).tolist() if feasible else None,
+        "com_vel_world": np.asarray(res.com_vel).tolist() if feasible else None,
+        "scene_seed": scene_seed,
+        "unit": unit,
+        "status": str(res.status),
+        "iterations": int(res.iterations),
+        "solve_ms": float(1e3 * res.solve_time_s),
+    }

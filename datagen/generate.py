@@ -1,0 +1,160 @@
+"""Generate one category's labelled transitions into a dataset version (resumable)."""
+
+from __future__ import annotations
+
+import itertools
+import time
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+from datagen.collect import UnitResult, UnitTask, collect_unit
+from datagen.executor import run_ordered
+from datagen.shards import DatasetVersion
+from planner.errors import ConfigError
+
+
+@dataclass
+class GenerateSummary:
+    """What a run did: rows written now and in total, solves, time."""
+
+    category: int
+    version_dir: str
+    rows_total: int
+    rows_new: int = 0
+    feasible_new: int = 0
+    solves: int = 0
+    solve_s: float = 0.0
+    wall_s: float = 0.0
+    shards_new: list[str] = field(default_factory=list)
+
+    @property
+    def kept_fraction(self) -> float:
+        """Fraction of optimizer solves that ended up as dataset rows."""
+        return self.rows_new / self.solves if self.solves else float("nan")
+
+    def lines(self) -> list[str]:
+        ms = 1e3 * self.solve_s / self.solves if self.solves else float("nan")
+        feas = self.feasible_new / self.rows_new if self.rows_new else float("nan")
+        rate = self.rows_new / self.wall_s if self.wall_s else float("nan")
+        return [
+            f"category {self.category}: {self.rows_total} rows in {self.version_dir}",
+            f"  this run: {self.rows_new} rows ({feas:.1%} feasible) in {len(self.shards_new)} "
+            f"shards, {self.wall_s:.1f} s, {rate:.1f} rows/s",
+            f"  optimizer: {self.solves} solves, {ms:.1f} ms per solve, "
+            f"{self.kept_fraction:.1%} of solves kept as rows",
+        ]
+
+
+def generate(
+    *,
+    category: int,
+    n: int,
+    seed: int,
+    version: str,
+    out_dir: str,
+    shard_size: int,
+    generator: Mapping,
+    executor: str = "local",
+    workers: int | None = None,
+    ray_address: str | None = None,
+    max_empty_units: int = 200,
+    progress: bool = True,
+) -> GenerateSummary:
+    """Collect ``n`` rows of ``category`` into ``<out_dir>/<version>``, continuing a stopped run.
+
+    Args:
+        category: transition category 0..9 (Fig. 3).
+        n: total rows wanted in this category of this version.
+        seed: base seed; unit ``u`` uses a seed derived from (seed, category, u).
+        version: dataset version folder name.
+        out_dir: datasets root folder.
+        shard_size: rows per shard (the last shard may hold fewer).
+        generator: the resolved generator config (robot, optimizer, transitions, env, sampler)
+            the version is bound to; work units rebuild their objects from it.
+        executor, workers, ray_address: see :func:`datagen.executor.run_ordered`.
+        max_empty_units: give up after this many consecutive units yield no row.
+        progress: show a progress bar.
+    """
+    if not 0 <= int(category) <= 9:
+        raise ConfigError(f"category must be in 0..9, got {category!r}")
+    if n < 0 or shard_size <= 0:
+        raise ConfigError(f"need n >= 0 and shard_size > 0, got n={n!r} shard_size={shard_size!r}")
+    store = DatasetVersion(out_dir, version)
+    bound = {"seed": int(seed), **generator}
+    store.check_config(bound)
+    store.clean_temporaries(category)
+    shards = store.shards(category)
+    done = sum(s.rows for s in shards)
+    next_unit = max((s.units[1] for s in shards), default=0)
+    summary = GenerateSummary(category, str(store.dir), done)
+    if done >= n:
+        return summary
+    tasks = (UnitTask(category, int(seed), u, bound) for u in itertools.count(next_unit))
+    bar = _bar(n, done, category) if progress else None
+    t0 = time.perf_counter()
+    buffer: list = []
+    first_unit, empty = next_unit, 0
+    feas_seen = 0
+    try:
+        for res in run_ordered(
+            collect_unit, tasks, executor=executor, workers=workers, ray_address=ray_address
+        ):
+            res: UnitResult
+            summary.solves += res.solves
+            summary.solve_s += res.solve_s
+            empty = 0 if res.rows else empty + 1
+            if empty >= max_empty_units:
+                raise ConfigError(
+                    f"category {category}: {empty} consecutive work units produced "
+                    "no row; check the generator config"
+                )
+            need = min(shard_size, n - summary.rows_total) - len(buffer)
+            take = res.rows[:need]
+            buffer.extend(take)
+            feas_seen += sum(r["feasible"] for r in take)
+            if bar is not None:
+                bar.update(len(take))
+                elapsed = time.perf_counter() - t0
+                bar.set_postfix(
+                    feasible=f"{feas_seen / max(1, bar.n - done):.0%}",
+                    kept=f"{(bar.n - done) / max(1, summary.solves):.0%}",
+                    ms_per_solve=f"{1e3 * summary.solve_s / max(1, summary.solves):.1f}",
+                    refresh=False,
+                )
+                del elapsed
+            target = min(shard_size, n - summary.rows_total)
+            if len(buffer) >= target:
+                path = store.write_shard(
+                    category,
+                    len(shards) + len(summary.shards_new),
+                    buffer,
+                    input_size=res.input_size,
+                    feature_names=res.feature_names,
+                    config=bound,
+                    units=(first_unit, res.unit + 1),
+                )
+                summary.shards_new.append(str(path))
+                summary.rows_total += len(buffer)
+                summary.rows_new += len(buffer)
+                summary.feasible_new += sum(r["feasible"] for r in buffer)
+                buffer, first_unit = [], res.unit + 1
+                if summary.rows_total >= n:
+                    break
+    finally:
+        if bar is not None:
+            bar.close()
+        summary.wall_s = time.perf_counter() - t0
+    return summary
+
+
+def _bar(n: int, done: int, category: int):
+    from tqdm import tqdm
+
+    return tqdm(
+        total=n,
+        initial=done,
+        unit="row",
+        desc=f"category {category}",
+        smoothing=0.05,
+        dynamic_ncols=True,
+    )

@@ -1,0 +1,117 @@
+"""The shard schema: columns, feature names and self-describing Parquet metadata."""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+import pyarrow as pa
+
+SHARD_SCHEMA = "dyncontact.shard/1"
+DATASET_SCHEMA = "dyncontact.dataset/1"
+
+
+def arrow_schema(input_size: int) -> pa.Schema:
+    """Arrow schema of one category's shards (``x`` has the category's input size)."""
+    vec3 = pa.list_(pa.float64(), 3)
+    pose6 = pa.list_(pa.float64(), 6)
+    return pa.schema(
+        [
+            pa.field("x", pa.list_(pa.float32(), input_size), nullable=False),
+            pa.field("feasible", pa.bool_(), nullable=False),
+            pa.field("objective", pa.float64()),
+            pa.field("com", vec3),
+            pa.field("com_vel", vec3),
+            # provenance: the world-frame problem the optimizer solved, and how it went
+            pa.field("mirrored", pa.bool_()),
+            pa.field("stance_effectors", pa.list_(pa.string())),
+            pa.field("stance_world", pa.list_(pose6)),
+            pa.field("move_effector", pa.string()),
+            pa.field("new_pose_world", pose6),
+            pa.field("com0_world", vec3),
+            pa.field("com_vel0_world", vec3),
+            pa.field("com_world", vec3),
+            pa.field("com_vel_world", vec3),
+            pa.field("scene_seed", pa.int64()),
+            pa.field("unit", pa.int64()),
+            pa.field("status", pa.string()),
+            pa.field("iterations", pa.int32()),
+            pa.field("solve_ms", pa.float32()),
+        ]
+    )
+
+
+def shard_metadata(
+    *,
+    category: int,
+    version: str,
+    feature_names: Sequence[str],
+    config: Mapping,
+    units: tuple[int, int],
+) -> dict[bytes, bytes]:
+    """Parquet key-value metadata: every shard says what it is and how it was made."""
+    meta = {
+        "dyncontact.schema": SHARD_SCHEMA,
+        "dyncontact.category": str(category),
+        "dyncontact.version": version,
+        "dyncontact.feature_names": json.dumps(list(feature_names)),
+        "dyncontact.generator_config": json.dumps(config, sort_keys=True),
+        "dyncontact.units": json.dumps(list(units)),
+    }
+    return {k.encode(): v.encode() for k, v in meta.items()}
+
+
+def read_metadata(schema: pa.Schema) -> dict:
+    """Decode :func:`shard_metadata` from a Parquet file's schema."""
+    raw = {k.decode(): v.decode() for k, v in (schema.metadata or {}).items()}
+    if raw.get("dyncontact.schema") != SHARD_SCHEMA:
+        raise ValueError(f"not a dyncontact shard (schema {raw.get('dyncontact.schema')!r})")
+    return {
+        "category": int(raw["dyncontact.category"]),
+        "version": raw["dyncontact.version"],
+        "feature_names": json.loads(raw["dyncontact.feature_names"]),
+        "config": json.loads(raw["dyncontact.generator_config"]),
+        "units": tuple(json.loads(raw["dyncontact.units"])),
+    }
+
+
+def rows_to_table(rows: Sequence[Mapping], input_size: int, meta: dict[bytes, bytes]) -> pa.Table:
+    """Build a shard table from row dicts (keys = column names)."""
+    schema = arrow_schema(input_size)
+    cols = {}
+    for field in schema:
+        vals = [r.get(field.name) for r in rows]
+        if field.name == "x":
+            arr = np.asarray(vals, dtype=np.float32).reshape(len(rows), input_size)
+            cols["x"] = pa.FixedSizeListArray.from_arrays(pa.array(arr.ravel()), input_size)
+        else:
+            vals = [v.tolist() if isinstance(v, np.ndarray) else v for v in vals]
+            cols[field.name] = pa.array(vals, type=field.type)
+    return pa.table(cols, schema=schema.with_metadata(meta))
+
+
+#: canonical (mirrored-to-left) initial contacts and new contact of each category (Fig. 3)
+_CANONICAL = (
+    (("left_foot", "right_foot"), "left_foot"),
+    (("left_foot", "right_foot"), "left_palm"),
+    (("left_foot", "right_foot", "left_palm"), "left_foot"),
+    (("left_foot", "right_foot", "left_palm"), "right_foot"),
+    (("left_foot", "right_foot", "left_palm"), None),
+    (("left_foot", "right_foot", "left_palm"), "left_palm"),
+    (("left_foot", "right_foot", "left_palm"), "right_palm"),
+    (("left_foot", "right_foot", "left_palm", "right_palm"), "left_foot"),
+    (("left_foot", "right_foot", "left_palm", "right_palm"), None),
+    (("left_foot", "right_foot", "left_palm", "right_palm"), "left_palm"),
+)
+_POSE = ("x", "y", "z", "roll", "pitch", "yaw")
+
+
+def feature_names(category: int) -> list[str]:
+    """Names of the entries of ``x`` for a category, in the canonical mean-feet frame."""
+    initial, new = _CANONICAL[category]
+    names = [f"{e}.{p}" for e in initial for p in _POSE]
+    if new is not None:
+        names += [f"new_{new}.{p}" for p in _POSE]
+    names += [f"com0.{a}" for a in "xyz"] + [f"com_vel0.{a}" for a in "xyz"]
+    return names

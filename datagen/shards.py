@@ -1,0 +1,202 @@
+"""A dataset version on disk: Hive-style Parquet shards per category plus a manifest.
+
+Layout: ``<out_dir>/<version>/category=<k>/part-<nnnnn>.parquet`` and
+``<out_dir>/<version>/manifest.json``. Shards are written to a temporary file and renamed, so a
+stopped run never leaves a partial shard. Each shard records the range of work units it holds,
+which is what resuming relies on; the manifest is a summary rebuilt from the shards under a lock
+(several categories may be generated at once into one version).
+"""
+
+from __future__ import annotations
+
+import fcntl
+import hashlib
+import json
+import os
+from collections.abc import Mapping, Sequence
+from contextlib import contextmanager
+from dataclasses import dataclass
+from pathlib import Path
+
+import pyarrow.parquet as pq
+
+from datagen.errors import ConfigMismatchError, DatasetError
+from datagen.schema import DATASET_SCHEMA, read_metadata, rows_to_table, shard_metadata
+
+
+@dataclass(frozen=True)
+class ShardInfo:
+    path: Path
+    category: int
+    rows: int
+    feasible: int
+    units: tuple[int, int]
+
+
+def sha256(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def flatten(d: Mapping, prefix: str = "") -> dict[str, object]:
+    out = {}
+    for k, v in d.items():
+        key = f"{prefix}{k}"
+        if isinstance(v, Mapping):
+            out.update(flatten(v, key + "."))
+        else:
+            out[key] = v
+    return out
+
+
+def config_differences(old: Mapping, new: Mapping) -> dict[str, tuple[object, object]]:
+    """Flattened keys whose values differ between two generator configs."""
+    a, b = flatten(old), flatten(new)
+    return {k: (a.get(k), b.get(k)) for k in sorted(set(a) | set(b)) if a.get(k) != b.get(k)}
+
+
+class DatasetVersion:
+    """One version folder of a dataset.
+
+    Args:
+        root: the datasets folder (``out_dir``).
+        version: version name, e.g. ``v1``.
+    """
+
+    def __init__(self, root: str | Path, version: str):
+        self.root = Path(root)
+        self.version = version
+        self.dir = self.root / version
+        self.manifest_path = self.dir / "manifest.json"
+
+    def category_dir(self, category: int) -> Path:
+        return self.dir / f"category={category}"
+
+    @contextmanager
+    def lock(self):
+        self.dir.mkdir(parents=True, exist_ok=True)
+        with open(self.dir / ".lock", "w") as f:
+            fcntl.flock(f, fcntl.LOCK_EX)
+            try:
+                yield
+            finally:
+                fcntl.flock(f, fcntl.LOCK_UN)
+
+    # -- reading --------------------------------------------------------------------------------
+    def shards(self, category: int) -> list[ShardInfo]:
+        """Complete shards of a category, in order; a corrupt shard raises naming the file."""
+        out = []
+        for path in sorted(self.category_dir(category).glob("part-*.parquet")):
+            try:
+                f = pq.ParquetFile(path)
+                meta = read_metadata(f.schema_arrow)
+                feas = pq.read_table(path, columns=["feasible"]).column(0)
+            except Exception as exc:  # report which file is broken
+                raise DatasetError(f"{path}: unreadable shard ({exc})") from exc
+            out.append(
+                ShardInfo(
+                    path, category, f.metadata.num_rows, int(sum(feas.to_pylist())), meta["units"]
+                )
+            )
+        return out
+
+    def categories(self) -> list[int]:
+        return sorted(int(p.name.split("=")[1]) for p in self.dir.glob("category=*") if p.is_dir())
+
+    def stored_config(self) -> dict | None:
+        """The generator config this version is bound to (None for a new version)."""
+        if self.manifest_path.exists():
+            return json.loads(self.manifest_path.read_text())["config"]
+        for k in self.categories():
+            for path in sorted(self.category_dir(k).glob("part-*.parquet")):
+                return read_metadata(pq.ParquetFile(path).schema_arrow)["config"]
+        return None
+
+    def check_config(self, config: Mapping) -> None:
+        """Refuse a run whose generator config differs from the version's."""
+        stored = self.stored_config()
+        if stored is None:
+            return
+        diff = config_differences(stored, json.loads(json.dumps(config)))
+        if diff:
+            raise ConfigMismatchError(str(self.dir), diff)
+
+    # -- writing --------------------------------------------------------------------------------
+    def write_shard(
+        self,
+        category: int,
+        index: int,
+        rows: Sequence[Mapping],
+        *,
+        input_size: int,
+        feature_names: Sequence[str],
+        config: Mapping,
+        units: tuple[int, int],
+    ) -> Path:
+        """Atomically write shard ``index`` of ``category`` and refresh the manifest."""
+        d = self.category_dir(category)
+        d.mkdir(parents=True, exist_ok=True)
+        path = d / f"part-{index:05d}.parquet"
+        if path.exists():
+            raise DatasetError(f"{path} already exists; refusing to overwrite a finished shard")
+        meta = shard_metadata(
+            category=category,
+            version=self.version,
+            feature_names=feature_names,
+            config=config,
+            units=units,
+        )
+        table = rows_to_table(rows, input_size, meta)
+        tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+        pq.write_table(table, tmp, compression="zstd")
+        os.replace(tmp, path)
+        self.write_manifest(config)
+        return path
+
+    def write_manifest(self, config: Mapping | None = None) -> dict:
+        """Rebuild manifest.json from the shards on disk (under the version lock)."""
+        with self.lock():
+            cats = {}
+            total = 0
+            for k in self.categories():
+                shards = self.shards(k)
+                rows = sum(s.rows for s in shards)
+                feas = sum(s.feasible for s in shards)
+                total += rows
+                cats[str(k)] = {
+                    "rows": rows,
+                    "feasible_fraction": feas / rows if rows else None,
+                    "shards": [
+                        {
+                            "file": str(s.path.relative_to(self.dir)),
+                            "rows": s.rows,
+                            "feasible": s.feasible,
+                            "units": list(s.units),
+                            "sha256": sha256(s.path),
+                        }
+                        for s in shards
+                    ],
+                }
+            config = config if config is not None else self.stored_config()
+            manifest = {
+                "schema": DATASET_SCHEMA,
+                "version": self.version,
+                "rows": total,
+                "categories": cats,
+                "config": config,
+            }
+            tmp = self.manifest_path.with_suffix(".json.tmp")
+            tmp.write_text(json.dumps(manifest, indent=1, sort_keys=False))
+            os.replace(tmp, self.manifest_path)
+            return manifest
+
+    def clean_temporaries(self, category: int) -> int:
+        """Remove temporary files left by a killed run; returns how many."""
+        n = 0
+        for p in self.category_dir(category).glob(".part-*.tmp"):
+            p.unlink()
+            n += 1
+        return n

@@ -1,0 +1,73 @@
+"""``python datagen/stats.py datasets/<version>``: per-category summary of a dataset version."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+import pyarrow.parquet as pq
+
+from datagen.shards import DatasetVersion
+
+
+def summarize(version_dir: str | Path) -> list[dict]:
+    """Per-category rows, feasible fraction, shards and solve time, read from the shards."""
+    p = Path(version_dir)
+    store = DatasetVersion(p.parent, p.name)
+    out = []
+    for k in store.categories():
+        shards = store.shards(k)
+        if not shards:
+            continue
+        t = pq.read_table(
+            store.category_dir(k),
+            columns=["feasible", "solve_ms", "iterations", "scene_seed"],
+        )
+        ms = t.column("solve_ms").to_numpy()
+        out.append(
+            {
+                "category": k,
+                "rows": int(t.num_rows),
+                "shards": len(shards),
+                "feasible_fraction": float(np.mean(t.column("feasible").to_numpy())),
+                "scenes": len(set(t.column("scene_seed").to_pylist())),
+                "solve_ms_median": float(np.median(ms)),
+                "solve_ms_p90": float(np.percentile(ms, 90)),
+                "iterations_median": float(np.median(t.column("iterations").to_numpy())),
+            }
+        )
+    return out
+
+
+def format_table(rows: list[dict]) -> str:
+    head = (
+        f"{'cat':>3} {'rows':>8} {'shards':>6} {'feasible':>8} {'scenes':>6} "
+        f"{'ms/solve':>8} {'p90 ms':>7} {'iters':>5}"
+    )
+    lines = [head]
+    for r in rows:
+        lines.append(
+            f"{r['category']:>3} {r['rows']:>8} {r['shards']:>6} "
+            f"{r['feasible_fraction']:>8.1%} {r['scenes']:>6} {r['solve_ms_median']:>8.1f} "
+            f"{r['solve_ms_p90']:>7.1f} {r['iterations_median']:>5.0f}"
+        )
+    total = sum(r["rows"] for r in rows)
+    lines.append(f"total {total} rows in {len(rows)} categories")
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("version_dir", help="a dataset version folder, e.g. datasets/v1")
+    args = ap.parse_args(argv)
+    if not Path(args.version_dir).is_dir():
+        print(f"error: {args.version_dir} is not a dataset version folder", file=sys.stderr)
+        return 2
+    print(format_table(summarize(args.version_dir)))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

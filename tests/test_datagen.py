@@ -1,0 +1,149 @@
+"""Data generation: real optimizer labels, Parquet shards, resume, determinism, version binding."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pyarrow.parquet as pq
+import pytest
+from hydra import compose, initialize_config_dir
+
+from datagen.errors import ConfigMismatchError
+from datagen.run import run
+from datagen.schema import feature_names
+from datagen.shards import DatasetVersion, sha256
+from planner.contact import Contact, Stance
+from planner.transitions import FEATURE_DIMS
+from tests.conftest import CONF
+
+SMALL = ["datagen.rows_per_unit=4", "datagen.max_solves_per_unit=16", "progress=false"]
+
+
+def config(tmp_path, *overrides):
+    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
+        return compose("generate", overrides=[f"out_dir={tmp_path}", *SMALL, *overrides])
+
+
+def test_shards_are_self_describing_and_labels_real(tmp_path):
+    s = run(config(tmp_path, "category=0", "n=10", "shard_size=6", "workers=1"))
+    assert s.rows_total == 10 and len(s.shards_new) == 2
+    v = tmp_path / "v1"
+    f0 = pq.ParquetFile(v / "category=0" / "part-00000.parquet")
+    meta = {k.decode(): v_.decode() for k, v_ in f0.schema_arrow.metadata.items()}
+    assert meta["dyncontact.schema"] == "dyncontact.shard/1" and meta["dyncontact.version"] == "v1"
+    assert json.loads(meta["dyncontact.feature_names"]) == feature_names(0)
+    assert json.loads(meta["dyncontact.generator_config"])["optimizer"]["dt"] == 0.2
+    t = pq.read_table(v / "category=0")
+    assert t.num_rows == 10
+    assert t.schema.field("x").type.list_size == FEATURE_DIMS[0] == 24
+    x = np.stack(t.column("x").to_numpy(zero_copy_only=False))
+    assert np.all(np.abs(x[:, [3, 4, 5, 9, 10, 11, 15, 16, 17]]) <= np.pi)  # wrapped angles
+    # canonical frame: the initial mean feet is the origin, its yaw zero
+    feet_mean = 0.5 * (x[:, 0:3] + x[:, 6:9])
+    assert np.allclose(feet_mean[:, :2], 0.0, atol=1e-5)
+    manifest = json.loads((v / "manifest.json").read_text())
+    shards = manifest["categories"]["0"]["shards"]
+    assert manifest["categories"]["0"]["rows"] == 10
+    assert all(sha256(v / sh["file"]) == sh["sha256"] for sh in shards)
+    # a label recomputed by solving the world-frame problem again from the provenance columns
+    from hydra.utils import instantiate
+
+    cfg = config(tmp_path)
+    robot = instantiate(cfg.robot)
+    opt = instantiate(cfg.optimizer, robot=robot)
+    row = t.slice(3, 1).to_pylist()[0]
+    stance = Stance(
+        tuple(
+            Contact(e, p[:3], p[3:])
+            for e, p in zip(row["stance_effectors"], row["stance_world"], strict=True)
+        )
+    )
+    new = Contact(row["move_effector"], row["new_pose_world"][:3], row["new_pose_world"][3:])
+    res = opt.solve_transition(
+        stance,
+        (row["move_effector"], new),
+        np.array(row["com0_world"]),
+        np.array(row["com_vel0_world"]),
+    )
+    assert res.feasible == row["feasible"]
+    if res.feasible:
+        assert res.objective == pytest.approx(row["objective"], rel=1e-3, abs=1e-3)
+        assert np.allclose(res.com, row["com_world"], atol=1e-3)
+
+
+def test_resume_after_a_crash_gives_the_same_rows(tmp_path, monkeypatch):
+    full = run(config(tmp_path / "a", "category=1", "n=9", "shard_size=4", "workers=1"))
+    assert full.rows_total == 9
+    calls = {"n": 0}
+    original = DatasetVersion.write_shard
+
+    def crash_after_first(self, *args, **kwargs):
+        if calls["n"] == 1:
+            # a temporary file as a killed writer would leave it
+            (self.category_dir(1) / ".part-00001.parquet.999.tmp").write_bytes(b"partial")
+            raise KeyboardInterrupt
+        calls["n"] += 1
+        return original(self, *args, **kwargs)
+
+    monkeypatch.setattr(DatasetVersion, "write_shard", crash_after_first)
+    with pytest.raises(KeyboardInterrupt):
+        run(config(tmp_path / "b", "category=1", "n=9", "shard_size=4", "workers=1"))
+    monkeypatch.setattr(DatasetVersion, "write_shard", original)
+    assert len(list((tmp_path / "b" / "v1" / "category=1").glob("part-*.parquet"))) == 1
+    resumed = run(config(tmp_path / "b", "category=1", "n=9", "shard_size=4", "workers=1"))
+    assert resumed.rows_total == 9 and resumed.rows_new == 5
+    assert not list((tmp_path / "b" / "v1" / "category=1").glob(".*tmp"))
+    a = pq.read_table(tmp_path / "a" / "v1" / "category=1").to_pylist()
+    b = pq.read_table(tmp_path / "b" / "v1" / "category=1").to_pylist()
+    for r in a + b:
+        r.pop("solve_ms")  # timing is the only column allowed to differ
+    assert a == b
+    again = run(config(tmp_path / "b", "category=1", "n=9", "shard_size=4", "workers=1"))
+    assert again.rows_new == 0 and again.solves == 0  # nothing duplicated
+
+
+def test_same_rows_whatever_the_number_of_workers(tmp_path):
+    run(config(tmp_path / "one", "category=0", "n=8", "shard_size=8", "workers=1"))
+    run(config(tmp_path / "two", "category=0", "n=8", "shard_size=8", "workers=2"))
+    a = pq.read_table(tmp_path / "one" / "v1" / "category=0").drop(["solve_ms"]).to_pylist()
+    b = pq.read_table(tmp_path / "two" / "v1" / "category=0").drop(["solve_ms"]).to_pylist()
+    assert a == b and len(a) == 8
+
+
+def test_appending_with_another_config_is_refused(tmp_path):
+    run(config(tmp_path, "category=0", "n=4", "shard_size=4", "workers=1"))
+    before = sorted(p.name for p in (tmp_path / "v1" / "category=0").iterdir())
+    with pytest.raises(ConfigMismatchError) as err:
+        run(
+            config(
+                tmp_path,
+                "category=0",
+                "n=8",
+                "shard_size=4",
+                "workers=1",
+                "datagen.targets_per_state=2",
+                "optimizer.weights.cop=2.0",
+            )
+        )
+    msg = str(err.value)
+    assert "datagen.targets_per_state" in msg and "optimizer.weights.cop" in msg
+    assert str(tmp_path / "v1") in msg
+    assert sorted(p.name for p in (tmp_path / "v1" / "category=0").iterdir()) == before
+
+
+def test_palm_category_reaches_its_stance(tmp_path):
+    s = run(
+        config(
+            tmp_path,
+            "category=7",
+            "n=4",
+            "shard_size=4",
+            "workers=1",
+            "datagen.max_solves_per_unit=40",
+        )
+    )
+    t = pq.read_table(tmp_path / "v1" / "category=7")
+    assert s.rows_total == 4 and t.schema.field("x").type.list_size == 36
+    assert all(len(e) == 4 for e in t.column("stance_effectors").to_pylist())
+    assert s.solves >= s.rows_new  # steering solves are counted
