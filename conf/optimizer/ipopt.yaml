@@ -1,0 +1,49 @@
+# Centroidal momentum optimizer (paper section IV), CasADi + Ipopt. Instantiate with the robot:
+#   opt = hydra.utils.instantiate(cfg.optimizer, robot=hydra.utils.instantiate(cfg.robot))
+# Every key below is a field of planner.optimizer.OptimizerConfig (see docs/optimizer.md).
+_target_: planner.optimizer.CentroidalOptimizer
+_convert_: all
+# time step [s]; a transition = 2 phases of steps_per_phase intervals (1 s each)
+dt: 0.2
+steps_per_phase: 5
+# whole sequences end with this many intervals in the last stance and zero CoM velocity
+settle_steps: 5
+# objective weights on scaled quantities (momenta / M, forces and torques / (M |g|))
+weights:
+  lin_mom: 0.2
+  lin_mom_rate: 0.01
+  ang_mom: 1.0
+  ang_mom_rate: 0.3
+  force: 0.01
+  torque: 1.0
+  lateral_force: 10.0
+  cop: 1.0
+# final-CoM box [m] in the final feet's heading frame, relative to mean feet + [0, 0, com_height]
+final_com_lo: [-0.25, -0.15, -0.10]
+final_com_hi: [0.25, 0.15, 0.10]
+# in sequences, also bound the CoM at the end of every transition
+box_every_transition: true
+# fraction of the support rectangle the CoP may use
+cop_margin: 1.0
+# |tau_n| <= torsion_factor * mu * min(length, width) / 2 * f_n
+torsion_factor: 0.6
+# largest recomputed constraint violation of a feasible result (planner.optimizer.check)
+feasibility_tol: 1.0e-3
+# auto: one NLP per contact structure for transitions (<= per_structure_max_intervals), one per
+# horizon length for longer sequences; shared | per_structure force one or the other
+structure: auto
+per_structure_max_intervals: 10
+solver: ipopt
+# Ipopt options (merged over planner.optimizer.DEFAULT_IPOPT)
+ipopt:
+  tol: 1.0e-4
+  acceptable_tol: 1.0e-3
+  acceptable_iter: 5
+  constr_viol_tol: 1.0e-7
+  acceptable_constr_viol_tol: 1.0e-7
+  max_iter: 50
+  mu_strategy: adaptive
+  hessian_approximation: exact
+  fixed_variable_treatment: make_parameter
+  print_level: 0
+  sb: "yes"

@@ -1,0 +1,198 @@
+"""Configuration of the centroidal momentum optimizer (weights, bounds, timing, solver options).
+
+Everything here is plain data so that Hydra can build it from ``conf/optimizer/*.yaml``; nested
+mappings (``weights``, ``ipopt``) may arrive as plain dicts or OmegaConf containers.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import asdict, dataclass, field, fields, replace
+from typing import Any
+
+from planner.errors import ConfigError
+
+#: Name of the time integration scheme; written to every result and plan file.
+INTEGRATION = "semi_implicit_euler"
+
+DEFAULT_IPOPT: dict[str, Any] = {
+    "tol": 1e-4,
+    "acceptable_tol": 1e-3,
+    "acceptable_iter": 5,
+    "constr_viol_tol": 1e-7,
+    "acceptable_constr_viol_tol": 1e-7,
+    "max_iter": 50,
+    "mu_strategy": "adaptive",
+    "hessian_approximation": "exact",
+    "fixed_variable_treatment": "make_parameter",
+    "print_level": 0,
+    "sb": "yes",
+}
+
+
+@dataclass(frozen=True)
+class Weights:
+    """Objective weights, applied to scaled quantities (see docs/optimizer.md).
+
+    Attributes:
+        lin_mom: on ||l / M||^2 [(m/s)^2].
+        lin_mom_rate: on ||l' / (M |g|)||^2 [-].
+        ang_mom: on ||k / M||^2 [(m^2/s)^2].
+        ang_mom_rate: on ||k' / (M |g|)||^2 [m^2].
+        force: on ||f_e / (M |g|)||^2 per contact [-].
+        torque: on (tau_e / (M |g|))^2 per contact [m^2].
+        lateral_force: on the contact-frame x, y force components, in body weights (paper eq. 4).
+        cop: on (z_x / l_x)^2 + (z_y / l_y)^2, CoP over support length (paper eq. 5).
+    """
+
+    lin_mom: float = 0.2
+    lin_mom_rate: float = 0.01
+    ang_mom: float = 1.0
+    ang_mom_rate: float = 0.3
+    force: float = 0.01
+    torque: float = 1.0
+    lateral_force: float = 10.0
+    cop: float = 1.0
+
+    def __post_init__(self) -> None:
+        for f in fields(self):
+            v = float(getattr(self, f.name))
+            if not v >= 0:
+                raise ConfigError(f"optimizer.weights.{f.name} must be >= 0, got {v!r}")
+            object.__setattr__(self, f.name, v)
+
+
+def _triple(name: str, value: Sequence[float]) -> tuple[float, float, float]:
+    vals = tuple(float(v) for v in value)
+    if len(vals) != 3:
+        raise ConfigError(f"optimizer.{name} needs 3 values (x, y, z) [m], got {value!r}")
+    return vals  # type: ignore[return-value]
+
+
+@dataclass(frozen=True)
+class OptimizerConfig:
+    """Timing, bounds and solver settings of :class:`planner.optimizer.CentroidalOptimizer`.
+
+    Attributes:
+        dt: time step [s].
+        steps_per_phase: intervals per transition phase; a transition has two phases.
+        settle_steps: intervals appended to a whole sequence in its last stance, ending at rest.
+        weights: objective weights (:class:`Weights` or a mapping of its fields).
+        final_com_lo: lower corner of the final-CoM box [m] in the heading frame of the final
+            feet, relative to their mean position + [0, 0, robot.com_height].
+        final_com_hi: upper corner of that box [m].
+        box_every_transition: in a sequence, also bound the CoM at the end of every transition
+            (as when the transitions are solved one by one); else only at the last knot.
+        cop_margin: fraction of the support rectangle half-sizes the CoP may use (1 = all).
+        torsion_factor: |tau| <= torsion_factor * mu * min(l_x, l_y) / 2 * f_n (2/3 would be the
+            exact limit for uniform pressure on the inscribed disc; smaller is conservative).
+        feasibility_tol: largest recomputed constraint violation of a feasible result (scaled:
+            [m], [m/s], body weights; see planner.optimizer.check).
+        structure: "shared" (one NLP per horizon length; inactive contacts fixed at zero through
+            bounds), "per_structure" (one NLP per contact pattern, inactive contacts omitted) or
+            "auto": per structure up to ``per_structure_max_intervals`` intervals (transitions:
+            few patterns, measured 24 % faster solves), shared beyond (sequences: one build per
+            length instead of one per sequence).
+        per_structure_max_intervals: horizon threshold of "auto" [intervals].
+        solver: "ipopt" or "fatrop" (CasADi nlpsol plugin name).
+        ipopt: Ipopt options (without the "ipopt." prefix), merged over ``DEFAULT_IPOPT``.
+        solver_options: extra options for the nlpsol plugin when ``solver`` is not "ipopt".
+    """
+
+    dt: float = 0.2
+    steps_per_phase: int = 5
+    settle_steps: int = 5
+    weights: Weights = field(default_factory=Weights)
+    final_com_lo: tuple[float, float, float] = (-0.25, -0.15, -0.10)
+    final_com_hi: tuple[float, float, float] = (0.25, 0.15, 0.10)
+    box_every_transition: bool = True
+    cop_margin: float = 1.0
+    torsion_factor: float = 0.6
+    feasibility_tol: float = 1e-3
+    structure: str = "auto"
+    per_structure_max_intervals: int = 10
+    solver: str = "ipopt"
+    ipopt: dict[str, Any] = field(default_factory=dict)
+    solver_options: dict[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        w = self.weights
+        if isinstance(w, Mapping):
+            w = Weights(**{str(k): v for k, v in w.items()})
+        elif not isinstance(w, Weights):
+            raise ConfigError(f"optimizer.weights must be a mapping, got {type(w).__name__}")
+        object.__setattr__(self, "weights", w)
+        object.__setattr__(self, "final_com_lo", _triple("final_com_lo", self.final_com_lo))
+        object.__setattr__(self, "final_com_hi", _triple("final_com_hi", self.final_com_hi))
+        if any(lo > hi for lo, hi in zip(self.final_com_lo, self.final_com_hi, strict=True)):
+            raise ConfigError(
+                f"optimizer.final_com_lo {self.final_com_lo} exceeds final_com_hi "
+                f"{self.final_com_hi}"
+            )
+        if not self.dt > 0:
+            raise ConfigError(f"optimizer.dt must be > 0 [s], got {self.dt!r}")
+        for key in ("steps_per_phase", "settle_steps"):
+            v = int(getattr(self, key))
+            if v < (1 if key == "steps_per_phase" else 0):
+                raise ConfigError(f"optimizer.{key} must be a positive integer, got {v!r}")
+            object.__setattr__(self, key, v)
+        if not 0 < self.cop_margin <= 1:
+            raise ConfigError(f"optimizer.cop_margin must be in (0, 1], got {self.cop_margin!r}")
+        if not self.torsion_factor >= 0:
+            raise ConfigError(f"optimizer.torsion_factor must be >= 0, got {self.torsion_factor}")
+        if self.structure not in ("auto", "shared", "per_structure"):
+            raise ConfigError(
+                "optimizer.structure must be 'auto', 'shared' or 'per_structure', got "
+                f"{self.structure!r}"
+            )
+        if self.solver not in ("ipopt", "fatrop"):
+            raise ConfigError(f"optimizer.solver must be 'ipopt' or 'fatrop', got {self.solver!r}")
+        for key in ("ipopt", "solver_options"):
+            object.__setattr__(self, key, _plain(dict(getattr(self, key) or {})))
+
+    @property
+    def ipopt_options(self) -> dict[str, Any]:
+        """Ipopt options actually used: ``DEFAULT_IPOPT`` updated with ``ipopt``."""
+        return {**DEFAULT_IPOPT, **self.ipopt}
+
+    def per_structure(self, n_intervals: int) -> bool:
+        """Whether an NLP of ``n_intervals`` is built per contact structure."""
+        if self.structure == "auto":
+            return n_intervals <= self.per_structure_max_intervals
+        return self.structure == "per_structure"
+
+    @property
+    def transition_steps(self) -> int:
+        """Intervals of one contact transition (two phases)."""
+        return 2 * self.steps_per_phase
+
+    def with_overrides(self, **overrides: Any) -> OptimizerConfig:
+        """Copy with fields replaced; ``ipopt`` and ``weights`` mappings are merged."""
+        if "ipopt" in overrides:
+            overrides["ipopt"] = {**self.ipopt, **_plain(dict(overrides["ipopt"]))}
+        if "weights" in overrides and isinstance(overrides["weights"], Mapping):
+            overrides["weights"] = {**asdict(self.weights), **dict(overrides["weights"])}
+        unknown = set(overrides) - {f.name for f in fields(self)}
+        if unknown:
+            valid = ", ".join(f.name for f in fields(self))
+            raise ConfigError(f"unknown optimizer option(s) {sorted(unknown)}; valid: {valid}")
+        return replace(self, **overrides)
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain-data copy for plan files and logs."""
+        d = asdict(self)
+        d["ipopt"] = self.ipopt_options
+        d["integration"] = INTEGRATION
+        return d
+
+
+def _plain(d: dict[str, Any]) -> dict[str, Any]:
+    """Convert OmegaConf scalars/containers in an options dict to plain Python values."""
+    out: dict[str, Any] = {}
+    for k, v in d.items():
+        if isinstance(v, Mapping):
+            v = _plain(dict(v))
+        elif isinstance(v, Sequence) and not isinstance(v, str):
+            v = list(v)
+        out[str(k)] = v
+    return out

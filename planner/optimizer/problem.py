@@ -1,0 +1,265 @@
+"""The parametric centroidal-dynamics NLP (CasADi SX, multiple shooting, stage-wise ordering).
+
+Scaled variables (see docs/optimizer.md): per knot x = [r [m], L = l/M [m/s], K = k/M [m^2/s]];
+per interval and end-effector u = [F (3, contact frame, body weights), z (2, CoP, contact frame
+[m]), T (torque about the normal / (M|g|) [m])]. Contact poses, friction coefficients, reach
+centres and CoM-box centres are NLP parameters; which contacts are active, the reach bounds and
+the initial / final state are variable and constraint bounds. With ``masks=None`` every interval
+carries all four end-effectors (inactive ones are fixed at zero through their bounds), so the NLP
+depends only on the number of intervals.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import casadi as ca
+import numpy as np
+
+from planner.robot import EFFECTORS, Robot
+
+from .config import OptimizerConfig
+from .schedule import Schedule, shoulder_offset_world
+
+NX, NU, NE = 9, 6, len(EFFECTORS)
+NP_CONTACT = 14  # p (3), R (9, column-major), pyramid coefficient, torsion coefficient [m]
+NP_KNOT = 3 * NE + 5  # reach centres (3 per effector), box centre (3), cos / sin heading
+NG_FRICTION, NG_BOX = 6, 3
+
+Masks = tuple[tuple[bool, ...], ...]
+
+
+@dataclass
+class Layout:
+    """Index maps of one built NLP (variables, parameters, constraints), stage by stage."""
+
+    n: int
+    x: list[int] = field(default_factory=list)  # start of x_k, k = 0..N
+    u: list[list[int | None]] = field(default_factory=list)  # start of u_{n,e} or None
+    p_contact: list[int] = field(default_factory=list)  # start of interval n's contact params
+    p_knot: list[int] = field(default_factory=list)  # start of knot k's params
+    g_friction: list[list[int | None]] = field(default_factory=list)
+    g_reach: list[int | None] = field(default_factory=list)  # 4 rows per knot (k >= 1)
+    g_box: list[int | None] = field(default_factory=list)  # 3 rows per knot (k >= 1)
+    g_gap: list[int] = field(default_factory=list)
+    nx: int = 0
+    np: int = 0
+    ng: int = 0
+
+
+@dataclass
+class Built:
+    """A built NLP: solver function, layout and build time [s]."""
+
+    solver: ca.Function
+    layout: Layout
+    build_s: float
+    key: tuple
+
+
+def _stage_functions(robot: Robot, config: OptimizerConfig) -> dict[str, ca.Function]:
+    """SX functions of one knot / contact / interval, inlined into the NLP stage by stage."""
+    dt, w = config.dt, config.weights
+    gn = float(np.linalg.norm(robot.gravity))
+    ghat = ca.DM(np.asarray(robot.gravity) / gn)
+    x, u = ca.SX.sym("x", NX), ca.SX.sym("u", NU)
+    pk, q = ca.SX.sym("pk", NP_KNOT), ca.SX.sym("q", NP_CONTACT)
+    r = x[0:3]
+    reach = ca.vertcat(*[ca.sumsqr(r - pk[3 * j : 3 * j + 3]) for j in range(NE)])
+    d = r - pk[3 * NE : 3 * NE + 3]
+    c, s = pk[3 * NE + 3], pk[3 * NE + 4]
+    box = ca.vertcat(c * d[0] + s * d[1], -s * d[0] + c * d[1], d[2])
+    fns = {"knot": ca.Function("knot", [x, pk], [reach, box])}
+    pos, rot, cf, ct = q[0:3], ca.reshape(q[3:12], 3, 3), q[12], q[13]
+    fc, z, tq = u[0:3], u[3:5], u[5]
+    fw = rot @ fc
+    cop = pos + rot[:, 0] * z[0] + rot[:, 1] * z[1]
+    moment = ca.cross(cop - r, fw) + tq * rot[:, 2]
+    fric = ca.vertcat(
+        fc[0] - cf * fc[2],
+        fc[0] + cf * fc[2],
+        fc[1] - cf * fc[2],
+        fc[1] + cf * fc[2],
+        tq - ct * fc[2],
+        tq + ct * fc[2],
+    )
+    for e in EFFECTORS:
+        lx, ly = robot.support(e)
+        cost = w.force * ca.sumsqr(fc) + w.torque * tq**2
+        cost += w.lateral_force * (fc[0] ** 2 + fc[1] ** 2)
+        cost += w.cop * ((z[0] / lx) ** 2 + (z[1] / ly) ** 2)
+        fns[e] = ca.Function(e, [x, u, q], [fw, moment, fric, cost])
+    fsum, msum = ca.SX.sym("fsum", 3), ca.SX.sym("msum", 3)
+    lin_rate = ghat + fsum  # l' / (M |g|); msum is k' / (M |g|)
+    l_next = x[3:6] + dt * gn * lin_rate
+    k_next = x[6:9] + dt * gn * msum
+    x_next = ca.vertcat(r + dt * l_next, l_next, k_next)
+    cost = w.lin_mom_rate * ca.sumsqr(lin_rate) + w.ang_mom_rate * ca.sumsqr(msum)
+    cost += w.lin_mom * ca.sumsqr(l_next) + w.ang_mom * ca.sumsqr(k_next)
+    fns["dyn"] = ca.Function("dyn", [x, fsum, msum], [x_next, cost])
+    return fns
+
+
+def build_nlp(
+    n: int, robot: Robot, config: OptimizerConfig, masks: Masks | None = None
+) -> tuple[dict[str, ca.SX], Layout]:
+    """Symbolic NLP {x, p, f, g} of ``n`` intervals and its layout.
+
+    Variables and constraints are ordered stage by stage: [x_k, u_k] and [gap_k, friction_k,
+    reach_k, box_k] (gap_k = x_{k+1} - F(x_k, u_k)), as fatrop's structure detection needs.
+
+    Args:
+        n: number of intervals.
+        robot: robot model (support rectangles for the CoP weights and constants).
+        config: weights, dt.
+        masks: per-interval active pattern (EFFECTORS order); None = all present (shared build).
+    """
+    fns = _stage_functions(robot, config)
+    lay = Layout(n=n)
+    xs: list[ca.SX] = []
+    ps: list[ca.SX] = []
+    gs: list[ca.SX] = []
+    costs: list[ca.SX] = []
+    sizes = {"x": 0, "p": 0, "g": 0}
+
+    def add(kind: str, store: list, item: ca.SX) -> int:
+        store.append(item)
+        sizes[kind] += item.shape[0]
+        return sizes[kind] - item.shape[0]
+
+    x_k = ca.SX.sym("x0", NX)
+    lay.x.append(add("x", xs, x_k))
+    for k in range(n + 1):
+        pk = ca.SX.sym(f"pk{k}", NP_KNOT)
+        lay.p_knot.append(add("p", ps, pk))
+        fric_rows: list[tuple[int, ca.SX]] = []
+        if k < n:
+            pc = ca.SX.sym(f"pc{k}", NP_CONTACT * NE)
+            lay.p_contact.append(add("p", ps, pc))
+            u_idx: list[int | None] = []
+            fsum, msum = ca.SX.zeros(3), ca.SX.zeros(3)
+            for j, e in enumerate(EFFECTORS):
+                if masks is not None and not masks[k][j]:
+                    u_idx.append(None)
+                    continue
+                u = ca.SX.sym(f"u{k}_{j}", NU)
+                u_idx.append(add("x", xs, u))
+                fw, mom, fric, cost = fns[e](x_k, u, pc[NP_CONTACT * j : NP_CONTACT * (j + 1)])
+                fsum, msum = fsum + fw, msum + mom
+                fric_rows.append((j, fric))
+                costs.append(cost)
+            lay.u.append(u_idx)
+            x_next_expr, cost = fns["dyn"](x_k, fsum, msum)
+            costs.append(cost)
+            x_next = ca.SX.sym(f"x{k + 1}", NX)
+            lay.x.append(add("x", xs, x_next))
+            lay.g_gap.append(add("g", gs, x_next - x_next_expr))
+            fr_idx: list[int | None] = [None] * NE
+            for j, fric in fric_rows:
+                fr_idx[j] = add("g", gs, fric)
+            lay.g_friction.append(fr_idx)
+        if k >= 1:  # x_0 is fixed by its bounds: no path constraints there
+            reach, box = fns["knot"](x_k, pk)
+            lay.g_reach.append(add("g", gs, reach))
+            lay.g_box.append(add("g", gs, box))
+        else:
+            lay.g_reach.append(None)
+            lay.g_box.append(None)
+        if k == n:
+            break
+        x_k = x_next
+    lay.nx, lay.np, lay.ng = sizes["x"], sizes["p"], sizes["g"]
+    f = config.dt * ca.sum1(ca.vertcat(*costs))
+    return {"x": ca.vertcat(*xs), "p": ca.vertcat(*ps), "f": f, "g": ca.vertcat(*gs)}, lay
+
+
+def assemble(
+    lay: Layout,
+    sched: Schedule,
+    robot: Robot,
+    config: OptimizerConfig,
+    com_world: np.ndarray,
+    com_vel_world: np.ndarray,
+) -> dict[str, np.ndarray]:
+    """Numeric solver arguments (x0 guess, bounds, parameters) of one instance."""
+    n, inf = lay.n, np.inf
+    p = np.zeros(lay.np)
+    lbx, ubx = np.full(lay.nx, -inf), np.full(lay.nx, inf)
+    lbg, ubg = np.zeros(lay.ng), np.zeros(lay.ng)
+    x0 = np.zeros(lay.nx)
+    lo, hi = np.asarray(config.final_com_lo), np.asarray(config.final_com_hi)
+    # Initial state fixed; guess: CoM moving linearly to the last box centre.
+    i0 = lay.x[0]
+    lbx[i0 : i0 + 3] = ubx[i0 : i0 + 3] = com_world
+    lbx[i0 + 3 : i0 + 6] = ubx[i0 + 3 : i0 + 6] = com_vel_world
+    lbx[i0 + 6 : i0 + 9] = ubx[i0 + 6 : i0 + 9] = 0.0
+    if sched.final_rest:
+        iN = lay.x[n]
+        lbx[iN + 3 : iN + 6] = ubx[iN + 3 : iN + 6] = 0.0
+    target = sched.box_center[n] if np.all(np.isfinite(sched.box_center[n])) else com_world
+    for k in range(n + 1):
+        x0[lay.x[k] : lay.x[k] + 3] = com_world + (target - com_world) * k / n
+        x0[lay.x[k] + 3 : lay.x[k] + 6] = (target - com_world) / (n * config.dt)
+    x0[i0 : i0 + 6] = np.concatenate([com_world, com_vel_world])
+    for k in range(n + 1):
+        pk, contacts = lay.p_knot[k], sched.knot_contacts[k]
+        for j, e in enumerate(EFFECTORS):
+            c = contacts.get(e)
+            if c is not None:
+                off = shoulder_offset_world(robot, e, float(sched.heading[k]))
+                p[pk + 3 * j : pk + 3 * j + 3] = c.position - off
+            gi = lay.g_reach[k]
+            if gi is not None:
+                rlo, rhi = robot.reach(e)
+                lbg[gi + j], ubg[gi + j] = (rlo**2, rhi**2) if c is not None else (-inf, inf)
+        b = sched.box_center[k]
+        ok = bool(np.all(np.isfinite(b)))
+        p[pk + 3 * NE : pk + 3 * NE + 3] = b if ok else 0.0
+        p[pk + 3 * NE + 3 : pk + 3 * NE + 5] = np.cos(sched.heading[k]), np.sin(sched.heading[k])
+        gb = lay.g_box[k]
+        if gb is not None:
+            lbg[gb : gb + 3], ubg[gb : gb + 3] = (lo, hi) if ok else (-inf, inf)
+    for k in range(n):
+        contacts = sched.interval_contacts[k]
+        n_feet = sum(e.endswith("foot") for e in contacts)
+        for j, e in enumerate(EFFECTORS):
+            q = lay.p_contact[k] + NP_CONTACT * j
+            c = contacts.get(e)
+            ui, gi = lay.u[k][j], lay.g_friction[k][j]
+            if c is None:
+                if ui is not None:
+                    lbx[ui : ui + NU] = ubx[ui : ui + NU] = 0.0
+                    lbg[gi : gi + NG_FRICTION], ubg[gi : gi + NG_FRICTION] = -inf, inf
+                p[q + 3 : q + 12] = np.eye(3).reshape(-1, order="F")
+                continue
+            if ui is None:
+                raise ValueError(f"NLP built without {e} on interval {k}")
+            lx, ly = robot.support(e)
+            p[q : q + 3] = c.position
+            p[q + 3 : q + 12] = c.rotation.reshape(-1, order="F")
+            p[q + 12] = c.mu / np.sqrt(2.0)
+            p[q + 13] = config.torsion_factor * c.mu * 0.5 * min(lx, ly)
+            hx, hy = 0.5 * lx * config.cop_margin, 0.5 * ly * config.cop_margin
+            lbx[ui : ui + NU] = [-inf, -inf, 0.0, -hx, -hy, -inf]
+            ubx[ui : ui + NU] = [inf, inf, inf, hx, hy, inf]
+            lbg[gi : gi + NG_FRICTION] = [-inf, 0.0, -inf, 0.0, -inf, 0.0]
+            ubg[gi : gi + NG_FRICTION] = [0.0, inf, 0.0, inf, 0.0, inf]
+            if e.endswith("foot") and n_feet:
+                x0[ui + 2] = 1.0 / (n_feet * max(c.normal[2], 0.3))
+    return {"x0": x0, "lbx": lbx, "ubx": ubx, "lbg": lbg, "ubg": ubg, "p": p}
+
+
+def unpack(lay: Layout, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """States (N+1, 9) and controls (N, 4, 6) (zeros where absent) from a solution vector."""
+    states = np.stack([x[i : i + NX] for i in lay.x])
+    ctrl = np.zeros((lay.n, NE, NU))
+    for k, row in enumerate(lay.u):
+        for j, i in enumerate(row):
+            if i is not None:
+                ctrl[k, j] = x[i : i + NU]
+    return states, ctrl
+
+
+def masks_key(masks: Sequence[Sequence[bool]]) -> Masks:
+    return tuple(tuple(bool(v) for v in m) for m in masks)

@@ -1,0 +1,311 @@
+"""CentroidalOptimizer: builds (once, cached) and solves the centroidal momentum NLP."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Iterable, Mapping, Sequence
+from typing import Any
+
+import casadi as ca
+import numpy as np
+
+from planner.contact import Stance
+from planner.robot import EFFECTORS, Robot
+
+from .check import check_trajectory
+from .config import INTEGRATION, OptimizerConfig
+from .problem import NE, Built, Layout, assemble, build_nlp, masks_key, unpack
+from .result import SequenceResult, Trajectory, TransitionResult
+from .schedule import Move, Schedule, build_schedule, transition_schedule
+
+SUCCESS = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
+
+
+class CentroidalOptimizer:
+    """Fixed-timing centroidal momentum optimizer (paper section IV).
+
+    Usage::
+
+        opt = CentroidalOptimizer(robot)                       # defaults
+        opt = CentroidalOptimizer(robot, cfg, dt=0.2)           # config plus field overrides
+        opt = hydra.utils.instantiate(cfg.optimizer, robot=robot)   # conf/optimizer/ipopt.yaml
+        res = opt.solve_transition(stance, ("left_foot", new_contact), com, com_vel)
+
+    The NLP is built once per horizon length and contact structure (``config.structure``: by
+    default per structure for transitions, one shared build per length for sequences), cached in
+    ``self.builds``; ``build_count`` counts builds, and solving more instances never rebuilds.
+
+    Args:
+        robot: robot model.
+        config: an OptimizerConfig, a mapping of its fields, or None for defaults.
+        **overrides: OptimizerConfig fields replacing those of ``config`` (Hydra passes YAML keys).
+    """
+
+    def __init__(
+        self,
+        robot: Robot,
+        config: OptimizerConfig | Mapping[str, Any] | None = None,
+        **overrides: Any,
+    ) -> None:
+        if isinstance(robot, Mapping):  # un-instantiated Hydra node
+            robot = Robot(**{k: v for k, v in robot.items() if k != "_target_"})
+        if config is None:
+            config = OptimizerConfig()
+        elif isinstance(config, Mapping):
+            config = OptimizerConfig(**{str(k): v for k, v in config.items()})
+        self.robot = robot
+        self.config = config.with_overrides(**overrides) if overrides else config
+        self.builds: dict[tuple, Built] = {}
+        self.build_count = 0
+
+    # ----------------------------------------------------------------------------- building
+    def _solver_options(self) -> tuple[str, dict[str, Any]]:
+        cfg = self.config
+        if cfg.solver == "ipopt":
+            return "ipopt", {
+                "ipopt": cfg.ipopt_options,
+                "print_time": False,
+                "error_on_fail": False,
+            }
+        opts = {
+            "structure_detection": "auto",
+            "print_time": False,
+            "error_on_fail": False,
+            "fatrop": {"print_level": 0, "tol": cfg.ipopt_options["tol"], "max_iter": 200},
+        }
+        for k, v in cfg.solver_options.items():
+            if isinstance(v, Mapping) and isinstance(opts.get(k), dict):
+                opts[k] = {**opts[k], **v}
+            else:
+                opts[k] = v
+        return cfg.solver, opts
+
+    def built(self, n_intervals: int, masks: Sequence[Sequence[bool]] | None = None) -> Built:
+        """The cached NLP for ``n_intervals`` (and ``masks`` if structures are not shared)."""
+        per = masks is not None and self.config.per_structure(n_intervals)
+        key_masks = masks_key(masks) if per else None
+        key = (n_intervals, key_masks)
+        if key not in self.builds:
+            t0 = time.perf_counter()
+            nlp, lay = build_nlp(n_intervals, self.robot, self.config, key_masks)
+            plugin, opts = self._solver_options()
+            if plugin == "fatrop":  # structure detection needs the equality rows
+                eq = np.zeros(lay.ng, dtype=bool)
+                for i in lay.g_gap:
+                    eq[i : i + 9] = True
+                opts["equality"] = eq.tolist()
+            solver = ca.nlpsol("centroidal", plugin, nlp, opts)
+            self.builds[key] = Built(solver, lay, time.perf_counter() - t0, key)
+            self.build_count += 1
+        return self.builds[key]
+
+    @property
+    def build_time_s(self) -> float:
+        """Total NLP build time so far [s]."""
+        return sum(b.build_s for b in self.builds.values())
+
+    # ------------------------------------------------------------------------------ solving
+    def solve_transition(
+        self,
+        stance: Stance,
+        move: Move,
+        com: Sequence[float],
+        com_vel: Sequence[float],
+        warm_start: TransitionResult | None = None,
+    ) -> TransitionResult:
+        """Solve one contact transition (2 phases of ``steps_per_phase`` intervals).
+
+        Args:
+            stance: stance before the move.
+            move: (effector, new Contact) or (palm, None) to break it.
+            com: initial CoM position, world [m].
+            com_vel: initial CoM velocity, world [m/s] (initial angular momentum is zero).
+            warm_start: a previous result whose solution initialises this solve.
+
+        Returns:
+            A TransitionResult; never raises: invalid input and solver failures come back
+            infeasible with ``status`` and ``message``.
+        """
+        try:
+            sched = transition_schedule(stance, move, self.robot, self.config)
+        except Exception as exc:
+            return TransitionResult.failed("invalid_input", f"{type(exc).__name__}: {exc}")
+        return self.solve_schedule(sched, com, com_vel, warm_start)
+
+    def solve_transitions(
+        self, problems: Iterable[Mapping[str, Any] | Sequence[Any]], warm_start: bool = False
+    ) -> list[TransitionResult]:
+        """Solve many transitions; each problem is (stance, move, com, com_vel) or a mapping.
+
+        Args:
+            problems: arguments of :meth:`solve_transition` (positional tuple or keywords).
+            warm_start: warm start each solve from the previous feasible result.
+        """
+        out: list[TransitionResult] = []
+        prev: TransitionResult | None = None
+        for prob in problems:
+            kw = (
+                dict(prob)
+                if isinstance(prob, Mapping)
+                else dict(zip(("stance", "move", "com", "com_vel"), prob, strict=True))
+            )
+            if warm_start and prev is not None:
+                kw.setdefault("warm_start", prev)
+            res = self.solve_transition(**kw)
+            if res.feasible:
+                prev = res
+            out.append(res)
+        return out
+
+    def solve_sequence(
+        self,
+        stances: Sequence[Stance],
+        com: Sequence[float],
+        com_vel: Sequence[float],
+        warm_start: TransitionResult | None = None,
+    ) -> SequenceResult:
+        """Solve a whole contact sequence as one NLP, ending at rest.
+
+        Consecutive stances differ by one move; each transition takes ``2 * steps_per_phase``
+        intervals and ``settle_steps`` intervals in the last stance are appended, after which the
+        CoM velocity is zero. The CoM box binds at the end of every transition
+        (``box_every_transition``) and at the last knot.
+        """
+        try:
+            sched = build_schedule(list(stances), self.robot, self.config, settle=True)
+        except Exception as exc:
+            return SequenceResult.failed("invalid_input", f"{type(exc).__name__}: {exc}")
+        res = self.solve_schedule(sched, com, com_vel, warm_start)
+        return SequenceResult(
+            **{k: getattr(res, k) for k in TransitionResult.__dataclass_fields__},
+            stances=list(stances),
+            transition_starts=list(sched.transition_starts),
+        )
+
+    def solve_schedule(
+        self,
+        sched: Schedule,
+        com: Sequence[float],
+        com_vel: Sequence[float],
+        warm_start: TransitionResult | None = None,
+    ) -> TransitionResult:
+        """Solve the NLP of an arbitrary schedule (see planner.optimizer.schedule)."""
+        try:
+            com_w = np.asarray(com, dtype=float).reshape(3)
+            vel_w = np.asarray(com_vel, dtype=float).reshape(3)
+        except Exception as exc:
+            return TransitionResult.failed("invalid_input", f"com / com_vel: {exc}")
+        if not (np.all(np.isfinite(com_w)) and np.all(np.isfinite(vel_w))):
+            return TransitionResult.failed(
+                "invalid_input", f"non-finite initial state com={com_w}, com_vel={vel_w}"
+            )
+        try:
+            return self._solve(sched, com_w, vel_w, warm_start)
+        except Exception as exc:
+            return TransitionResult.failed("exception", f"{type(exc).__name__}: {exc}")
+
+    def _solve(
+        self,
+        sched: Schedule,
+        com_w: np.ndarray,
+        vel_w: np.ndarray,
+        warm_start: TransitionResult | None,
+    ) -> TransitionResult:
+        built = self.built(sched.n_intervals, sched.masks())
+        args = assemble(built.layout, sched, self.robot, self.config, com_w, vel_w)
+        warm = False
+        raw = getattr(warm_start, "raw", None)
+        if raw is not None and raw.get("key") == built.key:
+            args["x0"] = np.clip(raw["x"], args["lbx"], args["ubx"])
+            args["lam_x0"], args["lam_g0"] = raw["lam_x"], raw["lam_g"]
+            warm = True
+        t0 = time.perf_counter()
+        sol = built.solver(**args)
+        solve_s = time.perf_counter() - t0
+        stats = built.solver.stats()
+        status = str(stats.get("return_status", "unknown"))
+        success = bool(stats.get("success", False)) or status in SUCCESS
+        x = np.asarray(sol["x"]).ravel()
+        traj = make_trajectory(built.layout, sched, self.robot, self.config, x)
+        report = check_trajectory(traj, self.robot)
+        viol = report.max_violation
+        feasible = success and viol <= self.config.feasibility_tol
+        if feasible:
+            message = ""
+        elif not success:
+            message = f"solver: {status}"
+        else:
+            name, val = report.worst()
+            message = f"solver converged but {name} violated by {val:.3g}"
+        objective = float(sol["f"])
+        return TransitionResult(
+            feasible=feasible,
+            objective=objective if np.isfinite(objective) else float("inf"),
+            com=traj.com[-1].copy(),
+            com_vel=traj.lin_mom[-1] / self.robot.mass,
+            status=status,
+            message=message,
+            iterations=int(stats.get("iter_count", -1)),
+            solve_time_s=solve_s,
+            trajectory=traj,
+            max_violation=viol,
+            violations=report.violations,
+            integration=INTEGRATION,
+            warm=warm,
+            raw={
+                "key": built.key,
+                "x": x,
+                "lam_x": np.asarray(sol["lam_x"]).ravel(),
+                "lam_g": np.asarray(sol["lam_g"]).ravel(),
+            },
+        )
+
+
+def make_trajectory(
+    lay: Layout, sched: Schedule, robot: Robot, config: OptimizerConfig, x: np.ndarray
+) -> Trajectory:
+    """Physical-unit trajectory from a solution vector ``x`` of the NLP with layout ``lay``."""
+    states, ctrl = unpack(lay, x)
+    n, mass, weight = lay.n, robot.mass, robot.weight
+    active = np.array(sched.masks(), dtype=bool).reshape(n, NE)
+    nan3 = np.full((n, NE, 3), np.nan)
+    position, rpy, force = nan3.copy(), nan3.copy(), nan3.copy()
+    cop = np.full((n, NE, 2), np.nan)
+    torque = np.full((n, NE), np.nan)
+    mu = np.full((n, NE), np.nan)
+    for k, contacts in enumerate(sched.interval_contacts):
+        for j, e in enumerate(EFFECTORS):
+            c = contacts.get(e)
+            if c is None:
+                continue
+            position[k, j], rpy[k, j], mu[k, j] = c.position, c.rpy, c.mu
+            force[k, j] = weight * (c.rotation @ ctrl[k, j, 0:3])
+            cop[k, j] = ctrl[k, j, 3:5]
+            torque[k, j] = weight * ctrl[k, j, 5]
+    knot_pos = np.full((n + 1, NE, 3), np.nan)
+    for k, contacts in enumerate(sched.knot_contacts):
+        for j, e in enumerate(EFFECTORS):
+            if e in contacts:
+                knot_pos[k, j] = contacts[e].position
+    return Trajectory(
+        times=config.dt * np.arange(n + 1),
+        com=states[:, 0:3].copy(),
+        lin_mom=mass * states[:, 3:6],
+        ang_mom=mass * states[:, 6:9],
+        active=active,
+        position=position,
+        rpy=rpy,
+        mu=mu,
+        force=force,
+        cop=cop,
+        torque_n=torque,
+        knot_position=knot_pos,
+        heading=np.asarray(sched.heading, dtype=float).copy(),
+        box_center=np.asarray(sched.box_center, dtype=float).copy(),
+        box_lo=config.final_com_lo,
+        box_hi=config.final_com_hi,
+        final_rest=sched.final_rest,
+        cop_margin=config.cop_margin,
+        torsion_factor=config.torsion_factor,
+        integration=INTEGRATION,
+    )

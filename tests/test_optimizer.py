@@ -1,0 +1,246 @@
+"""Centroidal optimizer: physics recomputed from returned trajectories, not trusted."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from planner.optimizer import (
+    INTEGRATION,
+    CentroidalOptimizer,
+    OptimizerConfig,
+    check_trajectory,
+)
+from planner.robot import Robot
+from tests.problems import (
+    flat_stance,
+    foot,
+    mirror_problem,
+    nominal_com,
+    slope_stance,
+    step,
+    transform_problem,
+    wall_palm,
+)
+
+ZERO = np.zeros(3)
+TOL_DYN = 1e-6
+
+
+@pytest.fixture(scope="module")
+def robot() -> Robot:
+    return Robot()
+
+
+@pytest.fixture(scope="module")
+def opt(robot: Robot) -> CentroidalOptimizer:
+    return CentroidalOptimizer(robot)
+
+
+@pytest.fixture(scope="module")
+def step_result(opt, robot):
+    st = flat_stance()
+    return opt.solve_transition(st, step(st, "left_foot", 0.3), nominal_com(st, robot), ZERO)
+
+
+def assert_physical(res, robot: Robot, final_rest: bool = False) -> None:
+    """Recompute every constraint on the returned trajectory."""
+    traj = res.trajectory
+    rep = check_trajectory(traj, robot)
+    v = rep.violations
+    for key in ("dynamics_com", "dynamics_lin", "dynamics_ang"):
+        assert v[key] < TOL_DYN, (key, v[key])
+    for key in ("friction_cone", "friction_pyramid", "normal_force", "cop", "torsion"):
+        assert v[key] < 1e-5, (key, v[key])
+    assert v["reach"] < 1e-5 and v["com_box"] < 1e-5
+    assert traj.integration == INTEGRATION == res.integration
+    # Direct spot checks, independent of the checker's code paths.
+    act = traj.active
+    f_c = np.einsum("neji,nej->nei", _rot(traj.rpy[act]), traj.force[act][:, None, :])[:, 0]
+    assert np.all(f_c[:, 2] >= -1e-6 * robot.weight)
+    mu = traj.mu[act]
+    assert np.all(np.hypot(f_c[:, 0], f_c[:, 1]) <= mu * f_c[:, 2] + 1e-5 * robot.weight)
+    assert np.all(np.isnan(traj.force[~act]))
+    if final_rest:
+        assert np.linalg.norm(traj.lin_mom[-1]) / robot.mass < 1e-6
+    np.testing.assert_allclose(res.com, traj.com[-1])
+
+
+def _rot(rpy: np.ndarray) -> np.ndarray:
+    from planner.geometry import rpy_to_matrix
+
+    return rpy_to_matrix(rpy)[:, None]
+
+
+def test_flat_step_feasible_and_physical(step_result, robot):
+    res = step_result
+    assert res.feasible, res.message
+    assert res.status == "Solve_Succeeded" and res.max_violation < 1e-5
+    assert 0 < res.iterations <= 50 and np.isfinite(res.objective)
+    assert res.trajectory.n_intervals == 10
+    assert_physical(res, robot)
+    # Phase 2: the moving (left) foot is in the air, the new contact binds only the last knot.
+    assert res.trajectory.active[:5, 0].all() and not res.trajectory.active[5:, 0].any()
+    np.testing.assert_allclose(res.trajectory.knot_position[-1, 0], [0.3, 0.1, 0.0])
+
+
+def test_checker_catches_corruption(step_result, robot):
+    traj = step_result.trajectory
+    assert check_trajectory(traj, robot).max_violation < 1e-5
+    kick = np.zeros_like(traj.lin_mom)
+    kick[5, 2] = 0.05 * robot.mass  # 5 cm/s jump of the CoM velocity at one knot
+    bad = {
+        "dynamics_lin": dict(lin_mom=traj.lin_mom + kick),
+        "friction_cone": dict(force=traj.force + np.array([0.6 * robot.weight, 0.0, 0.0])),
+        "cop": dict(cop=traj.cop + 0.2),
+        "com_box": dict(com=traj.com + np.array([0.0, 0.0, 0.5])),
+        "finite": dict(
+            com=np.where(np.arange(traj.com.size).reshape(traj.com.shape) == 4, np.nan, traj.com)
+        ),
+    }
+    for family, change in bad.items():
+        rep = check_trajectory(dataclasses.replace(traj, **change), robot)
+        assert rep.violations[family] > 1e-2, (family, rep.violations)
+        assert not rep.ok(1e-3)
+
+
+@pytest.mark.parametrize(
+    "what, move",
+    [
+        ("step 1.5 m", lambda st: step(st, "left_foot", 1.5)),
+        ("foot beyond leg reach", lambda st: step(st, "left_foot", 0.0, 0.0, -1.2)),
+    ],
+)
+def test_known_infeasible(opt, robot, what, move):
+    st = flat_stance()
+    res = opt.solve_transition(st, move(st), nominal_com(st, robot), ZERO)
+    assert not res.feasible, what
+    assert res.message
+
+
+@pytest.mark.parametrize("structure", ["shared", "auto"])
+def test_palm_structures_and_build_cache(robot, structure):
+    opt = CentroidalOptimizer(robot, structure=structure)
+    st = flat_stance()
+    com = nominal_com(st, robot)
+    palm = wall_palm("left_palm", st)
+    with_palm = st.with_contact(palm)
+    problems = [
+        (st, ("left_palm", palm), com, ZERO),
+        (with_palm, step(with_palm, "right_foot", 0.2), com, ZERO),
+        (with_palm, ("left_palm", None), com, ZERO),
+    ]
+    first = opt.solve_transitions(problems)
+    for res in first:
+        assert res.feasible, res.message
+        assert_physical(res, robot)
+    add, _, brk = first
+    np.testing.assert_allclose(add.trajectory.knot_position[-1, 2], palm.position)
+    assert add.trajectory.active[:, 2].sum() == 0  # the palm only binds the final knot
+    assert brk.trajectory.active[:5, 2].all() and not brk.trajectory.active[5:, 2].any()
+    builds = opt.build_count
+    assert builds == (1 if structure == "shared" else 3)
+    # Solving many more instances of these structures never rebuilds.
+    again = opt.solve_transitions([(s, m, c + 0.01, v) for s, m, c, v in problems] * 2)
+    assert all(r.feasible for r in again)
+    assert opt.build_count == builds
+    if structure == "shared":
+        assert list(opt.builds) == [(10, None)]
+    for a, b in zip(first, again[:3], strict=True):
+        assert b.objective == pytest.approx(a.objective, rel=0.5)
+
+
+def test_warm_start(opt, robot, step_result):
+    st = flat_stance()
+    res = opt.solve_transition(
+        st, step(st, "left_foot", 0.32), nominal_com(st, robot), ZERO, warm_start=step_result
+    )
+    assert res.feasible and res.warm
+    assert res.objective == pytest.approx(step_result.objective, rel=0.2)
+
+
+def test_translation_rotation_invariance(opt, robot):
+    st = flat_stance()
+    move = step(st, "right_foot", 0.25, -0.05)
+    com, vel = nominal_com(st, robot) + np.array([0.02, 0.0, 0.0]), np.array([0.1, 0.05, 0.0])
+    base = opt.solve_transition(st, move, com, vel)
+    assert base.feasible
+    yaw, shift = 0.7, np.array([3.0, -2.0, 0.4])
+    moved = opt.solve_transition(*transform_problem(st, move, com, vel, yaw, shift))
+    assert moved.feasible
+    assert moved.objective == pytest.approx(base.objective, rel=1e-4, abs=1e-7)
+    c, s = np.cos(yaw), np.sin(yaw)
+    rot = np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+    np.testing.assert_allclose(moved.com, rot @ base.com + shift, atol=1e-4)
+
+
+def test_mirror_symmetry(opt, robot):
+    st = flat_stance()
+    move = step(st, "left_foot", 0.25, 0.05)
+    com, vel = nominal_com(st, robot), np.array([0.1, 0.1, 0.0])
+    base = opt.solve_transition(st, move, com, vel)
+    mirrored = opt.solve_transition(*mirror_problem(st, move, com, vel))
+    assert base.feasible and mirrored.feasible
+    assert mirrored.objective == pytest.approx(base.objective, rel=1e-4, abs=1e-7)
+    m = np.array([1.0, -1.0, 1.0])
+    np.testing.assert_allclose(mirrored.com, m * base.com, atol=1e-4)
+    np.testing.assert_allclose(mirrored.com_vel, m * base.com_vel, atol=1e-4)
+
+
+@pytest.mark.parametrize("angle_deg, feasible", [(0.0, True), (30.0, False)])
+def test_standing_on_slope_sequence(opt, robot, angle_deg, feasible):
+    st = slope_stance(np.deg2rad(angle_deg), mu=0.5)
+    stances = [st, st.with_contact(foot("left_foot", rpy=tuple(st["left_foot"].rpy), y=0.12))]
+    res = opt.solve_sequence(stances, nominal_com(st, robot), ZERO)
+    assert res.feasible is feasible, res.message
+    if feasible:
+        assert_physical(res, robot, final_rest=True)
+        assert res.transition_starts == [0, 10]
+        assert res.trajectory.final_rest
+
+
+def test_sequence_walk_ends_at_rest(opt, robot):
+    st = flat_stance()
+    stances = [st]
+    for i, e in enumerate(["left_foot", "right_foot", "left_foot"]):
+        stances.append(stances[-1].with_contact(step(stances[-1], e, 0.3 if i else 0.15)[1]))
+    res = opt.solve_sequence(stances, nominal_com(st, robot), [0.1, 0.0, 0.0])
+    assert res.feasible, res.message
+    assert_physical(res, robot, final_rest=True)
+    np.testing.assert_allclose(res.com_vel, 0.0, atol=1e-8)
+    assert res.trajectory.n_intervals == 3 * 10 + 5
+
+
+def test_failure_paths_never_raise(opt, robot):
+    st = flat_stance()
+    com = nominal_com(st, robot)
+    nan = opt.solve_transition(st, step(st, "left_foot", 0.3), [np.nan, 0, 0.85], ZERO)
+    assert not nan.feasible and nan.status == "invalid_input" and "non-finite" in nan.message
+    bad = opt.solve_transition(st, ("left_palm", None), com, ZERO)  # no palm to break
+    assert not bad.feasible and bad.message
+    seq = opt.solve_sequence(
+        [st, st.with_contact(foot("left_foot", 0.3)).with_contact(foot("right_foot", 0.3))],
+        com,
+        ZERO,
+    )
+    assert not seq.feasible and "one move" in seq.message
+
+
+def test_config_overrides_and_mapping(robot):
+    o = CentroidalOptimizer(robot, {"weights": {"cop": 2.0}}, ipopt={"max_iter": 20})
+    assert o.config.weights.cop == 2.0 and o.config.weights.force == 0.01
+    assert o.config.ipopt_options["max_iter"] == 20 and o.config.ipopt_options["tol"] == 1e-4
+    with pytest.raises(Exception, match="unknown optimizer option"):
+        OptimizerConfig().with_overrides(nonsense=1)
+
+
+@pytest.mark.parametrize("override", [{"structure": "shared"}, {"solver": "fatrop"}])
+def test_variants_agree_with_default(step_result, robot, override):
+    st = flat_stance()
+    o = CentroidalOptimizer(robot, **override)
+    res = o.solve_transition(st, step(st, "left_foot", 0.3), nominal_com(st, robot), ZERO)
+    assert res.feasible, res.message
+    assert res.objective == pytest.approx(step_result.objective, rel=1e-3)
+    assert_physical(res, robot)
