@@ -7,6 +7,7 @@ defaults:
   - optimizer: ipopt
   - transitions: paper38
   - datagen: default
+  - override hydra/job_logging: stdout
   - _self_
 
 # transition category 0..9 (Fig. 3)

@@ -2,6 +2,7 @@
 defaults:
   - env: rubble_corridor
   - robot: humanoid
+  - override hydra/job_logging: stdout
   - _self_
 
 seed: 0

@@ -1,0 +1,6 @@
+# Wider and deeper: four hidden layers of 512 ReLU units.
+_target_: models.nets.MLPSpec
+name: mlp4x512
+hidden: [512, 512, 512, 512]
+residual: false
+encoding: raw

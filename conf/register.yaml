@@ -1,0 +1,27 @@
+# python models/register.py name=cdyn-mlp3x256 [model=mlp3x256 data=datasets/v1 alias=champion]
+# Bundles the classifier and regressor of every category from training runs into one registered
+# model version. runs: {category: run_id} picks runs by hand; otherwise the newest finished run of
+# `model` trained on `data` is taken for each category.
+defaults:
+  - override hydra/job_logging: stdout
+  - _self_
+
+name: cdyn-mlp3x256
+model: mlp3x256
+data: datasets/v1
+runs: null
+alias: champion
+description: "Paper architecture (3 x 256 ReLU MLP) trained on dataset v1"
+# also keep the bundle folder here (the zoo's bundled entry lives in models/zoo/)
+out: null
+mlflow:
+  tracking_uri: null
+  experiment: dyncontact
+  artifact_root: mlartifacts
+
+hydra:
+  run:
+    dir: .
+  output_subdir: null
+  job:
+    chdir: false

@@ -1,0 +1,18 @@
+# Optimisation and data handling for models/train.py.
+lr: 1.0e-3
+weight_decay: 1.0e-5
+# halve the learning rate after this many epochs without validation improvement
+lr_patience: 5
+batch_size: 256
+# early stopping patience [epochs] on the validation loss
+patience: 12
+# -1: no step limit (tests set a few steps)
+max_steps: -1
+# train / validation / test fractions of the scenes (split by scene_seed)
+split: [0.8, 0.1, 0.1]
+split_seed: 0
+# the paper's +/-2 pi duplication band around +/-pi [rad] (raw encoding only)
+angle_margin: 0.35
+# torch CPU threads
+threads: 2
+progress: false

@@ -1,0 +1,197 @@
+"""Training data of one category: Parquet shards -> scene-split, standardised tensors.
+
+Splits are by scene (``scene_seed``): rows of one scene never sit on both sides of a split. The
+paper's angle handling duplicates training samples whose angles lie within ``angle_margin`` of
++/-pi with the angle shifted by -/+2 pi (training split only; queries stay in [-pi, pi)).
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import lightning as L
+import numpy as np
+import pyarrow.parquet as pq
+import torch
+from torch.utils.data import DataLoader, TensorDataset
+
+from planner.bundle import encode_inputs
+from planner.errors import DyncontactError
+
+TARGETS = ("objective", "com.x", "com.y", "com.z", "com_vel.x", "com_vel.y", "com_vel.z")
+
+
+@dataclass
+class CategoryData:
+    """All rows of one category as arrays."""
+
+    category: int
+    x: np.ndarray  # (N, dim) float64 canonical features
+    feasible: np.ndarray  # (N,) bool
+    y: np.ndarray  # (N, 7) objective, com, com_vel (NaN where infeasible)
+    scene: np.ndarray  # (N,) int scene seeds
+    feature_names: list[str]
+    version: str
+
+    @property
+    def angle_idx(self) -> np.ndarray:
+        return np.array(
+            [
+                i
+                for i, n in enumerate(self.feature_names)
+                if n.rsplit(".", 1)[-1] in ("roll", "pitch", "yaw")
+            ],
+            dtype=int,
+        )
+
+    def subset(self, idx: np.ndarray) -> CategoryData:
+        return CategoryData(
+            self.category,
+            self.x[idx],
+            self.feasible[idx],
+            self.y[idx],
+            self.scene[idx],
+            self.feature_names,
+            self.version,
+        )
+
+
+def load_category(data_dir: str | Path, category: int) -> CategoryData:
+    """Read every shard of ``category`` in the dataset version folder ``data_dir``."""
+    d = Path(data_dir) / f"category={category}"
+    files = sorted(d.glob("part-*.parquet"))
+    if not files:
+        raise DyncontactError(
+            f"{d}: no shards of category {category} (generate them with "
+            f"`python datagen/run.py category={category}` or `dvc pull`)"
+        )
+    meta = {
+        k.decode(): v.decode() for k, v in pq.ParquetFile(files[0]).schema_arrow.metadata.items()
+    }
+    t = pq.read_table(files, columns=["x", "feasible", "objective", "com", "com_vel", "scene_seed"])
+    x = np.stack(t.column("x").to_numpy(zero_copy_only=False)).astype(np.float64)
+    feas = t.column("feasible").to_numpy(zero_copy_only=False).astype(bool)
+    y = np.full((len(x), 7), np.nan)
+    obj = t.column("objective").to_pandas().to_numpy(dtype=float, na_value=np.nan)
+    y[:, 0] = obj
+    for j, col in ((1, "com"), (4, "com_vel")):
+        vals = t.column(col).to_pylist()
+        y[:, j : j + 3] = np.array([v if v is not None else [np.nan] * 3 for v in vals])
+    return CategoryData(
+        category,
+        x,
+        feas,
+        y,
+        t.column("scene_seed").to_numpy(),
+        json.loads(meta["dyncontact.feature_names"]),
+        meta["dyncontact.version"],
+    )
+
+
+def split_by_scene(scene: np.ndarray, fractions=(0.8, 0.1, 0.1), seed: int = 0):
+    """(train, val, test) row indices with every scene on one side only."""
+    scenes = np.unique(scene)
+    rng = np.random.default_rng(seed)
+    rng.shuffle(scenes)
+    cuts = np.round(np.cumsum(fractions)[:-1] * len(scenes)).astype(int)
+    parts = np.split(scenes, cuts)
+    return tuple(np.flatnonzero(np.isin(scene, p)) for p in parts)
+
+
+def duplicate_wrapped_angles(x: np.ndarray, angle_idx: np.ndarray, margin: float):
+    """Rows of ``x`` with an angle within ``margin`` [rad] of +/-pi, duplicated with that angle
+    shifted by -/+2 pi (the paper's augmentation). Returns (extra rows, their source indices)."""
+    extra, src = [], []
+    for j in angle_idx:
+        for sign in (1.0, -1.0):
+            rows = np.flatnonzero(sign * x[:, j] > np.pi - margin)
+            if len(rows):
+                dup = x[rows].copy()
+                dup[:, j] -= sign * 2 * np.pi
+                extra.append(dup)
+                src.append(rows)
+    if not extra:
+        return np.empty((0, x.shape[1])), np.empty(0, dtype=int)
+    return np.concatenate(extra), np.concatenate(src)
+
+
+class TransitionDataModule(L.LightningDataModule):
+    """Tensors for the classifier (all rows) or the regressor (feasible rows only).
+
+    Args:
+        data: the category's rows; split: (train, val, test) indices from :func:`split_by_scene`.
+        task: ``classifier`` or ``regressor``.
+        encoding: ``raw`` or ``sincos`` inputs; angle_margin: duplication band [rad] (raw only).
+        batch_size: minibatch size.
+    """
+
+    def __init__(
+        self,
+        data: CategoryData,
+        split,
+        task: str,
+        encoding: str = "raw",
+        angle_margin: float = 0.35,
+        batch_size: int = 256,
+    ):
+        super().__init__()
+        self.data, self.split, self.task = data, split, task
+        self.batch_size = batch_size
+        self.input_spec = {"encoding": encoding, "angle_idx": data.angle_idx.tolist()}
+        tr = split[0] if task == "classifier" else split[0][data.feasible[split[0]]]
+        x_tr = data.x[tr]
+        src = np.arange(len(tr))
+        if encoding == "raw" and angle_margin > 0:
+            extra, extra_src = duplicate_wrapped_angles(x_tr, data.angle_idx, angle_margin)
+            x_tr = np.concatenate([x_tr, extra])
+            src = np.concatenate([src, extra_src])
+        enc = encode_inputs(data.x[tr], self.input_spec)
+        self.input_spec["mean"] = enc.mean(axis=0).tolist()
+        self.input_spec["std"] = np.maximum(enc.std(axis=0), 1e-6).tolist()
+        if task == "regressor":
+            y = data.y[tr]
+            offset = np.concatenate([[0.0], y[:, 1:].mean(axis=0)])  # objective stays >= 0
+            scale = np.maximum(np.concatenate([[y[:, 0].std()], y[:, 1:].std(axis=0)]), 1e-6)
+            self.output_spec = {
+                "offset": offset.tolist(),
+                "scale": scale.tolist(),
+                "names": list(TARGETS),
+            }
+        else:
+            self.output_spec = {"names": ["feasible"]}
+        self._train = (x_tr, tr[src])
+
+    def _tensors(self, x: np.ndarray, rows: np.ndarray) -> TensorDataset:
+        enc = encode_inputs(x, self.input_spec)
+        xt = (enc - np.asarray(self.input_spec["mean"])) / np.asarray(self.input_spec["std"])
+        if self.task == "classifier":
+            y = self.data.feasible[rows].astype(np.float32)[:, None]
+        else:
+            y = (self.data.y[rows] - np.asarray(self.output_spec["offset"])) / np.asarray(
+                self.output_spec["scale"]
+            )
+        return TensorDataset(
+            torch.as_tensor(xt, dtype=torch.float32), torch.as_tensor(y, dtype=torch.float32)
+        )
+
+    def rows(self, part: int) -> np.ndarray:
+        """Row indices of split ``part`` (0 train, 1 val, 2 test) used by this task."""
+        r = self.split[part]
+        return r if self.task == "classifier" else r[self.data.feasible[r]]
+
+    def train_dataloader(self) -> DataLoader:
+        x, rows = self._train
+        g = torch.Generator().manual_seed(0)
+        return DataLoader(
+            self._tensors(x, rows), batch_size=self.batch_size, shuffle=True, generator=g
+        )
+
+    def val_dataloader(self) -> DataLoader:
+        r = self.rows(1)
+        return DataLoader(self._tensors(self.data.x[r], r), batch_size=4096)
+
+    def test_dataloader(self) -> DataLoader:
+        r = self.rows(2)
+        return DataLoader(self._tensors(self.data.x[r], r), batch_size=4096)

@@ -1,0 +1,81 @@
+"""LightningModules: the feasibility classifier and the dynamics regressor of one category."""
+
+from __future__ import annotations
+
+import lightning as L
+import torch
+from torch import nn
+
+from models.nets import MLPSpec
+
+
+class TransitionNet(L.LightningModule):
+    """One network of a category.
+
+    The classifier has one logit output (the feasibility probability is its sigmoid: the paper's
+    two-way softmax, with one redundant output removed) and trains with binary cross-entropy. The
+    regressor has 7 outputs, (objective, final CoM xyz, final CoM velocity xyz) in scaled units:
+    the objective through a ReLU (never negative) and divided by its training standard deviation
+    without centring, so that zero stays zero; CoM position and velocity standardised. It trains
+    with the Huber loss (delta 1 in standard deviations), which keeps the heavy upper tail of the
+    objective from dominating the CoM terms, and only on feasible transitions.
+
+    Args:
+        spec: the architecture; n_in: encoded input size; task: ``classifier`` or ``regressor``.
+        lr: Adam learning rate; weight_decay: AdamW decoupled weight decay.
+    """
+
+    def __init__(
+        self,
+        spec: dict,
+        n_in: int,
+        task: str,
+        lr: float = 1e-3,
+        weight_decay: float = 1e-5,
+        lr_patience: int = 5,
+    ):
+        super().__init__()
+        # model args travel inside every checkpoint (logged to MLflow once, from the config)
+        self.save_hyperparameters(logger=False)
+        self.spec = MLPSpec(**{k: v for k, v in spec.items() if k != "_target_"})
+        self.task = task
+        self.net = self.spec.build(n_in, 1 if task == "classifier" else 7)
+        self.loss_fn = nn.BCEWithLogitsLoss() if task == "classifier" else nn.HuberLoss(delta=1.0)
+        self.prefix = "clf" if task == "classifier" else "reg"
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        out = self.net(x)
+        if self.task == "regressor":
+            out = torch.cat([torch.relu(out[:, :1]), out[:, 1:]], dim=1)
+        return out
+
+    def _step(self, batch, stage: str) -> torch.Tensor:
+        x, y = batch
+        loss = self.loss_fn(self(x), y)
+        self.log(
+            f"{self.prefix}_{stage}_loss",
+            loss,
+            on_step=False,
+            on_epoch=True,
+            prog_bar=stage == "val",
+            batch_size=len(x),
+        )
+        return loss
+
+    def training_step(self, batch, batch_idx):
+        return self._step(batch, "train")
+
+    def validation_step(self, batch, batch_idx):
+        self._step(batch, "val")
+
+    def configure_optimizers(self):
+        opt = torch.optim.AdamW(
+            self.parameters(), lr=self.hparams.lr, weight_decay=self.hparams.weight_decay
+        )
+        sched = torch.optim.lr_scheduler.ReduceLROnPlateau(
+            opt, factor=0.5, patience=self.hparams.lr_patience
+        )
+        return {
+            "optimizer": opt,
+            "lr_scheduler": {"scheduler": sched, "monitor": f"{self.prefix}_val_loss"},
+        }

@@ -1,0 +1,73 @@
+"""``python models/register.py name=cdyn-mlp3x256``: bundle 10 categories, register a version."""
+
+from __future__ import annotations
+
+import tempfile
+from pathlib import Path
+
+import hydra
+from omegaconf import DictConfig, OmegaConf
+
+from planner.errors import DyncontactError
+
+
+def register(cfg: DictConfig) -> dict:
+    """Build the bundle from runs and register it; returns name, version, runs and metrics."""
+    import shutil
+
+    import mlflow
+    from mlflow import MlflowClient
+
+    from models.bundling import build_bundle, latest_runs
+    from models.registry import register_bundle
+    from models.tracking import setup
+
+    setup(cfg.mlflow.tracking_uri, cfg.mlflow.experiment, cfg.mlflow.artifact_root)
+    client = MlflowClient(tracking_uri=mlflow.get_tracking_uri())
+    runs = (
+        {int(k): str(v) for k, v in OmegaConf.to_container(cfg.runs).items()}
+        if cfg.runs
+        else latest_runs(client, cfg.mlflow.experiment, cfg.model, cfg.data)
+    )
+    missing = sorted(set(range(10)) - set(runs))
+    if missing:
+        print(f"warning: no run for categories {missing}; the bundle leaves them out")
+    with tempfile.TemporaryDirectory() as tmp:
+        bundle = build_bundle(client, runs, cfg.name, Path(tmp) / cfg.name, cfg.description)
+        meta = (bundle / "bundle.json").read_text()
+        tags = {"dataset": cfg.data, "architecture": cfg.model}
+        mv = register_bundle(
+            bundle, cfg.name, cfg.alias, cfg.mlflow.tracking_uri, cfg.mlflow.experiment, tags=tags
+        )
+        if cfg.out:
+            shutil.copytree(bundle, cfg.out, dirs_exist_ok=True)
+    import json
+
+    metrics = json.loads(meta)["metrics"]
+    for k, v in metrics.items():
+        client.set_model_version_tag(cfg.name, mv.version, k, f"{v:.6g}")
+    return {
+        "name": cfg.name,
+        "version": mv.version,
+        "alias": cfg.alias,
+        "runs": runs,
+        "metrics": metrics,
+    }
+
+
+@hydra.main(version_base="1.3", config_path="../conf", config_name="register")
+def main(cfg: DictConfig) -> None:
+    try:
+        res = register(cfg)
+    except DyncontactError as exc:  # a clear message, not a traceback
+        raise SystemExit(f"error: {exc}") from None
+    print(
+        f"registered {res['name']} version {res['version']} (alias {res['alias']}) from "
+        f"{len(res['runs'])} category runs"
+    )
+    for k, v in res["metrics"].items():
+        print(f"  {k}: {v:.4g}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,127 @@
+"""The MLflow model registry: bundle registration and ``models:/`` resolution to a local folder.
+
+Accepted references: ``models:/NAME@ALIAS``, ``models:/NAME/VERSION``, or a bare ``NAME``
+meaning ``models:/NAME@champion``. A folder path that holds a ``bundle.json`` is used as is.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+
+from planner.bundle import BUNDLE_FILE
+from planner.errors import UnknownChoiceError
+
+DEFAULT_ALIAS = "champion"
+_URI = re.compile(r"^models:/(?P<name>[^/@]+)(?:@(?P<alias>[^/]+)|/(?P<version>\d+))?$")
+
+
+def parse(ref: str) -> tuple[str, str | None, str | None]:
+    """(name, alias, version) of a model reference; a bare name means its champion alias."""
+    m = _URI.match(ref)
+    if m is None:
+        if ref.startswith("models:/") or "/" in ref:
+            raise ValueError(
+                f"bad model reference {ref!r}; use models:/NAME@ALIAS, models:/NAME/VERSION or NAME"
+            )
+        return ref, DEFAULT_ALIAS, None
+    alias, version = m["alias"], m["version"]
+    return m["name"], alias if alias or version else DEFAULT_ALIAS, version
+
+
+def registered_names(client) -> list[str]:
+    return sorted(rm.name for rm in client.search_registered_models())
+
+
+def model_version(client, ref: str):
+    """The MLflow ModelVersion a reference points to; unknown names list the registered ones."""
+    from mlflow.exceptions import MlflowException
+
+    name, alias, version = parse(ref)
+    names = registered_names(client)
+    if name not in names:
+        raise UnknownChoiceError("registered model", name, names or ["<none registered>"])
+    try:
+        if version is not None:
+            return client.get_model_version(name, version)
+        return client.get_model_version_by_alias(name, alias)
+    except MlflowException as exc:
+        versions = [v.version for v in client.search_model_versions(f"name='{name}'")]
+        raise UnknownChoiceError(
+            f"version or alias of {name}", version or alias, [f"version {v}" for v in versions]
+        ) from exc
+
+
+def resolve_bundle(
+    ref: str, tracking_uri: str | None = None, cache_dir: str | Path | None = None
+) -> Path:
+    """Local folder of the bundle ``ref`` names (downloaded from the registry if needed)."""
+    p = Path(ref)
+    if (p / BUNDLE_FILE).is_file():
+        return p
+    import mlflow
+    from mlflow import MlflowClient
+
+    from models.tracking import setup
+    from models.tracking import tracking_uri as default_uri
+
+    uri = default_uri(tracking_uri)
+    setup(uri, "dyncontact")
+    client = MlflowClient(tracking_uri=uri)
+    mv = model_version(client, ref)
+    dst = (
+        Path(cache_dir or Path.home() / ".cache" / "dyncontact" / "registry")
+        / mv.name
+        / str(mv.version)
+    )
+    if (dst / BUNDLE_FILE).is_file():
+        return dst
+    dst.mkdir(parents=True, exist_ok=True)
+    local = mlflow.artifacts.download_artifacts(artifact_uri=mv.source, dst_path=str(dst))
+    local = Path(local)
+    if not (local / BUNDLE_FILE).is_file():
+        raise FileNotFoundError(
+            f"{mv.source}: registered model {mv.name} v{mv.version} holds no {BUNDLE_FILE}"
+        )
+    return local
+
+
+def register_bundle(
+    bundle_dir: str | Path,
+    name: str,
+    alias: str | None = DEFAULT_ALIAS,
+    tracking_uri: str | None = None,
+    experiment: str = "dyncontact",
+    tags: dict | None = None,
+):
+    """Log a bundle folder as a run's artifacts and register it as a new version of ``name``.
+
+    Returns the MLflow ModelVersion.
+    """
+    import mlflow
+    from mlflow import MlflowClient
+    from mlflow.exceptions import MlflowException
+
+    from models.tracking import setup
+
+    bundle_dir = Path(bundle_dir)
+    meta = json.loads((bundle_dir / BUNDLE_FILE).read_text())
+    exp_id = setup(tracking_uri, experiment)
+    client = MlflowClient(tracking_uri=mlflow.get_tracking_uri())
+    tags = {k: str(v) for k, v in (tags or {}).items()}
+    with mlflow.start_run(experiment_id=exp_id, run_name=f"register-{name}") as run:
+        mlflow.set_tags({"kind": "bundle", "model_name": name, **tags})
+        mlflow.log_artifacts(str(bundle_dir), artifact_path="bundle")
+        for k, v in (meta.get("metrics") or {}).items():
+            if isinstance(v, (int, float)):
+                mlflow.log_metric(k, float(v))
+        source = f"{run.info.artifact_uri}/bundle"
+    try:
+        client.create_registered_model(name, description=meta.get("description", ""))
+    except MlflowException:
+        pass  # already registered
+    mv = client.create_model_version(name, source=source, run_id=run.info.run_id, tags=tags)
+    if alias:
+        client.set_registered_model_alias(name, alias, mv.version)
+    return mv

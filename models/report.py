@@ -1,0 +1,55 @@
+"""``python models/report.py model=NAME data=datasets/v1``: the Fig. 9 table of a model."""
+
+from __future__ import annotations
+
+import hydra
+from omegaconf import DictConfig
+
+from planner.errors import DyncontactError
+
+
+def report(cfg: DictConfig) -> dict:
+    """Evaluate one model (or several with ``compare``); write markdown and CSV."""
+    from pathlib import Path
+
+    from models.registry import resolve_bundle
+    from models.reporting import compare_markdown, evaluate, markdown, write
+    from planner.bundle import load_bundle
+
+    refs = [r.strip() for r in str(cfg.compare).split(",")] if cfg.compare else [str(cfg.model_ref)]
+    tables = {}
+    for ref in refs:
+        bundle = load_bundle(resolve_bundle(ref, cfg.mlflow.tracking_uri))
+        tables[ref] = evaluate(bundle, cfg.data, cfg.split)
+    if len(refs) == 1:
+        title = f"{refs[0]} on {cfg.data} ({cfg.split} split)"
+        md, cs = write(tables[refs[0]], cfg.out, title)
+        return {
+            "text": markdown(tables[refs[0]], title),
+            "files": [str(md), str(cs)],
+            "rows": tables[refs[0]],
+        }
+    text = compare_markdown(tables)
+    out = Path(str(cfg.out)).with_suffix(".compare.md")
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(text + "\n")
+    return {"text": text, "files": [str(out)], "rows": tables}
+
+
+@hydra.main(version_base="1.3", config_path="../conf", config_name="report")
+def main(cfg: DictConfig) -> None:
+    try:
+        res = report(cfg)
+    except DyncontactError as exc:  # a clear message, not a traceback
+        raise SystemExit(f"error: {exc}") from None
+    print(res["text"])
+    print("written: " + ", ".join(res["files"]))
+
+
+if __name__ == "__main__":
+    import sys
+
+    from planner.cli import model_as_reference
+
+    sys.argv = model_as_reference(sys.argv)  # model=NAME is a registered model here
+    main()

@@ -1,0 +1,53 @@
+"""MLflow set-up: a SQLite store at the project root by default, a server when given."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+DEFAULT_URI = "sqlite:///mlflow.db"
+DEFAULT_ARTIFACTS = "mlartifacts"
+
+
+def tracking_uri(configured: str | None = None) -> str:
+    """``configured`` (``mlflow.tracking_uri=``), else ``MLFLOW_TRACKING_URI``, else SQLite."""
+    return configured or os.environ.get("MLFLOW_TRACKING_URI") or DEFAULT_URI
+
+
+def setup(uri: str | None, experiment: str, artifact_root: str = DEFAULT_ARTIFACTS) -> str:
+    """Point MLflow at ``uri`` and return the id of ``experiment`` (created if missing).
+
+    With a local (SQLite) store, a new experiment keeps its artifacts under ``artifact_root``;
+    a tracking server decides its own artifact location.
+    """
+    import warnings
+
+    # no usage telemetry from the MLflow client: these machines reach no outside service
+    os.environ.setdefault("MLFLOW_DISABLE_TELEMETRY", "true")
+    os.environ.setdefault("DO_NOT_TRACK", "true")
+    os.environ.setdefault("MLFLOW_ENABLE_ARTIFACTS_PROGRESS_BAR", "false")
+    warnings.filterwarnings("ignore", category=DeprecationWarning, module="sqlalchemy")
+    import mlflow
+
+    uri = tracking_uri(uri)
+    mlflow.set_tracking_uri(uri)
+    exp = mlflow.get_experiment_by_name(experiment)
+    if exp is not None:
+        return exp.experiment_id
+    location = None
+    if uri.startswith("sqlite:") or uri.startswith("file:"):
+        location = Path(artifact_root).resolve().as_uri()
+    return mlflow.create_experiment(experiment, artifact_location=location)
+
+
+def flatten(d, prefix: str = "") -> dict[str, object]:
+    """Nested mapping -> {"a.b.c": value} for MLflow params (values stringified if long)."""
+    out: dict[str, object] = {}
+    for k, v in d.items():
+        key = f"{prefix}{k}"
+        if isinstance(v, dict):
+            out.update(flatten(v, key + "."))
+        else:
+            s = str(v)
+            out[key] = s if len(s) <= 500 else s[:497] + "..."
+    return out

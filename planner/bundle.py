@@ -1,0 +1,139 @@
+"""Model bundles: exported feasibility classifiers and dynamics regressors, run with numpy.
+
+A bundle is a folder with ``bundle.json`` and one ``.npz`` weight file per network. Loading it
+needs numpy only (no torch, no unpickling): the JSON lists each network's layers as plain ops
+(``linear``, ``relu``, ``layernorm``, ``residual``) whose arrays are named entries of its npz.
+
+Inputs are standardised with the statistics stored in the bundle; an optional ``sincos`` encoding
+replaces angle features by their sine and cosine before standardisation. Regressor outputs are
+(objective, com xyz, com_vel xyz) in the canonical frame: the objective through a ReLU (never
+negative), then un-scaled with the stored output scale and offset.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from planner.errors import DyncontactError, UnknownChoiceError
+
+BUNDLE_SCHEMA = "dyncontact.bundle/1"
+BUNDLE_FILE = "bundle.json"
+
+
+class BundleError(DyncontactError):
+    """A model bundle folder is missing files or has an unknown format."""
+
+
+def encode_inputs(x: np.ndarray, spec: Mapping) -> np.ndarray:
+    """Apply the input encoding of ``spec`` (``raw`` or ``sincos`` on ``angle_idx``)."""
+    x = np.asarray(x, dtype=np.float64)
+    if spec.get("encoding", "raw") == "raw":
+        return x
+    idx = np.asarray(spec["angle_idx"], dtype=int)
+    keep = np.setdiff1d(np.arange(x.shape[1]), idx)
+    return np.concatenate([x[:, keep], np.sin(x[:, idx]), np.cos(x[:, idx])], axis=1)
+
+
+def _run_ops(ops, h: np.ndarray, w: Mapping[str, np.ndarray]) -> np.ndarray:
+    for op in ops:
+        kind = op["op"]
+        if kind == "linear":
+            h = h @ w[op["weight"]].T + w[op["bias"]]
+        elif kind == "relu":
+            h = np.maximum(h, 0.0)
+        elif kind == "layernorm":
+            mu = h.mean(axis=1, keepdims=True)
+            var = h.var(axis=1, keepdims=True)
+            h = (h - mu) / np.sqrt(var + op["eps"]) * w[op["weight"]] + w[op["bias"]]
+        elif kind == "residual":
+            h = h + _run_ops(op["body"], h, w)
+        else:
+            raise BundleError(
+                f"unknown layer op {kind!r}; valid: linear, relu, layernorm, residual"
+            )
+    return h
+
+
+@dataclass
+class Network:
+    """One exported network: input spec, layer ops and weights."""
+
+    kind: str  # "classifier" or "regressor"
+    spec: dict
+    weights: dict[str, np.ndarray]
+
+    def forward(self, x: np.ndarray) -> np.ndarray:
+        """Batched forward pass on raw canonical features (K, dim) -> raw outputs."""
+        inp = self.spec["input"]
+        h = (encode_inputs(x, inp) - np.asarray(inp["mean"])) / np.asarray(inp["std"])
+        return _run_ops(self.spec["layers"], h, self.weights)
+
+    def __call__(self, x: np.ndarray) -> np.ndarray:
+        out = self.forward(np.atleast_2d(x))
+        if self.kind == "classifier":
+            return 1.0 / (1.0 + np.exp(-out[:, 0]))
+        o = self.spec["output"]
+        y = np.concatenate([np.maximum(out[:, :1], 0.0), out[:, 1:]], axis=1)
+        return y * np.asarray(o["scale"]) + np.asarray(o["offset"])
+
+
+class ModelBundle:
+    """Classifier and regressor of every category, loaded from a bundle folder.
+
+    Implements the planner's model-bundle interface used by the learned oracle:
+    ``predict(category, X) -> (probability, objective, com, com_vel)``.
+    """
+
+    def __init__(self, path: str | Path):
+        self.path = Path(path)
+        meta_path = self.path / BUNDLE_FILE
+        if not meta_path.is_file():
+            raise BundleError(f"{self.path}: not a model bundle (no {BUNDLE_FILE})")
+        self.meta = json.loads(meta_path.read_text())
+        if self.meta.get("schema") != BUNDLE_SCHEMA:
+            raise BundleError(
+                f"{meta_path}: schema {self.meta.get('schema')!r}, expected {BUNDLE_SCHEMA!r}"
+            )
+        self.nets: dict[tuple[int, str], Network] = {}
+        for cat, entry in self.meta["categories"].items():
+            for kind in ("classifier", "regressor"):
+                spec = entry[kind]
+                f = self.path / spec["file"]
+                if not f.is_file():
+                    raise BundleError(f"{f}: missing weight file of category {cat} {kind}")
+                with np.load(f, allow_pickle=False) as z:
+                    weights = {k: z[k].astype(np.float64) for k in z.files}
+                self.nets[(int(cat), kind)] = Network(kind, spec, weights)
+
+    @property
+    def name(self) -> str:
+        return str(self.meta.get("name", self.path.name))
+
+    @property
+    def categories(self) -> tuple[int, ...]:
+        return tuple(sorted({c for c, _ in self.nets}))
+
+    def net(self, category: int, kind: str) -> Network:
+        if (category, kind) not in self.nets:
+            raise UnknownChoiceError(
+                f"{kind} category in bundle {self.name}", category, self.categories
+            )
+        return self.nets[(category, kind)]
+
+    def predict(self, category: int, X: np.ndarray):
+        """(feasibility probability (K,), objective (K,), com (K, 3), com_vel (K, 3)),
+        all in the canonical frame of the category's features ``X`` (K, dim)."""
+        X = np.atleast_2d(np.asarray(X, dtype=np.float64))
+        p = self.net(category, "classifier")(X)
+        y = self.net(category, "regressor")(X)
+        return p, y[:, 0], y[:, 1:4], y[:, 4:7]
+
+
+def load_bundle(path: str | Path) -> ModelBundle:
+    """Load a bundle folder (numpy only)."""
+    return ModelBundle(path)

@@ -1,0 +1,178 @@
+"""Models: numpy export parity, data handling, Lightning training against a real MLflow store,
+registry round trip and the Fig. 9 report."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import torch
+from hydra import compose, initialize_config_dir
+
+from datagen.run import run as generate
+from models.data import TransitionDataModule, duplicate_wrapped_angles, load_category, split_by_scene
+from models.metrics import classifier_metrics, roc_auc
+from models.nets import MLPSpec, export_ops
+from planner.bundle import Network, encode_inputs
+from tests.conftest import CONF, ROOT
+
+ARCHS = sorted(p.stem for p in (CONF / "model").glob("*.yaml"))
+
+
+@pytest.fixture(scope="session")
+def tiny_data(tmp_path_factory):
+    """A real (small) dataset: categories 0 and 4, about 20 scenes each."""
+    out = tmp_path_factory.mktemp("datasets")
+    for k in (0, 4):
+        with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
+            cfg = compose("generate", overrides=[
+                f"out_dir={out}", f"category={k}", "n=120", "shard_size=60", "workers=2",
+                "progress=false", "datagen.rows_per_unit=6", "datagen.max_solves_per_unit=24"])
+        generate(cfg)
+    return out / "v1"
+
+
+def mlflow_cfg(tmp_path, name, *overrides):
+    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
+        return compose(name, overrides=[f"mlflow.tracking_uri=sqlite:///{tmp_path}/mlflow.db",
+                                        *overrides] + (
+            [f"mlflow.artifact_root={tmp_path}/mlartifacts"] if name != "report" else []))
+
+
+@pytest.mark.parametrize("arch", ARCHS)
+def test_numpy_forward_matches_torch(arch):
+    import yaml
+
+    spec_d = yaml.safe_load((CONF / "model" / f"{arch}.yaml").read_text())
+    spec_d.pop("_target_")
+    spec = MLPSpec(**spec_d)
+    torch.manual_seed(0)
+    rng = np.random.default_rng(0)
+    x = rng.normal(size=(64, 30))
+    angle_idx = [3, 4, 5, 9, 10, 11]
+    inp = {"encoding": spec.encoding, "angle_idx": angle_idx}
+    enc = encode_inputs(x, inp)
+    inp["mean"], inp["std"] = enc.mean(0).tolist(), enc.std(0).tolist()
+    for kind, n_out in (("classifier", 1), ("regressor", 7)):
+        net = spec.build(enc.shape[1], n_out).double().eval()
+        ops, arrays = export_ops(net)
+        out = {"offset": [0.0] * 7, "scale": [1.0] * 7}
+        np_net = Network(kind, {"input": inp, "layers": ops, "output": out}, arrays)
+        with torch.no_grad():
+            ref = net(torch.as_tensor((enc - inp["mean"]) / np.asarray(inp["std"]))).numpy()
+        got = np_net.forward(x)
+        assert np.max(np.abs(got - ref)) < 1e-5
+        if kind == "regressor":
+            assert np.all(np_net(x)[:, 0] >= 0.0)  # ReLU on the objective
+
+
+def test_angle_duplication_and_sincos():
+    x = np.array([[0.0, 3.1, 0.2], [0.0, -3.0, 0.2], [0.0, 0.1, 0.2]])
+    extra, src = duplicate_wrapped_angles(x, np.array([1]), margin=0.35)
+    assert sorted(src.tolist()) == [0, 1]
+    assert np.allclose(np.sort(extra[:, 1]), np.sort([3.1 - 2 * np.pi, -3.0 + 2 * np.pi]))
+    enc = encode_inputs(x, {"encoding": "sincos", "angle_idx": [1]})
+    assert enc.shape == (3, 4) and np.allclose(enc[:, 2] ** 2 + enc[:, 3] ** 2, 1.0)
+    shifted = x.copy()
+    shifted[:, 1] += 2 * np.pi
+    assert np.allclose(encode_inputs(shifted, {"encoding": "sincos", "angle_idx": [1]}), enc)
+
+
+def test_metrics_against_hand_computed_values():
+    y = np.array([1, 1, 0, 0, 1], dtype=bool)
+    p = np.array([0.9, 0.4, 0.2, 0.6, 0.8])
+    m = classifier_metrics(y, p)
+    assert m["accuracy"] == pytest.approx(3 / 5)
+    assert m["precision"] == pytest.approx(2 / 3) and m["recall"] == pytest.approx(2 / 3)
+    assert m["brier"] == pytest.approx(np.mean((p - y) ** 2))
+    assert roc_auc(y, p) == pytest.approx(5 / 6)  # 5 of 6 positive-negative pairs ordered
+
+
+def test_scene_split_and_datamodule(tiny_data):
+    data = load_category(tiny_data, 0)
+    assert data.x.shape[1] == 24 and len(data.feature_names) == 24
+    tr, va, te = split_by_scene(data.scene, (0.7, 0.15, 0.15), seed=0)
+    s = [set(data.scene[i]) for i in (tr, va, te)]
+    assert not (s[0] & s[1]) and not (s[0] & s[2]) and not (s[1] & s[2])
+    assert len(tr) + len(va) + len(te) == len(data.x)
+    dm = TransitionDataModule(data, (tr, va, te), "regressor")
+    xb, yb = next(iter(dm.train_dataloader()))
+    assert xb.shape[1] == 24 and yb.shape[1] == 7
+    assert np.all(data.feasible[dm.rows(2)])  # the regressor sees feasible rows only
+    assert dm.output_spec["offset"][0] == 0.0  # objective scaled, not centred
+
+
+def test_train_register_resolve_report(tiny_data, tmp_path):
+    import mlflow
+    from mlflow import MlflowClient
+
+    from models.register import register
+    from models.registry import resolve_bundle
+    from models.report import report
+    from models.training import train_category
+    from planner.bundle import load_bundle
+    from planner.errors import UnknownChoiceError
+
+    runs = {}
+    for k in (0, 4):
+        cfg = mlflow_cfg(tmp_path, "train", f"category={k}", f"data={tiny_data}", "max_epochs=2",
+                         "train.batch_size=64")
+        res = train_category(cfg)
+        runs[k] = res["run_id"]
+    client = MlflowClient(tracking_uri=f"sqlite:///{tmp_path}/mlflow.db")
+    run = client.get_run(runs[0])
+    assert run.data.tags["model"] == "mlp3x256" and run.data.tags["dataset_version"] == "v1"
+    assert run.data.params["model.hidden"] == "[256, 256, 256]"
+    for m in ("test_accuracy", "test_brier", "test_mae_com_mm", "test_mae_com_vel_mm_s"):
+        assert m in run.data.metrics
+    hist = client.get_metric_history(runs[0], "clf_train_loss")
+    assert len(hist) == 2  # one value per epoch
+    files = {f.path for f in client.list_artifacts(runs[0])}
+    assert {"bundle_part", "checkpoints", "config.yaml", "confusion_matrix.png",
+            "objective_pred_vs_actual.png"} <= files
+    # register both categories as one bundle version with an alias
+    res = register(mlflow_cfg(tmp_path, "register", "name=cdyn-test", f"data={tiny_data}"))
+    assert str(res["version"]) == "1" and set(res["runs"]) == {0, 4}
+    mv = client.get_model_version_by_alias("cdyn-test", "champion")
+    assert str(mv.version) == "1" and "mean_test_accuracy" in mv.tags
+    uri = f"sqlite:///{tmp_path}/mlflow.db"
+    cache = tmp_path / "cache"
+    paths = {ref: resolve_bundle(ref, uri, cache) for ref in
+             ("cdyn-test", "models:/cdyn-test@champion", "models:/cdyn-test/1")}
+    assert len(set(paths.values())) == 1
+    bundle = load_bundle(paths["cdyn-test"])
+    assert bundle.categories == (0, 4)
+    data = load_category(tiny_data, 4)
+    p, obj, com, vel = bundle.predict(4, data.x[:5])
+    assert p.shape == (5,) and com.shape == (5, 3) and np.all((p >= 0) & (p <= 1))
+    assert np.all(obj >= 0)
+    with pytest.raises(UnknownChoiceError, match="valid choices: cdyn-test"):
+        resolve_bundle("cdyn-nope", uri, cache)
+    mlflow.set_tracking_uri(uri)
+    out = report(mlflow_cfg(tmp_path, "report", "model_ref=cdyn-test", f"data={tiny_data}",
+                            f"out={tmp_path}/fig9"))
+    assert (tmp_path / "fig9.md").exists() and (tmp_path / "fig9.csv").exists()
+    assert [r["category"] for r in out["rows"]] == [0, 4]
+    assert "(90.3%)" in out["text"]  # the paper's value beside ours
+
+
+def test_planner_import_chain_is_free_of_ml_frameworks():
+    code = ("import sys, planner, planner.bundle, planner.cli, planner.scenes, planner.viewer; "
+            "import planner.optimizer, planner.transitions; "
+            "bad = [m for m in ('torch', 'lightning', 'mlflow') if m in sys.modules]; "
+            "print(bad); sys.exit(1 if bad else 0)")
+    res = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True)
+    assert res.returncode == 0, res.stdout + res.stderr
+
+
+def test_bundle_json_has_no_pickled_code(tmp_path):
+    spec = MLPSpec()
+    net = spec.build(4, 1)
+    ops, arrays = export_ops(net)
+    np.savez(tmp_path / "w.npz", **arrays)
+    with np.load(tmp_path / "w.npz", allow_pickle=False) as z:
+        assert all(z[k].dtype.kind == "f" for k in z.files)
+    assert json.loads(json.dumps(ops)) == ops
