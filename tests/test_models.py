@@ -13,7 +13,12 @@ import torch
 from hydra import compose, initialize_config_dir
 
 from datagen.run import run as generate
-from models.data import TransitionDataModule, duplicate_wrapped_angles, load_category, split_by_scene
+from models.data import (
+    TransitionDataModule,
+    duplicate_wrapped_angles,
+    load_category,
+    split_by_scene,
+)
 from models.metrics import classifier_metrics, roc_auc
 from models.nets import MLPSpec, export_ops
 from planner.bundle import Network, encode_inputs
@@ -28,18 +33,30 @@ def tiny_data(tmp_path_factory):
     out = tmp_path_factory.mktemp("datasets")
     for k in (0, 4):
         with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
-            cfg = compose("generate", overrides=[
-                f"out_dir={out}", f"category={k}", "n=120", "shard_size=60", "workers=2",
-                "progress=false", "datagen.rows_per_unit=6", "datagen.max_solves_per_unit=24"])
+            cfg = compose(
+                "generate",
+                overrides=[
+                    f"out_dir={out}",
+                    f"category={k}",
+                    "n=120",
+                    "shard_size=60",
+                    "workers=2",
+                    "progress=false",
+                    "datagen.rows_per_unit=6",
+                    "datagen.max_solves_per_unit=24",
+                ],
+            )
         generate(cfg)
     return out / "v1"
 
 
 def mlflow_cfg(tmp_path, name, *overrides):
     with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
-        return compose(name, overrides=[f"mlflow.tracking_uri=sqlite:///{tmp_path}/mlflow.db",
-                                        *overrides] + (
-            [f"mlflow.artifact_root={tmp_path}/mlartifacts"] if name != "report" else []))
+        return compose(
+            name,
+            overrides=[f"mlflow.tracking_uri=sqlite:///{tmp_path}/mlflow.db", *overrides]
+            + ([f"mlflow.artifact_root={tmp_path}/mlartifacts"] if name != "report" else []),
+        )
 
 
 @pytest.mark.parametrize("arch", ARCHS)
@@ -118,8 +135,14 @@ def test_train_register_resolve_report(tiny_data, tmp_path):
 
     runs = {}
     for k in (0, 4):
-        cfg = mlflow_cfg(tmp_path, "train", f"category={k}", f"data={tiny_data}", "max_epochs=2",
-                         "train.batch_size=64")
+        cfg = mlflow_cfg(
+            tmp_path,
+            "train",
+            f"category={k}",
+            f"data={tiny_data}",
+            "max_epochs=2",
+            "train.batch_size=64",
+        )
         res = train_category(cfg)
         runs[k] = res["run_id"]
     client = MlflowClient(tracking_uri=f"sqlite:///{tmp_path}/mlflow.db")
@@ -131,8 +154,13 @@ def test_train_register_resolve_report(tiny_data, tmp_path):
     hist = client.get_metric_history(runs[0], "clf_train_loss")
     assert len(hist) == 2  # one value per epoch
     files = {f.path for f in client.list_artifacts(runs[0])}
-    assert {"bundle_part", "checkpoints", "config.yaml", "confusion_matrix.png",
-            "objective_pred_vs_actual.png"} <= files
+    assert {
+        "bundle_part",
+        "checkpoints",
+        "config.yaml",
+        "confusion_matrix.png",
+        "objective_pred_vs_actual.png",
+    } <= files
     # register both categories as one bundle version with an alias
     res = register(mlflow_cfg(tmp_path, "register", "name=cdyn-test", f"data={tiny_data}"))
     assert str(res["version"]) == "1" and set(res["runs"]) == {0, 4}
@@ -140,30 +168,38 @@ def test_train_register_resolve_report(tiny_data, tmp_path):
     assert str(mv.version) == "1" and "mean_test_accuracy" in mv.tags
     uri = f"sqlite:///{tmp_path}/mlflow.db"
     cache = tmp_path / "cache"
-    paths = {ref: resolve_bundle(ref, uri, cache) for ref in
-             ("cdyn-test", "models:/cdyn-test@champion", "models:/cdyn-test/1")}
+    paths = {
+        ref: resolve_bundle(ref, uri, cache)
+        for ref in ("cdyn-test", "models:/cdyn-test@champion", "models:/cdyn-test/1")
+    }
     assert len(set(paths.values())) == 1
     bundle = load_bundle(paths["cdyn-test"])
     assert bundle.categories == (0, 4)
     data = load_category(tiny_data, 4)
     p, obj, com, vel = bundle.predict(4, data.x[:5])
+    assert vel.shape == (5, 3)
     assert p.shape == (5,) and com.shape == (5, 3) and np.all((p >= 0) & (p <= 1))
     assert np.all(obj >= 0)
     with pytest.raises(UnknownChoiceError, match="valid choices: cdyn-test"):
         resolve_bundle("cdyn-nope", uri, cache)
     mlflow.set_tracking_uri(uri)
-    out = report(mlflow_cfg(tmp_path, "report", "model_ref=cdyn-test", f"data={tiny_data}",
-                            f"out={tmp_path}/fig9"))
+    out = report(
+        mlflow_cfg(
+            tmp_path, "report", "model_ref=cdyn-test", f"data={tiny_data}", f"out={tmp_path}/fig9"
+        )
+    )
     assert (tmp_path / "fig9.md").exists() and (tmp_path / "fig9.csv").exists()
     assert [r["category"] for r in out["rows"]] == [0, 4]
     assert "(90.3%)" in out["text"]  # the paper's value beside ours
 
 
 def test_planner_import_chain_is_free_of_ml_frameworks():
-    code = ("import sys, planner, planner.bundle, planner.cli, planner.scenes, planner.viewer; "
-            "import planner.optimizer, planner.transitions; "
-            "bad = [m for m in ('torch', 'lightning', 'mlflow') if m in sys.modules]; "
-            "print(bad); sys.exit(1 if bad else 0)")
+    code = (
+        "import sys, planner, planner.bundle, planner.cli, planner.scenes, planner.viewer; "
+        "import planner.optimizer, planner.transitions; "
+        "bad = [m for m in ('torch', 'lightning', 'mlflow') if m in sys.modules]; "
+        "print(bad); sys.exit(1 if bad else 0)"
+    )
     res = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True)
     assert res.returncode == 0, res.stdout + res.stderr
 
