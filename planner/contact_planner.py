@@ -1,0 +1,272 @@
+"""The anytime contact planner: transitions + heuristic + dynamics oracle + ANA* (section V).
+
+Edge cost, eq. (6): d(s, s') + w_s + w_dyn d_dyn(s, s'), with d the XY distance travelled by the
+weighted mean contact position (feet weight 1, palms ``palm_weight``). Heuristic, eq. (7):
+h(s) = d_go(s) + w_s d_go(s) / Delta d_max, d_go from :mod:`planner.search.heuristic`. The goal is
+reached when the mean feet position is inside the scene's goal region. After the search, the
+solutions are optimized as whole sequences (``solve_sequence``) from the latest to the first until
+one is dynamically feasible (section VIII).
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Mapping
+from dataclasses import dataclass, field, fields
+
+import numpy as np
+
+from planner.contact import Stance
+from planner.errors import ConfigError
+from planner.oracles.base import DynamicsOracle, TransitionBatch
+from planner.robot import Robot
+from planner.search.ana_star import AnaStar, SearchContext, SearchResult, Solution
+from planner.search.heuristic import make_heuristic
+from planner.search.state import SearchState, StateGrid
+from planner.terrain import Environment
+from planner.transitions.model import TransitionModel
+
+
+@dataclass(frozen=True)
+class PlannerParams:
+    """Search parameters (conf/planner/*.yaml).
+
+    Attributes:
+        w_s: fixed cost per contact transition (eq. 6) [m].
+        w_dyn: weight of the dynamics cost (eq. 6) [m per objective unit].
+        epsilon: epsilon-greedy probability of expanding a random open state.
+        time_limit: search budget [s].
+        heuristic: ``dijkstra`` or ``euclidean``.
+        palm_weight: weight of a palm in the weighted mean contact position (feet: 1).
+        grid_position: duplicate-detection cell [m]; grid_yaw_deg: yaw cell [deg].
+        max_sequences: most solutions given to the final sequence optimization (None: all).
+        heuristic_options: keyword options of the heuristic (resolution, yaw_bins, ...).
+    """
+
+    w_s: float = 3.0
+    w_dyn: float = 0.1
+    epsilon: float = 0.1
+    time_limit: float = 30.0
+    heuristic: str = "dijkstra"
+    palm_weight: float = 0.5
+    grid_position: float = 0.05
+    grid_yaw_deg: float = 30.0
+    max_sequences: int | None = None
+    heuristic_options: Mapping = field(default_factory=dict)
+
+    @classmethod
+    def from_config(cls, cfg: Mapping) -> PlannerParams:
+        names = {f.name for f in fields(cls)}
+        kw = {k: v for k, v in dict(cfg).items() if k in names}
+        if "heuristic_options" in kw:
+            kw["heuristic_options"] = dict(kw["heuristic_options"] or {})
+        for k in ("w_s", "w_dyn", "time_limit"):
+            if k in kw and not float(kw[k]) >= 0:
+                raise ConfigError(f"planner.{k} must be >= 0, got {kw[k]!r}")
+        return cls(**kw)
+
+
+@dataclass
+class PlanResult:
+    """Everything the plan file reports.
+
+    Attributes:
+        search: the ANA* result (improving solutions with their times).
+        sequence: the SequenceResult of the chosen solution (None when none was optimized).
+        chosen: index in ``search.solutions`` of the chosen solution (None without solutions).
+        tested_sequences: number of whole-sequence optimizations run (Fig. 8 column 3).
+        dynamics_s: time spent in those optimizations [s].
+        message: human-readable outcome.
+    """
+
+    search: SearchResult
+    sequence: object | None = None
+    chosen: int | None = None
+    tested_sequences: int = 0
+    dynamics_s: float = 0.0
+    message: str = ""
+
+    @property
+    def planning_success(self) -> bool:
+        return bool(self.search.solutions)
+
+    @property
+    def dynamics_feasible(self) -> bool:
+        return bool(self.sequence is not None and self.sequence.feasible)
+
+    @property
+    def success(self) -> bool:
+        return self.planning_success and self.dynamics_feasible
+
+    def path(self) -> list[SearchState]:
+        if self.chosen is None:
+            return []
+        return self.search.solutions[self.chosen].state.path()
+
+
+class ContactPlanner:
+    """ANA* contact planner over a scene with a dynamics oracle.
+
+    Args:
+        env: the scene.
+        robot: the robot model.
+        transitions: the transition model.
+        oracle: the dynamics oracle evaluating each expansion's children.
+        params: search parameters.
+        optimizer: CentroidalOptimizer for the final sequence optimization (None: skip it).
+        seed: seed of the epsilon-greedy choice.
+    """
+
+    def __init__(
+        self,
+        env: Environment,
+        robot: Robot,
+        transitions: TransitionModel,
+        oracle: DynamicsOracle,
+        params: PlannerParams | None = None,
+        optimizer=None,
+        seed: int = 0,
+    ):
+        self.env, self.robot, self.transitions, self.oracle = env, robot, transitions, oracle
+        self.params = params or PlannerParams()
+        self.optimizer, self.seed = optimizer, int(seed)
+        p = self.params
+        self.grid = StateGrid(p.grid_position, p.grid_yaw_deg)
+        t0 = time.perf_counter()
+        self.heuristic_fn = make_heuristic(p.heuristic, env, **dict(p.heuristic_options))
+        self.heuristic_build_s = time.perf_counter() - t0
+        self.dmax = max(transitions.max_travel, 1e-6)
+        self.start_com = env.start_com(robot.com_height)
+        self._h: dict[int, float] = {}
+
+    # -- SearchProblem ---------------------------------------------------------------------------
+    def weighted_xy(self, stance: Stance) -> np.ndarray:
+        """Weighted mean contact position on the XY plane [m]."""
+        w = np.array(
+            [
+                1.0 if c.effector.endswith("foot") else self.params.palm_weight
+                for c in stance.contacts
+            ]
+        )
+        p = np.array([c.position[:2] for c in stance.contacts])
+        return w @ p / w.sum()
+
+    def _h_of(self, d_go: np.ndarray) -> np.ndarray:
+        return d_go + self.params.w_s * d_go / self.dmax
+
+    def start(self) -> SearchState:
+        s = self.env.start
+        st = SearchState(
+            s,
+            self.start_com.copy(),
+            np.zeros(3),
+            key=self.grid.key(s),
+            xy=self.weighted_xy(s),
+            yaw=s.feet_yaw(),
+        )
+        self._h[id(st)] = float(self._h_of(self.heuristic_fn.distance(st.xy[None], st.yaw))[0])
+        return st
+
+    def key(self, state: SearchState):
+        return state.key
+
+    def heuristic(self, state: SearchState) -> float:
+        return self._h.get(id(state), np.inf)
+
+    def is_goal(self, state: SearchState) -> bool:
+        return bool(self.env.goal.contains(state.stance.feet_mean()))
+
+    def successors(self, state: SearchState, ctx: SearchContext):
+        cands = self.transitions.candidates(state.stance)
+        k = len(cands)
+        if k == 0:
+            return []
+        p = self.params
+        xy = np.array([self.weighted_xy(s) for s in cands.stances])
+        yaw = np.array([s.feet_yaw() for s in cands.stances])
+        keys = [self.grid.key(s) for s in cands.stances]
+        d = np.linalg.norm(xy - state.xy, axis=1)
+        h = self._h_of(self.heuristic_fn.distance(xy, yaw))
+        g_lb = state.g + d + p.w_s
+        known = np.array([ctx.g_of(kk) for kk in keys])
+        keep = np.flatnonzero((g_lb < known) & (g_lb + h < ctx.G) & np.isfinite(h))
+        if len(keep) == 0:
+            return []
+        batch = TransitionBatch(
+            state.stance,
+            [cands.moves[i] for i in keep],
+            [cands.stances[i] for i in keep],
+            state.com,
+            state.com_vel,
+            ctx.deadline,
+        )
+        res = self.oracle.evaluate(batch)
+        out = []
+        for j, i in enumerate(keep):
+            if not res.feasible[j]:
+                continue
+            cost = d[i] + p.w_s + p.w_dyn * float(res.d_dyn[j])
+            child = SearchState(
+                cands.stances[i],
+                res.com[j],
+                res.com_vel[j],
+                state,
+                cands.moves[i],
+                float(res.d_dyn[j]),
+                state.g + cost,
+                keys[i],
+                xy[i],
+                float(yaw[i]),
+            )
+            self._h[id(child)] = float(h[i])
+            out.append((child, cost))
+        return out
+
+    # -- planning --------------------------------------------------------------------------------
+    def search(self, time_limit: float | None = None) -> SearchResult:
+        """Run ANA* for ``time_limit`` [s] (default: params.time_limit)."""
+        self._h.clear()
+        tl = self.params.time_limit if time_limit is None else time_limit
+        return AnaStar(self, self.params.epsilon, self.seed, tl).run()
+
+    def optimize(self, search: SearchResult) -> PlanResult:
+        """Whole-sequence optimization from the latest solution back until one is feasible."""
+        out = PlanResult(search)
+        sols: list[Solution] = search.solutions
+        if not sols:
+            why = "open list exhausted" if search.exhausted else "time limit reached"
+            out.message = f"no contact sequence reaches the goal ({why})"
+            return out
+        out.chosen = len(sols) - 1
+        if self.optimizer is None:
+            out.message = "contact sequence found; dynamics optimization skipped (no optimizer)"
+            return out
+        order = list(range(len(sols) - 1, -1, -1))
+        if self.params.max_sequences is not None:
+            order = order[: int(self.params.max_sequences)]
+        t0 = time.perf_counter()
+        for i in order:
+            stances = [s.stance for s in sols[i].state.path()]
+            res = self.optimizer.solve_sequence(stances, self.start_com, np.zeros(3))
+            out.tested_sequences += 1
+            if out.sequence is None or res.feasible:
+                out.sequence, out.chosen = res, i
+            if res.feasible:
+                break
+        out.dynamics_s = time.perf_counter() - t0
+        if out.sequence.feasible:
+            out.message = (
+                f"dynamically feasible plan: solution {out.chosen + 1} of {len(sols)}, "
+                f"{out.tested_sequences} sequence(s) optimized"
+            )
+        else:
+            out.message = (
+                f"{len(sols)} contact sequence(s) found but none is dynamically "
+                f"feasible ({out.sequence.status}: {out.sequence.message})"
+            )
+            out.chosen = len(sols) - 1
+        return out
+
+    def plan(self, time_limit: float | None = None) -> PlanResult:
+        """Search, then optimize the dynamics of the solutions."""
+        return self.optimize(self.search(time_limit))

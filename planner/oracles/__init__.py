@@ -1,0 +1,62 @@
+"""Dynamics oracles of the planner: ``optimizer``, ``quasi_static`` and ``learned``.
+
+Public API:
+    DynamicsOracle, TransitionBatch, OracleResult: the batched interface.
+    OptimizerOracle, QuasiStaticOracle, LearnedOracle, ModelBundle, load_bundle.
+    ORACLES, make_oracle: the registry selected by ``planner=<kind>``.
+"""
+
+from __future__ import annotations
+
+from planner.errors import UnknownChoiceError
+from planner.oracles.base import DynamicsOracle, OracleResult, TransitionBatch
+from planner.oracles.learned import LearnedOracle, ModelBundle, load_bundle
+from planner.oracles.optimizer import OptimizerOracle
+from planner.oracles.quasi_static import QuasiStaticOracle
+
+ORACLES = ("optimizer", "quasi_static", "learned")
+
+
+def make_oracle(
+    kind: str,
+    robot=None,
+    optimizer=None,
+    model=None,
+    bundle=None,
+    loader: str | None = None,
+    **options,
+) -> DynamicsOracle:
+    """Build the oracle named ``kind``.
+
+    Args:
+        kind: one of ``ORACLES``.
+        robot: the robot model (quasi_static).
+        optimizer: a CentroidalOptimizer (optimizer).
+        model: model reference for the learned oracle's loader (learned).
+        bundle: an already loaded ModelBundle (learned; takes precedence over ``model``).
+        loader: "module:function" loading ``model`` into a ModelBundle (learned).
+        **options: the oracle's own options (n_edges, threshold, record, ...).
+    """
+    if kind == "quasi_static":
+        return QuasiStaticOracle(robot, **options)
+    if kind == "optimizer":
+        return OptimizerOracle(optimizer, **options)
+    if kind == "learned":
+        return LearnedOracle(
+            bundle if bundle is not None else load_bundle(model, loader), **options
+        )
+    raise UnknownChoiceError("planner oracle", kind, ORACLES)
+
+
+__all__ = [
+    "ORACLES",
+    "DynamicsOracle",
+    "LearnedOracle",
+    "ModelBundle",
+    "OptimizerOracle",
+    "OracleResult",
+    "QuasiStaticOracle",
+    "TransitionBatch",
+    "load_bundle",
+    "make_oracle",
+]

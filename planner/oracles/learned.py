@@ -1,0 +1,96 @@
+"""Learned oracle (paper section VII): networks predict feasibility, objective and CoM state.
+
+The planner only knows a small model-bundle interface, :class:`ModelBundle`; the models package
+implements it (and a loader) with whatever runtime it likes. This module imports no torch,
+lightning or mlflow.
+"""
+
+from __future__ import annotations
+
+import importlib
+import time
+from typing import Protocol, runtime_checkable
+
+import numpy as np
+
+from planner.errors import ConfigError
+from planner.oracles.base import DynamicsOracle, OracleResult, TransitionBatch
+from planner.transitions.categories import com_state_to_world, encode_batch
+
+
+@runtime_checkable
+class ModelBundle(Protocol):
+    """Per-category classifier and regressor, queried in the canonical frame.
+
+    ``predict(category, X)`` takes the (n, FEATURE_DIMS[category]) features of
+    :mod:`planner.transitions.categories` and returns (prob (n,) feasibility probability,
+    objective (n,) >= 0, com (n, 3) [m], com_vel (n, 3) [m/s]), CoM state after the transition in
+    the canonical (mirrored) frame.
+    """
+
+    def predict(
+        self, category: int, X: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]: ...
+
+
+def load_bundle(model: str | None, loader: str | None = None) -> ModelBundle:
+    """Load a bundle with ``loader`` ("package.module:function"), called with ``model``.
+
+    Raises:
+        ConfigError: no model given, or no loader (the models issue provides it).
+    """
+    if model is None:
+        raise ConfigError(
+            "planner=learned needs model=<bundle path or registry URI>; got model=null"
+        )
+    if not loader:
+        raise ConfigError(
+            "planner=learned: no model-bundle loader configured "
+            "(planner.oracle.loader='package.module:function'); the learned "
+            "networks are provided by the models package"
+        )
+    mod, _, fn = loader.partition(":")
+    try:
+        func = getattr(importlib.import_module(mod), fn)
+    except (ImportError, AttributeError) as exc:
+        raise ConfigError(f"cannot import model-bundle loader {loader!r}: {exc}") from exc
+    bundle = func(model)
+    if not isinstance(bundle, ModelBundle):
+        raise ConfigError(f"loader {loader!r} returned {type(bundle).__name__}, not a ModelBundle")
+    return bundle
+
+
+class LearnedOracle(DynamicsOracle):
+    """Feasibility = classifier probability >= ``threshold``; d_dyn = predicted objective.
+
+    Args:
+        bundle: a :class:`ModelBundle`.
+        threshold: probability above which a transition counts as feasible.
+    """
+
+    name = "learned"
+
+    def __init__(self, bundle: ModelBundle, threshold: float = 0.5, **_: object):
+        if not isinstance(bundle, ModelBundle):
+            raise ConfigError(f"LearnedOracle needs a ModelBundle, got {type(bundle).__name__}")
+        self.bundle, self.threshold = bundle, float(threshold)
+        self.calls, self.time_s = 0, 0.0
+
+    def evaluate(self, batch: TransitionBatch) -> OracleResult:
+        t0 = time.perf_counter()
+        k = len(batch)
+        out = OracleResult.empty(k)
+        if k == 0:
+            return out
+        _, mirrored, groups = encode_batch(batch.stance, batch.moves, batch.com, batch.com_vel)
+        for cat, (rows, X) in groups.items():
+            prob, obj, com_c, vel_c = self.bundle.predict(cat, X)
+            com_w, vel_w = com_state_to_world(
+                batch.stance, mirrored[rows], np.asarray(com_c), np.asarray(vel_c)
+            )
+            out.feasible[rows] = np.asarray(prob) >= self.threshold
+            out.d_dyn[rows] = np.maximum(np.asarray(obj, dtype=float), 0.0)
+            out.com[rows], out.com_vel[rows] = com_w, vel_w
+        self.calls += k
+        self.time_s += time.perf_counter() - t0
+        return out

@@ -1,0 +1,134 @@
+"""Palm contact candidates: rays from the approximated shoulder to walls (Fig. 2 right).
+
+For each palm, rays leave the shoulder (``robot.shoulder_offset`` in the mean-feet frame, mirrored
+for the right arm) over a fixed fan of directions: azimuths measured from the feet heading
+towards the palm's side, times elevations above the horizontal. The first front-side hit on a wall
+within ``robot.arm_reach`` whose palm rectangle lies inside the wall polygon is a candidate; the
+palm frame has z along the wall normal and x along the feet heading projected on the wall.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+
+from planner.contact import Contact, Stance
+from planner.geometry import frame_from_normal, matrix_to_rpy
+from planner.robot import Robot
+from planner.terrain import Environment
+from planner.transitions.foot import KinematicLimits, shoulder_world
+
+
+@dataclass(frozen=True)
+class PalmDirections:
+    """The ray fan of palm transitions (conf/transitions/ ``palm``).
+
+    Attributes:
+        azimuth_deg: angles from the feet heading towards the palm's side [deg].
+        elevation_deg: angles above the horizontal [deg].
+    """
+
+    azimuth_deg: tuple[float, ...] = (45.0, 70.0, 90.0)
+    elevation_deg: tuple[float, ...] = (-20.0, 0.0, 20.0)
+
+    @classmethod
+    def from_config(cls, cfg: Mapping | None) -> PalmDirections:
+        cfg = dict(cfg or {})
+        return cls(
+            tuple(float(a) for a in cfg.get("azimuth_deg", cls.azimuth_deg)),
+            tuple(float(e) for e in cfg.get("elevation_deg", cls.elevation_deg)),
+        )
+
+    def local(self, palm: str) -> np.ndarray:
+        """(D, 3) unit ray directions in the mean-feet frame for ``palm``."""
+        side = 1.0 if palm.startswith("left") else -1.0
+        az = np.deg2rad(np.array(self.azimuth_deg))[:, None] * side
+        el = np.deg2rad(np.array(self.elevation_deg))[None, :]
+        d = np.stack(
+            np.broadcast_arrays(np.cos(el) * np.cos(az), np.cos(el) * np.sin(az), np.sin(el)),
+            axis=-1,
+        )
+        return d.reshape(-1, 3)
+
+
+class PalmTransitions:
+    """Palm candidates of a stance by ray casting against the scene's walls.
+
+    Args:
+        env: the scene; without walls there are no palm candidates.
+        robot: shoulder offset, arm reach, palm size.
+        directions: the ray fan.
+        limits: kinematic limits (palm margin, no-op distance).
+    """
+
+    def __init__(
+        self, env: Environment, robot: Robot, directions: PalmDirections, limits: KinematicLimits
+    ):
+        self.env, self.robot, self.directions, self.limits = env, robot, directions, limits
+        self.has_walls = len(env.walls) > 0
+        self.ids = [s.id for s in env.surfaces]
+        self.mus = np.array([s.mu for s in env.surfaces])
+        self._local = {p: directions.local(p) for p in ("left_palm", "right_palm")}
+        self._walls = env.queries.indices("wall") if self.has_walls else np.zeros(0, dtype=int)
+
+    def cast(self, origin: np.ndarray, dirs: np.ndarray, max_distance: float):
+        """First front-side wall hit of rays from one origin (the same answer as
+        ``TerrainQueries.raycast(kind="wall")``, vectorised over the few walls).
+
+        Args:
+            origin: (3,) ray origin [m]; dirs: (D, 3) unit directions; max_distance: [m].
+
+        Returns:
+            (surface index (D,), -1 on a miss; hit points (D, 3) [m]; distances (D,) [m]).
+        """
+        q, w = self.env.queries, self._walls
+        n, v0 = q.normals[w], q.vertices[w, 0]  # (W, 3)
+        denom = dirs @ n.T  # (D, W); < 0: the ray meets the front side
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = np.sum((v0 - origin) * n, axis=1)[None] / denom
+            t = np.where(np.isfinite(t), t, -1.0)
+        pts = origin + t[..., None] * dirs[:, None, :]  # (D, W, 3)
+        V, N = q.vertices[w], q.inward[w]  # (W, Vn, 3)
+        edge = np.einsum("dwvi,wvi->dwv", pts[:, :, None, :] - V[None], N)
+        valid_edge = np.linalg.norm(N, axis=2) > 0.5
+        inside = np.all((edge >= -1e-12) | ~valid_edge[None], axis=2)
+        ok = (denom < -1e-12) & (t > 0) & (t <= max_distance) & inside
+        t = np.where(ok, t, np.inf)
+        best = np.argmin(t, axis=1)
+        rows = np.arange(len(dirs))
+        dist = t[rows, best]
+        hit = np.isfinite(dist)
+        idx = np.where(hit, w[best], -1)
+        return idx, np.where(hit[:, None], pts[rows, best], np.nan), dist
+
+    def candidates(self, stance: Stance, palm: str) -> list[Contact]:
+        """New contacts of ``palm`` reachable from ``stance``'s feet (empty without walls)."""
+        if not self.has_walls:
+            return []
+        r, q = self.robot, self.env.queries
+        heading = stance.feet_yaw()
+        origin = shoulder_world(r, palm, stance.feet_mean(), np.array([heading]))[0]
+        c, s = np.cos(heading), np.sin(heading)
+        loc = self._local[palm]
+        dirs = np.c_[c * loc[:, 0] - s * loc[:, 1], s * loc[:, 0] + c * loc[:, 1], loc[:, 2]]
+        idx, pts, dist = self.cast(origin, dirs, r.arm_reach[1])
+        ok = (idx >= 0) & (dist >= r.arm_reach[0]) & (dist <= r.arm_reach[1])
+        if not np.any(ok):
+            return []
+        idx, pts = idx[ok], pts[ok]
+        R = frame_from_normal(q.normals[idx], heading)
+        inside = q.footprint_inside(idx, pts, R, r.palm_size, self.limits.palm_margin)
+        if palm in stance:
+            inside &= np.linalg.norm(pts - stance[palm].position, axis=1) >= self.limits.min_move
+        sel = np.flatnonzero(inside)
+        rpy = matrix_to_rpy(R[sel])
+        out, seen = [], set()
+        for j, i in enumerate(sel):
+            key = tuple(np.round(pts[i], 3))
+            if key in seen:  # two rays can hit the same point (a corner)
+                continue
+            seen.add(key)
+            out.append(Contact(palm, pts[i], rpy[j], self.ids[idx[i]], float(self.mus[idx[i]])))
+        return out

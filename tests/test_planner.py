@@ -1,0 +1,211 @@
+"""End-to-end contact planning: every oracle, time limits, plan files with recomputed physics."""
+
+from __future__ import annotations
+
+import itertools
+import time
+
+import numpy as np
+import pytest
+from hydra import compose, initialize_config_dir
+
+from planner.contact_planner import ContactPlanner, PlannerParams
+from planner.errors import ConfigError
+from planner.geometry import rpy_to_matrix
+from planner.optimizer import CentroidalOptimizer
+from planner.optimizer.check import dynamics_residuals
+from planner.oracles import make_oracle
+from planner.plan import METRICS, SCHEMA, read_plan
+from planner.robot import Robot
+from planner.run import run
+from planner.scenes import make_scene
+from planner.transitions import TransitionModel
+from tests.conftest import CONF
+from tests.test_transitions import flat_env
+
+ROBOT = Robot()
+FLAT = [
+    "env=rubble_field",
+    "env.max_tilt_deg=0.001",
+    "+env.start_tilt_deg=0.0",
+    "+env.rows=3",
+    "+env.goal_x=1.2",
+]
+
+
+class FakeBundle:
+    """Predicts every transition feasible, objective 1, CoM still at its initial position."""
+
+    def predict(self, category, X):
+        n = len(X)
+        return np.ones(n), np.ones(n), X[:, -6:-3], np.zeros((n, 3))
+
+
+@pytest.fixture(scope="module")
+def optimizer():
+    return CentroidalOptimizer(ROBOT)
+
+
+def cfg_of(*overrides):
+    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
+        return compose(config_name="plan", overrides=list(overrides))
+
+
+@pytest.mark.parametrize("kind", ["quasi_static", "optimizer", "learned"])
+def test_every_planner_reaches_the_goal_of_a_flat_scene(kind, optimizer):
+    env = flat_env(goal_x=0.8)
+    oracle = make_oracle(kind, robot=ROBOT, optimizer=optimizer, bundle=FakeBundle())
+    tm = TransitionModel.from_config(env, ROBOT, "paper60")
+    limit = 8.0 if kind == "optimizer" else 1.5  # the optimizer costs ~10 ms per edge
+    planner = ContactPlanner(env, ROBOT, tm, oracle, PlannerParams(time_limit=limit), seed=0)
+    res = planner.search()
+    assert res.solutions, f"{kind}: no solution"
+    costs = [s.cost for s in res.solutions]
+    assert all(b < a for a, b in itertools.pairwise(costs))
+    for s in res.solutions:
+        path = s.state.path()
+        assert env.goal.contains(path[-1].stance.feet_mean())
+        assert path[0].stance is env.start
+        assert s.cost == pytest.approx(path[-1].g)
+
+
+def test_time_limit_honoured_by_the_planner():
+    env = make_scene("rubble_field", seed=1)
+    tm = TransitionModel.from_config(env, ROBOT, "paper60")
+    planner = ContactPlanner(
+        env,
+        ROBOT,
+        tm,
+        make_oracle("quasi_static", robot=ROBOT),
+        PlannerParams(time_limit=1.0, epsilon=0.5),
+    )
+    t0 = time.perf_counter()
+    res = planner.search()
+    assert time.perf_counter() - t0 <= 1.1 and res.elapsed_s <= 1.1
+
+
+def test_steep_slope_has_no_quasi_static_plan(tmp_path, capsys):
+    cfg = cfg_of(
+        "env=steep_slope",
+        "planner=quasi_static",
+        "time_limit=2",
+        f"out={tmp_path / 'slope.json'}",
+        "viewer=false",
+    )
+    data = run(cfg)
+    assert not data["success"] and not data["planning_success"] and data["solutions"] == []
+    assert "no contact sequence reaches the goal" in data["message"]
+    assert data["timings"]["planning_s"] <= 2.2
+    assert read_plan(tmp_path / "slope.json")["contacts"] == []
+
+
+def test_learned_planner_without_a_model_says_so(tmp_path):
+    with pytest.raises(ConfigError, match="model"):
+        run(cfg_of(*FLAT, "planner=learned", f"out={tmp_path / 'x.json'}"))
+
+
+def test_optimizer_planner_short_rubble_is_dynamically_feasible(tmp_path):
+    cfg = cfg_of(
+        "env=rubble_field",
+        "+env.rows=3",
+        "+env.goal_x=1.2",
+        "planner=optimizer",
+        "time_limit=8",
+        f"out={tmp_path / 'opt.json'}",
+        "viewer=false",
+    )
+    data = run(cfg)
+    assert data["success"], data["message"]
+    assert data["dynamics"]["feasible"] and data["tested_sequences"] >= 1
+    _check_physics(data, ROBOT)
+
+
+def test_plan_file_round_trip_and_physics(tmp_path):
+    cfg = cfg_of(*FLAT, "planner=quasi_static", "time_limit=1", f"out={tmp_path / 'p.json'}")
+    out = run(cfg)
+    data = read_plan(tmp_path / "p.json")
+    assert data["schema"] == SCHEMA and data["success"]
+    assert (tmp_path / "p.html").is_file() and (tmp_path / "p.png").is_file()
+    for key in (
+        "env",
+        "seed",
+        "planner",
+        "model",
+        "surfaces",
+        "robot",
+        "solutions",
+        "tested_sequences",
+        "contacts",
+        "timings",
+        "dynamics",
+        "metrics",
+    ):
+        assert key in data
+    assert set(data["robot"]["support"]) == {"left_foot", "right_foot", "left_palm", "right_palm"}
+    assert set(data["timings"]) >= {"first_solution_s", "planning_s", "dynamics_s"}
+    assert set(data["metrics"]) == set(METRICS)
+    assert all(v is not None and np.isfinite(v) for v in data["metrics"].values())
+    assert [c["effector"] for c in data["contacts"][:2]] == ["left_foot", "right_foot"]
+    assert data["solutions"][-1]["num_contacts"] == len(data["contacts"])
+    assert out["timings"]["first_solution_s"] <= data["timings"]["planning_s"]
+    _check_physics(data, ROBOT)
+
+
+def _check_physics(data: dict, robot: Robot) -> None:
+    """Recompute the physics of a plan file from its numbers only."""
+    from planner.terrain import Environment
+
+    env = Environment.from_dict(
+        {
+            "surfaces": data["surfaces"],
+            "goal": data["goal"],
+            "start": data["stances"][0],
+            "name": data["env"],
+        }
+    )
+    steps = data["dynamics"]["steps"]
+    eff = ("left_foot", "right_foot", "left_palm", "right_palm")
+    n = len(steps) - 1
+    times = np.array([s["t"] for s in steps])
+    com = np.array([s["com"] for s in steps])
+    lin = np.array([s["lin_mom"] for s in steps])
+    ang = np.array([s["ang_mom"] for s in steps])
+    force, cop_w, tq_w = np.zeros((n, 4, 3)), np.zeros((n, 4, 3)), np.zeros((n, 4, 3))
+    weight = robot.weight
+    sid = {s.id: i for i, s in enumerate(env.surfaces)}
+    contact_poses = {
+        (c["effector"], tuple(np.round(c["position"], 9))): c["surface"] for c in data["contacts"]
+    }
+    for k, s in enumerate(steps[:-1]):
+        assert "left_foot" in s["contacts"] or "right_foot" in s["contacts"]
+        for e, c in s["contacts"].items():
+            R = rpy_to_matrix(np.asarray(c["rpy"]))
+            f = np.asarray(c["force"])
+            fc = R.T @ f / weight
+            assert fc[2] >= -1e-6
+            assert np.hypot(fc[0], fc[1]) <= c["mu"] * fc[2] + 1e-3  # friction cone
+            half = 0.5 * np.asarray(data["robot"]["support"][e])
+            assert np.all(np.abs(c["cop"]) <= half + 1e-6)  # CoP in the rectangle
+            key = (e, tuple(np.round(c["position"], 9)))
+            assert key in contact_poses
+            i = sid[contact_poses[key]]
+            assert env.queries.footprint_inside(
+                np.array([i]),
+                np.asarray(c["position"])[None],
+                R[None],
+                tuple(data["robot"]["support"][e]),
+            )[0]
+            j = eff.index(e)
+            force[k, j] = f
+            cop_w[k, j] = np.asarray(c["position"]) + R[:, :2] @ np.asarray(c["cop"])
+            tq_w[k, j] = R[:, 2] * c["torque_n"]
+    res = dynamics_residuals(
+        times, com, lin, ang, force, cop_w, tq_w, robot.mass, np.asarray(data["robot"]["gravity"])
+    )
+    assert max(float(np.abs(r).max()) for r in res) < 1e-6
+    assert np.abs(lin[-1] / robot.mass).max() < 1e-6  # comes to rest
+    assert env.goal.contains(
+        np.mean(
+            [c["position"] for c in data["stances"][-1] if c["effector"].endswith("foot")], axis=0
+        )
+    )
