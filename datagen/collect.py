@@ -8,12 +8,14 @@ CoM states of the rows are those the planner really meets. Each step picks a fro
 newest, or a random one with probability ``random_expand``), generates every transition of it
 with the planner's transition model, and
 
-- solves up to ``targets_per_state`` random candidates of the requested category: each solve is a
-  row, and each feasible one adds its child state to the frontier (so the walk goes on through
-  target transitions and wastes no solve);
-- when the state offers no target transition, solves one steering transition toward a stance
-  that does: adding a palm when the category needs more palms in contact, breaking one when it
-  needs fewer, else moving a foot.
+- solves up to ``targets_per_state`` random, not yet solved candidates of the requested
+  category: each solve is a row, and each feasible one adds its child state to the frontier (so
+  the walk goes on through target transitions and wastes no solve);
+- when the state offers no unsolved target transition, solves one steering transition toward a
+  stance that does: adding a palm when the category needs more palms in contact, breaking one
+  when it needs fewer, else moving a foot.
+
+No transition is solved twice from the same state, so the rows of a unit are distinct.
 
 Steering solves are the only ones not kept as rows; ``UnitResult.solves`` counts all solves so
 that a run reports the fraction that ended in the dataset.
@@ -70,6 +72,9 @@ class _State:
     stance: Any
     com: np.ndarray
     com_vel: np.ndarray
+    cands: Any = None  # the transition model's candidates, computed on first expansion
+    enc: Any = None  # their categories, mirroring and features
+    used: set = field(default_factory=set)  # candidate indices already solved from here
 
 
 _PROCESS_CACHE: dict[str, tuple] = {}
@@ -113,32 +118,48 @@ def collect_unit(task: UnitTask) -> UnitResult:
         i = (
             len(frontier) - 1
             if rng.uniform() >= sampler.random_expand
-            else rng.integers(len(frontier))
+            else int(rng.integers(len(frontier)))
         )
         state = frontier[i]
-        cands = model.candidates(state.stance)
+        if state.cands is None:  # candidates and features once per state
+            state.cands = model.candidates(state.stance)
+            if len(state.cands):
+                state.enc = encode_batch(state.stance, state.cands.moves, state.com, state.com_vel)
+        cands = state.cands
         if len(cands) == 0:
             frontier.pop(i)
             continue
-        _, mirrored, groups = encode_batch(state.stance, cands.moves, state.com, state.com_vel)
+        _, mirrored, groups = state.enc
         if k in groups:
             idx, X = groups[k]
-            pick = rng.choice(
-                len(idx), size=min(sampler.targets_per_state, len(idx)), replace=False
-            )
-            for j in pick:
-                c = int(idx[j])
-                res = opt.solve_transition(state.stance, cands.moves[c], state.com, state.com_vel)
-                solves += 1
-                solve_s += res.solve_time_s
-                rows.append(
-                    _row(state, cands.moves[c], bool(mirrored[c]), X[j], res, scene_seed, task.unit)
-                )
-                _extend(frontier, res, cands.stances[c], sampler)
-                if len(rows) >= sampler.rows_per_unit:
-                    break
-            continue
-        # steer toward a stance where the category is available
+            fresh = [j for j, c in enumerate(idx) if int(c) not in state.used]
+            if fresh:
+                size = min(sampler.targets_per_state, len(fresh))
+                for j in rng.choice(fresh, size=size, replace=False):
+                    c = int(idx[j])
+                    state.used.add(c)  # no (state, transition) pair is ever solved twice
+                    res = opt.solve_transition(
+                        state.stance, cands.moves[c], state.com, state.com_vel
+                    )
+                    solves += 1
+                    solve_s += res.solve_time_s
+                    rows.append(
+                        _row(
+                            state,
+                            cands.moves[c],
+                            bool(mirrored[c]),
+                            X[j],
+                            res,
+                            scene_seed,
+                            task.unit,
+                        )
+                    )
+                    _extend(frontier, res, cands.stances[c], sampler)
+                    if len(rows) >= sampler.rows_per_unit:
+                        break
+                continue
+        # steer toward a stance where the category is available (or, once this state's targets
+        # are used up, toward another such stance)
         n_palms = len(state.stance.palms)
         if n_palms < need_palms:
             want = [
@@ -150,17 +171,18 @@ def collect_unit(task: UnitTask) -> UnitResult:
             want = [c for c, mv in enumerate(cands.moves) if mv[1] is None]
         else:
             want = []
+        want = [c for c in want if c not in state.used]
         if not want:  # walk on: other stances may reach the walls, or offer the category
-            want = [c for c, mv in enumerate(cands.moves) if mv[0] in FEET]
+            want = [c for c, mv in enumerate(cands.moves) if mv[0] in FEET and c not in state.used]
         if not want:
             frontier.pop(i)
             continue
         c = int(rng.choice(want))
+        state.used.add(c)
         res = opt.solve_transition(state.stance, cands.moves[c], state.com, state.com_vel)
         solves += 1
         solve_s += res.solve_time_s
-        if not _extend(frontier, res, cands.stances[c], sampler) and rng.uniform() < 0.2:
-            frontier.pop(i)  # a state whose steering keeps failing is eventually dropped
+        _extend(frontier, res, cands.stances[c], sampler)
     return UnitResult(task.unit, rows, solves, solve_s, FEATURE_DIMS[k], feature_names(k))
 
 

@@ -68,7 +68,8 @@ def generate(
         seed: base seed; unit ``u`` uses a seed derived from (seed, category, u).
         version: dataset version folder name.
         out_dir: datasets root folder.
-        shard_size: rows per shard (the last shard may hold fewer).
+        shard_size: rows per shard: a shard closes at the first work-unit boundary at or past
+            it, so shards hold whole units (the last one of a run ends at exactly n rows).
         generator: the resolved generator config (robot, optimizer, transitions, env, sampler)
             the version is bound to; work units rebuild their objects from it.
         executor, workers, ray_address: see :func:`datagen.executor.run_ordered`.
@@ -108,22 +109,20 @@ def generate(
                     f"category {category}: {empty} consecutive work units produced "
                     "no row; check the generator config"
                 )
-            need = min(shard_size, n - summary.rows_total) - len(buffer)
+            # shards hold whole work units; only the run's last unit is cut, at exactly n rows
+            need = n - summary.rows_total - len(buffer)
             take = res.rows[:need]
             buffer.extend(take)
             feas_seen += sum(r["feasible"] for r in take)
             if bar is not None:
                 bar.update(len(take))
-                elapsed = time.perf_counter() - t0
                 bar.set_postfix(
                     feasible=f"{feas_seen / max(1, bar.n - done):.0%}",
                     kept=f"{(bar.n - done) / max(1, summary.solves):.0%}",
                     ms_per_solve=f"{1e3 * summary.solve_s / max(1, summary.solves):.1f}",
                     refresh=False,
                 )
-                del elapsed
-            target = min(shard_size, n - summary.rows_total)
-            if len(buffer) >= target:
+            if len(buffer) >= shard_size or summary.rows_total + len(buffer) >= n:
                 path = store.write_shard(
                     category,
                     len(shards) + len(summary.shards_new),

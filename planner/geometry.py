@@ -64,7 +64,7 @@ def frame_from_normal(normal: np.ndarray, yaw: np.ndarray | float) -> np.ndarray
     The x axis is the horizontal heading direction projected onto the surface plane, so a foot
     placed with yaw ``yaw`` on a tilted plane still points where the walker looks. For vertical
     normals (walls) the heading is projected the same way; when the heading is parallel to the
-    normal, world z projected on the plane is used instead.
+    normal, the plane's horizontal direction (z x n) is used instead.
 
     Args:
         normal: unit normals, shape (..., 3).
@@ -78,8 +78,11 @@ def frame_from_normal(normal: np.ndarray, yaw: np.ndarray | float) -> np.ndarray
     heading = np.stack([np.cos(yaw), np.sin(yaw), np.zeros_like(yaw)], axis=-1)
     x = heading - np.sum(heading * n, axis=-1, keepdims=True) * n
     norm = np.linalg.norm(x, axis=-1, keepdims=True)
+    # Heading along the normal (facing a wall head-on): use the plane's horizontal direction.
+    # (Not world z projected on the plane: an x axis along z is the pitch = -pi/2 gimbal lock of
+    # the rpy convention, where a round trip through rpy loses the frame.)
     up = np.broadcast_to(np.array([0.0, 0.0, 1.0]), n.shape)
-    alt = up - np.sum(up * n, axis=-1, keepdims=True) * n
+    alt = np.cross(up, n)
     x = np.where(norm > 1e-6, x, alt)
     x = x / np.linalg.norm(x, axis=-1, keepdims=True)
     y = np.cross(n, x)

@@ -42,6 +42,7 @@ def test_shards_are_self_describing_and_labels_real(tmp_path):
     # canonical frame: the initial mean feet is the origin, its yaw zero
     feet_mean = 0.5 * (x[:, 0:3] + x[:, 6:9])
     assert np.allclose(feet_mean[:, :2], 0.0, atol=1e-5)
+    assert len(np.unique(x, axis=0)) == len(x)  # no transition is labelled twice
     manifest = json.loads((v / "manifest.json").read_text())
     shards = manifest["categories"]["0"]["shards"]
     assert manifest["categories"]["0"]["rows"] == 10
@@ -147,3 +148,35 @@ def test_palm_category_reaches_its_stance(tmp_path):
     assert s.rows_total == 4 and t.schema.field("x").type.list_size == 36
     assert all(len(e) == 4 for e in t.column("stance_effectors").to_pylist())
     assert s.solves >= s.rows_new  # steering solves are counted
+
+
+def test_multirun_sweep_with_the_joblib_launcher(tmp_path):
+    """`python datagen/run.py -m category=0,4 hydra/launcher=joblib`: one version, two folders."""
+    import subprocess
+    import sys
+
+    from tests.conftest import ROOT
+
+    res = subprocess.run(
+        [
+            sys.executable,
+            "datagen/run.py",
+            "-m",
+            "category=0,4",
+            "hydra/launcher=joblib",
+            "hydra.launcher.n_jobs=2",
+            f"out_dir={tmp_path}",
+            "n=3",
+            "shard_size=3",
+            "workers=1",
+            f"hydra.sweep.dir={tmp_path}/multirun",
+            *SMALL,
+        ],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert res.returncode == 0, res.stderr[-2000:]
+    manifest = json.loads((tmp_path / "v1" / "manifest.json").read_text())
+    assert {k: v["rows"] for k, v in manifest["categories"].items()} == {"0": 3, "4": 3}

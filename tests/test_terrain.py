@@ -165,3 +165,12 @@ def test_box_collision_against_walls():
         np.array([[1.8, 0.32, 1.0]] * 2), np.array([0.0, np.pi / 2]), (0.05, 0.45, 0.6), kind="wall"
     )
     assert hit.tolist() == [True, False]
+
+
+def test_frame_facing_a_wall_head_on_survives_rpy_round_trip():
+    for yaw_n in np.linspace(-np.pi, np.pi, 9):
+        n = np.array([np.cos(yaw_n), np.sin(yaw_n), 0.0])
+        R = frame_from_normal(n, yaw_n + np.pi)  # heading exactly against the normal
+        back = rpy_to_matrix(matrix_to_rpy(R))
+        assert np.allclose(back[:, 2], n, atol=1e-9)
+        assert np.allclose(back, R, atol=1e-9)
