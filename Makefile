@@ -7,7 +7,7 @@ export OMP_NUM_THREADS ?= 1
 export DVC_NO_ANALYTICS ?= 1
 export MPLBACKEND ?= Agg
 
-.PHONY: setup demo test test-all lint format bench clean
+.PHONY: setup demo test test-all lint format bench mlflow-ui data train clean
 
 # Create .venv only if missing, then install the project and its pinned dependencies.
 $(VENV)/.installed: pyproject.toml constraints.txt
@@ -36,8 +36,26 @@ format: setup
 	$(BIN)/ruff format .
 	$(BIN)/ruff check --fix .
 
+# Every speed benchmark; each prints its figures and ends with one JSON line.
 bench: setup
 	$(PYTHON) benchmarks/optimizer.py
+	$(PYTHON) benchmarks/planner.py
+	$(PYTHON) benchmarks/datagen.py
+	$(PYTHON) benchmarks/inference.py
+	$(PYTHON) benchmarks/learned_planner.py
+
+# The MLflow UI on the local SQLite store, for comparing runs and registered models.
+mlflow-ui: setup
+	$(BIN)/mlflow ui --backend-store-uri sqlite:///mlflow.db \
+		--default-artifact-root ./mlartifacts --host 127.0.0.1 --port 5000
+
+# Dataset v1 (10 categories x 20000 rows; resumable) and the default model trained on it.
+data: setup
+	$(BIN)/dvc repro datagen
+
+train: setup
+	$(PYTHON) models/train.py -m category=0,1,2,3,4,5,6,7,8,9 model=mlp3x256
+	$(PYTHON) models/register.py name=cdyn-mlp3x256 model=mlp3x256
 
 clean:
 	rm -rf outputs multirun .pytest_cache

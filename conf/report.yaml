@@ -8,7 +8,7 @@ defaults:
 # models:/NAME/VERSION) or a bundle folder
 model_ref: cdyn-mlp3x256
 data: datasets/v1
-# test: the bundle's held-out scenes; all: every row of `data`
+# test: the bundle's held-out scenes; unseen: rows of scenes it was not trained on; all: all rows
 split: test
 # comma-separated model references to put side by side (overrides `model`)
 compare: null

@@ -90,6 +90,20 @@ def load_category(data_dir: str | Path, category: int) -> CategoryData:
     )
 
 
+def com_anchor(feature_names: list[str]) -> dict[str, list[int]]:
+    """Columns of the final left and right foot positions in ``x`` (the moved foot's new pose).
+
+    The regressor predicts the final CoM relative to the mean of these (the centre of the final
+    CoM bound), which removes most of the target's spread that the step itself explains.
+    """
+
+    def cols(foot: str) -> list[int]:
+        name = f"new_{foot}" if f"new_{foot}.x" in feature_names else foot
+        return [feature_names.index(f"{name}.{a}") for a in "xyz"]
+
+    return {"left": cols("left_foot"), "right": cols("right_foot")}
+
+
 def split_by_scene(scene: np.ndarray, fractions=(0.8, 0.1, 0.1), seed: int = 0):
     """(train, val, test) row indices with every scene on one side only."""
     scenes = np.unique(scene)
@@ -151,17 +165,25 @@ class TransitionDataModule(L.LightningDataModule):
         self.input_spec["mean"] = enc.mean(axis=0).tolist()
         self.input_spec["std"] = np.maximum(enc.std(axis=0), 1e-6).tolist()
         if task == "regressor":
-            y = data.y[tr]
+            self.anchor = com_anchor(data.feature_names)
+            y = self._relative(data.x[tr], data.y[tr])
             offset = np.concatenate([[0.0], y[:, 1:].mean(axis=0)])  # objective stays >= 0
             scale = np.maximum(np.concatenate([[y[:, 0].std()], y[:, 1:].std(axis=0)]), 1e-6)
             self.output_spec = {
                 "offset": offset.tolist(),
                 "scale": scale.tolist(),
                 "names": list(TARGETS),
+                "com_anchor": self.anchor,
             }
         else:
             self.output_spec = {"names": ["feasible"]}
         self._train = (x_tr, tr[src])
+
+    def _relative(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """Targets with the final CoM taken relative to the final feet mean (see com_anchor)."""
+        y = y.copy()
+        y[:, 1:4] -= 0.5 * (x[:, self.anchor["left"]] + x[:, self.anchor["right"]])
+        return y
 
     def _tensors(self, x: np.ndarray, rows: np.ndarray) -> TensorDataset:
         enc = encode_inputs(x, self.input_spec)
@@ -169,8 +191,8 @@ class TransitionDataModule(L.LightningDataModule):
         if self.task == "classifier":
             y = self.data.feasible[rows].astype(np.float32)[:, None]
         else:
-            y = (self.data.y[rows] - np.asarray(self.output_spec["offset"])) / np.asarray(
-                self.output_spec["scale"]
+            y = (self._relative(x, self.data.y[rows]) - np.asarray(self.output_spec["offset"])) / (
+                np.asarray(self.output_spec["scale"])
             )
         return TensorDataset(
             torch.as_tensor(xt, dtype=torch.float32), torch.as_tensor(y, dtype=torch.float32)

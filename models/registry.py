@@ -6,6 +6,7 @@ meaning ``models:/NAME@champion``. A folder path that holds a ``bundle.json`` is
 
 from __future__ import annotations
 
+import hashlib
 import json
 import re
 from pathlib import Path
@@ -70,16 +71,16 @@ def resolve_bundle(
     setup(uri, "dyncontact")
     client = MlflowClient(tracking_uri=uri)
     mv = model_version(client, ref)
-    dst = (
-        Path(cache_dir or Path.home() / ".cache" / "dyncontact" / "registry")
-        / mv.name
-        / str(mv.version)
-    )
-    if (dst / BUNDLE_FILE).is_file():
-        return dst
+    # keyed by the version's source URI (its run), so two stores never share a cache entry
+    key = hashlib.sha256(str(mv.source).encode()).hexdigest()[:16]
+    dst = Path(cache_dir or Path.home() / ".cache" / "dyncontact" / "registry") / mv.name / key
+    local = dst / "bundle"
+    if (local / BUNDLE_FILE).is_file():
+        return local
     dst.mkdir(parents=True, exist_ok=True)
-    local = mlflow.artifacts.download_artifacts(artifact_uri=mv.source, dst_path=str(dst))
-    local = Path(local)
+    got = Path(mlflow.artifacts.download_artifacts(artifact_uri=mv.source, dst_path=str(dst)))
+    if got != local:
+        got.rename(local)
     if not (local / BUNDLE_FILE).is_file():
         raise FileNotFoundError(
             f"{mv.source}: registered model {mv.name} v{mv.version} holds no {BUNDLE_FILE}"

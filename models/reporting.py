@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from models.data import load_category, split_by_scene
+from models.data import load_category
 from models.metrics import classifier_metrics, regressor_metrics
 from planner.bundle import ModelBundle
 from planner.errors import DyncontactError
@@ -46,8 +46,8 @@ def evaluate(bundle: ModelBundle, data_dir: str | Path, split: str = "test") -> 
     """Per-category metrics of ``bundle`` on ``data_dir``.
 
     Args:
-        split: ``test`` evaluates on the bundle's own held-out scenes (its stored split); ``all``
-            on every row (for a dataset the bundle never saw).
+        split: ``test``: the bundle's own held-out scenes (stored in the bundle); ``unseen``:
+            every row of a scene the bundle was not trained on; ``all``: every row.
     """
     rows = []
     for k in bundle.categories:
@@ -56,9 +56,13 @@ def evaluate(bundle: ModelBundle, data_dir: str | Path, split: str = "test") -> 
         except DyncontactError:  # a dataset may lack some categories
             continue
         idx = np.arange(len(data.x))
-        if split == "test":
-            s = bundle.meta["categories"][str(k)]["split"]
-            idx = split_by_scene(data.scene, tuple(s["fractions"]), int(s["seed"]))[2]
+        s = bundle.meta["categories"][str(k)]["split"]
+        if split == "test":  # the bundle's own held-out scenes, wherever they are in `data`
+            idx = np.flatnonzero(np.isin(data.scene, s["test_scenes"]))
+        elif split == "unseen":  # every row from a scene the bundle was not trained on
+            idx = np.flatnonzero(~np.isin(data.scene, s["train_scenes"]))
+        if len(idx) == 0:
+            continue
         p, obj, com, vel = bundle.predict(k, data.x[idx])
         c = classifier_metrics(data.feasible[idx], p)
         f = data.feasible[idx]

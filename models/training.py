@@ -156,6 +156,10 @@ def train_category(cfg: DictConfig) -> dict:
                     "split": {
                         "fractions": list(cfg.train.split),
                         "seed": int(cfg.train.split_seed),
+                        # the held-out scenes themselves: reports on other data never mistake
+                        # a training scene for a test one
+                        "test_scenes": sorted(int(v) for v in np.unique(data.scene[split[2]])),
+                        "train_scenes": sorted(int(v) for v in np.unique(data.scene[split[0]])),
                     },
                     **entry,
                 },

@@ -4,10 +4,13 @@ A bundle is a folder with ``bundle.json`` and one ``.npz`` weight file per netwo
 needs numpy only (no torch, no unpickling): the JSON lists each network's layers as plain ops
 (``linear``, ``relu``, ``layernorm``, ``residual``) whose arrays are named entries of its npz.
 
-Inputs are standardised with the statistics stored in the bundle; an optional ``sincos`` encoding
-replaces angle features by their sine and cosine before standardisation. Regressor outputs are
+Networks run in float32, as trained. Inputs are standardised with the statistics stored in the
+bundle; an optional ``sincos`` encoding replaces angle features by their sine and cosine before
+standardisation. Regressor outputs are
 (objective, com xyz, com_vel xyz) in the canonical frame: the objective through a ReLU (never
-negative), then un-scaled with the stored output scale and offset.
+negative), then un-scaled with the stored output scale and offset; when the output spec has a
+``com_anchor`` (the input columns of the final left and right foot positions), the CoM was
+learned relative to the final feet mean, which is added back.
 """
 
 from __future__ import annotations
@@ -71,7 +74,8 @@ class Network:
         """Batched forward pass on raw canonical features (K, dim) -> raw outputs."""
         inp = self.spec["input"]
         h = (encode_inputs(x, inp) - np.asarray(inp["mean"])) / np.asarray(inp["std"])
-        return _run_ops(self.spec["layers"], h, self.weights)
+        # float32 like the trained torch networks: half the memory traffic of float64
+        return _run_ops(self.spec["layers"], h.astype(np.float32), self.weights).astype(np.float64)
 
     def __call__(self, x: np.ndarray) -> np.ndarray:
         out = self.forward(np.atleast_2d(x))
@@ -79,7 +83,12 @@ class Network:
             return 1.0 / (1.0 + np.exp(-out[:, 0]))
         o = self.spec["output"]
         y = np.concatenate([np.maximum(out[:, :1], 0.0), out[:, 1:]], axis=1)
-        return y * np.asarray(o["scale"]) + np.asarray(o["offset"])
+        y = y * np.asarray(o["scale"]) + np.asarray(o["offset"])
+        if "com_anchor" in o:  # the CoM was learned relative to the final feet mean
+            a = o["com_anchor"]
+            x = np.atleast_2d(x)
+            y[:, 1:4] += 0.5 * (x[:, a["left"]] + x[:, a["right"]])
+        return y
 
 
 class ModelBundle:
@@ -107,7 +116,7 @@ class ModelBundle:
                 if not f.is_file():
                     raise BundleError(f"{f}: missing weight file of category {cat} {kind}")
                 with np.load(f, allow_pickle=False) as z:
-                    weights = {k: z[k].astype(np.float64) for k in z.files}
+                    weights = {k: z[k].astype(np.float32) for k in z.files}
                 self.nets[(int(cat), kind)] = Network(kind, spec, weights)
 
     @property

@@ -34,6 +34,10 @@ class PlannerParams:
     Attributes:
         w_s: fixed cost per contact transition (eq. 6) [m].
         w_dyn: weight of the dynamics cost (eq. 6) [m per objective unit].
+        dyn_scale: d_dyn = dyn_scale x the optimizer's objective. This project's objective
+            (momenta per unit mass, wrenches per body weight, times dt) is about 300x smaller
+            than the paper's (Fig. 9 mean actual objective against dataset v1's, categories
+            0-3); the factor restores the paper's balance between w_s and w_dyn d_dyn.
         epsilon: epsilon-greedy probability of expanding a random open state.
         time_limit: search budget [s].
         heuristic: ``dijkstra`` or ``euclidean``.
@@ -45,6 +49,7 @@ class PlannerParams:
 
     w_s: float = 3.0
     w_dyn: float = 0.1
+    dyn_scale: float = 300.0
     epsilon: float = 0.1
     time_limit: float = 30.0
     heuristic: str = "dijkstra"
@@ -60,7 +65,7 @@ class PlannerParams:
         kw = {k: v for k, v in dict(cfg).items() if k in names}
         if "heuristic_options" in kw:
             kw["heuristic_options"] = dict(kw["heuristic_options"] or {})
-        for k in ("w_s", "w_dyn", "time_limit"):
+        for k in ("w_s", "w_dyn", "dyn_scale", "time_limit"):
             if k in kw and not float(kw[k]) >= 0:
                 raise ConfigError(f"planner.{k} must be >= 0, got {kw[k]!r}")
         return cls(**kw)
@@ -205,7 +210,7 @@ class ContactPlanner:
         for j, i in enumerate(keep):
             if not res.feasible[j]:
                 continue
-            cost = d[i] + p.w_s + p.w_dyn * float(res.d_dyn[j])
+            cost = d[i] + p.w_s + p.w_dyn * p.dyn_scale * float(res.d_dyn[j])
             child = SearchState(
                 cands.stances[i],
                 res.com[j],

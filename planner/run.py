@@ -24,9 +24,20 @@ def resolve_model(cfg: DictConfig) -> str | None:
     ref = cfg.get("model_ref")
     if ref is None or Path(str(ref), "bundle.json").is_file():
         return ref
-    from models.registry import resolve_bundle
+    from models.hub import download_and_register, load_index
+    from models.registry import parse, resolve_bundle
+    from planner.errors import UnknownChoiceError
 
-    return str(resolve_bundle(str(ref), cfg.get("mlflow", {}).get("tracking_uri")))
+    uri = cfg.get("mlflow", {}).get("tracking_uri")
+    try:
+        return str(resolve_bundle(str(ref), uri))
+    except UnknownChoiceError as exc:
+        name = parse(str(ref))[0]
+        if exc.what != "registered model" or name not in load_index()[0]:
+            raise
+    print(f"model {name} is not registered: downloading it from the zoo", file=sys.stderr)
+    download_and_register(name, tracking_uri=uri)
+    return str(resolve_bundle(str(ref), uri))
 
 
 def build(cfg: DictConfig):

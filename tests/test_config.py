@@ -42,7 +42,7 @@ def test_group_option_composes_and_instantiates(group, option):
 
 def test_every_group_has_options():
     present = {g for g, _ in options()}
-    assert {"env", "robot"} <= present
+    assert present == set(GROUPS)
 
 
 @pytest.mark.parametrize(

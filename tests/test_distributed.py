@@ -11,7 +11,8 @@ from tests.test_datagen import config
 
 @pytest.fixture(scope="session")
 def local_ray():
-    ray = pytest.importorskip("ray")
+    import ray  # a broken Ray install must fail this test, not skip it
+
     ray.init(
         num_cpus=2,
         include_dashboard=False,

@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -74,12 +75,14 @@ def test_numpy_forward_matches_torch(arch):
     enc = encode_inputs(x, inp)
     inp["mean"], inp["std"] = enc.mean(0).tolist(), enc.std(0).tolist()
     for kind, n_out in (("classifier", 1), ("regressor", 7)):
-        net = spec.build(enc.shape[1], n_out).double().eval()
+        net = spec.build(enc.shape[1], n_out).eval()
         ops, arrays = export_ops(net)
         out = {"offset": [0.0] * 7, "scale": [1.0] * 7}
         np_net = Network(kind, {"input": inp, "layers": ops, "output": out}, arrays)
         with torch.no_grad():
-            ref = net(torch.as_tensor((enc - inp["mean"]) / np.asarray(inp["std"]))).numpy()
+            ref = net(
+                torch.as_tensor((enc - inp["mean"]) / np.asarray(inp["std"]), dtype=torch.float32)
+            ).numpy()
         got = np_net.forward(x)
         assert np.max(np.abs(got - ref)) < 1e-5
         if kind == "regressor":
@@ -180,6 +183,35 @@ def test_train_register_resolve_report(tiny_data, tmp_path):
     assert vel.shape == (5, 3)
     assert p.shape == (5,) and com.shape == (5, 3) and np.all((p >= 0) & (p <= 1))
     assert np.all(obj >= 0)
+    # the exported bundle reproduces the trained torch networks (checkpoints from MLflow)
+    from models.module import TransitionNet
+
+    ck = Path(
+        mlflow.artifacts.download_artifacts(
+            run_id=runs[4], artifact_path="checkpoints", dst_path=str(tmp_path / "ck")
+        )
+    )
+    x4 = data.x[:32]
+    for kind, got in (
+        ("classifier", p_all := bundle.predict(4, x4)[0]),
+        ("regressor", np.column_stack(bundle.predict(4, x4)[1:])),
+    ):
+        net = TransitionNet.load_from_checkpoint(next((ck / kind).glob("*.ckpt"))).eval()
+        spec = bundle.net(4, kind).spec
+        h = (encode_inputs(x4, spec["input"]) - np.asarray(spec["input"]["mean"])) / np.asarray(
+            spec["input"]["std"]
+        )
+        with torch.no_grad():
+            out = net(torch.as_tensor(h, dtype=torch.float32)).double().numpy()
+        if kind == "classifier":
+            want = 1 / (1 + np.exp(-out[:, 0]))
+        else:
+            o = spec["output"]
+            want = out * np.asarray(o["scale"]) + np.asarray(o["offset"])
+            a = o["com_anchor"]
+            want[:, 1:4] += 0.5 * (x4[:, a["left"]] + x4[:, a["right"]])
+        assert np.max(np.abs(got - want)) < 1e-5, kind
+    assert p_all.shape == (32,)
     with pytest.raises(UnknownChoiceError, match="valid choices: cdyn-test"):
         resolve_bundle("cdyn-nope", uri, cache)
     mlflow.set_tracking_uri(uri)
@@ -191,6 +223,11 @@ def test_train_register_resolve_report(tiny_data, tmp_path):
     assert (tmp_path / "fig9.md").exists() and (tmp_path / "fig9.csv").exists()
     assert [r["category"] for r in out["rows"]] == [0, 4]
     assert "(90.3%)" in out["text"]  # the paper's value beside ours
+    for r in out["rows"]:  # the report recomputes what training logged on the same test scenes
+        logged = client.get_run(runs[r["category"]]).data.metrics
+        assert r["accuracy"] == pytest.approx(logged["test_accuracy"], abs=1e-9)
+        assert r["mae_com_mm"] == pytest.approx(logged["test_mae_com_mm"], rel=1e-6)
+        assert r["mae_com_vel_mm_s"] == pytest.approx(logged["test_mae_com_vel_mm_s"], rel=1e-6)
 
 
 def test_planner_import_chain_is_free_of_ml_frameworks():
@@ -204,11 +241,26 @@ def test_planner_import_chain_is_free_of_ml_frameworks():
     assert res.returncode == 0, res.stdout + res.stderr
 
 
-def test_bundle_json_has_no_pickled_code(tmp_path):
+def test_bundle_loading_never_unpickles(tmp_path):
+    from planner.bundle import ModelBundle
+
     spec = MLPSpec()
-    net = spec.build(4, 1)
-    ops, arrays = export_ops(net)
-    np.savez(tmp_path / "w.npz", **arrays)
-    with np.load(tmp_path / "w.npz", allow_pickle=False) as z:
-        assert all(z[k].dtype.kind == "f" for k in z.files)
-    assert json.loads(json.dumps(ops)) == ops
+    ops, arrays = export_ops(spec.build(24, 1))
+    arrays["evil"] = np.array([object()], dtype=object)  # would need pickle to load
+    np.savez(tmp_path / "c.npz", **arrays)
+    np.savez(tmp_path / "r.npz", **arrays)
+    net = {
+        "input": {"mean": [0.0] * 24, "std": [1.0] * 24},
+        "layers": ops,
+        "output": {"offset": [0.0] * 7, "scale": [1.0] * 7},
+    }
+    meta = {
+        "schema": "dyncontact.bundle/1",
+        "name": "evil",
+        "categories": {
+            "0": {"classifier": {**net, "file": "c.npz"}, "regressor": {**net, "file": "r.npz"}}
+        },
+    }
+    (tmp_path / "bundle.json").write_text(json.dumps(meta))
+    with pytest.raises(ValueError, match="pickle"):
+        ModelBundle(tmp_path)

@@ -8,9 +8,12 @@ oracle:
   threshold: 0.5
   # "module:function" loading model into a planner.oracles.ModelBundle (models issue)
   loader: planner.bundle:load_bundle
-# eq. (6): edge cost = d + w_s + w_dyn * d_dyn (d in [m])
+# eq. (6): edge cost = d + w_s + w_dyn * d_dyn (d in [m], d_dyn = dyn_scale x objective)
 w_s: 3.0
 w_dyn: 0.1
+# d_dyn = dyn_scale x optimizer objective: our objective is ~300x smaller than the paper's
+# (Fig. 9 mean actual objective vs dataset v1), so this keeps the paper's w_s : w_dyn balance
+dyn_scale: 300.0
 # probability of expanding a random open state (epsilon-greedy ANA*)
 epsilon: 0.1
 # search budget [s]

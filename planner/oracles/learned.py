@@ -15,7 +15,7 @@ import numpy as np
 
 from planner.errors import ConfigError
 from planner.oracles.base import DynamicsOracle, OracleResult, TransitionBatch
-from planner.transitions.categories import com_state_to_world, encode_batch
+from planner.transitions.categories import FEATURE_DIMS, com_state_to_world, encode_batch
 
 
 @runtime_checkable
@@ -60,6 +60,26 @@ def load_bundle(model: str | None, loader: str | None = None) -> ModelBundle:
     return bundle
 
 
+def _check_bundle(bundle) -> None:
+    """Fail at start-up, not mid-search: every category present, inputs of the right size."""
+    cats = getattr(bundle, "categories", None)
+    if cats is None:  # a duck-typed bundle without metadata
+        return
+    missing = sorted(set(range(len(FEATURE_DIMS))) - set(cats))
+    if missing:
+        raise ConfigError(
+            f"model bundle {getattr(bundle, 'name', '?')} lacks categories "
+            f"{missing}; the learned planner needs all of 0..9"
+        )
+    for k, entry in getattr(bundle, "meta", {}).get("categories", {}).items():
+        n = len(entry.get("feature_names", ()))
+        if n and n != FEATURE_DIMS[int(k)]:
+            raise ConfigError(
+                f"model bundle category {k}: {n} input features, the planner's "
+                f"category {k} has {FEATURE_DIMS[int(k)]}"
+            )
+
+
 class LearnedOracle(DynamicsOracle):
     """Feasibility = classifier probability >= ``threshold``; d_dyn = predicted objective.
 
@@ -73,6 +93,7 @@ class LearnedOracle(DynamicsOracle):
     def __init__(self, bundle: ModelBundle, threshold: float = 0.5, **_: object):
         if not isinstance(bundle, ModelBundle):
             raise ConfigError(f"LearnedOracle needs a ModelBundle, got {type(bundle).__name__}")
+        _check_bundle(bundle)
         self.bundle, self.threshold = bundle, float(threshold)
         self.calls, self.time_s = 0, 0.0
 

@@ -1,0 +1,141 @@
+"""The model zoo: the default bundle served over HTTP on 127.0.0.1, downloaded with checksums,
+registered in a temporary MLflow store, and planned with; checksum failures; local mirrors."""
+
+from __future__ import annotations
+
+import shutil
+import socket
+import subprocess
+import sys
+import time
+import urllib.request
+
+import pytest
+import yaml
+from hydra import compose, initialize_config_dir
+
+from models.hub import INDEX, REPO, ZooChecksumError, download_and_register, fetch, load_index
+from tests.conftest import CONF
+
+NAME = "cdyn-mlp3x256"
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture
+def served(tmp_path):
+    """The bundled default model under served/<name>/<version>/ and a zoo index pointing there."""
+    entries, _ = load_index()
+    entry = entries[NAME]
+    root = tmp_path / "served"
+    dst = root / NAME / str(entry.version)
+    shutil.copytree(REPO / entry.bundled, dst)
+    port = free_port()
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "http.server",
+            str(port),
+            "--bind",
+            "127.0.0.1",
+            "--directory",
+            str(root),
+        ],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    url = f"http://127.0.0.1:{port}"
+    for _ in range(100):  # bounded wait for the server
+        try:
+            urllib.request.urlopen(url, timeout=1).close()
+            break
+        except OSError:
+            time.sleep(0.05)
+    index = yaml.safe_load(INDEX.read_text())
+    index["base_url"] = url
+    for e in index["models"]:
+        e.pop("bundled", None)
+    (tmp_path / "zoo.yaml").write_text(yaml.safe_dump(index))
+    yield {"url": url, "index": tmp_path / "zoo.yaml", "dir": dst, "root": root}
+    proc.terminate()
+    proc.wait(timeout=10)
+
+
+def test_list_command():
+    res = subprocess.run(
+        [sys.executable, "models/zoo.py", "list"],
+        cwd=REPO,
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert res.returncode == 0 and NAME in res.stdout and "dataset v1" in res.stdout
+
+
+def test_download_register_and_plan(served, tmp_path):
+    from mlflow import MlflowClient
+
+    from planner.run import run
+
+    uri = f"sqlite:///{tmp_path}/mlflow.db"
+    mv = download_and_register(
+        NAME, tracking_uri=uri, index=served["index"], cache=tmp_path / "cache"
+    )
+    assert str(mv.version) == "1"
+    client = MlflowClient(tracking_uri=uri)
+    assert client.get_model_version_by_alias(NAME, "champion").tags["source"] == "zoo"
+    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
+        cfg = compose(
+            "plan",
+            overrides=[
+                "env=rubble_field",
+                "+env.rows=3",
+                "+env.goal_x=1.2",
+                "planner=learned",
+                f"model_ref={NAME}",
+                f"mlflow.tracking_uri={uri}",
+                "time_limit=3",
+                f"out={tmp_path}/plan.json",
+                "viewer=false",
+            ],
+        )
+    data = run(cfg)
+    assert data["model"] == NAME and data["planner"] == "learned"
+    assert data["solutions"], data["message"]
+    assert data["success"] and data["dynamics"]["feasible"], data["message"]
+
+
+def test_bad_checksum_deletes_and_registers_nothing(served, tmp_path):
+    from mlflow import MlflowClient
+
+    victim = next(p for p in sorted(served["dir"].iterdir()) if p.suffix == ".npz")
+    victim.write_bytes(victim.read_bytes()[:-16] + b"0" * 16)
+    uri = f"sqlite:///{tmp_path}/mlflow.db"
+    with pytest.raises(ZooChecksumError) as err:
+        download_and_register(
+            NAME, tracking_uri=uri, index=served["index"], cache=tmp_path / "cache"
+        )
+    msg = str(err.value)
+    expected = next(
+        f.sha256 for f in load_index(served["index"])[0][NAME].files if f.name == victim.name
+    )
+    assert victim.name in msg and expected in msg and "got " in msg
+    assert not (tmp_path / "cache" / NAME / "1" / victim.name).exists()
+    assert MlflowClient(tracking_uri=uri).search_registered_models() == []
+
+
+def test_local_mirror_folder_and_env_var(served, tmp_path, monkeypatch):
+    monkeypatch.setenv("DYNCONTACT_ZOO_URL", str(served["root"]))
+    index = yaml.safe_load(served["index"].read_text())
+    index.pop("base_url")
+    (tmp_path / "noindexurl.yaml").write_text(yaml.safe_dump(index))
+    folder = fetch(NAME, index=tmp_path / "noindexurl.yaml", cache=tmp_path / "c2")
+    assert (folder / "bundle.json").is_file()
+    from planner.bundle import load_bundle
+
+    assert load_bundle(folder).categories == tuple(range(10))
