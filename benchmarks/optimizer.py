@@ -30,6 +30,42 @@ from planner.robot import Robot
 from tests.problems import flat_stance, nominal_com, tilted_rpy, wall_palm
 
 STRUCTURES = ("foot_move", "add_palm", "foot_move_with_palm", "break_palm")
+#: dataset categories holding each structure (Fig. 3): 0 move a foot, 1 add a palm,
+#: 2 move the inner foot (one palm), 4 break the palm
+CATEGORY_OF = {"foot_move": 0, "add_palm": 1, "foot_move_with_palm": 2, "break_palm": 4}
+
+
+def dataset_problems(version_dir: str, n: int, seed: int) -> dict[str, list]:
+    """Transitions the planner met in tilted_random scenes: the world-frame problems stored in a
+    dataset version's provenance columns (each row is one scene's real planner state)."""
+    import pyarrow.parquet as pq
+
+    rng = np.random.default_rng(seed)
+    out = {}
+    for kind, k in CATEGORY_OF.items():
+        rows = pq.read_table(Path(version_dir) / f"category={k}").to_pylist()
+        pick = rng.choice(len(rows), size=min(n, len(rows)), replace=False)
+        probs = []
+        for i in pick:
+            r = rows[int(i)]
+            st = Stance(
+                tuple(
+                    Contact(e, p[:3], p[3:], None, 0.5)
+                    for e, p in zip(r["stance_effectors"], r["stance_world"], strict=True)
+                )
+            )
+            pose = r["new_pose_world"]
+            new = None if pose is None else Contact(r["move_effector"], pose[:3], pose[3:], None)
+            probs.append(
+                (
+                    st,
+                    (r["move_effector"], new),
+                    np.array(r["com0_world"]),
+                    np.array(r["com_vel0_world"]),
+                )
+            )
+        out[kind] = probs
+    return out
 
 
 def random_feet(rng: np.random.Generator) -> Stance:
@@ -117,10 +153,26 @@ def main() -> None:
     ap.add_argument("--seq-moves", type=int, default=20, help="moves in the sequence")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--no-fatrop", action="store_true")
+    ap.add_argument(
+        "--source",
+        default="auto",
+        choices=("auto", "dataset", "synthetic"),
+        help="dataset: transitions the planner met in tilted_random scenes (from "
+        "--data); synthetic: random stances; auto: dataset when present",
+    )
+    ap.add_argument("--data", default="datasets/v1")
     args = ap.parse_args()
     robot = Robot()
     rng = np.random.default_rng(args.seed)
-    problems = {k: [make_problem(rng, robot, k) for _ in range(args.n)] for k in STRUCTURES}
+    use_data = args.source == "dataset" or (
+        args.source == "auto" and (Path(args.data) / "category=4").is_dir()
+    )
+    if use_data:
+        problems = dataset_problems(args.data, args.n, args.seed)
+        print(f"transitions from {args.data} (tilted_random scenes, planner CoM states)")
+    else:
+        problems = {k: [make_problem(rng, robot, k) for _ in range(args.n)] for k in STRUCTURES}
+        print("synthetic transitions (random stances, see make_problem)")
     opt = CentroidalOptimizer(robot)
     t0 = time.perf_counter()
     opt.built(10, [(True, True, False, False)] * 5 + [(True, False, False, False)] * 5)
@@ -223,6 +275,7 @@ def main() -> None:
         json.dumps(
             {
                 "n_per_structure": args.n,
+                "source": "dataset" if use_data else "synthetic",
                 "transition_median_ms": round(total["median_ms"], 2),
                 "transition_p90_ms": round(total["p90_ms"], 2),
                 "transition_iter_median": total["iter_median"],

@@ -84,6 +84,16 @@ def test_flat_step_feasible_and_physical(step_result, robot):
     # Phase 2: the moving (left) foot is in the air, the new contact binds only the last knot.
     assert res.trajectory.active[:5, 0].all() and not res.trajectory.active[5:, 0].any()
     np.testing.assert_allclose(res.trajectory.knot_position[-1, 0], [0.3, 0.1, 0.0])
+    # The trajectory solves *this* problem: the checker's limits come from the solver's arrays,
+    # so compare those arrays with the inputs here.
+    st = flat_stance()
+    traj = res.trajectory
+    np.testing.assert_allclose(traj.com[0], nominal_com(st, robot), atol=1e-9)
+    np.testing.assert_allclose(traj.lin_mom[0] / robot.mass, ZERO, atol=1e-9)
+    for j, eff in enumerate(("left_foot", "right_foot")):
+        np.testing.assert_allclose(traj.position[0, j], st[eff].position, atol=1e-12)
+        np.testing.assert_allclose(traj.rpy[0, j], st[eff].rpy, atol=1e-12)
+        assert traj.mu[0, j] == st[eff].mu == 0.5
 
 
 def test_checker_catches_corruption(step_result, robot):

@@ -96,6 +96,7 @@ def test_steep_slope_has_no_quasi_static_plan(tmp_path, capsys):
     assert not data["success"] and not data["planning_success"] and data["solutions"] == []
     assert "no contact sequence reaches the goal" in data["message"]
     assert data["timings"]["planning_s"] <= 2.2
+    assert data["search"]["expansions"] > 0  # it searched: candidates existed but none balanced
     assert read_plan(tmp_path / "slope.json")["contacts"] == []
 
 
@@ -182,8 +183,12 @@ def _check_physics(data: dict, robot: Robot) -> None:
             R = rpy_to_matrix(np.asarray(c["rpy"]))
             f = np.asarray(c["force"])
             fc = R.T @ f / weight
+            srf = env.surface(contact_poses[(e, tuple(np.round(c["position"], 9)))])
+            # the contact presses on its surface: frame z along the surface normal, its friction
+            assert np.allclose(R[:, 2], srf.normal, atol=1e-9)
+            assert c["mu"] == srf.mu
             assert fc[2] >= -1e-6
-            assert np.hypot(fc[0], fc[1]) <= c["mu"] * fc[2] + 1e-3  # friction cone
+            assert np.hypot(fc[0], fc[1]) <= srf.mu * fc[2] + 1e-3  # friction cone
             half = 0.5 * np.asarray(data["robot"]["support"][e])
             assert np.all(np.abs(c["cop"]) <= half + 1e-6)  # CoP in the rectangle
             key = (e, tuple(np.round(c["position"], 9)))
@@ -209,3 +214,8 @@ def _check_physics(data: dict, robot: Robot) -> None:
             [c["position"] for c in data["stances"][-1] if c["effector"].endswith("foot")], axis=0
         )
     )
+
+
+def test_oracle_option_typo_is_an_error():
+    with pytest.raises(ConfigError, match=r"treshold.*valid: \['threshold'\]"):
+        make_oracle("learned", bundle=FakeBundle(), treshold=0.4)

@@ -174,3 +174,11 @@ def test_frame_facing_a_wall_head_on_survives_rpy_round_trip():
         back = rpy_to_matrix(matrix_to_rpy(R))
         assert np.allclose(back[:, 2], n, atol=1e-9)
         assert np.allclose(back, R, atol=1e-9)
+
+
+@pytest.mark.parametrize("text", ["", "- 1\n- 2\n"])
+def test_empty_or_list_file_names_the_file(tmp_path, text):
+    path = tmp_path / "empty.yaml"
+    path.write_text(text)
+    with pytest.raises(TerrainError, match=r"empty\.yaml.*must be a mapping"):
+        Environment.load(path)

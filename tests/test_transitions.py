@@ -20,7 +20,6 @@ from planner.transitions import (
     load_step_set,
     transition_features,
 )
-from planner.transitions.categories import mirror_contact
 
 ROBOT = Robot()
 
@@ -140,6 +139,15 @@ def test_classify_inner_outer_foot():
     assert classify(st, lf) == (3, True)
 
 
+def _reflect(c: Contact) -> Contact:
+    """Mirror image about the x-z plane built independently of the code under test:
+    position S p and orientation S R S with S = diag(1, -1, 1), left and right swapped."""
+    S = np.diag([1.0, -1.0, 1.0])
+    side = {"left": "right", "right": "left"}
+    name = side[c.effector.split("_")[0]] + "_" + c.effector.split("_")[1]
+    return Contact(name, S @ c.position, matrix_to_rpy(S @ c.rotation @ S), c.surface, c.mu)
+
+
 def _transform(c: Contact, R, t) -> Contact:
     return Contact(c.effector, R @ c.position + t, matrix_to_rpy(R @ c.rotation), c.surface, c.mu)
 
@@ -155,8 +163,8 @@ def test_features_invariant_to_yaw_and_translation_and_mirror():
     move2 = (move[0], _transform(move[1], R, t))
     cat2, mir2, x2 = transition_features(st2, move2, R @ com + t, R @ vel)
     assert (cat2, mir2) == (cat, mir) and np.allclose(x2, x, atol=1e-9)
-    st3 = Stance(tuple(mirror_contact(c) for c in st.contacts))
-    move3 = ("right_foot", mirror_contact(move[1]))
+    st3 = Stance(tuple(_reflect(c) for c in st.contacts))
+    move3 = ("right_foot", _reflect(move[1]))
     cat3, mir3, x3 = transition_features(st3, move3, com * [1, -1, 1], vel * [1, -1, 1])
     assert cat3 == cat and mir3 != mir and np.allclose(x3, x, atol=1e-9)
     # the inverse map returns the CoM state to the world

@@ -8,7 +8,9 @@ Public API:
 
 from __future__ import annotations
 
-from planner.errors import UnknownChoiceError
+import inspect
+
+from planner.errors import ConfigError, UnknownChoiceError
 from planner.oracles.base import DynamicsOracle, OracleResult, TransitionBatch
 from planner.oracles.learned import LearnedOracle, ModelBundle, load_bundle
 from planner.oracles.optimizer import OptimizerOracle
@@ -37,15 +39,26 @@ def make_oracle(
         loader: "module:function" loading ``model`` into a ModelBundle (learned).
         **options: the oracle's own options (n_edges, threshold, record, ...).
     """
+    classes = {
+        "quasi_static": QuasiStaticOracle,
+        "optimizer": OptimizerOracle,
+        "learned": LearnedOracle,
+    }
+    if kind not in classes:
+        raise UnknownChoiceError("planner oracle", kind, ORACLES)
+    valid = [
+        p
+        for p in inspect.signature(classes[kind]).parameters
+        if p not in ("robot", "optimizer", "bundle")
+    ]
+    unknown = sorted(set(options) - set(valid))
+    if unknown:  # a typo such as planner.oracle.treshold must not pass silently
+        raise ConfigError(f"unknown option(s) {unknown} of the {kind} oracle; valid: {valid}")
     if kind == "quasi_static":
         return QuasiStaticOracle(robot, **options)
     if kind == "optimizer":
         return OptimizerOracle(optimizer, **options)
-    if kind == "learned":
-        return LearnedOracle(
-            bundle if bundle is not None else load_bundle(model, loader), **options
-        )
-    raise UnknownChoiceError("planner oracle", kind, ORACLES)
+    return LearnedOracle(bundle if bundle is not None else load_bundle(model, loader), **options)
 
 
 __all__ = [

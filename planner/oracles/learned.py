@@ -90,7 +90,7 @@ class LearnedOracle(DynamicsOracle):
 
     name = "learned"
 
-    def __init__(self, bundle: ModelBundle, threshold: float = 0.5, **_: object):
+    def __init__(self, bundle: ModelBundle, threshold: float = 0.5):
         if not isinstance(bundle, ModelBundle):
             raise ConfigError(f"LearnedOracle needs a ModelBundle, got {type(bundle).__name__}")
         _check_bundle(bundle)

@@ -22,7 +22,7 @@ class OptimizerOracle(DynamicsOracle):
 
     name = "optimizer"
 
-    def __init__(self, optimizer, record: bool = False, **_: object):
+    def __init__(self, optimizer, record: bool = False):
         if optimizer is None:
             from planner.errors import ConfigError
 

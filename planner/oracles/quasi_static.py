@@ -55,7 +55,7 @@ class QuasiStaticOracle(DynamicsOracle):
 
     name = "quasi_static"
 
-    def __init__(self, robot: Robot, n_edges: int = 4, tol: float = 1e-7, **_: object):
+    def __init__(self, robot: Robot, n_edges: int = 4, tol: float = 1e-7):
         self.robot, self.n_edges, self.tol = robot, int(n_edges), float(tol)
         g = np.asarray(robot.gravity, dtype=float)
         self.F = -g / np.linalg.norm(g)

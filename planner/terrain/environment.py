@@ -114,11 +114,12 @@ class Environment:
 
     @classmethod
     def from_dict(cls, d: Mapping, source: str | None = None) -> Environment:
-        src = source or str(d.get("name", "<environment>"))
-        if not isinstance(d, Mapping):
+        if not isinstance(d, Mapping):  # e.g. an empty file (None) or a list
             raise TerrainError(
-                f"an environment must be a mapping, got {type(d).__name__}", source=src
+                f"an environment must be a mapping, got {type(d).__name__}",
+                source=source or "<environment>",
             )
+        src = source or str(d.get("name", "<environment>"))
         for key in ("surfaces", "start", "goal"):
             if key not in d:
                 raise TerrainError(f"missing top-level field {key!r}", source=src)
