@@ -1,8 +1,9 @@
 """The anytime contact planner: transitions + heuristic + dynamics oracle + ANA* (section V).
 
 Edge cost, eq. (6): d(s, s') + w_s + w_dyn d_dyn(s, s'), with d the XY distance travelled by the
-weighted mean contact position (feet weight 1, palms ``palm_weight``). Heuristic, eq. (7):
-h(s) = d_go(s) + w_s d_go(s) / Delta d_max, d_go from :mod:`planner.search.heuristic`. The goal is
+contacts' mean position and d_dyn = dyn_scale x the oracle's objective. Heuristic, eq. (7):
+h(s) = d_go(s) + w_s d_go(s) / Delta d_max, d_go from :mod:`planner.search.heuristic` queried at
+the weighted mean contact position (feet weight 1, palms ``palm_weight``) and mean feet yaw. The goal is
 reached when the mean feet position is inside the scene's goal region. After the search, the
 solutions are optimized as whole sequences (``solve_sequence``) from the latest to the first until
 one is dynamically feasible (section VIII).
@@ -190,7 +191,10 @@ class ContactPlanner:
         xy = np.array([self.weighted_xy(s) for s in cands.stances])
         yaw = np.array([s.feet_yaw() for s in cands.stances])
         keys = [self.grid.key(s) for s in cands.stances]
-        d = np.linalg.norm(xy - state.xy, axis=1)
+        # eq. (6): d is the XY travel of the contacts' plain mean position (the weighted mean is
+        # the heuristic's query point, eq. 7)
+        mean_xy = np.array([s.mean_position()[:2] for s in cands.stances])
+        d = np.linalg.norm(mean_xy - state.stance.mean_position()[:2], axis=1)
         h = self._h_of(self.heuristic_fn.distance(xy, yaw))
         g_lb = state.g + d + p.w_s
         known = np.array([ctx.g_of(kk) for kk in keys])
