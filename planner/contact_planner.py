@@ -3,8 +3,8 @@
 Edge cost, eq. (6): d(s, s') + w_s + w_dyn d_dyn(s, s'), with d the XY distance travelled by the
 contacts' mean position and d_dyn = dyn_scale x the oracle's objective. Heuristic, eq. (7):
 h(s) = d_go(s) + w_s d_go(s) / Delta d_max, d_go from :mod:`planner.search.heuristic` queried at
-the weighted mean contact position (feet weight 1, palms ``palm_weight``) and mean feet yaw. The goal is
-reached when the mean feet position is inside the scene's goal region. After the search, the
+the weighted mean contact position (feet weight 1, palms ``palm_weight``) and mean feet yaw. The
+goal is reached when the mean feet position is inside the scene's goal region. After search, the
 solutions are optimized as whole sequences (``solve_sequence``) from the latest to the first until
 one is dynamically feasible (section VIII).
 """
