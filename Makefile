@@ -18,8 +18,11 @@ $(VENV)/.installed: pyproject.toml constraints.txt
 
 setup: $(VENV)/.installed
 
+# Plans the rubble corridor with hands and feet using the bundled default model (registered into
+# the local MLflow store from the zoo on first use); writes outputs/demo.json, .html and .png.
 demo: setup
-	$(PYTHON) planner/show.py env=rubble_corridor out=outputs/demo
+	$(PYTHON) planner/run.py env=rubble_corridor planner=learned model=cdyn-mlp3x256 \
+		time_limit=10 out=outputs/demo.json
 
 # The test suite CI runs (tests marked slow are skipped; `make test-all` runs them too).
 test: setup

@@ -3,11 +3,12 @@
 # model version. runs: {category: run_id} picks runs by hand; otherwise the newest finished run of
 # `model` trained on `data` is taken for each category.
 defaults:
+  # the architecture whose runs are bundled (the conf/model group: model=resmlp, ...)
+  - model: mlp3x256
   - override hydra/job_logging: stdout
   - _self_
 
 name: cdyn-mlp3x256
-model: mlp3x256
 data: datasets/v1
 runs: null
 alias: champion

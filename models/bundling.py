@@ -66,9 +66,10 @@ def build_bundle(client, runs: dict[int, str], name: str, out: Path, description
     for m in HEADLINE:
         vals = [v[m] for v in metrics.values() if m in v]
         if vals:
+            worst_is_min = m in ("test_accuracy", "test_roc_auc")  # else an error: worst = max
             summary[f"mean_{m}"] = sum(vals) / len(vals)
-            summary[f"min_{m}" if "accuracy" in m else f"max_{m}"] = (
-                min(vals) if "accuracy" in m else max(vals)
+            summary[f"{'min' if worst_is_min else 'max'}_{m}"] = (
+                min(vals) if worst_is_min else max(vals)
             )
     meta = {
         "schema": BUNDLE_SCHEMA,

@@ -105,12 +105,23 @@ def com_anchor(feature_names: list[str]) -> dict[str, list[int]]:
 
 
 def split_by_scene(scene: np.ndarray, fractions=(0.8, 0.1, 0.1), seed: int = 0):
-    """(train, val, test) row indices with every scene on one side only."""
+    """(train, val, test) row indices with every scene on one side only.
+
+    Scenes are shuffled with ``seed``; validation and test get at least one scene each (when
+    there are three or more), training the rest.
+    """
     scenes = np.unique(scene)
     rng = np.random.default_rng(seed)
     rng.shuffle(scenes)
-    cuts = np.round(np.cumsum(fractions)[:-1] * len(scenes)).astype(int)
-    parts = np.split(scenes, cuts)
+    n = len(scenes)
+    least = 1 if n >= 3 else 0
+    n_val = max(least, int(round(fractions[1] * n)))
+    n_test = max(least, int(round(fractions[2] * n)))
+    parts = (
+        scenes[: n - n_val - n_test],
+        scenes[n - n_val - n_test : n - n_test],
+        scenes[n - n_test :],
+    )
     return tuple(np.flatnonzero(np.isin(scene, p)) for p in parts)
 
 

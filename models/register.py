@@ -27,7 +27,7 @@ def register(cfg: DictConfig) -> dict:
     runs = (
         {int(k): str(v) for k, v in OmegaConf.to_container(cfg.runs).items()}
         if cfg.runs
-        else latest_runs(client, cfg.mlflow.experiment, cfg.model, cfg.data)
+        else latest_runs(client, cfg.mlflow.experiment, cfg.model.name, cfg.data)
     )
     missing = sorted(set(range(10)) - set(runs))
     if missing:
@@ -35,7 +35,7 @@ def register(cfg: DictConfig) -> dict:
     with tempfile.TemporaryDirectory() as tmp:
         bundle = build_bundle(client, runs, cfg.name, Path(tmp) / cfg.name, cfg.description)
         meta = (bundle / "bundle.json").read_text()
-        tags = {"dataset": cfg.data, "architecture": cfg.model}
+        tags = {"dataset": cfg.data, "architecture": cfg.model.name}
         mv = register_bundle(
             bundle, cfg.name, cfg.alias, cfg.mlflow.tracking_uri, cfg.mlflow.experiment, tags=tags
         )

@@ -13,7 +13,6 @@ import pytest
 import torch
 from hydra import compose, initialize_config_dir
 
-from datagen.run import run as generate
 from models.data import (
     TransitionDataModule,
     duplicate_wrapped_angles,
@@ -29,26 +28,9 @@ ARCHS = sorted(p.stem for p in (CONF / "model").glob("*.yaml"))
 
 
 @pytest.fixture(scope="session")
-def tiny_data(tmp_path_factory):
-    """A real (small) dataset: categories 0 and 4, about 20 scenes each."""
-    out = tmp_path_factory.mktemp("datasets")
-    for k in (0, 4):
-        with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
-            cfg = compose(
-                "generate",
-                overrides=[
-                    f"out_dir={out}",
-                    f"category={k}",
-                    "n=120",
-                    "shard_size=60",
-                    "workers=2",
-                    "progress=false",
-                    "datagen.rows_per_unit=6",
-                    "datagen.max_solves_per_unit=24",
-                ],
-            )
-        generate(cfg)
-    return out / "v1"
+def tiny_data():
+    """Real rows of dataset v1: whole scenes, about 300 rows per category (tests/data/v1)."""
+    return ROOT / "tests" / "data" / "v1"
 
 
 def mlflow_cfg(tmp_path, name, *overrides):
