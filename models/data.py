@@ -115,8 +115,8 @@ def split_by_scene(scene: np.ndarray, fractions=(0.8, 0.1, 0.1), seed: int = 0):
     rng.shuffle(scenes)
     n = len(scenes)
     least = 1 if n >= 3 else 0
-    n_val = max(least, int(round(fractions[1] * n)))
-    n_test = max(least, int(round(fractions[2] * n)))
+    n_val = max(least, round(fractions[1] * n))
+    n_test = max(least, round(fractions[2] * n))
     parts = (
         scenes[: n - n_val - n_test],
         scenes[n - n_val - n_test : n - n_test],
