@@ -1,11 +1,11 @@
 # Optimisation and data handling for models/train.py.
 lr: 1.0e-3
-weight_decay: 1.0e-5
+weight_decay: 1.0e-3
 # halve the learning rate after this many epochs without validation improvement
 lr_patience: 5
-batch_size: 256
+batch_size: 128
 # early stopping patience [epochs] on the validation loss
-patience: 12
+patience: 15
 # -1: no step limit (tests set a few steps)
 max_steps: -1
 # train / validation / test fractions of the scenes (split by scene_seed)
