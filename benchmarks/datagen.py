@@ -4,8 +4,9 @@
 
 Runs the real generator (datagen.generate) into a temporary folder for each category with
 (a) the local executor and one worker, (b) the local executor with all cores, (c) Ray on a local
-cluster with all cores. Prints per-category rates (median and p90 of the per-unit solve times)
-and ends with one JSON line.
+cluster with all cores. Prints per-category rates, time per optimizer solve, the share of solves
+kept as rows and the feasible share, and ends with one JSON line (the 10 x 100k extrapolations
+assume the measured categories' mix and linear scaling).
 """
 
 from __future__ import annotations
