@@ -254,3 +254,24 @@ def test_variants_agree_with_default(step_result, robot, override):
     assert res.feasible, res.message
     assert res.objective == pytest.approx(step_result.objective, rel=1e-3)
     assert_physical(res, robot)
+
+
+@pytest.mark.parametrize(("mu", "feasible"), [(0.5, False), (0.9, True)])
+def test_both_feet_on_a_30_degree_slope_needs_friction(opt, mu, feasible):
+    """With every contact on one 30 deg plane the net force lies in that plane's friction cone:
+    below mu = tan 30 / cos 45 (inner pyramid) the CoM must accelerate downhill through the whole
+    transition, which the CoM bound forbids, whatever the initial velocity."""
+    from planner.contact import Contact, Stance
+    from planner.scenes import make_scene
+    from planner.scenes.base import stance_on
+
+    env = make_scene("steep_slope")
+    st = stance_on(env.surfaces, (1.5, 0.0))
+    st = Stance(tuple(Contact(c.effector, c.position, c.rpy, c.surface, mu) for c in st.contacts))
+    lf = st["left_foot"]
+    down = np.array([np.cos(np.pi / 6), 0.0, -np.sin(np.pi / 6)])  # along the slope
+    new = Contact("left_foot", lf.position + 0.25 * down, lf.rpy, lf.surface, mu)
+    com = st.feet_mean() + np.array([0.0, 0.0, opt.robot.com_height])
+    for speed in (0.0, 0.5):
+        res = opt.solve_transition(st, ("left_foot", new), com, speed * down)
+        assert res.feasible is feasible, (mu, speed, res.status, res.max_violation)
