@@ -10,7 +10,8 @@ from .check import CheckReport, check_trajectory, dynamics_residuals
 from .config import DEFAULT_IPOPT, INTEGRATION, OptimizerConfig, Weights
 from .result import ContactWrench, SequenceResult, Trajectory, TransitionResult
 from .schedule import Move, OptimizerError, Schedule, apply_move, move_between
-from .solver import CentroidalOptimizer, make_trajectory
+from .solver import CentroidalOptimizer
+from .trajectory import make_trajectory
 
 __all__ = [
     "DEFAULT_IPOPT",
