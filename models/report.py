@@ -16,7 +16,10 @@ def report(cfg: DictConfig) -> dict:
     from models.reporting import compare_markdown, evaluate, markdown, write
     from planner.bundle import load_bundle
 
-    refs = [r.strip() for r in str(cfg.compare).split(",")] if cfg.compare else [str(cfg.model_ref)]
+    comp = cfg.compare
+    if comp and not isinstance(comp, str):  # compare=[a,b] given as a list
+        comp = ",".join(str(c) for c in comp)
+    refs = [r.strip() for r in str(comp).split(",")] if comp else [str(cfg.model_ref)]
     tables = {}
     for ref in refs:
         bundle = load_bundle(resolve_bundle(ref, cfg.mlflow.tracking_uri))
@@ -52,4 +55,11 @@ if __name__ == "__main__":
     from planner.cli import model_as_reference
 
     sys.argv = model_as_reference(sys.argv)  # model=NAME is a registered model here
+    # compare=NAME1,NAME2 is one value (Hydra would read the comma as a sweep or a list)
+    sys.argv = [
+        f"compare='{a[8:]}'"
+        if a.startswith("compare=") and "," in a and not a[8:].startswith(("'", '"', "["))
+        else a
+        for a in sys.argv
+    ]
     main()
