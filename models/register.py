@@ -8,7 +8,7 @@ from pathlib import Path
 import hydra
 from omegaconf import DictConfig, OmegaConf
 
-from planner.errors import DyncontactError
+from planner.cli import call_or_exit
 
 
 def register(cfg: DictConfig) -> dict:
@@ -57,10 +57,7 @@ def register(cfg: DictConfig) -> dict:
 
 @hydra.main(version_base="1.3", config_path="../conf", config_name="register")
 def main(cfg: DictConfig) -> None:
-    try:
-        res = register(cfg)
-    except DyncontactError as exc:  # a clear message, not a traceback
-        raise SystemExit(f"error: {exc}") from None
+    res = call_or_exit(register, cfg)
     print(
         f"registered {res['name']} version {res['version']} (alias {res['alias']}) from "
         f"{len(res['runs'])} category runs"

@@ -5,7 +5,7 @@ from __future__ import annotations
 import hydra
 from omegaconf import DictConfig
 
-from planner.errors import DyncontactError
+from planner.cli import call_or_exit
 
 
 def report(cfg: DictConfig) -> dict:
@@ -41,10 +41,7 @@ def report(cfg: DictConfig) -> dict:
 
 @hydra.main(version_base="1.3", config_path="../conf", config_name="report")
 def main(cfg: DictConfig) -> None:
-    try:
-        res = report(cfg)
-    except DyncontactError as exc:  # a clear message, not a traceback
-        raise SystemExit(f"error: {exc}") from None
+    res = call_or_exit(report, cfg)
     print(res["text"])
     print("written: " + ", ".join(res["files"]))
 

@@ -6,15 +6,12 @@ import hydra
 from omegaconf import DictConfig
 
 from models.training import train_category
-from planner.errors import DyncontactError
+from planner.cli import call_or_exit
 
 
 @hydra.main(version_base="1.3", config_path="../conf", config_name="train")
 def main(cfg: DictConfig) -> None:
-    try:
-        res = train_category(cfg)
-    except DyncontactError as exc:  # a clear message, not a traceback
-        raise SystemExit(f"error: {exc}") from None
+    res = call_or_exit(train_category, cfg)
     m = res["metrics"]
     print(f"category {res['category']} ({cfg.model.name}): run {res['run_id']}")
     print(

@@ -20,3 +20,14 @@ def model_as_reference(argv: Sequence[str]) -> list[str]:
                 break
         out.append(a)
     return out
+
+
+def call_or_exit(fn, *args, **kwargs):
+    """``fn(*args, **kwargs)``; a DyncontactError ends the command with its message, not a
+    traceback (the entry points' common error handling)."""
+    from planner.errors import DyncontactError
+
+    try:
+        return fn(*args, **kwargs)
+    except DyncontactError as exc:
+        raise SystemExit(f"error: {exc}") from None

@@ -144,12 +144,9 @@ def summary(data: dict) -> str:
 
 @hydra.main(version_base="1.3", config_path="../conf", config_name="plan")
 def main(cfg: DictConfig) -> None:
-    from planner.errors import DyncontactError
+    from planner.cli import call_or_exit
 
-    try:
-        data = run(cfg)
-    except DyncontactError as exc:  # a clear message, not a traceback
-        raise SystemExit(f"error: {exc}") from None
+    data = call_or_exit(run, cfg)
     print(summary(data))
 
 
