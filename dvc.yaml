@@ -8,6 +8,8 @@ vars:
     shard_size: 5000
     seed: 0
     workers: 2
+    # v1 was generated before the sampler's dedupe and steer_patience existed (both off)
+    sampler: datagen.dedupe=false datagen.steer_patience=null
 
 stages:
   datagen:
@@ -15,7 +17,7 @@ stages:
     do:
       cmd: >-
         python datagen/run.py category=${item} n=${n} version=${version} seed=${seed}
-        shard_size=${shard_size} workers=${workers} progress=false
+        shard_size=${shard_size} workers=${workers} progress=false ${sampler}
       deps:
         - datagen
         - planner

@@ -15,7 +15,18 @@ with the planner's transition model, and
   stance that does: adding a palm when the category needs more palms in contact, breaking one
   when it needs fewer, else moving a foot.
 
-No transition is solved twice from the same state, so the rows of a unit are distinct.
+No transition is solved twice from the same state, so the rows of a unit are distinct. With
+``dedupe`` (on since dataset v2) a unit also never keeps two equal states (same stance, CoM within
+1 mm and 1 mm/s: walks that come back to a stance, such as adding and breaking a palm at rest) and
+never solves two candidates with equal canonical features: such pairs carry the same label and
+only repeat information (in v1, 22 % of category 1's rows had a twin closer than 0.01 standard
+deviations).
+
+With ``steer_patience`` (since v2) a unit that has made that many steering solves in a row
+without reaching a target transition draws a new scene (next seed of the unit's own sequence) and
+walks on from its start: some scenes have walls that one palm cannot reach, and a walk there
+wastes its solves. A unit's rows may therefore come from several scenes; each row carries its
+``scene_seed``.
 
 Steering solves are the only ones not kept as rows; ``UnitResult.solves`` counts all solves so
 that a run reports the fraction that ended in the dataset.
@@ -47,6 +58,13 @@ class SamplerConfig:
     random_expand: float = 0.3
     max_com_speed: float = 1.5
     scene_tries: int = 20
+    # added with dataset v2; these defaults reproduce v1 (see LEGACY_DEFAULTS)
+    dedupe: bool = False
+    steer_patience: int | None = None
+
+
+#: sampler keys added after v1 and the values that reproduce the versions bound without them
+LEGACY_DEFAULTS = {"datagen.dedupe": False, "datagen.steer_patience": None}
 
 
 @dataclass(frozen=True)
@@ -65,6 +83,7 @@ class UnitResult:
     solve_s: float
     input_size: int
     feature_names: list[str] = field(default_factory=list)
+    scenes: int = 1  # scenes drawn (steer_patience redraws)
 
 
 @dataclass
@@ -105,16 +124,40 @@ def collect_unit(task: UnitTask) -> UnitResult:
     need_palms = PALMS_BEFORE[k]
     # palm categories need walls: redraw (deterministically) scenes with too few of them
     need_walls = max(need_palms, 1 if k in (1, 6) else 0) + (1 if k == 6 else 0)
-    for _ in range(sampler.scene_tries):
-        scene_seed = int(rng.integers(2**31 - 1))
-        env = instantiate(cfg["env"], seed=scene_seed)
-        if len(env.walls) >= need_walls:
-            break
-    model = TransitionModel.from_config(env, robot, cfg["transitions"])
-    frontier = [_State(env.start, env.start_com(robot.com_height), np.zeros(3))]
+    model = frontier = None
+    scene_seed, scenes, seen_states, seen_x = -1, 0, set(), set()
+
+    def new_scene():
+        nonlocal model, frontier, scene_seed, scenes
+        scenes += 1
+        for _ in range(sampler.scene_tries):
+            scene_seed = int(rng.integers(2**31 - 1))
+            env = instantiate(cfg["env"], seed=scene_seed)
+            if len(env.walls) >= need_walls:
+                break
+        model = TransitionModel.from_config(env, robot, cfg["transitions"])
+        frontier = [_State(env.start, env.start_com(robot.com_height), np.zeros(3))]
+
+    def extend(res, child_stance) -> None:
+        if not (res.feasible and float(np.linalg.norm(res.com_vel)) <= sampler.max_com_speed):
+            return
+        child = _State(child_stance, np.asarray(res.com), np.asarray(res.com_vel))
+        if sampler.dedupe:
+            key = _state_key(child)
+            if key in seen_states:
+                return
+            seen_states.add(key)
+        frontier.append(child)
+
+    new_scene()
     rows: list[dict] = []
-    solves, solve_s = 0, 0.0
-    while frontier and len(rows) < sampler.rows_per_unit and solves < sampler.max_solves_per_unit:
+    solves, solve_s, steering = 0, 0.0, 0
+    while len(rows) < sampler.rows_per_unit and solves < sampler.max_solves_per_unit:
+        if not frontier or (sampler.steer_patience and steering >= sampler.steer_patience):
+            if not sampler.steer_patience:
+                break
+            new_scene()
+            steering = 0
         i = (
             len(frontier) - 1
             if rng.uniform() >= sampler.random_expand
@@ -133,11 +176,19 @@ def collect_unit(task: UnitTask) -> UnitResult:
         if k in groups:
             idx, X = groups[k]
             fresh = [j for j, c in enumerate(idx) if int(c) not in state.used]
+            if sampler.dedupe:  # an equal canonical input was solved already: same label
+                for j in fresh:
+                    if _x_key(X[j]) in seen_x:
+                        state.used.add(int(idx[j]))
+                fresh = [j for j in fresh if int(idx[j]) not in state.used]
             if fresh:
+                steering = 0
                 size = min(sampler.targets_per_state, len(fresh))
                 for j in rng.choice(fresh, size=size, replace=False):
                     c = int(idx[j])
                     state.used.add(c)  # no (state, transition) pair is ever solved twice
+                    if sampler.dedupe:
+                        seen_x.add(_x_key(X[j]))
                     res = opt.solve_transition(
                         state.stance, cands.moves[c], state.com, state.com_vel
                     )
@@ -154,7 +205,7 @@ def collect_unit(task: UnitTask) -> UnitResult:
                             task.unit,
                         )
                     )
-                    _extend(frontier, res, cands.stances[c], sampler)
+                    extend(res, cands.stances[c])
                     if len(rows) >= sampler.rows_per_unit:
                         break
                 continue
@@ -181,16 +232,26 @@ def collect_unit(task: UnitTask) -> UnitResult:
         state.used.add(c)
         res = opt.solve_transition(state.stance, cands.moves[c], state.com, state.com_vel)
         solves += 1
+        steering += 1
         solve_s += res.solve_time_s
-        _extend(frontier, res, cands.stances[c], sampler)
-    return UnitResult(task.unit, rows, solves, solve_s, FEATURE_DIMS[k], feature_names(k))
+        extend(res, cands.stances[c])
+    return UnitResult(
+        task.unit, rows, solves, solve_s, FEATURE_DIMS[k], feature_names(k), scenes
+    )
 
 
-def _extend(frontier: list, res, child_stance, sampler: SamplerConfig) -> bool:
-    ok = bool(res.feasible) and float(np.linalg.norm(res.com_vel)) <= sampler.max_com_speed
-    if ok:
-        frontier.append(_State(child_stance, np.asarray(res.com), np.asarray(res.com_vel)))
-    return ok
+def _state_key(state: _State) -> tuple:
+    """Equal stances (1 mm, 1 mrad) with equal CoM states (1 mm, 1 mm/s) share a key."""
+    poses = tuple(
+        (c.effector, *np.round(c.pose6() * 1e3).astype(int).tolist()) for c in state.stance.contacts
+    )
+    com = np.round(np.concatenate([state.com, state.com_vel]) * 1e3).astype(int)
+    return poses, tuple(com.tolist())
+
+
+def _x_key(x: np.ndarray) -> tuple:
+    """Canonical features rounded to 1e-3 (1 mm, 1 mrad, 1 mm/s)."""
+    return tuple(np.round(np.asarray(x, dtype=float) * 1e3).astype(int).tolist())
 
 
 def _row(state: _State, move, mirrored: bool, x: np.ndarray, res, scene_seed: int, unit: int):

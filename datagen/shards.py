@@ -20,6 +20,7 @@ from pathlib import Path
 
 import pyarrow.parquet as pq
 
+from datagen.collect import LEGACY_DEFAULTS
 from datagen.errors import ConfigMismatchError, DatasetError
 from datagen.schema import DATASET_SCHEMA, read_metadata, rows_to_table, shard_metadata
 
@@ -52,10 +53,22 @@ def flatten(d: Mapping, prefix: str = "") -> dict[str, object]:
     return out
 
 
-def config_differences(old: Mapping, new: Mapping) -> dict[str, tuple[object, object]]:
-    """Flattened keys whose values differ between two generator configs."""
+def config_differences(
+    old: Mapping, new: Mapping, legacy: Mapping[str, object] | None = None
+) -> dict[str, tuple[object, object]]:
+    """Flattened keys whose values differ between two generator configs.
+
+    ``legacy`` maps keys added after ``old`` was stored to the values that reproduce it: a key
+    missing from ``old`` whose new value is its legacy value is no difference.
+    """
     a, b = flatten(old), flatten(new)
-    return {k: (a.get(k), b.get(k)) for k in sorted(set(a) | set(b)) if a.get(k) != b.get(k)}
+    legacy = legacy or {}
+    out = {}
+    for k in sorted(set(a) | set(b)):
+        va = a[k] if k in a else legacy.get(k)
+        if va != b.get(k):
+            out[k] = (a.get(k), b.get(k))
+    return out
 
 
 class DatasetVersion:
@@ -120,7 +133,7 @@ class DatasetVersion:
         stored = self.stored_config()
         if stored is None:
             return
-        diff = config_differences(stored, json.loads(json.dumps(config)))
+        diff = config_differences(stored, json.loads(json.dumps(config)), LEGACY_DEFAULTS)
         if diff:
             raise ConfigMismatchError(str(self.dir), diff)
 

@@ -9,6 +9,7 @@ import pyarrow.parquet as pq
 import pytest
 from hydra import compose, initialize_config_dir
 
+from datagen.collect import LEGACY_DEFAULTS
 from datagen.errors import ConfigMismatchError
 from datagen.run import run
 from datagen.schema import feature_names
@@ -17,6 +18,7 @@ from planner.contact import Contact, Stance
 from planner.transitions import FEATURE_DIMS
 from tests.conftest import CONF
 
+V = "v2"  # the default version of conf/generate.yaml
 SMALL = ["datagen.rows_per_unit=4", "datagen.max_solves_per_unit=16", "progress=false"]
 
 
@@ -28,10 +30,10 @@ def config(tmp_path, *overrides):
 def test_shards_are_self_describing_and_labels_real(tmp_path):
     s = run(config(tmp_path, "category=0", "n=10", "shard_size=6", "workers=1"))
     assert s.rows_total == 10 and len(s.shards_new) == 2
-    v = tmp_path / "v1"
+    v = tmp_path / V
     f0 = pq.ParquetFile(v / "category=0" / "part-00000.parquet")
     meta = {k.decode(): v_.decode() for k, v_ in f0.schema_arrow.metadata.items()}
-    assert meta["dyncontact.schema"] == "dyncontact.shard/1" and meta["dyncontact.version"] == "v1"
+    assert meta["dyncontact.schema"] == "dyncontact.shard/1" and meta["dyncontact.version"] == V
     assert json.loads(meta["dyncontact.feature_names"]) == feature_names(0)
     assert json.loads(meta["dyncontact.generator_config"])["optimizer"]["dt"] == 0.2
     t = pq.read_table(v / "category=0")
@@ -91,12 +93,12 @@ def test_resume_after_a_crash_gives_the_same_rows(tmp_path, monkeypatch):
     with pytest.raises(KeyboardInterrupt):
         run(config(tmp_path / "b", "category=1", "n=9", "shard_size=4", "workers=1"))
     monkeypatch.setattr(DatasetVersion, "write_shard", original)
-    assert len(list((tmp_path / "b" / "v1" / "category=1").glob("part-*.parquet"))) == 1
+    assert len(list((tmp_path / "b" / V / "category=1").glob("part-*.parquet"))) == 1
     resumed = run(config(tmp_path / "b", "category=1", "n=9", "shard_size=4", "workers=1"))
     assert resumed.rows_total == 9 and resumed.rows_new == 5
-    assert not list((tmp_path / "b" / "v1" / "category=1").glob(".*tmp"))
-    a = pq.read_table(tmp_path / "a" / "v1" / "category=1").to_pylist()
-    b = pq.read_table(tmp_path / "b" / "v1" / "category=1").to_pylist()
+    assert not list((tmp_path / "b" / V / "category=1").glob(".*tmp"))
+    a = pq.read_table(tmp_path / "a" / V / "category=1").to_pylist()
+    b = pq.read_table(tmp_path / "b" / V / "category=1").to_pylist()
     for r in a + b:
         r.pop("solve_ms")  # timing is the only column allowed to differ
     assert a == b
@@ -107,14 +109,14 @@ def test_resume_after_a_crash_gives_the_same_rows(tmp_path, monkeypatch):
 def test_same_rows_whatever_the_number_of_workers(tmp_path):
     run(config(tmp_path / "one", "category=0", "n=8", "shard_size=8", "workers=1"))
     run(config(tmp_path / "two", "category=0", "n=8", "shard_size=8", "workers=2"))
-    a = pq.read_table(tmp_path / "one" / "v1" / "category=0").drop(["solve_ms"]).to_pylist()
-    b = pq.read_table(tmp_path / "two" / "v1" / "category=0").drop(["solve_ms"]).to_pylist()
+    a = pq.read_table(tmp_path / "one" / V / "category=0").drop(["solve_ms"]).to_pylist()
+    b = pq.read_table(tmp_path / "two" / V / "category=0").drop(["solve_ms"]).to_pylist()
     assert a == b and len(a) == 8
 
 
 def test_appending_with_another_config_is_refused(tmp_path):
     run(config(tmp_path, "category=0", "n=4", "shard_size=4", "workers=1"))
-    before = sorted(p.name for p in (tmp_path / "v1" / "category=0").iterdir())
+    before = sorted(p.name for p in (tmp_path / V / "category=0").iterdir())
     with pytest.raises(ConfigMismatchError) as err:
         run(
             config(
@@ -129,8 +131,56 @@ def test_appending_with_another_config_is_refused(tmp_path):
         )
     msg = str(err.value)
     assert "datagen.targets_per_state" in msg and "optimizer.weights.cop" in msg
-    assert str(tmp_path / "v1") in msg
-    assert sorted(p.name for p in (tmp_path / "v1" / "category=0").iterdir()) == before
+    assert str(tmp_path / V) in msg
+    assert sorted(p.name for p in (tmp_path / V / "category=0").iterdir()) == before
+
+
+def test_versions_bound_before_a_sampler_key_existed_still_resume(tmp_path):
+    """v1 was bound without datagen.dedupe / steer_patience: their legacy values still match it,
+    the new defaults do not (and the error names them)."""
+    from datagen.shards import config_differences
+
+    v1_style = {"datagen": {"rows_per_unit": 48}}
+    legacy = {"datagen": {"rows_per_unit": 48, "dedupe": False, "steer_patience": None}}
+    new = {"datagen": {"rows_per_unit": 48, "dedupe": True, "steer_patience": 12}}
+    assert config_differences(v1_style, legacy, LEGACY_DEFAULTS) == {}
+    assert set(config_differences(v1_style, new, LEGACY_DEFAULTS)) == {
+        "datagen.dedupe",
+        "datagen.steer_patience",
+    }
+    assert set(config_differences(v1_style, legacy)) == {"datagen.dedupe"}  # without the table
+
+
+def _unit(category: int, *overrides: str):
+    from datagen.collect import UnitTask, collect_unit
+    from datagen.run import generator_config
+
+    cfg = generator_config(config("/unused", f"category={category}", *overrides))
+    return collect_unit(UnitTask(category, 0, 0, cfg))
+
+
+def test_dedupe_keeps_no_two_equal_inputs_in_a_unit():
+    """Walks come back to the start stance at rest (add a palm, break it): v1 solved the same
+    canonical transition again, dedupe never does."""
+    from datagen.collect import _x_key
+
+    over = ["datagen.rows_per_unit=24", "datagen.max_solves_per_unit=60"]
+    off = _unit(1, *over, "datagen.dedupe=false", "datagen.steer_patience=null")
+    on = _unit(1, *over)
+    keys_on = [_x_key(r["x"]) for r in on.rows]
+    assert len(set(keys_on)) == len(keys_on) == 24
+    keys_off = [_x_key(r["x"]) for r in off.rows]
+    assert len(set(keys_off)) < len(keys_off)  # the duplicates dedupe removes do occur
+
+
+def test_steer_patience_draws_a_new_scene():
+    over = ["datagen.rows_per_unit=6", "datagen.max_solves_per_unit=30"]
+    # category 7 needs two palms, i.e. two steering solves: patience 1 redraws after each one
+    eager = _unit(7, *over, "datagen.steer_patience=1")
+    assert eager.rows == [] and eager.scenes == eager.solves == 30
+    patient = _unit(7, *over, "datagen.steer_patience=3")
+    assert len(patient.rows) == 6 and all(len(r["stance_effectors"]) == 4 for r in patient.rows)
+    assert 1 <= len({r["scene_seed"] for r in patient.rows}) <= patient.scenes
 
 
 def test_palm_category_reaches_its_stance(tmp_path):
@@ -144,7 +194,7 @@ def test_palm_category_reaches_its_stance(tmp_path):
             "datagen.max_solves_per_unit=40",
         )
     )
-    t = pq.read_table(tmp_path / "v1" / "category=7")
+    t = pq.read_table(tmp_path / V / "category=7")
     assert s.rows_total == 4 and t.schema.field("x").type.list_size == 36
     assert all(len(e) == 4 for e in t.column("stance_effectors").to_pylist())
     assert s.solves >= s.rows_new  # steering solves are counted
@@ -178,5 +228,5 @@ def test_multirun_sweep_with_the_joblib_launcher(tmp_path):
         timeout=300,
     )
     assert res.returncode == 0, res.stderr[-2000:]
-    manifest = json.loads((tmp_path / "v1" / "manifest.json").read_text())
+    manifest = json.loads((tmp_path / V / "manifest.json").read_text())
     assert {k: v["rows"] for k, v in manifest["categories"].items()} == {"0": 3, "4": 3}

@@ -31,7 +31,7 @@ def project_copy(tmp_path) -> Path:
         else:
             shutil.copy(src, dst / name)
     spec = yaml.safe_load((dst / "dvc.yaml").read_text())
-    spec["vars"] = [{"version": "vtest", "n": 3, "shard_size": 3, "seed": 0, "workers": 1}]
+    spec["vars"][0].update({"version": "vtest", "n": 3, "shard_size": 3, "seed": 0, "workers": 1})
     spec["stages"]["datagen"]["foreach"] = [0]
     (dst / "dvc.yaml").write_text(yaml.safe_dump(spec, sort_keys=False))
     (dst / "conf" / "datagen" / "default.yaml").write_text(

@@ -12,3 +12,7 @@ random_expand: 0.3
 max_com_speed: 1.5
 # scenes drawn per unit until one has the walls a palm category needs
 scene_tries: 20
+# never keep two equal states or solve two equal canonical inputs in a unit (false in v1)
+dedupe: true
+# steering solves in a row before the unit draws a new scene (null: never; v1)
+steer_patience: 12
