@@ -1,12 +1,13 @@
 """Data generation throughput: labelled rows per second per core, local and on Ray.
 
-    python benchmarks/datagen.py [--rows 150] [--categories 0,3,7] [--no-ray]
+    python benchmarks/datagen.py [--rows 600] [--categories 0,4,7] [--no-ray] [--no-legacy]
 
 Runs the real generator (datagen.generate) into a temporary folder for each category with
 (a) the local executor and one worker, (b) the local executor with all cores, (c) Ray on a local
-cluster with all cores. Prints per-category rates, time per optimizer solve, the share of solves
-kept as rows and the feasible share, and ends with one JSON line (the 10 x 100k extrapolations
-assume the measured categories' mix and linear scaling).
+cluster with all cores, and (d) as the baseline, one worker with v1's sampler (no dedupe, no
+steer_patience), whose rate the JSON line gives as a ratio. Prints per-category rates, time per
+optimizer solve, the share of solves kept as rows and the feasible share, and ends with one JSON
+line (the 10 x 100k extrapolations assume the measured categories' mix and linear scaling).
 """
 
 from __future__ import annotations
@@ -31,9 +32,12 @@ from datagen.run import generator_config
 CONF = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "conf")
 
 
-def run_once(category: int, rows: int, executor: str, workers: int, out: str) -> dict:
+LEGACY_SAMPLER = ["datagen.dedupe=false", "datagen.steer_patience=null"]
+
+
+def run_once(category: int, rows: int, executor: str, workers: int, out: str, overrides=()) -> dict:
     with initialize_config_dir(config_dir=os.path.abspath(CONF), version_base="1.3"):
-        cfg = compose("generate", overrides=[f"category={category}"])
+        cfg = compose("generate", overrides=[f"category={category}", *overrides])
     t0 = time.perf_counter()
     s = generate(
         category=category,
@@ -65,22 +69,27 @@ def run_once(category: int, rows: int, executor: str, workers: int, out: str) ->
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--rows", type=int, default=150)
-    ap.add_argument("--categories", default="0,3,7")
+    ap.add_argument("--rows", type=int, default=600)
+    ap.add_argument("--categories", default="0,4,7")
     ap.add_argument("--no-ray", action="store_true")
+    ap.add_argument("--no-legacy", action="store_true", help="skip the v1-sampler baseline")
     args = ap.parse_args()
     os.environ["OMP_NUM_THREADS"] = "1"
     cores = os.cpu_count() or 1
     cats = [int(c) for c in args.categories.split(",")]
-    modes = [("local", 1), ("local", cores)] + ([] if args.no_ray else [("ray", cores)])
+    modes = [("local", 1, ()), ("local", cores, ())]
+    modes += [] if args.no_ray else [("ray", cores, ())]
+    modes += [] if args.no_legacy else [("legacy", 1, LEGACY_SAMPLER)]
     results = []
-    for executor, workers in modes:
+    for executor, workers, over in modes:
         for k in cats:
             with tempfile.TemporaryDirectory() as out:
-                r = run_once(k, args.rows, executor, workers, out)
+                ex = "local" if executor == "legacy" else executor
+                r = run_once(k, args.rows, ex, workers, out, over)
+            r["executor"] = executor
             results.append(r)
             print(
-                f"{executor:5s} x{workers} cat {k}: {r['rows']} rows in {r['wall_s']:.1f} s = "
+                f"{executor:6s} x{workers} cat {k}: {r['rows']} rows in {r['wall_s']:.1f} s = "
                 f"{r['rows_per_s_per_core']:.1f} rows/s/core; {r['ms_per_solve']:.1f} ms/solve, "
                 f"{r['kept']:.0%} of solves kept, {r['feasible']:.0%} feasible",
                 flush=True,
@@ -91,13 +100,23 @@ def main() -> None:
         return sum(r["rows"] for r in rs) / sum(r["wall_s"] * w for r in rs) if rs else None
 
     one = rate("local", 1)
+    legacy = rate("legacy", 1)
     summary = {
         "rows_per_s_per_core": one,
+        "rows_per_s_per_core_v1_sampler": legacy,
+        "ratio_to_v1_sampler": one / legacy if legacy else None,
         "rows_per_s_per_core_local_all": rate("local", cores),
         "rows_per_s_per_core_ray": rate("ray", cores) if not args.no_ray else None,
         "cores": cores,
         "ms_per_solve_median": float(np.median([r["ms_per_solve"] for r in results])),
-        "kept_fraction_median": float(np.median([r["kept"] for r in results])),
+        "kept_fraction_median": float(
+            np.median([r["kept"] for r in results if r["executor"] != "legacy"])
+        ),
+        "rows_per_s_per_core_by_category": {
+            r["category"]: r["rows_per_s_per_core"]
+            for r in results
+            if r["executor"] == "local" and r["workers"] == 1
+        },
         "categories": cats,
         "rows_per_category": args.rows,
         "hours_10x100k_one_core": 1e6 / one / 3600 if one else None,
