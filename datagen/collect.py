@@ -235,9 +235,7 @@ def collect_unit(task: UnitTask) -> UnitResult:
         steering += 1
         solve_s += res.solve_time_s
         extend(res, cands.stances[c])
-    return UnitResult(
-        task.unit, rows, solves, solve_s, FEATURE_DIMS[k], feature_names(k), scenes
-    )
+    return UnitResult(task.unit, rows, solves, solve_s, FEATURE_DIMS[k], feature_names(k), scenes)
 
 
 def _state_key(state: _State) -> tuple:
