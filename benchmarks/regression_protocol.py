@@ -74,27 +74,31 @@ def main() -> None:
     ap.add_argument("--curve", default="1,7")
     ap.add_argument("--fractions", default="0.125,0.25,0.5,1.0")
     ap.add_argument("--max-epochs", type=int, default=100)
+    ap.add_argument("--splits", default="scene,row", help="scene, row or both")
+    ap.add_argument("overrides", nargs="*", help="Hydra overrides of conf/train.yaml")
     args = ap.parse_args()
     import torch
 
     torch.set_num_threads(2)
     with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
-        cfg = compose("train", overrides=[f"max_epochs={args.max_epochs}"])
+        cfg = compose("train", overrides=[f"max_epochs={args.max_epochs}", *args.overrides])
     spec = MLPSpec(**{k: v for k, v in cfg.model.items() if k != "_target_"})
     fractions = tuple(cfg.train.split)
     out: dict = {"protocol": {}, "curve": {}}
     t0 = time.perf_counter()
     for k in (int(c) for c in args.categories.split(",") if c):
         data = load_category(args.data, k)
-        scene = fit_mae(data, split_by_scene(data.scene, fractions, 0), cfg, spec)
-        row = fit_mae(data, split_by_scene(np.arange(len(data.x)), fractions, 0), cfg, spec)
-        out["protocol"][k] = {"scene_split": scene, "row_split": row}
-        print(
-            f"cat {k}: held-out scenes CoM {scene['mae_com_mm']:.1f} mm, vel "
-            f"{scene['mae_vel_mm_s']:.1f} mm/s | random rows CoM {row['mae_com_mm']:.1f} mm, "
-            f"vel {row['mae_vel_mm_s']:.1f} mm/s",
-            flush=True,
-        )
+        groups = {"scene": data.scene, "row": np.arange(len(data.x))}
+        res = {}
+        for name in args.splits.split(","):
+            r = fit_mae(data, split_by_scene(groups[name], fractions, 0), cfg, spec)
+            res[f"{name}_split"] = r
+            print(
+                f"cat {k} {name} split: CoM {r['mae_com_mm']:.1f} mm, "
+                f"vel {r['mae_vel_mm_s']:.1f} mm/s",
+                flush=True,
+            )
+        out["protocol"][k] = res
     for k in (int(c) for c in args.curve.split(",") if c):
         data = load_category(args.data, k)
         tr, va, te = split_by_scene(data.scene, fractions, 0)
@@ -118,6 +122,7 @@ def main() -> None:
             )
             out["curve"][f"{k}_vel_exponent"] = float(a)
     out["data"] = str(args.data)
+    out["overrides"] = list(args.overrides)
     out["wall_s"] = time.perf_counter() - t0
     print(json.dumps(out))
 

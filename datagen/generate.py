@@ -83,6 +83,35 @@ def generate(
     store = DatasetVersion(out_dir, version)
     bound = {"seed": int(seed), **generator}
     store.check_config(bound)
+    with store.writer(category):
+        return _generate(
+            store,
+            category,
+            n,
+            seed,
+            shard_size,
+            bound,
+            executor,
+            workers,
+            ray_address,
+            max_empty_units,
+            progress,
+        )
+
+
+def _generate(
+    store,
+    category,
+    n,
+    seed,
+    shard_size,
+    bound,
+    executor,
+    workers,
+    ray_address,
+    max_empty_units,
+    progress,
+) -> GenerateSummary:
     store.clean_temporaries(category)
     shards = store.shards(category)
     done = sum(s.rows for s in shards)

@@ -206,8 +206,35 @@ class DatasetVersion:
             os.replace(tmp, self.manifest_path)
             return manifest
 
+    @contextmanager
+    def writer(self, category: int):
+        """Hold the category's writer lock for a run: a second concurrent run of the same
+        category and version fails at once instead of racing for shard numbers (and instead of
+        deleting the first run's temporary files)."""
+        d = self.category_dir(category)
+        self.dir.mkdir(parents=True, exist_ok=True)
+        # beside the category folder, which DVC tracks as an output
+        with open(self.dir / f".writer-category={category}.lock", "a+") as f:
+            try:
+                fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except BlockingIOError:
+                f.seek(0)
+                holder = f.read().strip() or "unknown"
+                raise DatasetError(
+                    f"{d}: another run (pid {holder}) is writing category {category} of "
+                    f"version {self.version}; wait for it or stop it, then re-run to resume"
+                ) from None
+            f.seek(0)
+            f.truncate()
+            f.write(str(os.getpid()))
+            f.flush()
+            try:
+                yield
+            finally:
+                fcntl.flock(f, fcntl.LOCK_UN)
+
     def clean_temporaries(self, category: int) -> int:
-        """Remove temporary files left by a killed run; returns how many."""
+        """Remove temporary files left by a killed run (call under :meth:`writer`)."""
         n = 0
         for p in self.category_dir(category).glob(".part-*.tmp"):
             p.unlink()

@@ -22,6 +22,8 @@ class MLPSpec:
         residual: residual blocks (LayerNorm, Linear, ReLU, Linear) instead of plain layers.
         blocks: number of residual blocks (residual only).
         encoding: ``raw`` angles, or ``sincos`` (each angle replaced by its sine and cosine).
+        dropout: dropout probability after each hidden ReLU while training (plain MLP only; an
+            identity at inference, so the exported bundle is unchanged).
     """
 
     name: str = "mlp3x256"
@@ -29,10 +31,13 @@ class MLPSpec:
     residual: bool = False
     blocks: int = 0
     encoding: str = "raw"
+    dropout: float = 0.0
 
     def __post_init__(self) -> None:
         if self.encoding not in ENCODINGS:
             raise UnknownChoiceError("input encoding", self.encoding, ENCODINGS)
+        if not 0.0 <= float(self.dropout) < 1.0:
+            raise ValueError(f"model.dropout must be in [0, 1), got {self.dropout!r}")
         object.__setattr__(self, "hidden", [int(h) for h in self.hidden])
 
     def build(self, n_in: int, n_out: int) -> nn.Sequential:
@@ -42,6 +47,8 @@ class MLPSpec:
             prev = n_in
             for h in self.hidden:
                 layers += [nn.Linear(prev, h), nn.ReLU()]
+                if self.dropout > 0:
+                    layers.append(nn.Dropout(self.dropout))
                 prev = h
             return nn.Sequential(*layers, nn.Linear(prev, n_out))
         w = self.hidden[0]
@@ -76,6 +83,8 @@ def export_ops(net: nn.Module, prefix: str = "") -> tuple[list[dict], dict]:
             ops.append({"op": "linear", "weight": f"{name}.w", "bias": f"{name}.b"})
         elif isinstance(m, nn.ReLU):
             ops.append({"op": "relu"})
+        elif isinstance(m, nn.Dropout):
+            continue  # identity at inference
         elif isinstance(m, nn.LayerNorm):
             arrays[f"{name}.w"] = m.weight.detach().cpu().numpy()
             arrays[f"{name}.b"] = m.bias.detach().cpu().numpy()

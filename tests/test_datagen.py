@@ -135,6 +135,24 @@ def test_appending_with_another_config_is_refused(tmp_path):
     assert sorted(p.name for p in (tmp_path / V / "category=0").iterdir()) == before
 
 
+def test_a_second_concurrent_run_of_a_category_is_refused(tmp_path):
+    """One writer per category and version: a concurrent second run fails at once, names the
+    folder, and leaves the first run's files (temporaries included) alone."""
+    from datagen.errors import DatasetError
+
+    store = DatasetVersion(tmp_path, V)
+    with store.writer(0):
+        store.category_dir(0).mkdir(parents=True)
+        tmp = store.category_dir(0) / ".part-00000.parquet.999.tmp"
+        tmp.write_bytes(b"a live writer's partial shard")
+        with pytest.raises(DatasetError) as err:
+            run(config(tmp_path, "category=0", "n=4", "shard_size=4", "workers=1"))
+        assert "another run" in str(err.value) and str(store.category_dir(0)) in str(err.value)
+        assert tmp.exists()
+    s = run(config(tmp_path, "category=0", "n=4", "shard_size=4", "workers=1"))
+    assert s.rows_total == 4 and not tmp.exists()  # a dead run's temporary is cleaned
+
+
 def test_versions_bound_before_a_sampler_key_existed_still_resume(tmp_path):
     """v1 was bound without datagen.dedupe / steer_patience: their legacy values still match it,
     the new defaults do not (and the error names them)."""
