@@ -38,6 +38,8 @@ class MLPSpec:
             raise UnknownChoiceError("input encoding", self.encoding, ENCODINGS)
         if not 0.0 <= float(self.dropout) < 1.0:
             raise ValueError(f"model.dropout must be in [0, 1), got {self.dropout!r}")
+        if self.residual and self.dropout:
+            raise ValueError("model.dropout applies to plain MLPs only (residual: true)")
         object.__setattr__(self, "hidden", [int(h) for h in self.hidden])
 
     def build(self, n_in: int, n_out: int) -> nn.Sequential:

@@ -71,6 +71,25 @@ def test_numpy_forward_matches_torch(arch):
             assert np.all(np_net(x)[:, 0] >= 0.0)  # ReLU on the objective
 
 
+def test_dropout_trains_but_exports_as_identity():
+    spec = MLPSpec(hidden=[32, 32], dropout=0.5)
+    net = spec.build(6, 7)
+    assert sum(isinstance(m, torch.nn.Dropout) for m in net) == 2
+    x = torch.randn(16, 6)
+    net.train()
+    assert not torch.allclose(net(x), net(x))  # active while training
+    net.eval()
+    ops, arrays = export_ops(net)
+    assert [o["op"] for o in ops] == ["linear", "relu", "linear", "relu", "linear"]
+    w = {k: torch.as_tensor(v) for k, v in arrays.items()}
+    h = torch.relu(x @ w["0.w"].T + w["0.b"])
+    h = torch.relu(h @ w["3.w"].T + w["3.b"])
+    with torch.no_grad():
+        assert torch.allclose(h @ w["6.w"].T + w["6.b"], net(x), atol=1e-6)
+    with pytest.raises(ValueError, match="plain MLPs"):
+        MLPSpec(hidden=[32], residual=True, blocks=1, dropout=0.1)
+
+
 def test_angle_duplication_and_sincos():
     x = np.array([[0.0, 3.1, 0.2], [0.0, -3.0, 0.2], [0.0, 0.1, 0.2]])
     extra, src = duplicate_wrapped_angles(x, np.array([1]), margin=0.35)

@@ -4,3 +4,5 @@ name: mlp3x256
 hidden: [256, 256, 256]
 residual: false
 encoding: raw
+# dropout after each hidden ReLU while training (an identity in the exported bundle)
+dropout: 0.0

@@ -5,3 +5,5 @@ name: mlp3x256_sincos
 hidden: [256, 256, 256]
 residual: false
 encoding: sincos
+# dropout after each hidden ReLU while training (an identity in the exported bundle)
+dropout: 0.0
