@@ -32,3 +32,67 @@ stages:
       outs:
         - datasets/${version}/category=${item}:
             persist: true
+
+  # Train the published default on the version (both networks of all 10 categories, tracked in
+  # MLflow), register it and write the bundle into the zoo's bundled entry (git-tracked, hence
+  # cache: false). Republish with `python models/zoo.py publish models/zoo/cdyn-mlp3x256 ...`.
+  train:
+    cmd: >-
+      python models/train.py -m category=0,1,2,3,4,5,6,7,8,9 model=mlp3x256
+      data=datasets/${version}
+      && python models/register.py name=cdyn-mlp3x256 model=mlp3x256 data=datasets/${version}
+      out=models/zoo/cdyn-mlp3x256
+    deps:
+      - datasets/${version}/category=0
+      - datasets/${version}/category=1
+      - datasets/${version}/category=2
+      - datasets/${version}/category=3
+      - datasets/${version}/category=4
+      - datasets/${version}/category=5
+      - datasets/${version}/category=6
+      - datasets/${version}/category=7
+      - datasets/${version}/category=8
+      - datasets/${version}/category=9
+      - models/data.py
+      - models/module.py
+      - models/nets.py
+      - models/training.py
+      - models/train.py
+      - models/metrics.py
+      - models/plots.py
+      - models/tracking.py
+      - models/bundling.py
+      - models/registry.py
+      - models/register.py
+      - planner/bundle.py
+    params:
+      - conf/train/default.yaml:
+      - conf/model/mlp3x256.yaml:
+    outs:
+      - models/zoo/cdyn-mlp3x256:
+          cache: false
+
+  # The Fig. 9 table of that bundle on the version's held-out scenes.
+  report:
+    cmd: >-
+      python models/report.py model=models/zoo/cdyn-mlp3x256 data=datasets/${version}
+      out=reports/cdyn-mlp3x256
+    deps:
+      - models/zoo/cdyn-mlp3x256
+      - datasets/${version}/category=0
+      - datasets/${version}/category=1
+      - datasets/${version}/category=2
+      - datasets/${version}/category=3
+      - datasets/${version}/category=4
+      - datasets/${version}/category=5
+      - datasets/${version}/category=6
+      - datasets/${version}/category=7
+      - datasets/${version}/category=8
+      - datasets/${version}/category=9
+      - models/reporting.py
+    outs:
+      - reports/cdyn-mlp3x256.md:
+          cache: false
+    plots:
+      - reports/cdyn-mlp3x256.csv:
+          cache: false

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -55,21 +56,26 @@ def test_dvc_repro_push_pull(project_copy, tmp_path):
     sh(dvc, "init", "-q", cwd=p, env=env)
     sh(dvc, "config", "core.analytics", "false", cwd=p, env=env)
     sh(dvc, "remote", "add", "-d", "local", str(tmp_path / "remote"), cwd=p, env=env)
-    out = sh(dvc, "repro", cwd=p, env=env)
+    # datagen feeds train, which feeds report (those train on real data: not run here)
+    md = sh(dvc, "dag", "--md", cwd=p, env=env)
+    names = dict(re.findall(r'(node\d+)\["([^"]+)"\]', md))
+    edges = {(names[a], names[b]) for a, b in re.findall(r"(node\d+)-->(node\d+)", md)}
+    assert {("datagen@0", "train"), ("train", "report")} <= edges, edges
+    out = sh(dvc, "repro", "datagen", cwd=p, env=env)
     assert "datagen@0" in out
     shard = p / "datasets" / "vtest" / "category=0" / "part-00000.parquet"
     assert shard.exists() and (p / "dvc.lock").exists()
     lock = yaml.safe_load((p / "dvc.lock").read_text())
     assert "datasets/vtest/category=0" in str(lock)
-    assert "up to date" in sh(dvc, "status", cwd=p, env=env).lower()
+    assert "up to date" in sh(dvc, "status", "datagen", cwd=p, env=env).lower()
     # nothing changed: repro does not rerun the stage
-    again = sh(dvc, "repro", cwd=p, env=env)
+    again = sh(dvc, "repro", "datagen", cwd=p, env=env)
     assert "didn't change, skipping" in again, again
-    sh(dvc, "push", cwd=p, env=env)
+    sh(dvc, "push", "datagen", cwd=p, env=env)
     shutil.rmtree(p / "datasets" / "vtest" / "category=0")
-    sh(dvc, "pull", cwd=p, env=env)
+    sh(dvc, "pull", "datagen", cwd=p, env=env)
     assert shard.exists()
     # a changed generator parameter makes the stage stale
     cfg = p / "conf" / "datagen" / "default.yaml"
     cfg.write_text(cfg.read_text().replace("targets_per_state: 4", "targets_per_state: 3"))
-    assert "datagen@0" in sh(dvc, "status", cwd=p, env=env)
+    assert "datagen@0" in sh(dvc, "status", "datagen", cwd=p, env=env)

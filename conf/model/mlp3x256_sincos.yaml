@@ -6,4 +6,4 @@ hidden: [256, 256, 256]
 residual: false
 encoding: sincos
 # dropout after each hidden ReLU while training (an identity in the exported bundle)
-dropout: 0.0
+dropout: 0.1

@@ -5,4 +5,4 @@ hidden: [512, 512, 512, 512]
 residual: false
 encoding: raw
 # dropout after each hidden ReLU while training (an identity in the exported bundle)
-dropout: 0.0
+dropout: 0.1

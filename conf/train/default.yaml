@@ -1,6 +1,6 @@
 # Optimisation and data handling for models/train.py.
 lr: 1.0e-3
-weight_decay: 1.0e-3
+weight_decay: 5.0e-2
 # halve the learning rate after this many epochs without validation improvement
 lr_patience: 5
 batch_size: 128
