@@ -9,62 +9,62 @@
 base_url: null
 models:
 - name: cdyn-mlp3x256
-  version: 1
-  description: The paper's architecture (3 x 256 ReLU MLP per network) trained on dataset v1; the default
-    model
+  version: 2
+  description: The paper's architecture (3 x 256 ReLU MLP per network; dropout 0.1
+    and weight decay 0.05 while training) trained on dataset v1; the default model
   dataset_version: v1
   metrics:
-    mean_test_accuracy: 0.9847
-    min_test_accuracy: 0.96329
-    mean_test_roc_auc: 0.93251
-    min_test_roc_auc: 0.80425
-    mean_test_mae_objective: 0.48555
-    max_test_mae_objective: 1.70263
-    mean_test_mae_com_mm: 15.26865
-    max_test_mae_com_mm: 27.98944
-    mean_test_mae_com_vel_mm_s: 41.14262
-    max_test_mae_com_vel_mm_s: 82.29502
+    mean_test_accuracy: 0.98534
+    min_test_accuracy: 0.96478
+    mean_test_roc_auc: 0.93261
+    min_test_roc_auc: 0.80254
+    mean_test_mae_objective: 0.49584
+    max_test_mae_objective: 1.91739
+    mean_test_mae_com_mm: 14.2992
+    max_test_mae_com_mm: 25.71327
+    mean_test_mae_com_vel_mm_s: 39.03221
+    max_test_mae_com_vel_mm_s: 75.39232
   files:
   - name: bundle.json
-    sha256: 93f5acf91b31415889db000e96edd53d4713a0cbc10a8f613cac9e391c375ff6
+    sha256: 28846466566fcc5da4ba03d692f44211ac4fbc8816860885f7974b14f662e9c2
   - name: cat0_classifier.npz
-    sha256: a5c3a1b8bd9f1c52235991900a6961b040870bf84cfd8b85853cd6f2ab14a061
+    sha256: f8d781872803104bab8a1d9f4b18887bf0f4e8dbed3f7f071825df43923a6215
   - name: cat0_regressor.npz
-    sha256: af3ebc68aa71372abd5c93bbea6cbfb59b5ee061267b6697a8ba34e4a7b0b25a
+    sha256: 5d24f47ee662df59533c15dc4f7d1888068e3b501e5a1cc98c0ee50126303047
   - name: cat1_classifier.npz
-    sha256: a74d304ce8c9247b2ba34db515b0eefb4642af0cd25108c5e429c05cb3126b91
+    sha256: 64fe4d404d564cc2f86a94d78407425b0879d5e622d639e85d68362950356563
   - name: cat1_regressor.npz
-    sha256: f55ba8eb7ec0d4d16c082b39c3c1cd485e11406417b81cdf14d480f71b446bf6
+    sha256: 1158606e54023367d5e5595d3a294414ad621738593983ceb705fb0c3270d2cc
   - name: cat2_classifier.npz
-    sha256: 6a1e83bbb6deeb639b3355d36a7dfccc1876efba3b6838d4cbe80655b0dcbd6e
+    sha256: 7fd7ed90d86d4039b9e2891ecb26df20adf7ac0a85375217a8299cab58ea7ad5
   - name: cat2_regressor.npz
-    sha256: 3bb27128fde5cc315c23acd97e6e838092f5de7928dcc1306cff459aeb3c1c5b
+    sha256: 608e996d3972f7c29b188dd340e5f7c7339b2ba2cf75bb604aeb9c8ea0b0cd72
   - name: cat3_classifier.npz
-    sha256: ebcd88648c77ee1a84ada2cd249204d8452a7423ab12107f3e8dedffaee7eaea
+    sha256: a5f950791b156f492750b06657195e8913ece253b80d6786e64b2f420382d320
   - name: cat3_regressor.npz
-    sha256: 70162a8422dbe7e38769ce3786b88261b27b95591fefe463b89c7eecee428440
+    sha256: 867b3898a6d994cbff6acd1bd932ece6e6c34a37d4232dd6eb04b5a015f8fcfe
   - name: cat4_classifier.npz
-    sha256: fd204455468efd82030a2d0bebb1cdf6dba1e03d3ca3893fc0097a5138b37f00
+    sha256: a4fa613ddd24738e671969dea02404f89d8f80dff71508b9ff20458f62d1b38f
   - name: cat4_regressor.npz
-    sha256: 35ff6a759c74dc9bad1f42817634fc67221d0eda9062700cb704e9d1d3cca18e
+    sha256: bec8126cdcc303f64eb7420e64370ec9e87bb4ae6204bf6b9bd23161a62578ec
   - name: cat5_classifier.npz
-    sha256: 69879f2690b5a677fd8ef033cdc46f9bac3bef0eab28626a406d0a1d0387c1b1
+    sha256: 157f53f4621b9296cdbe39fd6358fa2ae598ebb18e15243f0f04a7d0bb82d23e
   - name: cat5_regressor.npz
-    sha256: b9defa6b788a63ef1a43b176e444a76cb5ee7eaf4c1a273e0a085bdbfe1b3c37
+    sha256: e0d2cfd8d66384ede0653126c3424f1e7a0eac0c00f315e27c9aca625903ad99
   - name: cat6_classifier.npz
-    sha256: c80b17c15c48c544fa61b41ea9e5146255416bdd3b693dc935c4339990046e83
+    sha256: 86759a269e82ea8034a0d6be823437617cf76e2b2a696a13490da44c13377db0
   - name: cat6_regressor.npz
-    sha256: 8fa930baf7973c60ca50b3ecfab03aad0c7d4f0a83d271bfeb8e8a26d9de57f4
+    sha256: 5906b56d450593a68537ae6e845565c0c80373af374f1a026434b5842e97b583
   - name: cat7_classifier.npz
-    sha256: f4b49190708e23c1131a14b97d5048a211e467f0b08f915cda229c838f96c0c0
+    sha256: fd84bbe040529d76641da123e0d21e394596caa927acc8a01700253e0e2dc0dc
   - name: cat7_regressor.npz
-    sha256: 53a75c61baf9a7af3675000bc4db6835632ab74b0b8bdb238a438cc09de4a3df
+    sha256: c921dd8e7c7524ce5f2562fcee1d84b41024357a2cea8a22d611b3617e12ba6e
   - name: cat8_classifier.npz
-    sha256: 492d91c473de30a50c5dbf1dcfca90d0e5d115fb8fcf6634d6bdd4ea8f81b991
+    sha256: b94ad7747bc27c92f7d795ede242f209f6f502192e10191cc96eefaacf0ea5f6
   - name: cat8_regressor.npz
-    sha256: 80982bc055b185cbe97c702d1be372259753b738e5faf3951db9a50cfacbe341
+    sha256: f14e8350d73f7d492897bc99da34228739bada7f4254cf81b114cb90a13538f2
   - name: cat9_classifier.npz
-    sha256: 1eff2f9c21d019e588e42d3528e4a1b16e47dde74d8c09f55157914975eee3da
+    sha256: fcfa42c023b82507be5568122185775d3d24be9a81a9ff977e204ba641b09d77
   - name: cat9_regressor.npz
-    sha256: a4bc688a71d75bdf1f4b5b35ca512a72420983771b81f3642d67d8d5e599e8c4
+    sha256: f79b331a75a7d19b93f0b09328860a430d154d1af3c93f42f737c6cdecba11cc
   bundled: models/zoo/cdyn-mlp3x256
