@@ -8,8 +8,8 @@ vars:
     shard_size: 5000
     seed: 0
     workers: 2
-    # v1 was generated before the sampler's dedupe and steer_patience existed (both off)
-    sampler: datagen.dedupe=false datagen.steer_patience=null
+    # v1 was generated before the sampler's dedupe, steer_patience and keep_steering existed
+    sampler: datagen.dedupe=false datagen.steer_patience=null datagen.keep_steering=false
 
 stages:
   datagen:

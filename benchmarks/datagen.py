@@ -32,7 +32,11 @@ from datagen.run import generator_config
 CONF = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "conf")
 
 
-LEGACY_SAMPLER = ["datagen.dedupe=false", "datagen.steer_patience=null"]
+LEGACY_SAMPLER = [
+    "datagen.dedupe=false",
+    "datagen.steer_patience=null",
+    "datagen.keep_steering=false",
+]
 
 
 def run_once(category: int, rows: int, executor: str, workers: int, out: str, overrides=()) -> dict:
@@ -56,10 +60,14 @@ def run_once(category: int, rows: int, executor: str, workers: int, out: str, ov
         "category": category,
         "executor": executor,
         "workers": workers,
-        "rows": s.rows_new,
+        # every labelled row the run wrote: its category's and, with keep_steering, the
+        # steering solves kept as rows of their own categories
+        "rows": s.rows_all,
+        "rows_category": s.rows_new,
         "wall_s": wall,
-        "rows_per_s": s.rows_new / wall,
-        "rows_per_s_per_core": s.rows_new / wall / workers,
+        "rows_per_s": s.rows_all / wall,
+        "rows_per_s_per_core": s.rows_all / wall / workers,
+        "category_rows_per_s_per_core": s.rows_new / wall / workers,
         "solves": s.solves,
         "ms_per_solve": 1e3 * s.solve_s / max(1, s.solves),
         "kept": s.kept_fraction,
@@ -89,7 +97,8 @@ def main() -> None:
             r["executor"] = executor
             results.append(r)
             print(
-                f"{executor:6s} x{workers} cat {k}: {r['rows']} rows in {r['wall_s']:.1f} s = "
+                f"{executor:6s} x{workers} cat {k}: {r['rows']} rows ({r['rows_category']} of "
+                f"category {k}) in {r['wall_s']:.1f} s = "
                 f"{r['rows_per_s_per_core']:.1f} rows/s/core; {r['ms_per_solve']:.1f} ms/solve, "
                 f"{r['kept']:.0%} of solves kept, {r['feasible']:.0%} feasible",
                 flush=True,
@@ -101,8 +110,11 @@ def main() -> None:
 
     one = rate("local", 1)
     legacy = rate("legacy", 1)
+    own = [r for r in results if r["executor"] == "local" and r["workers"] == 1]
+    own_rate = sum(r["rows_category"] for r in own) / sum(r["wall_s"] for r in own)
     summary = {
         "rows_per_s_per_core": one,
+        "rows_per_s_per_core_requested_category": own_rate,
         "rows_per_s_per_core_v1_sampler": legacy,
         "ratio_to_v1_sampler": one / legacy if legacy else None,
         "rows_per_s_per_core_local_all": rate("local", cores),

@@ -61,10 +61,15 @@ class SamplerConfig:
     # added with dataset v2; these defaults reproduce v1 (see LEGACY_DEFAULTS)
     dedupe: bool = False
     steer_patience: int | None = None
+    keep_steering: bool = False
 
 
 #: sampler keys added after v1 and the values that reproduce the versions bound without them
-LEGACY_DEFAULTS = {"datagen.dedupe": False, "datagen.steer_patience": None}
+LEGACY_DEFAULTS = {
+    "datagen.dedupe": False,
+    "datagen.steer_patience": None,
+    "datagen.keep_steering": False,
+}
 
 
 @dataclass(frozen=True)
@@ -84,6 +89,7 @@ class UnitResult:
     input_size: int
     feature_names: list[str] = field(default_factory=list)
     scenes: int = 1  # scenes drawn (steer_patience redraws)
+    side_rows: dict[int, list[dict]] = field(default_factory=dict)  # keep_steering rows
 
 
 @dataclass
@@ -126,6 +132,8 @@ def collect_unit(task: UnitTask) -> UnitResult:
     need_walls = max(need_palms, 1 if k in (1, 6) else 0) + (1 if k == 6 else 0)
     model = frontier = None
     scene_seed, scenes, seen_states, seen_x = -1, 0, set(), set()
+    side: dict[int, list[dict]] = {}
+    seen_side: set = set()
 
     def new_scene():
         nonlocal model, frontier, scene_seed, scenes
@@ -172,7 +180,7 @@ def collect_unit(task: UnitTask) -> UnitResult:
         if len(cands) == 0:
             frontier.pop(i)
             continue
-        _, mirrored, groups = state.enc
+        cat_of, mirrored, groups = state.enc
         if k in groups:
             idx, X = groups[k]
             fresh = [j for j, c in enumerate(idx) if int(c) not in state.used]
@@ -235,7 +243,20 @@ def collect_unit(task: UnitTask) -> UnitResult:
         steering += 1
         solve_s += res.solve_time_s
         extend(res, cands.stances[c])
-    return UnitResult(task.unit, rows, solves, solve_s, FEATURE_DIMS[k], feature_names(k), scenes)
+        if sampler.keep_steering:
+            # a real label of another category (steering never picks an unsolved candidate of
+            # this one: those are solved as targets first): keep it as a row there
+            j = int(cat_of[c])
+            jdx, jX = groups[j]
+            x = jX[int(np.flatnonzero(jdx == c)[0])]
+            key = (j, _x_key(x))
+            if not (sampler.dedupe and key in seen_side):
+                seen_side.add(key)
+                row = _row(state, cands.moves[c], bool(mirrored[c]), x, res, scene_seed, task.unit)
+                side.setdefault(j, []).append(row)
+    return UnitResult(
+        task.unit, rows, solves, solve_s, FEATURE_DIMS[k], feature_names(k), scenes, side
+    )
 
 
 def _state_key(state: _State) -> tuple:

@@ -9,8 +9,10 @@ from dataclasses import dataclass, field
 
 from datagen.collect import UnitResult, UnitTask, collect_unit
 from datagen.executor import run_ordered
+from datagen.schema import feature_names
 from datagen.shards import DatasetVersion
 from planner.errors import ConfigError
+from planner.transitions import FEATURE_DIMS
 
 
 @dataclass
@@ -26,11 +28,17 @@ class GenerateSummary:
     solve_s: float = 0.0
     wall_s: float = 0.0
     shards_new: list[str] = field(default_factory=list)
+    side_rows: dict[int, int] = field(default_factory=dict)  # rows added to other categories
+
+    @property
+    def rows_all(self) -> int:
+        """Rows this run added to the version, its category's and other categories'."""
+        return self.rows_new + sum(self.side_rows.values())
 
     @property
     def kept_fraction(self) -> float:
-        """Fraction of optimizer solves that ended up as dataset rows."""
-        return self.rows_new / self.solves if self.solves else float("nan")
+        """Fraction of optimizer solves that ended up as dataset rows (any category)."""
+        return self.rows_all / self.solves if self.solves else float("nan")
 
     def lines(self) -> list[str]:
         ms = 1e3 * self.solve_s / self.solves if self.solves else float("nan")
@@ -39,7 +47,21 @@ class GenerateSummary:
         return [
             f"category {self.category}: {self.rows_total} rows in {self.version_dir}",
             f"  this run: {self.rows_new} rows ({feas:.1%} feasible) in {len(self.shards_new)} "
-            f"shards, {self.wall_s:.1f} s, {rate:.1f} rows/s",
+            f"shards, {self.wall_s:.1f} s, {rate:.1f} rows/s"
+            + (
+                f"; {self.rows_all} rows with other categories', "
+                f"{self.rows_all / self.wall_s:.1f} rows/s"
+                if self.side_rows and self.wall_s
+                else ""
+            ),
+            *(
+                [
+                    "  steering rows kept in other categories: "
+                    + ", ".join(f"{k}: {v}" for k, v in sorted(self.side_rows.items()))
+                ]
+                if self.side_rows
+                else []
+            ),
             f"  optimizer: {self.solves} solves, {ms:.1f} ms per solve, "
             f"{self.kept_fraction:.1%} of solves kept as rows",
         ]
@@ -113,9 +135,11 @@ def _generate(
     progress,
 ) -> GenerateSummary:
     store.clean_temporaries(category)
-    shards = store.shards(category)
+    # rows other categories' runs left here (their steering solves) do not count toward n
+    shards = [s for s in store.shards(category) if s.source == category]
     done = sum(s.rows for s in shards)
     next_unit = max((s.units[1] for s in shards), default=0)
+    store.drop_unfinished_side_shards(category, next_unit)
     summary = GenerateSummary(category, str(store.dir), done)
     if done >= n:
         return summary
@@ -123,6 +147,7 @@ def _generate(
     bar = _bar(n, done, category) if progress else None
     t0 = time.perf_counter()
     buffer: list = []
+    side: dict[int, list] = {}  # steering rows of other categories, flushed with our shard
     first_unit, empty = next_unit, 0
     feas_seen = 0
     try:
@@ -142,6 +167,8 @@ def _generate(
             need = n - summary.rows_total - len(buffer)
             take = res.rows[:need]
             buffer.extend(take)
+            for j, rows in res.side_rows.items():
+                side.setdefault(j, []).extend(rows)
             feas_seen += sum(r["feasible"] for r in take)
             if bar is not None:
                 bar.update(len(take))
@@ -152,14 +179,29 @@ def _generate(
                     refresh=False,
                 )
             if len(buffer) >= shard_size or summary.rows_total + len(buffer) >= n:
+                units = (first_unit, res.unit + 1)
+                # other categories first: a run stopped before its own shard lands drops them
+                # on resume (drop_unfinished_side_shards) and redoes those units
+                for j in sorted(side):
+                    store.write_shard(
+                        j,
+                        side[j],
+                        input_size=FEATURE_DIMS[j],
+                        feature_names=feature_names(j),
+                        config=bound,
+                        units=units,
+                        source=category,
+                        manifest=False,
+                    )
+                    summary.side_rows[j] = summary.side_rows.get(j, 0) + len(side[j])
+                side = {}
                 path = store.write_shard(
                     category,
-                    len(shards) + len(summary.shards_new),
                     buffer,
                     input_size=res.input_size,
                     feature_names=res.feature_names,
                     config=bound,
-                    units=(first_unit, res.unit + 1),
+                    units=units,
                 )
                 summary.shards_new.append(str(path))
                 summary.rows_total += len(buffer)

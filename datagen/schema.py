@@ -49,8 +49,13 @@ def shard_metadata(
     feature_names: Sequence[str],
     config: Mapping,
     units: tuple[int, int],
+    source: int | None = None,
 ) -> dict[bytes, bytes]:
-    """Parquet key-value metadata: every shard says what it is and how it was made."""
+    """Parquet key-value metadata: every shard says what it is and how it was made.
+
+    ``source`` is the category whose run (and work units ``units``) produced the rows: the
+    shard's own category, or another one whose steering solves landed here (keep_steering).
+    """
     meta = {
         "dyncontact.schema": SHARD_SCHEMA,
         "dyncontact.category": str(category),
@@ -58,6 +63,7 @@ def shard_metadata(
         "dyncontact.feature_names": json.dumps(list(feature_names)),
         "dyncontact.generator_config": json.dumps(config, sort_keys=True),
         "dyncontact.units": json.dumps(list(units)),
+        "dyncontact.source_category": str(category if source is None else source),
     }
     return {k.encode(): v.encode() for k, v in meta.items()}
 
@@ -73,6 +79,8 @@ def read_metadata(schema: pa.Schema) -> dict:
         "feature_names": json.loads(raw["dyncontact.feature_names"]),
         "config": json.loads(raw["dyncontact.generator_config"]),
         "units": tuple(json.loads(raw["dyncontact.units"])),
+        # shards written before keep_steering existed come from their own category's run
+        "source": int(raw.get("dyncontact.source_category", raw["dyncontact.category"])),
     }
 
 

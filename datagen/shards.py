@@ -32,6 +32,7 @@ class ShardInfo:
     rows: int
     feasible: int
     units: tuple[int, int]
+    source: int  # the category whose run wrote it (itself, or a run keeping steering rows)
 
 
 def sha256(path: Path) -> str:
@@ -111,7 +112,12 @@ class DatasetVersion:
                 raise DatasetError(f"{path}: unreadable shard ({exc})") from exc
             out.append(
                 ShardInfo(
-                    path, category, f.metadata.num_rows, int(sum(feas.to_pylist())), meta["units"]
+                    path,
+                    category,
+                    f.metadata.num_rows,
+                    int(sum(feas.to_pylist())),
+                    meta["units"],
+                    meta["source"],
                 )
             )
         return out
@@ -141,33 +147,56 @@ class DatasetVersion:
     def write_shard(
         self,
         category: int,
-        index: int,
         rows: Sequence[Mapping],
         *,
         input_size: int,
         feature_names: Sequence[str],
         config: Mapping,
         units: tuple[int, int],
+        source: int | None = None,
+        manifest: bool = True,
     ) -> Path:
-        """Atomically write shard ``index`` of ``category`` and refresh the manifest."""
+        """Atomically write the next shard of ``category`` (and refresh the manifest).
+
+        The shard number is chosen under the version lock, so runs of other categories that add
+        their steering rows here (``source``) never race the category's own run for a name.
+        """
         d = self.category_dir(category)
         d.mkdir(parents=True, exist_ok=True)
-        path = d / f"part-{index:05d}.parquet"
-        if path.exists():
-            raise DatasetError(f"{path} already exists; refusing to overwrite a finished shard")
         meta = shard_metadata(
             category=category,
             version=self.version,
             feature_names=feature_names,
             config=config,
             units=units,
+            source=source,
         )
         table = rows_to_table(rows, input_size, meta)
-        tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-        pq.write_table(table, tmp, compression="zstd")
-        os.replace(tmp, path)
-        self.write_manifest(config)
+        with self.lock():
+            taken = [int(p.stem.split("-")[1]) for p in d.glob("part-*.parquet")]
+            path = d / f"part-{max(taken, default=-1) + 1:05d}.parquet"
+            tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+            pq.write_table(table, tmp, compression="zstd")
+            os.replace(tmp, path)
+        if manifest:
+            self.write_manifest(config)
         return path
+
+    def drop_unfinished_side_shards(self, source: int, from_unit: int) -> list[Path]:
+        """Delete the steering-row shards that ``source``'s run wrote into other categories for
+        units >= ``from_unit``: a run stopped before its own shard of those units landed, and
+        resuming redoes them."""
+        gone = []
+        for k in self.categories():
+            if k == source:
+                continue
+            for s in self.shards(k):
+                if s.source == source and s.units[0] >= from_unit:
+                    s.path.unlink()
+                    gone.append(s.path)
+        if gone:
+            self.write_manifest()
+        return gone
 
     def write_manifest(self, config: Mapping | None = None) -> dict:
         """Rebuild manifest.json from the shards on disk (under the version lock)."""
@@ -181,6 +210,7 @@ class DatasetVersion:
                 total += rows
                 cats[str(k)] = {
                     "rows": rows,
+                    "rows_from_other_runs": sum(s.rows for s in shards if s.source != k),
                     "feasible_fraction": feas / rows if rows else None,
                     "shards": [
                         {
@@ -188,6 +218,7 @@ class DatasetVersion:
                             "rows": s.rows,
                             "feasible": s.feasible,
                             "units": list(s.units),
+                            "source_category": s.source,
                             "sha256": sha256(s.path),
                         }
                         for s in shards

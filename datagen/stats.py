@@ -30,6 +30,8 @@ def summarize(version_dir: str | Path) -> list[dict]:
             {
                 "category": k,
                 "rows": int(t.num_rows),
+                # steering rows that runs of other categories kept here (keep_steering)
+                "from_other_runs": sum(s.rows for s in shards if s.source != k),
                 "shards": len(shards),
                 "feasible_fraction": float(np.mean(t.column("feasible").to_numpy())),
                 "scenes": len(set(t.column("scene_seed").to_pylist())),
@@ -43,13 +45,13 @@ def summarize(version_dir: str | Path) -> list[dict]:
 
 def format_table(rows: list[dict]) -> str:
     head = (
-        f"{'cat':>3} {'rows':>8} {'shards':>6} {'feasible':>8} {'scenes':>6} "
+        f"{'cat':>3} {'rows':>8} {'others':>7} {'shards':>6} {'feasible':>8} {'scenes':>6} "
         f"{'ms/solve':>8} {'p90 ms':>7} {'iters':>5}"
     )
     lines = [head]
     for r in rows:
         lines.append(
-            f"{r['category']:>3} {r['rows']:>8} {r['shards']:>6} "
+            f"{r['category']:>3} {r['rows']:>8} {r['from_other_runs']:>7} {r['shards']:>6} "
             f"{r['feasible_fraction']:>8.1%} {r['scenes']:>6} {r['solve_ms_median']:>8.1f} "
             f"{r['solve_ms_p90']:>7.1f} {r['iterations_median']:>5.0f}"
         )

@@ -12,7 +12,7 @@ from hydra import compose, initialize_config_dir
 from datagen.collect import LEGACY_DEFAULTS
 from datagen.errors import ConfigMismatchError
 from datagen.run import run
-from datagen.schema import feature_names
+from datagen.schema import feature_names, read_metadata
 from datagen.shards import DatasetVersion, sha256
 from planner.contact import Contact, Stance
 from planner.transitions import FEATURE_DIMS
@@ -75,35 +75,65 @@ def test_shards_are_self_describing_and_labels_real(tmp_path):
         assert np.allclose(res.com, row["com_world"], atol=1e-3)
 
 
+def version_rows(root) -> dict[int, list[dict]]:
+    """Every category's rows of a version folder (timing dropped: the only column that may
+    differ), in a canonical order."""
+    out = {}
+    for d in sorted((root / V).glob("category=*")):
+        rows = pq.read_table(d).drop(["solve_ms"]).to_pylist()
+        out[int(d.name.split("=")[1])] = sorted(rows, key=lambda r: json.dumps(r, default=str))
+    return out
+
+
 def test_resume_after_a_crash_gives_the_same_rows(tmp_path, monkeypatch):
     full = run(config(tmp_path / "a", "category=1", "n=9", "shard_size=4", "workers=1"))
-    assert full.rows_total == 9
-    calls = {"n": 0}
+    assert full.rows_total == 9 and full.side_rows  # steering rows landed in category 0
+    calls = {"side": 0}
     original = DatasetVersion.write_shard
 
-    def crash_after_first(self, *args, **kwargs):
-        if calls["n"] == 1:
-            # a temporary file as a killed writer would leave it
+    def crash_before_own_shard(self, category, *args, **kwargs):
+        if kwargs.get("source") is not None:
+            calls["side"] += 1  # a steering shard for another category
+        elif calls["side"]:  # stop after steering shards landed, before the run's own shard
             (self.category_dir(1) / ".part-00001.parquet.999.tmp").write_bytes(b"partial")
             raise KeyboardInterrupt
-        calls["n"] += 1
-        return original(self, *args, **kwargs)
+        return original(self, category, *args, **kwargs)
 
-    monkeypatch.setattr(DatasetVersion, "write_shard", crash_after_first)
+    monkeypatch.setattr(DatasetVersion, "write_shard", crash_before_own_shard)
     with pytest.raises(KeyboardInterrupt):
         run(config(tmp_path / "b", "category=1", "n=9", "shard_size=4", "workers=1"))
     monkeypatch.setattr(DatasetVersion, "write_shard", original)
-    assert len(list((tmp_path / "b" / V / "category=1").glob("part-*.parquet"))) == 1
+    stopped = DatasetVersion(tmp_path / "b", V)
+    orphans = [x for k in stopped.categories() if k != 1 for x in stopped.shards(k)]
+    assert orphans and all(x.source == 1 for x in orphans)
+    assert sum(x.rows for x in stopped.shards(1)) < 9
     resumed = run(config(tmp_path / "b", "category=1", "n=9", "shard_size=4", "workers=1"))
-    assert resumed.rows_total == 9 and resumed.rows_new == 5
+    assert resumed.rows_total == 9
     assert not list((tmp_path / "b" / V / "category=1").glob(".*tmp"))
-    a = pq.read_table(tmp_path / "a" / V / "category=1").to_pylist()
-    b = pq.read_table(tmp_path / "b" / V / "category=1").to_pylist()
-    for r in a + b:
-        r.pop("solve_ms")  # timing is the only column allowed to differ
-    assert a == b
+    # the stopped run's steering shard was dropped and redone: no row twice, none missing
+    assert version_rows(tmp_path / "a") == version_rows(tmp_path / "b")
     again = run(config(tmp_path / "b", "category=1", "n=9", "shard_size=4", "workers=1"))
     assert again.rows_new == 0 and again.solves == 0  # nothing duplicated
+
+
+def test_steering_solves_are_rows_of_their_own_categories(tmp_path):
+    s = run(config(tmp_path, "category=7", "n=6", "shard_size=6", "workers=1"))
+    v = DatasetVersion(tmp_path, V)
+    manifest = json.loads(v.manifest_path.read_text())
+    assert s.side_rows and s.kept_fraction > s.rows_new / s.solves
+    for j, n_side in s.side_rows.items():
+        assert j != 7 and manifest["categories"][str(j)]["rows_from_other_runs"] == n_side
+        t = pq.read_table(v.category_dir(j))
+        meta = read_metadata(t.schema)
+        assert meta["source"] == 7 and meta["feature_names"] == feature_names(j)
+        assert t.schema.field("x").type.list_size == FEATURE_DIMS[j] and len(t) == n_side
+    # rows other runs left in a category do not count toward that category's own n
+    j = min(s.side_rows)
+    own = run(config(tmp_path, f"category={j}", "n=2", "shard_size=2", "workers=1"))
+    assert own.rows_total == 2 and own.rows_new == 2
+    shards = v.shards(j)
+    assert sum(x.rows for x in shards if x.source == j) == 2
+    assert sum(x.rows for x in shards if x.source == 7) == s.side_rows[j]
 
 
 def test_same_rows_whatever_the_number_of_workers(tmp_path):
@@ -112,6 +142,7 @@ def test_same_rows_whatever_the_number_of_workers(tmp_path):
     a = pq.read_table(tmp_path / "one" / V / "category=0").drop(["solve_ms"]).to_pylist()
     b = pq.read_table(tmp_path / "two" / V / "category=0").drop(["solve_ms"]).to_pylist()
     assert a == b and len(a) == 8
+    assert version_rows(tmp_path / "one") == version_rows(tmp_path / "two")  # steering rows too
 
 
 def test_appending_with_another_config_is_refused(tmp_path):
@@ -154,19 +185,23 @@ def test_a_second_concurrent_run_of_a_category_is_refused(tmp_path):
 
 
 def test_versions_bound_before_a_sampler_key_existed_still_resume(tmp_path):
-    """v1 was bound without datagen.dedupe / steer_patience: their legacy values still match it,
+    """v1 was bound without the v2 sampler keys: their legacy values still match it,
     the new defaults do not (and the error names them)."""
     from datagen.shards import config_differences
 
     v1_style = {"datagen": {"rows_per_unit": 48}}
-    legacy = {"datagen": {"rows_per_unit": 48, "dedupe": False, "steer_patience": None}}
-    new = {"datagen": {"rows_per_unit": 48, "dedupe": True, "steer_patience": 12}}
+    off = {"dedupe": False, "steer_patience": None, "keep_steering": False}
+    on = {"dedupe": True, "steer_patience": 12, "keep_steering": True}
+    legacy = {"datagen": {"rows_per_unit": 48, **off}}
+    new = {"datagen": {"rows_per_unit": 48, **on}}
     assert config_differences(v1_style, legacy, LEGACY_DEFAULTS) == {}
     assert set(config_differences(v1_style, new, LEGACY_DEFAULTS)) == {
         "datagen.dedupe",
         "datagen.steer_patience",
+        "datagen.keep_steering",
     }
-    assert set(config_differences(v1_style, legacy)) == {"datagen.dedupe"}  # without the table
+    no_table = set(config_differences(v1_style, legacy))
+    assert no_table == {"datagen.dedupe", "datagen.keep_steering"}  # False is not missing
 
 
 def _unit(category: int, *overrides: str):
@@ -247,4 +282,8 @@ def test_multirun_sweep_with_the_joblib_launcher(tmp_path):
     )
     assert res.returncode == 0, res.stderr[-2000:]
     manifest = json.loads((tmp_path / V / "manifest.json").read_text())
-    assert {k: v["rows"] for k, v in manifest["categories"].items()} == {"0": 3, "4": 3}
+    own = {k: v["rows"] - v["rows_from_other_runs"] for k, v in manifest["categories"].items()}
+    assert {k: n for k, n in own.items() if n} == {"0": 3, "4": 3}
+    # two concurrent runs added steering rows to shared folders without clashing
+    v = DatasetVersion(tmp_path, V)
+    assert sum(x.rows for k in v.categories() for x in v.shards(k)) == manifest["rows"]

@@ -16,3 +16,5 @@ scene_tries: 20
 dedupe: true
 # steering solves in a row before the unit draws a new scene (null: never; v1)
 steer_patience: 12
+# keep each steering solve as a row of its own category (false in v1): every solve is a row
+keep_steering: true
