@@ -149,7 +149,7 @@ def _generate(
     buffer: list = []
     side: dict[int, list] = {}  # steering rows of other categories, flushed with our shard
     first_unit, empty = next_unit, 0
-    feas_seen = 0
+    feas_seen = side_seen = 0
     try:
         for res in run_ordered(
             collect_unit, tasks, executor=executor, workers=workers, ray_address=ray_address
@@ -169,12 +169,13 @@ def _generate(
             buffer.extend(take)
             for j, rows in res.side_rows.items():
                 side.setdefault(j, []).extend(rows)
+                side_seen += len(rows)
             feas_seen += sum(r["feasible"] for r in take)
             if bar is not None:
                 bar.update(len(take))
                 bar.set_postfix(
                     feasible=f"{feas_seen / max(1, bar.n - done):.0%}",
-                    kept=f"{(bar.n - done) / max(1, summary.solves):.0%}",
+                    kept=f"{(bar.n - done + side_seen) / max(1, summary.solves):.0%}",
                     ms_per_solve=f"{1e3 * summary.solve_s / max(1, summary.solves):.1f}",
                     refresh=False,
                 )
