@@ -7,7 +7,10 @@ Runs the real generator (datagen.generate) into a temporary folder for each cate
 cluster with all cores, and (d) as the baseline, one worker with v1's sampler (no dedupe, no
 steer_patience), whose rate the JSON line gives as a ratio. Prints per-category rates, time per
 optimizer solve, the share of solves kept as rows and the feasible share, and ends with one JSON
-line (the 10 x 100k extrapolations assume the measured categories' mix and linear scaling).
+line. `rows_per_s_per_core` counts every labelled row a run writes (with keep_steering, its
+steering solves are rows of their own categories); `rows_per_s_per_core_requested_category` only
+the rows of the category asked for, which is what sets the time of a 10 x 100k dataset (the
+extrapolations assume the measured categories' mix and linear scaling).
 """
 
 from __future__ import annotations
@@ -131,8 +134,11 @@ def main() -> None:
         },
         "categories": cats,
         "rows_per_category": args.rows,
-        "hours_10x100k_one_core": 1e6 / one / 3600 if one else None,
-        "hours_10x100k_64_cores": 1e6 / (one * 64) / 3600 if one else None,
+        "ratio_to_v1_sampler_requested_category": own_rate / legacy if legacy else None,
+        # 10 x 100k rows of the requested categories: steering rows of other categories do not
+        # count toward a category's n, so the requested category's rate sets the time
+        "hours_10x100k_one_core": 1e6 / own_rate / 3600 if own_rate else None,
+        "hours_10x100k_64_cores": 1e6 / (own_rate * 64) / 3600 if own_rate else None,
     }
     print(json.dumps(summary))
 
