@@ -78,12 +78,55 @@ def run_once(category: int, rows: int, executor: str, workers: int, out: str, ov
     }
 
 
+def time_build(rows: int) -> dict:
+    """A category=all build of ``rows`` per category against ten separate category runs."""
+    from datagen.build import build_all
+
+    with initialize_config_dir(config_dir=os.path.abspath(CONF), version_base="1.3"):
+        gen = generator_config(compose("generate"))
+    kw = dict(seed=0, shard_size=rows, generator=gen, executor="local", workers=1, progress=False)
+    with tempfile.TemporaryDirectory() as out:
+        t0 = time.perf_counter()
+        b = build_all(n=rows, version="bench", out_dir=out, **kw)
+        build_s = time.perf_counter() - t0
+    sep_s = 0.0
+    for k in range(10):
+        with tempfile.TemporaryDirectory() as out:
+            t0 = time.perf_counter()
+            generate(category=k, n=rows, version="bench", out_dir=out, **kw)
+            sep_s += time.perf_counter() - t0
+    res = {
+        "rows_per_category": rows,
+        "build_s": build_s,
+        "separate_runs_s": sep_s,
+        "speedup": sep_s / build_s,
+        "dataset_rows_per_s_per_core": 10 * rows / build_s,
+        "dataset_rows_per_s_per_core_separate": 10 * rows / sep_s,
+        "own_targets": b.targets,
+    }
+    print(
+        f"whole-version build, {rows} rows per category, one worker: {build_s:.1f} s "
+        f"({res['dataset_rows_per_s_per_core']:.1f} dataset rows/s/core) against {sep_s:.1f} s "
+        f"for ten separate runs ({res['dataset_rows_per_s_per_core_separate']:.1f}): "
+        f"x{res['speedup']:.2f}",
+        flush=True,
+    )
+    return res
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--rows", type=int, default=600)
     ap.add_argument("--categories", default="0,4,7")
     ap.add_argument("--no-ray", action="store_true")
     ap.add_argument("--no-legacy", action="store_true", help="skip the v1-sampler baseline")
+    ap.add_argument(
+        "--build-rows",
+        type=int,
+        default=0,
+        help="also time a whole-version build (category=all) of this many rows per category "
+        "against ten separate single-category runs, one worker",
+    )
     args = ap.parse_args()
     os.environ["OMP_NUM_THREADS"] = "1"
     cores = os.cpu_count() or 1
@@ -111,6 +154,7 @@ def main() -> None:
         rs = [r for r in results if r["executor"] == ex and r["workers"] == w]
         return sum(r["rows"] for r in rs) / sum(r["wall_s"] * w for r in rs) if rs else None
 
+    build = time_build(args.build_rows) if args.build_rows else None
     one = rate("local", 1)
     legacy = rate("legacy", 1)
     own = [r for r in results if r["executor"] == "local" and r["workers"] == 1]
@@ -137,6 +181,7 @@ def main() -> None:
         "ratio_to_v1_sampler_requested_category": own_rate / legacy if legacy else None,
         # 10 x 100k rows of the requested categories: steering rows of other categories do not
         # count toward a category's n, so the requested category's rate sets the time
+        "build": build,
         "hours_10x100k_one_core": 1e6 / own_rate / 3600 if own_rate else None,
         "hours_10x100k_64_cores": 1e6 / (own_rate * 64) / 3600 if own_rate else None,
     }

@@ -10,7 +10,8 @@ defaults:
   - override hydra/job_logging: stdout
   - _self_
 
-# transition category 0..9 (Fig. 3)
+# transition category 0..9 (Fig. 3), or all: every category, in datagen.build.BUILD_ORDER,
+# counting the steering rows of earlier categories' runs toward later ones
 category: 0
 # total rows wanted for this category in this version
 n: 1000

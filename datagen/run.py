@@ -1,11 +1,17 @@
-"""``python datagen/run.py category=7 n=100000``: generate labelled transitions of one category."""
+"""``python datagen/run.py category=7 n=100000``: generate labelled transitions of one category.
+
+``category=all`` builds every category of the version (datagen.build).
+"""
 
 from __future__ import annotations
 
 import hydra
 from omegaconf import DictConfig, OmegaConf
 
+from datagen.build import BuildSummary, build_all
 from datagen.generate import GenerateSummary, generate
+from planner.cli import call_or_exit
+from planner.errors import ConfigError
 
 
 def generator_config(cfg: DictConfig) -> dict:
@@ -19,10 +25,9 @@ def generator_config(cfg: DictConfig) -> dict:
     return {"env": env, **keep}
 
 
-def run(cfg: DictConfig) -> GenerateSummary:
+def run(cfg: DictConfig) -> GenerateSummary | BuildSummary:
     """Plain function behind the entry point (tests call it with a composed config)."""
-    return generate(
-        category=int(cfg.category),
+    common = dict(
         n=int(cfg.n),
         seed=int(cfg.seed),
         version=str(cfg.version),
@@ -34,11 +39,20 @@ def run(cfg: DictConfig) -> GenerateSummary:
         ray_address=cfg.ray.address,
         progress=bool(cfg.progress),
     )
+    if str(cfg.category) == "all":
+        return build_all(**common)
+    try:
+        category = int(cfg.category)
+    except ValueError:
+        raise ConfigError(
+            f"category must be 0..9 or all, got {cfg.category!r} (conf/generate.yaml: category)"
+        ) from None
+    return generate(category=category, **common)
 
 
 @hydra.main(version_base="1.3", config_path="../conf", config_name="generate")
 def main(cfg: DictConfig) -> None:
-    summary = run(cfg)
+    summary = call_or_exit(run, cfg)
     print("\n".join(summary.lines()))
 
 

@@ -136,6 +136,26 @@ def test_steering_solves_are_rows_of_their_own_categories(tmp_path):
     assert sum(x.rows for x in shards if x.source == 7) == s.side_rows[j]
 
 
+def test_whole_version_build_counts_earlier_steering_rows(tmp_path):
+    """category=all: categories run one after another, and the steering rows that earlier runs
+    left in a folder count toward its n; deterministic, idempotent, whatever the workers."""
+    a = run(config(tmp_path / "a", "category=all", "n=3", "shard_size=3", "workers=1"))
+    rows = version_rows(tmp_path / "a")
+    assert sorted(rows) == list(range(10)) and all(len(r) >= 3 for r in rows.values())
+    assert min(a.targets.values()) < 3  # some category was (partly) filled by others' rows
+    again = run(config(tmp_path / "a", "category=all", "n=3", "shard_size=3", "workers=1"))
+    assert again.solves == 0 and again.rows_new == 0
+    run(config(tmp_path / "b", "category=all", "n=3", "shard_size=3", "workers=2"))
+    assert version_rows(tmp_path / "b") == rows
+
+
+def test_category_must_be_a_number_or_all(tmp_path):
+    from planner.errors import ConfigError
+
+    with pytest.raises(ConfigError, match="0..9 or all"):
+        run(config(tmp_path, "category=seven", "n=1"))
+
+
 def test_same_rows_whatever_the_number_of_workers(tmp_path):
     run(config(tmp_path / "one", "category=0", "n=8", "shard_size=8", "workers=1"))
     run(config(tmp_path / "two", "category=0", "n=8", "shard_size=8", "workers=2"))
