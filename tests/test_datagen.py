@@ -152,7 +152,7 @@ def test_whole_version_build_counts_earlier_steering_rows(tmp_path):
 def test_category_must_be_a_number_or_all(tmp_path):
     from planner.errors import ConfigError
 
-    with pytest.raises(ConfigError, match="0..9 or all"):
+    with pytest.raises(ConfigError, match=r"0\.\.9 or all"):
         run(config(tmp_path, "category=seven", "n=1"))
 
 
