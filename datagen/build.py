@@ -12,7 +12,6 @@ after ``k`` may add more rows to its folder, so a category can end with more tha
 from __future__ import annotations
 
 import time
-from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 from datagen.generate import GenerateSummary, generate
@@ -58,22 +57,13 @@ class BuildSummary:
         return out
 
 
-def build_all(
-    *,
-    n: int,
-    seed: int,
-    version: str,
-    out_dir: str,
-    shard_size: int,
-    generator: Mapping,
-    executor: str = "local",
-    workers: int | None = None,
-    ray_address: str | None = None,
-    progress: bool = True,
-) -> BuildSummary:
+def build_all(*, n: int, version: str, out_dir: str, **run_kwargs) -> BuildSummary:
     """Generate every category of ``version`` up to ``n`` rows each, in :data:`BUILD_ORDER`.
 
-    Args: as :func:`datagen.generate.generate`, without ``category``.
+    Args:
+        n, version, out_dir: as :func:`datagen.generate.generate`.
+        run_kwargs: the other arguments of :func:`datagen.generate.generate` but ``category``
+            (seed, shard_size, generator, executor, workers, ray_address, progress).
     """
     store = DatasetVersion(out_dir, version)
     summary = BuildSummary(str(store.dir), int(n))
@@ -83,17 +73,7 @@ def build_all(
         summary.targets[k] = max(0, int(n) - others)
         summary.runs.append(
             generate(
-                category=k,
-                n=summary.targets[k],
-                seed=seed,
-                version=version,
-                out_dir=out_dir,
-                shard_size=shard_size,
-                generator=generator,
-                executor=executor,
-                workers=workers,
-                ray_address=ray_address,
-                progress=progress,
+                category=k, n=summary.targets[k], version=version, out_dir=out_dir, **run_kwargs
             )
         )
     summary.wall_s = time.perf_counter() - t0

@@ -105,35 +105,22 @@ def generate(
     store = DatasetVersion(out_dir, version)
     bound = {"seed": int(seed), **generator}
     store.check_config(bound)
+    run_opts = {"executor": executor, "workers": workers, "ray_address": ray_address}
     with store.writer(category):
-        return _generate(
-            store,
-            category,
-            n,
-            seed,
-            shard_size,
-            bound,
-            executor,
-            workers,
-            ray_address,
-            max_empty_units,
-            progress,
-        )
+        return _collect(store, category, n, shard_size, bound, run_opts, max_empty_units, progress)
 
 
-def _generate(
-    store,
-    category,
-    n,
-    seed,
-    shard_size,
-    bound,
-    executor,
-    workers,
-    ray_address,
-    max_empty_units,
-    progress,
+def _collect(
+    store: DatasetVersion,
+    category: int,
+    n: int,
+    shard_size: int,
+    bound: dict,
+    run_opts: dict,
+    max_empty_units: int,
+    progress: bool,
 ) -> GenerateSummary:
+    """The body of :func:`generate`, under the category's writer lock."""
     store.clean_temporaries(category)
     # rows other categories' runs left here (their steering solves) do not count toward n
     shards = [s for s in store.shards(category) if s.source == category]
@@ -143,7 +130,7 @@ def _generate(
     summary = GenerateSummary(category, str(store.dir), done)
     if done >= n:
         return summary
-    tasks = (UnitTask(category, int(seed), u, bound) for u in itertools.count(next_unit))
+    tasks = (UnitTask(category, bound["seed"], u, bound) for u in itertools.count(next_unit))
     bar = _bar(n, done, category) if progress else None
     t0 = time.perf_counter()
     buffer: list = []
@@ -151,9 +138,7 @@ def _generate(
     first_unit, empty = next_unit, 0
     feas_seen = side_seen = 0
     try:
-        for res in run_ordered(
-            collect_unit, tasks, executor=executor, workers=workers, ray_address=ray_address
-        ):
+        for res in run_ordered(collect_unit, tasks, **run_opts):
             res: UnitResult
             summary.solves += res.solves
             summary.solve_s += res.solve_s
