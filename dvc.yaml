@@ -8,8 +8,10 @@ vars:
     shard_size: 5000
     seed: 0
     workers: 2
-    # v1 was generated before the sampler's dedupe, steer_patience and keep_steering existed
+    # v1 was generated before the sampler's dedupe, steer_patience and keep_steering and the
+    # optimizer's lift_wrench existed
     sampler: datagen.dedupe=false datagen.steer_patience=null datagen.keep_steering=false
+      optimizer.lift_wrench=false
 
 stages:
   datagen:

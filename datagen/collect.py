@@ -64,11 +64,12 @@ class SamplerConfig:
     keep_steering: bool = False
 
 
-#: sampler keys added after v1 and the values that reproduce the versions bound without them
+#: generator keys added after v1 and the values that reproduce the versions bound without them
 LEGACY_DEFAULTS = {
     "datagen.dedupe": False,
     "datagen.steer_patience": None,
     "datagen.keep_steering": False,
+    "optimizer.lift_wrench": False,
 }
 
 

@@ -29,6 +29,8 @@ class Contact:
     rpy: np.ndarray
     surface: int | str | None = None
     mu: float = 0.5
+    # derived from rpy once: the optimizer's assembly and checks read it for every solve
+    _rotation: np.ndarray = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         check_effector(self.effector)
@@ -40,11 +42,14 @@ class Contact:
         rpy.setflags(write=False)
         object.__setattr__(self, "position", pos)
         object.__setattr__(self, "rpy", rpy)
+        rot = rpy_to_matrix(rpy)
+        rot.setflags(write=False)
+        object.__setattr__(self, "_rotation", rot)
 
     @property
     def rotation(self) -> np.ndarray:
-        """World-from-contact rotation matrix (3, 3)."""
-        return rpy_to_matrix(self.rpy)
+        """World-from-contact rotation matrix (3, 3), read-only."""
+        return self._rotation
 
     @property
     def normal(self) -> np.ndarray:

@@ -246,7 +246,9 @@ def test_config_overrides_and_mapping(robot):
         OptimizerConfig().with_overrides(nonsense=1)
 
 
-@pytest.mark.parametrize("override", [{"structure": "shared"}, {"solver": "fatrop"}])
+@pytest.mark.parametrize(
+    "override", [{"structure": "shared"}, {"solver": "fatrop"}, {"lift_wrench": False}]
+)
 def test_variants_agree_with_default(step_result, robot, override):
     st = flat_stance()
     o = CentroidalOptimizer(robot, **override)
@@ -275,3 +277,29 @@ def test_both_feet_on_a_30_degree_slope_needs_friction(opt, mu, feasible):
     for speed in (0.0, 0.5):
         res = opt.solve_transition(st, ("left_foot", new), com, speed * down)
         assert res.feasible is feasible, (mu, speed, res.status, res.max_violation)
+
+
+def test_lifted_wrench_same_optimum_sparser_hessian(robot):
+    """Lifting the per-interval wrench sums changes the NLP, not its solution: the final CoM
+    state agrees within the solver tolerance, and the Lagrangian Hessian has fewer nonzeros."""
+    st = flat_stance()
+    com = nominal_com(st, robot)
+    palm = wall_palm("left_palm", st)
+    problems = [
+        (st, step(st, "left_foot", 0.3, 0.05), com, np.array([0.1, 0.0, 0.0])),
+        (st.with_contact(palm), step(st.with_contact(palm), "right_foot", 0.2), com, ZERO),
+    ]
+    nnz = {}
+    results = {}
+    for lift in (True, False):
+        o = CentroidalOptimizer(robot, lift_wrench=lift)
+        results[lift] = o.solve_transitions(problems)
+        hess = o.builds[next(iter(o.builds))].solver.get_function("nlp_hess_l")
+        nnz[lift] = hess.sparsity_out(0).nnz()
+    for a, b in zip(results[True], results[False], strict=True):
+        assert a.feasible and b.feasible, (a.message, b.message)
+        assert_physical(a, robot)
+        np.testing.assert_allclose(a.com, b.com, atol=2e-3)
+        np.testing.assert_allclose(a.com_vel, b.com_vel, atol=5e-3)
+        assert a.objective == pytest.approx(b.objective, rel=2e-3)
+    assert nnz[True] < 0.6 * nnz[False]

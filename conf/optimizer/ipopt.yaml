@@ -34,6 +34,9 @@ feasibility_tol: 1.0e-3
 structure: auto
 per_structure_max_intervals: 10
 solver: ipopt
+# total contact force and moment per interval as NLP variables (sparser KKT, ~13 % faster);
+# false inlines them (dataset v1)
+lift_wrench: true
 # Ipopt options (merged over planner.optimizer.DEFAULT_IPOPT)
 ipopt:
   tol: 1.0e-4

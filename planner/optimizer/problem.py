@@ -43,6 +43,8 @@ class Layout:
     g_reach: list[int | None] = field(default_factory=list)  # 4 rows per knot (k >= 1)
     g_box: list[int | None] = field(default_factory=list)  # 3 rows per knot (k >= 1)
     g_gap: list[int] = field(default_factory=list)
+    s: list[int] = field(default_factory=list)  # start of interval n's wrench sum (lifted only)
+    g_wrench: list[int] = field(default_factory=list)  # its 6 defining equality rows
     nx: int = 0
     np: int = 0
     ng: int = 0
@@ -106,8 +108,13 @@ def build_nlp(
 ) -> tuple[dict[str, ca.SX], Layout]:
     """Symbolic NLP {x, p, f, g} of ``n`` intervals and its layout.
 
-    Variables and constraints are ordered stage by stage: [x_k, u_k] and [gap_k, friction_k,
-    reach_k, box_k] (gap_k = x_{k+1} - F(x_k, u_k)), as fatrop's structure detection needs.
+    Variables and constraints are ordered stage by stage: [x_k, u_k, s_k] and [gap_k, wrench_k,
+    friction_k, reach_k, box_k] (gap_k = x_{k+1} - F(x_k, u_k, s_k)), as fatrop's structure
+    detection needs. With ``config.lift_wrench`` the total contact force and moment of interval
+    k, s_k (6), is a variable defined by the equality rows wrench_k; else it is inlined. Both
+    have the same optimum; lifting keeps the Lagrangian Hessian sparse (the squared sums in the
+    cost would otherwise couple every pair of contact variables of a stage with the CoM), which
+    makes each Ipopt iteration cheaper.
 
     Args:
         n: number of intervals.
@@ -150,11 +157,18 @@ def build_nlp(
                 fric_rows.append((j, fric))
                 costs.append(cost)
             lay.u.append(u_idx)
-            x_next_expr, cost = fns["dyn"](x_k, fsum, msum)
+            wrench = ca.vertcat(fsum, msum)
+            if config.lift_wrench:  # a variable: the squared sums in the cost stay 6x6 blocks
+                s_k = ca.SX.sym(f"s{k}", 6)
+                lay.s.append(add("x", xs, s_k))
+                wrench, wrench_def = s_k, s_k - wrench
+            x_next_expr, cost = fns["dyn"](x_k, wrench[0:3], wrench[3:6])
             costs.append(cost)
             x_next = ca.SX.sym(f"x{k + 1}", NX)
             lay.x.append(add("x", xs, x_next))
             lay.g_gap.append(add("g", gs, x_next - x_next_expr))
+            if config.lift_wrench:
+                lay.g_wrench.append(add("g", gs, wrench_def))
             fr_idx: list[int | None] = [None] * NE
             for j, fric in fric_rows:
                 fr_idx[j] = add("g", gs, fric)

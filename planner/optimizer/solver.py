@@ -94,6 +94,8 @@ class CentroidalOptimizer:
                 eq = np.zeros(lay.ng, dtype=bool)
                 for i in lay.g_gap:
                     eq[i : i + 9] = True
+                for i in lay.g_wrench:
+                    eq[i : i + 6] = True
                 opts["equality"] = eq.tolist()
             solver = ca.nlpsol("centroidal", plugin, nlp, opts)
             self.builds[key] = Built(solver, lay, time.perf_counter() - t0, key)
