@@ -238,9 +238,8 @@ def test_dedupe_keeps_no_two_equal_inputs_in_a_unit():
     from datagen.collect import _x_key
 
     over = ["datagen.rows_per_unit=24", "datagen.max_solves_per_unit=60"]
-    off = _unit(
-        1, *over, "datagen.dedupe=false", "datagen.steer_patience=null", "optimizer.lift_wrench=false"
-    )
+    v1 = ["datagen.dedupe=false", "datagen.steer_patience=null", "optimizer.lift_wrench=false"]
+    off = _unit(1, *over, *v1)
     on = _unit(1, *over)
     keys_on = [_x_key(r["x"]) for r in on.rows]
     assert len(set(keys_on)) == len(keys_on) == 24
