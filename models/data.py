@@ -148,7 +148,8 @@ class TransitionDataModule(L.LightningDataModule):
     Args:
         data: the category's rows; split: (train, val, test) indices from :func:`split_by_scene`.
         task: ``classifier`` or ``regressor``.
-        encoding: ``raw`` or ``sincos`` inputs; angle_margin: duplication band [rad] (raw only).
+        encoding: ``raw``, ``sincos`` or ``rotation`` inputs.
+        angle_margin: duplication band [rad] (raw only).
         batch_size: minibatch size.
     """
 

@@ -7,6 +7,9 @@ import torch
 from torch import nn
 
 from models.nets import MLPSpec
+from planner.errors import UnknownChoiceError
+
+REGRESSION_LOSSES = ("huber", "l1", "mse")
 
 
 class TransitionNet(L.LightningModule):
@@ -23,6 +26,10 @@ class TransitionNet(L.LightningModule):
     Args:
         spec: the architecture; n_in: encoded input size; task: ``classifier`` or ``regressor``.
         lr: Adam learning rate; weight_decay: AdamW decoupled weight decay.
+        loss: regressor loss, one of ``REGRESSION_LOSSES`` (``huber`` with ``huber_delta`` in
+            standard deviations, ``l1`` or ``mse``).
+        input_noise: standard deviation of Gaussian noise added to the standardised inputs of
+            each training batch (0: none); a smoothness prior across scenes.
     """
 
     def __init__(
@@ -33,14 +40,24 @@ class TransitionNet(L.LightningModule):
         lr: float = 1e-3,
         weight_decay: float = 1e-5,
         lr_patience: int = 5,
+        loss: str = "huber",
+        huber_delta: float = 1.0,
+        input_noise: float = 0.0,
     ):
         super().__init__()
+        if loss not in REGRESSION_LOSSES:
+            raise UnknownChoiceError("train.loss", loss, REGRESSION_LOSSES)
         # model args travel inside every checkpoint (logged to MLflow once, from the config)
         self.save_hyperparameters(logger=False)
         self.spec = MLPSpec(**{k: v for k, v in spec.items() if k != "_target_"})
         self.task = task
         self.net = self.spec.build(n_in, 1 if task == "classifier" else 7)
-        self.loss_fn = nn.BCEWithLogitsLoss() if task == "classifier" else nn.HuberLoss(delta=1.0)
+        losses = {
+            "huber": nn.HuberLoss(delta=float(huber_delta)),
+            "l1": nn.L1Loss(),
+            "mse": nn.MSELoss(),
+        }
+        self.loss_fn = nn.BCEWithLogitsLoss() if task == "classifier" else losses[loss]
         self.prefix = "clf" if task == "classifier" else "reg"
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
@@ -63,6 +80,9 @@ class TransitionNet(L.LightningModule):
         return loss
 
     def training_step(self, batch, batch_idx):
+        if self.hparams.input_noise > 0:
+            x, y = batch
+            batch = (x + self.hparams.input_noise * torch.randn_like(x), y)
         return self._step(batch, "train")
 
     def validation_step(self, batch, batch_idx):

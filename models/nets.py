@@ -7,9 +7,8 @@ from dataclasses import dataclass, field
 import torch
 from torch import nn
 
+from planner.bundle import ENCODINGS
 from planner.errors import UnknownChoiceError
-
-ENCODINGS = ("raw", "sincos")
 
 
 @dataclass(frozen=True)
@@ -21,7 +20,8 @@ class MLPSpec:
         hidden: hidden layer widths (plain MLP) or the block width repeated ``blocks`` times.
         residual: residual blocks (LayerNorm, Linear, ReLU, Linear) instead of plain layers.
         blocks: number of residual blocks (residual only).
-        encoding: ``raw`` angles, or ``sincos`` (each angle replaced by its sine and cosine).
+        encoding: ``raw`` angles, ``sincos`` (each angle replaced by its sine and cosine) or
+            ``rotation`` (each contact orientation as its frame's x axis and normal).
         dropout: dropout probability after each hidden ReLU while training (plain MLP only; an
             identity at inference, so the exported bundle is unchanged).
     """

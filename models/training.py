@@ -34,6 +34,9 @@ def fit_network(
         lr=cfg.train.lr,
         weight_decay=cfg.train.weight_decay,
         lr_patience=cfg.train.lr_patience,
+        loss=str(cfg.train.get("loss", "huber")),
+        huber_delta=float(cfg.train.get("huber_delta", 1.0)),
+        input_noise=float(cfg.train.get("input_noise", 0.0)),
     )
     monitor = f"{module.prefix}_val_loss"
     ckpt = ModelCheckpoint(dirpath=workdir / task, filename="best", monitor=monitor, save_top_k=1)

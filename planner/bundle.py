@@ -5,8 +5,8 @@ needs numpy only (no torch, no unpickling): the JSON lists each network's layers
 (``linear``, ``relu``, ``layernorm``, ``residual``) whose arrays are named entries of its npz.
 
 Networks run in float32, as trained. Inputs are standardised with the statistics stored in the
-bundle; an optional ``sincos`` encoding replaces angle features by their sine and cosine before
-standardisation. Regressor outputs are
+bundle; an optional ``sincos`` or ``rotation`` encoding (see :func:`encode_inputs`) replaces
+the angle features before standardisation. Regressor outputs are
 (objective, com xyz, com_vel xyz) in the canonical frame: the objective through a ReLU (never
 negative), then un-scaled with the stored output scale and offset; when the output spec has a
 ``com_anchor`` (the input columns of the final left and right foot positions), the CoM was
@@ -23,6 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from planner.errors import DyncontactError, UnknownChoiceError
+from planner.geometry import rpy_to_matrix
 
 BUNDLE_SCHEMA = "dyncontact.bundle/1"
 BUNDLE_FILE = "bundle.json"
@@ -32,14 +33,33 @@ class BundleError(DyncontactError):
     """A model bundle folder is missing files or has an unknown format."""
 
 
+ENCODINGS = ("raw", "sincos", "rotation")
+
+
 def encode_inputs(x: np.ndarray, spec: Mapping) -> np.ndarray:
-    """Apply the input encoding of ``spec`` (``raw`` or ``sincos`` on ``angle_idx``)."""
+    """Apply the input encoding of ``spec`` to the angle columns ``angle_idx``.
+
+    ``raw`` keeps the angles; ``sincos`` replaces each by its sine and cosine; ``rotation``
+    replaces each (roll, pitch, yaw) triple by the contact frame's x axis and normal (the first
+    and third columns of R = Rz Ry Rx, 6 values): continuous, and the normal that sets the
+    friction cone is an input instead of a trigonometric function the network must learn.
+    """
     x = np.asarray(x, dtype=np.float64)
-    if spec.get("encoding", "raw") == "raw":
+    enc = spec.get("encoding", "raw")
+    if enc == "raw":
         return x
     idx = np.asarray(spec["angle_idx"], dtype=int)
     keep = np.setdiff1d(np.arange(x.shape[1]), idx)
-    return np.concatenate([x[:, keep], np.sin(x[:, idx]), np.cos(x[:, idx])], axis=1)
+    if enc == "sincos":
+        return np.concatenate([x[:, keep], np.sin(x[:, idx]), np.cos(x[:, idx])], axis=1)
+    if enc != "rotation":
+        raise UnknownChoiceError("input encoding", enc, ENCODINGS)
+    if len(idx) % 3 or np.any(np.diff(idx.reshape(-1, 3), axis=1) != 1):
+        raise BundleError(f"rotation encoding needs consecutive roll, pitch, yaw columns: {idx}")
+    rpy = x[:, idx].reshape(len(x), -1, 3)
+    rot = rpy_to_matrix(rpy)  # (N, poses, 3, 3)
+    axes = np.concatenate([rot[..., :, 0], rot[..., :, 2]], axis=-1).reshape(len(x), -1)
+    return np.concatenate([x[:, keep], axes], axis=1)
 
 
 def _run_ops(ops, h: np.ndarray, w: Mapping[str, np.ndarray]) -> np.ndarray:

@@ -265,3 +265,54 @@ def test_bundle_loading_never_unpickles(tmp_path):
     (tmp_path / "bundle.json").write_text(json.dumps(meta))
     with pytest.raises(ValueError, match="pickle"):
         ModelBundle(tmp_path)
+
+
+def test_rotation_encoding_is_the_frame_and_ignores_euler_aliases():
+    rng = np.random.default_rng(1)
+    rpy = rng.uniform(-np.pi, np.pi, size=(50, 3))
+    x = np.concatenate([rng.normal(size=(50, 3)), rpy, rng.normal(size=(50, 2))], axis=1)
+    spec = {"encoding": "rotation", "angle_idx": [3, 4, 5]}
+    enc = encode_inputs(x, spec)
+    assert enc.shape == (50, 3 + 2 + 6)
+    x_axis, normal = enc[:, 5:8], enc[:, 8:11]
+    assert np.allclose(np.linalg.norm(x_axis, axis=1), 1.0)
+    assert np.allclose(np.linalg.norm(normal, axis=1), 1.0)
+    assert np.allclose(np.sum(x_axis * normal, axis=1), 0.0, atol=1e-12)
+    np.testing.assert_array_equal(enc[:, :5], x[:, [0, 1, 2, 6, 7]])
+    # (r + pi, pi - p, y + pi) is the same rotation: raw angles differ, the encoding does not
+    alias = x.copy()
+    alias[:, 3:6] = rpy + np.array([np.pi, 0.0, np.pi])
+    alias[:, 4] = np.pi - rpy[:, 1]
+    np.testing.assert_allclose(encode_inputs(alias, spec), enc, atol=1e-12)
+    with pytest.raises(Exception, match="consecutive roll, pitch, yaw"):
+        encode_inputs(x, {"encoding": "rotation", "angle_idx": [3, 5, 6]})
+
+
+def test_regressor_loss_choices_and_input_noise():
+    from models.module import REGRESSION_LOSSES, TransitionNet
+    from planner.errors import UnknownChoiceError
+
+    spec = {"hidden": [16], "dropout": 0.0}
+    torch.manual_seed(0)
+    x, y = torch.randn(32, 5), torch.randn(32, 7)
+    losses = {}
+    for loss in REGRESSION_LOSSES:
+        net = TransitionNet(spec, 5, "regressor", loss=loss, huber_delta=0.5)
+        with torch.no_grad():
+            r = net(x) - y
+        losses[loss] = float(net.loss_fn(net(x), y))
+        expected = {
+            "l1": r.abs().mean(),
+            "mse": (r**2).mean(),
+            "huber": torch.where(r.abs() < 0.5, 0.5 * r**2, 0.5 * (r.abs() - 0.25)).mean(),
+        }[loss]
+        assert losses[loss] == pytest.approx(float(expected), rel=1e-5)
+    with pytest.raises(UnknownChoiceError, match="huber, l1, mse"):
+        TransitionNet(spec, 5, "regressor", loss="hinge")
+    # input noise perturbs the training step only: same weights, same batch, different loss
+    net = TransitionNet(spec, 5, "regressor", input_noise=0.5)
+    net.log = lambda *a, **k: None
+    clean = float(net.loss_fn(net(x), y))
+    noisy = float(net.training_step((x, y), 0))
+    assert noisy != pytest.approx(clean)
+    assert float(net._step((x, y), "val")) == pytest.approx(clean)

@@ -4,6 +4,11 @@ weight_decay: 5.0e-2
 # halve the learning rate after this many epochs without validation improvement
 lr_patience: 5
 batch_size: 128
+# regressor loss on standardised targets: huber (delta in standard deviations) | l1 | mse
+loss: huber
+huber_delta: 1.0
+# std of Gaussian noise on the standardised inputs of each training batch (0: off)
+input_noise: 0.0
 # early stopping patience [epochs] on the validation loss
 patience: 15
 # -1: no step limit (tests set a few steps)
