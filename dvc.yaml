@@ -8,10 +8,10 @@ vars:
     shard_size: 5000
     seed: 0
     workers: 2
-    # v1 was generated before the sampler's dedupe, steer_patience and keep_steering and the
-    # optimizer's lift_wrench existed
+    # v1 was generated before the sampler's dedupe, steer_patience, keep_steering and
+    # walk_before_palms and the optimizer's lift_wrench existed
     sampler: datagen.dedupe=false datagen.steer_patience=null datagen.keep_steering=false
-      optimizer.lift_wrench=false
+      datagen.walk_before_palms=0 optimizer.lift_wrench=false
 
 stages:
   datagen:

@@ -4,9 +4,9 @@
 
 Runs the real generator (datagen.generate) into a temporary folder for each category with
 (a) the local executor and one worker, (b) the local executor with all cores, (c) Ray on a local
-cluster with all cores, and (d) as the baseline, one worker with v1's generator (no dedupe, no
-steer_patience, no keep_steering, the optimizer's wrench sums inlined), whose rate the JSON line
-gives as a ratio. Prints per-category rates, time per
+cluster with all cores, and (d) as the baseline, one worker with v1's generator (no dedupe,
+no steer_patience, no keep_steering, no walk_before_palms, the optimizer's wrench sums inlined),
+whose rate the JSON line gives as a ratio. Prints per-category rates, time per
 optimizer solve, the share of solves kept as rows and the feasible share, and ends with one JSON
 line. `rows_per_s_per_core` counts every labelled row a run writes (with keep_steering, its
 steering solves are rows of their own categories); `rows_per_s_per_core_requested_category` only
@@ -36,13 +36,14 @@ from datagen.run import generator_config
 CONF = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "conf")
 
 
-# dataset v1's generator: the sampler before dedupe / steer_patience / keep_steering and the
-# optimizer before lift_wrench
+# dataset v1's generator: the sampler before dedupe / steer_patience / keep_steering /
+# walk_before_palms and the optimizer before lift_wrench
 LEGACY_SAMPLER = [
     "datagen.dedupe=false",
     "datagen.steer_patience=null",
     "datagen.keep_steering=false",
     "optimizer.lift_wrench=false",
+    "datagen.walk_before_palms=0",
 ]
 
 

@@ -28,6 +28,12 @@ walks on from its start: some scenes have walls that one palm cannot reach, and 
 wastes its solves. A unit's rows may therefore come from several scenes; each row carries its
 ``scene_seed``.
 
+With ``walk_before_palms`` N (since v2) a unit of a palm category (1-9) first walks a random
+0..N foot steps in each scene before it solves targets or steers toward palms, so that palm
+transitions start from moving states, as in the planner: without it the walk adds its palm at
+the start, and v1's palm categories start at a median CoM speed of 0.03-0.09 m/s where the
+learned planner queries them at 0.3-0.8 m/s (benchmarks/planner_states.py).
+
 Steering solves are the only ones not kept as rows; ``UnitResult.solves`` counts all solves so
 that a run reports the fraction that ended in the dataset.
 """
@@ -62,6 +68,7 @@ class SamplerConfig:
     dedupe: bool = False
     steer_patience: int | None = None
     keep_steering: bool = False
+    walk_before_palms: int = 0
 
 
 #: generator keys added after v1 and the values that reproduce the versions bound without them
@@ -70,6 +77,7 @@ LEGACY_DEFAULTS = {
     "datagen.steer_patience": None,
     "datagen.keep_steering": False,
     "optimizer.lift_wrench": False,
+    "datagen.walk_before_palms": 0,
 }
 
 
@@ -98,6 +106,7 @@ class _State:
     stance: Any
     com: np.ndarray
     com_vel: np.ndarray
+    depth: int = 0  # transitions from the scene's start
     cands: Any = None  # the transition model's candidates, computed on first expansion
     enc: Any = None  # their categories, mirroring and features
     used: set = field(default_factory=set)  # candidate indices already solved from here
@@ -133,11 +142,12 @@ def collect_unit(task: UnitTask) -> UnitResult:
     need_walls = max(need_palms, 1 if k in (1, 6) else 0) + (1 if k == 6 else 0)
     model = frontier = None
     scene_seed, scenes, seen_states, seen_x = -1, 0, set(), set()
+    walk = 0  # foot steps the current scene walks before steering toward palms
     side: dict[int, list[dict]] = {}
     seen_side: set = set()
 
     def new_scene():
-        nonlocal model, frontier, scene_seed, scenes
+        nonlocal model, frontier, scene_seed, scenes, walk
         scenes += 1
         for _ in range(sampler.scene_tries):
             scene_seed = int(rng.integers(2**31 - 1))
@@ -146,11 +156,15 @@ def collect_unit(task: UnitTask) -> UnitResult:
                 break
         model = TransitionModel.from_config(env, robot, cfg["transitions"])
         frontier = [_State(env.start, env.start_com(robot.com_height), np.zeros(3))]
+        if sampler.walk_before_palms and k:  # drawn after the scene: v1 draws unchanged
+            walk = int(rng.integers(sampler.walk_before_palms + 1))
 
-    def extend(res, child_stance) -> None:
+    def extend(res, child_stance, parent: _State) -> None:
         if not (res.feasible and float(np.linalg.norm(res.com_vel)) <= sampler.max_com_speed):
             return
-        child = _State(child_stance, np.asarray(res.com), np.asarray(res.com_vel))
+        child = _State(
+            child_stance, np.asarray(res.com), np.asarray(res.com_vel), parent.depth + 1
+        )
         if sampler.dedupe:
             key = _state_key(child)
             if key in seen_states:
@@ -167,11 +181,11 @@ def collect_unit(task: UnitTask) -> UnitResult:
                 break
             new_scene()
             steering = 0
-        i = (
-            len(frontier) - 1
-            if rng.uniform() >= sampler.random_expand
-            else int(rng.integers(len(frontier)))
-        )
+        if rng.uniform() >= sampler.random_expand:
+            i = len(frontier) - 1
+        else:  # once the walk is done, random expansions do not start it again
+            done = [j for j, st in enumerate(frontier) if st.depth >= walk] if walk else []
+            i = int(done[rng.integers(len(done))]) if done else int(rng.integers(len(frontier)))
         state = frontier[i]
         if state.cands is None:  # candidates and features once per state
             state.cands = model.candidates(state.stance)
@@ -182,7 +196,9 @@ def collect_unit(task: UnitTask) -> UnitResult:
             frontier.pop(i)
             continue
         cat_of, mirrored, groups = state.enc
-        if k in groups:
+        # palm categories: walk on with foot steps first (transitions of category 0 only)
+        walking = state.depth < walk
+        if k in groups and not walking:
             idx, X = groups[k]
             fresh = [j for j, c in enumerate(idx) if int(c) not in state.used]
             if sampler.dedupe:  # an equal canonical input was solved already: same label
@@ -214,14 +230,16 @@ def collect_unit(task: UnitTask) -> UnitResult:
                             task.unit,
                         )
                     )
-                    extend(res, cands.stances[c])
+                    extend(res, cands.stances[c], state)
                     if len(rows) >= sampler.rows_per_unit:
                         break
                 continue
         # steer toward a stance where the category is available (or, once this state's targets
         # are used up, toward another such stance)
         n_palms = len(state.stance.palms)
-        if n_palms < need_palms:
+        if walking:
+            want = []  # walk on first, so palm transitions start from moving states
+        elif n_palms < need_palms:
             want = [
                 c
                 for c, mv in enumerate(cands.moves)
@@ -241,9 +259,9 @@ def collect_unit(task: UnitTask) -> UnitResult:
         state.used.add(c)
         res = opt.solve_transition(state.stance, cands.moves[c], state.com, state.com_vel)
         solves += 1
-        steering += 1
+        steering += 0 if walking else 1
         solve_s += res.solve_time_s
-        extend(res, cands.stances[c])
+        extend(res, cands.stances[c], state)
         if sampler.keep_steering:
             # a real label of another category (steering never picks an unsolved candidate of
             # this one: those are solved as targets first): keep it as a row there

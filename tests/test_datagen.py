@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 
 import numpy as np
+import pyarrow.compute as pc
 import pyarrow.parquet as pq
 import pytest
 from hydra import compose, initialize_config_dir
@@ -16,7 +17,7 @@ from datagen.schema import feature_names, read_metadata
 from datagen.shards import DatasetVersion, sha256
 from planner.contact import Contact, Stance
 from planner.transitions import FEATURE_DIMS
-from tests.conftest import CONF
+from tests.conftest import CONF, ROOT
 
 V = "v2"  # the default version of conf/generate.yaml
 SMALL = ["datagen.rows_per_unit=4", "datagen.max_solves_per_unit=16", "progress=false"]
@@ -238,9 +239,14 @@ def test_dedupe_keeps_no_two_equal_inputs_in_a_unit():
     from datagen.collect import _x_key
 
     over = ["datagen.rows_per_unit=24", "datagen.max_solves_per_unit=60"]
-    v1 = ["datagen.dedupe=false", "datagen.steer_patience=null", "optimizer.lift_wrench=false"]
+    v1 = [
+        "datagen.dedupe=false",
+        "datagen.steer_patience=null",
+        "datagen.walk_before_palms=0",
+        "optimizer.lift_wrench=false",
+    ]
     off = _unit(1, *over, *v1)
-    on = _unit(1, *over)
+    on = _unit(1, *over, "datagen.walk_before_palms=0")  # dedupe alone
     keys_on = [_x_key(r["x"]) for r in on.rows]
     assert len(set(keys_on)) == len(keys_on) == 24
     keys_off = [_x_key(r["x"]) for r in off.rows]
@@ -308,3 +314,49 @@ def test_multirun_sweep_with_the_joblib_launcher(tmp_path):
     # two concurrent runs added steering rows to shared folders without clashing
     v = DatasetVersion(tmp_path, V)
     assert sum(x.rows for k in v.categories() for x in v.shards(k)) == manifest["rows"]
+
+
+def test_v1_rows_regenerate_exactly_from_their_bound_config():
+    """The sample's unit 0 of category 3, re-collected from the generator config its shard
+    carries (keys added since v1 at their LEGACY_DEFAULTS), gives the same 48 rows."""
+    from datagen.collect import UnitTask, collect_unit
+
+    path = ROOT / "tests" / "data" / "v1" / "category=3" / "part-00000.parquet"
+    t = pq.read_table(path)
+    cfg = json.loads(t.schema.metadata[b"dyncontact.generator_config"])
+    for key, value in LEGACY_DEFAULTS.items():
+        group, name = key.split(".")
+        assert name not in cfg[group]  # bound before the key existed
+        cfg[group][name] = value
+    stored = t.filter(pc.equal(t.column("unit"), 0))
+    res = collect_unit(UnitTask(3, int(cfg["seed"]), 0, cfg))
+    assert len(res.rows) == stored.num_rows == 48
+    np.testing.assert_array_equal(
+        np.array([r["x"] for r in res.rows]), np.array(stored.column("x").to_pylist())
+    )
+    for col in ("com", "com_vel"):
+        np.testing.assert_allclose(
+            np.array([r[col] for r in res.rows]),
+            np.array(stored.column(col).to_pylist()),
+            rtol=0,
+            atol=1e-12,
+        )
+    assert [r["feasible"] for r in res.rows] == stored.column("feasible").to_pylist()
+
+
+def test_walk_before_palms_starts_palm_transitions_in_motion():
+    """Without the walk a palm category's rows start near rest at the scene's start; with it,
+    the unit first walks, so its rows start from moving states (as the planner meets them)."""
+    speeds = {}
+    for walk in (0, 8):
+        u = _unit(
+            1,
+            "datagen.rows_per_unit=12",
+            "datagen.max_solves_per_unit=60",
+            f"datagen.walk_before_palms={walk}",
+        )
+        assert u.rows and all(r["move_effector"].endswith("palm") for r in u.rows)
+        speeds[walk] = np.median([np.linalg.norm(r["com_vel0_world"]) for r in u.rows])
+        if walk:  # the walk's foot steps are kept as category-0 rows
+            assert len(u.side_rows.get(0, [])) >= 1
+    assert speeds[0] < 0.05 < 0.3 < speeds[8]

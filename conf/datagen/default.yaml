@@ -18,3 +18,6 @@ dedupe: true
 steer_patience: 12
 # keep each steering solve as a row of its own category (false in v1): every solve is a row
 keep_steering: true
+# palm categories: each scene first walks a random 0..N foot steps before steering toward palms,
+# so palm transitions start from moving states as in the planner (0: steer at once; v1)
+walk_before_palms: 8
