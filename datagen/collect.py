@@ -162,9 +162,7 @@ def collect_unit(task: UnitTask) -> UnitResult:
     def extend(res, child_stance, parent: _State) -> None:
         if not (res.feasible and float(np.linalg.norm(res.com_vel)) <= sampler.max_com_speed):
             return
-        child = _State(
-            child_stance, np.asarray(res.com), np.asarray(res.com_vel), parent.depth + 1
-        )
+        child = _State(child_stance, np.asarray(res.com), np.asarray(res.com_vel), parent.depth + 1)
         if sampler.dedupe:
             key = _state_key(child)
             if key in seen_states:

@@ -96,6 +96,7 @@ def test_resume_after_a_crash_gives_the_same_rows(tmp_path, monkeypatch):
         if kwargs.get("source") is not None:
             calls["side"] += 1  # a steering shard for another category
         elif calls["side"]:  # stop after steering shards landed, before the run's own shard
+            self.category_dir(1).mkdir(parents=True, exist_ok=True)
             (self.category_dir(1) / ".part-00001.parquet.999.tmp").write_bytes(b"partial")
             raise KeyboardInterrupt
         return original(self, category, *args, **kwargs)
@@ -254,7 +255,12 @@ def test_dedupe_keeps_no_two_equal_inputs_in_a_unit():
 
 
 def test_steer_patience_draws_a_new_scene():
-    over = ["datagen.rows_per_unit=6", "datagen.max_solves_per_unit=30"]
+    # walk_before_palms=0: the walk's foot steps do not count as steering
+    over = [
+        "datagen.rows_per_unit=6",
+        "datagen.max_solves_per_unit=30",
+        "datagen.walk_before_palms=0",
+    ]
     # category 7 needs two palms, i.e. two steering solves: patience 1 redraws after each one
     eager = _unit(7, *over, "datagen.steer_patience=1")
     assert eager.rows == [] and eager.scenes == eager.solves == 30
