@@ -55,7 +55,7 @@ class RecordingOracle(LearnedOracle):
 
 
 def planner_queries(bundle, scene: str, seeds: int, search_s: float, robot: Robot, opt) -> list:
-    """(category, stance, move, com, com_vel, x) of every transition the planner evaluated."""
+    """(category, stance, move, com, com_vel, x, mirrored) of every transition evaluated."""
     out = []
     for seed in range(seeds):
         env = make_scene(scene, seed=seed)
@@ -69,10 +69,11 @@ def planner_queries(bundle, scene: str, seeds: int, search_s: float, robot: Robo
             flush=True,
         )
         for b in oracle.batches:
-            _, _, groups = encode_batch(b.stance, b.moves, b.com, b.com_vel)
+            _, mirrored, groups = encode_batch(b.stance, b.moves, b.com, b.com_vel)
             for cat, (rows, X) in groups.items():
                 for r, x in zip(rows, X, strict=True):
-                    out.append((int(cat), b.stance, b.moves[int(r)], b.com, b.com_vel, x))
+                    q = (int(cat), b.stance, b.moves[int(r)], b.com, b.com_vel, x, mirrored[r])
+                    out.append(q)
     return out
 
 
@@ -92,7 +93,7 @@ def label_queries(queries, bundle, opt, per_category: int, rng, save: dict | Non
         feas, pred_feas, err_com, err_vel, v0, v1 = [], [], [], [], [], []
         xs, labels = [], []
         for i in pick:
-            _, stance, move, com, com_vel, x = pool[int(i)]
+            _, stance, move, com, com_vel, x, mirrored = pool[int(i)]
             res = opt.solve_transition(stance, move, com, com_vel)
             prob, _, com_c, vel_c = bundle.predict(cat, x[None, :])
             feas.append(bool(res.feasible))
@@ -102,7 +103,7 @@ def label_queries(queries, bundle, opt, per_category: int, rng, save: dict | Non
             labels.append(np.full(6, np.nan))
             if res.feasible:
                 # the label in the canonical frame of x (the same mapping as the data generator)
-                mirrored = bool(encode_batch(stance, [move], com, com_vel)[1][0])
+                mirrored = bool(mirrored)
                 origin, yaw = stance.feet_mean(), stance.feet_yaw()
                 com_label = poses_to_canonical(
                     np.asarray(res.com), np.zeros(3), origin, yaw, mirrored

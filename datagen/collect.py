@@ -34,8 +34,9 @@ transitions start from moving states, as in the planner: without it the walk add
 the start, and v1's palm categories start at a median CoM speed of 0.03-0.09 m/s where the
 learned planner queries them at 0.3-0.8 m/s (benchmarks/planner_states.py).
 
-Steering solves are the only ones not kept as rows; ``UnitResult.solves`` counts all solves so
-that a run reports the fraction that ended in the dataset.
+Without ``keep_steering`` (v1) steering solves are the only ones not kept as rows; with it they
+are rows of their own categories (``UnitResult.side_rows``). ``UnitResult.solves`` counts all
+solves so that a run reports the fraction that ended in the dataset.
 """
 
 from __future__ import annotations
