@@ -2,6 +2,7 @@
 
     python benchmarks/planner_states.py [--model models/zoo/cdyn-mlp3x256] [--scene tilted_random]
         [--seeds 10] [--search-s 2] [--per-category 60] [--data datasets/v1] [--save q.npz]
+        [--compare NAME,...] [--queries q.npz]
 
 The Fig. 9 table scores a model on held-out rows of a dataset, whose states come from the data
 generator's walks. What the planner needs is accuracy on the transitions it evaluates itself.
@@ -13,7 +14,9 @@ their candidate moves. It then draws up to ``--per-category`` of those queries p
 prints per category: the classifier's accuracy against the optimizer, the regressor's MAE of the
 final CoM [mm] and velocity [mm/s] on the optimizer-feasible queries, and the median initial
 and final CoM speeds [m/s]; beside them the same MAEs and speeds on the dataset's held-out
-scenes (``--data``). The last line is one JSON object.
+scenes (``--data``). ``--compare`` scores more models (bundle folders or registered names) on
+the same labelled queries; ``--save`` keeps them and ``--queries`` scores on saved ones without
+planning again. The last line is one JSON object.
 """
 
 from __future__ import annotations
@@ -77,56 +80,62 @@ def planner_queries(bundle, scene: str, seeds: int, search_s: float, robot: Robo
     return out
 
 
-def label_queries(queries, bundle, opt, per_category: int, rng, save: dict | None = None) -> dict:
-    """Per category: the model against optimizer labels of a sample of the queries.
-
-    With ``save`` (a dict), the labelled queries go into it as arrays per category:
-    ``x{k}``, ``feasible{k}``, ``com{k}`` and ``com_vel{k}`` (canonical frame, NaN if infeasible).
-    """
+def label_queries(queries, opt, per_category: int, rng) -> dict[str, np.ndarray]:
+    """Optimizer labels of up to ``per_category`` queries per category, as arrays per category
+    ``k``: ``x{k}`` (features), ``feasible{k}``, ``com{k}`` and ``com_vel{k}`` (final CoM state in
+    the canonical frame of ``x``, NaN where infeasible) and ``queries{k}`` (how many there were)."""
     by_cat: dict[int, list] = {}
     for q in queries:
         by_cat.setdefault(q[0], []).append(q)
-    out = {}
+    out: dict[str, np.ndarray] = {}
     for cat in sorted(by_cat):
         pool = by_cat[cat]
         pick = rng.choice(len(pool), size=min(per_category, len(pool)), replace=False)
-        feas, pred_feas, err_com, err_vel, v0, v1 = [], [], [], [], [], []
-        xs, labels = [], []
+        xs, feas, labels = [], [], []
         for i in pick:
             _, stance, move, com, com_vel, x, mirrored = pool[int(i)]
             res = opt.solve_transition(stance, move, com, com_vel)
-            prob, _, com_c, vel_c = bundle.predict(cat, x[None, :])
-            feas.append(bool(res.feasible))
-            pred_feas.append(bool(prob[0] >= 0.5))
-            v0.append(float(np.linalg.norm(com_vel)))
             xs.append(x)
+            feas.append(bool(res.feasible))
             labels.append(np.full(6, np.nan))
-            if res.feasible:
-                # the label in the canonical frame of x (the same mapping as the data generator)
-                mirrored = bool(mirrored)
-                origin, yaw = stance.feet_mean(), stance.feet_yaw()
-                com_label = poses_to_canonical(
-                    np.asarray(res.com), np.zeros(3), origin, yaw, mirrored
-                )[0, :3]
-                vel_label = vectors_to_canonical(np.asarray(res.com_vel), yaw, mirrored)[0]
-                labels[-1] = np.concatenate([com_label, vel_label])
-                err_com.append(np.abs(com_c[0] - com_label).mean())
-                err_vel.append(np.abs(vel_c[0] - vel_label).mean())
-                v1.append(float(np.linalg.norm(res.com_vel)))
-        feas, pred_feas = np.array(feas), np.array(pred_feas)
-        if save is not None:
-            lab = np.array(labels)
-            save.update({f"x{cat}": np.array(xs), f"feasible{cat}": feas})
-            save.update({f"com{cat}": lab[:, :3], f"com_vel{cat}": lab[:, 3:]})
+            if res.feasible:  # the label as the data generator writes it (datagen/collect.py)
+                origin, yaw, m = stance.feet_mean(), stance.feet_yaw(), bool(mirrored)
+                com_c = poses_to_canonical(np.asarray(res.com), np.zeros(3), origin, yaw, m)
+                labels[-1] = np.concatenate(
+                    [com_c[0, :3], vectors_to_canonical(np.asarray(res.com_vel), yaw, m)[0]]
+                )
+        lab = np.array(labels)
+        out.update({f"x{cat}": np.array(xs), f"feasible{cat}": np.array(feas)})
+        out.update({f"com{cat}": lab[:, :3], f"com_vel{cat}": lab[:, 3:]})
+        out[f"queries{cat}"] = np.array(len(pool))
+    return out
+
+
+def score(bundle, labelled: dict[str, np.ndarray]) -> dict:
+    """Per category: the bundle's accuracy and regression MAEs on labelled queries."""
+    out = {}
+    cats = sorted(int(k[1:]) for k in labelled if k.startswith("x") and k[1:].isdigit())
+    for cat in cats:
+        x, feas = labelled[f"x{cat}"], labelled[f"feasible{cat}"].astype(bool)
+        prob, _, com, vel = bundle.predict(cat, x)
+        f = feas
         out[cat] = {
-            "queries": len(pool),
-            "labelled": len(pick),
-            "optimizer_feasible": float(feas.mean()),
-            "accuracy": float((feas == pred_feas).mean()),
-            "mae_com_mm": 1e3 * float(np.mean(err_com)) if err_com else None,
-            "mae_vel_mm_s": 1e3 * float(np.mean(err_vel)) if err_vel else None,
-            "speed0_median": float(np.median(v0)),
-            "speed_final_median": float(np.median(v1)) if v1 else None,
+            "queries": int(labelled[f"queries{cat}"]),
+            "labelled": len(x),
+            "optimizer_feasible": float(f.mean()),
+            "accuracy": float(((np.asarray(prob) >= 0.5) == f).mean()),
+            "mae_com_mm": 1e3 * float(np.abs(com[f] - labelled[f"com{cat}"][f]).mean())
+            if f.any()
+            else None,
+            "mae_vel_mm_s": 1e3 * float(np.abs(vel[f] - labelled[f"com_vel{cat}"][f]).mean())
+            if f.any()
+            else None,
+            "speed0_median": float(np.median(np.linalg.norm(x[:, -3:], axis=1))),
+            "speed_final_median": float(
+                np.median(np.linalg.norm(labelled[f"com_vel{cat}"][f], axis=1))
+            )
+            if f.any()
+            else None,
         }
     return out
 
@@ -150,48 +159,67 @@ def held_out(bundle, data: Path) -> dict:
     return out
 
 
+def _bundle(ref: str):
+    """A bundle folder, or a registered model (``NAME``, ``models:/NAME@ALIAS``) via MLflow."""
+    if (Path(ref) / "bundle.json").is_file():
+        return load_bundle(ref)
+    from models.registry import resolve_bundle
+
+    return load_bundle(resolve_bundle(ref))
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--model", default=str(ROOT / "models" / "zoo" / "cdyn-mlp3x256"))
+    ap.add_argument("--compare", default="", help="more models scored on the same queries")
     ap.add_argument("--scene", default="tilted_random")
     ap.add_argument("--seeds", type=int, default=10)
     ap.add_argument("--search-s", type=float, default=2.0)
     ap.add_argument("--per-category", type=int, default=60)
     ap.add_argument("--data", default=str(ROOT / "datasets" / "v1"))
     ap.add_argument("--save", help="write the labelled queries to this .npz (see label_queries)")
+    ap.add_argument("--queries", help="score on labelled queries saved by --save instead")
     args = ap.parse_args()
     t0 = time.perf_counter()
-    robot = Robot()
-    opt = CentroidalOptimizer(robot)
-    bundle = load_bundle(args.model)
-    queries = planner_queries(bundle, args.scene, args.seeds, args.search_s, robot, opt)
-    saved: dict = {}
-    rng = np.random.default_rng(0)
-    planner = label_queries(queries, bundle, opt, args.per_category, rng, saved)
-    if args.save:
-        np.savez_compressed(args.save, **saved)
+    bundle = _bundle(args.model)
+    if args.queries:
+        with np.load(args.queries) as z:
+            labelled = {k: z[k] for k in z.files}
+    else:
+        robot = Robot()
+        opt = CentroidalOptimizer(robot)
+        queries = planner_queries(bundle, args.scene, args.seeds, args.search_s, robot, opt)
+        labelled = label_queries(queries, opt, args.per_category, np.random.default_rng(0))
+        if args.save:
+            np.savez_compressed(args.save, **labelled)
+    models = {args.model: bundle, **{m: _bundle(m) for m in args.compare.split(",") if m}}
+    scores = {name: score(b, labelled) for name, b in models.items()}
     data = held_out(bundle, Path(args.data)) if Path(args.data).is_dir() else {}
-    print(
-        "cat | planner queries | labelled | acc | CoM mm | vel mm/s | speed0 | speed1 || "
-        "held-out CoM mm | vel mm/s | speed0 | speed1"
-    )
     fmt = lambda v, f: "-" if v is None else format(v, f)  # noqa: E731
-    for cat, r in planner.items():
-        h = data.get(cat, {})
+    for name, planner in scores.items():
+        print(f"{name}: on the planner's queries || on {args.data}'s held-out scenes")
         print(
-            f"{cat} | {r['queries']} | {r['labelled']} | {r['accuracy']:.1%} | "
-            f"{fmt(r['mae_com_mm'], '.1f')} | {fmt(r['mae_vel_mm_s'], '.1f')} | "
-            f"{r['speed0_median']:.2f} | {fmt(r['speed_final_median'], '.2f')} || "
-            f"{fmt(h.get('mae_com_mm'), '.1f')} | {fmt(h.get('mae_vel_mm_s'), '.1f')} | "
-            f"{fmt(h.get('speed0_median'), '.2f')} | {fmt(h.get('speed_final_median'), '.2f')}",
-            flush=True,
+            "cat | planner queries | labelled | acc | CoM mm | vel mm/s | speed0 | speed1 || "
+            "CoM mm | vel mm/s | speed0 | speed1"
         )
+        held = data if name == args.model else {}
+        for cat, r in planner.items():
+            h = held.get(cat, {})
+            print(
+                f"{cat} | {r['queries']} | {r['labelled']} | {r['accuracy']:.1%} | "
+                f"{fmt(r['mae_com_mm'], '.1f')} | {fmt(r['mae_vel_mm_s'], '.1f')} | "
+                f"{r['speed0_median']:.2f} | {fmt(r['speed_final_median'], '.2f')} || "
+                f"{fmt(h.get('mae_com_mm'), '.1f')} | {fmt(h.get('mae_vel_mm_s'), '.1f')} | "
+                f"{fmt(h.get('speed0_median'), '.2f')} | {fmt(h.get('speed_final_median'), '.2f')}",
+                flush=True,
+            )
     summary = {
         "model": args.model,
         "scene": args.scene,
         "seeds": args.seeds,
         "search_s": args.search_s,
-        "planner": planner,
+        "planner": scores[args.model],
+        "compare": {k: v for k, v in scores.items() if k != args.model},
         "held_out": data,
         "wall_s": time.perf_counter() - t0,
     }
