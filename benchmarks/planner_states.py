@@ -141,18 +141,21 @@ def score(bundle, labelled: dict[str, np.ndarray]) -> dict:
 
 
 def held_out(bundle, data: Path) -> dict:
-    """MAE and speeds on the dataset's held-out scenes (models.data's split), per category."""
-    from models.data import load_category, split_by_scene
+    """Per category: the Fig. 9 MAEs on the bundle's own held-out scenes (the split stored in the
+    bundle, as models/report.py uses it) and the median CoM speeds there."""
+    from models.data import load_category
+    from models.metrics import regressor_metrics
 
     out = {}
     for cat in bundle.categories:
         d = load_category(data, cat)
-        te = split_by_scene(d.scene, (0.8, 0.1, 0.1), 0)[2]
-        te = te[d.feasible[te]]
-        _, _, com, vel = bundle.predict(cat, d.x[te])
+        test_scenes = bundle.meta["categories"][str(cat)]["split"]["test_scenes"]
+        te = np.flatnonzero(np.isin(d.scene, test_scenes) & d.feasible)
+        _, obj, com, vel = bundle.predict(cat, d.x[te])
+        m = regressor_metrics(d.y[te], np.column_stack([obj, com, vel]))
         out[cat] = {
-            "mae_com_mm": 1e3 * float(np.abs(com - d.y[te, 1:4]).mean()),
-            "mae_vel_mm_s": 1e3 * float(np.abs(vel - d.y[te, 4:7]).mean()),
+            "mae_com_mm": m["mae_com_mm"],
+            "mae_vel_mm_s": m["mae_com_vel_mm_s"],
             "speed0_median": float(np.median(np.linalg.norm(d.x[te, -3:], axis=1))),
             "speed_final_median": float(np.median(np.linalg.norm(d.y[te, 4:7], axis=1))),
         }
@@ -194,7 +197,8 @@ def main() -> None:
             np.savez_compressed(args.save, **labelled)
     models = {args.model: bundle, **{m: _bundle(m) for m in args.compare.split(",") if m}}
     scores = {name: score(b, labelled) for name, b in models.items()}
-    data = held_out(bundle, Path(args.data)) if Path(args.data).is_dir() else {}
+    data_dir = Path(args.data)
+    held = {n: held_out(b, data_dir) if data_dir.is_dir() else {} for n, b in models.items()}
     fmt = lambda v, f: "-" if v is None else format(v, f)  # noqa: E731
     for name, planner in scores.items():
         print(f"{name}: on the planner's queries || on {args.data}'s held-out scenes")
@@ -202,9 +206,8 @@ def main() -> None:
             "cat | planner queries | labelled | acc | CoM mm | vel mm/s | speed0 | speed1 || "
             "CoM mm | vel mm/s | speed0 | speed1"
         )
-        held = data if name == args.model else {}
         for cat, r in planner.items():
-            h = held.get(cat, {})
+            h = held[name].get(cat, {})
             print(
                 f"{cat} | {r['queries']} | {r['labelled']} | {r['accuracy']:.1%} | "
                 f"{fmt(r['mae_com_mm'], '.1f')} | {fmt(r['mae_vel_mm_s'], '.1f')} | "
@@ -220,7 +223,7 @@ def main() -> None:
         "search_s": args.search_s,
         "planner": scores[args.model],
         "compare": {k: v for k, v in scores.items() if k != args.model},
-        "held_out": data,
+        "held_out": held,
         "wall_s": time.perf_counter() - t0,
     }
     print(json.dumps(summary))
