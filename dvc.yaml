@@ -35,6 +35,46 @@ stages:
         - datasets/${version}/category=${item}:
             persist: true
 
+  # v2: the current sampler (dedupe, steer_patience, keep_steering, walk_before_palms) and the
+  # optimizer's lifted wrench sums, built as one whole version: the categories run one after
+  # another and each counts the steering rows the runs before it left in its folder.
+  datagen_v2:
+    cmd: >-
+      python datagen/run.py category=all n=${n} version=v2 seed=${seed}
+      shard_size=${shard_size} workers=${workers} progress=false
+    deps:
+      - datagen
+      - planner
+    params:
+      - conf/generate.yaml:
+          - seed
+      - conf/datagen/default.yaml:
+      - conf/optimizer/ipopt.yaml:
+      - conf/robot/humanoid.yaml:
+      - conf/transitions/paper38.yaml:
+      - conf/env/tilted_random.yaml:
+    outs:
+      - datasets/v2/category=0:
+          persist: true
+      - datasets/v2/category=1:
+          persist: true
+      - datasets/v2/category=2:
+          persist: true
+      - datasets/v2/category=3:
+          persist: true
+      - datasets/v2/category=4:
+          persist: true
+      - datasets/v2/category=5:
+          persist: true
+      - datasets/v2/category=6:
+          persist: true
+      - datasets/v2/category=7:
+          persist: true
+      - datasets/v2/category=8:
+          persist: true
+      - datasets/v2/category=9:
+          persist: true
+
   # Train the published default on the version (both networks of all 10 categories, tracked in
   # MLflow), register it and write the bundle into the zoo's bundled entry (git-tracked, hence
   # cache: false). Republish with `python models/zoo.py publish models/zoo/cdyn-mlp3x256 ...`.

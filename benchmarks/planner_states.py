@@ -1,7 +1,7 @@
 """Model error on the transitions the learned planner queries, beside the held-out-scene figures.
 
     python benchmarks/planner_states.py [--model models/zoo/cdyn-mlp3x256] [--scene tilted_random]
-        [--seeds 10] [--search-s 2] [--per-category 60] [--data datasets/v1] [--save q.npz]
+        [--seeds 10] [--search-s 2] [--per-category 60] [--data DIR] [--save q.npz]
         [--compare NAME,...] [--queries q.npz]
 
 The Fig. 9 table scores a model on held-out rows of a dataset, whose states come from the data
@@ -14,9 +14,11 @@ their candidate moves. It then draws up to ``--per-category`` of those queries p
 prints per category: the classifier's accuracy against the optimizer, the regressor's MAE of the
 final CoM [mm] and velocity [mm/s] on the optimizer-feasible queries, and the median initial
 and final CoM speeds [m/s]; beside them the same MAEs and speeds on the dataset's held-out
-scenes (``--data``). ``--compare`` scores more models (bundle folders or registered names) on
-the same labelled queries; ``--save`` keeps them and ``--queries`` scores on saved ones without
-planning again. The last line is one JSON object.
+scenes (each model's own dataset version, or ``--data``). ``--compare`` scores more models
+(bundle folders or registered names) on the same labelled queries and prints each one's
+per-query velocity error minus the first model's, with a 90 % interval that resamples the
+planner's scenes; ``--save`` keeps the labelled queries and ``--queries`` scores on saved ones
+without planning again. The last line is one JSON object.
 """
 
 from __future__ import annotations
@@ -58,7 +60,7 @@ class RecordingOracle(LearnedOracle):
 
 
 def planner_queries(bundle, scene: str, seeds: int, search_s: float, robot: Robot, opt) -> list:
-    """(category, stance, move, com, com_vel, x, mirrored) of every transition evaluated."""
+    """(category, stance, move, com, com_vel, x, mirrored, seed) of every transition evaluated."""
     out = []
     for seed in range(seeds):
         env = make_scene(scene, seed=seed)
@@ -75,7 +77,16 @@ def planner_queries(bundle, scene: str, seeds: int, search_s: float, robot: Robo
             _, mirrored, groups = encode_batch(b.stance, b.moves, b.com, b.com_vel)
             for cat, (rows, X) in groups.items():
                 for r, x in zip(rows, X, strict=True):
-                    q = (int(cat), b.stance, b.moves[int(r)], b.com, b.com_vel, x, mirrored[r])
+                    q = (
+                        int(cat),
+                        b.stance,
+                        b.moves[int(r)],
+                        b.com,
+                        b.com_vel,
+                        x,
+                        mirrored[r],
+                        seed,
+                    )
                     out.append(q)
     return out
 
@@ -83,7 +94,8 @@ def planner_queries(bundle, scene: str, seeds: int, search_s: float, robot: Robo
 def label_queries(queries, opt, per_category: int, rng) -> dict[str, np.ndarray]:
     """Optimizer labels of up to ``per_category`` queries per category, as arrays per category
     ``k``: ``x{k}`` (features), ``feasible{k}``, ``com{k}`` and ``com_vel{k}`` (final CoM state in
-    the canonical frame of ``x``, NaN where infeasible) and ``queries{k}`` (how many there were)."""
+    the canonical frame of ``x``, NaN where infeasible), ``seed{k}`` (the scene seed the query came
+    from) and ``queries{k}`` (how many there were)."""
     by_cat: dict[int, list] = {}
     for q in queries:
         by_cat.setdefault(q[0], []).append(q)
@@ -91,9 +103,10 @@ def label_queries(queries, opt, per_category: int, rng) -> dict[str, np.ndarray]
     for cat in sorted(by_cat):
         pool = by_cat[cat]
         pick = rng.choice(len(pool), size=min(per_category, len(pool)), replace=False)
-        xs, feas, labels = [], [], []
+        xs, feas, labels, seeds = [], [], [], []
         for i in pick:
-            _, stance, move, com, com_vel, x, mirrored = pool[int(i)]
+            _, stance, move, com, com_vel, x, mirrored, seed = pool[int(i)]
+            seeds.append(seed)
             res = opt.solve_transition(stance, move, com, com_vel)
             xs.append(x)
             feas.append(bool(res.feasible))
@@ -108,6 +121,7 @@ def label_queries(queries, opt, per_category: int, rng) -> dict[str, np.ndarray]
         out.update({f"x{cat}": np.array(xs), f"feasible{cat}": np.array(feas)})
         out.update({f"com{cat}": lab[:, :3], f"com_vel{cat}": lab[:, 3:]})
         out[f"queries{cat}"] = np.array(len(pool))
+        out[f"seed{cat}"] = np.array(seeds)
     return out
 
 
@@ -119,7 +133,9 @@ def score(bundle, labelled: dict[str, np.ndarray]) -> dict:
         x, feas = labelled[f"x{cat}"], labelled[f"feasible{cat}"].astype(bool)
         prob, _, com, vel = bundle.predict(cat, x)
         f = feas
+        err = 1e3 * np.abs(vel[f] - labelled[f"com_vel{cat}"][f]).mean(axis=1)
         out[cat] = {
+            "_vel_err": err,  # per optimizer-feasible query [mm/s], for paired comparisons
             "queries": int(labelled[f"queries{cat}"]),
             "labelled": len(x),
             "optimizer_feasible": float(f.mean()),
@@ -137,6 +153,29 @@ def score(bundle, labelled: dict[str, np.ndarray]) -> dict:
             if f.any()
             else None,
         }
+    return out
+
+
+def paired_differences(scores: dict, labelled: dict, base: str) -> dict:
+    """Per compared model and category: the mean of its per-query velocity error minus
+    ``base``'s [mm/s], with a 90 % interval that resamples the planner's scenes (queries of one
+    scene are correlated). Needs queries saved with their scene seed (``seed{k}``)."""
+    from models.metrics import scene_bootstrap
+
+    out: dict = {}
+    for name, sc in scores.items():
+        if name == base:
+            continue
+        out[name] = {}
+        for cat, r in sc.items():
+            key = f"seed{cat}"
+            if key not in labelled or not len(r["_vel_err"]):
+                continue
+            scenes = labelled[key][labelled[f"feasible{cat}"].astype(bool)]
+            d = r["_vel_err"] - scores[base][cat]["_vel_err"]
+            lo, hi = scene_bootstrap(d, scenes)
+            n = len(np.unique(scenes))
+            out[name][cat] = {"mean": float(d.mean()), "lo": lo, "hi": hi, "scenes": n}
     return out
 
 
@@ -179,7 +218,9 @@ def main() -> None:
     ap.add_argument("--seeds", type=int, default=10)
     ap.add_argument("--search-s", type=float, default=2.0)
     ap.add_argument("--per-category", type=int, default=60)
-    ap.add_argument("--data", default=str(ROOT / "datasets" / "v1"))
+    ap.add_argument(
+        "--data", help="dataset of the held-out figures (default: each model's own version)"
+    )
     ap.add_argument("--save", help="write the labelled queries to this .npz (see label_queries)")
     ap.add_argument("--queries", help="score on labelled queries saved by --save instead")
     args = ap.parse_args()
@@ -197,11 +238,14 @@ def main() -> None:
             np.savez_compressed(args.save, **labelled)
     models = {args.model: bundle, **{m: _bundle(m) for m in args.compare.split(",") if m}}
     scores = {name: score(b, labelled) for name, b in models.items()}
-    data_dir = Path(args.data)
-    held = {n: held_out(b, data_dir) if data_dir.is_dir() else {} for n, b in models.items()}
+    dirs = {
+        n: Path(args.data) if args.data else ROOT / "datasets" / b.meta["dataset_version"]
+        for n, b in models.items()
+    }
+    held = {n: held_out(b, dirs[n]) if dirs[n].is_dir() else {} for n, b in models.items()}
     fmt = lambda v, f: "-" if v is None else format(v, f)  # noqa: E731
     for name, planner in scores.items():
-        print(f"{name}: on the planner's queries || on {args.data}'s held-out scenes")
+        print(f"{name}: on the planner's queries || on {dirs[name]}'s held-out scenes")
         print(
             "cat | planner queries | labelled | acc | CoM mm | vel mm/s | speed0 | speed1 || "
             "CoM mm | vel mm/s | speed0 | speed1"
@@ -216,6 +260,18 @@ def main() -> None:
                 f"{fmt(h.get('speed0_median'), '.2f')} | {fmt(h.get('speed_final_median'), '.2f')}",
                 flush=True,
             )
+    paired = paired_differences(scores, labelled, args.model)
+    for name, rows in paired.items():
+        if not rows:
+            print(f"{name}: no paired figures (queries saved without their scene seeds)")
+            continue
+        print(f"{name} minus {args.model}: vel mm/s on the same queries, 90 % scene interval")
+        print("cat | mean | interval | scenes")
+        for cat, d in rows.items():
+            print(f"{cat} | {d['mean']:+.1f} | {d['lo']:+.1f} to {d['hi']:+.1f} | {d['scenes']}")
+    for sc in scores.values():
+        for r in sc.values():
+            r.pop("_vel_err")
     summary = {
         "model": args.model,
         "scene": args.scene,
@@ -224,6 +280,7 @@ def main() -> None:
         "planner": scores[args.model],
         "compare": {k: v for k, v in scores.items() if k != args.model},
         "held_out": held,
+        "paired_vel_difference": paired,
         "wall_s": time.perf_counter() - t0,
     }
     print(json.dumps(summary))

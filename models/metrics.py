@@ -59,3 +59,43 @@ def regressor_metrics(y: np.ndarray, pred: np.ndarray) -> dict[str, float]:
         "dist_com_mm": float(1e3 * np.mean(np.linalg.norm(e[:, 1:4], axis=1))),
         "dist_com_vel_mm_s": float(1e3 * np.mean(np.linalg.norm(e[:, 4:7], axis=1))),
     }
+
+
+def scene_bootstrap(
+    errors: np.ndarray,
+    scenes: np.ndarray,
+    n_boot: int = 2000,
+    level: float = 0.9,
+    seed: int = 0,
+) -> tuple[float, float]:
+    """Interval of the row-mean of ``errors`` when the test *scenes* are resampled.
+
+    Rows of one scene are correlated (a walk visits similar states), and a few scenes can carry
+    most of a held-out MAE, so the interval resamples scenes with replacement, not rows: the
+    uncertainty of a figure measured on a few dozen held-out scenes. For two models scored on
+    the same rows, pass the per-row difference of their errors to get a paired interval.
+
+    Args:
+        errors: per-row error, shape (N,), in the unit of the reported figure.
+        scenes: per-row scene id, shape (N,).
+        n_boot: bootstrap resamples.
+        level: central coverage of the interval (0.9: the 5th to the 95th percentile).
+        seed: resampling seed (the interval is deterministic).
+
+    Returns:
+        (lo, hi); (NaN, NaN) without rows.
+    """
+    errors, scenes = np.asarray(errors, dtype=float), np.asarray(scenes)
+    if errors.shape != scenes.shape:
+        raise ValueError(f"errors {errors.shape} and scenes {scenes.shape} differ in shape")
+    if len(errors) == 0:
+        return float("nan"), float("nan")
+    _, inv = np.unique(scenes, return_inverse=True)
+    sums = np.bincount(inv, weights=errors)
+    counts = np.bincount(inv).astype(float)
+    rng = np.random.default_rng(seed)
+    draw = rng.multinomial(len(sums), np.full(len(sums), 1.0 / len(sums)), size=n_boot)
+    means = (draw @ sums) / (draw @ counts)
+    tail = 50.0 * (1.0 - level)
+    lo, hi = np.percentile(means, [tail, 100.0 - tail])
+    return float(lo), float(hi)

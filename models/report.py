@@ -20,10 +20,10 @@ def report(cfg: DictConfig) -> dict:
     if comp and not isinstance(comp, str):  # compare=[a,b] given as a list
         comp = ",".join(str(c) for c in comp)
     refs = [r.strip() for r in str(comp).split(",")] if comp else [str(cfg.model_ref)]
-    tables = {}
-    for ref in refs:
-        bundle = load_bundle(resolve_bundle(ref, cfg.mlflow.tracking_uri))
-        tables[ref] = evaluate(bundle, cfg.data, cfg.split)
+    bundles = {ref: load_bundle(resolve_bundle(ref, cfg.mlflow.tracking_uri)) for ref in refs}
+    # split=unseen in a comparison: rows that none of the models trained on, the same for all
+    others = list(bundles.values()) if cfg.split == "unseen" else []
+    tables = {ref: evaluate(b, cfg.data, cfg.split, unseen_by=others) for ref, b in bundles.items()}
     if len(refs) == 1:
         title = f"{refs[0]} on {cfg.data} ({cfg.split} split)"
         md, cs = write(tables[refs[0]], cfg.out, title)

@@ -3,14 +3,15 @@
 from __future__ import annotations
 
 import csv
+from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
 
 from models.data import load_category
-from models.metrics import classifier_metrics, regressor_metrics
+from models.metrics import classifier_metrics, regressor_metrics, scene_bootstrap
 from planner.bundle import ModelBundle
-from planner.errors import DyncontactError
+from planner.errors import DyncontactError, UnknownChoiceError
 
 #: Fig. 9 of the paper: accuracy [%], mean actual objective, MAE objective, CoM [mm], vel [mm/s]
 PAPER = {
@@ -39,16 +40,34 @@ COLUMNS = (
     "paper_mae_com_mm",
     "mae_com_vel_mm_s",
     "paper_mae_com_vel_mm_s",
+    "test_scenes",
+    "mae_com_mm_lo",
+    "mae_com_mm_hi",
+    "mae_com_vel_mm_s_lo",
+    "mae_com_vel_mm_s_hi",
 )
+#: the rows a report scores (see :func:`evaluate`)
+SPLITS = ("test", "unseen", "all")
+#: coverage of the scene-bootstrap intervals (the ``*_lo``/``*_hi`` columns)
+CI_LEVEL = 0.9
 
 
-def evaluate(bundle: ModelBundle, data_dir: str | Path, split: str = "test") -> list[dict]:
+def evaluate(
+    bundle: ModelBundle,
+    data_dir: str | Path,
+    split: str = "test",
+    unseen_by: Sequence[ModelBundle] = (),
+) -> list[dict]:
     """Per-category metrics of ``bundle`` on ``data_dir``.
 
     Args:
         split: ``test``: the bundle's own held-out scenes (stored in the bundle); ``unseen``:
             every row of a scene the bundle was not trained on; ``all``: every row.
+        unseen_by: with ``unseen``, also leave out the training scenes of these bundles, so that
+            models trained on different data are scored on the same rows (``compare``).
     """
+    if split not in SPLITS:
+        raise UnknownChoiceError("split", split, SPLITS)
     rows = []
     for k in bundle.categories:
         try:
@@ -60,7 +79,12 @@ def evaluate(bundle: ModelBundle, data_dir: str | Path, split: str = "test") -> 
         if split == "test":  # the bundle's own held-out scenes, wherever they are in `data`
             idx = np.flatnonzero(np.isin(data.scene, s["test_scenes"]))
         elif split == "unseen":  # every row from a scene the bundle was not trained on
-            idx = np.flatnonzero(~np.isin(data.scene, s["train_scenes"]))
+            seen = [s["train_scenes"]] + [
+                o.meta["categories"][str(k)]["split"]["train_scenes"]
+                for o in unseen_by
+                if str(k) in o.meta["categories"]
+            ]
+            idx = np.flatnonzero(~np.isin(data.scene, np.concatenate(seen)))
         if len(idx) == 0:
             continue
         p, obj, com, vel = bundle.predict(k, data.x[idx])
@@ -71,6 +95,14 @@ def evaluate(bundle: ModelBundle, data_dir: str | Path, split: str = "test") -> 
             if f.any()
             else {}
         )
+        # per feasible row, the mean over axes of the absolute error [mm], [mm/s]: their row
+        # mean is the MAE; kept (not in the CSV) for the intervals and paired comparisons
+        err = {
+            "scene": data.scene[idx][f],
+            "com": 1e3 * np.abs(com[f] - data.y[idx][f, 1:4]).mean(axis=1),
+            "vel": 1e3 * np.abs(vel[f] - data.y[idx][f, 4:7]).mean(axis=1),
+        }
+        ci = {q: scene_bootstrap(err[q], err["scene"], level=CI_LEVEL) for q in ("com", "vel")}
         paper = PAPER[k]
         rows.append(
             {
@@ -87,6 +119,12 @@ def evaluate(bundle: ModelBundle, data_dir: str | Path, split: str = "test") -> 
                 "paper_mae_com_mm": paper[3],
                 "mae_com_vel_mm_s": r.get("mae_com_vel_mm_s", np.nan),
                 "paper_mae_com_vel_mm_s": paper[4],
+                "test_scenes": len(np.unique(data.scene[idx])),
+                "mae_com_mm_lo": ci["com"][0],
+                "mae_com_mm_hi": ci["com"][1],
+                "mae_com_vel_mm_s_lo": ci["vel"][0],
+                "mae_com_vel_mm_s_hi": ci["vel"][1],
+                "_errors": err,
             }
         )
     return rows
@@ -95,9 +133,10 @@ def evaluate(bundle: ModelBundle, data_dir: str | Path, split: str = "test") -> 
 def markdown(rows: list[dict], title: str) -> str:
     head = (
         "| cat | test rows | feasible | accuracy (paper) | mean objective (paper) | "
-        "MAE objective (paper) | MAE CoM mm (paper) | MAE vel mm/s (paper) |"
+        "MAE objective (paper) | MAE CoM mm (paper) | MAE vel mm/s (paper) | test scenes | "
+        f"CoM mm {CI_LEVEL:.0%} CI | vel mm/s {CI_LEVEL:.0%} CI |"
     )
-    lines = [f"### {title}", "", head, "|" + "---|" * 8]
+    lines = [f"### {title}", "", head, "|" + "---|" * 11]
     for r in rows:
         lines.append(
             f"| {r['category']} | {r['test_rows']} | {r['feasible_fraction']:.1%} | "
@@ -105,15 +144,40 @@ def markdown(rows: list[dict], title: str) -> str:
             f"{r['mean_objective']:.2f} ({r['paper_mean_objective']:.2f}) | "
             f"{r['mae_objective']:.3f} ({r['paper_mae_objective']:.2f}) | "
             f"{r['mae_com_mm']:.1f} ({r['paper_mae_com_mm']:.1f}) | "
-            f"{r['mae_com_vel_mm_s']:.1f} ({r['paper_mae_com_vel_mm_s']:.1f}) |"
+            f"{r['mae_com_vel_mm_s']:.1f} ({r['paper_mae_com_vel_mm_s']:.1f}) | "
+            f"{r['test_scenes']} | {r['mae_com_mm_lo']:.1f}-{r['mae_com_mm_hi']:.1f} | "
+            f"{r['mae_com_vel_mm_s_lo']:.1f}-{r['mae_com_vel_mm_s_hi']:.1f} |"
         )
     lines += [
         "",
         "Objectives are in this project's scaled units (momenta / M, forces / body "
-        "weight), so they are not comparable with the paper's values in magnitude.",
+        "weight), so they are not comparable with the paper's values in magnitude. "
+        f"The {CI_LEVEL:.0%} intervals resample the test scenes (rows of a scene stay together).",
         "",
     ]
     return "\n".join(lines)
+
+
+def paired_difference(a: dict, b: dict, quantity: str = "vel") -> tuple[float, float, float]:
+    """Mean of ``b``'s minus ``a``'s per-row error and its paired scene-bootstrap interval.
+
+    ``a`` and ``b`` are rows of :func:`evaluate` for one category on the same data and split; a
+    negative difference means ``b`` errs less. Both models are scored on the same rows, so the
+    scene-to-scene spread that widens each model's own interval cancels in the difference.
+
+    Raises:
+        DyncontactError: if the two rows were not scored on the same test rows.
+    """
+    ea, eb = a["_errors"], b["_errors"]
+    if not np.array_equal(ea["scene"], eb["scene"]):
+        raise DyncontactError(
+            f"category {a['category']}: the two models were scored on different test rows "
+            "(their bundles hold different test scenes); compare them with split=all or on a "
+            "dataset neither was trained on"
+        )
+    d = eb[quantity] - ea[quantity]
+    lo, hi = scene_bootstrap(d, ea["scene"], level=CI_LEVEL)
+    return float(d.mean()) if len(d) else float("nan"), lo, hi
 
 
 def write(rows: list[dict], out_stem: str | Path, title: str) -> tuple[Path, Path]:
@@ -122,25 +186,44 @@ def write(rows: list[dict], out_stem: str | Path, title: str) -> tuple[Path, Pat
     md, cs = out.with_suffix(".md"), out.with_suffix(".csv")
     md.write_text(markdown(rows, title))
     with open(cs, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=COLUMNS)
+        w = csv.DictWriter(f, fieldnames=COLUMNS, extrasaction="ignore")
         w.writeheader()
         w.writerows(rows)
     return md, cs
 
 
 def compare_markdown(tables: dict[str, list[dict]]) -> str:
+    """Models side by side; beside every model after the first, its velocity MAE minus the
+    first's with the paired scene-bootstrap interval where both were scored on the same rows."""
     names = list(tables)
-    head = "| cat | " + " | ".join(f"{n} acc | {n} CoM mm | {n} vel mm/s" for n in names) + " |"
-    lines = [head, "|---|" + "---|---|---|" * len(names)]
+    base = names[0]
+    head = "| cat | " + " | ".join(
+        f"{n} acc | {n} CoM mm | {n} vel mm/s"
+        + (f" | vel - {base} ({CI_LEVEL:.0%} CI)" if i else "")
+        for i, n in enumerate(names)
+    )
+    lines = [head + " |", "|---|" + "---|---|---|" * len(names) + "---|" * (len(names) - 1)]
     cats = sorted({r["category"] for t in tables.values() for r in t})
     for k in cats:
+        ref = next((r for r in tables[base] if r["category"] == k), None)
         cells = []
-        for n in names:
+        for i, n in enumerate(names):
             r = next((r for r in tables[n] if r["category"] == k), None)
             cells.append(
                 "- | - | -"
                 if r is None
                 else f"{r['accuracy']:.1%} | {r['mae_com_mm']:.1f} | {r['mae_com_vel_mm_s']:.1f}"
             )
+            if i:
+                same = (
+                    r is not None
+                    and ref is not None
+                    and np.array_equal(r["_errors"]["scene"], ref["_errors"]["scene"])
+                )
+                if same:
+                    m, lo, hi = paired_difference(ref, r)
+                    cells.append(f"{m:+.1f} ({lo:+.1f} to {hi:+.1f})")
+                else:  # different held-out scenes: no paired figure
+                    cells.append("-")
         lines.append(f"| {k} | " + " | ".join(cells) + " |")
     return "\n".join(lines)

@@ -112,6 +112,25 @@ def test_metrics_against_hand_computed_values():
     assert roc_auc(y, p) == pytest.approx(5 / 6)  # 5 of 6 positive-negative pairs ordered
 
 
+def test_scene_bootstrap_resamples_scenes_not_rows():
+    from models.metrics import scene_bootstrap
+
+    rng = np.random.default_rng(0)
+    scenes = np.repeat(np.arange(40), 25)
+    assert scene_bootstrap(np.full(1000, 3.0), scenes) == (3.0, 3.0)  # no spread, no interval
+    # every row of a scene shares its error: the rows are 25 copies of 40 samples, so the
+    # interval is that of 40 scene means (a row bootstrap would be 5x too narrow)
+    per_scene = rng.exponential(10.0, size=40)
+    lo, hi = scene_bootstrap(per_scene[scenes], scenes, n_boot=4000)
+    assert lo < per_scene.mean() < hi
+    se = per_scene.std(ddof=1) / np.sqrt(40)
+    assert (hi - lo) == pytest.approx(2 * 1.645 * se, rel=0.2)
+    assert scene_bootstrap(per_scene[scenes], scenes, seed=1) != (lo, hi)  # resampled, seeded
+    assert scene_bootstrap(per_scene[scenes], scenes) == scene_bootstrap(per_scene[scenes], scenes)
+    with pytest.raises(ValueError, match="differ in shape"):
+        scene_bootstrap(np.zeros(3), np.zeros(4))
+
+
 def test_scene_split_and_datamodule(tiny_data):
     data = load_category(tiny_data, 0)
     assert data.x.shape[1] == 24 and len(data.feature_names) == 24
@@ -133,6 +152,7 @@ def test_train_register_resolve_report(tiny_data, tmp_path):
     from models.register import register
     from models.registry import resolve_bundle
     from models.report import report
+    from models.reporting import paired_difference
     from models.training import train_category
     from planner.bundle import load_bundle
     from planner.errors import UnknownChoiceError
@@ -229,6 +249,25 @@ def test_train_register_resolve_report(tiny_data, tmp_path):
         assert r["accuracy"] == pytest.approx(logged["test_accuracy"], abs=1e-9)
         assert r["mae_com_mm"] == pytest.approx(logged["test_mae_com_mm"], rel=1e-6)
         assert r["mae_com_vel_mm_s"] == pytest.approx(logged["test_mae_com_vel_mm_s"], rel=1e-6)
+        for q in ("mae_com_mm", "mae_com_vel_mm_s"):  # the scene-bootstrap interval brackets it
+            assert r[q + "_lo"] - 1e-9 <= r[q] <= r[q + "_hi"] + 1e-9  # (summation order)
+        assert r["_errors"]["vel"].mean() == pytest.approx(r["mae_com_vel_mm_s"], rel=1e-9)
+    with open(tmp_path / "fig9.csv") as f:
+        header = f.readline().strip().split(",")
+    assert header[-5:] == [
+        "test_scenes",
+        "mae_com_mm_lo",
+        "mae_com_mm_hi",
+        "mae_com_vel_mm_s_lo",
+        "mae_com_vel_mm_s_hi",
+    ]
+    with pytest.raises(UnknownChoiceError, match="valid choices: all, test, unseen"):
+        report(
+            mlflow_cfg(tmp_path, "report", "model_ref=cdyn-test", f"data={tiny_data}", "split=tset")
+        )
+    # a model against itself: the paired difference and its interval are exactly zero
+    diff = paired_difference(out["rows"][0], out["rows"][0])
+    assert diff == (0.0, 0.0, 0.0)
 
 
 def test_planner_import_chain_is_free_of_ml_frameworks():
