@@ -1,0 +1,184 @@
+"""Where a model's held-out regression error sits: scenes, speeds, unbalanceable stances.
+
+    python benchmarks/error_anatomy.py [--model models/zoo/cdyn-mlp3x256] [--data DIR]
+        [--categories 0,1,...] [--mu 0.5]
+
+For each category, on the model's own held-out scenes (the split stored in the bundle; ``--data``
+defaults to the bundle's dataset version), the per-row velocity error (mean over axes of the
+absolute error [mm/s], whose row mean is the Fig. 9 MAE) is broken down three ways:
+
+- **by scene:** the median scene's MAE, and the share of the total error carried by the worst
+  10 % of the rows and by the two worst scenes. A held-out MAE measured on a few dozen scenes can
+  be carried by a handful of them; the 90 % scene-bootstrap interval says how far it can move.
+- **by final CoM speed** [m/s]: the optimizer's label.
+- **by forced acceleration** [m/s^2] of the stance held during the whole transition (the initial
+  contacts without the one that moves or breaks): the smallest CoM acceleration any set of
+  contact forces inside the optimizer's friction pyramids (|f_t| <= mu / sqrt(2) f_n per axis)
+  can produce, by one LP. Zero means the stance can hold the robot at rest; above zero, the feet
+  stand on surfaces too steep for their friction and every trajectory must accelerate.
+
+The last line is one JSON object.
+"""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import json
+import os
+import sys
+from pathlib import Path
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+import numpy as np
+from scipy.optimize import linprog
+
+from planner.bundle import load_bundle
+from planner.geometry import rpy_to_matrix
+
+ROOT = Path(__file__).resolve().parents[1]
+G = 9.81  # [m/s^2]
+SPEED_BANDS = (0.0, 0.1, 0.3, 0.6, 1.0, np.inf)  # final CoM speed [m/s]
+ACCEL_BANDS = (0.0, 1e-6, 0.5, 1.5, np.inf)  # forced acceleration [m/s^2]
+
+
+def forced_acceleration(rotations: list[np.ndarray], mu: float) -> float:
+    """Smallest |a|_1 [m/s^2] with sum_i f_i = m (a - g), each f_i in contact i's pyramid.
+
+    Args:
+        rotations: world-from-contact rotation of each contact (z: the surface normal).
+        mu: friction coefficient; the pyramid is the optimizer's inner one, mu / sqrt(2) per axis.
+    """
+    c = mu / np.sqrt(2.0)
+    edges = np.array([[c, 0, 1], [-c, 0, 1], [0, c, 1], [0, -c, 1]]).T  # contact frame
+    gen = np.hstack([r @ edges for r in rotations])  # forces in body weights
+    n = gen.shape[1]
+    # gen lam - a_plus + a_minus = e_z (a in units of g), minimise |a|_1
+    a_eq = np.hstack([gen, -np.eye(3), np.eye(3)])
+    res = linprog(np.r_[np.zeros(n), np.ones(6)], A_eq=a_eq, b_eq=[0.0, 0.0, 1.0], method="highs")
+    if res.status != 0:
+        raise RuntimeError(f"forced-acceleration LP failed: {res.message}")
+    return G * float(res.fun)
+
+
+def held_contacts(feature_names: list[str]) -> list[str]:
+    """The contacts kept through the transition: the initial ones without the moving one (its
+    new pose is ``new_<effector>``) or, in the break categories 4 and 8, the left palm (the
+    broken one after mirroring, see planner.transitions.categories)."""
+    effs = list(dict.fromkeys(n.split(".")[0] for n in feature_names if not n.startswith("com")))
+    new = [e[4:] for e in effs if e.startswith("new_")]
+    initial = [e for e in effs if not e.startswith("new_")]
+    gone = set(new) if new else {"left_palm"}
+    return [e for e in initial if e not in gone]
+
+
+def _bands(values, errors, edges) -> list[dict]:
+    out = []
+    for lo, hi in itertools.pairwise(edges):
+        m = (values >= lo) & (values < hi)
+        if m.any():
+            out.append(
+                {
+                    "lo": lo,
+                    "hi": hi,
+                    "rows": float(m.mean()),
+                    "mae": float(errors[m].mean()),
+                    "share": float(errors[m].sum() / errors.sum()),
+                }
+            )
+    return out
+
+
+def anatomy(bundle, data_dir: Path, category: int, mu: float) -> dict:
+    from models.data import load_category
+    from models.metrics import scene_bootstrap
+
+    d = load_category(data_dir, category)
+    test_scenes = bundle.meta["categories"][str(category)]["split"]["test_scenes"]
+    te = np.flatnonzero(np.isin(d.scene, test_scenes) & d.feasible)
+    _, _, _, vel = bundle.predict(category, d.x[te])
+    err = 1e3 * np.abs(vel - d.y[te, 4:7]).mean(axis=1)
+    scenes = d.scene[te]
+    per_scene = sorted(
+        ((err[scenes == s].sum(), err[scenes == s].mean()) for s in np.unique(scenes)),
+        reverse=True,
+    )
+    worst_rows = np.sort(err)[::-1][: max(1, len(err) // 10)]
+    col = {n: i for i, n in enumerate(d.feature_names)}
+    held = held_contacts(d.feature_names)
+    acc = np.array(
+        [
+            forced_acceleration(
+                [
+                    rpy_to_matrix(d.x[i, [col[f"{e}.{a}"] for a in ("roll", "pitch", "yaw")]])
+                    for e in held
+                ],
+                mu,
+            )
+            for i in te
+        ]
+    )
+    speed = np.linalg.norm(d.y[te, 4:7], axis=1)
+    lo, hi = scene_bootstrap(err, scenes)
+    return {
+        "rows": len(te),
+        "scenes": len(per_scene),
+        "mae_vel_mm_s": float(err.mean()),
+        "mae_vel_ci90": [lo, hi],
+        "median_row_mm_s": float(np.median(err)),
+        "median_scene_mm_s": float(np.median([m for _, m in per_scene])),
+        "share_worst_10pct_rows": float(worst_rows.sum() / err.sum()),
+        "share_worst_2_scenes": float(sum(s for s, _ in per_scene[:2]) / err.sum()),
+        "held_contacts": held,
+        "by_final_speed": _bands(speed, err, SPEED_BANDS),
+        "by_forced_accel": _bands(acc, err, ACCEL_BANDS),
+    }
+
+
+def _bundle(ref: str):
+    if (Path(ref) / "bundle.json").is_file():
+        return load_bundle(ref)
+    from models.registry import resolve_bundle
+
+    return load_bundle(resolve_bundle(ref))
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--model", default=str(ROOT / "models" / "zoo" / "cdyn-mlp3x256"))
+    ap.add_argument("--data", help="dataset folder (default: the bundle's dataset version)")
+    ap.add_argument("--categories", default="", help="comma-separated (default: all)")
+    ap.add_argument("--mu", type=float, default=0.5, help="friction coefficient of the scenes")
+    args = ap.parse_args()
+    bundle = _bundle(args.model)
+    data = Path(args.data) if args.data else ROOT / "datasets" / bundle.meta["dataset_version"]
+    cats = [int(c) for c in args.categories.split(",") if c] or list(bundle.categories)
+    out = {}
+    print(f"{args.model} on {data}'s held-out scenes: velocity error [mm/s]")
+    for k in cats:
+        a = out[k] = anatomy(bundle, data, k, args.mu)
+        print(
+            f"cat {k}: MAE {a['mae_vel_mm_s']:.1f} (90 % {a['mae_vel_ci90'][0]:.1f}-"
+            f"{a['mae_vel_ci90'][1]:.1f}, {a['scenes']} scenes); median row "
+            f"{a['median_row_mm_s']:.1f}, median scene {a['median_scene_mm_s']:.1f}; worst 10 % "
+            f"of rows carry {a['share_worst_10pct_rows']:.0%}, the 2 worst scenes "
+            f"{a['share_worst_2_scenes']:.0%}",
+            flush=True,
+        )
+        for name, unit, bands in (
+            ("final speed", "m/s", a["by_final_speed"]),
+            (f"forced accel of {'+'.join(a['held_contacts'])}", "m/s^2", a["by_forced_accel"]),
+        ):
+            cells = "; ".join(
+                f"{b['lo']:g}-{b['hi']:g}: {b['rows']:.0%} rows, MAE {b['mae']:.1f}, "
+                f"{b['share']:.0%} of error"
+                for b in bands
+            )
+            print(f"    {name} [{unit}]: {cells}")
+    print(json.dumps({"model": args.model, "data": str(data), "categories": out}))
+
+
+if __name__ == "__main__":
+    main()
