@@ -90,6 +90,19 @@ def load_category(data_dir: str | Path, category: int) -> CategoryData:
     )
 
 
+def first_scenes(scene: np.ndarray, max_rows: int) -> np.ndarray:
+    """Row indices of the first whole scenes, in the order they appear (the shards' order), up to
+    ``max_rows`` rows: a deterministic subset for equal-size comparisons and learning curves.
+    The scene that crosses ``max_rows`` is left out, unless it is the first."""
+    if max_rows <= 0:
+        raise DyncontactError(f"train.max_rows: must be positive, got {max_rows}")
+    uniq, first, counts = np.unique(scene, return_index=True, return_counts=True)
+    order = np.argsort(first)
+    total = np.cumsum(counts[order])
+    keep = uniq[order][: max(1, int(np.searchsorted(total, max_rows, side="right")))]
+    return np.flatnonzero(np.isin(scene, keep))
+
+
 def com_anchor(feature_names: list[str]) -> dict[str, list[int]]:
     """Columns of the final left and right foot positions in ``x`` (the moved foot's new pose).
 

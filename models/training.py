@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 from omegaconf import DictConfig, OmegaConf
 
-from models.data import TransitionDataModule, load_category, split_by_scene
+from models.data import TransitionDataModule, first_scenes, load_category, split_by_scene
 from models.metrics import classifier_metrics, regressor_metrics
 from models.nets import MLPSpec, export_ops
 from models.plots import confusion_png, objective_png
@@ -89,6 +89,8 @@ def train_category(cfg: DictConfig) -> dict:
         **{kk: v for kk, v in OmegaConf.to_container(cfg.model).items() if kk != "_target_"}
     )
     data = load_category(cfg.data, k)
+    if cfg.train.get("max_rows") is not None:  # the first whole scenes, for equal-size runs
+        data = data.subset(first_scenes(data.scene, int(cfg.train.max_rows)))
     split = split_by_scene(data.scene, tuple(cfg.train.split), int(cfg.train.split_seed))
     torch.set_num_threads(int(cfg.train.threads))
     L.seed_everything(int(cfg.seed), workers=True, verbose=False)

@@ -22,6 +22,7 @@ from models.data import (
 from models.metrics import classifier_metrics, roc_auc
 from models.nets import MLPSpec, export_ops
 from planner.bundle import Network, encode_inputs
+from planner.errors import DyncontactError
 from tests.conftest import CONF, ROOT
 
 ARCHS = sorted(p.stem for p in (CONF / "model").glob("*.yaml"))
@@ -129,6 +130,18 @@ def test_scene_bootstrap_resamples_scenes_not_rows():
     assert scene_bootstrap(per_scene[scenes], scenes) == scene_bootstrap(per_scene[scenes], scenes)
     with pytest.raises(ValueError, match="differ in shape"):
         scene_bootstrap(np.zeros(3), np.zeros(4))
+
+
+def test_first_scenes_keeps_whole_scenes_in_shard_order():
+    from models.data import first_scenes
+
+    scene = np.array([5, 5, 3, 3, 3, 9, 9, 1])
+    assert first_scenes(scene, 5).tolist() == [0, 1, 2, 3, 4]  # scenes 5 and 3: exactly 5 rows
+    assert first_scenes(scene, 4).tolist() == [0, 1]  # scene 3 would cross 4 rows
+    assert first_scenes(scene, 1).tolist() == [0, 1]  # the first scene is always whole
+    assert first_scenes(scene, 100).tolist() == list(range(8))
+    with pytest.raises(DyncontactError, match=r"train\.max_rows: must be positive, got 0"):
+        first_scenes(scene, 0)
 
 
 def test_scene_split_and_datamodule(tiny_data):

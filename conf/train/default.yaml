@@ -13,6 +13,9 @@ input_noise: 0.0
 patience: 15
 # -1: no step limit (tests set a few steps)
 max_steps: -1
+# use only the first whole scenes of the category (in shard order) up to this many rows
+# (null: all rows); for comparisons at equal size and learning curves
+max_rows: null
 # train / validation / test fractions of the scenes (split by scene_seed)
 split: [0.8, 0.1, 0.1]
 split_seed: 0
