@@ -43,6 +43,7 @@ LEGACY_SAMPLER = [
     "datagen.steer_patience=null",
     "datagen.keep_steering=false",
     "optimizer.lift_wrench=false",
+    "optimizer.objective_units=scaled",
     "datagen.walk_before_palms=0",
 ]
 

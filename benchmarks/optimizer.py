@@ -7,7 +7,9 @@ Usage::
 
 Prints per-structure median / p90 solve time [ms], iterations and converged fraction, the NLP
 build time, a 20-transition sequence, solver option variants as time ratios against the default
-(same instances, same process) and, last, one JSON line with the headline figures.
+(same instances, same process), the final CoM speeds of the same transitions with the objective
+in SI units (``objective_units=si``) against the default, and, last, one JSON line with the
+headline figures.
 """
 
 from __future__ import annotations
@@ -271,6 +273,36 @@ def main() -> None:
     # Warm start from the solution of a slightly perturbed instance (the planner's use case).
     seeds = run_variant(opt, [(st, mv, com + 0.01, vel) for st, mv, com, vel in subset])
     compare("warm_start_neighbour", lambda i, p, var: opt.solve_transition(*p, warm_start=seeds[i]))
+    # The objective's units change its optimum, not only its scale (docs/optimizer.md): the
+    # final CoM speeds of the same transitions under the scaled weighting (datasets v1, v2) and
+    # the paper's SI-unit one (the default).
+    scaled = CentroidalOptimizer(robot, objective_units="scaled")
+    si = CentroidalOptimizer(robot, objective_units="si")
+    units = {}
+    for k in STRUCTURES:
+        a, b = run_variant(scaled, problems[k]), run_variant(si, problems[k])
+        speeds = {
+            n: np.array([np.linalg.norm(r.com_vel) for r in res if r.feasible])
+            for n, res in (("scaled", a), ("si", b))
+        }
+        units[k] = {
+            f"{n}_{q}": round(float(f(v)), 3) if len(v) else None
+            for n, v in speeds.items()
+            for q, f in (
+                ("speed_median", np.median),
+                ("speed_p90", lambda v: np.percentile(v, 90)),
+            )
+        }
+        units[k]["scaled_feasible"] = float(np.mean([r.feasible for r in a]))
+        units[k]["si_feasible"] = float(np.mean([r.feasible for r in b]))
+        units[k]["si_time_ratio"] = summarize(b)["median_ms"] / summarize(a)["median_ms"]
+        u = units[k]
+        print(
+            f"objective units, {k:22s} final CoM speed median/p90 [m/s]: scaled "
+            f"{u['scaled_speed_median']}/{u['scaled_speed_p90']}, si {u['si_speed_median']}/"
+            f"{u['si_speed_p90']}; feasible {u['scaled_feasible']:.2f}/{u['si_feasible']:.2f}; "
+            f"si time x{u['si_time_ratio']:.2f}"
+        )
     print(
         json.dumps(
             {
@@ -291,6 +323,7 @@ def main() -> None:
                 "sequence_feasible": seq.feasible,
                 "variant_time_ratios": {k: round(v, 3) for k, v in ratios.items()},
                 "per_structure": per_structure,
+                "objective_units": units,
             }
         )
     )

@@ -231,12 +231,18 @@ def main() -> None:
             labelled = {k: z[k] for k in z.files}
     else:
         robot = Robot()
-        opt = CentroidalOptimizer(robot)
+        # labels in the objective units the model learned (its CoM state depends on them)
+        opt = CentroidalOptimizer(robot, objective_units=bundle.objective_units)
         queries = planner_queries(bundle, args.scene, args.seeds, args.search_s, robot, opt)
         labelled = label_queries(queries, opt, args.per_category, np.random.default_rng(0))
+        labelled["objective_units"] = np.array(bundle.objective_units)
         if args.save:
             np.savez_compressed(args.save, **labelled)
     models = {args.model: bundle, **{m: _bundle(m) for m in args.compare.split(",") if m}}
+    units = {n: b.objective_units for n, b in models.items()}
+    label_units = str(labelled.pop("objective_units", "scaled"))  # saves before the option
+    if set(units.values()) != {label_units}:  # labels solved in one unit convention fit one only
+        raise SystemExit(f"queries labelled in {label_units!r} units; models: {units}")
     scores = {name: score(b, labelled) for name, b in models.items()}
     dirs = {
         n: Path(args.data) if args.data else ROOT / "datasets" / b.meta["dataset_version"]

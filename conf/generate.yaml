@@ -18,7 +18,7 @@ n: 1000
 # base seed: work unit u of category k explores scene seed derived from (seed, k, u)
 seed: 0
 # dataset version folder under out_dir; a version is bound to its generator config
-version: v2
+version: v3
 out_dir: datasets
 # rows per Parquet shard (the last one may hold fewer)
 shard_size: 5000

@@ -12,7 +12,7 @@ name: cdyn-mlp3x256
 data: datasets/v1
 runs: null
 alias: champion
-description: "Paper architecture (3 x 256 ReLU MLP) trained on dataset v1"
+description: "Paper architecture (3 x 256 ReLU MLP) trained on ${data}"
 # also keep the bundle folder here (the zoo's bundled entry lives in models/zoo/)
 out: null
 mlflow:

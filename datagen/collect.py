@@ -78,6 +78,7 @@ LEGACY_DEFAULTS = {
     "datagen.steer_patience": None,
     "datagen.keep_steering": False,
     "optimizer.lift_wrench": False,
+    "optimizer.objective_units": "scaled",
     "datagen.walk_before_palms": 0,
 }
 

@@ -40,7 +40,7 @@ def build_bundle(client, runs: dict[int, str], name: str, out: Path, description
     if out.exists():
         shutil.rmtree(out)
     out.mkdir(parents=True)
-    cats, metrics, versions = {}, {}, set()
+    cats, metrics, versions, units = {}, {}, set(), set()
     tmp = out / ".download"
     for k, run_id in sorted(runs.items()):
         part = Path(
@@ -52,6 +52,7 @@ def build_bundle(client, runs: dict[int, str], name: str, out: Path, description
         for kind in ("classifier", "regressor"):
             shutil.copy(part / entry[kind]["file"], out / entry[kind]["file"])
         versions.add(entry["dataset_version"])
+        units.add(entry.get("objective_units", "scaled"))  # parts before the option: scaled
         cats[str(k)] = {
             key: entry[key]
             for key in ("classifier", "regressor", "feature_names", "split", "dataset_version")
@@ -62,6 +63,11 @@ def build_bundle(client, runs: dict[int, str], name: str, out: Path, description
             m: run.data.metrics[m] for m in sorted(run.data.metrics) if m.startswith("test_")
         }
     shutil.rmtree(tmp)
+    if len(units) > 1:  # the planner scales one objective; mixed units would mis-rank edges
+        raise DyncontactError(
+            f"runs {runs} were trained on data of different objective units {sorted(units)}; "
+            "bundle categories of one objective_units"
+        )
     summary = {}
     for m in HEADLINE:
         vals = [v[m] for v in metrics.values() if m in v]
@@ -76,6 +82,7 @@ def build_bundle(client, runs: dict[int, str], name: str, out: Path, description
         "name": name,
         "description": description,
         "dataset_version": ",".join(sorted(versions)),
+        "objective_units": units.pop() if units else "scaled",
         "categories": cats,
         "metrics": summary,
         "category_metrics": metrics,

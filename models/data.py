@@ -34,6 +34,9 @@ class CategoryData:
     scene: np.ndarray  # (N,) int scene seeds
     feature_names: list[str]
     version: str
+    #: the optimizer's objective units the labels were solved with (optimizer.objective_units in
+    #: the shards' bound generator config; absent before the option existed: scaled)
+    objective_units: str = "scaled"
 
     @property
     def angle_idx(self) -> np.ndarray:
@@ -55,6 +58,7 @@ class CategoryData:
             self.scene[idx],
             self.feature_names,
             self.version,
+            self.objective_units,
         )
 
 
@@ -87,7 +91,17 @@ def load_category(data_dir: str | Path, category: int) -> CategoryData:
         t.column("scene_seed").to_numpy(),
         json.loads(meta["dyncontact.feature_names"]),
         meta["dyncontact.version"],
+        _objective_units(meta, files[0]),
     )
+
+
+def _objective_units(meta: dict[str, str], shard: Path) -> str:
+    """optimizer.objective_units of the shard's bound generator config (v1, v2: absent)."""
+    cfg = json.loads(meta.get("dyncontact.generator_config", "{}"))
+    units = (cfg.get("optimizer") or {}).get("objective_units", "scaled")
+    if units not in ("scaled", "si"):
+        raise DyncontactError(f"{shard}: generator config optimizer.objective_units {units!r}")
+    return str(units)
 
 
 def first_scenes(scene: np.ndarray, max_rows: int) -> np.ndarray:

@@ -111,6 +111,7 @@ def register_bundle(
     exp_id = setup(tracking_uri, experiment)
     client = MlflowClient(tracking_uri=mlflow.get_tracking_uri())
     tags = {k: str(v) for k, v in (tags or {}).items()}
+    tags.setdefault("objective_units", str(meta.get("objective_units", "scaled")))
     with mlflow.start_run(experiment_id=exp_id, run_name=f"register-{name}") as run:
         mlflow.set_tags({"kind": "bundle", "model_name": name, **tags})
         mlflow.log_artifacts(str(bundle_dir), artifact_path="bundle")

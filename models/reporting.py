@@ -120,6 +120,7 @@ def evaluate(
                 "mae_com_vel_mm_s": r.get("mae_com_vel_mm_s", np.nan),
                 "paper_mae_com_vel_mm_s": paper[4],
                 "test_scenes": len(np.unique(data.scene[idx])),
+                "objective_units": data.objective_units,
                 "mae_com_mm_lo": ci["com"][0],
                 "mae_com_mm_hi": ci["com"][1],
                 "mae_com_vel_mm_s_lo": ci["vel"][0],
@@ -148,11 +149,17 @@ def markdown(rows: list[dict], title: str) -> str:
             f"{r['test_scenes']} | {r['mae_com_mm_lo']:.1f}-{r['mae_com_mm_hi']:.1f} | "
             f"{r['mae_com_vel_mm_s_lo']:.1f}-{r['mae_com_vel_mm_s_hi']:.1f} |"
         )
+    units = {r.get("objective_units", "scaled") for r in rows}
     lines += [
         "",
-        "Objectives are in this project's scaled units (momenta / M, forces / body "
-        "weight), so they are not comparable with the paper's values in magnitude. "
-        f"The {CI_LEVEL:.0%} intervals resample the test scenes (rows of a scene stay together).",
+        (
+            "Objectives are in this project's scaled units (momenta / M, forces / body "
+            "weight), so they are not comparable with the paper's values in magnitude. "
+            if units == {"scaled"}
+            else "Objectives are in SI units (optimizer.objective_units=si, the paper's "
+            "optimizer's), times dt = 0.2 s. "
+        )
+        + f"The {CI_LEVEL:.0%} intervals resample the test scenes (rows of a scene stay together).",
         "",
     ]
     return "\n".join(lines)

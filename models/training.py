@@ -107,6 +107,7 @@ def train_category(cfg: DictConfig) -> dict:
                 "model": spec.name,
                 "dataset": str(cfg.data),
                 "dataset_version": data.version,
+                "objective_units": data.objective_units,
                 "kind": "category",
             }
         )
@@ -157,6 +158,7 @@ def train_category(cfg: DictConfig) -> dict:
                 {
                     "category": k,
                     "dataset_version": data.version,
+                    "objective_units": data.objective_units,
                     "feature_names": data.feature_names,
                     "split": {
                         "fractions": list(cfg.train.split),

@@ -144,6 +144,12 @@ class ModelBundle:
         return str(self.meta.get("name", self.path.name))
 
     @property
+    def objective_units(self) -> str:
+        """Units of the predicted objective: those of the training data's optimizer
+        (``scaled`` or ``si``; bundles that do not say were trained on scaled data)."""
+        return str(self.meta.get("objective_units", "scaled"))
+
+    @property
     def categories(self) -> tuple[int, ...]:
         return tuple(sorted({c for c, _ in self.nets}))
 

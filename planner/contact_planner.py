@@ -18,7 +18,7 @@ from dataclasses import dataclass, field, fields
 import numpy as np
 
 from planner.contact import Stance
-from planner.errors import ConfigError
+from planner.errors import ConfigError, UnknownChoiceError
 from planner.oracles.base import DynamicsOracle, TransitionBatch
 from planner.robot import Robot
 from planner.search.ana_star import AnaStar, SearchContext, SearchResult, Solution
@@ -26,6 +26,21 @@ from planner.search.heuristic import make_heuristic
 from planner.search.state import SearchState, StateGrid
 from planner.terrain import Environment
 from planner.transitions.model import TransitionModel
+
+#: the SI objective (optimizer.objective_units=si) against the paper's: calibrated on dataset v3
+SI_DYN_SCALE = 0.5
+#: d_dyn = DYN_SCALE[units] x objective when ``planner.dyn_scale`` is null: the factor that
+#: brings an objective in those units (planner.optimizer.OptimizerConfig.objective_units) to the
+#: paper's magnitude (Fig. 9's mean actual objectives against the datasets'; models/README.md)
+DYN_SCALE = {"scaled": 300.0, "si": SI_DYN_SCALE}
+
+
+def dyn_scale_for(oracle) -> float:
+    """``DYN_SCALE`` of ``oracle.objective_units`` (oracles that do not say: scaled)."""
+    units = str(getattr(oracle, "objective_units", "scaled"))
+    if units not in DYN_SCALE:
+        raise UnknownChoiceError("objective units of the oracle", units, DYN_SCALE)
+    return DYN_SCALE[units]
 
 
 @dataclass(frozen=True)
@@ -35,10 +50,11 @@ class PlannerParams:
     Attributes:
         w_s: fixed cost per contact transition (eq. 6) [m].
         w_dyn: weight of the dynamics cost (eq. 6) [m per objective unit].
-        dyn_scale: d_dyn = dyn_scale x the optimizer's objective. This project's objective
-            (momenta per unit mass, wrenches per body weight, times dt) is about 300x smaller
-            than the paper's (Fig. 9 mean actual objective against dataset v1's, categories
-            0-3); the factor restores the paper's balance between w_s and w_dyn d_dyn.
+        dyn_scale: d_dyn = dyn_scale x the oracle's objective; None (the default) takes
+            ``DYN_SCALE`` of the oracle's ``objective_units``. The objective in scaled units
+            (momenta per unit mass, wrenches per body weight, times dt; dataset v1) is about 300x
+            smaller than the paper's (Fig. 9 mean actual objective against dataset v1's,
+            categories 0-3); the factor restores the paper's balance between w_s and w_dyn d_dyn.
         epsilon: epsilon-greedy probability of expanding a random open state.
         time_limit: search budget [s].
         heuristic: ``dijkstra`` or ``euclidean``.
@@ -50,7 +66,7 @@ class PlannerParams:
 
     w_s: float = 3.0
     w_dyn: float = 0.1
-    dyn_scale: float = 300.0
+    dyn_scale: float | None = None
     epsilon: float = 0.1
     time_limit: float = 30.0
     heuristic: str = "dijkstra"
@@ -67,7 +83,7 @@ class PlannerParams:
         if "heuristic_options" in kw:
             kw["heuristic_options"] = dict(kw["heuristic_options"] or {})
         for k in ("w_s", "w_dyn", "dyn_scale", "time_limit"):
-            if k in kw and not float(kw[k]) >= 0:
+            if k in kw and kw[k] is not None and not float(kw[k]) >= 0:
                 raise ConfigError(f"planner.{k} must be >= 0, got {kw[k]!r}")
         return cls(**kw)
 
@@ -137,6 +153,7 @@ class ContactPlanner:
         self.params = params or PlannerParams()
         self.optimizer, self.seed = optimizer, int(seed)
         p = self.params
+        self.dyn_scale = dyn_scale_for(oracle) if p.dyn_scale is None else float(p.dyn_scale)
         self.grid = StateGrid(p.grid_position, p.grid_yaw_deg)
         t0 = time.perf_counter()
         self.heuristic_fn = make_heuristic(p.heuristic, env, **dict(p.heuristic_options))
@@ -214,7 +231,7 @@ class ContactPlanner:
         for j, i in enumerate(keep):
             if not res.feasible[j]:
                 continue
-            cost = d[i] + p.w_s + p.w_dyn * p.dyn_scale * float(res.d_dyn[j])
+            cost = d[i] + p.w_s + p.w_dyn * self.dyn_scale * float(res.d_dyn[j])
             child = SearchState(
                 cands.stances[i],
                 res.com[j],

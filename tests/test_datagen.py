@@ -19,7 +19,7 @@ from planner.contact import Contact, Stance
 from planner.transitions import FEATURE_DIMS
 from tests.conftest import CONF, ROOT
 
-V = "v2"  # the default version of conf/generate.yaml
+V = "v3"  # the default version of conf/generate.yaml
 SMALL = ["datagen.rows_per_unit=4", "datagen.max_solves_per_unit=16", "progress=false"]
 
 
@@ -224,6 +224,18 @@ def test_versions_bound_before_a_sampler_key_existed_still_resume(tmp_path):
     }
     no_table = set(config_differences(v1_style, legacy))
     assert no_table == {"datagen.dedupe", "datagen.keep_steering"}  # False is not missing
+    # v1 and v2 were solved with the scaled objective: appending with the SI default is refused
+    bound = {"optimizer": {"dt": 0.2}}
+    assert (
+        config_differences(
+            bound, {"optimizer": {"dt": 0.2, "objective_units": "scaled"}}, LEGACY_DEFAULTS
+        )
+        == {}
+    )
+    diff = config_differences(
+        bound, {"optimizer": {"dt": 0.2, "objective_units": "si"}}, LEGACY_DEFAULTS
+    )
+    assert set(diff) == {"optimizer.objective_units"}
 
 
 def _unit(category: int, *overrides: str):
@@ -245,6 +257,7 @@ def test_dedupe_keeps_no_two_equal_inputs_in_a_unit():
         "datagen.steer_patience=null",
         "datagen.walk_before_palms=0",
         "optimizer.lift_wrench=false",
+        "optimizer.objective_units=scaled",
     ]
     off = _unit(1, *over, *v1)
     on = _unit(1, *over, "datagen.walk_before_palms=0")  # dedupe alone
@@ -352,7 +365,9 @@ def test_v1_rows_regenerate_exactly_from_their_bound_config():
 
 def test_walk_before_palms_starts_palm_transitions_in_motion():
     """Without the walk a palm category's rows start near rest at the scene's start; with it,
-    the unit first walks, so its rows start from moving states (as the planner meets them)."""
+    the unit first walks, so its rows start from moving states (as the planner meets them).
+    Pinned to the scaled objective (v2), whose walks are fast; the SI one's come nearly to rest
+    after every step."""
     speeds = {}
     for walk in (0, 8):
         u = _unit(
@@ -360,6 +375,7 @@ def test_walk_before_palms_starts_palm_transitions_in_motion():
             "datagen.rows_per_unit=12",
             "datagen.max_solves_per_unit=60",
             f"datagen.walk_before_palms={walk}",
+            "optimizer.objective_units=scaled",
         )
         assert u.rows and all(r["move_effector"].endswith("palm") for r in u.rows)
         speeds[walk] = np.median([np.linalg.norm(r["com_vel0_world"]) for r in u.rows])

@@ -30,7 +30,7 @@ def test_ray_rows_equal_local_rows(tmp_path, local_ray):
         config(tmp_path / "ray", "category=4", "n=6", "shard_size=3", "executor=ray", "workers=2")
     )
     assert local.rows_total == dist.rows_total == 6
-    a = pq.read_table(tmp_path / "local" / "v2" / "category=4").drop(["solve_ms"]).to_pylist()
-    b = pq.read_table(tmp_path / "ray" / "v2" / "category=4").drop(["solve_ms"]).to_pylist()
+    a = pq.read_table(tmp_path / "local" / "v3" / "category=4").drop(["solve_ms"]).to_pylist()
+    b = pq.read_table(tmp_path / "ray" / "v3" / "category=4").drop(["solve_ms"]).to_pylist()
     assert a == b
     assert dist.solves > 0 and dist.solve_s > 0

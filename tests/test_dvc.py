@@ -56,11 +56,11 @@ def test_dvc_repro_push_pull(project_copy, tmp_path):
     sh(dvc, "init", "-q", cwd=p, env=env)
     sh(dvc, "config", "core.analytics", "false", cwd=p, env=env)
     sh(dvc, "remote", "add", "-d", "local", str(tmp_path / "remote"), cwd=p, env=env)
-    # datagen feeds train, which feeds report (those train on real data: not run here)
+    # datagen_v3 feeds train, which feeds report (those train on real data: not run here)
     md = sh(dvc, "dag", "--md", cwd=p, env=env)
     names = dict(re.findall(r'(node\d+)\["([^"]+)"\]', md))
     edges = {(names[a], names[b]) for a, b in re.findall(r"(node\d+)-->(node\d+)", md)}
-    assert {("datagen@0", "train"), ("train", "report")} <= edges, edges
+    assert {("datagen_v3", "train"), ("train", "report")} <= edges, edges
     out = sh(dvc, "repro", "datagen", cwd=p, env=env)
     assert "datagen@0" in out
     shard = p / "datasets" / "vtest" / "category=0" / "part-00000.parquet"

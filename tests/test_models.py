@@ -144,9 +144,25 @@ def test_first_scenes_keeps_whole_scenes_in_shard_order():
         first_scenes(scene, 0)
 
 
+def test_objective_units_read_from_the_bound_generator_config(tmp_path):
+    import json
+
+    from models.data import _objective_units
+
+    def meta(opt):
+        return {"dyncontact.generator_config": json.dumps({"optimizer": opt})}
+
+    assert _objective_units(meta({"objective_units": "si"}), tmp_path) == "si"
+    assert _objective_units(meta({"dt": 0.2}), tmp_path) == "scaled"  # v1, v2
+    assert _objective_units({}, tmp_path) == "scaled"
+    with pytest.raises(DyncontactError, match="objective_units 'furlongs'"):
+        _objective_units(meta({"objective_units": "furlongs"}), tmp_path / "part-00000.parquet")
+
+
 def test_scene_split_and_datamodule(tiny_data):
     data = load_category(tiny_data, 0)
     assert data.x.shape[1] == 24 and len(data.feature_names) == 24
+    assert data.objective_units == "scaled"  # bound config without the key: its legacy value
     tr, va, te = split_by_scene(data.scene, (0.7, 0.15, 0.15), seed=0)
     s = [set(data.scene[i]) for i in (tr, va, te)]
     assert not (s[0] & s[1]) and not (s[0] & s[2]) and not (s[1] & s[2])
@@ -212,6 +228,7 @@ def test_train_register_resolve_report(tiny_data, tmp_path):
     assert len(set(paths.values())) == 1
     bundle = load_bundle(paths["cdyn-test"])
     assert bundle.categories == (0, 4)
+    assert bundle.objective_units == "scaled" and mv.tags["objective_units"] == "scaled"
     data = load_category(tiny_data, 4)
     p, obj, com, vel = bundle.predict(4, data.x[:5])
     assert vel.shape == (5, 3)

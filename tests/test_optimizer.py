@@ -7,6 +7,7 @@ import dataclasses
 import numpy as np
 import pytest
 
+from planner.errors import ConfigError
 from planner.optimizer import (
     INTEGRATION,
     CentroidalOptimizer,
@@ -159,7 +160,8 @@ def test_palm_structures_and_build_cache(robot, structure):
     if structure == "shared":
         assert list(opt.builds) == [(10, None)]
     for a, b in zip(first, again[:3], strict=True):
-        assert b.objective == pytest.approx(a.objective, rel=0.5)
+        # a 1 cm CoM shift: a similar optimum (SI objectives of these are ~0.01)
+        assert b.objective == pytest.approx(a.objective, rel=0.5, abs=0.01)
 
 
 def test_warm_start(opt, robot, step_result):
@@ -303,3 +305,62 @@ def test_lifted_wrench_same_optimum_sparser_hessian(robot):
         np.testing.assert_allclose(a.com_vel, b.com_vel, atol=5e-3)
         assert a.objective == pytest.approx(b.objective, rel=2e-3)
     assert nnz[True] < 0.6 * nnz[False]
+
+
+def objective_from_trajectory(traj, robot: Robot, config: OptimizerConfig) -> float:
+    """The documented objective (docs/optimizer.md), recomputed from a returned trajectory in the
+    units ``config.objective_units`` names, independently of the NLP's expressions."""
+    w = config.weights
+    mass = robot.mass
+    weight = mass * float(np.linalg.norm(robot.gravity))
+    si = config.objective_units == "si"
+    per_mass, per_weight = (1.0, 1.0) if si else (mass, weight)
+    dt = traj.dt[:, None]
+    lin, ang = traj.lin_mom / per_mass, traj.ang_mom / per_mass
+    lin_rate = np.diff(traj.lin_mom, axis=0) / dt / per_weight
+    ang_rate = np.diff(traj.ang_mom, axis=0) / dt / per_weight
+    total = w.lin_mom * np.sum(lin[1:] ** 2) + w.ang_mom * np.sum(ang[1:] ** 2)
+    total += w.lin_mom_rate * np.sum(lin_rate**2) + w.ang_mom_rate * np.sum(ang_rate**2)
+    from planner.geometry import rpy_to_matrix
+    from planner.robot import EFFECTORS
+
+    for k, j in zip(*np.nonzero(traj.active), strict=True):
+        f_c = rpy_to_matrix(traj.rpy[k, j]).T @ traj.force[k, j] / weight
+        lx, ly = robot.support(EFFECTORS[j])
+        z = traj.cop[k, j]
+        total += w.force * f_c @ f_c + w.lateral_force * (f_c[0] ** 2 + f_c[1] ** 2)
+        total += w.cop * ((z[0] / lx) ** 2 + (z[1] / ly) ** 2)
+        total += w.torque * (traj.torque_n[k, j] / per_weight) ** 2
+    assert np.allclose(traj.dt, config.dt)
+    return float(config.dt * total)
+
+
+@pytest.mark.parametrize("units", ["scaled", "si"])
+def test_objective_recomputed_from_trajectory(robot, units):
+    """The returned objective is the documented formula of the returned trajectory in either
+    unit convention; the SI one (the paper's optimizer's) weighs momentum M^2 and momentum rates
+    (M |g|)^2 times more against the forces, so a moving start ends far slower."""
+    o = CentroidalOptimizer(robot, objective_units=units)
+    st = flat_stance()
+    com = nominal_com(st, robot)
+    palm = wall_palm("left_palm", st)
+    v0 = np.array([0.3, 0.1, 0.0])
+    problems = [
+        (st, step(st, "left_foot", 0.3, 0.05), com, v0),
+        (st.with_contact(palm), step(st.with_contact(palm), "right_foot", 0.2), com, ZERO),
+    ]
+    for res in o.solve_transitions(problems):
+        assert res.feasible, res.message
+        assert_physical(res, robot)
+        want = objective_from_trajectory(res.trajectory, robot, o.config)
+        assert res.objective == pytest.approx(want, rel=1e-6)
+    if units == "si":
+        scaled = CentroidalOptimizer(robot, objective_units="scaled").solve_transition(*problems[0])
+        si = o.solve_transition(*problems[0])
+        assert np.linalg.norm(si.com_vel) < 0.5 * np.linalg.norm(scaled.com_vel)
+        assert si.objective > 100 * scaled.objective  # same motion units, SI squares
+
+
+def test_objective_units_are_checked(robot):
+    with pytest.raises(ConfigError, match="objective_units must be one of scaled, si, got 'SI'"):
+        CentroidalOptimizer(robot, objective_units="SI")

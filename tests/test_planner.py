@@ -219,3 +219,44 @@ def _check_physics(data: dict, robot: Robot) -> None:
 def test_oracle_option_typo_is_an_error():
     with pytest.raises(ConfigError, match=r"treshold.*valid: \['threshold'\]"):
         make_oracle("learned", bundle=FakeBundle(), treshold=0.4)
+
+
+def test_dyn_scale_follows_the_oracles_objective_units(optimizer):
+    """d_dyn = dyn_scale x objective: by default the factor of the oracle's objective units, so
+    a model trained on SI-unit labels and one on scaled labels rank edges alike."""
+    from planner.contact_planner import DYN_SCALE, dyn_scale_for
+    from planner.errors import UnknownChoiceError
+    from planner.oracles.learned import LearnedOracle
+
+    class SIBundle(FakeBundle):
+        objective_units = "si"
+
+    env = flat_env()
+    tm = TransitionModel.from_config(env, ROBOT, "paper38")
+    assert LearnedOracle(FakeBundle()).objective_units == "scaled"  # bundles that do not say
+    for oracle, units in (
+        (make_oracle("learned", bundle=FakeBundle()), "scaled"),
+        (make_oracle("learned", bundle=SIBundle()), "si"),
+        (make_oracle("optimizer", optimizer=optimizer), "si"),  # the optimizer default
+        (
+            make_oracle(
+                "optimizer", optimizer=CentroidalOptimizer(ROBOT, objective_units="scaled")
+            ),
+            "scaled",
+        ),
+    ):
+        assert oracle.objective_units == units
+        planner = ContactPlanner(env, ROBOT, tm, oracle, PlannerParams())
+        assert planner.dyn_scale == DYN_SCALE[units] == dyn_scale_for(oracle)
+        fixed = ContactPlanner(env, ROBOT, tm, oracle, PlannerParams(dyn_scale=7.0))
+        assert fixed.dyn_scale == 7.0  # an explicit planner.dyn_scale wins
+    assert DYN_SCALE["scaled"] / DYN_SCALE["si"] > 100  # SI objectives are far larger
+
+    class Odd:
+        objective_units = "furlongs"
+
+    with pytest.raises(UnknownChoiceError, match="valid choices: scaled, si"):
+        dyn_scale_for(Odd())
+    assert PlannerParams.from_config({"dyn_scale": None}).dyn_scale is None
+    with pytest.raises(ConfigError, match=r"planner\.dyn_scale must be >= 0"):
+        PlannerParams.from_config({"dyn_scale": -1})

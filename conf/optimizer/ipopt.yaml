@@ -34,6 +34,9 @@ feasibility_tol: 1.0e-3
 structure: auto
 per_structure_max_intervals: 10
 solver: ipopt
+# units the weights apply to: si (momenta, rates and torques in SI units, forces in body weights:
+# the paper's optimizer; dataset v3) or scaled (momenta / M, rates and torques / (M |g|); v1, v2)
+objective_units: si
 # total contact force and moment per interval as NLP variables (sparser KKT, ~13 % faster);
 # false inlines them (dataset v1)
 lift_wrench: true

@@ -11,9 +11,11 @@ oracle:
 # eq. (6): edge cost = d + w_s + w_dyn * d_dyn (d in [m], d_dyn = dyn_scale x objective)
 w_s: 3.0
 w_dyn: 0.1
-# d_dyn = dyn_scale x optimizer objective: our objective is ~300x smaller than the paper's
-# (Fig. 9 mean actual objective vs dataset v1), so this keeps the paper's w_s : w_dyn balance
-dyn_scale: 300.0
+# d_dyn = dyn_scale x objective. null: by the oracle's objective units (planner.contact_planner
+# DYN_SCALE): 300 for the scaled objective (~300x smaller than the paper's, Fig. 9 mean actual
+# objective vs dataset v1), SI_DYN_SCALE for the SI one (models trained on v3); keeps the
+# paper's w_s : w_dyn balance
+dyn_scale: null
 # probability of expanding a random open state (epsilon-greedy ANA*)
 epsilon: 0.1
 # search budget [s]

@@ -12,6 +12,9 @@ from typing import Any
 
 from planner.errors import ConfigError
 
+#: Units the objective weights apply to (see OptimizerConfig.objective_units).
+OBJECTIVE_UNITS = ("scaled", "si")
+
 #: Name of the time integration scheme; written to every result and plan file.
 INTEGRATION = "semi_implicit_euler"
 
@@ -95,6 +98,14 @@ class OptimizerConfig:
             length instead of one per sequence).
         per_structure_max_intervals: horizon threshold of "auto" [intervals].
         solver: "ipopt" or "fatrop" (CasADi nlpsol plugin name).
+        objective_units: units the weights apply to. "si" (the default; dataset v3): momenta
+            [kg m/s], [kg m^2/s], rates [N], [N m] and torques [N m] in SI units, forces in body
+            weights, as the paper's optimizer (Ponton et al., momentumopt) weighs them.
+            "scaled" (datasets v1 and v2): momenta
+            divided by M, momentum rates and torques by M |g|, as the NLP's variables are. The
+            variables stay scaled either way; only the objective, hence the optimum,
+            differs: in SI units momentum costs M^2 and momentum rates (M |g|)^2 times more
+            against the force terms, and transitions end far slower (docs/optimizer.md).
         lift_wrench: make each interval's total contact force and moment NLP variables with
             defining equality constraints (same optimum; a sparser Hessian, measured about 13 %
             faster Ipopt solves). False inlines them, as dataset v1 was generated.
@@ -115,6 +126,7 @@ class OptimizerConfig:
     structure: str = "auto"
     per_structure_max_intervals: int = 10
     solver: str = "ipopt"
+    objective_units: str = "si"
     lift_wrench: bool = True
     ipopt: dict[str, Any] = field(default_factory=dict)
     solver_options: dict[str, Any] = field(default_factory=dict)
@@ -149,10 +161,30 @@ class OptimizerConfig:
                 "optimizer.structure must be 'auto', 'shared' or 'per_structure', got "
                 f"{self.structure!r}"
             )
+        if self.objective_units not in OBJECTIVE_UNITS:
+            raise ConfigError(
+                f"optimizer.objective_units must be one of {', '.join(OBJECTIVE_UNITS)}, got "
+                f"{self.objective_units!r}"
+            )
         if self.solver not in ("ipopt", "fatrop"):
             raise ConfigError(f"optimizer.solver must be 'ipopt' or 'fatrop', got {self.solver!r}")
         for key in ("ipopt", "solver_options"):
             object.__setattr__(self, key, _plain(dict(getattr(self, key) or {})))
+
+    def unit_factors(self, mass: float, gravity: float) -> tuple[float, float]:
+        """Factors on the (momentum, momentum-rate and torque) terms of the objective.
+
+        Args:
+            mass: robot mass M [kg].
+            gravity: |g| [m/s^2].
+
+        Returns:
+            (1, 1) for "scaled"; (M^2, (M |g|)^2) for "si", which turn the squared scaled
+            quantities the NLP holds into squared SI ones.
+        """
+        if self.objective_units == "si":
+            return float(mass) ** 2, (float(mass) * float(gravity)) ** 2
+        return 1.0, 1.0
 
     @property
     def ipopt_options(self) -> dict[str, Any]:

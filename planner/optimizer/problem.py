@@ -64,6 +64,8 @@ def _stage_functions(robot: Robot, config: OptimizerConfig) -> dict[str, ca.Func
     """SX functions of one knot / contact / interval, inlined into the NLP stage by stage."""
     dt, w = config.dt, config.weights
     gn = float(np.linalg.norm(robot.gravity))
+    # 1 on scaled quantities; M^2 and (M |g|)^2 make the squares SI ones (objective_units="si")
+    u_mom, u_rate = config.unit_factors(robot.mass, gn)
     ghat = ca.DM(np.asarray(robot.gravity) / gn)
     x, u = ca.SX.sym("x", NX), ca.SX.sym("u", NU)
     pk, q = ca.SX.sym("pk", NP_KNOT), ca.SX.sym("q", NP_CONTACT)
@@ -88,7 +90,7 @@ def _stage_functions(robot: Robot, config: OptimizerConfig) -> dict[str, ca.Func
     )
     for e in EFFECTORS:
         lx, ly = robot.support(e)
-        cost = w.force * ca.sumsqr(fc) + w.torque * tq**2
+        cost = w.force * ca.sumsqr(fc) + w.torque * u_rate * tq**2
         cost += w.lateral_force * (fc[0] ** 2 + fc[1] ** 2)
         cost += w.cop * ((z[0] / lx) ** 2 + (z[1] / ly) ** 2)
         fns[e] = ca.Function(e, [x, u, q], [fw, moment, fric, cost])
@@ -97,8 +99,8 @@ def _stage_functions(robot: Robot, config: OptimizerConfig) -> dict[str, ca.Func
     l_next = x[3:6] + dt * gn * lin_rate
     k_next = x[6:9] + dt * gn * msum
     x_next = ca.vertcat(r + dt * l_next, l_next, k_next)
-    cost = w.lin_mom_rate * ca.sumsqr(lin_rate) + w.ang_mom_rate * ca.sumsqr(msum)
-    cost += w.lin_mom * ca.sumsqr(l_next) + w.ang_mom * ca.sumsqr(k_next)
+    cost = u_rate * (w.lin_mom_rate * ca.sumsqr(lin_rate) + w.ang_mom_rate * ca.sumsqr(msum))
+    cost += u_mom * (w.lin_mom * ca.sumsqr(l_next) + w.ang_mom * ca.sumsqr(k_next))
     fns["dyn"] = ca.Function("dyn", [x, fsum, msum], [x_next, cost])
     return fns
 

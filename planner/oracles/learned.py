@@ -95,6 +95,8 @@ class LearnedOracle(DynamicsOracle):
             raise ConfigError(f"LearnedOracle needs a ModelBundle, got {type(bundle).__name__}")
         _check_bundle(bundle)
         self.bundle, self.threshold = bundle, float(threshold)
+        # the objective units of the data the regressors learned (bundles before them: scaled)
+        self.objective_units = str(getattr(bundle, "objective_units", "scaled"))
         self.calls, self.time_s = 0, 0.0
 
     def evaluate(self, batch: TransitionBatch) -> OracleResult:

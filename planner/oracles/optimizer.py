@@ -28,6 +28,7 @@ class OptimizerOracle(DynamicsOracle):
 
             raise ConfigError("planner=optimizer needs a centroidal optimizer (conf/optimizer/)")
         self.optimizer = optimizer
+        self.objective_units = str(getattr(optimizer.config, "objective_units", "scaled"))
         self.record = bool(record)
         self.records: list[tuple] = []
         self.calls, self.time_s, self.skipped = 0, 0.0, 0
