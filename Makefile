@@ -7,7 +7,7 @@ export OMP_NUM_THREADS ?= 1
 export DVC_NO_ANALYTICS ?= 1
 export MPLBACKEND ?= Agg
 
-.PHONY: setup demo test test-all lint format bench mlflow-ui data train clean
+.PHONY: setup demo test test-all lint format bench mlflow-ui data data-v1 train clean
 
 # Create .venv only if missing, then install the project and its pinned dependencies.
 $(VENV)/.installed: pyproject.toml constraints.txt
@@ -52,13 +52,17 @@ mlflow-ui: setup
 	$(BIN)/mlflow ui --backend-store-uri sqlite:///mlflow.db \
 		--default-artifact-root ./mlartifacts --host 127.0.0.1 --port 5000
 
-# Dataset v1 (10 categories x 20000 rows; resumable) and the default model trained on it.
+# Dataset v3 (10 categories x 20000 rows, SI objective; resumable) and the default model trained
+# on it; data-v1 rebuilds the first published version (scaled objective).
 data: setup
+	$(BIN)/dvc repro datagen_v3
+
+data-v1: setup
 	$(BIN)/dvc repro datagen
 
 train: setup
-	$(PYTHON) models/train.py -m category=0,1,2,3,4,5,6,7,8,9 model=mlp3x256
-	$(PYTHON) models/register.py name=cdyn-mlp3x256 model=mlp3x256
+	$(PYTHON) models/train.py -m category=0,1,2,3,4,5,6,7,8,9 model=mlp3x256 data=datasets/v3
+	$(PYTHON) models/register.py name=cdyn-mlp3x256 model=mlp3x256 data=datasets/v3
 
 clean:
 	rm -rf outputs multirun .pytest_cache

@@ -12,10 +12,10 @@ absolute error [mm/s], whose row mean is the Fig. 9 MAE) is broken down three wa
   be carried by a handful of them; the 90 % scene-bootstrap interval says how far it can move.
 - **by final CoM speed** [m/s]: the optimizer's label.
 - **by forced acceleration** [m/s^2] of the stance held during the whole transition (the initial
-  contacts without the one that moves or breaks): the smallest CoM acceleration any set of
-  contact forces inside the optimizer's friction pyramids (|f_t| <= mu / sqrt(2) f_n per axis)
-  can produce, by one LP. Zero means the stance can hold the robot at rest; above zero, the feet
-  stand on surfaces too steep for their friction and every trajectory must accelerate.
+  contacts without the one that moves or breaks): the smallest CoM acceleration (L1 norm) any
+  set of contact forces inside the optimizer's friction pyramids (|f_t| <= mu / sqrt(2) f_n per
+  axis) can produce, by one LP. Zero means the stance can hold the robot at rest; above zero,
+  the feet stand on surfaces too steep for their friction and every trajectory must accelerate.
 
 The last line is one JSON object.
 """
@@ -45,14 +45,16 @@ ACCEL_BANDS = (0.0, 1e-6, 0.5, 1.5, np.inf)  # forced acceleration [m/s^2]
 
 
 def forced_acceleration(rotations: list[np.ndarray], mu: float) -> float:
-    """Smallest |a|_1 [m/s^2] with sum_i f_i = m (a - g), each f_i in contact i's pyramid.
+    """Smallest L1 norm |a|_1 [m/s^2] of a CoM acceleration a with sum_i f_i = m (a - g), each
+    f_i in contact i's friction pyramid.
 
     Args:
         rotations: world-from-contact rotation of each contact (z: the surface normal).
         mu: friction coefficient; the pyramid is the optimizer's inner one, mu / sqrt(2) per axis.
     """
     c = mu / np.sqrt(2.0)
-    edges = np.array([[c, 0, 1], [-c, 0, 1], [0, c, 1], [0, -c, 1]]).T  # contact frame
+    # the square pyramid |f_x|, |f_y| <= c f_n is spanned by its four corner rays
+    edges = np.array([[c, c, 1], [c, -c, 1], [-c, c, 1], [-c, -c, 1]]).T  # contact frame
     gen = np.hstack([r @ edges for r in rotations])  # forces in body weights
     n = gen.shape[1]
     # gen lam - a_plus + a_minus = e_z (a in units of g), minimise |a|_1

@@ -99,7 +99,8 @@ def main() -> None:
     ap.add_argument("--optimizer-time-limit", type=float, default=60.0)
     args = ap.parse_args()
     bundle = load_bundle(args.model)
-    opt = CentroidalOptimizer(ROBOT)
+    # the optimizer-oracle baseline and the confirmations in the units the model learned
+    opt = CentroidalOptimizer(ROBOT, objective_units=bundle.objective_units)
     rows = []
     for seed in range(args.seeds):
         r = first_feasible(planner_for("rubble_field", seed, "learned", bundle, opt), args.search_s)

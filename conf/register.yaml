@@ -1,4 +1,4 @@
-# python models/register.py name=cdyn-mlp3x256 [model=mlp3x256 data=datasets/v1 alias=champion]
+# python models/register.py name=cdyn-mlp3x256 [model=mlp3x256 data=datasets/v3 alias=champion]
 # Bundles the classifier and regressor of every category from training runs into one registered
 # model version. runs: {category: run_id} picks runs by hand; otherwise the newest finished run of
 # `model` trained on `data` is taken for each category.
@@ -9,7 +9,7 @@ defaults:
   - _self_
 
 name: cdyn-mlp3x256
-data: datasets/v1
+data: datasets/v3
 runs: null
 alias: champion
 description: "Paper architecture (3 x 256 ReLU MLP) trained on ${data}"

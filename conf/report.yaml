@@ -1,4 +1,4 @@
-# python models/report.py model=NAME [data=datasets/v1 split=test]
+# python models/report.py model=NAME [data=datasets/v3 split=test]
 # python models/report.py compare=NAME1,NAME2
 defaults:
   - override hydra/job_logging: stdout
@@ -7,7 +7,7 @@ defaults:
 # the model to report (given as model=...): a registered reference (NAME, models:/NAME@ALIAS,
 # models:/NAME/VERSION) or a bundle folder
 model_ref: cdyn-mlp3x256
-data: datasets/v1
+data: datasets/v3
 # test: the bundle's held-out scenes; unseen: rows of scenes it was not trained on (with compare:
 # that none of the compared models was trained on, so all are scored on the same rows); all: all
 split: test

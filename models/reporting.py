@@ -74,15 +74,28 @@ def evaluate(
             data = load_category(data_dir, k)
         except DyncontactError:  # a dataset may lack some categories
             continue
+        units = getattr(bundle, "objective_units", "scaled")
+        if data.objective_units != units:  # other labels: another optimum, another objective
+            raise DyncontactError(
+                f"{data_dir} category {k}: labelled with objective_units={data.objective_units}, "
+                f"but bundle {bundle.name} learned {units} labels; score it on data of its "
+                "own units"
+            )
         idx = np.arange(len(data.x))
         s = bundle.meta["categories"][str(k)]["split"]
         if split == "test":  # the bundle's own held-out scenes, wherever they are in `data`
             idx = np.flatnonzero(np.isin(data.scene, s["test_scenes"]))
         elif split == "unseen":  # every row from a scene the bundle was not trained on
-            seen = [s["train_scenes"]] + [
-                o.meta["categories"][str(k)]["split"]["train_scenes"]
-                for o in unseen_by
-                if str(k) in o.meta["categories"]
+            # training and (where the bundle stores them) early-stopping scenes of every model
+            seen = [
+                np.asarray(sp.get(key, []), dtype=np.int64)
+                for sp in [s]
+                + [
+                    o.meta["categories"][str(k)]["split"]
+                    for o in unseen_by
+                    if str(k) in o.meta["categories"]
+                ]
+                for key in ("train_scenes", "val_scenes")
             ]
             idx = np.flatnonzero(~np.isin(data.scene, np.concatenate(seen)))
         if len(idx) == 0:
@@ -179,8 +192,7 @@ def paired_difference(a: dict, b: dict, quantity: str = "vel") -> tuple[float, f
     if not np.array_equal(ea["scene"], eb["scene"]):
         raise DyncontactError(
             f"category {a['category']}: the two models were scored on different test rows "
-            "(their bundles hold different test scenes); compare them with split=all or on a "
-            "dataset neither was trained on"
+            "(their bundles hold different test scenes); compare them with split=unseen"
         )
     d = eb[quantity] - ea[quantity]
     lo, hi = scene_bootstrap(d, ea["scene"], level=CI_LEVEL)

@@ -167,6 +167,8 @@ def train_category(cfg: DictConfig) -> dict:
                         # a training scene for a test one
                         "test_scenes": sorted(int(v) for v in np.unique(data.scene[split[2]])),
                         "train_scenes": sorted(int(v) for v in np.unique(data.scene[split[0]])),
+                        # early stopping saw these: split=unseen leaves them out too
+                        "val_scenes": sorted(int(v) for v in np.unique(data.scene[split[1]])),
                     },
                     **entry,
                 },

@@ -28,7 +28,7 @@ from planner.terrain import Environment
 from planner.transitions.model import TransitionModel
 
 #: the SI objective (optimizer.objective_units=si) against the paper's: calibrated on dataset v3
-SI_DYN_SCALE = 0.5
+SI_DYN_SCALE = 1.0
 #: d_dyn = DYN_SCALE[units] x objective when ``planner.dyn_scale`` is null: the factor that
 #: brings an objective in those units (planner.optimizer.OptimizerConfig.objective_units) to the
 #: paper's magnitude (Fig. 9's mean actual objectives against the datasets'; models/README.md)

@@ -55,6 +55,14 @@ def build(cfg: DictConfig):
     # the oracle factory gets live objects (robot, optimizer): call _target_ ourselves
     factory = get_method(oracle_cfg.pop("_target_", "planner.oracles.make_oracle"))
     oracle = factory(robot=robot, optimizer=optimizer, model=resolve_model(cfg), **oracle_cfg)
+    units = getattr(oracle, "objective_units", None)
+    if oracle.name == "learned" and optimizer is not None and units:
+        if optimizer.config.objective_units != units:
+            # the whole-sequence optimization of the plan optimizes what the model learned, so
+            # the optimized CoM path is comparable with the predicted one
+            from planner.optimizer import CentroidalOptimizer
+
+            optimizer = CentroidalOptimizer(robot, optimizer.config, objective_units=units)
     params = PlannerParams.from_config(OmegaConf.to_container(cfg.planner, resolve=True))
     planner = ContactPlanner(env, robot, transitions, oracle, params, optimizer, seed=int(cfg.seed))
     return env, robot, optimizer, planner

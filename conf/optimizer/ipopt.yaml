@@ -8,7 +8,7 @@ dt: 0.2
 steps_per_phase: 5
 # whole sequences end with this many intervals in the last stance and zero CoM velocity
 settle_steps: 5
-# objective weights on scaled quantities (momenta / M, forces and torques / (M |g|))
+# objective weights; the quantities they weigh are in the units objective_units names below
 weights:
   lin_mom: 0.2
   lin_mom_rate: 0.01

@@ -35,7 +35,9 @@ DEFAULT_IPOPT: dict[str, Any] = {
 
 @dataclass(frozen=True)
 class Weights:
-    """Objective weights, applied to scaled quantities (see docs/optimizer.md).
+    """Objective weights (see docs/optimizer.md). The units below are those of
+    ``objective_units="scaled"``; with ``"si"`` (the default) the same weights apply to l, k
+    [kg m/s], [kg m^2/s], l', k' [N], [N m] and tau [N m], forces staying in body weights.
 
     Attributes:
         lin_mom: on ||l / M||^2 [(m/s)^2].

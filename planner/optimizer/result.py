@@ -142,7 +142,8 @@ class TransitionResult:
 
     Attributes:
         feasible: solver success and recomputed max violation below the feasibility tolerance.
-        objective: optimal objective (scaled units, see docs/optimizer.md); inf when failed.
+        objective: optimal objective (in the optimizer's objective_units, see docs/optimizer.md);
+            inf when failed.
         com: final CoM position, world [m].
         com_vel: final CoM velocity, world [m/s].
         status: solver return status (or "invalid_input" / "exception").
