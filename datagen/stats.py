@@ -13,7 +13,8 @@ from datagen.shards import DatasetVersion
 
 
 def summarize(version_dir: str | Path) -> list[dict]:
-    """Per-category rows, feasible fraction, shards and solve time, read from the shards."""
+    """Per-category rows, feasible fraction, shards, solve time, mean objective and final CoM
+    speed of the feasible rows, read from the shards."""
     p = Path(version_dir)
     store = DatasetVersion(p.parent, p.name)
     out = []
@@ -23,9 +24,14 @@ def summarize(version_dir: str | Path) -> list[dict]:
             continue
         t = pq.read_table(
             store.category_dir(k),
-            columns=["feasible", "solve_ms", "iterations", "scene_seed"],
+            columns=["feasible", "solve_ms", "iterations", "scene_seed", "objective", "com_vel"],
         )
         ms = t.column("solve_ms").to_numpy()
+        feas = t.column("feasible").to_numpy(zero_copy_only=False).astype(bool)
+        vels = [v for v, f in zip(t.column("com_vel").to_pylist(), feas, strict=True) if f]
+        vel = np.array(vels or [[0.0] * 3])
+        speed = np.linalg.norm(vel, axis=1)  # final CoM speed of the feasible rows [m/s]
+        obj = t.column("objective").to_pandas().to_numpy(dtype=float, na_value=np.nan)[feas]
         out.append(
             {
                 "category": k,
@@ -38,6 +44,9 @@ def summarize(version_dir: str | Path) -> list[dict]:
                 "solve_ms_median": float(np.median(ms)),
                 "solve_ms_p90": float(np.percentile(ms, 90)),
                 "iterations_median": float(np.median(t.column("iterations").to_numpy())),
+                "objective_mean": float(np.mean(obj)) if len(obj) else float("nan"),
+                "final_speed_median": float(np.median(speed)),
+                "final_speed_p90": float(np.percentile(speed, 90)),
             }
         )
     return out
@@ -46,15 +55,20 @@ def summarize(version_dir: str | Path) -> list[dict]:
 def format_table(rows: list[dict]) -> str:
     head = (
         f"{'cat':>3} {'rows':>8} {'others':>7} {'shards':>6} {'feasible':>8} {'scenes':>6} "
-        f"{'ms/solve':>8} {'p90 ms':>7} {'iters':>5}"
+        f"{'ms/solve':>8} {'p90 ms':>7} {'iters':>5} {'mean obj':>9} {'spd med':>7} {'spd p90':>7}"
     )
     lines = [head]
     for r in rows:
         lines.append(
             f"{r['category']:>3} {r['rows']:>8} {r['from_other_runs']:>7} {r['shards']:>6} "
             f"{r['feasible_fraction']:>8.1%} {r['scenes']:>6} {r['solve_ms_median']:>8.1f} "
-            f"{r['solve_ms_p90']:>7.1f} {r['iterations_median']:>5.0f}"
+            f"{r['solve_ms_p90']:>7.1f} {r['iterations_median']:>5.0f} "
+            f"{r['objective_mean']:>9.2f} {r['final_speed_median']:>7.3f} "
+            f"{r['final_speed_p90']:>7.3f}"
         )
+    lines.append(
+        "(mean obj: the feasible rows' objective; spd med, p90: their final CoM speed [m/s])"
+    )
     total = sum(r["rows"] for r in rows)
     lines.append(f"total {total} rows in {len(rows)} categories")
     return "\n".join(lines)

@@ -74,6 +74,17 @@ def test_shards_are_self_describing_and_labels_real(tmp_path):
     if res.feasible:
         assert res.objective == pytest.approx(row["objective"], rel=1e-3, abs=1e-3)
         assert np.allclose(res.com, row["com_world"], atol=1e-3)
+    assert json.loads(meta["dyncontact.generator_config"])["optimizer"]["objective_units"] == "si"
+    # datagen/stats.py: its figures recomputed from the rows
+    from datagen.stats import format_table, summarize
+
+    (st,) = summarize(v)
+    feas = np.array(t.column("feasible").to_pylist())
+    speed = np.linalg.norm(np.array([r for r in t.column("com_vel").to_pylist() if r]), axis=1)
+    assert st["rows"] == 10 and st["feasible_fraction"] == pytest.approx(feas.mean())
+    assert st["final_speed_median"] == pytest.approx(np.median(speed))
+    assert st["objective_mean"] == pytest.approx(np.mean(np.array(t.column("objective"))[feas]))
+    assert "spd med" in format_table([st])
 
 
 def version_rows(root) -> dict[int, list[dict]]:
