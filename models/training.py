@@ -84,6 +84,15 @@ def train_category(cfg: DictConfig) -> dict:
     import torch
     from lightning.pytorch.loggers import MLFlowLogger
 
+    class _RunLogger(MLFlowLogger):
+        """Logs into the run opened here, which ends after both networks: Lightning's finalize
+        after the classifier's fit would mark it FINISHED, and ``register`` could then bundle
+        a run whose regressor is still training."""
+
+        def finalize(self, status: str = "success") -> None:
+            if self._initialized and self._checkpoint_callback:
+                self._scan_and_log_checkpoints(self._checkpoint_callback)
+
     k = int(cfg.category)
     spec = MLPSpec(
         **{kk: v for kk, v in OmegaConf.to_container(cfg.model).items() if kk != "_target_"}
@@ -119,7 +128,7 @@ def train_category(cfg: DictConfig) -> dict:
                 "test_rows": len(split[2]),
             }
         )
-        logger = MLFlowLogger(tracking_uri=mlflow.get_tracking_uri(), run_id=run.info.run_id)
+        logger = _RunLogger(tracking_uri=mlflow.get_tracking_uri(), run_id=run.info.run_id)
         part = tmp / "bundle_part"
         part.mkdir()
         entry, metrics = {}, {}
