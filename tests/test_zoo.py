@@ -74,7 +74,10 @@ def test_list_command():
         text=True,
         timeout=60,
     )
-    assert res.returncode == 0 and NAME in res.stdout and "dataset v1" in res.stdout
+    index = yaml.safe_load((REPO / "models" / "zoo.yaml").read_text())["models"]
+    entry = next(e for e in index if e["name"] == NAME)
+    assert res.returncode == 0 and NAME in res.stdout
+    assert f"dataset {entry['dataset_version']}" in res.stdout
 
 
 def test_download_register_and_plan(served, tmp_path):
