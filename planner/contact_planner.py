@@ -27,11 +27,11 @@ from planner.search.state import SearchState, StateGrid
 from planner.terrain import Environment
 from planner.transitions.model import TransitionModel
 
-#: the SI objective (optimizer.objective_units=si) against the paper's: calibrated on dataset v3
-SI_DYN_SCALE = 1.0
 #: d_dyn = DYN_SCALE[units] x objective when ``planner.dyn_scale`` is null: the factor that
 #: brings an objective in those units (planner.optimizer.OptimizerConfig.objective_units) to the
-#: paper's magnitude (Fig. 9's mean actual objectives against the datasets'; models/README.md)
+#: paper's magnitude, Fig. 9's mean actual objectives over the dataset's, categories 0-3 (scaled:
+#: 357 on v1, rounded to the 300 used since issue 4; si: 2.1 on v3)
+SI_DYN_SCALE = 2.0
 DYN_SCALE = {"scaled": 300.0, "si": SI_DYN_SCALE}
 
 
