@@ -205,6 +205,11 @@ class TransitionDataModule(L.LightningDataModule):
         self.input_spec["std"] = np.maximum(enc.std(axis=0), 1e-6).tolist()
         if task == "regressor":
             self.anchor = com_anchor(data.feature_names)
+            # the objective is learned as log(1 + J / J_median): its tail is heavy (SI
+            # objectives span 1e-2..1e4; divided by their std, typical targets were ~0.002 and
+            # the ReLU output died); log1p keeps it >= 0, so the ReLU contract holds
+            obj = data.y[tr, 0]
+            self.objective_median = float(max(np.median(obj), 1e-9))
             y = self._relative(data.x[tr], data.y[tr])
             offset = np.concatenate([[0.0], y[:, 1:].mean(axis=0)])  # objective stays >= 0
             scale = np.maximum(np.concatenate([[y[:, 0].std()], y[:, 1:].std(axis=0)]), 1e-6)
@@ -213,15 +218,19 @@ class TransitionDataModule(L.LightningDataModule):
                 "scale": scale.tolist(),
                 "names": list(TARGETS),
                 "com_anchor": self.anchor,
+                # planner.bundle.Network inverts it: J = median * expm1(output)
+                "objective_log1p": self.objective_median,
             }
         else:
             self.output_spec = {"names": ["feasible"]}
         self._train = (x_tr, tr[src])
 
     def _relative(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
-        """Targets with the final CoM taken relative to the final feet mean (see com_anchor)."""
+        """Targets with the final CoM taken relative to the final feet mean (see com_anchor)
+        and the objective as log(1 + J / J_median) (see ``objective_log1p``)."""
         y = y.copy()
         y[:, 1:4] -= 0.5 * (x[:, self.anchor["left"]] + x[:, self.anchor["right"]])
+        y[:, 0] = np.log1p(np.maximum(y[:, 0], 0.0) / self.objective_median)
         return y
 
     def _tensors(self, x: np.ndarray, rows: np.ndarray) -> TensorDataset:

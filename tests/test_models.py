@@ -259,9 +259,11 @@ def test_train_register_resolve_report(tiny_data, tmp_path):
         else:
             o = spec["output"]
             want = out * np.asarray(o["scale"]) + np.asarray(o["offset"])
+            want[:, 0] = o["objective_log1p"] * np.expm1(want[:, 0])  # learned as log1p(J / med)
             a = o["com_anchor"]
             want[:, 1:4] += 0.5 * (x4[:, a["left"]] + x4[:, a["right"]])
-        assert np.max(np.abs(got - want)) < 1e-5, kind
+            assert np.all(got[:, 0] >= 0)  # the ReLU contract survives the transform
+        np.testing.assert_allclose(got, want, rtol=1e-5, atol=1e-5, err_msg=kind)
     assert p_all.shape == (32,)
     with pytest.raises(UnknownChoiceError, match="valid choices: cdyn-test"):
         resolve_bundle("cdyn-nope", uri, cache)
