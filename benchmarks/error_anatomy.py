@@ -11,6 +11,8 @@ absolute error [mm/s], whose row mean is the Fig. 9 MAE) is broken down three wa
   10 % of the rows and by the two worst scenes. A held-out MAE measured on a few dozen scenes can
   be carried by a handful of them; the 90 % scene-bootstrap interval says how far it can move.
 - **by final CoM speed** [m/s]: the optimizer's label.
+- **the objective's ranking:** Spearman's rank correlation and the median absolute error of the
+  predicted objective (what the planner's edge cost needs), beside its MAE.
 - **by forced acceleration** [m/s^2] of the stance held during the whole transition (the initial
   contacts without the one that moves or breaks): the smallest CoM acceleration (L1 norm) any
   set of contact forces inside the optimizer's friction pyramids (|f_t| <= mu / sqrt(2) f_n per
@@ -100,7 +102,11 @@ def anatomy(bundle, data_dir: Path, category: int, mu: float) -> dict:
     d = load_category(data_dir, category)
     test_scenes = bundle.meta["categories"][str(category)]["split"]["test_scenes"]
     te = np.flatnonzero(np.isin(d.scene, test_scenes) & d.feasible)
-    _, _, _, vel = bundle.predict(category, d.x[te])
+    _, obj, _, vel = bundle.predict(category, d.x[te])
+    obj_true = d.y[te, 0]
+    from scipy.stats import spearmanr
+
+    obj_rank = float(spearmanr(obj, obj_true).correlation) if len(te) > 2 else float("nan")
     err = 1e3 * np.abs(vel - d.y[te, 4:7]).mean(axis=1)
     scenes = d.scene[te]
     per_scene = sorted(
@@ -134,6 +140,12 @@ def anatomy(bundle, data_dir: Path, category: int, mu: float) -> dict:
         "share_worst_10pct_rows": float(worst_rows.sum() / err.sum()),
         "share_worst_2_scenes": float(sum(s for s, _ in per_scene[:2]) / err.sum()),
         "held_contacts": held,
+        # the objective: how well it ranks transitions (what the planner's edge cost needs)
+        "objective_spearman": obj_rank,
+        "objective_median_abs_error": float(np.median(np.abs(obj - obj_true))),
+        "objective_median": float(np.median(obj_true)),
+        "objective_mae": float(np.mean(np.abs(obj - obj_true))),
+        "objective_mean": float(np.mean(obj_true)),
         "by_final_speed": _bands(speed, err, SPEED_BANDS),
         "by_forced_accel": _bands(acc, err, ACCEL_BANDS),
     }
@@ -168,6 +180,11 @@ def main() -> None:
             f"of rows carry {a['share_worst_10pct_rows']:.0%}, the 2 worst scenes "
             f"{a['share_worst_2_scenes']:.0%}",
             flush=True,
+        )
+        print(
+            f"    objective: Spearman {a['objective_spearman']:.3f}, median abs error "
+            f"{a['objective_median_abs_error']:.2f} (median {a['objective_median']:.2f}), MAE "
+            f"{a['objective_mae']:.1f} (mean {a['objective_mean']:.1f})"
         )
         for name, unit, bands in (
             ("final speed", "m/s", a["by_final_speed"]),

@@ -9,62 +9,64 @@
 base_url: null
 models:
 - name: cdyn-mlp3x256
-  version: 2
+  version: 3
   description: The paper's architecture (3 x 256 ReLU MLP per network; dropout 0.1
-    and weight decay 0.05 while training) trained on dataset v1; the default model
-  dataset_version: v1
+    and weight decay 0.05 while training; the objective learned as log1p(J / median))
+    trained on dataset v3 (the optimizer's objective in the paper's SI units); the
+    default model
+  dataset_version: v3
   metrics:
-    mean_test_accuracy: 0.98534
-    min_test_accuracy: 0.96478
-    mean_test_roc_auc: 0.93261
-    min_test_roc_auc: 0.80254
-    mean_test_mae_objective: 0.49584
-    max_test_mae_objective: 1.91739
-    mean_test_mae_com_mm: 14.2992
-    max_test_mae_com_mm: 25.71327
-    mean_test_mae_com_vel_mm_s: 39.03221
-    max_test_mae_com_vel_mm_s: 75.39232
+    mean_test_accuracy: 0.99507
+    min_test_accuracy: 0.98545
+    mean_test_roc_auc: 0.78586
+    min_test_roc_auc: 0.15172
+    mean_test_mae_objective: 2544.9307
+    max_test_mae_objective: 23662.27958
+    mean_test_mae_com_mm: 5.7826
+    max_test_mae_com_mm: 10.60637
+    mean_test_mae_com_vel_mm_s: 3.84086
+    max_test_mae_com_vel_mm_s: 8.31244
   files:
   - name: bundle.json
-    sha256: 28846466566fcc5da4ba03d692f44211ac4fbc8816860885f7974b14f662e9c2
+    sha256: 68ba7ac0cd30070a57205aa3711dabf48b084e8528bb6243286b7ec7f13b9137
   - name: cat0_classifier.npz
-    sha256: f8d781872803104bab8a1d9f4b18887bf0f4e8dbed3f7f071825df43923a6215
+    sha256: 9678ec5ea99644269e6be1d41858d32fff1867c98f686caf260d8821dba61ecd
   - name: cat0_regressor.npz
-    sha256: 5d24f47ee662df59533c15dc4f7d1888068e3b501e5a1cc98c0ee50126303047
+    sha256: 4fa08da2b29335217364dc468ddbc4f968782add39435ca4a8e9c590ee841966
   - name: cat1_classifier.npz
-    sha256: 64fe4d404d564cc2f86a94d78407425b0879d5e622d639e85d68362950356563
+    sha256: 6f50bff6aceb0ced434a2adf2bd51934dc33f0a0e577f285016066cbdd724567
   - name: cat1_regressor.npz
-    sha256: 1158606e54023367d5e5595d3a294414ad621738593983ceb705fb0c3270d2cc
+    sha256: 082c1f08ccb34234782b93c9c1f640cdfe0b35863870504608544dbb3c513eca
   - name: cat2_classifier.npz
-    sha256: 7fd7ed90d86d4039b9e2891ecb26df20adf7ac0a85375217a8299cab58ea7ad5
+    sha256: 1739c1dd902b67b5c69386f002650fbe4e612be7c91fc3629507f6ccdc3b592f
   - name: cat2_regressor.npz
-    sha256: 608e996d3972f7c29b188dd340e5f7c7339b2ba2cf75bb604aeb9c8ea0b0cd72
+    sha256: 339c55d3e367eeb16cbf70bd5f9f84070c183c690f6bec7c32a832e6ac72c48b
   - name: cat3_classifier.npz
-    sha256: a5f950791b156f492750b06657195e8913ece253b80d6786e64b2f420382d320
+    sha256: 1532a8649e39c623fadc07c1047ce6c3ad5143cd1568b140b6ec8931cdf7d89e
   - name: cat3_regressor.npz
-    sha256: 867b3898a6d994cbff6acd1bd932ece6e6c34a37d4232dd6eb04b5a015f8fcfe
+    sha256: 7afb8c3656ee684f9e0ce7a3031504a27fb63c1e11d7701f19a939b65d6064b9
   - name: cat4_classifier.npz
-    sha256: a4fa613ddd24738e671969dea02404f89d8f80dff71508b9ff20458f62d1b38f
+    sha256: 654f8e7e5741654c67202708e81c478ea916c705b470f9765fc923e01972fe1d
   - name: cat4_regressor.npz
-    sha256: bec8126cdcc303f64eb7420e64370ec9e87bb4ae6204bf6b9bd23161a62578ec
+    sha256: 9897c6d1e2ec9f64445d0574aab8404ec9530161a7db14af14ca5b3fdf03ef8a
   - name: cat5_classifier.npz
-    sha256: 157f53f4621b9296cdbe39fd6358fa2ae598ebb18e15243f0f04a7d0bb82d23e
+    sha256: 17e2a44a569796aecd92893aa622d498dd08db7208aaff81a16005aaab65c048
   - name: cat5_regressor.npz
-    sha256: e0d2cfd8d66384ede0653126c3424f1e7a0eac0c00f315e27c9aca625903ad99
+    sha256: 9be8e895e39b770e1a942e708b7263b3f7ab1442fad444e35b2e20f35130f762
   - name: cat6_classifier.npz
-    sha256: 86759a269e82ea8034a0d6be823437617cf76e2b2a696a13490da44c13377db0
+    sha256: d708b6335b9b7d7a4fbde1bb0cfa9014938c1d3a8d0b2d75ccac29028f2fa38d
   - name: cat6_regressor.npz
-    sha256: 5906b56d450593a68537ae6e845565c0c80373af374f1a026434b5842e97b583
+    sha256: fce1f09b0a975c4be3583afd9f1846df9b31ee1662cbb028ab669284530d80a6
   - name: cat7_classifier.npz
-    sha256: fd84bbe040529d76641da123e0d21e394596caa927acc8a01700253e0e2dc0dc
+    sha256: 94229de4cf33ab4e09e91454209c98ad1021c4758ff1d5c5e3cf1bab9a707508
   - name: cat7_regressor.npz
-    sha256: c921dd8e7c7524ce5f2562fcee1d84b41024357a2cea8a22d611b3617e12ba6e
+    sha256: 7a2bfa8ade874a0f2cfe65f93d5cf640b3c18a331a57f77aea8a7ef6dab52189
   - name: cat8_classifier.npz
-    sha256: b94ad7747bc27c92f7d795ede242f209f6f502192e10191cc96eefaacf0ea5f6
+    sha256: e97eee43d144a9229cf59aa3647496381581134439905cdc3a1d8c99e4aceec2
   - name: cat8_regressor.npz
-    sha256: f14e8350d73f7d492897bc99da34228739bada7f4254cf81b114cb90a13538f2
+    sha256: c982bdcecf5fe227a3fe680e762c2bbba141225f3b521a1c62b4fb6d9c954ad7
   - name: cat9_classifier.npz
-    sha256: fcfa42c023b82507be5568122185775d3d24be9a81a9ff977e204ba641b09d77
+    sha256: 28dba73240f00b92715762dea56b13c556d29e177fe14ec2ad71c3c73f915341
   - name: cat9_regressor.npz
-    sha256: f79b331a75a7d19b93f0b09328860a430d154d1af3c93f42f737c6cdecba11cc
+    sha256: 7b1d2c429e9815100f09e07f7b6910b539cac49d5d83cc89f1e490aa8aa87c67
   bundled: models/zoo/cdyn-mlp3x256
