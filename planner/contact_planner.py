@@ -57,6 +57,8 @@ class PlannerParams:
             categories 0-3); the factor restores the paper's balance between w_s and w_dyn d_dyn.
         epsilon: epsilon-greedy probability of expanding a random open state.
         time_limit: search budget [s].
+        max_expansions: stop after this many expansions (None: only the time limit); a budget
+            that does not depend on the machine's speed, for reproducible runs and tests.
         heuristic: ``dijkstra`` or ``euclidean``.
         palm_weight: weight of a palm in the weighted mean contact position (feet: 1).
         grid_position: duplicate-detection cell [m]; grid_yaw_deg: yaw cell [deg].
@@ -69,6 +71,7 @@ class PlannerParams:
     dyn_scale: float | None = None
     epsilon: float = 0.1
     time_limit: float = 30.0
+    max_expansions: int | None = None
     heuristic: str = "dijkstra"
     palm_weight: float = 0.5
     grid_position: float = 0.05
@@ -85,6 +88,11 @@ class PlannerParams:
         for k in ("w_s", "w_dyn", "dyn_scale", "time_limit"):
             if k in kw and kw[k] is not None and not float(kw[k]) >= 0:
                 raise ConfigError(f"planner.{k} must be >= 0, got {kw[k]!r}")
+        m = kw.get("max_expansions")
+        if m is not None and not (isinstance(m, int) and not isinstance(m, bool) and m > 0):
+            raise ConfigError(
+                f"planner.max_expansions must be a positive integer or null, got {m!r}"
+            )
         return cls(**kw)
 
 
@@ -253,7 +261,9 @@ class ContactPlanner:
         """Run ANA* for ``time_limit`` [s] (default: params.time_limit)."""
         self._h.clear()
         tl = self.params.time_limit if time_limit is None else time_limit
-        return AnaStar(self, self.params.epsilon, self.seed, tl).run()
+        return AnaStar(
+            self, self.params.epsilon, self.seed, tl, max_expansions=self.params.max_expansions
+        ).run()
 
     def optimize(self, search: SearchResult) -> PlanResult:
         """Whole-sequence optimization from the latest solution back until one is feasible."""

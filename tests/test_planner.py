@@ -56,10 +56,13 @@ def test_every_planner_reaches_the_goal_of_a_flat_scene(kind, optimizer):
     env = flat_env(goal_x=0.8)
     oracle = make_oracle(kind, robot=ROBOT, optimizer=optimizer, bundle=FakeBundle())
     tm = TransitionModel.from_config(env, ROBOT, "paper60")
-    limit = 8.0 if kind == "optimizer" else 1.5  # the optimizer costs ~10 ms per edge
-    planner = ContactPlanner(env, ROBOT, tm, oracle, PlannerParams(time_limit=limit), seed=0)
+    # An expansion budget, not a time limit: the first solution comes at expansion 7 for every
+    # oracle, however slow the machine (the optimizer costs ~10 ms per edge, more under load).
+    params = PlannerParams(time_limit=300.0, max_expansions=12)
+    planner = ContactPlanner(env, ROBOT, tm, oracle, params, seed=0)
     res = planner.search()
     assert res.solutions, f"{kind}: no solution"
+    assert res.expansions <= 12
     costs = [s.cost for s in res.solutions]
     assert all(b < a for a, b in itertools.pairwise(costs))
     for s in res.solutions:
@@ -260,3 +263,14 @@ def test_dyn_scale_follows_the_oracles_objective_units(optimizer):
     assert PlannerParams.from_config({"dyn_scale": None}).dyn_scale is None
     with pytest.raises(ConfigError, match=r"planner\.dyn_scale must be >= 0"):
         PlannerParams.from_config({"dyn_scale": -1})
+
+
+def test_expansion_budget_stops_the_search_and_is_validated():
+    env = make_scene("rubble_field", seed=1)
+    tm = TransitionModel.from_config(env, ROBOT, "paper60")
+    params = PlannerParams.from_config({"time_limit": 60.0, "max_expansions": 5, "epsilon": 0.5})
+    res = ContactPlanner(env, ROBOT, tm, make_oracle("quasi_static", robot=ROBOT), params).search()
+    assert res.expansions == 5 and res.elapsed_s < 60.0
+    for bad in (0, -3, 2.5, True):
+        with pytest.raises(ConfigError, match=r"planner\.max_expansions must be a positive"):
+            PlannerParams.from_config({"max_expansions": bad})

@@ -20,6 +20,8 @@ dyn_scale: null
 epsilon: 0.1
 # search budget [s]
 time_limit: ${oc.select:time_limit,30}
+# stop after this many expansions (null: the time limit alone); machine-independent budget
+max_expansions: null
 # eq. (7) distance to go: dijkstra (floating box on an SE(2) grid) or euclidean
 heuristic: dijkstra
 heuristic_options: {resolution: 0.1, yaw_bins: 12}
