@@ -211,6 +211,9 @@ class TransitionDataModule(L.LightningDataModule):
             obj = data.y[tr, 0]
             self.objective_median = float(max(np.median(obj), 1e-9))
             y = self._relative(data.x[tr], data.y[tr])
+            # the largest learned value bounds the inverted output: expm1 turns a network
+            # extrapolating past the training range into objectives 1e3x the largest seen
+            self.objective_log1p_max = float(y[:, 0].max())
             offset = np.concatenate([[0.0], y[:, 1:].mean(axis=0)])  # objective stays >= 0
             scale = np.maximum(np.concatenate([[y[:, 0].std()], y[:, 1:].std(axis=0)]), 1e-6)
             self.output_spec = {
@@ -220,6 +223,7 @@ class TransitionDataModule(L.LightningDataModule):
                 "com_anchor": self.anchor,
                 # planner.bundle.Network inverts it: J = median * expm1(output)
                 "objective_log1p": self.objective_median,
+                "objective_log1p_max": self.objective_log1p_max,
             }
         else:
             self.output_spec = {"names": ["feasible"]}

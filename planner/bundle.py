@@ -105,6 +105,8 @@ class Network:
         y = np.concatenate([np.maximum(out[:, :1], 0.0), out[:, 1:]], axis=1)
         y = y * np.asarray(o["scale"]) + np.asarray(o["offset"])
         if "objective_log1p" in o:  # learned as log(1 + J / J_median): J = J_median expm1(.)
+            if "objective_log1p_max" in o:  # never past the largest objective trained on
+                y[:, 0] = np.minimum(y[:, 0], float(o["objective_log1p_max"]))
             y[:, 0] = float(o["objective_log1p"]) * np.expm1(y[:, 0])
         if "com_anchor" in o:  # the CoM was learned relative to the final feet mean
             a = o["com_anchor"]

@@ -259,12 +259,21 @@ def test_train_register_resolve_report(tiny_data, tmp_path):
         else:
             o = spec["output"]
             want = out * np.asarray(o["scale"]) + np.asarray(o["offset"])
-            want[:, 0] = o["objective_log1p"] * np.expm1(want[:, 0])  # learned as log1p(J / med)
+            want[:, 0] = o["objective_log1p"] * np.expm1(  # learned as log1p(J / med)
+                np.minimum(want[:, 0], o["objective_log1p_max"])
+            )
             a = o["com_anchor"]
             want[:, 1:4] += 0.5 * (x4[:, a["left"]] + x4[:, a["right"]])
             assert np.all(got[:, 0] >= 0)  # the ReLU contract survives the transform
         np.testing.assert_allclose(got, want, rtol=1e-5, atol=1e-5, err_msg=kind)
     assert p_all.shape == (32,)
+    # far outside the training inputs, the objective stays within the largest one trained on
+    o = bundle.net(4, "regressor").spec["output"]
+    j_max = o["objective_log1p"] * np.expm1(o["objective_log1p_max"])
+    feas = data.y[data.feasible, 0]
+    assert np.isclose(feas, j_max, rtol=1e-9).any() and j_max > np.median(feas)  # a trained J
+    far = bundle.predict(4, 50.0 * x4)[1]
+    assert np.all(far <= j_max * (1 + 1e-6)) and np.all(far >= 0)
     with pytest.raises(UnknownChoiceError, match="valid choices: cdyn-test"):
         resolve_bundle("cdyn-nope", uri, cache)
     mlflow.set_tracking_uri(uri)
