@@ -89,3 +89,41 @@ def build_bundle(client, runs: dict[int, str], name: str, out: Path, description
     }
     (out / BUNDLE_FILE).write_text(json.dumps(meta, indent=1))
     return out
+
+
+def bound_objectives(bundle_dir: str | Path, data_dir: str | Path) -> dict[int, float]:
+    """Add ``objective_log1p_max`` to a bundle whose regressors were trained before it existed.
+
+    The bound is what training stores now: the largest log(1 + J / J_median) over the feasible
+    rows of each category's training scenes (``split.train_scenes``), so ``data_dir`` must be
+    the dataset the bundle was trained on; the stored median is recomputed as the check.
+
+    Returns:
+        The bound per category (log units; J_max = J_median expm1(bound) [objective units]).
+    """
+    import numpy as np
+
+    from models.data import load_category
+
+    path = Path(bundle_dir) / BUNDLE_FILE
+    meta = json.loads(path.read_text())
+    out = {}
+    for k, cat in sorted(meta["categories"].items(), key=lambda kv: int(kv[0])):
+        reg_path = Path(bundle_dir) / cat["regressor"]["file"]
+        spec = cat["regressor"]
+        o = spec.get("output", {})
+        if "objective_log1p" not in o:
+            continue  # the objective was not learned in log units: nothing to bound
+        data = load_category(data_dir, int(k))
+        rows = np.isin(data.scene, cat["split"]["train_scenes"]) & data.feasible
+        obj = np.maximum(data.y[rows, 0], 0.0)
+        median = float(max(np.median(obj), 1e-9)) if len(obj) else float("nan")
+        if not np.isclose(median, o["objective_log1p"], rtol=1e-9):
+            raise DyncontactError(
+                f"{data_dir} category {k}: the training scenes' median objective is {median!r}, "
+                f"not the {o['objective_log1p']!r} that {path} (regressor {reg_path.name}) was "
+                "trained with; give the dataset the bundle was trained on"
+            )
+        o["objective_log1p_max"] = out[int(k)] = float(np.log1p(obj / median).max())
+    path.write_text(json.dumps(meta, indent=1))
+    return out

@@ -7,7 +7,7 @@ import torch
 from torch import nn
 
 from models.nets import MLPSpec
-from planner.errors import UnknownChoiceError
+from planner.errors import ConfigError, UnknownChoiceError
 
 REGRESSION_LOSSES = ("huber", "l1", "mse")
 
@@ -18,10 +18,11 @@ class TransitionNet(L.LightningModule):
     The classifier has one logit output (the feasibility probability is its sigmoid: the paper's
     two-way softmax, with one redundant output removed) and trains with binary cross-entropy. The
     regressor has 7 outputs, (objective, final CoM xyz, final CoM velocity xyz) in scaled units:
-    the objective through a ReLU (never negative) and divided by its training standard deviation
-    without centring, so that zero stays zero; CoM position and velocity standardised. It trains
-    with the Huber loss (delta 1 in standard deviations), which keeps the heavy upper tail of the
-    objective from dominating the CoM terms, and only on feasible transitions.
+    the objective through a ReLU (never negative), learned as log(1 + J / J_median) divided by
+    its training standard deviation without centring, so that zero stays zero; CoM position and
+    velocity standardised. It trains with the Huber loss (delta 1 in standard deviations) on
+    feasible transitions only; ``objective_weight`` weighs the objective's term against the six
+    CoM terms (the loss is the weighted mean over outputs: 1 is the plain mean).
 
     Args:
         spec: the architecture; n_in: encoded input size; task: ``classifier`` or ``regressor``.
@@ -30,6 +31,8 @@ class TransitionNet(L.LightningModule):
             standard deviations, ``l1`` or ``mse``).
         input_noise: standard deviation of Gaussian noise added to the standardised inputs of
             each training batch (0: none); a smoothness prior across scenes.
+        objective_weight: weight of the objective output in the regressor's loss (> 0; the
+            CoM outputs weigh 1 each).
     """
 
     def __init__(
@@ -43,22 +46,34 @@ class TransitionNet(L.LightningModule):
         loss: str = "huber",
         huber_delta: float = 1.0,
         input_noise: float = 0.0,
+        objective_weight: float = 1.0,
     ):
         super().__init__()
         if loss not in REGRESSION_LOSSES:
             raise UnknownChoiceError("train.loss", loss, REGRESSION_LOSSES)
+        if not float(objective_weight) > 0:
+            raise ConfigError(f"train.objective_weight must be > 0, got {objective_weight!r}")
         # model args travel inside every checkpoint (logged to MLflow once, from the config)
         self.save_hyperparameters(logger=False)
         self.spec = MLPSpec(**{k: v for k, v in spec.items() if k != "_target_"})
         self.task = task
         self.net = self.spec.build(n_in, 1 if task == "classifier" else 7)
-        losses = {
-            "huber": nn.HuberLoss(delta=float(huber_delta)),
-            "l1": nn.L1Loss(),
-            "mse": nn.MSELoss(),
+        losses = {  # per element: the outputs are weighed in criterion()
+            "huber": nn.HuberLoss(delta=float(huber_delta), reduction="none"),
+            "l1": nn.L1Loss(reduction="none"),
+            "mse": nn.MSELoss(reduction="none"),
         }
         self.loss_fn = nn.BCEWithLogitsLoss() if task == "classifier" else losses[loss]
+        w = torch.ones(7)
+        w[0] = float(objective_weight)
+        self.register_buffer("output_weight", w / w.sum(), persistent=False)
         self.prefix = "clf" if task == "classifier" else "reg"
+
+    def criterion(self, out: torch.Tensor, y: torch.Tensor) -> torch.Tensor:
+        """The training loss of a batch: BCE, or the weighted mean of the element losses."""
+        if self.task == "classifier":
+            return self.loss_fn(out, y)
+        return (self.loss_fn(out, y) @ self.output_weight).mean()
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         out = self.net(x)
@@ -68,7 +83,7 @@ class TransitionNet(L.LightningModule):
 
     def _step(self, batch, stage: str) -> torch.Tensor:
         x, y = batch
-        loss = self.loss_fn(self(x), y)
+        loss = self.criterion(self(x), y)
         self.log(
             f"{self.prefix}_{stage}_loss",
             loss,

@@ -37,6 +37,7 @@ def fit_network(
         loss=str(cfg.train.get("loss", "huber")),
         huber_delta=float(cfg.train.get("huber_delta", 1.0)),
         input_noise=float(cfg.train.get("input_noise", 0.0)),
+        objective_weight=float(cfg.train.get("objective_weight", 1.0)),
     )
     monitor = f"{module.prefix}_val_loss"
     ckpt = ModelCheckpoint(dirpath=workdir / task, filename="best", monitor=monitor, save_top_k=1)

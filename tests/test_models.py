@@ -4,6 +4,7 @@ registry round trip and the Fig. 9 report."""
 from __future__ import annotations
 
 import json
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -13,6 +14,7 @@ import pytest
 import torch
 from hydra import compose, initialize_config_dir
 
+from models.bundling import bound_objectives
 from models.data import (
     TransitionDataModule,
     duplicate_wrapped_angles,
@@ -22,7 +24,7 @@ from models.data import (
 from models.metrics import classifier_metrics, roc_auc
 from models.nets import MLPSpec, export_ops
 from planner.bundle import Network, encode_inputs
-from planner.errors import DyncontactError
+from planner.errors import ConfigError, DyncontactError
 from tests.conftest import CONF, ROOT
 
 ARCHS = sorted(p.stem for p in (CONF / "model").glob("*.yaml"))
@@ -274,6 +276,24 @@ def test_train_register_resolve_report(tiny_data, tmp_path):
     assert np.isclose(feas, j_max, rtol=1e-9).any() and j_max > np.median(feas)  # a trained J
     far = bundle.predict(4, 50.0 * x4)[1]
     assert np.all(far <= j_max * (1 + 1e-6)) and np.all(far >= 0)
+    # a bundle trained before the bound existed gets the same bound from its training data
+    old_dir = tmp_path / "old-bundle"
+    shutil.copytree(paths["cdyn-test"], old_dir)
+    meta = json.loads((old_dir / "bundle.json").read_text())
+    want_max = {
+        int(k): c["regressor"]["output"].pop("objective_log1p_max")
+        for k, c in meta["categories"].items()
+    }
+    (old_dir / "bundle.json").write_text(json.dumps(meta))
+    assert bound_objectives(old_dir, tiny_data) == pytest.approx(want_max, rel=1e-12)
+    assert load_bundle(old_dir).net(4, "regressor").spec["output"]["objective_log1p_max"] == (
+        pytest.approx(want_max[4], rel=1e-12)
+    )
+    for c in meta["categories"].values():  # data that is not what the bundle trained on
+        c["split"]["train_scenes"] = c["split"]["train_scenes"][::2]
+    (old_dir / "bundle.json").write_text(json.dumps(meta))
+    with pytest.raises(DyncontactError, match=r"median objective is .* not the"):
+        bound_objectives(old_dir, tiny_data)
     with pytest.raises(UnknownChoiceError, match="valid choices: cdyn-test"):
         resolve_bundle("cdyn-nope", uri, cache)
     mlflow.set_tracking_uri(uri)
@@ -380,7 +400,7 @@ def test_regressor_loss_choices_and_input_noise():
         net = TransitionNet(spec, 5, "regressor", loss=loss, huber_delta=0.5)
         with torch.no_grad():
             r = net(x) - y
-        losses[loss] = float(net.loss_fn(net(x), y))
+        losses[loss] = float(net.criterion(net(x), y).detach())
         expected = {
             "l1": r.abs().mean(),
             "mse": (r**2).mean(),
@@ -392,7 +412,17 @@ def test_regressor_loss_choices_and_input_noise():
     # input noise perturbs the training step only: same weights, same batch, different loss
     net = TransitionNet(spec, 5, "regressor", input_noise=0.5)
     net.log = lambda *a, **k: None
-    clean = float(net.loss_fn(net(x), y))
-    noisy = float(net.training_step((x, y), 0))
+    clean = float(net.criterion(net(x), y).detach())
+    noisy = float(net.training_step((x, y), 0).detach())
     assert noisy != pytest.approx(clean)
-    assert float(net._step((x, y), "val")) == pytest.approx(clean)
+    assert float(net._step((x, y), "val").detach()) == pytest.approx(clean)
+    # the objective weight re-weighs output 0 against the six CoM outputs
+    torch.manual_seed(0)
+    light = TransitionNet(spec, 5, "regressor", objective_weight=0.25)
+    with torch.no_grad():
+        e = (light(x) - y) ** 2
+    light.loss_fn = torch.nn.MSELoss(reduction="none")
+    want = ((0.25 * e[:, 0] + e[:, 1:].sum(dim=1)) / 6.25).mean()
+    assert float(light.criterion(light(x), y).detach()) == pytest.approx(float(want), rel=1e-5)
+    with pytest.raises(ConfigError, match=r"train\.objective_weight must be > 0, got 0"):
+        TransitionNet(spec, 5, "regressor", objective_weight=0)
