@@ -8,7 +8,8 @@ defaults:
 # models:/NAME/VERSION) or a bundle folder
 model_ref: cdyn-mlp3x256
 data: datasets/v3
-# test: the bundle's held-out scenes; unseen: rows of scenes it was not trained on (with compare:
+# test: the bundle's held-out scenes; val: its early-stopping scenes (choose recipes on these);
+# unseen: rows of scenes it was not trained on (with compare:
 # that none of the compared models was trained on, so all are scored on the same rows); all: all
 split: test
 # comma-separated model references to put side by side (overrides `model`)

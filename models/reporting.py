@@ -47,7 +47,7 @@ COLUMNS = (
     "mae_com_vel_mm_s_hi",
 )
 #: the rows a report scores (see :func:`evaluate`)
-SPLITS = ("test", "unseen", "all")
+SPLITS = ("test", "val", "unseen", "all")
 #: coverage of the scene-bootstrap intervals (the ``*_lo``/``*_hi`` columns)
 CI_LEVEL = 0.9
 
@@ -61,8 +61,9 @@ def evaluate(
     """Per-category metrics of ``bundle`` on ``data_dir``.
 
     Args:
-        split: ``test``: the bundle's own held-out scenes (stored in the bundle); ``unseen``:
-            every row of a scene the bundle was not trained on; ``all``: every row.
+        split: ``test``: the bundle's own held-out scenes (stored in the bundle); ``val``: its
+            early-stopping scenes (for choosing between recipes without looking at ``test``);
+            ``unseen``: every row of a scene the bundle was not trained on; ``all``: every row.
         unseen_by: with ``unseen``, also leave out the training scenes of these bundles, so that
             models trained on different data are scored on the same rows (``compare``).
     """
@@ -85,6 +86,13 @@ def evaluate(
         s = bundle.meta["categories"][str(k)]["split"]
         if split == "test":  # the bundle's own held-out scenes, wherever they are in `data`
             idx = np.flatnonzero(np.isin(data.scene, s["test_scenes"]))
+        elif split == "val":
+            if "val_scenes" not in s:
+                raise DyncontactError(
+                    f"bundle {bundle.name} category {k} stores no val_scenes (bundled before "
+                    "they were kept); use split=test or split=unseen"
+                )
+            idx = np.flatnonzero(np.isin(data.scene, s["val_scenes"]))
         elif split == "unseen":  # every row from a scene the bundle was not trained on
             # training and (where the bundle stores them) early-stopping scenes of every model
             seen = [

@@ -183,7 +183,7 @@ def test_train_register_resolve_report(tiny_data, tmp_path):
     from models.register import register
     from models.registry import resolve_bundle
     from models.report import report
-    from models.reporting import paired_difference
+    from models.reporting import evaluate, paired_difference
     from models.training import train_category
     from planner.bundle import load_bundle
     from planner.errors import UnknownChoiceError
@@ -322,10 +322,17 @@ def test_train_register_resolve_report(tiny_data, tmp_path):
         "mae_com_vel_mm_s_lo",
         "mae_com_vel_mm_s_hi",
     ]
-    with pytest.raises(UnknownChoiceError, match="valid choices: all, test, unseen"):
+    with pytest.raises(UnknownChoiceError, match="valid choices: all, test, unseen, val"):
         report(
             mlflow_cfg(tmp_path, "report", "model_ref=cdyn-test", f"data={tiny_data}", "split=tset")
         )
+    # split=val scores the early-stopping scenes: as many rows as they hold, none of test's
+    for r in evaluate(bundle, tiny_data, "val"):
+        sp = bundle.meta["categories"][str(r["category"])]["split"]
+        scene = load_category(tiny_data, r["category"]).scene
+        assert r["test_rows"] == np.isin(scene, sp["val_scenes"]).sum() > 0
+        assert r["test_scenes"] == len(sp["val_scenes"])
+        assert not set(sp["val_scenes"]) & set(sp["test_scenes"])
     # a model against itself: the paired difference and its interval are exactly zero
     diff = paired_difference(out["rows"][0], out["rows"][0])
     assert diff == (0.0, 0.0, 0.0)
