@@ -185,9 +185,15 @@ def held_out(bundle, data: Path) -> dict:
     from models.data import load_category
     from models.metrics import regressor_metrics
 
+    from planner.errors import DyncontactError
+
     out = {}
     for cat in bundle.categories:
-        d = load_category(data, cat)
+        try:
+            d = load_category(data, cat)
+        except DyncontactError as exc:  # a category not generated (yet): its columns stay "-"
+            print(f"held-out figures: {exc}", flush=True)
+            continue
         test_scenes = bundle.meta["categories"][str(cat)]["split"]["test_scenes"]
         te = np.flatnonzero(np.isin(d.scene, test_scenes) & d.feasible)
         _, obj, com, vel = bundle.predict(cat, d.x[te])
