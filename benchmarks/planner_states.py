@@ -184,7 +184,6 @@ def held_out(bundle, data: Path) -> dict:
     bundle, as models/report.py uses it) and the median CoM speeds there."""
     from models.data import load_category
     from models.metrics import regressor_metrics
-
     from planner.errors import DyncontactError
 
     out = {}

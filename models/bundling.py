@@ -32,6 +32,20 @@ def latest_runs(client, experiment: str, model: str, dataset: str | None) -> dic
     return dict(sorted(out.items()))
 
 
+def summarize(metrics: dict[str, dict[str, float]]) -> dict[str, float]:
+    """Mean and worst over categories of each headline test metric."""
+    summary = {}
+    for m in HEADLINE:
+        vals = [v[m] for v in metrics.values() if m in v]
+        if vals:
+            worst_is_min = m in ("test_accuracy", "test_roc_auc")  # else an error: worst = max
+            summary[f"mean_{m}"] = sum(vals) / len(vals)
+            summary[f"{'min' if worst_is_min else 'max'}_{m}"] = (
+                min(vals) if worst_is_min else max(vals)
+            )
+    return summary
+
+
 def build_bundle(client, runs: dict[int, str], name: str, out: Path, description: str = "") -> Path:
     """Download each run's ``bundle_part`` and write one bundle folder with ``bundle.json``."""
     import mlflow
@@ -68,15 +82,6 @@ def build_bundle(client, runs: dict[int, str], name: str, out: Path, description
             f"runs {runs} were trained on data of different objective units {sorted(units)}; "
             "bundle categories of one objective_units"
         )
-    summary = {}
-    for m in HEADLINE:
-        vals = [v[m] for v in metrics.values() if m in v]
-        if vals:
-            worst_is_min = m in ("test_accuracy", "test_roc_auc")  # else an error: worst = max
-            summary[f"mean_{m}"] = sum(vals) / len(vals)
-            summary[f"{'min' if worst_is_min else 'max'}_{m}"] = (
-                min(vals) if worst_is_min else max(vals)
-            )
     meta = {
         "schema": BUNDLE_SCHEMA,
         "name": name,
@@ -84,7 +89,7 @@ def build_bundle(client, runs: dict[int, str], name: str, out: Path, description
         "dataset_version": ",".join(sorted(versions)),
         "objective_units": units.pop() if units else "scaled",
         "categories": cats,
-        "metrics": summary,
+        "metrics": summarize(metrics),
         "category_metrics": metrics,
     }
     (out / BUNDLE_FILE).write_text(json.dumps(meta, indent=1))
@@ -96,7 +101,9 @@ def bound_objectives(bundle_dir: str | Path, data_dir: str | Path) -> dict[int, 
 
     The bound is what training stores now: the largest log(1 + J / J_median) over the feasible
     rows of each category's training scenes (``split.train_scenes``), so ``data_dir`` must be
-    the dataset the bundle was trained on; the stored median is recomputed as the check.
+    the dataset the bundle was trained on; the stored median is recomputed as the check. The
+    objective's test metrics (``test_mae_objective``, the only ones the bound changes) are
+    recomputed on the bundle's test scenes, as training computes them.
 
     Returns:
         The bound per category (log units; J_max = J_median expm1(bound) [objective units]).
@@ -104,6 +111,8 @@ def bound_objectives(bundle_dir: str | Path, data_dir: str | Path) -> dict[int, 
     import numpy as np
 
     from models.data import load_category
+    from models.metrics import regressor_metrics
+    from planner.bundle import Network
 
     path = Path(bundle_dir) / BUNDLE_FILE
     meta = json.loads(path.read_text())
@@ -125,5 +134,12 @@ def bound_objectives(bundle_dir: str | Path, data_dir: str | Path) -> dict[int, 
                 "trained with; give the dataset the bundle was trained on"
             )
         o["objective_log1p_max"] = out[int(k)] = float(np.log1p(obj / median).max())
+        test = np.isin(data.scene, cat["split"]["test_scenes"]) & data.feasible
+        if test.any() and k in meta.get("category_metrics", {}):
+            net = Network("regressor", spec, dict(np.load(reg_path)))
+            m = regressor_metrics(data.y[test], net(data.x[test]))
+            meta["category_metrics"][k]["test_mae_objective"] = m["mae_objective"]
+    if "category_metrics" in meta:
+        meta["metrics"] = summarize(meta["category_metrics"])
     path.write_text(json.dumps(meta, indent=1))
     return out

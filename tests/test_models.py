@@ -284,8 +284,13 @@ def test_train_register_resolve_report(tiny_data, tmp_path):
         int(k): c["regressor"]["output"].pop("objective_log1p_max")
         for k, c in meta["categories"].items()
     }
+    want_mae = {k: m.pop("test_mae_objective") for k, m in meta["category_metrics"].items()}
     (old_dir / "bundle.json").write_text(json.dumps(meta))
     assert bound_objectives(old_dir, tiny_data) == pytest.approx(want_max, rel=1e-12)
+    rebound = json.loads((old_dir / "bundle.json").read_text())  # the metric training logged
+    got_mae = {k: m["test_mae_objective"] for k, m in rebound["category_metrics"].items()}
+    assert got_mae == pytest.approx(want_mae, rel=1e-9)
+    assert rebound["metrics"]["max_test_mae_objective"] == pytest.approx(max(want_mae.values()))
     assert load_bundle(old_dir).net(4, "regressor").spec["output"]["objective_log1p_max"] == (
         pytest.approx(want_max[4], rel=1e-12)
     )
