@@ -7,8 +7,9 @@ batch_size: 128
 # regressor loss on standardised targets: huber (delta in standard deviations) | l1 | mse
 loss: huber
 huber_delta: 1.0
-# weight of the objective output in the regressor loss (the 6 CoM outputs weigh 1 each)
-objective_weight: 1.0
+# weight of the objective output in the regressor loss (the 6 CoM outputs weigh 1 each); 0.5
+# was chosen on v3's validation scenes against 1.0 (models/README.md, zoo version 4)
+objective_weight: 0.5
 # std of Gaussian noise on the standardised inputs of each training batch (0: off)
 input_noise: 0.0
 # early stopping patience [epochs] on the validation loss
