@@ -206,7 +206,7 @@ class TransitionDataModule(L.LightningDataModule):
         if task == "regressor":
             self.anchor = com_anchor(data.feature_names)
             # the objective is learned as log(1 + J / J_median): its tail is heavy (SI
-            # objectives span 1e-2..1e4; divided by their std, typical targets were ~0.002 and
+            # objectives span 1e-2..1e5; divided by their std, typical targets were ~0.002 and
             # the ReLU output died); log1p keeps it >= 0, so the ReLU contract holds
             obj = data.y[tr, 0]
             self.objective_median = float(max(np.median(obj), 1e-9))
