@@ -152,9 +152,8 @@ def anatomy(bundle, data_dir: Path, category: int, mu: float) -> dict:
 
 
 def _bundle(ref: str):
-    if (Path(ref) / "bundle.json").is_file():
-        return load_bundle(ref)
-    from models.registry import resolve_bundle
+    """A bundle folder, or a registered model (``NAME``, ``models:/NAME@ALIAS``) via MLflow."""
+    from models.registry import resolve_bundle  # a folder needs no MLflow
 
     return load_bundle(resolve_bundle(ref))
 

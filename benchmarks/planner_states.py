@@ -208,9 +208,7 @@ def held_out(bundle, data: Path) -> dict:
 
 def _bundle(ref: str):
     """A bundle folder, or a registered model (``NAME``, ``models:/NAME@ALIAS``) via MLflow."""
-    if (Path(ref) / "bundle.json").is_file():
-        return load_bundle(ref)
-    from models.registry import resolve_bundle
+    from models.registry import resolve_bundle  # a folder needs no MLflow
 
     return load_bundle(resolve_bundle(ref))
 
