@@ -212,7 +212,7 @@ class TransitionDataModule(L.LightningDataModule):
             self.objective_median = float(max(np.median(obj), 1e-9))
             y = self._relative(data.x[tr], data.y[tr])
             # the largest learned value bounds the inverted output: expm1 turns a network
-            # extrapolating past the training range into objectives 1e3x the largest seen
+            # extrapolating past the training range into objectives far beyond any label
             self.objective_log1p_max = float(y[:, 0].max())
             offset = np.concatenate([[0.0], y[:, 1:].mean(axis=0)])  # objective stays >= 0
             scale = np.maximum(np.concatenate([[y[:, 0].std()], y[:, 1:].std(axis=0)]), 1e-6)
