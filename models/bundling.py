@@ -110,7 +110,7 @@ def bound_objectives(bundle_dir: str | Path, data_dir: str | Path) -> dict[int, 
     """
     import numpy as np
 
-    from models.data import load_category
+    from models.data import load_category, log_objective, objective_median
     from models.metrics import regressor_metrics
     from planner.bundle import Network
 
@@ -125,15 +125,15 @@ def bound_objectives(bundle_dir: str | Path, data_dir: str | Path) -> dict[int, 
             continue  # the objective was not learned in log units: nothing to bound
         data = load_category(data_dir, int(k))
         rows = np.isin(data.scene, cat["split"]["train_scenes"]) & data.feasible
-        obj = np.maximum(data.y[rows, 0], 0.0)
-        median = float(max(np.median(obj), 1e-9)) if len(obj) else float("nan")
+        obj = data.y[rows, 0]
+        median = objective_median(obj) if len(obj) else float("nan")
         if not np.isclose(median, o["objective_log1p"], rtol=1e-9):
             raise DyncontactError(
                 f"{data_dir} category {k}: the training scenes' median objective is {median!r}, "
                 f"not the {o['objective_log1p']!r} that {path} (regressor {reg_path.name}) was "
                 "trained with; give the dataset the bundle was trained on"
             )
-        o["objective_log1p_max"] = out[int(k)] = float(np.log1p(obj / median).max())
+        o["objective_log1p_max"] = out[int(k)] = float(log_objective(obj, median).max())
         test = np.isin(data.scene, cat["split"]["test_scenes"]) & data.feasible
         if test.any() and k in meta.get("category_metrics", {}):
             net = Network("regressor", spec, dict(np.load(reg_path)))

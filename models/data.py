@@ -117,6 +117,18 @@ def first_scenes(scene: np.ndarray, max_rows: int) -> np.ndarray:
     return np.flatnonzero(np.isin(scene, keep))
 
 
+def objective_median(objective: np.ndarray) -> float:
+    """J_median of the regressor's log-objective target: the median of the training rows'
+    objectives, floored so that J / J_median stays finite."""
+    return float(max(np.median(objective), 1e-9))
+
+
+def log_objective(objective: np.ndarray, median: float) -> np.ndarray:
+    """The regressor's objective target log(1 + J / J_median) (a negative J, solver noise,
+    counts as 0, so the target stays >= 0 under the ReLU)."""
+    return np.log1p(np.maximum(objective, 0.0) / median)
+
+
 def com_anchor(feature_names: list[str]) -> dict[str, list[int]]:
     """Columns of the final left and right foot positions in ``x`` (the moved foot's new pose).
 
@@ -208,8 +220,7 @@ class TransitionDataModule(L.LightningDataModule):
             # the objective is learned as log(1 + J / J_median): its tail is heavy (SI
             # objectives span 1e-2..1e5; divided by their std, typical targets were ~0.002 and
             # the ReLU output died); log1p keeps it >= 0, so the ReLU contract holds
-            obj = data.y[tr, 0]
-            self.objective_median = float(max(np.median(obj), 1e-9))
+            self.objective_median = objective_median(data.y[tr, 0])
             y = self._relative(data.x[tr], data.y[tr])
             # the largest learned value bounds the inverted output: expm1 turns a network
             # extrapolating past the training range into objectives far beyond any label
@@ -234,7 +245,7 @@ class TransitionDataModule(L.LightningDataModule):
         and the objective as log(1 + J / J_median) (see ``objective_log1p``)."""
         y = y.copy()
         y[:, 1:4] -= 0.5 * (x[:, self.anchor["left"]] + x[:, self.anchor["right"]])
-        y[:, 0] = np.log1p(np.maximum(y[:, 0], 0.0) / self.objective_median)
+        y[:, 0] = log_objective(y[:, 0], self.objective_median)
         return y
 
     def _tensors(self, x: np.ndarray, rows: np.ndarray) -> TensorDataset:
