@@ -7,7 +7,7 @@ export OMP_NUM_THREADS ?= 1
 export DVC_NO_ANALYTICS ?= 1
 export MPLBACKEND ?= Agg
 
-.PHONY: setup demo test test-all lint format bench mlflow-ui data data-v1 train clean
+.PHONY: setup demo test lint format bench mlflow-ui data train clean
 
 # Create .venv only if missing, then install the project and its pinned dependencies.
 $(VENV)/.installed: pyproject.toml constraints.txt
@@ -18,17 +18,14 @@ $(VENV)/.installed: pyproject.toml constraints.txt
 
 setup: $(VENV)/.installed
 
-# Plans the rubble corridor with hands and feet using the bundled default model (registered into
-# the local MLflow store from the zoo on first use); writes outputs/demo.json, .html and .png.
+# Plans the rubble corridor with hands and feet using the default model, which ships in the
+# repository (models/zoo/cdyn-mlp3x256); writes outputs/demo.json, .html and .png.
 demo: setup
 	$(PYTHON) planner/run.py env=rubble_corridor planner=learned model=cdyn-mlp3x256 \
 		time_limit=10 out=outputs/demo.json
 
-# The test suite CI runs (tests marked slow are skipped; `make test-all` runs them too).
+# The whole test suite (what CI runs).
 test: setup
-	$(PYTHON) -m pytest -m "not slow" -q
-
-test-all: setup
 	$(PYTHON) -m pytest -q
 
 lint: setup
@@ -42,7 +39,7 @@ format: setup
 # Every speed benchmark; each prints its figures and ends with one JSON line.
 bench: setup
 	$(PYTHON) benchmarks/optimizer.py
-	$(PYTHON) benchmarks/planner.py
+	$(PYTHON) benchmarks/planning.py
 	$(PYTHON) benchmarks/datagen.py
 	$(PYTHON) benchmarks/inference.py
 	$(PYTHON) benchmarks/learned_planner.py
@@ -52,17 +49,13 @@ mlflow-ui: setup
 	$(BIN)/mlflow ui --backend-store-uri sqlite:///mlflow.db \
 		--default-artifact-root ./mlartifacts --host 127.0.0.1 --port 5000
 
-# Dataset v3 (10 categories x 20000 rows, SI objective; resumable) and the default model trained
-# on it; data-v1 rebuilds the first published version (scaled objective).
+# Dataset v3 (10 categories x 20000 rows; resumable) and the default model trained on it.
 data: setup
 	$(BIN)/dvc repro datagen_v3
 
-data-v1: setup
-	$(BIN)/dvc repro datagen
-
 train: setup
-	$(PYTHON) models/train.py -m category=0,1,2,3,4,5,6,7,8,9 model=mlp3x256 data=datasets/v3
-	$(PYTHON) models/register.py name=cdyn-mlp3x256 model=mlp3x256 data=datasets/v3
+	$(PYTHON) models/train.py -m category=0,1,2,3,4,5,6,7,8,9 arch=mlp3x256 data=datasets/v3
+	$(PYTHON) models/register.py name=cdyn-mlp3x256 arch=mlp3x256 data=datasets/v3
 
 clean:
 	rm -rf outputs multirun .pytest_cache

@@ -1,51 +1,22 @@
 # Data and model pipeline. `dvc repro` regenerates what changed; `dvc push` stores the shards in
 # the default remote (a local directory, see .dvc/config; S3 in datasets/README.md).
-# Each datagen stage resumes into its category folder (persist: the shards are never deleted
+# The datagen stage resumes into its category folders (persist: the shards are never deleted
 # before a run; a version is bound to its generator config).
 vars:
-  - version: v1
-    n: 20000
+  - n: 20000
     shard_size: 5000
     seed: 0
     workers: 2
     # the version the published default model is trained on and reported against
     zoo_version: v3
-    # v1 was generated before the sampler's dedupe, steer_patience, keep_steering and
-    # walk_before_palms and the optimizer's lift_wrench existed
-    sampler: datagen.dedupe=false datagen.steer_patience=null datagen.keep_steering=false
-      datagen.walk_before_palms=0 optimizer.lift_wrench=false optimizer.objective_units=scaled
 
 stages:
-  datagen:
-    foreach: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
-    do:
-      cmd: >-
-        python datagen/run.py category=${item} n=${n} version=${version} seed=${seed}
-        shard_size=${shard_size} workers=${workers} progress=false ${sampler}
-      deps:
-        - datagen
-        - planner
-      params:
-        - conf/generate.yaml:
-            - seed
-        - conf/datagen/default.yaml:
-        - conf/optimizer/ipopt.yaml:
-        - conf/robot/humanoid.yaml:
-        - conf/transitions/paper38.yaml:
-        - conf/env/tilted_random.yaml:
-      outs:
-        - datasets/${version}/category=${item}:
-            persist: true
-
-  # v3: the current sampler (dedupe, steer_patience, keep_steering, walk_before_palms), the
-  # optimizer's lifted wrench sums and the objective in the paper's SI units
-  # (optimizer.objective_units=si, docs/optimizer.md), built as one whole version: the
-  # categories run one after another and each counts the steering rows the runs before it left
-  # in its folder.
+  # The current dataset version, built as one whole version: the categories run one after
+  # another and each counts the steering rows the runs before it left in its folder.
   datagen_v3:
     cmd: >-
       python datagen/run.py category=all n=${n} version=v3 seed=${seed}
-      shard_size=${shard_size} workers=${workers} progress=false optimizer.objective_units=si
+      shard_size=${shard_size} workers=${workers} progress=false
     deps:
       - datagen
       - planner
@@ -84,9 +55,9 @@ stages:
   # cache: false). Republish with `python models/zoo.py publish models/zoo/cdyn-mlp3x256 ...`.
   train:
     cmd: >-
-      python models/train.py -m category=0,1,2,3,4,5,6,7,8,9 model=mlp3x256
+      python models/train.py -m category=0,1,2,3,4,5,6,7,8,9 arch=mlp3x256
       data=datasets/${zoo_version}
-      && python models/register.py name=cdyn-mlp3x256 model=mlp3x256 data=datasets/${zoo_version}
+      && python models/register.py name=cdyn-mlp3x256 arch=mlp3x256 data=datasets/${zoo_version}
       out=models/zoo/cdyn-mlp3x256
     deps:
       - datasets/${zoo_version}/category=0
@@ -113,7 +84,7 @@ stages:
       - planner/bundle.py
     params:
       - conf/train/default.yaml:
-      - conf/model/mlp3x256.yaml:
+      - conf/arch/mlp3x256.yaml:
     outs:
       - models/zoo/cdyn-mlp3x256:
           cache: false

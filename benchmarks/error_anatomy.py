@@ -28,15 +28,14 @@ import argparse
 import itertools
 import json
 import os
-import sys
 from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 import numpy as np
 from scipy.optimize import linprog
 
+from models.resolve import resolve_model
 from planner.bundle import load_bundle
 from planner.geometry import rpy_to_matrix
 
@@ -151,21 +150,18 @@ def anatomy(bundle, data_dir: Path, category: int, mu: float) -> dict:
     }
 
 
-def _bundle(ref: str):
-    """A bundle folder, or a registered model (``NAME``, ``models:/NAME@ALIAS``) via MLflow."""
-    from models.registry import resolve_bundle  # a folder needs no MLflow
-
-    return load_bundle(resolve_bundle(ref))
-
-
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--model", default=str(ROOT / "models" / "zoo" / "cdyn-mlp3x256"))
+    ap.add_argument(
+        "--model",
+        default=str(ROOT / "models" / "zoo" / "cdyn-mlp3x256"),
+        help="a bundle folder, registered model or zoo name (models.resolve)",
+    )
     ap.add_argument("--data", help="dataset folder (default: the bundle's dataset version)")
     ap.add_argument("--categories", default="", help="comma-separated (default: all)")
     ap.add_argument("--mu", type=float, default=0.5, help="friction coefficient of the scenes")
     args = ap.parse_args()
-    bundle = _bundle(args.model)
+    bundle = load_bundle(resolve_model(args.model))
     data = Path(args.data) if args.data else ROOT / "datasets" / bundle.meta["dataset_version"]
     cats = [int(c) for c in args.categories.split(",") if c] or list(bundle.categories)
     out = {}

@@ -13,15 +13,13 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import sys
 import time
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import numpy as np
 
+from models.resolve import resolve_model
 from planner.bundle import encode_inputs, load_bundle
 from planner.transitions import FEATURE_DIMS
 
@@ -67,12 +65,16 @@ def time_calls(fn, repeats: int) -> np.ndarray:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--model", default="models/zoo/cdyn-mlp3x256")
+    ap.add_argument(
+        "--model",
+        default="models/zoo/cdyn-mlp3x256",
+        help="a bundle folder, registered model or zoo name (models.resolve)",
+    )
     ap.add_argument("--category", type=int, default=7)
     ap.add_argument("--repeats", type=int, default=200)
     ap.add_argument("--no-torch", action="store_true")
     args = ap.parse_args()
-    bundle = load_bundle(args.model)
+    bundle = load_bundle(resolve_model(args.model))
     k = args.category if args.category in bundle.categories else bundle.categories[0]
     rng = np.random.default_rng(0)
     res = {"model": args.model, "category": k, "batches": {}}

@@ -17,14 +17,12 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import sys
-from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 import numpy as np
 
+from models.resolve import resolve_model
 from planner.bundle import load_bundle
 from planner.contact_planner import ContactPlanner, PlannerParams
 from planner.optimizer import CentroidalOptimizer
@@ -92,15 +90,18 @@ def stats(v):
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--model", default="models/zoo/cdyn-mlp3x256")
+    ap.add_argument(
+        "--model",
+        default="models/zoo/cdyn-mlp3x256",
+        help="a bundle folder, registered model or zoo name (models.resolve)",
+    )
     ap.add_argument("--seeds", type=int, default=20)
     ap.add_argument("--search-s", type=float, default=2.0)
     ap.add_argument("--optimizer-seeds", type=int, default=5)
     ap.add_argument("--optimizer-time-limit", type=float, default=60.0)
     args = ap.parse_args()
-    bundle = load_bundle(args.model)
-    # the optimizer-oracle baseline and the confirmations in the units the model learned
-    opt = CentroidalOptimizer(ROBOT, objective_units=bundle.objective_units)
+    bundle = load_bundle(resolve_model(args.model))
+    opt = CentroidalOptimizer(ROBOT)
     rows = []
     for seed in range(args.seeds):
         r = first_feasible(planner_for("rubble_field", seed, "learned", bundle, opt), args.search_s)

@@ -6,10 +6,9 @@ Usage::
     OMP_NUM_THREADS=1 python benchmarks/optimizer.py --n 20     # quick run
 
 Prints per-structure median / p90 solve time [ms], iterations and converged fraction, the NLP
-build time, a 20-transition sequence, solver option variants as time ratios against the default
-(same instances, same process), the final CoM speeds of the same transitions with the objective
-in SI units (``objective_units=si``) against the default, and, last, one JSON line with the
-headline figures.
+build time, the cost of known-infeasible transitions, a 20-transition sequence, solver option
+variants as time ratios against the default (same instances, same process, interleaved) and,
+last, one JSON line with the headline figures. Times are solve times only (no NLP build).
 """
 
 from __future__ import annotations
@@ -17,19 +16,17 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import sys
 import time
 from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 import numpy as np
 
 from planner.contact import Contact, Stance
-from planner.optimizer import CentroidalOptimizer, OptimizerConfig
+from planner.optimizer import CentroidalOptimizer
+from planner.problems import flat_stance, nominal_com, tilted_rpy, wall_palm
 from planner.robot import Robot
-from tests.problems import flat_stance, nominal_com, tilted_rpy, wall_palm
 
 STRUCTURES = ("foot_move", "add_palm", "foot_move_with_palm", "break_palm")
 #: dataset categories holding each structure (Fig. 3): 0 move a foot, 1 add a palm,
@@ -148,7 +145,7 @@ def run_variant(opt: CentroidalOptimizer, problems: list, warm: bool = False) ->
     return opt.solve_transitions(problems, warm_start=warm)
 
 
-def main() -> None:
+def parse_args() -> argparse.Namespace:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, default=200, help="instances per contact structure")
     ap.add_argument("--variants-n", type=int, default=60, help="instances per option variant")
@@ -162,8 +159,112 @@ def main() -> None:
         help="dataset: transitions the planner met in tilted_random scenes (from "
         "--data); synthetic: random stances; auto: dataset when present",
     )
-    ap.add_argument("--data", default="datasets/v1")
-    args = ap.parse_args()
+    ap.add_argument("--data", default="datasets/v3")
+    return ap.parse_args()
+
+
+def _line(name: str, s: dict, extra: str = "") -> str:
+    return (
+        f"{name:22s} median {s['median_ms']:6.1f} ms  p90 {s['p90_ms']:6.1f} ms  "
+        f"iter {s['iter_median']:4.0f}  converged {s['converged']:.2f}{extra}"
+    )
+
+
+def per_structure_figures(opt: CentroidalOptimizer, problems: dict) -> tuple[dict, dict]:
+    """(summary of every solve, {structure: rounded summary}), one line printed per structure."""
+    all_res, per_structure = [], {}
+    for k in STRUCTURES:
+        res = run_variant(opt, problems[k])
+        all_res += res
+        s = summarize(res)
+        per_structure[k] = {key: round(v, 3) for key, v in s.items()}
+        print(_line(k, s))
+    total = summarize(all_res)
+    print(_line("all", total, f"  (builds: {opt.build_count}, {opt.build_time_s:.2f} s)"))
+    return total, per_structure
+
+
+def infeasible_figures(opt: CentroidalOptimizer, rng: np.random.Generator, n: int) -> dict:
+    """Known infeasible: 1.5-1.9 m steps (the cost of a rejection, iteration cap included)."""
+    far = []
+    for _ in range(n):
+        st = flat_stance(yaw=rng.uniform(-0.3, 0.3))
+        c = st["left_foot"]
+        yaw = st.feet_yaw()
+        d = rng.uniform(1.5, 1.9) * np.array([np.cos(yaw), np.sin(yaw), 0.0])
+        new = Contact("left_foot", c.position + d, c.rpy, "g", 0.5)
+        far.append((st, ("left_foot", new), nominal_com(st, opt.robot), rng.uniform(-0.3, 0.3, 3)))
+    s = summarize(run_variant(opt, far))
+    print(_line("infeasible (1.5-1.9 m)", s).replace("converged", "wrongly feasible"))
+    return s
+
+
+def sequence_figures(opt: CentroidalOptimizer, n_moves: int) -> tuple[object, float]:
+    """(SequenceResult, build time [s]) of an ``n_moves`` walk on flat ground."""
+    stances = walk_sequence(n_moves)
+    t0 = time.perf_counter()
+    opt.built(10 * n_moves + opt.config.settle_steps)
+    build_s = time.perf_counter() - t0
+    seq = opt.solve_sequence(stances, nominal_com(stances[0], opt.robot), np.zeros(3))
+    print(
+        f"sequence of {n_moves} moves: build {build_s:.2f} s, solve {seq.solve_time_s:.3f} s, "
+        f"iter {seq.iterations}, feasible {seq.feasible}, objective {seq.objective:.4f}"
+    )
+    return seq, build_s
+
+
+VARIANTS = {
+    "limited_memory": {"ipopt": {"hessian_approximation": "limited-memory", "max_iter": 200}},
+    "mu_monotone": {"ipopt": {"mu_strategy": "monotone"}},
+    "tol_1e-6": {"ipopt": {"tol": 1e-6, "acceptable_tol": 1e-5}},
+    "tol_1e-3": {"ipopt": {"tol": 1e-3, "acceptable_tol": 1e-2}},
+    "max_iter_100": {"ipopt": {"max_iter": 100}},
+    "shared_structure": {"structure": "shared"},
+    "fatrop": {"solver": "fatrop"},
+}
+
+
+def variant_ratios(opt: CentroidalOptimizer, subset: list, fatrop: bool) -> dict[str, float]:
+    """Median-time ratio of each option variant to the default on the same instances; the
+    default and the variant are solved alternately, instance by instance, so that load from
+    other processes on this 2-core machine affects both alike."""
+    print(f"variants on {len(subset)} instances (time ratio to the default, interleaved):")
+    ratios: dict[str, float] = {}
+
+    def compare(name: str, solve) -> None:
+        base, var = [], []
+        for i, p in enumerate(subset):
+            base.append(opt.solve_transition(*p))
+            var.append(solve(i, p, var))
+        b, v = summarize(base), summarize(var)
+        ratios[name] = v["median_ms"] / b["median_ms"]
+        print(
+            f"  {name:22s} x{ratios[name]:.2f} time  converged {v['converged']:.2f} "
+            f"(default {b['converged']:.2f})  iter {v['iter_median']:.0f} "
+            f"(default {b['iter_median']:.0f})  max |d objective| {_obj_diff(base, var):.1e}"
+        )
+
+    for name, over in VARIANTS.items():
+        if name == "fatrop" and not fatrop:
+            continue
+        try:
+            o = CentroidalOptimizer(opt.robot, **over)
+            compare(name, lambda i, p, var, o=o: o.solve_transition(*p))
+            print(f"  {'':22s} builds {o.build_count} ({o.build_time_s:.2f} s)")
+        except Exception as exc:  # a variant that fails is reported, the others still run
+            print(f"  {name} failed: {type(exc).__name__}: {exc}")
+    compare(
+        "warm_start_previous",
+        lambda i, p, var: opt.solve_transition(*p, warm_start=var[i - 1] if i else None),
+    )
+    # warm start from the solution of a slightly perturbed instance (the planner's use case)
+    seeds = run_variant(opt, [(st, mv, com + 0.01, vel) for st, mv, com, vel in subset])
+    compare("warm_start_neighbour", lambda i, p, var: opt.solve_transition(*p, warm_start=seeds[i]))
+    return ratios
+
+
+def main() -> None:
+    args = parse_args()
     robot = Robot()
     rng = np.random.default_rng(args.seed)
     use_data = args.source == "dataset" or (
@@ -180,129 +281,13 @@ def main() -> None:
     opt.built(10, [(True, True, False, False)] * 5 + [(True, False, False, False)] * 5)
     build_s = time.perf_counter() - t0
     print(f"NLP build (10 intervals, one structure): {build_s * 1e3:.0f} ms")
-    all_res = []
-    per_structure = {}
-    for k in STRUCTURES:
-        res = run_variant(opt, problems[k])
-        all_res += res
-        s = summarize(res)
-        per_structure[k] = {key: round(v, 3) for key, v in s.items()}
-        print(
-            f"{k:22s} median {s['median_ms']:6.1f} ms  p90 {s['p90_ms']:6.1f} ms  "
-            f"iter {s['iter_median']:4.0f}  converged {s['converged']:.2f}"
-        )
-    total = summarize(all_res)
+    total, per_structure = per_structure_figures(opt, problems)
     n_builds, build_total = opt.build_count, opt.build_time_s
-    print(
-        f"{'all':22s} median {total['median_ms']:6.1f} ms  p90 {total['p90_ms']:6.1f} ms  "
-        f"converged {total['converged']:.2f}  (builds: {n_builds}, {build_total:.2f} s)"
-    )
-
-    # Known infeasible: 1.5-1.9 m steps (cost of a rejection, iteration cap included).
-    far = []
-    for _ in range(max(4, args.n // 10)):
-        st = flat_stance(yaw=rng.uniform(-0.3, 0.3))
-        c = st["left_foot"]
-        d = rng.uniform(1.5, 1.9)
-        yaw = st.feet_yaw()
-        new = Contact(
-            "left_foot", c.position + d * np.array([np.cos(yaw), np.sin(yaw), 0.0]), c.rpy, "g", 0.5
-        )
-        far.append((st, ("left_foot", new), nominal_com(st, robot), rng.uniform(-0.3, 0.3, 3)))
-    infeasible = summarize(run_variant(opt, far))
-    print(
-        f"{'infeasible (1.5-1.9 m)':22s} median {infeasible['median_ms']:6.1f} ms  "
-        f"p90 {infeasible['p90_ms']:6.1f} ms  iter {infeasible['iter_median']:4.0f}  "
-        f"wrongly feasible {infeasible['converged']:.2f}"
-    )
-
-    stances = walk_sequence(args.seq_moves)
-    com0 = nominal_com(stances[0], robot)
-    t0 = time.perf_counter()
-    opt.built(10 * args.seq_moves + opt.config.settle_steps)
-    seq_build_s = time.perf_counter() - t0
-    seq = opt.solve_sequence(stances, com0, np.zeros(3))
-    print(
-        f"sequence of {args.seq_moves} moves: build {seq_build_s:.2f} s, solve "
-        f"{seq.solve_time_s:.3f} s, iter {seq.iterations}, feasible {seq.feasible}, "
-        f"objective {seq.objective:.4f}"
-    )
-
-    # Option variants on the same mixed subset, as median-time ratios to the default; the
-    # default and the variant are solved alternately, instance by instance, so that load from
-    # other processes on this 2-core machine affects both alike.
+    infeasible = infeasible_figures(opt, rng, max(4, args.n // 10))
+    seq, seq_build_s = sequence_figures(opt, args.seq_moves)
     nv = min(args.variants_n, args.n)
     subset = [p for k in STRUCTURES for p in problems[k][: max(1, nv // len(STRUCTURES))]]
-    variants = {
-        "limited_memory": {"ipopt": {"hessian_approximation": "limited-memory", "max_iter": 200}},
-        "mu_monotone": {"ipopt": {"mu_strategy": "monotone"}},
-        "tol_1e-6": {"ipopt": {"tol": 1e-6, "acceptable_tol": 1e-5}},
-        "tol_1e-3": {"ipopt": {"tol": 1e-3, "acceptable_tol": 1e-2}},
-        "max_iter_100": {"ipopt": {"max_iter": 100}},
-        "shared_structure": {"structure": "shared"},
-    }
-    if not args.no_fatrop:
-        variants["fatrop"] = {"solver": "fatrop"}
-    print(f"variants on {len(subset)} instances (time ratio to the default, interleaved):")
-    ratios = {}
-
-    def compare(name: str, solve) -> None:
-        base, var = [], []
-        for i, p in enumerate(subset):
-            base.append(opt.solve_transition(*p))
-            var.append(solve(i, p, var))
-        b, v = summarize(base), summarize(var)
-        ratios[name] = v["median_ms"] / b["median_ms"]
-        print(
-            f"  {name:22s} x{ratios[name]:.2f} time  converged {v['converged']:.2f} "
-            f"(default {b['converged']:.2f})  iter {v['iter_median']:.0f} "
-            f"(default {b['iter_median']:.0f})  max |d objective| {_obj_diff(base, var):.1e}"
-        )
-
-    for name, over in variants.items():
-        try:
-            o = CentroidalOptimizer(robot, OptimizerConfig(), **over)
-            compare(name, lambda i, p, var, o=o: o.solve_transition(*p))
-            print(f"  {'':22s} builds {o.build_count} ({o.build_time_s:.2f} s)")
-        except Exception as exc:
-            print(f"  {name} failed: {type(exc).__name__}: {exc}")
-    compare(
-        "warm_start_previous",
-        lambda i, p, var: opt.solve_transition(*p, warm_start=var[i - 1] if i else None),
-    )
-    # Warm start from the solution of a slightly perturbed instance (the planner's use case).
-    seeds = run_variant(opt, [(st, mv, com + 0.01, vel) for st, mv, com, vel in subset])
-    compare("warm_start_neighbour", lambda i, p, var: opt.solve_transition(*p, warm_start=seeds[i]))
-    # The objective's units change its optimum, not only its scale (docs/optimizer.md): the
-    # final CoM speeds of the same transitions under the scaled weighting (datasets v1, v2) and
-    # the paper's SI-unit one (the default).
-    scaled = CentroidalOptimizer(robot, objective_units="scaled")
-    si = CentroidalOptimizer(robot, objective_units="si")
-    units = {}
-    for k in STRUCTURES:
-        a, b = run_variant(scaled, problems[k]), run_variant(si, problems[k])
-        speeds = {
-            n: np.array([np.linalg.norm(r.com_vel) for r in res if r.feasible])
-            for n, res in (("scaled", a), ("si", b))
-        }
-        units[k] = {
-            f"{n}_{q}": round(float(f(v)), 3) if len(v) else None
-            for n, v in speeds.items()
-            for q, f in (
-                ("speed_median", np.median),
-                ("speed_p90", lambda v: np.percentile(v, 90)),
-            )
-        }
-        units[k]["scaled_feasible"] = float(np.mean([r.feasible for r in a]))
-        units[k]["si_feasible"] = float(np.mean([r.feasible for r in b]))
-        units[k]["si_time_ratio"] = summarize(b)["median_ms"] / summarize(a)["median_ms"]
-        u = units[k]
-        print(
-            f"objective units, {k:22s} final CoM speed median/p90 [m/s]: scaled "
-            f"{u['scaled_speed_median']}/{u['scaled_speed_p90']}, si {u['si_speed_median']}/"
-            f"{u['si_speed_p90']}; feasible {u['scaled_feasible']:.2f}/{u['si_feasible']:.2f}; "
-            f"si time x{u['si_time_ratio']:.2f}"
-        )
+    ratios = variant_ratios(opt, subset, fatrop=not args.no_fatrop)
     print(
         json.dumps(
             {
@@ -323,7 +308,6 @@ def main() -> None:
                 "sequence_feasible": seq.feasible,
                 "variant_time_ratios": {k: round(v, 3) for k, v in ratios.items()},
                 "per_structure": per_structure,
-                "objective_units": units,
             }
         )
     )

@@ -26,15 +26,14 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import sys
 import time
 from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 import numpy as np
 
+from models.resolve import resolve_model
 from planner.bundle import load_bundle
 from planner.contact_planner import ContactPlanner, PlannerParams
 from planner.optimizer import CentroidalOptimizer
@@ -182,15 +181,14 @@ def paired_differences(scores: dict, labelled: dict, base: str) -> dict:
 def held_out(bundle, data: Path) -> dict:
     """Per category: the Fig. 9 MAEs on the bundle's own held-out scenes (the split stored in the
     bundle, as models/report.py uses it) and the median CoM speeds there."""
-    from models.data import load_category
+    from models.data import NoShardsError, load_category
     from models.metrics import regressor_metrics
-    from planner.errors import DyncontactError
 
     out = {}
     for cat in bundle.categories:
         try:
             d = load_category(data, cat)
-        except DyncontactError as exc:  # a category not generated (yet): its columns stay "-"
+        except NoShardsError as exc:  # a category not generated (yet): its columns stay "-"
             print(f"held-out figures: {exc}", flush=True)
             continue
         test_scenes = bundle.meta["categories"][str(cat)]["split"]["test_scenes"]
@@ -207,13 +205,11 @@ def held_out(bundle, data: Path) -> dict:
 
 
 def _bundle(ref: str):
-    """A bundle folder, or a registered model (``NAME``, ``models:/NAME@ALIAS``) via MLflow."""
-    from models.registry import resolve_bundle  # a folder needs no MLflow
-
-    return load_bundle(resolve_bundle(ref))
+    """The bundle a model reference names (a folder, a registered model or a zoo name)."""
+    return load_bundle(resolve_model(ref))
 
 
-def main() -> None:
+def parse_args() -> argparse.Namespace:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--model", default=str(ROOT / "models" / "zoo" / "cdyn-mlp3x256"))
     ap.add_argument("--compare", default="", help="more models scored on the same queries")
@@ -226,32 +222,27 @@ def main() -> None:
     )
     ap.add_argument("--save", help="write the labelled queries to this .npz (see label_queries)")
     ap.add_argument("--queries", help="score on labelled queries saved by --save instead")
-    args = ap.parse_args()
-    t0 = time.perf_counter()
-    bundle = _bundle(args.model)
+    return ap.parse_args()
+
+
+def labelled_queries(args: argparse.Namespace, bundle) -> dict[str, np.ndarray]:
+    """The queries saved with ``--queries``, else those of planning runs, labelled (and saved
+    with ``--save``)."""
     if args.queries:
         with np.load(args.queries) as z:
-            labelled = {k: z[k] for k in z.files}
-    else:
-        robot = Robot()
-        # labels in the objective units the model learned (its CoM state depends on them)
-        opt = CentroidalOptimizer(robot, objective_units=bundle.objective_units)
-        queries = planner_queries(bundle, args.scene, args.seeds, args.search_s, robot, opt)
-        labelled = label_queries(queries, opt, args.per_category, np.random.default_rng(0))
-        labelled["objective_units"] = np.array(bundle.objective_units)
-        if args.save:
-            np.savez_compressed(args.save, **labelled)
-    models = {args.model: bundle, **{m: _bundle(m) for m in args.compare.split(",") if m}}
-    units = {n: b.objective_units for n, b in models.items()}
-    label_units = str(labelled.pop("objective_units", "scaled"))  # saves before the option
-    if set(units.values()) != {label_units}:  # labels solved in one unit convention fit one only
-        raise SystemExit(f"queries labelled in {label_units!r} units; models: {units}")
-    scores = {name: score(b, labelled) for name, b in models.items()}
-    dirs = {
-        n: Path(args.data) if args.data else ROOT / "datasets" / b.meta["dataset_version"]
-        for n, b in models.items()
-    }
-    held = {n: held_out(b, dirs[n]) if dirs[n].is_dir() else {} for n, b in models.items()}
+            return {k: z[k] for k in z.files}
+    robot = Robot()
+    opt = CentroidalOptimizer(robot)
+    queries = planner_queries(bundle, args.scene, args.seeds, args.search_s, robot, opt)
+    labelled = label_queries(queries, opt, args.per_category, np.random.default_rng(0))
+    if args.save:
+        np.savez_compressed(args.save, **labelled)
+    return labelled
+
+
+def print_tables(scores: dict, held: dict, dirs: dict, paired: dict) -> None:
+    """Per model: the planner-query figures beside the held-out ones; then the paired
+    differences against the first model."""
     fmt = lambda v, f: "-" if v is None else format(v, f)  # noqa: E731
     for name, planner in scores.items():
         print(f"{name}: on the planner's queries || on {dirs[name]}'s held-out scenes")
@@ -269,15 +260,32 @@ def main() -> None:
                 f"{fmt(h.get('speed0_median'), '.2f')} | {fmt(h.get('speed_final_median'), '.2f')}",
                 flush=True,
             )
-    paired = paired_differences(scores, labelled, args.model)
     for name, rows in paired.items():
         if not rows:
             print(f"{name}: no paired figures (queries saved without their scene seeds)")
             continue
-        print(f"{name} minus {args.model}: vel mm/s on the same queries, 90 % scene interval")
+        print(
+            f"{name} minus {next(iter(scores))}: vel mm/s on the same queries, 90 % scene interval"
+        )
         print("cat | mean | interval | scenes")
         for cat, d in rows.items():
             print(f"{cat} | {d['mean']:+.1f} | {d['lo']:+.1f} to {d['hi']:+.1f} | {d['scenes']}")
+
+
+def main() -> None:
+    args = parse_args()
+    t0 = time.perf_counter()
+    bundle = _bundle(args.model)
+    labelled = labelled_queries(args, bundle)
+    models = {args.model: bundle, **{m: _bundle(m) for m in args.compare.split(",") if m}}
+    scores = {name: score(b, labelled) for name, b in models.items()}
+    dirs = {
+        n: Path(args.data) if args.data else ROOT / "datasets" / b.meta["dataset_version"]
+        for n, b in models.items()
+    }
+    held = {n: held_out(b, dirs[n]) if dirs[n].is_dir() else {} for n, b in models.items()}
+    paired = paired_differences(scores, labelled, args.model)
+    print_tables(scores, held, dirs, paired)
     for sc in scores.values():
         for r in sc.values():
             r.pop("_vel_err")

@@ -1,12 +1,12 @@
 """How the regressor's test error depends on the evaluation protocol and on the scene count.
 
-    python benchmarks/regression_protocol.py [--data datasets/v1] [--categories 0,1,...,9]
+    python benchmarks/regression_protocol.py [--data datasets/v3] [--categories 0,1,...,9]
         [--curve 1,7] [--fractions 0.125,0.25,0.5,1.0] [--max-epochs 100]
 
 Trains the regressor of each category with the project's own code (TransitionDataModule,
 TransitionNet, `fit_network`; conf/train/default.yaml, the paper's mlp3x256) three ways:
 
-- **scene split** (the models issue's protocol): train, validation and test scenes are
+- **scene split** (the project's protocol): train, validation and test scenes are
   disjoint, so every test row comes from a scene the network never saw;
 - **row split** (the paper's "tested with another 1000 data", read as a random split): the same
   fractions over rows, so test rows have near neighbours from their own scene in training;
@@ -23,16 +23,15 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import sys
 import tempfile
 import time
 from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 import numpy as np
 from hydra import compose, initialize_config_dir
+from hydra.utils import instantiate
 
 from models.data import TransitionDataModule, load_category, split_by_scene
 from models.metrics import regressor_metrics
@@ -49,7 +48,7 @@ def fit_mae(data, split, cfg, spec: MLPSpec) -> dict:
 
     L.seed_everything(int(cfg.seed), workers=True, verbose=False)
     dm = TransitionDataModule(
-        data, split, "regressor", spec.encoding, float(cfg.train.angle_margin), cfg.train.batch_size
+        data, split, "regressor", spec.encoding, cfg.train.angle_margin, cfg.train.batch_size
     )
     with tempfile.TemporaryDirectory() as tmp:
         module, _, epochs = fit_network(spec, dm, "regressor", cfg, False, Path(tmp))
@@ -69,7 +68,7 @@ def fit_mae(data, split, cfg, spec: MLPSpec) -> dict:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--data", default=str(ROOT / "datasets" / "v1"))
+    ap.add_argument("--data", default=str(ROOT / "datasets" / "v3"))
     ap.add_argument("--categories", default="0,1,2,3,4,5,6,7,8,9")
     ap.add_argument("--curve", default="1,7")
     ap.add_argument("--fractions", default="0.125,0.25,0.5,1.0")
@@ -82,7 +81,7 @@ def main() -> None:
     torch.set_num_threads(2)
     with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
         cfg = compose("train", overrides=[f"max_epochs={args.max_epochs}", *args.overrides])
-    spec = MLPSpec(**{k: v for k, v in cfg.model.items() if k != "_target_"})
+    spec = instantiate(cfg.arch)
     fractions = tuple(cfg.train.split)
     out: dict = {"protocol": {}, "curve": {}}
     t0 = time.perf_counter()

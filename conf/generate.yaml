@@ -7,7 +7,7 @@ defaults:
   - optimizer: ipopt
   - transitions: paper38
   - datagen: default
-  - override hydra/job_logging: stdout
+  - hydra: dyncontact
   - _self_
 
 # transition category 0..9 (Fig. 3), or all: every category, in datagen.build.BUILD_ORDER,
@@ -31,11 +31,5 @@ ray:
 progress: true
 
 hydra:
-  run:
-    dir: .
   sweep:
-    dir: multirun/datagen
     subdir: category=${category}
-  output_subdir: null
-  job:
-    chdir: false

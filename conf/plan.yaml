@@ -7,7 +7,7 @@ defaults:
   - optimizer: ipopt
   - planner: quasi_static
   - transitions: paper60
-  - override hydra/job_logging: stdout
+  - hydra: dyncontact
   - _self_
 
 seed: 0
@@ -15,18 +15,11 @@ seed: 0
 time_limit: 30
 # plan file; the viewer writes <out without .json>.html and .png
 out: plan.json
-# model for planner=learned, given on the command line as model=NAME: a registered model
-# (NAME = its champion, models:/NAME@ALIAS, models:/NAME/VERSION) or a bundle folder
-model_ref: null
+# model for planner=learned (models.resolve.resolve_model, in this order): a bundle folder, a
+# registered model (NAME = its champion, models:/NAME@ALIAS, models:/NAME/VERSION) or a zoo name
+model: null
 mlflow:
   # null: $MLFLOW_TRACKING_URI, else sqlite:///mlflow.db
   tracking_uri: null
 # write the HTML/PNG viewer files
 viewer: true
-
-hydra:
-  run:
-    dir: .
-  output_subdir: null
-  job:
-    chdir: false

@@ -1,11 +1,11 @@
-# python models/register.py name=cdyn-mlp3x256 [model=mlp3x256 data=datasets/v3 alias=champion]
+# python models/register.py name=cdyn-mlp3x256 [arch=mlp3x256 data=datasets/v3 alias=champion]
 # Bundles the classifier and regressor of every category from training runs into one registered
 # model version. runs: {category: run_id} picks runs by hand; otherwise the newest finished run of
-# `model` trained on `data` is taken for each category.
+# `arch` trained on `data` is taken for each category.
 defaults:
-  # the architecture whose runs are bundled (the conf/model group: model=resmlp, ...)
-  - model: mlp3x256
-  - override hydra/job_logging: stdout
+  # the architecture whose runs are bundled (conf/arch/: arch=resmlp, ...)
+  - arch: mlp3x256
+  - hydra: dyncontact
   - _self_
 
 name: cdyn-mlp3x256
@@ -19,10 +19,3 @@ mlflow:
   tracking_uri: null
   experiment: dyncontact
   artifact_root: mlartifacts
-
-hydra:
-  run:
-    dir: .
-  output_subdir: null
-  job:
-    chdir: false

@@ -2,16 +2,9 @@
 defaults:
   - env: rubble_corridor
   - robot: humanoid
-  - override hydra/job_logging: stdout
+  - hydra: dyncontact
   - _self_
 
 seed: 0
 # output path stem: writes <out>.html and <out>.png
 out: outputs/scene_${env.name}
-
-hydra:
-  run:
-    dir: .
-  output_subdir: null
-  job:
-    chdir: false

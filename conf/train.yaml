@@ -1,9 +1,10 @@
-# python models/train.py category=7 model=mlp3x256 [data=datasets/v3 max_epochs=100]
-# Sweep: python models/train.py -m category=0,1,2,3,4,5,6,7,8,9 model=mlp3x256,resmlp
+# python models/train.py category=7 arch=mlp3x256 [data=datasets/v3 max_epochs=100]
+# Sweep: python models/train.py -m category=0,1,2,3,4,5,6,7,8,9 arch=mlp3x256,resmlp
 defaults:
-  - model: mlp3x256
+  # the network architecture (conf/arch/)
+  - arch: mlp3x256
   - train: default
-  - override hydra/job_logging: stdout
+  - hydra: dyncontact
   - _self_
 
 category: 0
@@ -19,11 +20,5 @@ mlflow:
   artifact_root: mlartifacts
 
 hydra:
-  run:
-    dir: .
   sweep:
-    dir: multirun/train
-    subdir: ${model.name}-cat${category}
-  output_subdir: null
-  job:
-    chdir: false
+    subdir: ${arch.name}-cat${category}

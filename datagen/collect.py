@@ -16,27 +16,26 @@ with the planner's transition model, and
   when it needs fewer, else moving a foot.
 
 No transition is solved twice from the same state, so the rows of a unit are distinct. With
-``dedupe`` (on since dataset v2) a unit also never keeps two equal states (same stance, CoM within
-1 mm and 1 mm/s: walks that come back to a stance, such as adding and breaking a palm at rest) and
-never solves two candidates with equal canonical features: such pairs carry the same label and
-only repeat information (in v1, 22 % of category 1's rows had a twin closer than 0.01 standard
+``dedupe`` a unit also never keeps two equal states (same stance, CoM within 1 mm and 1 mm/s:
+walks that come back to a stance, such as adding and breaking a palm at rest) and never solves
+two candidates with equal canonical features: such pairs carry the same label and only repeat
+information (without it, 22 % of category 1's rows had a twin closer than 0.01 standard
 deviations).
 
-With ``steer_patience`` (since v2) a unit that has made that many steering solves in a row
-without reaching a target transition draws a new scene (next seed of the unit's own sequence) and
-walks on from its start: some scenes have walls that one palm cannot reach, and a walk there
-wastes its solves. A unit's rows may therefore come from several scenes; each row carries its
-``scene_seed``.
+With ``steer_patience`` a unit that has made that many steering solves in a row without reaching
+a target transition draws a new scene (next seed of the unit's own sequence) and walks on from
+its start: some scenes have walls that one palm cannot reach, and a walk there wastes its solves.
+A unit's rows may therefore come from several scenes; each row carries its ``scene_seed``.
 
-With ``walk_before_palms`` N (since v2) a unit of a palm category (1-9) first walks a random
-0..N foot steps in each scene before it solves targets or steers toward palms, so that palm
-transitions start from moving states, as in the planner: without it the walk adds its palm at
-the start, and v1's palm categories start at a median CoM speed of 0.03-0.09 m/s where the
-learned planner queries them at 0.3-0.8 m/s (benchmarks/planner_states.py).
+With ``walk_before_palms`` N a unit of a palm category (1-9) first walks a random 0..N foot steps
+in each scene before it solves targets or steers toward palms, so that palm transitions start
+from moving states, as in the planner: without it the walk adds its palm at the start, and palm
+categories start at a median CoM speed of 0.03-0.09 m/s where the learned planner queries them
+at 0.3-0.8 m/s (benchmarks/planner_states.py).
 
-Without ``keep_steering`` (v1) steering solves are the only ones not kept as rows; with it they
-are rows of their own categories (``UnitResult.side_rows``). ``UnitResult.solves`` counts all
-solves so that a run reports the fraction that ended in the dataset.
+With ``keep_steering`` steering solves are rows of their own categories
+(``UnitResult.side_rows``); without it they are the only solves not kept. ``UnitResult.solves``
+counts all solves so that a run reports the fraction that ended in the dataset.
 """
 
 from __future__ import annotations
@@ -46,41 +45,37 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
+from hydra.utils import instantiate
 
+from planner.conf import yaml_defaults
+from planner.optimizer import OBJECTIVE_UNITS
 from planner.robot import FEET
 from planner.transitions import FEATURE_DIMS, TransitionModel, encode_batch
-from planner.transitions.categories import poses_to_canonical, vectors_to_canonical
-
-#: palms in contact before a transition of each category (Fig. 3)
-PALMS_BEFORE = (0, 0, 1, 1, 1, 1, 1, 2, 2, 2)
+from planner.transitions.categories import (
+    feature_names,
+    needs_walls,
+    palms_before,
+    poses_to_canonical,
+    vectors_to_canonical,
+)
 
 
 @dataclass(frozen=True)
+@yaml_defaults("datagen/default.yaml")
 class SamplerConfig:
-    """Exploration parameters of a work unit (conf/datagen/default.yaml)."""
+    """Exploration parameters of a work unit; the defaults, and what each one does, are in
+    conf/datagen/default.yaml."""
 
-    rows_per_unit: int = 24
-    max_solves_per_unit: int = 120
-    targets_per_state: int = 4
-    random_expand: float = 0.3
-    max_com_speed: float = 1.5
-    scene_tries: int = 20
-    # added with dataset v2; these defaults reproduce v1 (see LEGACY_DEFAULTS)
-    dedupe: bool = False
-    steer_patience: int | None = None
-    keep_steering: bool = False
-    walk_before_palms: int = 0
-
-
-#: generator keys added after v1 and the values that reproduce the versions bound without them
-LEGACY_DEFAULTS = {
-    "datagen.dedupe": False,
-    "datagen.steer_patience": None,
-    "datagen.keep_steering": False,
-    "optimizer.lift_wrench": False,
-    "optimizer.objective_units": "scaled",
-    "datagen.walk_before_palms": 0,
-}
+    rows_per_unit: int
+    max_solves_per_unit: int
+    targets_per_state: int
+    random_expand: float
+    max_com_speed: float
+    scene_tries: int
+    dedupe: bool
+    steer_patience: int | None
+    keep_steering: bool
+    walk_before_palms: int
 
 
 @dataclass(frozen=True)
@@ -114,168 +109,221 @@ class _State:
     used: set = field(default_factory=set)  # candidate indices already solved from here
 
 
+#: The optimizer's fixed formulation, recorded in a version's generator config beside its
+#: options (datagen.run.generator_config) and dropped before the optimizer is built: the
+#: objective's units, which readers check (datagen.schema.require_current), and its lifted wrench
+#: sums, which the bound config of dataset v3 states, so that v3 still resumes and re-runs.
+OPTIMIZER_FORMULATION = {"objective_units": OBJECTIVE_UNITS, "lift_wrench": True}
+
 _PROCESS_CACHE: dict[str, tuple] = {}
 
 
 def _robot_and_optimizer(cfg: dict):
     """Per-process robot and optimizer: the NLP is built once per worker, not per unit."""
-    from hydra.utils import instantiate
-
     key = json.dumps([cfg["robot"], cfg["optimizer"]], sort_keys=True)
     if key not in _PROCESS_CACHE:
         robot = instantiate(cfg["robot"])
-        _PROCESS_CACHE[key] = (robot, instantiate(cfg["optimizer"], robot=robot))
+        opt_cfg = {k: v for k, v in cfg["optimizer"].items() if k not in OPTIMIZER_FORMULATION}
+        _PROCESS_CACHE[key] = (robot, instantiate(opt_cfg, robot=robot))
     return _PROCESS_CACHE[key]
 
 
 def collect_unit(task: UnitTask) -> UnitResult:
     """Run one unit; deterministic in ``(task.seed, task.category, task.unit)``."""
-    from hydra.utils import instantiate
+    return UnitCollector(task).run()
 
-    from datagen.schema import feature_names
 
-    cfg = task.config
-    sampler = SamplerConfig(**{k: v for k, v in cfg["datagen"].items() if k != "_target_"})
-    rng = np.random.default_rng(np.random.SeedSequence([task.seed, task.category, task.unit]))
-    robot, opt = _robot_and_optimizer(cfg)
-    k = task.category
-    need_palms = PALMS_BEFORE[k]
-    # palm categories need walls: redraw (deterministically) scenes with too few of them
-    need_walls = max(need_palms, 1 if k in (1, 6) else 0) + (1 if k == 6 else 0)
-    model = frontier = None
-    scene_seed, scenes, seen_states, seen_x = -1, 0, set(), set()
-    walk = 0  # foot steps the current scene walks before steering toward palms
-    side: dict[int, list[dict]] = {}
-    seen_side: set = set()
+class UnitCollector:
+    """One work unit's exploration: the current scene, its frontier and what has been solved.
 
-    def new_scene():
-        nonlocal model, frontier, scene_seed, scenes, walk
-        scenes += 1
-        for _ in range(sampler.scene_tries):
-            scene_seed = int(rng.integers(2**31 - 1))
-            env = instantiate(cfg["env"], seed=scene_seed)
-            if len(env.walls) >= need_walls:
-                break
-        model = TransitionModel.from_config(env, robot, cfg["transitions"])
-        frontier = [_State(env.start, env.start_com(robot.com_height), np.zeros(3))]
-        if sampler.walk_before_palms and k:  # drawn after the scene: v1 draws unchanged
-            walk = int(rng.integers(sampler.walk_before_palms + 1))
+    The steps draw from one random generator in a fixed order, which is what makes a unit's rows
+    a function of its seed alone.
+    """
 
-    def extend(res, child_stance, parent: _State) -> None:
-        if not (res.feasible and float(np.linalg.norm(res.com_vel)) <= sampler.max_com_speed):
-            return
-        child = _State(child_stance, np.asarray(res.com), np.asarray(res.com_vel), parent.depth + 1)
-        if sampler.dedupe:
-            key = _state_key(child)
-            if key in seen_states:
-                return
-            seen_states.add(key)
-        frontier.append(child)
+    def __init__(self, task: UnitTask):
+        self.task = task
+        self.cfg = task.config
+        self.k = task.category
+        self.sampler = SamplerConfig(
+            **{k: v for k, v in self.cfg["datagen"].items() if k != "_target_"}
+        )
+        self.rng = np.random.default_rng(
+            np.random.SeedSequence([task.seed, task.category, task.unit])
+        )
+        self.robot, self.opt = _robot_and_optimizer(self.cfg)
+        self.need_palms = palms_before(self.k)
+        self.need_walls = needs_walls(self.k)
+        self.model: TransitionModel | None = None
+        self.frontier: list[_State] = []
+        self.scene_seed, self.scenes = -1, 0
+        self.walk_steps = 0  # foot steps the current scene walks before steering toward palms
+        self.seen_states: set = set()
+        self.seen_x: set = set()
+        self.seen_side: set = set()
+        self.rows: list[dict] = []
+        self.side: dict[int, list[dict]] = {}
+        self.solves, self.solve_s, self.steering = 0, 0.0, 0
 
-    new_scene()
-    rows: list[dict] = []
-    solves, solve_s, steering = 0, 0.0, 0
-    while len(rows) < sampler.rows_per_unit and solves < sampler.max_solves_per_unit:
-        if not frontier or (sampler.steer_patience and steering >= sampler.steer_patience):
-            if not sampler.steer_patience:
-                break
-            new_scene()
-            steering = 0
-        if rng.uniform() >= sampler.random_expand:
-            i = len(frontier) - 1
-        else:  # once the walk is done, random expansions do not start it again
-            done = [j for j, st in enumerate(frontier) if st.depth >= walk] if walk else []
-            i = int(done[rng.integers(len(done))]) if done else int(rng.integers(len(frontier)))
-        state = frontier[i]
-        if state.cands is None:  # candidates and features once per state
-            state.cands = model.candidates(state.stance)
-            if len(state.cands):
-                state.enc = encode_batch(state.stance, state.cands.moves, state.com, state.com_vel)
-        cands = state.cands
-        if len(cands) == 0:
-            frontier.pop(i)
-            continue
-        cat_of, mirrored, groups = state.enc
-        # palm categories: walk on with foot steps first (transitions of category 0 only)
-        walking = state.depth < walk
-        if k in groups and not walking:
-            idx, X = groups[k]
-            fresh = [j for j, c in enumerate(idx) if int(c) not in state.used]
-            if sampler.dedupe:  # an equal canonical input was solved already: same label
-                for j in fresh:
-                    if _x_key(X[j]) in seen_x:
-                        state.used.add(int(idx[j]))
-                fresh = [j for j in fresh if int(idx[j]) not in state.used]
-            if fresh:
-                steering = 0
-                size = min(sampler.targets_per_state, len(fresh))
-                for j in rng.choice(fresh, size=size, replace=False):
-                    c = int(idx[j])
-                    state.used.add(c)  # no (state, transition) pair is ever solved twice
-                    if sampler.dedupe:
-                        seen_x.add(_x_key(X[j]))
-                    res = opt.solve_transition(
-                        state.stance, cands.moves[c], state.com, state.com_vel
-                    )
-                    solves += 1
-                    solve_s += res.solve_time_s
-                    rows.append(
-                        _row(
-                            state,
-                            cands.moves[c],
-                            bool(mirrored[c]),
-                            X[j],
-                            res,
-                            scene_seed,
-                            task.unit,
-                        )
-                    )
-                    extend(res, cands.stances[c], state)
-                    if len(rows) >= sampler.rows_per_unit:
-                        break
+    def run(self) -> UnitResult:
+        """Expand frontier states until the unit has its rows or has spent its solves."""
+        s = self.sampler
+        self.draw_scene()
+        while len(self.rows) < s.rows_per_unit and self.solves < s.max_solves_per_unit:
+            if not self.frontier or (s.steer_patience and self.steering >= s.steer_patience):
+                if not s.steer_patience:
+                    break
+                self.draw_scene()
+            i = self.pick()
+            state = self.expand(i)
+            if state is None:
                 continue
-        # steer toward a stance where the category is available (or, once this state's targets
-        # are used up, toward another such stance)
+            walking = state.depth < self.walk_steps
+            if not walking and self.solve_targets(state):
+                continue
+            if not self.steer(state, walking):
+                self.frontier.pop(i)
+        return UnitResult(
+            self.task.unit,
+            self.rows,
+            self.solves,
+            self.solve_s,
+            FEATURE_DIMS[self.k],
+            feature_names(self.k),
+            self.scenes,
+            self.side,
+        )
+
+    def draw_scene(self) -> None:
+        """A new scene from the unit's seed sequence (redrawn while it has too few walls for the
+        category's palms), its start state as the only frontier state."""
+        self.scenes += 1
+        self.steering = 0
+        for _ in range(self.sampler.scene_tries):
+            self.scene_seed = int(self.rng.integers(2**31 - 1))
+            env = instantiate(self.cfg["env"], seed=self.scene_seed)
+            if len(env.walls) >= self.need_walls:
+                break
+        self.model = TransitionModel.from_config(env, self.robot, self.cfg["transitions"])
+        self.frontier = [_State(env.start, env.start_com(self.robot.com_height), np.zeros(3))]
+        if self.sampler.walk_before_palms and self.k:
+            self.walk_steps = int(self.rng.integers(self.sampler.walk_before_palms + 1))
+
+    def pick(self) -> int:
+        """Index of the frontier state to expand: the newest, or with probability
+        ``random_expand`` a random one (one whose walk is done, once there is one)."""
+        if self.rng.uniform() >= self.sampler.random_expand:
+            return len(self.frontier) - 1
+        walk = self.walk_steps
+        done = [j for j, st in enumerate(self.frontier) if st.depth >= walk] if walk else []
+        if done:
+            return int(done[self.rng.integers(len(done))])
+        return int(self.rng.integers(len(self.frontier)))
+
+    def expand(self, i: int) -> _State | None:
+        """Frontier state ``i`` with its candidates and features (computed once per state), or
+        None after dropping it when it has no transition."""
+        state = self.frontier[i]
+        if state.cands is None:
+            state.cands = self.model.candidates(state.stance)
+            if len(state.cands):
+                state.enc = encode_batch(
+                    state.stance, state.cands.moves, state.com, state.com_vel
+                )
+        if len(state.cands) == 0:
+            self.frontier.pop(i)
+            return None
+        return state
+
+    def solve_targets(self, state: _State) -> bool:
+        """Solve up to ``targets_per_state`` unsolved candidates of the category from ``state``
+        as rows; False when it has none."""
+        _, mirrored, groups = state.enc
+        if self.k not in groups:
+            return False
+        idx, X = groups[self.k]
+        fresh = [j for j, c in enumerate(idx) if int(c) not in state.used]
+        if self.sampler.dedupe:  # an equal canonical input was solved already: same label
+            for j in fresh:
+                if _x_key(X[j]) in self.seen_x:
+                    state.used.add(int(idx[j]))
+            fresh = [j for j in fresh if int(idx[j]) not in state.used]
+        if not fresh:
+            return False
+        self.steering = 0
+        size = min(self.sampler.targets_per_state, len(fresh))
+        for j in self.rng.choice(fresh, size=size, replace=False):
+            c = int(idx[j])
+            if self.sampler.dedupe:
+                self.seen_x.add(_x_key(X[j]))
+            res = self.solve(state, c)
+            self.rows.append(self.row(state, c, bool(mirrored[c]), X[j], res))
+            if len(self.rows) >= self.sampler.rows_per_unit:
+                break
+        return True
+
+    def steer(self, state: _State, walking: bool) -> bool:
+        """Solve one transition toward a stance where the category is available (a palm added
+        or broken as it needs, else a foot step); False when ``state`` has none left."""
+        cands = state.cands
         n_palms = len(state.stance.palms)
-        if walking:
-            want = []  # walk on first, so palm transitions start from moving states
-        elif n_palms < need_palms:
+        if walking or n_palms == self.need_palms:  # walking: foot steps, so palms start in motion
+            want = []
+        elif n_palms < self.need_palms:
             want = [
                 c
                 for c, mv in enumerate(cands.moves)
                 if mv[0] not in FEET and mv[1] is not None and mv[0] not in state.stance
             ]
-        elif n_palms > need_palms:
-            want = [c for c, mv in enumerate(cands.moves) if mv[1] is None]
         else:
-            want = []
+            want = [c for c, mv in enumerate(cands.moves) if mv[1] is None]
         want = [c for c in want if c not in state.used]
         if not want:  # walk on: other stances may reach the walls, or offer the category
             want = [c for c, mv in enumerate(cands.moves) if mv[0] in FEET and c not in state.used]
         if not want:
-            frontier.pop(i)
-            continue
-        c = int(rng.choice(want))
+            return False
+        c = int(self.rng.choice(want))
+        res = self.solve(state, c)
+        self.steering += 0 if walking else 1
+        if self.sampler.keep_steering:
+            self.keep_side_row(state, c, res)
+        return True
+
+    def solve(self, state: _State, c: int):
+        """Solve candidate ``c`` of ``state`` (never again from this state) and add the child
+        state to the frontier when it is feasible, slow enough and (with dedupe) new."""
         state.used.add(c)
-        res = opt.solve_transition(state.stance, cands.moves[c], state.com, state.com_vel)
-        solves += 1
-        steering += 0 if walking else 1
-        solve_s += res.solve_time_s
-        extend(res, cands.stances[c], state)
-        if sampler.keep_steering:
-            # a real label of another category (steering never picks an unsolved candidate of
-            # this one: those are solved as targets first): keep it as a row there
-            j = int(cat_of[c])
-            jdx, jX = groups[j]
-            x = jX[int(np.flatnonzero(jdx == c)[0])]
-            key = (j, _x_key(x))
-            if not (sampler.dedupe and key in seen_side):
-                seen_side.add(key)
-                row = _row(state, cands.moves[c], bool(mirrored[c]), x, res, scene_seed, task.unit)
-                side.setdefault(j, []).append(row)
-    return UnitResult(
-        task.unit, rows, solves, solve_s, FEATURE_DIMS[k], feature_names(k), scenes, side
-    )
+        cands = state.cands
+        res = self.opt.solve_transition(state.stance, cands.moves[c], state.com, state.com_vel)
+        self.solves += 1
+        self.solve_s += res.solve_time_s
+        if not (res.feasible and float(np.linalg.norm(res.com_vel)) <= self.sampler.max_com_speed):
+            return res
+        child = _State(cands.stances[c], np.asarray(res.com), np.asarray(res.com_vel), state.depth + 1)
+        if self.sampler.dedupe:
+            key = _state_key(child)
+            if key in self.seen_states:
+                return res
+            self.seen_states.add(key)
+        self.frontier.append(child)
+        return res
+
+    def keep_side_row(self, state: _State, c: int, res) -> None:
+        """A steering solve is a real label of another category (steering never picks an
+        unsolved candidate of this one: those are solved as targets first): keep it there."""
+        cat_of, mirrored, groups = state.enc
+        j = int(cat_of[c])
+        jdx, jX = groups[j]
+        x = jX[int(np.flatnonzero(jdx == c)[0])]
+        key = (j, _x_key(x))
+        if self.sampler.dedupe and key in self.seen_side:
+            return
+        self.seen_side.add(key)
+        self.side.setdefault(j, []).append(self.row(state, c, bool(mirrored[c]), x, res))
+
+    def row(self, state: _State, c: int, mirrored: bool, x: np.ndarray, res) -> dict:
+        """The shard row of the solve of candidate ``c`` of ``state``."""
+        move = state.cands.moves[c]
+        return _row(state, move, mirrored, x, res, self.scene_seed, self.task.unit)
 
 
 def _state_key(state: _State) -> tuple:

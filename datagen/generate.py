@@ -9,10 +9,10 @@ from dataclasses import dataclass, field
 
 from datagen.collect import UnitResult, UnitTask, collect_unit
 from datagen.executor import run_ordered
-from datagen.schema import feature_names
 from datagen.shards import DatasetVersion
 from planner.errors import ConfigError
 from planner.transitions import FEATURE_DIMS
+from planner.transitions.categories import feature_names
 
 
 @dataclass
@@ -120,7 +120,8 @@ def _collect(
     max_empty_units: int,
     progress: bool,
 ) -> GenerateSummary:
-    """The body of :func:`generate`, under the category's writer lock."""
+    """The body of :func:`generate`, under the category's writer lock: go on from the first
+    work unit that no shard of the category holds."""
     store.clean_temporaries(category)
     # rows other categories' runs left here (their steering solves) do not count toward n
     shards = [s for s in store.shards(category) if s.source == category]
@@ -130,70 +131,17 @@ def _collect(
     summary = GenerateSummary(category, str(store.dir), done)
     if done >= n:
         return summary
+    cutter = _ShardCutter(store, summary, n, shard_size, bound, next_unit, max_empty_units)
     tasks = (UnitTask(category, bound["seed"], u, bound) for u in itertools.count(next_unit))
     bar = _bar(n, done, category) if progress else None
     t0 = time.perf_counter()
-    buffer: list = []
-    side: dict[int, list] = {}  # steering rows of other categories, flushed with our shard
-    first_unit, empty = next_unit, 0
-    feas_seen = side_seen = 0
     try:
         for res in run_ordered(collect_unit, tasks, **run_opts):
-            res: UnitResult
-            summary.solves += res.solves
-            summary.solve_s += res.solve_s
-            empty = 0 if res.rows else empty + 1
-            if empty >= max_empty_units:
-                raise ConfigError(
-                    f"category {category}: {empty} consecutive work units produced "
-                    "no row; check the generator config"
-                )
-            # shards hold whole work units; only the run's last unit is cut, at exactly n rows
-            need = n - summary.rows_total - len(buffer)
-            take = res.rows[:need]
-            buffer.extend(take)
-            for j, rows in res.side_rows.items():
-                side.setdefault(j, []).extend(rows)
-                side_seen += len(rows)
-            feas_seen += sum(r["feasible"] for r in take)
+            taken = cutter.add(res)
             if bar is not None:
-                bar.update(len(take))
-                bar.set_postfix(
-                    feasible=f"{feas_seen / max(1, bar.n - done):.0%}",
-                    kept=f"{(bar.n - done + side_seen) / max(1, summary.solves):.0%}",
-                    ms_per_solve=f"{1e3 * summary.solve_s / max(1, summary.solves):.1f}",
-                    refresh=False,
-                )
-            if len(buffer) >= shard_size or summary.rows_total + len(buffer) >= n:
-                units = (first_unit, res.unit + 1)
-                # other categories first: a run stopped before its own shard lands drops them
-                # on resume (drop_unfinished_side_shards) and redoes those units
-                for j in sorted(side):
-                    store.write_shard(
-                        j,
-                        side[j],
-                        input_size=FEATURE_DIMS[j],
-                        feature_names=feature_names(j),
-                        config=bound,
-                        units=units,
-                        source=category,
-                        manifest=False,
-                    )
-                    summary.side_rows[j] = summary.side_rows.get(j, 0) + len(side[j])
-                side = {}
-                path = store.write_shard(
-                    category,
-                    buffer,
-                    input_size=res.input_size,
-                    feature_names=res.feature_names,
-                    config=bound,
-                    units=units,
-                )
-                summary.shards_new.append(str(path))
-                summary.rows_total += len(buffer)
-                summary.rows_new += len(buffer)
-                summary.feasible_new += sum(r["feasible"] for r in buffer)
-                buffer, first_unit = [], res.unit + 1
+                _show_progress(bar, taken, cutter, done)
+            if cutter.full():
+                cutter.flush(res.unit)
                 if summary.rows_total >= n:
                     break
     finally:
@@ -201,6 +149,99 @@ def _collect(
             bar.close()
         summary.wall_s = time.perf_counter() - t0
     return summary
+
+
+class _ShardCutter:
+    """Cuts a run's stream of work-unit results into the category's shards.
+
+    Shards hold whole work units; only the run's last unit is cut, at exactly ``n`` rows. The
+    steering rows of other categories are written with the category's own shard of the same
+    units, just before it.
+    """
+
+    def __init__(
+        self,
+        store: DatasetVersion,
+        summary: GenerateSummary,
+        n: int,
+        shard_size: int,
+        bound: dict,
+        first_unit: int,
+        max_empty_units: int,
+    ):
+        self.store, self.summary, self.bound = store, summary, bound
+        self.n, self.shard_size, self.max_empty_units = n, shard_size, max_empty_units
+        self.first_unit = first_unit
+        self.buffer: list[dict] = []
+        self.side: dict[int, list[dict]] = {}  # steering rows of other categories
+        self.empty = 0  # consecutive units without a row
+        self.feasible_seen = self.side_seen = 0
+
+    def add(self, res: UnitResult) -> int:
+        """Take a unit's rows (up to ``n`` in all); returns how many of its own it took."""
+        s = self.summary
+        s.solves += res.solves
+        s.solve_s += res.solve_s
+        self.empty = 0 if res.rows else self.empty + 1
+        if self.empty >= self.max_empty_units:
+            raise ConfigError(
+                f"category {s.category}: {self.empty} consecutive work units produced "
+                "no row; check the generator config"
+            )
+        take = res.rows[: self.n - s.rows_total - len(self.buffer)]
+        self.buffer.extend(take)
+        for j, rows in res.side_rows.items():
+            self.side.setdefault(j, []).extend(rows)
+            self.side_seen += len(rows)
+        self.feasible_seen += sum(r["feasible"] for r in take)
+        return len(take)
+
+    def full(self) -> bool:
+        rows = self.summary.rows_total + len(self.buffer)
+        return len(self.buffer) >= self.shard_size or rows >= self.n
+
+    def flush(self, last_unit: int) -> None:
+        """Write the buffered rows of units ``first_unit..last_unit``: other categories' first,
+        so that a run stopped before its own shard lands drops them on resume
+        (``drop_unfinished_side_shards``) and redoes those units."""
+        s, category = self.summary, self.summary.category
+        units = (self.first_unit, last_unit + 1)
+        for j in sorted(self.side):
+            self.store.write_shard(
+                j,
+                self.side[j],
+                input_size=FEATURE_DIMS[j],
+                feature_names=feature_names(j),
+                config=self.bound,
+                units=units,
+                source=category,
+                manifest=False,
+            )
+            s.side_rows[j] = s.side_rows.get(j, 0) + len(self.side[j])
+        path = self.store.write_shard(
+            category,
+            self.buffer,
+            input_size=FEATURE_DIMS[category],
+            feature_names=feature_names(category),
+            config=self.bound,
+            units=units,
+        )
+        s.shards_new.append(str(path))
+        s.rows_total += len(self.buffer)
+        s.rows_new += len(self.buffer)
+        s.feasible_new += sum(r["feasible"] for r in self.buffer)
+        self.buffer, self.side, self.first_unit = [], {}, last_unit + 1
+
+
+def _show_progress(bar, taken: int, cutter: _ShardCutter, done: int) -> None:
+    s = cutter.summary
+    bar.update(taken)
+    bar.set_postfix(
+        feasible=f"{cutter.feasible_seen / max(1, bar.n - done):.0%}",
+        kept=f"{(bar.n - done + cutter.side_seen) / max(1, s.solves):.0%}",
+        ms_per_solve=f"{1e3 * s.solve_s / max(1, s.solves):.1f}",
+        refresh=False,
+    )
 
 
 def _bar(n: int, done: int, category: int):

@@ -9,17 +9,23 @@ import hydra
 from omegaconf import DictConfig, OmegaConf
 
 from datagen.build import BuildSummary, build_all
+from datagen.collect import OPTIMIZER_FORMULATION
 from datagen.generate import GenerateSummary, generate
 from planner.cli import call_or_exit
 from planner.errors import ConfigError
 
 
 def generator_config(cfg: DictConfig) -> dict:
-    """The resolved config a dataset version is bound to (what determines the labels)."""
+    """The resolved config a dataset version is bound to (what determines the labels).
+
+    It records the optimizer's fixed formulation (:data:`datagen.collect.OPTIMIZER_FORMULATION`)
+    with its options, so that readers can refuse rows labelled with another objective.
+    """
     keep = {
         k: OmegaConf.to_container(cfg[k], resolve=True)
         for k in ("robot", "optimizer", "transitions", "datagen")
     }
+    keep["optimizer"].update(OPTIMIZER_FORMULATION)
     env = OmegaConf.to_container(cfg.env, resolve=True)
     env.pop("seed", None)  # every work unit draws its own scene seed
     return {"env": env, **keep}

@@ -1,4 +1,4 @@
-"""``python datagen/sample.py datasets/v1 tests/data/v1 --rows 300``: a small real subset.
+"""``python datagen/sample.py datasets/v3 /tmp/v3-sample --rows 300``: a small real subset.
 
 Takes whole scenes (in unit order) of every category until ``--rows`` rows, so that a split by
 scene still works on the sample, and writes them with the original schema and metadata.
@@ -22,7 +22,7 @@ def sample(src: str | Path, dst: str | Path, rows: int) -> dict[int, int]:
     store = DatasetVersion(src.parent, src.name)
     out = {}
     for k in store.categories():
-        shards = store.shards(k)
+        shards = store.shards(k, current=True)
         if not shards:
             continue
         t = pq.read_table(store.category_dir(k))

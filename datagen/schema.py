@@ -10,6 +10,8 @@ import pyarrow as pa
 
 SHARD_SCHEMA = "dyncontact.shard/1"
 DATASET_SCHEMA = "dyncontact.dataset/1"
+#: the command that builds the current dataset version (named in the refusal of older ones)
+REBUILD_COMMAND = "make data  (dvc repro datagen_v3)"
 
 
 def arrow_schema(input_size: int) -> pa.Schema:
@@ -79,9 +81,33 @@ def read_metadata(schema: pa.Schema) -> dict:
         "feature_names": json.loads(raw["dyncontact.feature_names"]),
         "config": json.loads(raw["dyncontact.generator_config"]),
         "units": tuple(json.loads(raw["dyncontact.units"])),
-        # shards written before keep_steering existed come from their own category's run
+        # a shard that does not say holds its own category's rows
         "source": int(raw.get("dyncontact.source_category", raw["dyncontact.category"])),
     }
+
+
+def require_current(meta: Mapping, shard: object) -> None:
+    """Refuse a shard of a retired dataset format, naming the shard, its version and the
+    command that builds the current one.
+
+    The current format records the optimizer's objective units in its generator config
+    (``optimizer.objective_units``, always ``planner.optimizer.OBJECTIVE_UNITS``); a shard that
+    records other units, or none, was labelled with another objective than the optimizer's.
+
+    Args:
+        meta: :func:`read_metadata` of the shard.
+        shard: the shard's path, for the message.
+    """
+    from datagen.errors import DatasetError
+    from planner.optimizer import OBJECTIVE_UNITS
+
+    units = (meta.get("config", {}).get("optimizer") or {}).get("objective_units")
+    if units != OBJECTIVE_UNITS:
+        raise DatasetError(
+            f"{shard}: dataset {meta.get('version')!r} is a retired format (optimizer "
+            f"objective_units {units!r}, current {OBJECTIVE_UNITS!r}); build the current "
+            f"dataset with `{REBUILD_COMMAND}`"
+        )
 
 
 def rows_to_table(rows: Sequence[Mapping], input_size: int, meta: dict[bytes, bytes]) -> pa.Table:

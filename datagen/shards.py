@@ -20,9 +20,14 @@ from pathlib import Path
 
 import pyarrow.parquet as pq
 
-from datagen.collect import LEGACY_DEFAULTS
 from datagen.errors import ConfigMismatchError, DatasetError
-from datagen.schema import DATASET_SCHEMA, read_metadata, rows_to_table, shard_metadata
+from datagen.schema import (
+    DATASET_SCHEMA,
+    read_metadata,
+    require_current,
+    rows_to_table,
+    shard_metadata,
+)
 
 
 @dataclass(frozen=True)
@@ -54,22 +59,10 @@ def flatten(d: Mapping, prefix: str = "") -> dict[str, object]:
     return out
 
 
-def config_differences(
-    old: Mapping, new: Mapping, legacy: Mapping[str, object] | None = None
-) -> dict[str, tuple[object, object]]:
-    """Flattened keys whose values differ between two generator configs.
-
-    ``legacy`` maps keys added after ``old`` was stored to the values that reproduce it: a key
-    missing from ``old`` whose new value is its legacy value is no difference.
-    """
+def config_differences(old: Mapping, new: Mapping) -> dict[str, tuple[object, object]]:
+    """Flattened keys whose values differ between two generator configs."""
     a, b = flatten(old), flatten(new)
-    legacy = legacy or {}
-    out = {}
-    for k in sorted(set(a) | set(b)):
-        va = a[k] if k in a else legacy.get(k)
-        if va != b.get(k):
-            out[k] = (a.get(k), b.get(k))
-    return out
+    return {k: (a.get(k), b.get(k)) for k in sorted(set(a) | set(b)) if a.get(k) != b.get(k)}
 
 
 class DatasetVersion:
@@ -77,7 +70,7 @@ class DatasetVersion:
 
     Args:
         root: the datasets folder (``out_dir``).
-        version: version name, e.g. ``v1``.
+        version: version name, e.g. ``v3``.
     """
 
     def __init__(self, root: str | Path, version: str):
@@ -100,8 +93,14 @@ class DatasetVersion:
                 fcntl.flock(f, fcntl.LOCK_UN)
 
     # -- reading --------------------------------------------------------------------------------
-    def shards(self, category: int) -> list[ShardInfo]:
-        """Complete shards of a category, in order; a corrupt shard raises naming the file."""
+    def shards(self, category: int, *, current: bool = False) -> list[ShardInfo]:
+        """Complete shards of a category, in order; a corrupt shard raises naming the file.
+
+        Args:
+            current: refuse a shard of a retired format (:func:`datagen.schema.require_current`),
+                as every reader of the rows does; the resume path counts shards without it
+                (its config check already refuses another generator config).
+        """
         out = []
         for path in sorted(self.category_dir(category).glob("part-*.parquet")):
             try:
@@ -110,6 +109,8 @@ class DatasetVersion:
                 feas = pq.read_table(path, columns=["feasible"]).column(0)
             except Exception as exc:  # report which file is broken
                 raise DatasetError(f"{path}: unreadable shard ({exc})") from exc
+            if current:
+                require_current(meta, path)
             out.append(
                 ShardInfo(
                     path,
@@ -139,7 +140,7 @@ class DatasetVersion:
         stored = self.stored_config()
         if stored is None:
             return
-        diff = config_differences(stored, json.loads(json.dumps(config)), LEGACY_DEFAULTS)
+        diff = config_differences(stored, json.loads(json.dumps(config)))
         if diff:
             raise ConfigMismatchError(str(self.dir), diff)
 

@@ -19,7 +19,7 @@ def summarize(version_dir: str | Path) -> list[dict]:
     store = DatasetVersion(p.parent, p.name)
     out = []
     for k in store.categories():
-        shards = store.shards(k)
+        shards = store.shards(k, current=True)
         if not shards:
             continue
         t = pq.read_table(
@@ -76,7 +76,7 @@ def format_table(rows: list[dict]) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("version_dir", help="a dataset version folder, e.g. datasets/v1")
+    ap.add_argument("version_dir", help="a dataset version folder, e.g. datasets/v3")
     args = ap.parse_args(argv)
     if not Path(args.version_dir).is_dir():
         print(f"error: {args.version_dir} is not a dataset version folder", file=sys.stderr)

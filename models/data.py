@@ -7,7 +7,6 @@ paper's angle handling duplicates training samples whose angles lie within ``ang
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -17,7 +16,9 @@ import pyarrow.parquet as pq
 import torch
 from torch.utils.data import DataLoader, TensorDataset
 
-from planner.bundle import encode_inputs
+from datagen.errors import DatasetError
+from datagen.schema import read_metadata, require_current
+from planner.bundle import encode_inputs, log_objective, objective_median
 from planner.errors import DyncontactError
 
 TARGETS = ("objective", "com.x", "com.y", "com.z", "com_vel.x", "com_vel.y", "com_vel.z")
@@ -34,9 +35,6 @@ class CategoryData:
     scene: np.ndarray  # (N,) int scene seeds
     feature_names: list[str]
     version: str
-    #: the optimizer's objective units the labels were solved with (optimizer.objective_units in
-    #: the shards' bound generator config; absent before the option existed: scaled)
-    objective_units: str = "scaled"
 
     @property
     def angle_idx(self) -> np.ndarray:
@@ -58,22 +56,30 @@ class CategoryData:
             self.scene[idx],
             self.feature_names,
             self.version,
-            self.objective_units,
         )
+
+
+class NoShardsError(DatasetError):
+    """A dataset version folder holds no shards of the category asked for."""
 
 
 def load_category(data_dir: str | Path, category: int) -> CategoryData:
-    """Read every shard of ``category`` in the dataset version folder ``data_dir``."""
+    """Read every shard of ``category`` in the dataset version folder ``data_dir``.
+
+    Raises:
+        NoShardsError: the folder has no shards of ``category``.
+        DatasetError: the shards are of a retired dataset format (names the command that
+            builds the current one).
+    """
     d = Path(data_dir) / f"category={category}"
     files = sorted(d.glob("part-*.parquet"))
     if not files:
-        raise DyncontactError(
+        raise NoShardsError(
             f"{d}: no shards of category {category} (generate them with "
             f"`python datagen/run.py category={category}` or `dvc pull`)"
         )
-    meta = {
-        k.decode(): v.decode() for k, v in pq.ParquetFile(files[0]).schema_arrow.metadata.items()
-    }
+    meta = read_metadata(pq.ParquetFile(files[0]).schema_arrow)
+    require_current(meta, files[0])
     t = pq.read_table(files, columns=["x", "feasible", "objective", "com", "com_vel", "scene_seed"])
     x = np.stack(t.column("x").to_numpy(zero_copy_only=False)).astype(np.float64)
     feas = t.column("feasible").to_numpy(zero_copy_only=False).astype(bool)
@@ -89,19 +95,9 @@ def load_category(data_dir: str | Path, category: int) -> CategoryData:
         feas,
         y,
         t.column("scene_seed").to_numpy(),
-        json.loads(meta["dyncontact.feature_names"]),
-        meta["dyncontact.version"],
-        _objective_units(meta, files[0]),
+        meta["feature_names"],
+        meta["version"],
     )
-
-
-def _objective_units(meta: dict[str, str], shard: Path) -> str:
-    """optimizer.objective_units of the shard's bound generator config (v1, v2: absent)."""
-    cfg = json.loads(meta.get("dyncontact.generator_config", "{}"))
-    units = (cfg.get("optimizer") or {}).get("objective_units", "scaled")
-    if units not in ("scaled", "si"):
-        raise DyncontactError(f"{shard}: generator config optimizer.objective_units {units!r}")
-    return str(units)
 
 
 def first_scenes(scene: np.ndarray, max_rows: int) -> np.ndarray:
@@ -115,18 +111,6 @@ def first_scenes(scene: np.ndarray, max_rows: int) -> np.ndarray:
     total = np.cumsum(counts[order])
     keep = uniq[order][: max(1, int(np.searchsorted(total, max_rows, side="right")))]
     return np.flatnonzero(np.isin(scene, keep))
-
-
-def objective_median(objective: np.ndarray) -> float:
-    """J_median of the regressor's log-objective target: the median of the training rows'
-    objectives, floored so that J / J_median stays finite."""
-    return float(max(np.median(objective), 1e-9))
-
-
-def log_objective(objective: np.ndarray, median: float) -> np.ndarray:
-    """The regressor's objective target log(1 + J / J_median) (a negative J, solver noise,
-    counts as 0, so the target stays >= 0 under the ReLU)."""
-    return np.log1p(np.maximum(objective, 0.0) / median)
 
 
 def com_anchor(feature_names: list[str]) -> dict[str, list[int]]:
@@ -187,9 +171,9 @@ class TransitionDataModule(L.LightningDataModule):
     Args:
         data: the category's rows; split: (train, val, test) indices from :func:`split_by_scene`.
         task: ``classifier`` or ``regressor``.
-        encoding: ``raw``, ``sincos`` or ``rotation`` inputs.
-        angle_margin: duplication band [rad] (raw only).
-        batch_size: minibatch size.
+        encoding: ``raw``, ``sincos`` or ``rotation`` inputs (the architecture's).
+        angle_margin: duplication band [rad] (raw only); batch_size: minibatch size (both
+            ``train.*`` of conf/train/default.yaml).
     """
 
     def __init__(
@@ -197,13 +181,14 @@ class TransitionDataModule(L.LightningDataModule):
         data: CategoryData,
         split,
         task: str,
-        encoding: str = "raw",
-        angle_margin: float = 0.35,
-        batch_size: int = 256,
+        encoding: str,
+        angle_margin: float,
+        batch_size: int,
     ):
         super().__init__()
         self.data, self.split, self.task = data, split, task
-        self.batch_size = batch_size
+        self.batch_size = int(batch_size)
+        angle_margin = float(angle_margin)
         self.input_spec = {"encoding": encoding, "angle_idx": data.angle_idx.tolist()}
         tr = split[0] if task == "classifier" else split[0][data.feasible[split[0]]]
         x_tr = data.x[tr]
@@ -232,7 +217,7 @@ class TransitionDataModule(L.LightningDataModule):
                 "scale": scale.tolist(),
                 "names": list(TARGETS),
                 "com_anchor": self.anchor,
-                # planner.bundle.Network inverts it: J = median * expm1(output)
+                # planner.bundle.objective_from_log inverts it (in Network)
                 "objective_log1p": self.objective_median,
                 "objective_log1p_max": self.objective_log1p_max,
             }

@@ -1,16 +1,18 @@
-"""The model zoo: published bundles listed in models/zoo.yaml, fetched with pooch and verified.
+"""The model zoo: published bundles listed in models/zoo.yaml, verified by their sha256.
 
 Each entry lists its files with a URL (relative to the zoo's base URL unless absolute) and a
-sha256. Downloads go to the user cache (``~/.cache/dyncontact/zoo/<name>/<version>``, or
-``$DYNCONTACT_CACHE``); a file whose checksum differs is deleted and nothing is registered. The
-base URL comes from, in order: the ``base_url`` argument, ``$DYNCONTACT_ZOO_URL``, the index's
-``base_url``; a base that is a local folder (or ``file://`` URL) is read directly, with the same
-checksum checks, so a lab can mirror the zoo on a shared disk. The default bundle also ships
-inside the repository (``bundled:``), which makes it available offline.
+sha256. An entry marked ``bundled:`` ships inside the repository and is used from that folder
+(its files checked against the index, nothing copied); other entries are downloaded with pooch
+into the user cache (``~/.cache/dyncontact/zoo/<name>/<version>``, or ``$DYNCONTACT_CACHE``). A
+downloaded file whose checksum differs is deleted. The base URL comes from, in order: the
+``base_url`` argument, ``$DYNCONTACT_ZOO_URL``, the index's ``base_url``; a base that is a local
+folder (or ``file://`` URL) is read directly, with the same checks, so a lab can mirror the zoo
+on a shared disk.
 """
 
 from __future__ import annotations
 
+import hashlib
 import os
 import re
 import shutil
@@ -29,7 +31,7 @@ ENV_URL = "DYNCONTACT_ZOO_URL"
 
 
 class ZooChecksumError(DyncontactError):
-    """A downloaded file's sha256 differs from the index; the file has been deleted."""
+    """A zoo file's sha256 differs from the index (a downloaded one has been deleted)."""
 
 
 @dataclass(frozen=True)
@@ -52,11 +54,9 @@ class ZooEntry:
     def url(self, f: ZooFile, base: str | None) -> str:
         if f.url and re.match(r"^[a-z]+://", f.url):
             return f.url
-        rel = f.url or f"{self.name}/{self.version}/{f.name}"
         if base is None:
-            if self.bundled is None:
-                raise DyncontactError(f"zoo entry {self.name} has no base URL; set ${ENV_URL}")
-            return str(REPO / self.bundled / f.name)
+            raise DyncontactError(f"zoo entry {self.name} has no base URL; set ${ENV_URL}")
+        rel = f.url or f"{self.name}/{self.version}/{f.name}"
         return base.rstrip("/") + "/" + rel
 
 
@@ -79,7 +79,31 @@ def load_index(path: str | Path = INDEX) -> tuple[dict[str, ZooEntry], str | Non
 
 
 def cache_root() -> Path:
+    """Where downloads go: ``$DYNCONTACT_CACHE``, else ``~/.cache/dyncontact``."""
     return Path(os.environ.get("DYNCONTACT_CACHE", Path.home() / ".cache" / "dyncontact"))
+
+
+def file_sha256(path: Path) -> str:
+    with open(path, "rb") as f:
+        return hashlib.file_digest(f, "sha256").hexdigest()
+
+
+def bundled_folder(entry: ZooEntry) -> Path:
+    """The repository folder of a bundled entry, every file checked against the index.
+
+    Raises:
+        ZooChecksumError: a file is missing or its hash differs (names the file and both hashes).
+    """
+    folder = REPO / str(entry.bundled)
+    for f in entry.files:
+        p = folder / f.name
+        got = file_sha256(p) if p.is_file() else "no file"
+        if got != f.sha256:
+            raise ZooChecksumError(
+                f"{p} of zoo model {entry.name}: sha256 mismatch (expected {f.sha256}, got "
+                f"{got}); restore it with `git checkout {entry.bundled}`"
+            )
+    return folder
 
 
 def _local_path(url: str) -> Path | None:
@@ -98,28 +122,14 @@ def _copy_downloader(url: str, output_file, pooch_obj) -> None:
     shutil.copyfile(src, output_file)
 
 
-def fetch(
-    name: str,
-    base_url: str | None = None,
-    index: str | Path = INDEX,
-    cache: str | Path | None = None,
-) -> Path:
-    """Download (or copy) every file of zoo entry ``name`` and verify its sha256.
-
-    Returns:
-        The local bundle folder.
+def download(entry: ZooEntry, base: str | None, cache: str | Path | None = None) -> Path:
+    """Download (or copy from a mirror folder) every file of ``entry``, each verified.
 
     Raises:
-        UnknownChoiceError: ``name`` is not in the index (the message lists the zoo).
-        ZooChecksumError: a file's hash differs (names the file and both hashes).
+        ZooChecksumError: a file's hash differs (the file is deleted).
     """
     import pooch
 
-    entries, index_base = load_index(index)
-    if name not in entries:
-        raise UnknownChoiceError("zoo model", name, entries)
-    entry = entries[name]
-    base = base_url or os.environ.get(ENV_URL) or index_base
     dst = Path(cache or cache_root() / "zoo") / entry.name / str(entry.version)
     dst.mkdir(parents=True, exist_ok=True)
     for f in entry.files:
@@ -138,12 +148,36 @@ def fetch(
             m = re.search(r"expected (\S+) but got (\S+?)\.", str(exc))
             got = m.group(2) if m else "unknown"
             raise ZooChecksumError(
-                f"{f.name} of zoo model {name}: sha256 mismatch (expected {f.sha256}, got {got}) "
-                f"from {url}; the file was deleted and nothing was registered"
+                f"{f.name} of zoo model {entry.name}: sha256 mismatch (expected {f.sha256}, "
+                f"got {got}) from {url}; the file was deleted"
             ) from exc
     if not (dst / BUNDLE_FILE).is_file():
-        raise DyncontactError(f"zoo model {name}: its files hold no {BUNDLE_FILE}")
+        raise DyncontactError(f"zoo model {entry.name}: its files hold no {BUNDLE_FILE}")
     return dst
+
+
+def fetch(
+    name: str,
+    base_url: str | None = None,
+    index: str | Path = INDEX,
+    cache: str | Path | None = None,
+) -> Path:
+    """The local, verified bundle folder of zoo entry ``name``.
+
+    A bundled entry is its repository folder; any other entry is downloaded from ``base_url``,
+    ``$DYNCONTACT_ZOO_URL`` or the index's base URL.
+
+    Raises:
+        UnknownChoiceError: ``name`` is not in the index (the message lists the zoo).
+        ZooChecksumError: a file's hash differs (names the file and both hashes).
+    """
+    entries, index_base = load_index(index)
+    if name not in entries:
+        raise UnknownChoiceError("zoo model", name, entries)
+    entry = entries[name]
+    if entry.bundled:
+        return bundled_folder(entry)
+    return download(entry, base_url or os.environ.get(ENV_URL) or index_base, cache)
 
 
 def download_and_register(
@@ -153,7 +187,8 @@ def download_and_register(
     index: str | Path = INDEX,
     cache: str | Path | None = None,
 ):
-    """Fetch and verify ``name``, then register it in MLflow under ``name`` (alias champion)."""
+    """Fetch and verify ``name``, then register it in MLflow under ``name`` (alias champion);
+    nothing is registered when a check fails."""
     from models.registry import register_bundle
 
     folder = fetch(name, base_url, index, cache)
@@ -177,14 +212,12 @@ def index_entry(
     """A zoo.yaml entry for a bundle folder (file list with sha256), for publishing."""
     import json
 
-    from datagen.shards import sha256
-
     bundle_dir = Path(bundle_dir)
     meta = json.loads((bundle_dir / BUNDLE_FILE).read_text())
     files = []
     for p in sorted(bundle_dir.iterdir()):
         if p.is_file():
-            entry = {"name": p.name, "sha256": sha256(p)}
+            entry = {"name": p.name, "sha256": file_sha256(p)}
             if url_prefix:
                 entry["url"] = f"{url_prefix.rstrip('/')}/{p.name}"
             files.append(entry)

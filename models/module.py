@@ -10,6 +10,16 @@ from models.nets import MLPSpec
 from planner.errors import ConfigError, UnknownChoiceError
 
 REGRESSION_LOSSES = ("huber", "l1", "mse")
+#: the keys of conf/train/default.yaml that are TransitionNet's arguments (their defaults)
+MODULE_KEYS = (
+    "lr",
+    "weight_decay",
+    "lr_patience",
+    "loss",
+    "huber_delta",
+    "input_noise",
+    "objective_weight",
+)
 
 
 class TransitionNet(L.LightningModule):
@@ -17,14 +27,14 @@ class TransitionNet(L.LightningModule):
 
     The classifier has one logit output (the feasibility probability is its sigmoid: the paper's
     two-way softmax, with one redundant output removed) and trains with binary cross-entropy. The
-    regressor has 7 outputs, (objective, final CoM xyz, final CoM velocity xyz) in scaled units:
-    the objective through a ReLU (never negative), learned as log(1 + J / J_median) divided by
-    its training standard deviation without centring, so that zero stays zero; CoM position and
-    velocity standardised. It trains with the Huber loss (delta 1 in standard deviations) on
-    feasible transitions only; ``objective_weight`` weighs the objective's term against the six
-    CoM terms (the loss is the weighted mean over outputs: 1 is the plain mean).
+    regressor has 7 outputs, (objective, final CoM xyz, final CoM velocity xyz), each divided by
+    its training standard deviation: the objective through a ReLU (never negative), learned as
+    log(1 + J / J_median) without centring, so that zero stays zero; CoM position and velocity
+    standardised. It trains with the ``loss`` on feasible transitions only; ``objective_weight``
+    weighs the objective's term against the six CoM terms (the loss is the weighted mean over
+    outputs: 1 is the plain mean).
 
-    Args:
+    Args (the keyword ones are ``MODULE_KEYS``, whose defaults are conf/train/default.yaml's):
         spec: the architecture; n_in: encoded input size; task: ``classifier`` or ``regressor``.
         lr: Adam learning rate; weight_decay: AdamW decoupled weight decay.
         loss: regressor loss, one of ``REGRESSION_LOSSES`` (``huber`` with ``huber_delta`` in
@@ -40,13 +50,14 @@ class TransitionNet(L.LightningModule):
         spec: dict,
         n_in: int,
         task: str,
-        lr: float = 1e-3,
-        weight_decay: float = 1e-5,
-        lr_patience: int = 5,
-        loss: str = "huber",
-        huber_delta: float = 1.0,
-        input_noise: float = 0.0,
-        objective_weight: float = 1.0,
+        *,
+        lr: float,
+        weight_decay: float,
+        lr_patience: int,
+        loss: str,
+        huber_delta: float,
+        input_noise: float,
+        objective_weight: float,
     ):
         super().__init__()
         if loss not in REGRESSION_LOSSES:

@@ -1,8 +1,8 @@
-"""Network architectures (conf/model/) and their export to the planner's numpy bundle ops."""
+"""Network architectures (conf/arch/) and their export to the planner's numpy bundle ops."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import torch
 from torch import nn
@@ -13,7 +13,7 @@ from planner.errors import UnknownChoiceError
 
 @dataclass(frozen=True)
 class MLPSpec:
-    """An MLP family member.
+    """An MLP family member (one conf/arch/*.yaml; the optional fields default to off).
 
     Attributes:
         name: architecture name used in runs and registered models.
@@ -26,8 +26,8 @@ class MLPSpec:
             identity at inference, so the exported bundle is unchanged).
     """
 
-    name: str = "mlp3x256"
-    hidden: list[int] = field(default_factory=lambda: [256, 256, 256])
+    name: str
+    hidden: list[int]
     residual: bool = False
     blocks: int = 0
     encoding: str = "raw"
@@ -37,9 +37,9 @@ class MLPSpec:
         if self.encoding not in ENCODINGS:
             raise UnknownChoiceError("input encoding", self.encoding, ENCODINGS)
         if not 0.0 <= float(self.dropout) < 1.0:
-            raise ValueError(f"model.dropout must be in [0, 1), got {self.dropout!r}")
+            raise ValueError(f"arch.dropout must be in [0, 1), got {self.dropout!r}")
         if self.residual and self.dropout:
-            raise ValueError("model.dropout applies to plain MLPs only (residual: true)")
+            raise ValueError("arch.dropout applies to plain MLPs only (residual: true)")
         object.__setattr__(self, "hidden", [int(h) for h in self.hidden])
 
     def build(self, n_in: int, n_out: int) -> nn.Sequential:

@@ -1,4 +1,5 @@
-"""``python models/register.py name=cdyn-mlp3x256``: bundle 10 categories, register a version."""
+"""``python models/register.py name=cdyn-mlp3x256 arch=mlp3x256``: bundle the categories' newest
+runs of an architecture and register them as a new version."""
 
 from __future__ import annotations
 
@@ -27,7 +28,7 @@ def register(cfg: DictConfig) -> dict:
     runs = (
         {int(k): str(v) for k, v in OmegaConf.to_container(cfg.runs).items()}
         if cfg.runs
-        else latest_runs(client, cfg.mlflow.experiment, cfg.model.name, cfg.data)
+        else latest_runs(client, cfg.mlflow.experiment, cfg.arch.name, cfg.data)
     )
     missing = sorted(set(range(10)) - set(runs))
     if missing:
@@ -35,7 +36,7 @@ def register(cfg: DictConfig) -> dict:
     with tempfile.TemporaryDirectory() as tmp:
         bundle = build_bundle(client, runs, cfg.name, Path(tmp) / cfg.name, cfg.description)
         meta = (bundle / "bundle.json").read_text()
-        tags = {"dataset": cfg.data, "architecture": cfg.model.name}
+        tags = {"dataset": cfg.data, "architecture": cfg.arch.name}
         mv = register_bundle(
             bundle, cfg.name, cfg.alias, cfg.mlflow.tracking_uri, cfg.mlflow.experiment, tags=tags
         )

@@ -1,18 +1,18 @@
-"""The MLflow model registry: bundle registration and ``models:/`` resolution to a local folder.
+"""The MLflow model registry: bundle registration, and local copies of registered versions.
 
-Accepted references: ``models:/NAME@ALIAS``, ``models:/NAME/VERSION``, or a bare ``NAME``
-meaning ``models:/NAME@champion``. A folder path that holds a ``bundle.json`` is used as is.
+References: ``models:/NAME@ALIAS``, ``models:/NAME/VERSION``, or a bare ``NAME`` meaning
+``models:/NAME@champion``. :func:`models.resolve.resolve_model` decides what a reference names;
+this module makes the MLflow calls (MLflow is imported inside them, when one runs).
 """
 
 from __future__ import annotations
 
 import hashlib
-import json
 import re
 from pathlib import Path
 
 from planner.bundle import BUNDLE_FILE
-from planner.errors import UnknownChoiceError
+from planner.errors import ConfigError, UnknownChoiceError
 
 DEFAULT_ALIAS = "champion"
 _URI = re.compile(r"^models:/(?P<name>[^/@]+)(?:@(?P<alias>[^/]+)|/(?P<version>\d+))?$")
@@ -23,12 +23,23 @@ def parse(ref: str) -> tuple[str, str | None, str | None]:
     m = _URI.match(ref)
     if m is None:
         if ref.startswith("models:/") or "/" in ref:
-            raise ValueError(
+            raise ConfigError(
                 f"bad model reference {ref!r}; use models:/NAME@ALIAS, models:/NAME/VERSION or NAME"
             )
         return ref, DEFAULT_ALIAS, None
     alias, version = m["alias"], m["version"]
     return m["name"], alias if alias or version else DEFAULT_ALIAS, version
+
+
+def client(tracking_uri: str | None = None):
+    """An MlflowClient on ``tracking_uri`` (see :func:`models.tracking.tracking_uri`)."""
+    from models.tracking import quiet
+    from models.tracking import tracking_uri as default_uri
+
+    quiet()
+    from mlflow import MlflowClient
+
+    return MlflowClient(tracking_uri=default_uri(tracking_uri))
 
 
 def registered_names(client) -> list[str]:
@@ -54,31 +65,22 @@ def model_version(client, ref: str):
         ) from exc
 
 
-def resolve_bundle(
-    ref: str, tracking_uri: str | None = None, cache_dir: str | Path | None = None
-) -> Path:
-    """Local folder of the bundle ``ref`` names (downloaded from the registry if needed)."""
-    p = Path(ref)
-    if (p / BUNDLE_FILE).is_file():
-        return p
+def local_copy(client, mv, cache_dir: str | Path) -> Path:
+    """The bundle folder of model version ``mv``, downloaded into ``cache_dir`` once."""
     import mlflow
-    from mlflow import MlflowClient
 
-    from models.tracking import setup
-    from models.tracking import tracking_uri as default_uri
-
-    uri = default_uri(tracking_uri)
-    setup(uri, "dyncontact")
-    client = MlflowClient(tracking_uri=uri)
-    mv = model_version(client, ref)
     # keyed by the version's source URI (its run), so two stores never share a cache entry
     key = hashlib.sha256(str(mv.source).encode()).hexdigest()[:16]
-    dst = Path(cache_dir or Path.home() / ".cache" / "dyncontact" / "registry") / mv.name / key
+    dst = Path(cache_dir) / mv.name / key
     local = dst / "bundle"
     if (local / BUNDLE_FILE).is_file():
         return local
     dst.mkdir(parents=True, exist_ok=True)
-    got = Path(mlflow.artifacts.download_artifacts(artifact_uri=mv.source, dst_path=str(dst)))
+    got = Path(
+        mlflow.artifacts.download_artifacts(
+            artifact_uri=mv.source, dst_path=str(dst), tracking_uri=client.tracking_uri
+        )
+    )
     if got != local:
         got.rename(local)
     if not (local / BUNDLE_FILE).is_file():
@@ -98,20 +100,19 @@ def register_bundle(
 ):
     """Log a bundle folder as a run's artifacts and register it as a new version of ``name``.
 
+    The bundle is loaded first, so a folder the planner would refuse is never registered.
     Returns the MLflow ModelVersion.
     """
     import mlflow
-    from mlflow import MlflowClient
     from mlflow.exceptions import MlflowException
 
     from models.tracking import setup
+    from planner.bundle import load_bundle
 
-    bundle_dir = Path(bundle_dir)
-    meta = json.loads((bundle_dir / BUNDLE_FILE).read_text())
+    meta = load_bundle(bundle_dir).meta
     exp_id = setup(tracking_uri, experiment)
-    client = MlflowClient(tracking_uri=mlflow.get_tracking_uri())
+    mlc = client(mlflow.get_tracking_uri())
     tags = {k: str(v) for k, v in (tags or {}).items()}
-    tags.setdefault("objective_units", str(meta.get("objective_units", "scaled")))
     with mlflow.start_run(experiment_id=exp_id, run_name=f"register-{name}") as run:
         mlflow.set_tags({"kind": "bundle", "model_name": name, **tags})
         mlflow.log_artifacts(str(bundle_dir), artifact_path="bundle")
@@ -120,10 +121,10 @@ def register_bundle(
                 mlflow.log_metric(k, float(v))
         source = f"{run.info.artifact_uri}/bundle"
     try:
-        client.create_registered_model(name, description=meta.get("description", ""))
+        mlc.create_registered_model(name, description=meta.get("description", ""))
     except MlflowException:
         pass  # already registered
-    mv = client.create_model_version(name, source=source, run_id=run.info.run_id, tags=tags)
+    mv = mlc.create_model_version(name, source=source, run_id=run.info.run_id, tags=tags)
     if alias:
-        client.set_registered_model_alias(name, alias, mv.version)
+        mlc.set_registered_model_alias(name, alias, mv.version)
     return mv

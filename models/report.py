@@ -1,26 +1,40 @@
-"""``python models/report.py model=NAME data=datasets/v1``: the Fig. 9 table of a model."""
+"""``python models/report.py model=NAME data=datasets/v3``: the Fig. 9 table of a model.
+
+``python models/report.py compare=NAME1,NAME2`` puts models side by side. Each NAME is what
+:func:`models.resolve.resolve_model` accepts: a bundle folder, a registered model or a zoo name.
+"""
 
 from __future__ import annotations
 
+import sys
+from collections.abc import Sequence
+
 import hydra
-from omegaconf import DictConfig
+from omegaconf import DictConfig, ListConfig
 
 from planner.cli import call_or_exit
+
+
+def model_refs(cfg: DictConfig) -> list[str]:
+    """The models to report: ``compare`` (a list, or one comma-separated string) if set, else
+    ``model``."""
+    comp = cfg.compare
+    if not comp:
+        return [str(cfg.model)]
+    items = comp if isinstance(comp, ListConfig | list | tuple) else str(comp).split(",")
+    return [str(r).strip() for r in items if str(r).strip()]
 
 
 def report(cfg: DictConfig) -> dict:
     """Evaluate one model (or several with ``compare``); write markdown and CSV."""
     from pathlib import Path
 
-    from models.registry import resolve_bundle
     from models.reporting import compare_markdown, evaluate, markdown, write
+    from models.resolve import resolve_model
     from planner.bundle import load_bundle
 
-    comp = cfg.compare
-    if comp and not isinstance(comp, str):  # compare=[a,b] given as a list
-        comp = ",".join(str(c) for c in comp)
-    refs = [r.strip() for r in str(comp).split(",")] if comp else [str(cfg.model_ref)]
-    bundles = {ref: load_bundle(resolve_bundle(ref, cfg.mlflow.tracking_uri)) for ref in refs}
+    refs = model_refs(cfg)
+    bundles = {ref: load_bundle(resolve_model(ref, cfg.mlflow.tracking_uri)) for ref in refs}
     # split=unseen in a comparison: rows that none of the models trained on, the same for all
     others = list(bundles.values()) if cfg.split == "unseen" else []
     tables = {ref: evaluate(b, cfg.data, cfg.split, unseen_by=others) for ref, b in bundles.items()}
@@ -39,6 +53,21 @@ def report(cfg: DictConfig) -> dict:
     return {"text": text, "files": [str(out)], "rows": tables}
 
 
+def compare_as_list(argv: Sequence[str]) -> list[str]:
+    """``compare=A,B`` as the Hydra list ``compare=[A,B]``.
+
+    Hydra reads an unquoted comma as a sweep and refuses it outside ``-m``; the command line
+    keeps the plain spelling. Quoted values and lists are left as they are.
+    """
+    out = []
+    for a in argv:
+        key, _, value = a.partition("=")
+        if key == "compare" and "," in value and not value.startswith(("'", '"', "[")):
+            a = f"compare=[{value}]"
+        out.append(a)
+    return out
+
+
 @hydra.main(version_base="1.3", config_path="../conf", config_name="report")
 def main(cfg: DictConfig) -> None:
     res = call_or_exit(report, cfg)
@@ -47,16 +76,5 @@ def main(cfg: DictConfig) -> None:
 
 
 if __name__ == "__main__":
-    import sys
-
-    from planner.cli import model_as_reference
-
-    sys.argv = model_as_reference(sys.argv)  # model=NAME is a registered model here
-    # compare=NAME1,NAME2 is one value (Hydra would read the comma as a sweep or a list)
-    sys.argv = [
-        f"compare='{a[8:]}'"
-        if a.startswith("compare=") and "," in a and not a[8:].startswith(("'", '"', "["))
-        else a
-        for a in sys.argv
-    ]
+    sys.argv = compare_as_list(sys.argv)
     main()

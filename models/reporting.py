@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from models.data import load_category
+from models.data import CategoryData, NoShardsError, load_category
 from models.metrics import classifier_metrics, regressor_metrics, scene_bootstrap
 from planner.bundle import ModelBundle
 from planner.errors import DyncontactError, UnknownChoiceError
@@ -52,13 +52,69 @@ SPLITS = ("test", "val", "unseen", "all")
 CI_LEVEL = 0.9
 
 
+def split_rows(scene: np.ndarray, split: str, own: dict, others: Sequence[dict] = ()) -> np.ndarray:
+    """Indices of the rows (scene ids ``scene``) that ``split`` scores; ``own`` is the bundle's
+    stored split of the category, ``others`` those of the compared bundles (see evaluate)."""
+    if split == "test":  # the bundle's own held-out scenes, wherever they are in the data
+        return np.flatnonzero(np.isin(scene, own["test_scenes"]))
+    if split == "val":
+        return np.flatnonzero(np.isin(scene, own["val_scenes"]))
+    if split == "unseen":  # no training or early-stopping scene of any of the models
+        seen = [
+            np.asarray(sp[key]) for sp in (own, *others) for key in ("train_scenes", "val_scenes")
+        ]
+        return np.flatnonzero(~np.isin(scene, np.concatenate(seen)))
+    return np.arange(len(scene))
+
+
+def category_row(bundle: ModelBundle, data: CategoryData, idx: np.ndarray) -> dict:
+    """The Fig. 9 row of ``bundle`` on rows ``idx`` of one category, the paper's beside it."""
+    k = data.category
+    p, obj, com, vel = bundle.predict(k, data.x[idx])
+    c = classifier_metrics(data.feasible[idx], p)
+    f = data.feasible[idx]
+    y = data.y[idx][f]
+    r = regressor_metrics(y, np.column_stack([obj, com, vel])[f]) if f.any() else {}
+    # per feasible row, the mean over axes of the absolute error [mm], [mm/s]: their row mean
+    # is the MAE; kept (not in the CSV) for the intervals and paired comparisons
+    err = {
+        "scene": data.scene[idx][f],
+        "com": 1e3 * np.abs(com[f] - y[:, 1:4]).mean(axis=1),
+        "vel": 1e3 * np.abs(vel[f] - y[:, 4:7]).mean(axis=1),
+    }
+    ci = {q: scene_bootstrap(err[q], err["scene"], level=CI_LEVEL) for q in ("com", "vel")}
+    paper = PAPER[k]
+    return {
+        "category": k,
+        "test_rows": len(idx),
+        "feasible_fraction": c["feasible_fraction"],
+        "accuracy": c["accuracy"],
+        "paper_accuracy": paper[0] / 100,
+        "mean_objective": r.get("mean_objective", np.nan),
+        "paper_mean_objective": paper[1],
+        "mae_objective": r.get("mae_objective", np.nan),
+        "paper_mae_objective": paper[2],
+        "mae_com_mm": r.get("mae_com_mm", np.nan),
+        "paper_mae_com_mm": paper[3],
+        "mae_com_vel_mm_s": r.get("mae_com_vel_mm_s", np.nan),
+        "paper_mae_com_vel_mm_s": paper[4],
+        "test_scenes": len(np.unique(data.scene[idx])),
+        "mae_com_mm_lo": ci["com"][0],
+        "mae_com_mm_hi": ci["com"][1],
+        "mae_com_vel_mm_s_lo": ci["vel"][0],
+        "mae_com_vel_mm_s_hi": ci["vel"][1],
+        "_errors": err,
+    }
+
+
 def evaluate(
     bundle: ModelBundle,
     data_dir: str | Path,
     split: str = "test",
     unseen_by: Sequence[ModelBundle] = (),
 ) -> list[dict]:
-    """Per-category metrics of ``bundle`` on ``data_dir``.
+    """Per-category metrics of ``bundle`` on ``data_dir`` (categories without shards there are
+    left out).
 
     Args:
         split: ``test``: the bundle's own held-out scenes (stored in the bundle); ``val``: its
@@ -73,82 +129,13 @@ def evaluate(
     for k in bundle.categories:
         try:
             data = load_category(data_dir, k)
-        except DyncontactError:  # a dataset may lack some categories
+        except NoShardsError:
             continue
-        units = getattr(bundle, "objective_units", "scaled")
-        if data.objective_units != units:  # other labels: another optimum, another objective
-            raise DyncontactError(
-                f"{data_dir} category {k}: labelled with objective_units={data.objective_units}, "
-                f"but bundle {bundle.name} learned {units} labels; score it on data of its "
-                "own units"
-            )
-        idx = np.arange(len(data.x))
-        s = bundle.meta["categories"][str(k)]["split"]
-        if split == "test":  # the bundle's own held-out scenes, wherever they are in `data`
-            idx = np.flatnonzero(np.isin(data.scene, s["test_scenes"]))
-        elif split == "val":
-            if "val_scenes" not in s:
-                raise DyncontactError(
-                    f"bundle {bundle.name} category {k} stores no val_scenes (bundled before "
-                    "they were kept); use split=test or split=unseen"
-                )
-            idx = np.flatnonzero(np.isin(data.scene, s["val_scenes"]))
-        elif split == "unseen":  # every row from a scene the bundle was not trained on
-            # training and (where the bundle stores them) early-stopping scenes of every model
-            seen = [
-                np.asarray(sp.get(key, []), dtype=np.int64)
-                for sp in [s]
-                + [
-                    o.meta["categories"][str(k)]["split"]
-                    for o in unseen_by
-                    if str(k) in o.meta["categories"]
-                ]
-                for key in ("train_scenes", "val_scenes")
-            ]
-            idx = np.flatnonzero(~np.isin(data.scene, np.concatenate(seen)))
-        if len(idx) == 0:
-            continue
-        p, obj, com, vel = bundle.predict(k, data.x[idx])
-        c = classifier_metrics(data.feasible[idx], p)
-        f = data.feasible[idx]
-        r = (
-            regressor_metrics(data.y[idx][f], np.column_stack([obj, com, vel])[f])
-            if f.any()
-            else {}
-        )
-        # per feasible row, the mean over axes of the absolute error [mm], [mm/s]: their row
-        # mean is the MAE; kept (not in the CSV) for the intervals and paired comparisons
-        err = {
-            "scene": data.scene[idx][f],
-            "com": 1e3 * np.abs(com[f] - data.y[idx][f, 1:4]).mean(axis=1),
-            "vel": 1e3 * np.abs(vel[f] - data.y[idx][f, 4:7]).mean(axis=1),
-        }
-        ci = {q: scene_bootstrap(err[q], err["scene"], level=CI_LEVEL) for q in ("com", "vel")}
-        paper = PAPER[k]
-        rows.append(
-            {
-                "category": k,
-                "test_rows": len(idx),
-                "feasible_fraction": c["feasible_fraction"],
-                "accuracy": c["accuracy"],
-                "paper_accuracy": paper[0] / 100,
-                "mean_objective": r.get("mean_objective", np.nan),
-                "paper_mean_objective": paper[1],
-                "mae_objective": r.get("mae_objective", np.nan),
-                "paper_mae_objective": paper[2],
-                "mae_com_mm": r.get("mae_com_mm", np.nan),
-                "paper_mae_com_mm": paper[3],
-                "mae_com_vel_mm_s": r.get("mae_com_vel_mm_s", np.nan),
-                "paper_mae_com_vel_mm_s": paper[4],
-                "test_scenes": len(np.unique(data.scene[idx])),
-                "objective_units": data.objective_units,
-                "mae_com_mm_lo": ci["com"][0],
-                "mae_com_mm_hi": ci["com"][1],
-                "mae_com_vel_mm_s_lo": ci["vel"][0],
-                "mae_com_vel_mm_s_hi": ci["vel"][1],
-                "_errors": err,
-            }
-        )
+        own = bundle.meta["categories"][str(k)]["split"]
+        others = [o.meta["categories"][str(k)]["split"] for o in unseen_by if k in o.categories]
+        idx = split_rows(data.scene, split, own, others)
+        if len(idx):
+            rows.append(category_row(bundle, data, idx))
     return rows
 
 
@@ -170,17 +157,10 @@ def markdown(rows: list[dict], title: str) -> str:
             f"{r['test_scenes']} | {r['mae_com_mm_lo']:.1f}-{r['mae_com_mm_hi']:.1f} | "
             f"{r['mae_com_vel_mm_s_lo']:.1f}-{r['mae_com_vel_mm_s_hi']:.1f} |"
         )
-    units = {r.get("objective_units", "scaled") for r in rows}
     lines += [
         "",
-        (
-            "Objectives are in this project's scaled units (momenta / M, forces / body "
-            "weight), so they are not comparable with the paper's values in magnitude. "
-            if units == {"scaled"}
-            else "Objectives are in SI units (optimizer.objective_units=si, the paper's "
-            "optimizer's), times dt = 0.2 s. "
-        )
-        + f"The {CI_LEVEL:.0%} intervals resample the test scenes (rows of a scene stay together).",
+        "Objectives are in the paper's SI units, times dt = 0.2 s. The "
+        f"{CI_LEVEL:.0%} intervals resample the test scenes (rows of a scene stay together).",
         "",
     ]
     return "\n".join(lines)

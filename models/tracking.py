@@ -14,19 +14,31 @@ def tracking_uri(configured: str | None = None) -> str:
     return configured or os.environ.get("MLFLOW_TRACKING_URI") or DEFAULT_URI
 
 
+def quiet() -> None:
+    """No usage telemetry, progress bars or SQLAlchemy deprecation warnings from MLflow (these
+    machines reach no outside service; command output stays readable). Call before importing it."""
+    import warnings
+
+    os.environ.setdefault("MLFLOW_DISABLE_TELEMETRY", "true")
+    os.environ.setdefault("DO_NOT_TRACK", "true")
+    os.environ.setdefault("MLFLOW_ENABLE_ARTIFACTS_PROGRESS_BAR", "false")
+    warnings.filterwarnings("ignore", category=DeprecationWarning, module="sqlalchemy")
+
+
+def sqlite_file(uri: str) -> Path | None:
+    """The database file of a ``sqlite:///`` URI (relative to the working directory unless
+    absolute); None for any other store."""
+    prefix = "sqlite:///"
+    return Path(uri[len(prefix) :]) if uri.startswith(prefix) else None
+
+
 def setup(uri: str | None, experiment: str, artifact_root: str = DEFAULT_ARTIFACTS) -> str:
     """Point MLflow at ``uri`` and return the id of ``experiment`` (created if missing).
 
     With a local (SQLite) store, a new experiment keeps its artifacts under ``artifact_root``;
     a tracking server decides its own artifact location.
     """
-    import warnings
-
-    # no usage telemetry from the MLflow client: these machines reach no outside service
-    os.environ.setdefault("MLFLOW_DISABLE_TELEMETRY", "true")
-    os.environ.setdefault("DO_NOT_TRACK", "true")
-    os.environ.setdefault("MLFLOW_ENABLE_ARTIFACTS_PROGRESS_BAR", "false")
-    warnings.filterwarnings("ignore", category=DeprecationWarning, module="sqlalchemy")
+    quiet()
     import mlflow
 
     uri = tracking_uri(uri)

@@ -1,4 +1,4 @@
-"""``python models/train.py category=7 model=mlp3x256``: train and track one category's networks."""
+"""``python models/train.py category=7 arch=mlp3x256``: train and track one category's networks."""
 
 from __future__ import annotations
 
@@ -13,7 +13,7 @@ from planner.cli import call_or_exit
 def main(cfg: DictConfig) -> None:
     res = call_or_exit(train_category, cfg)
     m = res["metrics"]
-    print(f"category {res['category']} ({cfg.model.name}): run {res['run_id']}")
+    print(f"category {res['category']} ({cfg.arch.name}): run {res['run_id']}")
     print(
         f"  classifier accuracy {m['test_accuracy']:.1%}  ROC-AUC {m['test_roc_auc']:.3f}  "
         f"Brier {m['test_brier']:.4f}"

@@ -8,9 +8,17 @@ from dataclasses import asdict
 from pathlib import Path
 
 import numpy as np
+from hydra.utils import instantiate
+from lightning.pytorch.loggers import MLFlowLogger
 from omegaconf import DictConfig, OmegaConf
 
-from models.data import TransitionDataModule, first_scenes, load_category, split_by_scene
+from models.data import (
+    CategoryData,
+    TransitionDataModule,
+    first_scenes,
+    load_category,
+    split_by_scene,
+)
 from models.metrics import classifier_metrics, regressor_metrics
 from models.nets import MLPSpec, export_ops
 from models.plots import confusion_png, objective_png
@@ -25,19 +33,13 @@ def fit_network(
     import lightning as L
     from lightning.pytorch.callbacks import EarlyStopping, ModelCheckpoint
 
-    from models.module import TransitionNet
+    from models.module import MODULE_KEYS, TransitionNet
 
     module = TransitionNet(
         asdict(spec),
         len(dm.input_spec["mean"]),
         task,
-        lr=cfg.train.lr,
-        weight_decay=cfg.train.weight_decay,
-        lr_patience=cfg.train.lr_patience,
-        loss=str(cfg.train.get("loss", "huber")),
-        huber_delta=float(cfg.train.get("huber_delta", 1.0)),
-        input_noise=float(cfg.train.get("input_noise", 0.0)),
-        objective_weight=float(cfg.train.get("objective_weight", 1.0)),
+        **{key: cfg.train[key] for key in MODULE_KEYS},
     )
     monitor = f"{module.prefix}_val_loss"
     ckpt = ModelCheckpoint(dirpath=workdir / task, filename="best", monitor=monitor, save_top_k=1)
@@ -74,121 +76,135 @@ def export_network(module, dm: TransitionDataModule, task: str, category: int, o
     }
 
 
+TASKS = ("classifier", "regressor")
+#: the figure each task's evaluation writes (logged with the run)
+FIGURES = {"classifier": "confusion_matrix.png", "regressor": "objective_pred_vs_actual.png"}
+
+
+class _RunLogger(MLFlowLogger):
+    """Logs into the run :func:`train_category` opens, which ends after both networks:
+    Lightning's finalize after the classifier's fit would mark it FINISHED, and ``register``
+    could then bundle a run whose regressor is still training."""
+
+    def finalize(self, status: str = "success") -> None:
+        if self._initialized and self._checkpoint_callback:
+            self._scan_and_log_checkpoints(self._checkpoint_callback)
+
+
+def load_split(cfg: DictConfig) -> tuple[CategoryData, tuple]:
+    """The rows of ``cfg.category`` (the first ``train.max_rows`` of whole scenes if set) and
+    their (train, val, test) scene split."""
+    data = load_category(cfg.data, int(cfg.category))
+    if cfg.train.max_rows is not None:
+        data = data.subset(first_scenes(data.scene, int(cfg.train.max_rows)))
+    return data, split_by_scene(data.scene, tuple(cfg.train.split), int(cfg.train.split_seed))
+
+
+def evaluate_network(
+    task: str, entry: dict, part: Path, data: CategoryData, rows: np.ndarray, figure: Path
+) -> dict:
+    """Test metrics of the exported numpy network (what the planner runs) on ``rows``; writes
+    the task's figure."""
+    net = Network(task, entry, dict(np.load(part / entry["file"])))
+    pred = net(data.x[rows])
+    title = f"category {data.category}"
+    if task == "classifier":
+        m = classifier_metrics(data.feasible[rows], pred)
+        confusion_png(m, figure, title)
+    else:
+        m = regressor_metrics(data.y[rows], pred)
+        objective_png(data.y[rows, 0], pred[:, 0], figure, title)
+    return m
+
+
+def _scenes(data: CategoryData, rows: np.ndarray) -> list[int]:
+    return sorted(int(v) for v in np.unique(data.scene[rows]))
+
+
+def part_meta(cfg: DictConfig, data: CategoryData, split: tuple, entry: dict) -> dict:
+    """The ``category.json`` of a bundle part: the networks, features and the scenes split."""
+    return {
+        "category": data.category,
+        "dataset_version": data.version,
+        "feature_names": data.feature_names,
+        "split": {
+            "fractions": list(cfg.train.split),
+            "seed": int(cfg.train.split_seed),
+            # the held-out scenes themselves: reports on other data never mistake a training
+            # scene for a test one
+            "test_scenes": _scenes(data, split[2]),
+            "train_scenes": _scenes(data, split[0]),
+            # early stopping saw these: split=unseen leaves them out too
+            "val_scenes": _scenes(data, split[1]),
+        },
+        **entry,
+    }
+
+
+def log_inputs(cfg: DictConfig, spec: MLPSpec, data: CategoryData, split: tuple) -> None:
+    """Tags and parameters of the active run: what was trained on what."""
+    import mlflow
+
+    tags = {"category": str(data.category), "model": spec.name, "dataset": str(cfg.data)}
+    mlflow.set_tags({**tags, "dataset_version": data.version, "kind": "category"})
+    mlflow.log_params(flatten(OmegaConf.to_container(cfg, resolve=True)))
+    mlflow.log_params(
+        {
+            "rows": len(data.x),
+            "train_scenes": len(np.unique(data.scene[split[0]])),
+            "test_rows": len(split[2]),
+        }
+    )
+
+
+def log_outputs(cfg: DictConfig, workdir: Path, part: Path, metrics: dict) -> None:
+    """Metrics, the bundle part, the resolved config and the figures of the active run."""
+    import mlflow
+
+    (workdir / "config.yaml").write_text(OmegaConf.to_yaml(cfg, resolve=True))
+    mlflow.log_metrics({k: v for k, v in metrics.items() if np.isfinite(v)})
+    mlflow.log_artifacts(str(part), artifact_path="bundle_part")
+    for f in ("config.yaml", *FIGURES.values()):
+        mlflow.log_artifact(str(workdir / f))
+
+
 def train_category(cfg: DictConfig) -> dict:
     """Train both networks of ``cfg.category`` on ``cfg.data``; log everything to MLflow.
 
     Returns:
-        {"run_id", "metrics", "bundle_part"} where bundle_part is the exported category folder.
+        {"run_id", "metrics", "category"}; the run holds the exported ``bundle_part``.
     """
     import lightning as L
     import mlflow
     import torch
-    from lightning.pytorch.loggers import MLFlowLogger
 
-    class _RunLogger(MLFlowLogger):
-        """Logs into the run opened here, which ends after both networks: Lightning's finalize
-        after the classifier's fit would mark it FINISHED, and ``register`` could then bundle
-        a run whose regressor is still training."""
-
-        def finalize(self, status: str = "success") -> None:
-            if self._initialized and self._checkpoint_callback:
-                self._scan_and_log_checkpoints(self._checkpoint_callback)
-
-    k = int(cfg.category)
-    spec = MLPSpec(
-        **{kk: v for kk, v in OmegaConf.to_container(cfg.model).items() if kk != "_target_"}
-    )
-    data = load_category(cfg.data, k)
-    if cfg.train.get("max_rows") is not None:  # the first whole scenes, for equal-size runs
-        data = data.subset(first_scenes(data.scene, int(cfg.train.max_rows)))
-    split = split_by_scene(data.scene, tuple(cfg.train.split), int(cfg.train.split_seed))
+    spec = instantiate(cfg.arch)
+    data, split = load_split(cfg)
     torch.set_num_threads(int(cfg.train.threads))
     L.seed_everything(int(cfg.seed), workers=True, verbose=False)
     exp_id = setup(cfg.mlflow.tracking_uri, cfg.mlflow.experiment, cfg.mlflow.artifact_root)
-    resolved = OmegaConf.to_container(cfg, resolve=True)
+    run_name = f"{spec.name}-cat{data.category}"
     with (
-        mlflow.start_run(experiment_id=exp_id, run_name=f"{spec.name}-cat{k}") as run,
+        mlflow.start_run(experiment_id=exp_id, run_name=run_name) as run,
         tempfile.TemporaryDirectory() as tmp,
     ):
         tmp = Path(tmp)
-        mlflow.set_tags(
-            {
-                "category": str(k),
-                "model": spec.name,
-                "dataset": str(cfg.data),
-                "dataset_version": data.version,
-                "objective_units": data.objective_units,
-                "kind": "category",
-            }
-        )
-        mlflow.log_params(flatten(resolved))
-        mlflow.log_params(
-            {
-                "rows": len(data.x),
-                "train_scenes": len(np.unique(data.scene[split[0]])),
-                "test_rows": len(split[2]),
-            }
-        )
+        log_inputs(cfg, spec, data, split)
         logger = _RunLogger(tracking_uri=mlflow.get_tracking_uri(), run_id=run.info.run_id)
         part = tmp / "bundle_part"
         part.mkdir()
         entry, metrics = {}, {}
-        for task in ("classifier", "regressor"):
+        for task in TASKS:
             dm = TransitionDataModule(
-                data,
-                split,
-                task,
-                spec.encoding,
-                float(cfg.train.angle_margin),
-                int(cfg.train.batch_size),
+                data, split, task, spec.encoding, cfg.train.angle_margin, cfg.train.batch_size
             )
             module, ckpt, epochs = fit_network(spec, dm, task, cfg, logger, tmp)
-            entry[task] = export_network(module, dm, task, k, part)
+            entry[task] = export_network(module, dm, task, data.category, part)
             mlflow.log_artifact(str(ckpt), artifact_path=f"checkpoints/{task}")
-            # evaluate the exported numpy network: what the planner will run
-            net = Network(task, entry[task], dict(np.load(part / entry[task]["file"])))
-            rows = dm.rows(2)
-            if task == "classifier":
-                p = net(data.x[rows])
-                m = classifier_metrics(data.feasible[rows], p)
-                confusion_png(m, tmp / "confusion_matrix.png", f"category {k}")
-            else:
-                pred = net(data.x[rows])
-                m = regressor_metrics(data.y[rows], pred)
-                objective_png(
-                    data.y[rows, 0],
-                    pred[:, 0],
-                    tmp / "objective_pred_vs_actual.png",
-                    f"category {k}",
-                )
+            m = evaluate_network(task, entry[task], part, data, dm.rows(2), tmp / FIGURES[task])
             m[f"{task}_epochs"] = epochs
             metrics.update({f"test_{kk}": float(v) for kk, v in m.items()})
-        (part / "category.json").write_text(
-            json.dumps(
-                {
-                    "category": k,
-                    "dataset_version": data.version,
-                    "objective_units": data.objective_units,
-                    "feature_names": data.feature_names,
-                    "split": {
-                        "fractions": list(cfg.train.split),
-                        "seed": int(cfg.train.split_seed),
-                        # the held-out scenes themselves: reports on other data never mistake
-                        # a training scene for a test one
-                        "test_scenes": sorted(int(v) for v in np.unique(data.scene[split[2]])),
-                        "train_scenes": sorted(int(v) for v in np.unique(data.scene[split[0]])),
-                        # early stopping saw these: split=unseen leaves them out too
-                        "val_scenes": sorted(int(v) for v in np.unique(data.scene[split[1]])),
-                    },
-                    **entry,
-                },
-                indent=1,
-            )
-        )
-        (tmp / "config.yaml").write_text(OmegaConf.to_yaml(cfg, resolve=True))
-        mlflow.log_metrics({kk: v for kk, v in metrics.items() if np.isfinite(v)})
-        mlflow.log_artifacts(str(part), artifact_path="bundle_part")
-        for f in ("config.yaml", "confusion_matrix.png", "objective_pred_vs_actual.png"):
-            if (tmp / f).exists():
-                mlflow.log_artifact(str(tmp / f))
-        return {"run_id": run.info.run_id, "metrics": metrics, "category": k}
+        meta = part_meta(cfg, data, split, entry)
+        (part / "category.json").write_text(json.dumps(meta, indent=1))
+        log_outputs(cfg, tmp, part, metrics)
+        return {"run_id": run.info.run_id, "metrics": metrics, "category": data.category}

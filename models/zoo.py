@@ -3,22 +3,18 @@
     python models/zoo.py list
     python models/zoo.py download NAME [--base-url URL] [--tracking-uri URI]
     python models/zoo.py publish BUNDLE_DIR NAME --version N [--description TEXT]
-    python models/zoo.py bound BUNDLE_DIR DATA_DIR
 
-``download`` fetches a published bundle, verifies every sha256 and registers it in the MLflow
-registry under NAME (alias champion), so that ``planner/run.py planner=learned model=NAME`` finds
-it. ``publish`` prints the zoo.yaml entry (file list and checksums) of a bundle folder.
-``bound`` adds the largest trained objective to a bundle trained before training stored it
-(:func:`models.bundling.bound_objectives`); the weights are unchanged.
+``download`` fetches a published bundle (a bundled one is its repository folder), verifies every
+sha256 and registers it in the MLflow registry under NAME (alias champion). Planning with a zoo
+model needs no download: ``planner/run.py planner=learned model=NAME`` finds a zoo name by itself
+(:mod:`models.resolve`). ``publish`` prints the zoo.yaml entry (file list and checksums) of a
+bundle folder.
 """
 
 from __future__ import annotations
 
 import argparse
 import sys
-from pathlib import Path
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # run from anywhere
 
 from models.hub import INDEX, download_and_register, index_entry, load_index
 from planner.errors import DyncontactError
@@ -38,9 +34,6 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("name")
     p.add_argument("--version", type=int, default=1)
     p.add_argument("--description", default="")
-    b = sub.add_parser("bound", help="bound a bundle's objective by its training data's largest")
-    b.add_argument("bundle_dir")
-    b.add_argument("data_dir", help="the dataset version folder the bundle was trained on")
     args = ap.parse_args(argv)
     try:
         if args.cmd == "list":
@@ -55,14 +48,9 @@ def main(argv: list[str] | None = None) -> int:
         elif args.cmd == "download":
             mv = download_and_register(args.name, args.base_url, args.tracking_uri, args.index)
             print(
-                f"downloaded and verified {args.name}; registered as {mv.name} version "
+                f"fetched and verified {args.name}; registered as {mv.name} version "
                 f"{mv.version} (alias champion): models:/{mv.name}@champion"
             )
-        elif args.cmd == "bound":
-            from models.bundling import bound_objectives
-
-            for k, v in bound_objectives(args.bundle_dir, args.data_dir).items():
-                print(f"category {k}: objective_log1p_max {v:.4f}")
         else:
             import yaml
 

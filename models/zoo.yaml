@@ -3,8 +3,8 @@
 #   python models/zoo.py download NAME [--base-url URL]
 # Each file is fetched from <base_url>/<name>/<version>/<file> (or its own `url`) and checked
 # against its sha256. base_url: this file's, overridden by $DYNCONTACT_ZOO_URL or --base-url; a
-# folder path works as a local mirror. `bundled` entries also ship inside the repository, which
-# is where they come from when no base URL is set (offline).
+# folder path works as a local mirror. A `bundled` entry ships inside the repository and is used
+# from that folder (its files checked against these sha256), never downloaded.
 # Regenerate an entry with: python models/zoo.py publish models/zoo/NAME NAME --version N
 base_url: null
 models:

@@ -8,7 +8,8 @@ Networks run in float32, as trained. Inputs are standardised with the statistics
 bundle; an optional ``sincos`` or ``rotation`` encoding (see :func:`encode_inputs`) replaces
 the angle features before standardisation. Regressor outputs are
 (objective, com xyz, com_vel xyz) in the canonical frame: the objective through a ReLU (never
-negative), then un-scaled with the stored output scale and offset; when the output spec has a
+negative), then un-scaled with the stored output scale and offset and, when the output spec has
+``objective_log1p``, taken back from log units (:func:`objective_from_log`); when it has a
 ``com_anchor`` (the input columns of the final left and right foot positions), the CoM was
 learned relative to the final feet mean, which is added back.
 """
@@ -24,9 +25,12 @@ import numpy as np
 
 from planner.errors import DyncontactError, UnknownChoiceError
 from planner.geometry import rpy_to_matrix
+from planner.optimizer.config import OBJECTIVE_UNITS
 
 BUNDLE_SCHEMA = "dyncontact.bundle/1"
 BUNDLE_FILE = "bundle.json"
+#: the command that gives the current default model (named when an older bundle is refused)
+REPLACE_COMMAND = "python models/zoo.py download cdyn-mlp3x256"
 
 
 class BundleError(DyncontactError):
@@ -60,6 +64,32 @@ def encode_inputs(x: np.ndarray, spec: Mapping) -> np.ndarray:
     rot = rpy_to_matrix(rpy)  # (N, poses, 3, 3)
     axes = np.concatenate([rot[..., :, 0], rot[..., :, 2]], axis=-1).reshape(len(x), -1)
     return np.concatenate([x[:, keep], axes], axis=1)
+
+
+def objective_median(objective: np.ndarray) -> float:
+    """J_median of the regressor's log-objective target: the median of the training rows'
+    objectives, floored so that J / J_median stays finite."""
+    return float(max(np.median(objective), 1e-9))
+
+
+def log_objective(objective: np.ndarray, median: float) -> np.ndarray:
+    """The regressor's objective target log(1 + J / J_median).
+
+    The SI objective spans about seven decades; in log units its typical values stay O(1)
+    beside the CoM targets. A negative J (solver noise) counts as 0, so the target stays >= 0
+    under the network's ReLU.
+    """
+    return np.log1p(np.maximum(objective, 0.0) / median)
+
+
+def objective_from_log(y: np.ndarray, median: float, y_max: float | None = None) -> np.ndarray:
+    """Inverse of :func:`log_objective`: J = J_median expm1(y), with y first clamped at
+    ``y_max`` (the largest target trained on) so that extrapolation in log units never predicts
+    objectives beyond any label."""
+    y = np.asarray(y, dtype=np.float64)
+    if y_max is not None:
+        y = np.minimum(y, float(y_max))
+    return float(median) * np.expm1(y)
 
 
 def _run_ops(ops, h: np.ndarray, w: Mapping[str, np.ndarray]) -> np.ndarray:
@@ -104,10 +134,10 @@ class Network:
         o = self.spec["output"]
         y = np.concatenate([np.maximum(out[:, :1], 0.0), out[:, 1:]], axis=1)
         y = y * np.asarray(o["scale"]) + np.asarray(o["offset"])
-        if "objective_log1p" in o:  # learned as log(1 + J / J_median): J = J_median expm1(.)
-            if "objective_log1p_max" in o:  # never past the largest objective trained on
-                y[:, 0] = np.minimum(y[:, 0], float(o["objective_log1p_max"]))
-            y[:, 0] = float(o["objective_log1p"]) * np.expm1(y[:, 0])
+        if "objective_log1p" in o:
+            y[:, 0] = objective_from_log(
+                y[:, 0], float(o["objective_log1p"]), o.get("objective_log1p_max")
+            )
         if "com_anchor" in o:  # the CoM was learned relative to the final feet mean
             a = o["com_anchor"]
             x = np.atleast_2d(x)
@@ -132,6 +162,14 @@ class ModelBundle:
             raise BundleError(
                 f"{meta_path}: schema {self.meta.get('schema')!r}, expected {BUNDLE_SCHEMA!r}"
             )
+        units = self.meta.get("objective_units")
+        if units != OBJECTIVE_UNITS:  # another objective is another optimum: other labels
+            raise BundleError(
+                f"{meta_path}: objective_units {units!r} (dataset "
+                f"{self.meta.get('dataset_version')!r}); the planner's optimizer uses "
+                f"{OBJECTIVE_UNITS!r}. Bundles trained on the retired scaled objective are no "
+                f"longer read: `{REPLACE_COMMAND}` gives the current default model"
+            )
         self.nets: dict[tuple[int, str], Network] = {}
         for cat, entry in self.meta["categories"].items():
             for kind in ("classifier", "regressor"):
@@ -146,12 +184,6 @@ class ModelBundle:
     @property
     def name(self) -> str:
         return str(self.meta.get("name", self.path.name))
-
-    @property
-    def objective_units(self) -> str:
-        """Units of the predicted objective: those of the training data's optimizer
-        (``scaled`` or ``si``; bundles that do not say were trained on scaled data)."""
-        return str(self.meta.get("objective_units", "scaled"))
 
     @property
     def categories(self) -> tuple[int, ...]:

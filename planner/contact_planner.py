@@ -17,8 +17,9 @@ from dataclasses import dataclass, field, fields
 
 import numpy as np
 
+from planner.conf import yaml_defaults
 from planner.contact import Stance
-from planner.errors import ConfigError, UnknownChoiceError
+from planner.errors import ConfigError
 from planner.oracles.base import DynamicsOracle, TransitionBatch
 from planner.robot import Robot
 from planner.search.ana_star import AnaStar, SearchContext, SearchResult, Solution
@@ -27,34 +28,17 @@ from planner.search.state import SearchState, StateGrid
 from planner.terrain import Environment
 from planner.transitions.model import TransitionModel
 
-#: d_dyn = DYN_SCALE[units] x objective when ``planner.dyn_scale`` is null: the factor that
-#: brings an objective in those units (planner.optimizer.OptimizerConfig.objective_units) to the
-#: paper's magnitude, Fig. 9's mean actual objectives over the dataset's, categories 0-3 (scaled:
-#: 357 on v1, rounded to the 300 used since issue 4; si: 2.1 on v3)
-SI_DYN_SCALE = 2.0
-DYN_SCALE = {"scaled": 300.0, "si": SI_DYN_SCALE}
-
-
-def dyn_scale_for(oracle) -> float:
-    """``DYN_SCALE`` of ``oracle.objective_units`` (oracles that do not say: scaled)."""
-    units = str(getattr(oracle, "objective_units", "scaled"))
-    if units not in DYN_SCALE:
-        raise UnknownChoiceError("objective units of the oracle", units, DYN_SCALE)
-    return DYN_SCALE[units]
-
-
 @dataclass(frozen=True)
+@yaml_defaults("planner/search.yaml")
 class PlannerParams:
-    """Search parameters (conf/planner/*.yaml).
+    """Search parameters; the defaults are conf/planner/search.yaml's.
 
     Attributes:
         w_s: fixed cost per contact transition (eq. 6) [m].
         w_dyn: weight of the dynamics cost (eq. 6) [m per objective unit].
-        dyn_scale: d_dyn = dyn_scale x the oracle's objective; None (the default) takes
-            ``DYN_SCALE`` of the oracle's ``objective_units``. The objective in scaled units
-            (momenta per unit mass, wrenches per body weight, times dt; dataset v1) is about 300x
-            smaller than the paper's (Fig. 9 mean actual objective against dataset v1's,
-            categories 0-3); the factor restores the paper's balance between w_s and w_dyn d_dyn.
+        dyn_scale: d_dyn = dyn_scale x the oracle's objective: the factor that brings the SI
+            objective to the paper's magnitude (Fig. 9's mean actual objectives over the
+            dataset's), which keeps the paper's balance between w_s and w_dyn d_dyn.
         epsilon: epsilon-greedy probability of expanding a random open state.
         time_limit: search budget [s].
         max_expansions: stop after this many expansions (None: only the time limit); a budget
@@ -66,18 +50,18 @@ class PlannerParams:
         heuristic_options: keyword options of the heuristic (resolution, yaw_bins, ...).
     """
 
-    w_s: float = 3.0
-    w_dyn: float = 0.1
-    dyn_scale: float | None = None
-    epsilon: float = 0.1
-    time_limit: float = 30.0
-    max_expansions: int | None = None
-    heuristic: str = "dijkstra"
-    palm_weight: float = 0.5
-    grid_position: float = 0.05
-    grid_yaw_deg: float = 30.0
-    max_sequences: int | None = None
-    heuristic_options: Mapping = field(default_factory=dict)
+    w_s: float
+    w_dyn: float
+    dyn_scale: float
+    epsilon: float
+    time_limit: float
+    max_expansions: int | None
+    heuristic: str
+    palm_weight: float
+    grid_position: float
+    grid_yaw_deg: float
+    max_sequences: int | None
+    heuristic_options: Mapping
 
     @classmethod
     def from_config(cls, cfg: Mapping) -> PlannerParams:
@@ -161,7 +145,7 @@ class ContactPlanner:
         self.params = params or PlannerParams()
         self.optimizer, self.seed = optimizer, int(seed)
         p = self.params
-        self.dyn_scale = dyn_scale_for(oracle) if p.dyn_scale is None else float(p.dyn_scale)
+        self.dyn_scale = float(p.dyn_scale)
         self.grid = StateGrid(p.grid_position, p.grid_yaw_deg)
         t0 = time.perf_counter()
         self.heuristic_fn = make_heuristic(p.heuristic, env, **dict(p.heuristic_options))

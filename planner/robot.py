@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
+from planner.conf import yaml_defaults
 from planner.errors import ConfigError, UnknownChoiceError
 
 EFFECTORS: tuple[str, ...] = ("left_foot", "right_foot", "left_palm", "right_palm")
@@ -27,8 +28,9 @@ def check_effector(name: str) -> str:
 
 
 @dataclass(frozen=True)
+@yaml_defaults("robot/humanoid.yaml")
 class Robot:
-    """Centroidal model of the humanoid.
+    """Centroidal model of the humanoid (defaults: conf/robot/humanoid.yaml).
 
     Attributes:
         mass: total mass M [kg].
@@ -44,17 +46,17 @@ class Robot:
         name: label used in plan files.
     """
 
-    mass: float = 63.0
-    gravity: tuple[float, float, float] = (0.0, 0.0, -9.81)
-    foot_size: tuple[float, float] = (0.22, 0.135)
-    palm_size: tuple[float, float] = (0.10, 0.10)
-    com_height: float = 0.85
-    leg_reach: tuple[float, float] = (0.55, 1.05)
-    arm_reach: tuple[float, float] = (0.20, 0.75)
-    hip_offset: tuple[float, float, float] = (0.0, 0.1, 0.85)
-    shoulder_offset: tuple[float, float, float] = (0.0, 0.22, 1.35)
-    max_foot_tilt: float = field(default=float(np.deg2rad(35.0)))
-    name: str = "humanoid"
+    mass: float
+    gravity: tuple[float, float, float]
+    foot_size: tuple[float, float]
+    palm_size: tuple[float, float]
+    com_height: float
+    leg_reach: tuple[float, float]
+    arm_reach: tuple[float, float]
+    hip_offset: tuple[float, float, float]
+    shoulder_offset: tuple[float, float, float]
+    max_foot_tilt: float
+    name: str
 
     def __post_init__(self) -> None:
         if not self.mass > 0:

@@ -1,165 +1,37 @@
-"""Plan a contact sequence: ``python planner/run.py env=rubble_field planner=quasi_static``.
+"""Plan a contact sequence: ``python planner/run.py env=rubble_field planner=learned model=NAME``.
 
 Writes the plan file (``out``, schema dyncontact.plan/1) and the viewer's HTML and PNG next to it,
-and prints a one-screen summary. ``run(cfg)`` does the work and is what tests import.
+and prints a one-screen summary. ``run(cfg)`` is the plain function tests import; the work is
+:func:`planner.planning.plan`.
 """
 
 from __future__ import annotations
 
-import sys
-import time
-from pathlib import Path
-
 import hydra
-from hydra.utils import get_method, instantiate
-from omegaconf import DictConfig, OmegaConf
+from omegaconf import DictConfig
 
-
-def resolve_model(cfg: DictConfig) -> str | None:
-    """Local bundle folder of ``model=`` (a folder, or a registered model reference).
-
-    This entry point is the only place where the registry (MLflow, in the models package) meets
-    the planner: the planner itself only ever sees a bundle folder.
-    """
-    ref = cfg.get("model_ref")
-    if ref is None or Path(str(ref), "bundle.json").is_file():
-        return ref
-    from models.hub import download_and_register, load_index
-    from models.registry import parse, resolve_bundle
-    from planner.errors import UnknownChoiceError
-
-    uri = cfg.get("mlflow", {}).get("tracking_uri")
-    try:
-        return str(resolve_bundle(str(ref), uri))
-    except UnknownChoiceError as exc:
-        name = parse(str(ref))[0]
-        if exc.what != "registered model" or name not in load_index()[0]:
-            raise
-    print(f"model {name} is not registered: downloading it from the zoo", file=sys.stderr)
-    download_and_register(name, tracking_uri=uri)
-    return str(resolve_bundle(str(ref), uri))
-
-
-def build(cfg: DictConfig):
-    """(env, robot, optimizer, ContactPlanner) from a composed plan config."""
-    from planner.contact_planner import ContactPlanner, PlannerParams
-    from planner.transitions import TransitionModel
-
-    env = instantiate(cfg.env)
-    robot = instantiate(cfg.robot)
-    optimizer = instantiate(cfg.optimizer, robot=robot) if cfg.get("optimizer") else None
-    transitions = TransitionModel.from_config(
-        env, robot, OmegaConf.to_container(cfg.transitions, resolve=True)
-    )
-    oracle_cfg = OmegaConf.to_container(cfg.planner.oracle, resolve=True)
-    # the oracle factory gets live objects (robot, optimizer): call _target_ ourselves
-    factory = get_method(oracle_cfg.pop("_target_", "planner.oracles.make_oracle"))
-    oracle = factory(robot=robot, optimizer=optimizer, model=resolve_model(cfg), **oracle_cfg)
-    units = getattr(oracle, "objective_units", None)
-    if oracle.name == "learned" and optimizer is not None and units:
-        if optimizer.config.objective_units != units:
-            # the whole-sequence optimization of the plan optimizes what the model learned, so
-            # the optimized CoM path is comparable with the predicted one
-            from planner.optimizer import CentroidalOptimizer
-
-            optimizer = CentroidalOptimizer(robot, optimizer.config, objective_units=units)
-    params = PlannerParams.from_config(OmegaConf.to_container(cfg.planner, resolve=True))
-    planner = ContactPlanner(env, robot, transitions, oracle, params, optimizer, seed=int(cfg.seed))
-    return env, robot, optimizer, planner
+from planner.cli import call_or_exit
+from planner.planning import plan, summary
 
 
 def run(cfg: DictConfig) -> dict:
-    """Plan, optimize, write the plan file and viewer files; returns the plan dictionary."""
-    from planner.plan import plan_to_dict, write_plan
+    """Resolve ``model=`` (learned planner only) to a bundle folder, then plan.
 
-    t0 = time.perf_counter()
-    env, robot, optimizer, planner = build(cfg)
-    setup_s = time.perf_counter() - t0
-    result = planner.plan()
-    sols = result.search.solutions
-    timings = {
-        "first_solution_s": sols[0].found_at_s if sols else None,
-        "planning_s": result.search.elapsed_s,
-        "dynamics_s": result.dynamics_s,
-        "setup_s": setup_s,
-        "heuristic_s": planner.heuristic_build_s,
-        "oracle_s": planner.oracle.time_s,
-    }
-    dt = float(optimizer.config.dt) if optimizer is not None else 0.2
-    data = plan_to_dict(
-        result,
-        env,
-        robot,
-        planner=str(cfg.planner.name),
-        seed=int(cfg.seed),
-        model=cfg.get("model_ref"),
-        timings=timings,
-        dt=dt,
-    )
-    out = Path(str(cfg.out))
-    write_plan(data, out)
-    data["files"] = {"plan": str(out)}
-    if cfg.get("viewer", True):
-        data["files"].update(_render(env, robot, result, out))
-    return data
+    This entry point is where the model registry (the models package) meets the planner: the
+    planner itself only ever sees a bundle folder.
+    """
+    model = None
+    if cfg.planner.name == "learned" and cfg.get("model") is not None:
+        from models.resolve import resolve_model
 
-
-def _render(env, robot, result, out: Path) -> dict:
-    try:
-        from planner.viewer import render
-    except ImportError as exc:  # the viewer belongs to the foundation issue
-        print(f"viewer unavailable ({exc}); skipping the HTML/PNG files", file=sys.stderr)
-        return {}
-    import numpy as np
-
-    path = result.path()
-    contacts = list(path[0].stance.contacts) if path else list(env.start.contacts)
-    contacts += [s.move[1] for s in path[1:] if s.move and s.move[1] is not None]
-    paths = {}
-    if path:
-        paths["predicted CoM"] = np.array([s.com for s in path])
-    traj = getattr(result.sequence, "trajectory", None)
-    if traj is not None and np.all(np.isfinite(traj.com)):
-        paths["optimized CoM"] = traj.com
-    html, png = render(env, out.with_suffix(""), contacts=contacts, com_paths=paths, robot=robot)
-    return {"html": str(html), "png": str(png)}
-
-
-def summary(data: dict) -> str:
-    """One screen of text about a plan dictionary."""
-    t = data["timings"]
-
-    def s(x, fmt="{:.3f} s"):
-        return "-" if x is None else fmt.format(x)
-
-    lines = [
-        f"dyncontact plan: env={data['env']} planner={data['planner']} seed={data['seed']}",
-        f"  success:        {data['success']}  ({data['message']})",
-        f"  solutions:      {len(data['solutions'])} improving; contacts in the plan: "
-        f"{len(data['contacts'])}; sequences optimized: {data['tested_sequences']}",
-        f"  first solution: {s(t['first_solution_s'])}",
-        f"  planning time:  {s(t['planning_s'])}  ({data['search']['expansions']} expansions)",
-        f"  dynamics time:  {s(t['dynamics_s'])}",
-        f"  objective:      {s(data['dynamics']['objective'], '{:.2f}')}",
-    ]
-    if data["solutions"]:
-        costs = ", ".join(f"{x['cost']:.2f}@{x['found_at_s']:.2f}s" for x in data["solutions"][-5:])
-        lines.append(f"  costs (last 5): {costs}")
-    for k, v in data.get("files", {}).items():
-        lines.append(f"  {k + ':':15} {v}")
-    return "\n".join(lines)
+        model = resolve_model(str(cfg.model), cfg.mlflow.tracking_uri)
+    return plan(cfg, model)
 
 
 @hydra.main(version_base="1.3", config_path="../conf", config_name="plan")
 def main(cfg: DictConfig) -> None:
-    from planner.cli import call_or_exit
-
-    data = call_or_exit(run, cfg)
-    print(summary(data))
+    print(summary(call_or_exit(run, cfg)))
 
 
 if __name__ == "__main__":
-    from planner.cli import model_as_reference
-
-    sys.argv = model_as_reference(sys.argv)  # model=NAME is a registered model here
     main()

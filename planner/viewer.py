@@ -33,66 +33,67 @@ def contact_corners(contact: Contact, size: tuple[float, float], lift: float = 0
     return contact.position + local @ R.T
 
 
+def _line3d(go, pts: np.ndarray, **kw):
+    """A plotly 3-D polyline through ``pts`` (K, 3)."""
+    return go.Scatter3d(x=pts[:, 0], y=pts[:, 1], z=pts[:, 2], **kw)
+
+
+def _surface_traces(go, env: Environment):
+    for s in env.surfaces:
+        v = s.vertices
+        n = len(v)
+        yield go.Mesh3d(
+            x=v[:, 0],
+            y=v[:, 1],
+            z=v[:, 2],
+            i=[0] * (n - 2),
+            j=list(range(1, n - 1)),
+            k=list(range(2, n)),
+            color=KIND_COLORS[s.kind],
+            opacity=0.55 if s.kind == "wall" else 1.0,
+            flatshading=True,
+            name=f"{s.kind} {s.id}",
+            hovertext=f"{s.kind} {s.id} mu={s.mu}",
+            showlegend=False,
+        )
+        yield _line3d(
+            go,
+            np.vstack([v, v[:1]]),
+            mode="lines",
+            line={"color": "#555555", "width": 2},
+            showlegend=False,
+            hoverinfo="skip",
+        )
+
+
+def _contact_traces(go, contacts, robot: Robot):
+    shown = set()
+    for i, c in enumerate(contacts):
+        q = contact_corners(c, robot.support(c.effector))
+        yield _line3d(
+            go,
+            np.vstack([q, q[:1]]),
+            mode="lines",
+            line={"color": EFFECTOR_COLORS[c.effector], "width": 6},
+            name=c.effector,
+            legendgroup=c.effector,
+            showlegend=c.effector not in shown,
+            hovertext=f"#{i} {c.effector} on {c.surface}",
+        )
+        shown.add(c.effector)
+
+
 def _figure(env: Environment, contacts, com_paths, robot: Robot):
     import plotly.graph_objects as go
 
     fig = go.Figure()
-    for s in env.surfaces:
-        v = s.vertices
-        n = len(v)
-        fig.add_trace(
-            go.Mesh3d(
-                x=v[:, 0],
-                y=v[:, 1],
-                z=v[:, 2],
-                i=[0] * (n - 2),
-                j=list(range(1, n - 1)),
-                k=list(range(2, n)),
-                color=KIND_COLORS[s.kind],
-                opacity=0.55 if s.kind == "wall" else 1.0,
-                flatshading=True,
-                name=f"{s.kind} {s.id}",
-                hovertext=f"{s.kind} {s.id} mu={s.mu}",
-                showlegend=False,
-            )
-        )
-        loop = np.vstack([v, v[:1]])
-        fig.add_trace(
-            go.Scatter3d(
-                x=loop[:, 0],
-                y=loop[:, 1],
-                z=loop[:, 2],
-                mode="lines",
-                line={"color": "#555555", "width": 2},
-                showlegend=False,
-                hoverinfo="skip",
-            )
-        )
-    shown = set()
-    for i, c in enumerate(contacts):
-        q = contact_corners(c, robot.support(c.effector))
-        loop = np.vstack([q, q[:1]])
-        fig.add_trace(
-            go.Scatter3d(
-                x=loop[:, 0],
-                y=loop[:, 1],
-                z=loop[:, 2],
-                mode="lines",
-                line={"color": EFFECTOR_COLORS[c.effector], "width": 6},
-                name=c.effector,
-                legendgroup=c.effector,
-                showlegend=c.effector not in shown,
-                hovertext=f"#{i} {c.effector} on {c.surface}",
-            )
-        )
-        shown.add(c.effector)
+    for trace in (*_surface_traces(go, env), *_contact_traces(go, contacts, robot)):
+        fig.add_trace(trace)
     for (label, path), color in zip(com_paths.items(), PATH_COLORS, strict=False):
-        p = np.asarray(path)
         fig.add_trace(
-            go.Scatter3d(
-                x=p[:, 0],
-                y=p[:, 1],
-                z=p[:, 2],
+            _line3d(
+                go,
+                np.asarray(path),
                 mode="lines+markers",
                 marker={"size": 2, "color": color},
                 line={"color": color, "width": 4},
@@ -103,16 +104,11 @@ def _figure(env: Environment, contacts, com_paths, robot: Robot):
     t = np.linspace(0, 2 * np.pi, 64)
     _, zg, _ = env.queries.project_vertical(np.array([g.center]))
     zg = float(np.nan_to_num(zg[0]))
-    fig.add_trace(
-        go.Scatter3d(
-            x=g.center[0] + g.radius * np.cos(t),
-            y=g.center[1] + g.radius * np.sin(t),
-            z=np.full_like(t, zg + 0.01),
-            mode="lines",
-            name="goal",
-            line={"color": "gold", "width": 5},
-        )
+    ring = np.stack(
+        [g.center[0] + g.radius * np.cos(t), g.center[1] + g.radius * np.sin(t), zg + 0.01 + 0 * t],
+        axis=1,
     )
+    fig.add_trace(_line3d(go, ring, mode="lines", name="goal", line={"color": "gold", "width": 5}))
     fig.update_layout(
         title=f"dyncontact: {env.name}",
         scene={"aspectmode": "data"},

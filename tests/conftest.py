@@ -17,3 +17,15 @@ CONF = ROOT / "conf"
 @pytest.fixture(scope="session")
 def root() -> Path:
     return ROOT
+
+
+#: small work units, for data generation tests that solve a few dozen transitions
+DATAGEN_SMALL = ["datagen.rows_per_unit=4", "datagen.max_solves_per_unit=16", "progress=false"]
+
+
+def generate_config(out_dir, *overrides: str):
+    """conf/generate.yaml composed for a run into ``out_dir`` with small work units."""
+    from hydra import compose, initialize_config_dir
+
+    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
+        return compose("generate", overrides=[f"out_dir={out_dir}", *DATAGEN_SMALL, *overrides])

@@ -12,7 +12,7 @@ from omegaconf import OmegaConf
 
 from tests.conftest import CONF, ROOT
 
-GROUPS = ("env", "robot", "optimizer", "planner", "transitions", "model", "datagen", "train")
+GROUPS = ("env", "robot", "optimizer", "planner", "transitions", "arch", "datagen", "train")
 
 
 def options():
@@ -61,3 +61,49 @@ def test_entry_points_are_thin_hydra_wrappers(script: Path):
     src = ast.unparse(main.decorator_list[0])
     assert "hydra.main" in src and "version_base='1.3'" in src and "../conf" in src
     assert len(main.body) <= 12, "entry point should call a plain, importable function"
+
+
+@pytest.mark.parametrize(
+    ("cls", "conf_file"),
+    [
+        ("planner.optimizer:OptimizerConfig", "optimizer/ipopt.yaml"),
+        ("planner.robot:Robot", "robot/humanoid.yaml"),
+        ("planner.contact_planner:PlannerParams", "planner/search.yaml"),
+        ("datagen.collect:SamplerConfig", "datagen/default.yaml"),
+    ],
+)
+def test_dataclass_defaults_are_the_yaml_defaults(cls, conf_file):
+    """One source per default: a dataclass built without arguments equals the config file."""
+    import dataclasses
+    import importlib
+
+    from planner.conf import defaults
+
+    mod, name = cls.split(":")
+    obj = getattr(importlib.import_module(mod), name)()
+    want = defaults(conf_file)
+    got = {k: getattr(obj, k) for k in want}
+    for k, v in want.items():
+        g = got[k]
+        if dataclasses.is_dataclass(g):
+            g = dataclasses.asdict(g)
+        if isinstance(g, tuple):
+            g = list(g)
+        assert g == v, f"{name}.{k} = {g!r}, {conf_file} says {v!r}"
+
+
+def test_a_yaml_key_that_is_no_field_is_refused(tmp_path, monkeypatch):
+    from dataclasses import dataclass
+
+    import planner.conf as conf
+    from planner.errors import ConfigError
+
+    (tmp_path / "g").mkdir()
+    (tmp_path / "g" / "x.yaml").write_text("a: 1\nb: 2\n")
+    monkeypatch.setattr(conf, "CONF_DIR", tmp_path)
+    with pytest.raises(ConfigError, match=r"x\.yaml: key\(s\) \['b'\] are not fields of X"):
+
+        @dataclass
+        @conf.yaml_defaults("g/x.yaml")
+        class X:
+            a: int

@@ -8,24 +8,19 @@ import numpy as np
 import pyarrow.compute as pc
 import pyarrow.parquet as pq
 import pytest
-from hydra import compose, initialize_config_dir
 
-from datagen.collect import LEGACY_DEFAULTS
-from datagen.errors import ConfigMismatchError
-from datagen.run import run
-from datagen.schema import feature_names, read_metadata
-from datagen.shards import DatasetVersion, sha256
+from datagen.errors import ConfigMismatchError, DatasetError
+from datagen.run import generator_config, run
+from datagen.schema import read_metadata
+from datagen.shards import DatasetVersion, config_differences, sha256
 from planner.contact import Contact, Stance
+from planner.optimizer import OBJECTIVE_UNITS
 from planner.transitions import FEATURE_DIMS
-from tests.conftest import CONF, ROOT
+from planner.transitions.categories import feature_names
+from tests.conftest import CONF, DATAGEN_SMALL, ROOT
+from tests.conftest import generate_config as config
 
 V = "v3"  # the default version of conf/generate.yaml
-SMALL = ["datagen.rows_per_unit=4", "datagen.max_solves_per_unit=16", "progress=false"]
-
-
-def config(tmp_path, *overrides):
-    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
-        return compose("generate", overrides=[f"out_dir={tmp_path}", *SMALL, *overrides])
 
 
 def test_shards_are_self_describing_and_labels_real(tmp_path):
@@ -74,7 +69,8 @@ def test_shards_are_self_describing_and_labels_real(tmp_path):
     if res.feasible:
         assert res.objective == pytest.approx(row["objective"], rel=1e-3, abs=1e-3)
         assert np.allclose(res.com, row["com_world"], atol=1e-3)
-    assert json.loads(meta["dyncontact.generator_config"])["optimizer"]["objective_units"] == "si"
+    bound = json.loads(meta["dyncontact.generator_config"])
+    assert bound["optimizer"]["objective_units"] == OBJECTIVE_UNITS == "si"
     # datagen/stats.py: its figures recomputed from the rows
     from datagen.stats import format_table, summarize
 
@@ -217,61 +213,62 @@ def test_a_second_concurrent_run_of_a_category_is_refused(tmp_path):
     assert s.rows_total == 4 and not tmp.exists()  # a dead run's temporary is cleaned
 
 
-def test_versions_bound_before_a_sampler_key_existed_still_resume(tmp_path):
-    """v1 was bound without the v2 sampler keys: their legacy values still match it,
-    the new defaults do not (and the error names them)."""
-    from datagen.shards import config_differences
+def test_the_datagen_stage_resumes_dataset_v3():
+    """`make data` (dvc repro datagen_v3) goes on with the published version: the generator
+    config of the stage's command is the one v3 is bound to."""
+    import yaml
+    from hydra import compose, initialize_config_dir
 
-    v1_style = {"datagen": {"rows_per_unit": 48}}
-    off = {"dedupe": False, "steer_patience": None, "keep_steering": False}
-    on = {"dedupe": True, "steer_patience": 12, "keep_steering": True}
-    legacy = {"datagen": {"rows_per_unit": 48, **off}}
-    new = {"datagen": {"rows_per_unit": 48, **on}}
-    assert config_differences(v1_style, legacy, LEGACY_DEFAULTS) == {}
-    assert set(config_differences(v1_style, new, LEGACY_DEFAULTS)) == {
-        "datagen.dedupe",
-        "datagen.steer_patience",
-        "datagen.keep_steering",
-    }
-    no_table = set(config_differences(v1_style, legacy))
-    assert no_table == {"datagen.dedupe", "datagen.keep_steering"}  # False is not missing
-    # v1 and v2 were solved with the scaled objective: appending with the SI default is refused
-    bound = {"optimizer": {"dt": 0.2}}
-    assert (
-        config_differences(
-            bound, {"optimizer": {"dt": 0.2, "objective_units": "scaled"}}, LEGACY_DEFAULTS
-        )
-        == {}
-    )
-    diff = config_differences(
-        bound, {"optimizer": {"dt": 0.2, "objective_units": "si"}}, LEGACY_DEFAULTS
-    )
-    assert set(diff) == {"optimizer.objective_units"}
+    spec = yaml.safe_load((ROOT / "dvc.yaml").read_text())
+    cmd = spec["stages"]["datagen_v3"]["cmd"]
+    for key, value in spec["vars"][0].items():
+        cmd = cmd.replace("${" + key + "}", str(value))
+    overrides = cmd.split("datagen/run.py", 1)[1].split()
+    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
+        cfg = compose("generate", overrides=overrides)
+    bound = json.loads((ROOT / "datasets" / "v3" / "manifest.json").read_text())["config"]
+    current = json.loads(json.dumps({"seed": int(cfg.seed), **generator_config(cfg)}))
+    assert cfg.version == "v3" and config_differences(bound, current) == {}
+
+
+@pytest.mark.parametrize("units", ["scaled", None])
+def test_a_shard_of_a_retired_format_is_refused_where_it_is_read(tmp_path, units):
+    """Rows labelled with another objective (or not saying which) are refused by the readers,
+    naming the shard and the command that builds the current version."""
+    from datagen.stats import summarize
+
+    run(config(tmp_path, "category=0", "n=2", "shard_size=2", "workers=1"))
+    path = tmp_path / V / "category=0" / "part-00000.parquet"
+    t = pq.read_table(path)
+    meta = dict(t.schema.metadata)
+    bound = json.loads(meta[b"dyncontact.generator_config"])
+    if units is None:
+        del bound["optimizer"]["objective_units"]
+    else:
+        bound["optimizer"]["objective_units"] = units
+    meta[b"dyncontact.generator_config"] = json.dumps(bound).encode()
+    pq.write_table(t.replace_schema_metadata(meta), path)
+    with pytest.raises(DatasetError) as err:
+        summarize(tmp_path / V)
+    assert str(path) in str(err.value) and "make data" in str(err.value)
+    assert repr(units) in str(err.value)
 
 
 def _unit(category: int, *overrides: str):
     from datagen.collect import UnitTask, collect_unit
-    from datagen.run import generator_config
 
     cfg = generator_config(config("/unused", f"category={category}", *overrides))
     return collect_unit(UnitTask(category, 0, 0, cfg))
 
 
 def test_dedupe_keeps_no_two_equal_inputs_in_a_unit():
-    """Walks come back to the start stance at rest (add a palm, break it): v1 solved the same
-    canonical transition again, dedupe never does."""
+    """Walks come back to the start stance at rest (add a palm, break it): without dedupe a
+    unit solves the same canonical transition again, with it never."""
     from datagen.collect import _x_key
 
     over = ["datagen.rows_per_unit=24", "datagen.max_solves_per_unit=60"]
-    v1 = [
-        "datagen.dedupe=false",
-        "datagen.steer_patience=null",
-        "datagen.walk_before_palms=0",
-        "optimizer.lift_wrench=false",
-        "optimizer.objective_units=scaled",
-    ]
-    off = _unit(1, *over, *v1)
-    on = _unit(1, *over, "datagen.walk_before_palms=0")  # dedupe alone
+    off = _unit(1, *over, "datagen.walk_before_palms=0", "datagen.dedupe=false")
+    on = _unit(1, *over, "datagen.walk_before_palms=0")
     keys_on = [_x_key(r["x"]) for r in on.rows]
     assert len(set(keys_on)) == len(keys_on) == 24
     keys_off = [_x_key(r["x"]) for r in off.rows]
@@ -315,8 +312,6 @@ def test_multirun_sweep_with_the_joblib_launcher(tmp_path):
     import subprocess
     import sys
 
-    from tests.conftest import ROOT
-
     res = subprocess.run(
         [
             sys.executable,
@@ -330,7 +325,7 @@ def test_multirun_sweep_with_the_joblib_launcher(tmp_path):
             "shard_size=3",
             "workers=1",
             f"hydra.sweep.dir={tmp_path}/multirun",
-            *SMALL,
+            *DATAGEN_SMALL,
         ],
         cwd=ROOT,
         capture_output=True,
@@ -346,28 +341,26 @@ def test_multirun_sweep_with_the_joblib_launcher(tmp_path):
     assert sum(x.rows for k in v.categories() for x in v.shards(k)) == manifest["rows"]
 
 
-def test_v1_rows_regenerate_exactly_from_their_bound_config():
-    """The sample's unit 0 of category 3, re-collected from the generator config its shard
-    carries (keys added since v1 at their LEGACY_DEFAULTS), gives the same 48 rows."""
+def test_fixture_rows_regenerate_exactly_from_their_bound_config():
+    """Unit 0 of category 3 of the fixture (tests/data/v3), collected again from the generator
+    config its shard carries, gives the same rows."""
     from datagen.collect import UnitTask, collect_unit
 
-    path = ROOT / "tests" / "data" / "v1" / "category=3" / "part-00000.parquet"
+    path = ROOT / "tests" / "data" / "v3" / "category=3" / "part-00000.parquet"
     t = pq.read_table(path)
-    cfg = json.loads(t.schema.metadata[b"dyncontact.generator_config"])
-    for key, value in LEGACY_DEFAULTS.items():
-        group, name = key.split(".")
-        assert name not in cfg[group]  # bound before the key existed
-        cfg[group][name] = value
+    meta = read_metadata(t.schema)
+    assert meta["source"] == 3
+    cfg = meta["config"]
     stored = t.filter(pc.equal(t.column("unit"), 0))
     res = collect_unit(UnitTask(3, int(cfg["seed"]), 0, cfg))
-    assert len(res.rows) == stored.num_rows == 48
+    assert len(res.rows) == stored.num_rows == cfg["datagen"]["rows_per_unit"]
     np.testing.assert_array_equal(
         np.array([r["x"] for r in res.rows]), np.array(stored.column("x").to_pylist())
     )
     for col in ("com", "com_vel"):
         np.testing.assert_allclose(
-            np.array([r[col] for r in res.rows]),
-            np.array(stored.column(col).to_pylist()),
+            np.array([r[col] for r in res.rows], dtype=float),
+            np.array(stored.column(col).to_pylist(), dtype=float),
             rtol=0,
             atol=1e-12,
         )
@@ -375,10 +368,9 @@ def test_v1_rows_regenerate_exactly_from_their_bound_config():
 
 
 def test_walk_before_palms_starts_palm_transitions_in_motion():
-    """Without the walk a palm category's rows start near rest at the scene's start; with it,
-    the unit first walks, so its rows start from moving states (as the planner meets them).
-    Pinned to the scaled objective (v2), whose walks are fast; the SI one's come nearly to rest
-    after every step."""
+    """Without the walk a palm category's rows start at rest at the scene's start; with it, the
+    unit first walks, so its rows start from the moving states the walk reached (as the planner
+    meets them)."""
     speeds = {}
     for walk in (0, 8):
         u = _unit(
@@ -386,10 +378,9 @@ def test_walk_before_palms_starts_palm_transitions_in_motion():
             "datagen.rows_per_unit=12",
             "datagen.max_solves_per_unit=60",
             f"datagen.walk_before_palms={walk}",
-            "optimizer.objective_units=scaled",
         )
         assert u.rows and all(r["move_effector"].endswith("palm") for r in u.rows)
-        speeds[walk] = np.median([np.linalg.norm(r["com_vel0_world"]) for r in u.rows])
+        speeds[walk] = [np.linalg.norm(r["com_vel0_world"]) for r in u.rows]
         if walk:  # the walk's foot steps are kept as category-0 rows
             assert len(u.side_rows.get(0, [])) >= 1
-    assert speeds[0] < 0.05 < 0.3 < speeds[8]
+    assert max(speeds[0]) < 1e-4 and min(speeds[8]) > 1e-3

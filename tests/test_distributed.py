@@ -6,7 +6,7 @@ import pyarrow.parquet as pq
 import pytest
 
 from datagen.run import run
-from tests.test_datagen import config
+from tests.conftest import generate_config as config
 
 
 @pytest.fixture(scope="session")

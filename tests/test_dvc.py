@@ -1,4 +1,5 @@
-"""`dvc repro` of a tiny datagen stage in a temporary copy of the project, then push and pull."""
+"""`dvc repro` of the datagen stage, made tiny, in a temporary copy of the project, then push and
+pull."""
 
 from __future__ import annotations
 
@@ -32,13 +33,13 @@ def project_copy(tmp_path) -> Path:
         else:
             shutil.copy(src, dst / name)
     spec = yaml.safe_load((dst / "dvc.yaml").read_text())
-    spec["vars"][0].update({"version": "vtest", "n": 3, "shard_size": 3, "seed": 0, "workers": 1})
-    spec["stages"]["datagen"]["foreach"] = [0]
+    spec["vars"][0].update({"n": 2, "shard_size": 2, "seed": 0, "workers": 1})
     (dst / "dvc.yaml").write_text(yaml.safe_dump(spec, sort_keys=False))
     (dst / "conf" / "datagen" / "default.yaml").write_text(
         (ROOT / "conf" / "datagen" / "default.yaml")
         .read_text()
-        .replace("rows_per_unit: 48", "rows_per_unit: 3")
+        .replace("rows_per_unit: 48", "rows_per_unit: 2")
+        .replace("max_solves_per_unit: 200", "max_solves_per_unit: 16")
     )
     return dst
 
@@ -61,21 +62,21 @@ def test_dvc_repro_push_pull(project_copy, tmp_path):
     names = dict(re.findall(r'(node\d+)\["([^"]+)"\]', md))
     edges = {(names[a], names[b]) for a, b in re.findall(r"(node\d+)-->(node\d+)", md)}
     assert {("datagen_v3", "train"), ("train", "report")} <= edges, edges
-    out = sh(dvc, "repro", "datagen", cwd=p, env=env)
-    assert "datagen@0" in out
-    shard = p / "datasets" / "vtest" / "category=0" / "part-00000.parquet"
+    out = sh(dvc, "repro", "datagen_v3", cwd=p, env=env)
+    assert "datagen_v3" in out
+    shard = p / "datasets" / "v3" / "category=0" / "part-00000.parquet"
     assert shard.exists() and (p / "dvc.lock").exists()
     lock = yaml.safe_load((p / "dvc.lock").read_text())
-    assert "datasets/vtest/category=0" in str(lock)
-    assert "up to date" in sh(dvc, "status", "datagen", cwd=p, env=env).lower()
+    assert all(f"datasets/v3/category={k}" in str(lock) for k in range(10))
+    assert "up to date" in sh(dvc, "status", "datagen_v3", cwd=p, env=env).lower()
     # nothing changed: repro does not rerun the stage
-    again = sh(dvc, "repro", "datagen", cwd=p, env=env)
+    again = sh(dvc, "repro", "datagen_v3", cwd=p, env=env)
     assert "didn't change, skipping" in again, again
-    sh(dvc, "push", "datagen", cwd=p, env=env)
-    shutil.rmtree(p / "datasets" / "vtest" / "category=0")
-    sh(dvc, "pull", "datagen", cwd=p, env=env)
+    sh(dvc, "push", "datagen_v3", cwd=p, env=env)
+    shutil.rmtree(p / "datasets" / "v3" / "category=0")
+    sh(dvc, "pull", "datagen_v3", cwd=p, env=env)
     assert shard.exists()
     # a changed generator parameter makes the stage stale
     cfg = p / "conf" / "datagen" / "default.yaml"
     cfg.write_text(cfg.read_text().replace("targets_per_state: 4", "targets_per_state: 3"))
-    assert "datagen@0" in sh(dvc, "status", "datagen", cwd=p, env=env)
+    assert "datagen_v3" in sh(dvc, "status", "datagen_v3", cwd=p, env=env)

@@ -1,9 +1,10 @@
 """Models: numpy export parity, data handling, Lightning training against a real MLflow store,
-registry round trip and the Fig. 9 report."""
+registry round trip, the model resolver's registry step and the Fig. 9 report."""
 
 from __future__ import annotations
 
 import json
+import os
 import shutil
 import subprocess
 import sys
@@ -14,7 +15,6 @@ import pytest
 import torch
 from hydra import compose, initialize_config_dir
 
-from models.bundling import bound_objectives
 from models.data import (
     TransitionDataModule,
     duplicate_wrapped_angles,
@@ -22,18 +22,23 @@ from models.data import (
     split_by_scene,
 )
 from models.metrics import classifier_metrics, roc_auc
+from models.module import MODULE_KEYS
 from models.nets import MLPSpec, export_ops
 from planner.bundle import Network, encode_inputs
+from planner.conf import defaults
 from planner.errors import ConfigError, DyncontactError
 from tests.conftest import CONF, ROOT
 
-ARCHS = sorted(p.stem for p in (CONF / "model").glob("*.yaml"))
+ARCHS = sorted(p.stem for p in (CONF / "arch").glob("*.yaml"))
+#: TransitionNet's arguments as conf/train/default.yaml sets them
+MODULE_ARGS = {k: v for k, v in defaults("train/default.yaml").items() if k in MODULE_KEYS}
 
 
 @pytest.fixture(scope="session")
 def tiny_data():
-    """Real rows of dataset v1: whole scenes, about 300 rows per category (tests/data/v1)."""
-    return ROOT / "tests" / "data" / "v1"
+    """Real rows of the current dataset format: whole scenes, about 300 rows in each of the
+    categories 0, 2, 3 and 4 (tests/data/v3)."""
+    return Path(os.environ.get("DYNCONTACT_TEST_DATA", ROOT / "tests" / "data" / "v3"))
 
 
 def mlflow_cfg(tmp_path, name, *overrides):
@@ -49,7 +54,7 @@ def mlflow_cfg(tmp_path, name, *overrides):
 def test_numpy_forward_matches_torch(arch):
     import yaml
 
-    spec_d = yaml.safe_load((CONF / "model" / f"{arch}.yaml").read_text())
+    spec_d = yaml.safe_load((CONF / "arch" / f"{arch}.yaml").read_text())
     spec_d.pop("_target_")
     spec = MLPSpec(**spec_d)
     torch.manual_seed(0)
@@ -75,7 +80,7 @@ def test_numpy_forward_matches_torch(arch):
 
 
 def test_dropout_trains_but_exports_as_identity():
-    spec = MLPSpec(hidden=[32, 32], dropout=0.5)
+    spec = MLPSpec(name="mlp2x32", hidden=[32, 32], dropout=0.5)
     net = spec.build(6, 7)
     assert sum(isinstance(m, torch.nn.Dropout) for m in net) == 2
     x = torch.randn(16, 6)
@@ -90,7 +95,7 @@ def test_dropout_trains_but_exports_as_identity():
     with torch.no_grad():
         assert torch.allclose(h @ w["6.w"].T + w["6.b"], net(x), atol=1e-6)
     with pytest.raises(ValueError, match="plain MLPs"):
-        MLPSpec(hidden=[32], residual=True, blocks=1, dropout=0.1)
+        MLPSpec(name="res", hidden=[32], residual=True, blocks=1, dropout=0.1)
 
 
 def test_angle_duplication_and_sincos():
@@ -146,30 +151,32 @@ def test_first_scenes_keeps_whole_scenes_in_shard_order():
         first_scenes(scene, 0)
 
 
-def test_objective_units_read_from_the_bound_generator_config(tmp_path):
-    import json
+def test_a_retired_dataset_format_is_refused(tiny_data, tmp_path):
+    import pyarrow.parquet as pq
 
-    from models.data import _objective_units
-
-    def meta(opt):
-        return {"dyncontact.generator_config": json.dumps({"optimizer": opt})}
-
-    assert _objective_units(meta({"objective_units": "si"}), tmp_path) == "si"
-    assert _objective_units(meta({"dt": 0.2}), tmp_path) == "scaled"  # v1, v2
-    assert _objective_units({}, tmp_path) == "scaled"
-    with pytest.raises(DyncontactError, match="objective_units 'furlongs'"):
-        _objective_units(meta({"objective_units": "furlongs"}), tmp_path / "part-00000.parquet")
+    shard = tiny_data / "category=0" / "part-00000.parquet"
+    table = pq.read_table(shard)
+    meta = {k.decode(): v.decode() for k, v in table.schema.metadata.items()}
+    config = json.loads(meta["dyncontact.generator_config"])
+    del config["optimizer"]["objective_units"]  # what v1 and v2 record
+    meta["dyncontact.generator_config"] = json.dumps(config)
+    meta["dyncontact.version"] = "v1"
+    (tmp_path / "category=0").mkdir()
+    old = tmp_path / "category=0" / "part-00000.parquet"
+    pq.write_table(table.replace_schema_metadata(meta), old)
+    with pytest.raises(DyncontactError, match=r"part-00000.parquet: dataset 'v1' .*make data"):
+        load_category(tmp_path, 0)
 
 
 def test_scene_split_and_datamodule(tiny_data):
     data = load_category(tiny_data, 0)
     assert data.x.shape[1] == 24 and len(data.feature_names) == 24
-    assert data.objective_units == "scaled"  # bound config without the key: its legacy value
+    assert data.version == "v3"
     tr, va, te = split_by_scene(data.scene, (0.7, 0.15, 0.15), seed=0)
     s = [set(data.scene[i]) for i in (tr, va, te)]
     assert not (s[0] & s[1]) and not (s[0] & s[2]) and not (s[1] & s[2])
     assert len(tr) + len(va) + len(te) == len(data.x)
-    dm = TransitionDataModule(data, (tr, va, te), "regressor")
+    dm = TransitionDataModule(data, (tr, va, te), "regressor", "raw", 0.35, 64)
     xb, yb = next(iter(dm.train_dataloader()))
     assert xb.shape[1] == 24 and yb.shape[1] == 7
     assert np.all(data.feasible[dm.rows(2)])  # the regressor sees feasible rows only

@@ -249,7 +249,7 @@ def test_config_overrides_and_mapping(robot):
 
 
 @pytest.mark.parametrize(
-    "override", [{"structure": "shared"}, {"solver": "fatrop"}, {"lift_wrench": False}]
+    "override", [{"structure": "shared"}, {"solver": "fatrop"}]
 )
 def test_variants_agree_with_default(step_result, robot, override):
     st = flat_stance()
@@ -281,44 +281,16 @@ def test_both_feet_on_a_30_degree_slope_needs_friction(opt, mu, feasible):
         assert res.feasible is feasible, (mu, speed, res.status, res.max_violation)
 
 
-def test_lifted_wrench_same_optimum_sparser_hessian(robot):
-    """Lifting the per-interval wrench sums changes the NLP, not its solution: the final CoM
-    state agrees within the solver tolerance, and the Lagrangian Hessian has fewer nonzeros."""
-    st = flat_stance()
-    com = nominal_com(st, robot)
-    palm = wall_palm("left_palm", st)
-    problems = [
-        (st, step(st, "left_foot", 0.3, 0.05), com, np.array([0.1, 0.0, 0.0])),
-        (st.with_contact(palm), step(st.with_contact(palm), "right_foot", 0.2), com, ZERO),
-    ]
-    nnz = {}
-    results = {}
-    for lift in (True, False):
-        o = CentroidalOptimizer(robot, lift_wrench=lift)
-        results[lift] = o.solve_transitions(problems)
-        hess = o.builds[next(iter(o.builds))].solver.get_function("nlp_hess_l")
-        nnz[lift] = hess.sparsity_out(0).nnz()
-    for a, b in zip(results[True], results[False], strict=True):
-        assert a.feasible and b.feasible, (a.message, b.message)
-        assert_physical(a, robot)
-        np.testing.assert_allclose(a.com, b.com, atol=2e-3)
-        np.testing.assert_allclose(a.com_vel, b.com_vel, atol=5e-3)
-        assert a.objective == pytest.approx(b.objective, rel=2e-3)
-    assert nnz[True] < 0.6 * nnz[False]
-
-
 def objective_from_trajectory(traj, robot: Robot, config: OptimizerConfig) -> float:
-    """The documented objective (docs/optimizer.md), recomputed from a returned trajectory in the
-    units ``config.objective_units`` names, independently of the NLP's expressions."""
+    """The documented objective (docs/optimizer.md), recomputed from a returned trajectory:
+    momenta, rates and torques in SI units, forces in body weights, independently of the NLP's
+    expressions (which hold scaled quantities)."""
     w = config.weights
-    mass = robot.mass
-    weight = mass * float(np.linalg.norm(robot.gravity))
-    si = config.objective_units == "si"
-    per_mass, per_weight = (1.0, 1.0) if si else (mass, weight)
+    weight = robot.mass * float(np.linalg.norm(robot.gravity))
     dt = traj.dt[:, None]
-    lin, ang = traj.lin_mom / per_mass, traj.ang_mom / per_mass
-    lin_rate = np.diff(traj.lin_mom, axis=0) / dt / per_weight
-    ang_rate = np.diff(traj.ang_mom, axis=0) / dt / per_weight
+    lin, ang = traj.lin_mom, traj.ang_mom
+    lin_rate = np.diff(traj.lin_mom, axis=0) / dt
+    ang_rate = np.diff(traj.ang_mom, axis=0) / dt
     total = w.lin_mom * np.sum(lin[1:] ** 2) + w.ang_mom * np.sum(ang[1:] ** 2)
     total += w.lin_mom_rate * np.sum(lin_rate**2) + w.ang_mom_rate * np.sum(ang_rate**2)
     from planner.geometry import rpy_to_matrix
@@ -330,23 +302,20 @@ def objective_from_trajectory(traj, robot: Robot, config: OptimizerConfig) -> fl
         z = traj.cop[k, j]
         total += w.force * f_c @ f_c + w.lateral_force * (f_c[0] ** 2 + f_c[1] ** 2)
         total += w.cop * ((z[0] / lx) ** 2 + (z[1] / ly) ** 2)
-        total += w.torque * (traj.torque_n[k, j] / per_weight) ** 2
+        total += w.torque * traj.torque_n[k, j] ** 2
     assert np.allclose(traj.dt, config.dt)
     return float(config.dt * total)
 
 
-@pytest.mark.parametrize("units", ["scaled", "si"])
-def test_objective_recomputed_from_trajectory(robot, units):
-    """The returned objective is the documented formula of the returned trajectory in either
-    unit convention; the SI one (the paper's optimizer's) weighs momentum M^2 and momentum rates
-    (M |g|)^2 times more against the forces, so a moving start ends far slower."""
-    o = CentroidalOptimizer(robot, objective_units=units)
+def test_objective_recomputed_from_trajectory(robot):
+    """The returned objective is the documented formula of the returned trajectory, for a step
+    started in motion and a step with a palm on a wall."""
+    o = CentroidalOptimizer(robot)
     st = flat_stance()
     com = nominal_com(st, robot)
     palm = wall_palm("left_palm", st)
-    v0 = np.array([0.3, 0.1, 0.0])
     problems = [
-        (st, step(st, "left_foot", 0.3, 0.05), com, v0),
+        (st, step(st, "left_foot", 0.3, 0.05), com, np.array([0.3, 0.1, 0.0])),
         (st.with_contact(palm), step(st.with_contact(palm), "right_foot", 0.2), com, ZERO),
     ]
     for res in o.solve_transitions(problems):
@@ -354,13 +323,11 @@ def test_objective_recomputed_from_trajectory(robot, units):
         assert_physical(res, robot)
         want = objective_from_trajectory(res.trajectory, robot, o.config)
         assert res.objective == pytest.approx(want, rel=1e-6)
-    if units == "si":
-        scaled = CentroidalOptimizer(robot, objective_units="scaled").solve_transition(*problems[0])
-        si = o.solve_transition(*problems[0])
-        assert np.linalg.norm(si.com_vel) < 0.5 * np.linalg.norm(scaled.com_vel)
-        assert si.objective > 100 * scaled.objective  # same motion units, SI squares
 
 
-def test_objective_units_are_checked(robot):
-    with pytest.raises(ConfigError, match="objective_units must be one of scaled, si, got 'SI'"):
-        CentroidalOptimizer(robot, objective_units="SI")
+def test_retired_options_are_refused(robot):
+    """The scaled objective and the inlined wrench sums are gone: asking for them is an error
+    that lists the valid options."""
+    for retired in ({"objective_units": "scaled"}, {"lift_wrench": False}):
+        with pytest.raises(ConfigError, match="unknown optimizer option.*valid: dt"):
+            CentroidalOptimizer(robot, **retired)

@@ -21,7 +21,7 @@ from planner.run import run
 from planner.scenes import make_scene
 from planner.transitions import TransitionModel
 from tests.conftest import CONF
-from tests.test_transitions import flat_env
+from tests.problems import flat_env
 
 ROBOT = Robot()
 FLAT = [
@@ -224,43 +224,27 @@ def test_oracle_option_typo_is_an_error():
         make_oracle("learned", bundle=FakeBundle(), treshold=0.4)
 
 
-def test_dyn_scale_follows_the_oracles_objective_units(optimizer):
-    """d_dyn = dyn_scale x objective: by default the factor of the oracle's objective units, so
-    a model trained on SI-unit labels and one on scaled labels rank edges alike."""
-    from planner.contact_planner import DYN_SCALE, dyn_scale_for
-    from planner.errors import UnknownChoiceError
-    from planner.oracles.learned import LearnedOracle
-
-    class SIBundle(FakeBundle):
-        objective_units = "si"
+def test_dyn_scale_is_the_search_configs_and_weighs_the_edge_cost(optimizer):
+    """d_dyn = dyn_scale x objective, dyn_scale from conf/planner/search.yaml unless given; each
+    child's edge cost is eq. (6): d + w_s + w_dyn dyn_scale d_dyn."""
+    from planner.conf import defaults
+    from planner.search.ana_star import SearchContext
 
     env = flat_env()
     tm = TransitionModel.from_config(env, ROBOT, "paper38")
-    assert LearnedOracle(FakeBundle()).objective_units == "scaled"  # bundles that do not say
-    for oracle, units in (
-        (make_oracle("learned", bundle=FakeBundle()), "scaled"),
-        (make_oracle("learned", bundle=SIBundle()), "si"),
-        (make_oracle("optimizer", optimizer=optimizer), "si"),  # the optimizer default
-        (
-            make_oracle(
-                "optimizer", optimizer=CentroidalOptimizer(ROBOT, objective_units="scaled")
-            ),
-            "scaled",
-        ),
-    ):
-        assert oracle.objective_units == units
-        planner = ContactPlanner(env, ROBOT, tm, oracle, PlannerParams())
-        assert planner.dyn_scale == DYN_SCALE[units] == dyn_scale_for(oracle)
-        fixed = ContactPlanner(env, ROBOT, tm, oracle, PlannerParams(dyn_scale=7.0))
-        assert fixed.dyn_scale == 7.0  # an explicit planner.dyn_scale wins
-    assert DYN_SCALE["scaled"] / DYN_SCALE["si"] > 100  # SI objectives are far larger
-
-    class Odd:
-        objective_units = "furlongs"
-
-    with pytest.raises(UnknownChoiceError, match="valid choices: scaled, si"):
-        dyn_scale_for(Odd())
-    assert PlannerParams.from_config({"dyn_scale": None}).dyn_scale is None
+    oracle = make_oracle("optimizer", optimizer=optimizer)
+    planner = ContactPlanner(env, ROBOT, tm, oracle, PlannerParams())
+    assert planner.dyn_scale == defaults("planner/search.yaml")["dyn_scale"] == 2.0
+    fixed = ContactPlanner(env, ROBOT, tm, oracle, PlannerParams(dyn_scale=7.0))
+    assert fixed.dyn_scale == 7.0
+    start = fixed.start()
+    ctx = SearchContext(g_of=lambda key: np.inf, G=np.inf, deadline=np.inf)
+    children = fixed.successors(start, ctx)[:3]
+    assert children
+    p = fixed.params
+    for child, cost in children:
+        d = np.linalg.norm(child.stance.mean_position()[:2] - start.stance.mean_position()[:2])
+        assert cost == pytest.approx(d + p.w_s + p.w_dyn * 7.0 * child.d_dyn)
     with pytest.raises(ConfigError, match=r"planner\.dyn_scale must be >= 0"):
         PlannerParams.from_config({"dyn_scale": -1})
 

@@ -9,8 +9,6 @@ from planner.contact import Contact, Stance
 from planner.geometry import matrix_to_rpy, rot_z, rpy_to_matrix
 from planner.robot import Robot
 from planner.scenes import make_scene
-from planner.scenes.base import stance_on, tile
-from planner.terrain import Environment, GoalRegion
 from planner.transitions import (
     FEATURE_DIMS,
     TransitionModel,
@@ -20,13 +18,9 @@ from planner.transitions import (
     load_step_set,
     transition_features,
 )
+from tests.problems import flat_env
 
 ROBOT = Robot()
-
-
-def flat_env(length=2.4, width=1.2, goal_x=1.2) -> Environment:
-    surfaces = (tile(0, (0.5 * length - 0.4, 0.0, 0.0), (length, width)),)
-    return Environment("flat", surfaces, stance_on(surfaces, (0.0, 0.0)), GoalRegion((goal_x, 0.0)))
 
 
 @pytest.mark.parametrize(("name", "n"), [("paper38", 38), ("paper60", 60), ("large_step", 24)])

@@ -1,6 +1,7 @@
 # Centroidal momentum optimizer (paper section IV), CasADi + Ipopt. Instantiate with the robot:
 #   opt = hydra.utils.instantiate(cfg.optimizer, robot=hydra.utils.instantiate(cfg.robot))
-# Every key below is a field of planner.optimizer.OptimizerConfig (see docs/optimizer.md).
+# Every key below is a field of planner.optimizer.OptimizerConfig, and this file is the one
+# source of its defaults (see docs/optimizer.md).
 _target_: planner.optimizer.CentroidalOptimizer
 _convert_: all
 # time step [s]; a transition = 2 phases of steps_per_phase intervals (1 s each)
@@ -8,7 +9,8 @@ dt: 0.2
 steps_per_phase: 5
 # whole sequences end with this many intervals in the last stance and zero CoM velocity
 settle_steps: 5
-# objective weights; the quantities they weigh are in the units objective_units names below
+# objective weights: momenta, rates and torques in SI units, forces in body weights (the paper's
+# optimizer; planner.optimizer.OBJECTIVE_UNITS)
 weights:
   lin_mom: 0.2
   lin_mom_rate: 0.01
@@ -34,13 +36,7 @@ feasibility_tol: 1.0e-3
 structure: auto
 per_structure_max_intervals: 10
 solver: ipopt
-# units the weights apply to: si (momenta, rates and torques in SI units, forces in body weights:
-# the paper's optimizer; dataset v3) or scaled (momenta / M, rates and torques / (M |g|); v1, v2)
-objective_units: si
-# total contact force and moment per interval as NLP variables (sparser KKT, ~13 % faster);
-# false inlines them (dataset v1)
-lift_wrench: true
-# Ipopt options (merged over planner.optimizer.DEFAULT_IPOPT)
+# Ipopt options; an override of some (ipopt_tight.yaml, optimizer.ipopt.tol=...) keeps the rest
 ipopt:
   tol: 1.0e-4
   acceptable_tol: 1.0e-3

@@ -8,7 +8,7 @@ batch_size: 128
 loss: huber
 huber_delta: 1.0
 # weight of the objective output in the regressor loss (the 6 CoM outputs weigh 1 each); 0.5
-# was chosen on v3's validation scenes against 1.0 (models/README.md, zoo version 4)
+# scored better than 1.0 on dataset v3's validation scenes
 objective_weight: 0.5
 # std of Gaussian noise on the standardised inputs of each training batch (0: off)
 input_noise: 0.0

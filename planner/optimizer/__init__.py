@@ -7,15 +7,15 @@ Public API:
 """
 
 from .check import CheckReport, check_trajectory, dynamics_residuals
-from .config import DEFAULT_IPOPT, INTEGRATION, OptimizerConfig, Weights
+from .config import INTEGRATION, OBJECTIVE_UNITS, OptimizerConfig, Weights
 from .result import ContactWrench, SequenceResult, Trajectory, TransitionResult
 from .schedule import Move, OptimizerError, Schedule, apply_move, move_between
 from .solver import CentroidalOptimizer
 from .trajectory import make_trajectory
 
 __all__ = [
-    "DEFAULT_IPOPT",
     "INTEGRATION",
+    "OBJECTIVE_UNITS",
     "CentroidalOptimizer",
     "CheckReport",
     "ContactWrench",

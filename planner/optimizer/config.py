@@ -10,54 +10,46 @@ from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass, field, fields, replace
 from typing import Any
 
+from planner.conf import defaults, yaml_defaults
 from planner.errors import ConfigError
 
-#: Units the objective weights apply to (see OptimizerConfig.objective_units).
-OBJECTIVE_UNITS = ("scaled", "si")
+#: Units of the objective: the paper's (Ponton et al., momentumopt): momenta [kg m/s],
+#: [kg m^2/s], momentum rates [N], [N m] and torques [N m] in SI units, forces in body weights.
+#: Datasets and bundles record it; those of other units are refused where they are read.
+OBJECTIVE_UNITS = "si"
 
 #: Name of the time integration scheme; written to every result and plan file.
 INTEGRATION = "semi_implicit_euler"
 
-DEFAULT_IPOPT: dict[str, Any] = {
-    "tol": 1e-4,
-    "acceptable_tol": 1e-3,
-    "acceptable_iter": 5,
-    "constr_viol_tol": 1e-7,
-    "acceptable_constr_viol_tol": 1e-7,
-    "max_iter": 50,
-    "mu_strategy": "adaptive",
-    "hessian_approximation": "exact",
-    "fixed_variable_treatment": "make_parameter",
-    "print_level": 0,
-    "sb": "yes",
-}
+_CONF = "optimizer/ipopt.yaml"
 
 
 @dataclass(frozen=True)
+@yaml_defaults(_CONF, key="weights")
 class Weights:
-    """Objective weights (see docs/optimizer.md). The units below are those of
-    ``objective_units="scaled"``; with ``"si"`` (the default) the same weights apply to l, k
-    [kg m/s], [kg m^2/s], l', k' [N], [N m] and tau [N m], forces staying in body weights.
+    """Objective weights (defaults: ``weights`` of conf/optimizer/ipopt.yaml; see
+    docs/optimizer.md). Momenta, rates and torques are weighed in SI units, forces in body
+    weights (``OBJECTIVE_UNITS``).
 
     Attributes:
-        lin_mom: on ||l / M||^2 [(m/s)^2].
-        lin_mom_rate: on ||l' / (M |g|)||^2 [-].
-        ang_mom: on ||k / M||^2 [(m^2/s)^2].
-        ang_mom_rate: on ||k' / (M |g|)||^2 [m^2].
+        lin_mom: on ||l||^2 [(kg m/s)^2].
+        lin_mom_rate: on ||l'||^2 [N^2].
+        ang_mom: on ||k||^2 [(kg m^2/s)^2].
+        ang_mom_rate: on ||k'||^2 [(N m)^2].
         force: on ||f_e / (M |g|)||^2 per contact [-].
-        torque: on (tau_e / (M |g|))^2 per contact [m^2].
+        torque: on tau_e^2 per contact [(N m)^2].
         lateral_force: on the contact-frame x, y force components, in body weights (paper eq. 4).
         cop: on (z_x / l_x)^2 + (z_y / l_y)^2, CoP over support length (paper eq. 5).
     """
 
-    lin_mom: float = 0.2
-    lin_mom_rate: float = 0.01
-    ang_mom: float = 1.0
-    ang_mom_rate: float = 0.3
-    force: float = 0.01
-    torque: float = 1.0
-    lateral_force: float = 10.0
-    cop: float = 1.0
+    lin_mom: float
+    lin_mom_rate: float
+    ang_mom: float
+    ang_mom_rate: float
+    force: float
+    torque: float
+    lateral_force: float
+    cop: float
 
     def __post_init__(self) -> None:
         for f in fields(self):
@@ -75,8 +67,10 @@ def _triple(name: str, value: Sequence[float]) -> tuple[float, float, float]:
 
 
 @dataclass(frozen=True)
+@yaml_defaults(_CONF)
 class OptimizerConfig:
-    """Timing, bounds and solver settings of :class:`planner.optimizer.CentroidalOptimizer`.
+    """Timing, bounds and solver settings of :class:`planner.optimizer.CentroidalOptimizer`;
+    the defaults are conf/optimizer/ipopt.yaml's.
 
     Attributes:
         dt: time step [s].
@@ -100,37 +94,25 @@ class OptimizerConfig:
             length instead of one per sequence).
         per_structure_max_intervals: horizon threshold of "auto" [intervals].
         solver: "ipopt" or "fatrop" (CasADi nlpsol plugin name).
-        objective_units: units the weights apply to. "si" (the default; dataset v3): momenta
-            [kg m/s], [kg m^2/s], rates [N], [N m] and torques [N m] in SI units, forces in body
-            weights, as the paper's optimizer (Ponton et al., momentumopt) weighs them.
-            "scaled" (datasets v1 and v2): momenta
-            divided by M, momentum rates and torques by M |g|, as the NLP's variables are. The
-            variables stay scaled either way; only the objective, hence the optimum,
-            differs: in SI units momentum costs M^2 and momentum rates (M |g|)^2 times more
-            against the force terms, and transitions end far slower (docs/optimizer.md).
-        lift_wrench: make each interval's total contact force and moment NLP variables with
-            defining equality constraints (same optimum; a sparser Hessian, measured about 13 %
-            faster Ipopt solves). False inlines them, as dataset v1 was generated.
-        ipopt: Ipopt options (without the "ipopt." prefix), merged over ``DEFAULT_IPOPT``.
+        ipopt: Ipopt options (without the "ipopt." prefix), merged over the defaults
+            (a partial mapping changes only the options it names).
         solver_options: extra options for the nlpsol plugin when ``solver`` is not "ipopt".
     """
 
-    dt: float = 0.2
-    steps_per_phase: int = 5
-    settle_steps: int = 5
-    weights: Weights = field(default_factory=Weights)
-    final_com_lo: tuple[float, float, float] = (-0.25, -0.15, -0.10)
-    final_com_hi: tuple[float, float, float] = (0.25, 0.15, 0.10)
-    box_every_transition: bool = True
-    cop_margin: float = 1.0
-    torsion_factor: float = 0.6
-    feasibility_tol: float = 1e-3
-    structure: str = "auto"
-    per_structure_max_intervals: int = 10
-    solver: str = "ipopt"
-    objective_units: str = "si"
-    lift_wrench: bool = True
-    ipopt: dict[str, Any] = field(default_factory=dict)
+    dt: float
+    steps_per_phase: int
+    settle_steps: int
+    weights: Weights
+    final_com_lo: tuple[float, float, float]
+    final_com_hi: tuple[float, float, float]
+    box_every_transition: bool
+    cop_margin: float
+    torsion_factor: float
+    feasibility_tol: float
+    structure: str
+    per_structure_max_intervals: int
+    solver: str
+    ipopt: dict[str, Any]
     solver_options: dict[str, Any] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
@@ -163,35 +145,26 @@ class OptimizerConfig:
                 "optimizer.structure must be 'auto', 'shared' or 'per_structure', got "
                 f"{self.structure!r}"
             )
-        if self.objective_units not in OBJECTIVE_UNITS:
-            raise ConfigError(
-                f"optimizer.objective_units must be one of {', '.join(OBJECTIVE_UNITS)}, got "
-                f"{self.objective_units!r}"
-            )
         if self.solver not in ("ipopt", "fatrop"):
             raise ConfigError(f"optimizer.solver must be 'ipopt' or 'fatrop', got {self.solver!r}")
-        for key in ("ipopt", "solver_options"):
-            object.__setattr__(self, key, _plain(dict(getattr(self, key) or {})))
+        ipopt = {**defaults(_CONF)["ipopt"], **_plain(dict(self.ipopt or {}))}
+        object.__setattr__(self, "ipopt", ipopt)
+        object.__setattr__(self, "solver_options", _plain(dict(self.solver_options or {})))
 
     def unit_factors(self, mass: float, gravity: float) -> tuple[float, float]:
-        """Factors on the (momentum, momentum-rate and torque) terms of the objective.
+        """(M^2, (M |g|)^2): the factors that turn the NLP's squared scaled momenta and
+        momentum rates / torques into the SI squares the weights apply to.
 
         Args:
             mass: robot mass M [kg].
             gravity: |g| [m/s^2].
-
-        Returns:
-            (1, 1) for "scaled"; (M^2, (M |g|)^2) for "si", which turn the squared scaled
-            quantities the NLP holds into squared SI ones.
         """
-        if self.objective_units == "si":
-            return float(mass) ** 2, (float(mass) * float(gravity)) ** 2
-        return 1.0, 1.0
+        return float(mass) ** 2, (float(mass) * float(gravity)) ** 2
 
     @property
     def ipopt_options(self) -> dict[str, Any]:
-        """Ipopt options actually used: ``DEFAULT_IPOPT`` updated with ``ipopt``."""
-        return {**DEFAULT_IPOPT, **self.ipopt}
+        """Ipopt options actually used."""
+        return dict(self.ipopt)
 
     def per_structure(self, n_intervals: int) -> bool:
         """Whether an NLP of ``n_intervals`` is built per contact structure."""

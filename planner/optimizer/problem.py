@@ -64,7 +64,7 @@ def _stage_functions(robot: Robot, config: OptimizerConfig) -> dict[str, ca.Func
     """SX functions of one knot / contact / interval, inlined into the NLP stage by stage."""
     dt, w = config.dt, config.weights
     gn = float(np.linalg.norm(robot.gravity))
-    # 1 on scaled quantities; M^2 and (M |g|)^2 make the squares SI ones (objective_units="si")
+    # the NLP holds scaled quantities; M^2 and (M |g|)^2 make their squares SI ones
     u_mom, u_rate = config.unit_factors(robot.mass, gn)
     ghat = ca.DM(np.asarray(robot.gravity) / gn)
     x, u = ca.SX.sym("x", NX), ca.SX.sym("u", NU)
@@ -112,11 +112,10 @@ def build_nlp(
 
     Variables and constraints are ordered stage by stage: [x_k, u_k, s_k] and [gap_k, wrench_k,
     friction_k, reach_k, box_k] (gap_k = x_{k+1} - F(x_k, u_k, s_k)), as fatrop's structure
-    detection needs. With ``config.lift_wrench`` the total contact force and moment of interval
-    k, s_k (6), is a variable defined by the equality rows wrench_k; else it is inlined. Both
-    have the same optimum; lifting keeps the Lagrangian Hessian sparse (the squared sums in the
-    cost would otherwise couple every pair of contact variables of a stage with the CoM), which
-    makes each Ipopt iteration cheaper.
+    detection needs. The total contact force and moment of interval k, s_k (6), is a variable
+    defined by the equality rows wrench_k rather than inlined: the same optimum, but the
+    Lagrangian Hessian stays sparse (inlined, the squared sums in the cost would couple every
+    pair of contact variables of a stage with the CoM), which makes each Ipopt iteration cheaper.
 
     Args:
         n: number of intervals.
@@ -159,18 +158,15 @@ def build_nlp(
                 fric_rows.append((j, fric))
                 costs.append(cost)
             lay.u.append(u_idx)
-            wrench = ca.vertcat(fsum, msum)
-            if config.lift_wrench:  # a variable: the squared sums in the cost stay 6x6 blocks
-                s_k = ca.SX.sym(f"s{k}", 6)
-                lay.s.append(add("x", xs, s_k))
-                wrench, wrench_def = s_k, s_k - wrench
+            s_k = ca.SX.sym(f"s{k}", 6)  # a variable: the squared sums stay 6x6 blocks
+            lay.s.append(add("x", xs, s_k))
+            wrench, wrench_def = s_k, s_k - ca.vertcat(fsum, msum)
             x_next_expr, cost = fns["dyn"](x_k, wrench[0:3], wrench[3:6])
             costs.append(cost)
             x_next = ca.SX.sym(f"x{k + 1}", NX)
             lay.x.append(add("x", xs, x_next))
             lay.g_gap.append(add("g", gs, x_next - x_next_expr))
-            if config.lift_wrench:
-                lay.g_wrench.append(add("g", gs, wrench_def))
+            lay.g_wrench.append(add("g", gs, wrench_def))
             fr_idx: list[int | None] = [None] * NE
             for j, fric in fric_rows:
                 fr_idx[j] = add("g", gs, fric)

@@ -142,7 +142,7 @@ class TransitionResult:
 
     Attributes:
         feasible: solver success and recomputed max violation below the feasibility tolerance.
-        objective: optimal objective (in the optimizer's objective_units, see docs/optimizer.md);
+        objective: optimal objective (``OBJECTIVE_UNITS``, see docs/optimizer.md);
             inf when failed.
         com: final CoM position, world [m].
         com_vel: final CoM velocity, world [m/s].

@@ -2,7 +2,8 @@
 
 Public API:
     DynamicsOracle, TransitionBatch, OracleResult: the batched interface.
-    OptimizerOracle, QuasiStaticOracle, LearnedOracle, ModelBundle, load_bundle.
+    OptimizerOracle, QuasiStaticOracle, LearnedOracle; TransitionPredictor, the interface the
+        learned oracle queries (planner.bundle.ModelBundle implements it).
     ORACLES, make_oracle: the registry selected by ``planner=<kind>``.
 """
 
@@ -10,9 +11,10 @@ from __future__ import annotations
 
 import inspect
 
+from planner.bundle import load_bundle
 from planner.errors import ConfigError, UnknownChoiceError
 from planner.oracles.base import DynamicsOracle, OracleResult, TransitionBatch
-from planner.oracles.learned import LearnedOracle, ModelBundle, load_bundle
+from planner.oracles.learned import LearnedOracle, TransitionPredictor
 from planner.oracles.optimizer import OptimizerOracle
 from planner.oracles.quasi_static import QuasiStaticOracle
 
@@ -25,7 +27,6 @@ def make_oracle(
     optimizer=None,
     model=None,
     bundle=None,
-    loader: str | None = None,
     **options,
 ) -> DynamicsOracle:
     """Build the oracle named ``kind``.
@@ -34,10 +35,9 @@ def make_oracle(
         kind: one of ``ORACLES``.
         robot: the robot model (quasi_static).
         optimizer: a CentroidalOptimizer (optimizer).
-        model: model reference for the learned oracle's loader (learned).
-        bundle: an already loaded ModelBundle (learned; takes precedence over ``model``).
-        loader: "module:function" loading ``model`` into a ModelBundle (learned).
-        **options: the oracle's own options (n_edges, threshold, record, ...).
+        model: a model bundle folder (learned; the entry points resolve ``model=`` to one).
+        bundle: an already loaded TransitionPredictor (learned; takes precedence over ``model``).
+        **options: the oracle's own options (n_edges, threshold, ...).
     """
     classes = {
         "quasi_static": QuasiStaticOracle,
@@ -58,18 +58,23 @@ def make_oracle(
         return QuasiStaticOracle(robot, **options)
     if kind == "optimizer":
         return OptimizerOracle(optimizer, **options)
-    return LearnedOracle(bundle if bundle is not None else load_bundle(model, loader), **options)
+    if bundle is None:
+        if model is None:
+            raise ConfigError(
+                "planner=learned needs model=<bundle folder, registered name or zoo name>"
+            )
+        bundle = load_bundle(model)
+    return LearnedOracle(bundle, **options)
 
 
 __all__ = [
     "ORACLES",
     "DynamicsOracle",
     "LearnedOracle",
-    "ModelBundle",
     "OptimizerOracle",
     "OracleResult",
     "QuasiStaticOracle",
     "TransitionBatch",
-    "load_bundle",
+    "TransitionPredictor",
     "make_oracle",
 ]

@@ -67,10 +67,6 @@ class DynamicsOracle(ABC):
 
     #: registry name (``optimizer``, ``quasi_static``, ``learned``)
     name: str = "oracle"
-    #: units of ``d_dyn``, the optimizer objective it reports or predicts (``scaled`` or ``si``,
-    #: see planner.optimizer.OptimizerConfig.objective_units); the planner scales it to the
-    #: paper's edge-cost balance accordingly
-    objective_units: str = "scaled"
     #: number of transitions evaluated so far
     calls: int = 0
     #: time spent in evaluate [s]

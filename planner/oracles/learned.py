@@ -1,13 +1,12 @@
 """Learned oracle (paper section VII): networks predict feasibility, objective and CoM state.
 
-The planner only knows a small model-bundle interface, :class:`ModelBundle`; the models package
-implements it (and a loader) with whatever runtime it likes. This module imports no torch,
-lightning or mlflow.
+The oracle only needs the small :class:`TransitionPredictor` interface;
+:class:`planner.bundle.ModelBundle` (numpy, no torch) is the implementation the project ships.
+This module imports no torch, lightning or mlflow.
 """
 
 from __future__ import annotations
 
-import importlib
 import time
 from typing import Protocol, runtime_checkable
 
@@ -19,7 +18,7 @@ from planner.transitions.categories import FEATURE_DIMS, com_state_to_world, enc
 
 
 @runtime_checkable
-class ModelBundle(Protocol):
+class TransitionPredictor(Protocol):
     """Per-category classifier and regressor, queried in the canonical frame.
 
     ``predict(category, X)`` takes the (n, FEATURE_DIMS[category]) features of
@@ -31,33 +30,6 @@ class ModelBundle(Protocol):
     def predict(
         self, category: int, X: np.ndarray
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]: ...
-
-
-def load_bundle(model: str | None, loader: str | None = None) -> ModelBundle:
-    """Load a bundle with ``loader`` ("package.module:function"), called with ``model``.
-
-    Raises:
-        ConfigError: no model given, or no loader (the models issue provides it).
-    """
-    if model is None:
-        raise ConfigError(
-            "planner=learned needs model=<bundle path or registry URI>; got model=null"
-        )
-    if not loader:
-        raise ConfigError(
-            "planner=learned: no model-bundle loader configured "
-            "(planner.oracle.loader='package.module:function'); the learned "
-            "networks are provided by the models package"
-        )
-    mod, _, fn = loader.partition(":")
-    try:
-        func = getattr(importlib.import_module(mod), fn)
-    except (ImportError, AttributeError) as exc:
-        raise ConfigError(f"cannot import model-bundle loader {loader!r}: {exc}") from exc
-    bundle = func(model)
-    if not isinstance(bundle, ModelBundle):
-        raise ConfigError(f"loader {loader!r} returned {type(bundle).__name__}, not a ModelBundle")
-    return bundle
 
 
 def _check_bundle(bundle) -> None:
@@ -84,19 +56,19 @@ class LearnedOracle(DynamicsOracle):
     """Feasibility = classifier probability >= ``threshold``; d_dyn = predicted objective.
 
     Args:
-        bundle: a :class:`ModelBundle`.
+        bundle: a :class:`TransitionPredictor` (a :class:`planner.bundle.ModelBundle`).
         threshold: probability above which a transition counts as feasible.
     """
 
     name = "learned"
 
-    def __init__(self, bundle: ModelBundle, threshold: float = 0.5):
-        if not isinstance(bundle, ModelBundle):
-            raise ConfigError(f"LearnedOracle needs a ModelBundle, got {type(bundle).__name__}")
+    def __init__(self, bundle: TransitionPredictor, threshold: float = 0.5):
+        if not isinstance(bundle, TransitionPredictor):
+            raise ConfigError(
+                f"LearnedOracle needs a TransitionPredictor, got {type(bundle).__name__}"
+            )
         _check_bundle(bundle)
         self.bundle, self.threshold = bundle, float(threshold)
-        # the objective units of the data the regressors learned (bundles before them: scaled)
-        self.objective_units = str(getattr(bundle, "objective_units", "scaled"))
         self.calls, self.time_s = 0, 0.0
 
     def evaluate(self, batch: TransitionBatch) -> OracleResult:

@@ -4,8 +4,7 @@ from __future__ import annotations
 
 import time
 
-import numpy as np
-
+from planner.errors import ConfigError
 from planner.oracles.base import DynamicsOracle, OracleResult, TransitionBatch
 
 
@@ -17,20 +16,14 @@ class OptimizerOracle(DynamicsOracle):
 
     Args:
         optimizer: a :class:`planner.optimizer.CentroidalOptimizer`.
-        record: keep every (stance, move, com, com_vel, result) in ``self.records`` (datagen).
     """
 
     name = "optimizer"
 
-    def __init__(self, optimizer, record: bool = False):
+    def __init__(self, optimizer):
         if optimizer is None:
-            from planner.errors import ConfigError
-
             raise ConfigError("planner=optimizer needs a centroidal optimizer (conf/optimizer/)")
         self.optimizer = optimizer
-        self.objective_units = str(getattr(optimizer.config, "objective_units", "scaled"))
-        self.record = bool(record)
-        self.records: list[tuple] = []
         self.calls, self.time_s, self.skipped = 0, 0.0, 0
 
     def evaluate(self, batch: TransitionBatch) -> OracleResult:
@@ -43,10 +36,6 @@ class OptimizerOracle(DynamicsOracle):
                 break
             res = self.optimizer.solve_transition(batch.stance, move, batch.com, batch.com_vel)
             self.calls += 1
-            if self.record:
-                self.records.append(
-                    (batch.stance, move, np.array(batch.com), np.array(batch.com_vel), res)
-                )
             if res.feasible:
                 out.feasible[i] = True
                 out.d_dyn[i] = res.objective

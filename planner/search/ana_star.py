@@ -87,7 +87,6 @@ class AnaStar:
         seed: seed of the epsilon-greedy random generator (reproducible searches).
         time_limit: wall-clock budget [s].
         max_expansions: optional cap on expansions (None: unlimited).
-        on_solution: callback called with every new Solution.
     """
 
     def __init__(
@@ -97,7 +96,6 @@ class AnaStar:
         seed: int = 0,
         time_limit: float = 30.0,
         max_expansions: int | None = None,
-        on_solution: Callable[[Solution], None] | None = None,
     ):
         if not 0.0 <= epsilon < 1.0:
             raise ConfigError(f"epsilon must be in [0, 1), got {epsilon!r}")
@@ -106,7 +104,6 @@ class AnaStar:
         self.problem, self.epsilon, self.time_limit = problem, float(epsilon), float(time_limit)
         self.max_expansions = max_expansions
         self.rng = np.random.default_rng(seed)
-        self.on_solution = on_solution
 
     def run(self) -> SearchResult:
         p = self.problem
@@ -173,8 +170,6 @@ class AnaStar:
                 G = g[k]
                 sol = Solution(time.perf_counter() - t0, G, s, res.expansions, E)
                 res.solutions.append(sol)
-                if self.on_solution is not None:
-                    self.on_solution(sol)
                 # prune and re-key: ANA*'s UpdateOpen
                 for kk in list(pool):
                     if g[kk] + hval[kk] >= G:

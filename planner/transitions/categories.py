@@ -45,27 +45,91 @@ from planner.robot import EFFECTORS, FEET, MIRROR, PALMS
 Move = tuple[str, Contact | None]
 
 
+_FEET2 = ("left_foot", "right_foot")
+_ONE_PALM = (*_FEET2, "left_palm")
+_TWO_PALMS = (*_FEET2, "left_palm", "right_palm")
+_POSE = ("x", "y", "z", "roll", "pitch", "yaw")
+
+
 @dataclass(frozen=True)
 class Category:
+    """One transition category of Fig. 3, in its canonical (mirrored-to-left) form.
+
+    Attributes:
+        index: 0..9.
+        initial: the initial contacts, in words.
+        transition: the action, in words.
+        contacts: canonical initial effectors, in ``EFFECTORS`` order (the features' order).
+        moved: canonical effector that moves, is added or breaks contact.
+        new: whether the transition makes a new contact (False: a palm breaks contact).
+    """
+
     index: int
     initial: str
     transition: str
-    dim: int
+    contacts: tuple[str, ...]
+    moved: str
+    new: bool = True
+
+    @property
+    def dim(self) -> int:
+        """Feature vector size: 6 per initial contact, 6 for the new contact, CoM state 6."""
+        return 6 * len(self.contacts) + (6 if self.new else 0) + 6
+
+    @property
+    def palms_before(self) -> int:
+        """Palms in contact before the transition."""
+        return sum(e in PALMS for e in self.contacts)
+
+    @property
+    def palms_after(self) -> int:
+        """Palms in contact after the transition."""
+        adds = self.moved in PALMS and self.moved not in self.contacts
+        return self.palms_before + (1 if adds else 0) - (0 if self.new else 1)
+
+    @property
+    def walls_needed(self) -> int:
+        """Walls a scene needs for this category (one per palm in contact at either end)."""
+        return max(self.palms_before, self.palms_after)
+
+    def feature_names(self) -> list[str]:
+        """Names of the entries of the feature vector (canonical mean-feet frame)."""
+        names = [f"{e}.{p}" for e in self.contacts for p in _POSE]
+        if self.new:
+            names += [f"new_{self.moved}.{p}" for p in _POSE]
+        return names + [f"com0.{a}" for a in "xyz"] + [f"com_vel0.{a}" for a in "xyz"]
 
 
 CATEGORIES: tuple[Category, ...] = (
-    Category(0, "feet", "move a foot", 24),
-    Category(1, "feet", "add a palm", 24),
-    Category(2, "feet + one palm", "move the inner foot", 30),
-    Category(3, "feet + one palm", "move the outer foot", 30),
-    Category(4, "feet + one palm", "break the palm", 24),
-    Category(5, "feet + one palm", "move the palm", 30),
-    Category(6, "feet + one palm", "add the other palm", 30),
-    Category(7, "feet + both palms", "move a foot", 36),
-    Category(8, "feet + both palms", "break a palm", 30),
-    Category(9, "feet + both palms", "move a palm", 36),
+    Category(0, "feet", "move a foot", _FEET2, "left_foot"),
+    Category(1, "feet", "add a palm", _FEET2, "left_palm"),
+    Category(2, "feet + one palm", "move the inner foot", _ONE_PALM, "left_foot"),
+    Category(3, "feet + one palm", "move the outer foot", _ONE_PALM, "right_foot"),
+    Category(4, "feet + one palm", "break the palm", _ONE_PALM, "left_palm", new=False),
+    Category(5, "feet + one palm", "move the palm", _ONE_PALM, "left_palm"),
+    Category(6, "feet + one palm", "add the other palm", _ONE_PALM, "right_palm"),
+    Category(7, "feet + both palms", "move a foot", _TWO_PALMS, "left_foot"),
+    Category(8, "feet + both palms", "break a palm", _TWO_PALMS, "left_palm", new=False),
+    Category(9, "feet + both palms", "move a palm", _TWO_PALMS, "left_palm"),
 )
 FEATURE_DIMS: tuple[int, ...] = tuple(c.dim for c in CATEGORIES)
+
+
+def feature_names(category: int) -> list[str]:
+    """Names of the entries of a category's feature vector (see :class:`Category`)."""
+    return CATEGORIES[category].feature_names()
+
+
+def palms_before(category: int) -> int:
+    """Palms in contact before a ``category`` transition (:attr:`Category.palms_before`)."""
+    return CATEGORIES[category].palms_before
+
+
+def needs_walls(category: int) -> int:
+    """Walls a scene needs for ``category`` (:attr:`Category.walls_needed`)."""
+    return CATEGORIES[category].walls_needed
+
+
 _FLIP = np.array([1.0, -1.0, 1.0])
 _FLIP_RPY = np.array([-1.0, 1.0, -1.0])
 
@@ -185,7 +249,7 @@ def encode_batch(
     groups: dict[int, tuple[np.ndarray, np.ndarray]] = {}
     for c in np.unique(cat):
         rows = np.flatnonzero(cat == c)
-        has_new = c not in (4, 8)
+        has_new = CATEGORIES[c].new
         X = np.stack(
             [
                 np.concatenate([init[bool(mir[i])], new[i] if has_new else [], com_c[bool(mir[i])]])
@@ -238,7 +302,10 @@ __all__ = [
     "classify",
     "com_state_to_world",
     "encode_batch",
+    "feature_names",
     "mirror_contact",
+    "needs_walls",
+    "palms_before",
     "poses_to_canonical",
     "transition_features",
     "vectors_to_canonical",

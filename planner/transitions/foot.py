@@ -12,6 +12,7 @@ import numpy as np
 
 from planner.contact import Contact, Stance
 from planner.errors import ConfigError
+from planner.conf import defaults
 from planner.geometry import frame_from_normal, matrix_to_rpy, wrap_angle
 from planner.robot import PALMS, Robot
 from planner.terrain import Environment
@@ -29,19 +30,24 @@ class KinematicLimits:
             1 deg of its yaw) are no-ops and dropped.
     """
 
-    max_step_height: float = 0.35
-    foot_margin: float = 0.0
-    palm_margin: float = 0.0
-    min_move: float = 0.025
+    max_step_height: float
+    foot_margin: float
+    palm_margin: float
+    min_move: float
 
     @classmethod
-    def from_config(cls, cfg: Mapping | None) -> KinematicLimits:
-        cfg = dict(cfg or {})
+    def from_config(cls, cfg: Mapping | None = None) -> KinematicLimits:
+        """From a ``kinematics`` mapping; None: conf/transitions/paper60.yaml's (the planner's
+        default transition model)."""
+        if cfg is None:
+            cfg = defaults("transitions/paper60.yaml")["kinematics"]
+        cfg = dict(cfg)
         names = {f.name for f in fields(cls)}
-        unknown = set(cfg) - names
-        if unknown:
+        unknown, missing = set(cfg) - names, names - set(cfg)
+        if unknown or missing:
             raise ConfigError(
-                f"unknown kinematics option(s) {sorted(unknown)}; valid: {sorted(names)}"
+                f"kinematics option(s) unknown {sorted(unknown)}, missing {sorted(missing)}; "
+                f"valid: {sorted(names)}"
             )
         return cls(**{k: float(v) for k, v in cfg.items()})
 

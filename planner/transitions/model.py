@@ -5,6 +5,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass
 
+from planner.conf import defaults
 from planner.contact import Stance
 from planner.robot import FEET, PALMS, Robot
 from planner.terrain import Environment
@@ -47,21 +48,16 @@ class TransitionModel:
         use_palms: bool = True,
     ):
         self.env, self.robot, self.steps = env, robot, steps
-        self.limits = limits or KinematicLimits()
+        self.limits = limits or KinematicLimits.from_config()
         self.foot = FootTransitions(env, robot, steps, self.limits)
-        self.palm = PalmTransitions(env, robot, palm or PalmDirections(), self.limits)
+        self.palm = PalmTransitions(env, robot, palm or PalmDirections.from_config(), self.limits)
         self.use_palms = use_palms and self.palm.has_walls
 
     @classmethod
     def from_config(cls, env: Environment, robot: Robot, cfg: Mapping | str) -> TransitionModel:
         """Build from a conf/transitions mapping (or its name)."""
         if isinstance(cfg, str):
-            import yaml
-
-            from planner.transitions.steps import Path
-
-            path = Path(__file__).resolve().parents[2] / "conf" / "transitions" / f"{cfg}.yaml"
-            cfg = yaml.safe_load(path.read_text())
+            cfg = defaults(f"transitions/{cfg}.yaml")
         return cls(
             env,
             robot,

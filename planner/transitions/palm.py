@@ -14,7 +14,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from planner.conf import defaults
 from planner.contact import Contact, Stance
+from planner.errors import ConfigError
 from planner.geometry import frame_from_normal, matrix_to_rpy
 from planner.robot import Robot
 from planner.terrain import Environment
@@ -30,16 +32,24 @@ class PalmDirections:
         elevation_deg: angles above the horizontal [deg].
     """
 
-    azimuth_deg: tuple[float, ...] = (45.0, 70.0, 90.0)
-    elevation_deg: tuple[float, ...] = (-20.0, 0.0, 20.0)
+    azimuth_deg: tuple[float, ...]
+    elevation_deg: tuple[float, ...]
 
     @classmethod
-    def from_config(cls, cfg: Mapping | None) -> PalmDirections:
-        cfg = dict(cfg or {})
-        return cls(
-            tuple(float(a) for a in cfg.get("azimuth_deg", cls.azimuth_deg)),
-            tuple(float(e) for e in cfg.get("elevation_deg", cls.elevation_deg)),
-        )
+    def from_config(cls, cfg: Mapping | None = None) -> PalmDirections:
+        """From a ``palm`` mapping; None: conf/transitions/paper60.yaml's (the planner's default
+        transition model)."""
+        if cfg is None:
+            cfg = defaults("transitions/paper60.yaml")["palm"]
+        try:
+            return cls(
+                tuple(float(a) for a in cfg["azimuth_deg"]),
+                tuple(float(e) for e in cfg["elevation_deg"]),
+            )
+        except KeyError as exc:
+            raise ConfigError(
+                f"transitions.palm needs {exc.args[0]!r}; keys: azimuth_deg, elevation_deg"
+            ) from None
 
     def local(self, palm: str) -> np.ndarray:
         """(D, 3) unit ray directions in the mean-feet frame for ``palm``."""

@@ -1,6 +1,6 @@
 """Quasi-static planner speed: expansions per second and time to the first solution.
 
-    python benchmarks/planner.py [--seeds 10] [--time-limit 5] [--scenes NAME ...]
+    python benchmarks/planning.py [--seeds 10] [--time-limit 5] [--scenes NAME ...]
 
 Runs the quasi-static planner (paper60 steps, Dijkstra heuristic, epsilon 0.1) on each scene for
 each seed and reports the median and p90 of expansions/s and of the first-solution time, plus the
@@ -13,12 +13,9 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import sys
 import time
-from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 import numpy as np
 

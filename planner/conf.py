@@ -1,0 +1,79 @@
+"""The project's Hydra config folder, the one source of every default.
+
+The dataclasses that configs build (``OptimizerConfig``, ``PlannerParams``, ``SamplerConfig``,
+...) take their defaults from the YAML files under ``conf/`` through :func:`defaults`, so a
+default is written once, in the file a user reads and overrides.
+"""
+
+from __future__ import annotations
+
+from functools import cache
+from pathlib import Path
+
+import yaml
+
+from planner.errors import ConfigError
+
+#: ``conf/`` at the repository root (the package is installed editable from it).
+CONF_DIR = Path(__file__).resolve().parents[1] / "conf"
+
+
+@cache
+def _load(path: Path) -> dict:
+    if not path.is_file():
+        raise ConfigError(f"{path}: config file not found (the defaults live in {CONF_DIR})")
+    data = yaml.safe_load(path.read_text()) or {}
+    if not isinstance(data, dict):
+        raise ConfigError(f"{path}: expected a mapping of keys, got {type(data).__name__}")
+    return data
+
+
+def defaults(group_file: str, *, drop: tuple[str, ...] = ("_target_", "_convert_")) -> dict:
+    """The keys of ``conf/<group_file>`` (e.g. ``"optimizer/ipopt.yaml"``), Hydra's own keys
+    (``_target_``, ``_convert_``, ``defaults``) dropped. Interpolations resolve as in a tree
+    that holds only this file (``${oc.select:time_limit,30}`` gives 30). A fresh copy per call.
+    """
+    import copy
+
+    data = copy.deepcopy(_load(CONF_DIR / group_file))
+    for k in (*drop, "defaults"):
+        data.pop(k, None)
+    if "${" in repr(data):  # interpolations resolve as in a config without the rest of the tree
+        from omegaconf import OmegaConf
+
+        data = OmegaConf.to_container(OmegaConf.create({"_": data}), resolve=True)["_"]
+    return data
+
+
+def yaml_defaults(group_file: str, key: str | None = None):
+    """Class decorator, applied under ``@dataclass``: every annotated field whose name is a key
+    of ``conf/<group_file>`` (or of its ``key`` sub-mapping) gets that value as its default.
+
+    A YAML key that is not a field is an error, so the file and the class cannot drift apart;
+    a field the YAML lacks keeps the default written in the class (or none).
+    """
+    import copy
+    from dataclasses import field
+
+    def deco(cls):
+        data = defaults(group_file)
+        if key is not None:
+            data = data[key]
+        names = list(cls.__dict__.get("__annotations__", {}))
+        extra = sorted(set(data) - set(names))
+        if extra:
+            raise ConfigError(
+                f"{CONF_DIR / group_file}: key(s) {extra} are not fields of {cls.__name__}; "
+                f"valid: {', '.join(names)}"
+            )
+        for name in names:
+            if name not in data:
+                continue
+            value = data[name]
+            if isinstance(value, (dict, list)):
+                setattr(cls, name, field(default_factory=lambda v=value: copy.deepcopy(v)))
+            else:
+                setattr(cls, name, value)
+        return cls
+
+    return deco
