@@ -40,7 +40,7 @@ format: setup
 bench: setup
 	$(PYTHON) benchmarks/optimizer.py
 	$(PYTHON) benchmarks/planning.py
-	$(PYTHON) benchmarks/datagen.py
+	$(PYTHON) benchmarks/generation.py
 	$(PYTHON) benchmarks/inference.py
 	$(PYTHON) benchmarks/learned_planner.py
 

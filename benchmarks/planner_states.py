@@ -75,18 +75,10 @@ def planner_queries(bundle, scene: str, seeds: int, search_s: float, robot: Robo
         for b in oracle.batches:
             _, mirrored, groups = encode_batch(b.stance, b.moves, b.com, b.com_vel)
             for cat, (rows, X) in groups.items():
-                for r, x in zip(rows, X, strict=True):
-                    q = (
-                        int(cat),
-                        b.stance,
-                        b.moves[int(r)],
-                        b.com,
-                        b.com_vel,
-                        x,
-                        mirrored[r],
-                        seed,
-                    )
-                    out.append(q)
+                out += [
+                    (int(cat), b.stance, b.moves[int(r)], b.com, b.com_vel, x, mirrored[r], seed)
+                    for r, x in zip(rows, X, strict=True)
+                ]
     return out
 
 

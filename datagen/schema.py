@@ -1,4 +1,7 @@
-"""The shard schema: columns, feature names and self-describing Parquet metadata."""
+"""The shard schema: columns and self-describing Parquet metadata.
+
+The names of ``x``'s entries are :func:`planner.transitions.categories.feature_names`.
+"""
 
 from __future__ import annotations
 
@@ -123,29 +126,3 @@ def rows_to_table(rows: Sequence[Mapping], input_size: int, meta: dict[bytes, by
             vals = [v.tolist() if isinstance(v, np.ndarray) else v for v in vals]
             cols[field.name] = pa.array(vals, type=field.type)
     return pa.table(cols, schema=schema.with_metadata(meta))
-
-
-#: canonical (mirrored-to-left) initial contacts and new contact of each category (Fig. 3)
-_CANONICAL = (
-    (("left_foot", "right_foot"), "left_foot"),
-    (("left_foot", "right_foot"), "left_palm"),
-    (("left_foot", "right_foot", "left_palm"), "left_foot"),
-    (("left_foot", "right_foot", "left_palm"), "right_foot"),
-    (("left_foot", "right_foot", "left_palm"), None),
-    (("left_foot", "right_foot", "left_palm"), "left_palm"),
-    (("left_foot", "right_foot", "left_palm"), "right_palm"),
-    (("left_foot", "right_foot", "left_palm", "right_palm"), "left_foot"),
-    (("left_foot", "right_foot", "left_palm", "right_palm"), None),
-    (("left_foot", "right_foot", "left_palm", "right_palm"), "left_palm"),
-)
-_POSE = ("x", "y", "z", "roll", "pitch", "yaw")
-
-
-def feature_names(category: int) -> list[str]:
-    """Names of the entries of ``x`` for a category, in the canonical mean-feet frame."""
-    initial, new = _CANONICAL[category]
-    names = [f"{e}.{p}" for e in initial for p in _POSE]
-    if new is not None:
-        names += [f"new_{new}.{p}" for p in _POSE]
-    names += [f"com0.{a}" for a in "xyz"] + [f"com_vel0.{a}" for a in "xyz"]
-    return names

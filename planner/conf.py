@@ -53,13 +53,14 @@ def yaml_defaults(group_file: str, key: str | None = None):
     a field the YAML lacks keeps the default written in the class (or none).
     """
     import copy
+    import inspect
     from dataclasses import field
 
     def deco(cls):
         data = defaults(group_file)
         if key is not None:
             data = data[key]
-        names = list(cls.__dict__.get("__annotations__", {}))
+        names = list(inspect.get_annotations(cls))
         extra = sorted(set(data) - set(names))
         if extra:
             raise ConfigError(

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Mapping
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, fields
 
 import numpy as np
 
@@ -27,6 +27,7 @@ from planner.search.heuristic import make_heuristic
 from planner.search.state import SearchState, StateGrid
 from planner.terrain import Environment
 from planner.transitions.model import TransitionModel
+
 
 @dataclass(frozen=True)
 @yaml_defaults("planner/search.yaml")

@@ -1,6 +1,6 @@
 """Plan files (schema ``dyncontact.plan/1``): writer, reader and the Fig. 8 metrics.
 
-Keys (see issue 4): schema, env, seed, planner, model, surfaces, robot, success, solutions,
+Keys: schema, env, seed, planner, model, surfaces, robot, success, solutions,
 tested_sequences, contacts, timings, dynamics, metrics; plus planning_success, message, stances,
 predicted_com, search and goal.
 

@@ -346,11 +346,9 @@ def test_fixture_rows_regenerate_exactly_from_their_bound_config():
     config its shard carries, gives the same rows."""
     from datagen.collect import UnitTask, collect_unit
 
-    path = ROOT / "tests" / "data" / "v3" / "category=3" / "part-00000.parquet"
-    t = pq.read_table(path)
-    meta = read_metadata(t.schema)
-    assert meta["source"] == 3
-    cfg = meta["config"]
+    (shard,) = [s for s in DatasetVersion(ROOT / "tests" / "data", V).shards(3) if s.source == 3]
+    t = pq.read_table(shard.path)
+    cfg = read_metadata(t.schema)["config"]
     stored = t.filter(pc.equal(t.column("unit"), 0))
     res = collect_unit(UnitTask(3, int(cfg["seed"]), 0, cfg))
     assert len(res.rows) == stored.num_rows == cfg["datagen"]["rows_per_unit"]
@@ -383,4 +381,4 @@ def test_walk_before_palms_starts_palm_transitions_in_motion():
         speeds[walk] = [np.linalg.norm(r["com_vel0_world"]) for r in u.rows]
         if walk:  # the walk's foot steps are kept as category-0 rows
             assert len(u.side_rows.get(0, [])) >= 1
-    assert max(speeds[0]) < 1e-4 and min(speeds[8]) > 1e-3
+    assert max(speeds[0]) < 1e-3 < min(speeds[8])

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import json
 import os
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -183,17 +182,10 @@ def test_scene_split_and_datamodule(tiny_data):
     assert dm.output_spec["offset"][0] == 0.0  # objective scaled, not centred
 
 
-def test_train_register_resolve_report(tiny_data, tmp_path):
-    import mlflow
-    from mlflow import MlflowClient
-
+def train_and_register(tmp_path, tiny_data) -> dict[int, str]:
+    """Train categories 0 and 4 for 2 epochs; register them as cdyn-test. Returns the runs."""
     from models.register import register
-    from models.registry import resolve_bundle
-    from models.report import report
-    from models.reporting import evaluate, paired_difference
     from models.training import train_category
-    from planner.bundle import load_bundle
-    from planner.errors import UnknownChoiceError
 
     runs = {}
     for k in (0, 4):
@@ -205,12 +197,30 @@ def test_train_register_resolve_report(tiny_data, tmp_path):
             "max_epochs=2",
             "train.batch_size=64",
         )
-        res = train_category(cfg)
-        runs[k] = res["run_id"]
-    client = MlflowClient(tracking_uri=f"sqlite:///{tmp_path}/mlflow.db")
+        runs[k] = train_category(cfg)["run_id"]
+    res = register(mlflow_cfg(tmp_path, "register", "name=cdyn-test", f"data={tiny_data}"))
+    assert str(res["version"]) == "1" and set(res["runs"]) == {0, 4}
+    return runs
+
+
+def test_train_register_resolve_report(tiny_data, tmp_path, monkeypatch):
+    import mlflow
+    from mlflow import MlflowClient
+
+    from models.registry import register_bundle
+    from models.report import report
+    from models.reporting import evaluate, paired_difference
+    from models.resolve import resolve_model
+    from planner.bundle import load_bundle
+    from planner.errors import UnknownChoiceError
+
+    monkeypatch.setenv("DYNCONTACT_CACHE", str(tmp_path / "cache"))
+    runs = train_and_register(tmp_path, tiny_data)
+    uri = f"sqlite:///{tmp_path}/mlflow.db"
+    client = MlflowClient(tracking_uri=uri)
     run = client.get_run(runs[0])
-    assert run.data.tags["model"] == "mlp3x256" and run.data.tags["dataset_version"] == "v1"
-    assert run.data.params["model.hidden"] == "[256, 256, 256]"
+    assert run.data.tags["model"] == "mlp3x256" and run.data.tags["dataset_version"] == "v3"
+    assert run.data.params["arch.hidden"] == "[256, 256, 256]"
     for m in ("test_accuracy", "test_brier", "test_mae_com_mm", "test_mae_com_vel_mm_s"):
         assert m in run.data.metrics
     hist = client.get_metric_history(runs[0], "clf_train_loss")
@@ -223,37 +233,90 @@ def test_train_register_resolve_report(tiny_data, tmp_path):
         "confusion_matrix.png",
         "objective_pred_vs_actual.png",
     } <= files
-    # register both categories as one bundle version with an alias
-    res = register(mlflow_cfg(tmp_path, "register", "name=cdyn-test", f"data={tiny_data}"))
-    assert str(res["version"]) == "1" and set(res["runs"]) == {0, 4}
     mv = client.get_model_version_by_alias("cdyn-test", "champion")
     assert str(mv.version) == "1" and "mean_test_accuracy" in mv.tags
-    uri = f"sqlite:///{tmp_path}/mlflow.db"
-    cache = tmp_path / "cache"
+    # the resolver's registry step: every spelling of the version, one local copy in the cache
     paths = {
-        ref: resolve_bundle(ref, uri, cache)
+        ref: resolve_model(ref, uri)
         for ref in ("cdyn-test", "models:/cdyn-test@champion", "models:/cdyn-test/1")
     }
     assert len(set(paths.values())) == 1
+    assert paths["cdyn-test"].is_relative_to(tmp_path / "cache" / "registry")
     bundle = load_bundle(paths["cdyn-test"])
-    assert bundle.categories == (0, 4)
-    assert bundle.objective_units == "scaled" and mv.tags["objective_units"] == "scaled"
+    assert bundle.categories == (0, 4) and bundle.meta["objective_units"] == "si"
+    # a registered name comes before the zoo's entry of that name
+    register_bundle(paths["cdyn-test"], "cdyn-mlp3x256", tracking_uri=uri)
+    assert load_bundle(resolve_model("cdyn-mlp3x256", uri)).categories == (0, 4)
+    with pytest.raises(UnknownChoiceError) as err:
+        resolve_model("cdyn-nope", uri)
+    assert "cdyn-test (registered in" in str(err.value) and "cdyn-mlp3x256 (zoo)" in str(err.value)
     data = load_category(tiny_data, 4)
     p, obj, com, vel = bundle.predict(4, data.x[:5])
     assert vel.shape == (5, 3)
     assert p.shape == (5,) and com.shape == (5, 3) and np.all((p >= 0) & (p <= 1))
     assert np.all(obj >= 0)
-    # the exported bundle reproduces the trained torch networks (checkpoints from MLflow)
+    check_export_matches_checkpoints(bundle, runs[4], data, tmp_path)
+    mlflow.set_tracking_uri(uri)
+    out = report(
+        mlflow_cfg(tmp_path, "report", "model=cdyn-test", f"data={tiny_data}", f"out={tmp_path}/f9")
+    )
+    assert (tmp_path / "f9.md").exists() and (tmp_path / "f9.csv").exists()
+    assert [r["category"] for r in out["rows"]] == [0, 4]
+    assert "(90.3%)" in out["text"]  # the paper's value beside ours
+    for r in out["rows"]:  # the report recomputes what training logged on the same test scenes
+        logged = client.get_run(runs[r["category"]]).data.metrics
+        assert r["accuracy"] == pytest.approx(logged["test_accuracy"], abs=1e-9)
+        assert r["mae_com_mm"] == pytest.approx(logged["test_mae_com_mm"], rel=1e-6)
+        assert r["mae_com_vel_mm_s"] == pytest.approx(logged["test_mae_com_vel_mm_s"], rel=1e-6)
+        for q in ("mae_com_mm", "mae_com_vel_mm_s"):  # the scene-bootstrap interval brackets it
+            assert r[q + "_lo"] - 1e-9 <= r[q] <= r[q + "_hi"] + 1e-9  # (summation order)
+        assert r["_errors"]["vel"].mean() == pytest.approx(r["mae_com_vel_mm_s"], rel=1e-9)
+    with open(tmp_path / "f9.csv") as f:
+        header = f.readline().strip().split(",")
+    assert header[-5:] == [
+        "test_scenes",
+        "mae_com_mm_lo",
+        "mae_com_mm_hi",
+        "mae_com_vel_mm_s_lo",
+        "mae_com_vel_mm_s_hi",
+    ]
+    with pytest.raises(UnknownChoiceError, match="valid choices: all, test, unseen, val"):
+        report(mlflow_cfg(tmp_path, "report", "model=cdyn-test", f"data={tiny_data}", "split=tset"))
+    # split=val scores the early-stopping scenes: as many rows as they hold, none of test's
+    for r in evaluate(bundle, tiny_data, "val"):
+        sp = bundle.meta["categories"][str(r["category"])]["split"]
+        scene = load_category(tiny_data, r["category"]).scene
+        assert r["test_rows"] == np.isin(scene, sp["val_scenes"]).sum() > 0
+        assert r["test_scenes"] == len(sp["val_scenes"])
+        assert not set(sp["val_scenes"]) & set(sp["test_scenes"])
+    # a model against itself: the paired difference and its interval are exactly zero
+    diff = paired_difference(out["rows"][0], out["rows"][0])
+    assert diff == (0.0, 0.0, 0.0)
+    # compare: the user's comma spelling and Hydra's list name the same models
+    from models.report import compare_as_list, model_refs
+
+    argv = compare_as_list(["models/report.py", "compare=cdyn-test,models:/cdyn-test/1"])
+    assert argv[1] == "compare=[cdyn-test,models:/cdyn-test/1]"
+    cmp = mlflow_cfg(tmp_path, "report", argv[1], f"data={tiny_data}", f"out={tmp_path}/c")
+    assert model_refs(cmp) == ["cdyn-test", "models:/cdyn-test/1"]
+    assert "vel - cdyn-test" in report(cmp)["text"]
+
+
+def check_export_matches_checkpoints(bundle, run_id: str, data, tmp_path) -> None:
+    """The exported bundle reproduces the trained torch networks (checkpoints from MLflow), and
+    far outside the training inputs the objective stays within the largest one trained on."""
+    import mlflow
+
     from models.module import TransitionNet
 
     ck = Path(
         mlflow.artifacts.download_artifacts(
-            run_id=runs[4], artifact_path="checkpoints", dst_path=str(tmp_path / "ck")
+            run_id=run_id, artifact_path="checkpoints", dst_path=str(tmp_path / "ck")
         )
     )
     x4 = data.x[:32]
     for kind, got in (
-        ("classifier", p_all := bundle.predict(4, x4)[0]),
+        ("classifier", bundle.predict(4, x4)[0]),
         ("regressor", np.column_stack(bundle.predict(4, x4)[1:])),
     ):
         net = TransitionNet.load_from_checkpoint(next((ck / kind).glob("*.ckpt"))).eval()
@@ -275,79 +338,12 @@ def test_train_register_resolve_report(tiny_data, tmp_path):
             want[:, 1:4] += 0.5 * (x4[:, a["left"]] + x4[:, a["right"]])
             assert np.all(got[:, 0] >= 0)  # the ReLU contract survives the transform
         np.testing.assert_allclose(got, want, rtol=1e-5, atol=1e-5, err_msg=kind)
-    assert p_all.shape == (32,)
-    # far outside the training inputs, the objective stays within the largest one trained on
     o = bundle.net(4, "regressor").spec["output"]
     j_max = o["objective_log1p"] * np.expm1(o["objective_log1p_max"])
     feas = data.y[data.feasible, 0]
     assert np.isclose(feas, j_max, rtol=1e-9).any() and j_max > np.median(feas)  # a trained J
     far = bundle.predict(4, 50.0 * x4)[1]
     assert np.all(far <= j_max * (1 + 1e-6)) and np.all(far >= 0)
-    # a bundle trained before the bound existed gets the same bound from its training data
-    old_dir = tmp_path / "old-bundle"
-    shutil.copytree(paths["cdyn-test"], old_dir)
-    meta = json.loads((old_dir / "bundle.json").read_text())
-    want_max = {
-        int(k): c["regressor"]["output"].pop("objective_log1p_max")
-        for k, c in meta["categories"].items()
-    }
-    want_mae = {k: m.pop("test_mae_objective") for k, m in meta["category_metrics"].items()}
-    (old_dir / "bundle.json").write_text(json.dumps(meta))
-    assert bound_objectives(old_dir, tiny_data) == pytest.approx(want_max, rel=1e-12)
-    rebound = json.loads((old_dir / "bundle.json").read_text())  # the metric training logged
-    got_mae = {k: m["test_mae_objective"] for k, m in rebound["category_metrics"].items()}
-    assert got_mae == pytest.approx(want_mae, rel=1e-9)
-    assert rebound["metrics"]["max_test_mae_objective"] == pytest.approx(max(want_mae.values()))
-    assert load_bundle(old_dir).net(4, "regressor").spec["output"]["objective_log1p_max"] == (
-        pytest.approx(want_max[4], rel=1e-12)
-    )
-    for c in meta["categories"].values():  # data that is not what the bundle trained on
-        c["split"]["train_scenes"] = c["split"]["train_scenes"][::2]
-    (old_dir / "bundle.json").write_text(json.dumps(meta))
-    with pytest.raises(DyncontactError, match=r"median objective is .* not the"):
-        bound_objectives(old_dir, tiny_data)
-    with pytest.raises(UnknownChoiceError, match="valid choices: cdyn-test"):
-        resolve_bundle("cdyn-nope", uri, cache)
-    mlflow.set_tracking_uri(uri)
-    out = report(
-        mlflow_cfg(
-            tmp_path, "report", "model_ref=cdyn-test", f"data={tiny_data}", f"out={tmp_path}/fig9"
-        )
-    )
-    assert (tmp_path / "fig9.md").exists() and (tmp_path / "fig9.csv").exists()
-    assert [r["category"] for r in out["rows"]] == [0, 4]
-    assert "(90.3%)" in out["text"]  # the paper's value beside ours
-    for r in out["rows"]:  # the report recomputes what training logged on the same test scenes
-        logged = client.get_run(runs[r["category"]]).data.metrics
-        assert r["accuracy"] == pytest.approx(logged["test_accuracy"], abs=1e-9)
-        assert r["mae_com_mm"] == pytest.approx(logged["test_mae_com_mm"], rel=1e-6)
-        assert r["mae_com_vel_mm_s"] == pytest.approx(logged["test_mae_com_vel_mm_s"], rel=1e-6)
-        for q in ("mae_com_mm", "mae_com_vel_mm_s"):  # the scene-bootstrap interval brackets it
-            assert r[q + "_lo"] - 1e-9 <= r[q] <= r[q + "_hi"] + 1e-9  # (summation order)
-        assert r["_errors"]["vel"].mean() == pytest.approx(r["mae_com_vel_mm_s"], rel=1e-9)
-    with open(tmp_path / "fig9.csv") as f:
-        header = f.readline().strip().split(",")
-    assert header[-5:] == [
-        "test_scenes",
-        "mae_com_mm_lo",
-        "mae_com_mm_hi",
-        "mae_com_vel_mm_s_lo",
-        "mae_com_vel_mm_s_hi",
-    ]
-    with pytest.raises(UnknownChoiceError, match="valid choices: all, test, unseen, val"):
-        report(
-            mlflow_cfg(tmp_path, "report", "model_ref=cdyn-test", f"data={tiny_data}", "split=tset")
-        )
-    # split=val scores the early-stopping scenes: as many rows as they hold, none of test's
-    for r in evaluate(bundle, tiny_data, "val"):
-        sp = bundle.meta["categories"][str(r["category"])]["split"]
-        scene = load_category(tiny_data, r["category"]).scene
-        assert r["test_rows"] == np.isin(scene, sp["val_scenes"]).sum() > 0
-        assert r["test_scenes"] == len(sp["val_scenes"])
-        assert not set(sp["val_scenes"]) & set(sp["test_scenes"])
-    # a model against itself: the paired difference and its interval are exactly zero
-    diff = paired_difference(out["rows"][0], out["rows"][0])
-    assert diff == (0.0, 0.0, 0.0)
 
 
 def test_planner_import_chain_is_free_of_ml_frameworks():
@@ -364,7 +360,7 @@ def test_planner_import_chain_is_free_of_ml_frameworks():
 def test_bundle_loading_never_unpickles(tmp_path):
     from planner.bundle import ModelBundle
 
-    spec = MLPSpec()
+    spec = MLPSpec(name="mlp3x256", hidden=[256, 256, 256])
     ops, arrays = export_ops(spec.build(24, 1))
     arrays["evil"] = np.array([object()], dtype=object)  # would need pickle to load
     np.savez(tmp_path / "c.npz", **arrays)
@@ -377,6 +373,7 @@ def test_bundle_loading_never_unpickles(tmp_path):
     meta = {
         "schema": "dyncontact.bundle/1",
         "name": "evil",
+        "objective_units": "si",
         "categories": {
             "0": {"classifier": {**net, "file": "c.npz"}, "regressor": {**net, "file": "r.npz"}}
         },
@@ -411,12 +408,13 @@ def test_regressor_loss_choices_and_input_noise():
     from models.module import REGRESSION_LOSSES, TransitionNet
     from planner.errors import UnknownChoiceError
 
-    spec = {"hidden": [16], "dropout": 0.0}
+    spec = {"name": "mlp16", "hidden": [16], "dropout": 0.0}
     torch.manual_seed(0)
     x, y = torch.randn(32, 5), torch.randn(32, 7)
     losses = {}
     for loss in REGRESSION_LOSSES:
-        net = TransitionNet(spec, 5, "regressor", loss=loss, huber_delta=0.5)
+        args = {**MODULE_ARGS, "loss": loss, "huber_delta": 0.5, "objective_weight": 1.0}
+        net = TransitionNet(spec, 5, "regressor", **args)
         with torch.no_grad():
             r = net(x) - y
         losses[loss] = float(net.criterion(net(x), y).detach())
@@ -427,9 +425,9 @@ def test_regressor_loss_choices_and_input_noise():
         }[loss]
         assert losses[loss] == pytest.approx(float(expected), rel=1e-5)
     with pytest.raises(UnknownChoiceError, match="huber, l1, mse"):
-        TransitionNet(spec, 5, "regressor", loss="hinge")
+        TransitionNet(spec, 5, "regressor", **{**MODULE_ARGS, "loss": "hinge"})
     # input noise perturbs the training step only: same weights, same batch, different loss
-    net = TransitionNet(spec, 5, "regressor", input_noise=0.5)
+    net = TransitionNet(spec, 5, "regressor", **{**MODULE_ARGS, "input_noise": 0.5})
     net.log = lambda *a, **k: None
     clean = float(net.criterion(net(x), y).detach())
     noisy = float(net.training_step((x, y), 0).detach())
@@ -437,11 +435,11 @@ def test_regressor_loss_choices_and_input_noise():
     assert float(net._step((x, y), "val").detach()) == pytest.approx(clean)
     # the objective weight re-weighs output 0 against the six CoM outputs
     torch.manual_seed(0)
-    light = TransitionNet(spec, 5, "regressor", objective_weight=0.25)
+    light = TransitionNet(spec, 5, "regressor", **{**MODULE_ARGS, "objective_weight": 0.25})
     with torch.no_grad():
         e = (light(x) - y) ** 2
     light.loss_fn = torch.nn.MSELoss(reduction="none")
     want = ((0.25 * e[:, 0] + e[:, 1:].sum(dim=1)) / 6.25).mean()
     assert float(light.criterion(light(x), y).detach()) == pytest.approx(float(want), rel=1e-5)
     with pytest.raises(ConfigError, match=r"train\.objective_weight must be > 0, got 0"):
-        TransitionNet(spec, 5, "regressor", objective_weight=0)
+        TransitionNet(spec, 5, "regressor", **{**MODULE_ARGS, "objective_weight": 0})

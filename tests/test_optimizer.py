@@ -248,9 +248,7 @@ def test_config_overrides_and_mapping(robot):
         OptimizerConfig().with_overrides(nonsense=1)
 
 
-@pytest.mark.parametrize(
-    "override", [{"structure": "shared"}, {"solver": "fatrop"}]
-)
+@pytest.mark.parametrize("override", [{"structure": "shared"}, {"solver": "fatrop"}])
 def test_variants_agree_with_default(step_result, robot, override):
     st = flat_stance()
     o = CentroidalOptimizer(robot, **override)
@@ -329,5 +327,5 @@ def test_retired_options_are_refused(robot):
     """The scaled objective and the inlined wrench sums are gone: asking for them is an error
     that lists the valid options."""
     for retired in ({"objective_units": "scaled"}, {"lift_wrench": False}):
-        with pytest.raises(ConfigError, match="unknown optimizer option.*valid: dt"):
+        with pytest.raises(ConfigError, match=r"unknown optimizer option.*valid: dt"):
             CentroidalOptimizer(robot, **retired)

@@ -1,14 +1,17 @@
-"""The model zoo: the default bundle served over HTTP on 127.0.0.1, downloaded with checksums,
-registered in a temporary MLflow store, and planned with; checksum failures; local mirrors."""
+"""The model zoo and the model resolver: the default bundle served over HTTP on 127.0.0.1,
+downloaded with checksums, registered in a temporary MLflow store, and planned with; checksum
+failures; local mirrors; the bundled entry used in place; the resolver's order."""
 
 from __future__ import annotations
 
+import os
 import shutil
 import socket
 import subprocess
 import sys
 import time
 import urllib.request
+from pathlib import Path
 
 import pytest
 import yaml
@@ -100,7 +103,7 @@ def test_download_register_and_plan(served, tmp_path):
                 "+env.rows=3",
                 "+env.goal_x=1.2",
                 "planner=learned",
-                f"model_ref={NAME}",
+                f"model={NAME}",
                 f"mlflow.tracking_uri={uri}",
                 "time_limit=3",
                 f"out={tmp_path}/plan.json",
@@ -142,3 +145,53 @@ def test_local_mirror_folder_and_env_var(served, tmp_path, monkeypatch):
     from planner.bundle import load_bundle
 
     assert load_bundle(folder).categories == tuple(range(10))
+
+
+def test_zoo_name_is_the_bundled_folder_without_mlflow_or_download(tmp_path):
+    """No store, no URI: the bundled entry comes from the repository, nothing is imported,
+    downloaded, cached or created."""
+    code = (
+        "import sys; from models.resolve import resolve_model; "
+        f"print(resolve_model('{NAME}')); "
+        "print([m for m in ('mlflow', 'pooch', 'torch') if m in sys.modules])"
+    )
+    env = {k: v for k, v in os.environ.items() if k != "MLFLOW_TRACKING_URI"}
+    env["DYNCONTACT_CACHE"] = str(tmp_path / "cache")
+    res = subprocess.run(
+        [sys.executable, "-c", code],
+        cwd=tmp_path,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert res.returncode == 0, res.stderr
+    folder, imported = res.stdout.splitlines()
+    assert Path(folder) == REPO / load_index()[0][NAME].bundled
+    assert imported == "[]"
+    assert "Downloading" not in res.stdout + res.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == []  # no cache, no mlflow.db
+
+
+def test_a_bundle_folder_comes_first(tmp_path, monkeypatch):
+    from models.resolve import resolve_model
+
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / NAME).mkdir()
+    shutil.copy(REPO / load_index()[0][NAME].bundled / "bundle.json", tmp_path / NAME)
+    assert resolve_model(NAME) == Path(NAME)  # the folder, not the zoo's entry of that name
+
+
+def test_bundled_file_with_another_checksum_is_refused(tmp_path):
+    entry = load_index()[0][NAME]
+    copy = tmp_path / NAME
+    shutil.copytree(REPO / entry.bundled, copy)
+    victim = copy / "cat3_regressor.npz"
+    victim.write_bytes(victim.read_bytes()[:-16] + b"0" * 16)
+    index = yaml.safe_load(INDEX.read_text())
+    for e in index["models"]:
+        e["bundled"] = str(copy)  # an absolute path: the checks are the repository folder's
+    (tmp_path / "zoo.yaml").write_text(yaml.safe_dump(index))
+    with pytest.raises(ZooChecksumError, match=r"cat3_regressor.npz of zoo model .* got [0-9a-f]"):
+        fetch(NAME, index=tmp_path / "zoo.yaml", cache=tmp_path / "cache")
+    assert not (tmp_path / "cache").exists()

@@ -10,9 +10,9 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
+from planner.conf import defaults
 from planner.contact import Contact, Stance
 from planner.errors import ConfigError
-from planner.conf import defaults
 from planner.geometry import frame_from_normal, matrix_to_rpy, wrap_angle
 from planner.robot import PALMS, Robot
 from planner.terrain import Environment

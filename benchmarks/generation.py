@@ -1,12 +1,11 @@
 """Data generation throughput: labelled rows per second per core, local and on Ray.
 
-    python benchmarks/datagen.py [--rows 600] [--categories 0,4,7] [--no-ray] [--no-legacy]
+    python benchmarks/generation.py [--rows 600] [--categories 0,4,7] [--no-ray]
 
-Runs the real generator (datagen.generate) into a temporary folder for each category with
-(a) the local executor and one worker, (b) the local executor with all cores, (c) Ray on a local
-cluster with all cores, and (d) as the baseline, one worker with v1's generator (no dedupe,
-no steer_patience, no keep_steering, no walk_before_palms, the optimizer's wrench sums inlined),
-whose rate the JSON line gives as a ratio. Prints per-category rates, time per
+Runs the real generator (datagen.generate, conf/generate.yaml's defaults) into a temporary
+folder for each category with (a) the local executor and one worker, (b) the local executor
+with all cores and (c) Ray on a local cluster with all cores; the JSON line gives (b) and (c)
+per core as a fraction of (a) (the parallel efficiency). Prints per-category rates, time per
 optimizer solve, the share of solves kept as rows and the feasible share, and ends with one JSON
 line. `rows_per_s_per_core` counts every labelled row a run writes (with keep_steering, its
 steering solves are rows of their own categories); `rows_per_s_per_core_requested_category` only
@@ -19,38 +18,20 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import sys
 import tempfile
 import time
-from pathlib import Path
-
-# this script's name would shadow the datagen package: the repository root goes first
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 import numpy as np
 from hydra import compose, initialize_config_dir
 
 from datagen.generate import generate
 from datagen.run import generator_config
-
-CONF = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "conf")
-
-
-# dataset v1's generator: the sampler before dedupe / steer_patience / keep_steering /
-# walk_before_palms and the optimizer before lift_wrench
-LEGACY_SAMPLER = [
-    "datagen.dedupe=false",
-    "datagen.steer_patience=null",
-    "datagen.keep_steering=false",
-    "optimizer.lift_wrench=false",
-    "optimizer.objective_units=scaled",
-    "datagen.walk_before_palms=0",
-]
+from planner.conf import CONF_DIR
 
 
-def run_once(category: int, rows: int, executor: str, workers: int, out: str, overrides=()) -> dict:
-    with initialize_config_dir(config_dir=os.path.abspath(CONF), version_base="1.3"):
-        cfg = compose("generate", overrides=[f"category={category}", *overrides])
+def run_once(category: int, rows: int, executor: str, workers: int, out: str) -> dict:
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
+        cfg = compose("generate", overrides=[f"category={category}"])
     t0 = time.perf_counter()
     s = generate(
         category=category,
@@ -88,7 +69,7 @@ def time_build(rows: int) -> dict:
     """A category=all build of ``rows`` per category against ten separate category runs."""
     from datagen.build import build_all
 
-    with initialize_config_dir(config_dir=os.path.abspath(CONF), version_base="1.3"):
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
         gen = generator_config(compose("generate"))
     kw = dict(seed=0, shard_size=rows, generator=gen, executor="local", workers=1, progress=False)
     with tempfile.TemporaryDirectory() as out:
@@ -125,7 +106,6 @@ def main() -> None:
     ap.add_argument("--rows", type=int, default=600)
     ap.add_argument("--categories", default="0,4,7")
     ap.add_argument("--no-ray", action="store_true")
-    ap.add_argument("--no-legacy", action="store_true", help="skip the v1-sampler baseline")
     ap.add_argument(
         "--build-rows",
         type=int,
@@ -137,16 +117,12 @@ def main() -> None:
     os.environ["OMP_NUM_THREADS"] = "1"
     cores = os.cpu_count() or 1
     cats = [int(c) for c in args.categories.split(",")]
-    modes = [("local", 1, ()), ("local", cores, ())]
-    modes += [] if args.no_ray else [("ray", cores, ())]
-    modes += [] if args.no_legacy else [("legacy", 1, LEGACY_SAMPLER)]
+    modes = [("local", 1), ("local", cores)] + ([] if args.no_ray else [("ray", cores)])
     results = []
-    for executor, workers, over in modes:
+    for executor, workers in modes:
         for k in cats:
             with tempfile.TemporaryDirectory() as out:
-                ex = "local" if executor == "legacy" else executor
-                r = run_once(k, args.rows, ex, workers, out, over)
-            r["executor"] = executor
+                r = run_once(k, args.rows, executor, workers, out)
             results.append(r)
             print(
                 f"{executor:6s} x{workers} cat {k}: {r['rows']} rows ({r['rows_category']} of "
@@ -155,36 +131,34 @@ def main() -> None:
                 f"{r['kept']:.0%} of solves kept, {r['feasible']:.0%} feasible",
                 flush=True,
             )
+    build = time_build(args.build_rows) if args.build_rows else None
+    print(json.dumps(summarize(results, cats, args.rows, cores, build)))
+
+
+def summarize(results: list[dict], cats: list[int], rows: int, cores: int, build) -> dict:
+    """The JSON line: rates per core of each executor, the one-worker rate per category and the
+    time a 10 x 100k dataset would take."""
 
     def rate(ex, w):
         rs = [r for r in results if r["executor"] == ex and r["workers"] == w]
         return sum(r["rows"] for r in rs) / sum(r["wall_s"] * w for r in rs) if rs else None
 
-    build = time_build(args.build_rows) if args.build_rows else None
-    one = rate("local", 1)
-    legacy = rate("legacy", 1)
+    one, local_all, ray = rate("local", 1), rate("local", cores), rate("ray", cores)
     own = [r for r in results if r["executor"] == "local" and r["workers"] == 1]
     own_rate = sum(r["rows_category"] for r in own) / sum(r["wall_s"] for r in own)
-    summary = {
+    return {
         "rows_per_s_per_core": one,
         "rows_per_s_per_core_requested_category": own_rate,
-        "rows_per_s_per_core_v1_sampler": legacy,
-        "ratio_to_v1_sampler": one / legacy if legacy else None,
-        "rows_per_s_per_core_local_all": rate("local", cores),
-        "rows_per_s_per_core_ray": rate("ray", cores) if not args.no_ray else None,
+        "rows_per_s_per_core_local_all": local_all,
+        "rows_per_s_per_core_ray": ray,
+        "parallel_efficiency_local_all": local_all / one if local_all else None,
+        "parallel_efficiency_ray": ray / one if ray else None,
         "cores": cores,
         "ms_per_solve_median": float(np.median([r["ms_per_solve"] for r in results])),
-        "kept_fraction_median": float(
-            np.median([r["kept"] for r in results if r["executor"] != "legacy"])
-        ),
-        "rows_per_s_per_core_by_category": {
-            r["category"]: r["rows_per_s_per_core"]
-            for r in results
-            if r["executor"] == "local" and r["workers"] == 1
-        },
+        "kept_fraction_median": float(np.median([r["kept"] for r in results])),
+        "rows_per_s_per_core_by_category": {r["category"]: r["rows_per_s_per_core"] for r in own},
         "categories": cats,
-        "rows_per_category": args.rows,
-        "ratio_to_v1_sampler_requested_category": own_rate / legacy if legacy else None,
+        "rows_per_category": rows,
         # 10 x 100k rows of the requested categories: steering rows of other categories do not
         # count toward a category's n, so the requested category's rate sets the time
         "build": build,
@@ -195,7 +169,6 @@ def main() -> None:
             1e6 / build["dataset_rows_per_s_per_core"] / 3600 if build else None
         ),
     }
-    print(json.dumps(summary))
 
 
 if __name__ == "__main__":
