@@ -47,17 +47,12 @@ from typing import Any
 import numpy as np
 from hydra.utils import instantiate
 
+from datagen.rows import feature_key, solve_row, state_key
 from planner.conf import yaml_defaults
 from planner.optimizer import OBJECTIVE_UNITS
 from planner.robot import FEET
-from planner.transitions import FEATURE_DIMS, TransitionModel, encode_batch
-from planner.transitions.categories import (
-    feature_names,
-    needs_walls,
-    palms_before,
-    poses_to_canonical,
-    vectors_to_canonical,
-)
+from planner.transitions import TransitionModel, encode_batch
+from planner.transitions.categories import needs_walls, palms_before
 
 
 @dataclass(frozen=True)
@@ -89,11 +84,9 @@ class UnitTask:
 @dataclass
 class UnitResult:
     unit: int
-    rows: list[dict]
+    rows: list[dict]  # of the task's category
     solves: int
     solve_s: float
-    input_size: int
-    feature_names: list[str] = field(default_factory=list)
     scenes: int = 1  # scenes drawn (steer_patience redraws)
     side_rows: dict[int, list[dict]] = field(default_factory=dict)  # keep_steering rows
 
@@ -182,16 +175,8 @@ class UnitCollector:
                 continue
             if not self.steer(state, walking):
                 self.frontier.pop(i)
-        return UnitResult(
-            self.task.unit,
-            self.rows,
-            self.solves,
-            self.solve_s,
-            FEATURE_DIMS[self.k],
-            feature_names(self.k),
-            self.scenes,
-            self.side,
-        )
+        t = self.task
+        return UnitResult(t.unit, self.rows, self.solves, self.solve_s, self.scenes, self.side)
 
     def draw_scene(self) -> None:
         """A new scene from the unit's seed sequence (redrawn while it has too few walls for the
@@ -226,9 +211,7 @@ class UnitCollector:
         if state.cands is None:
             state.cands = self.model.candidates(state.stance)
             if len(state.cands):
-                state.enc = encode_batch(
-                    state.stance, state.cands.moves, state.com, state.com_vel
-                )
+                state.enc = encode_batch(state.stance, state.cands.moves, state.com, state.com_vel)
         if len(state.cands) == 0:
             self.frontier.pop(i)
             return None
@@ -244,7 +227,7 @@ class UnitCollector:
         fresh = [j for j, c in enumerate(idx) if int(c) not in state.used]
         if self.sampler.dedupe:  # an equal canonical input was solved already: same label
             for j in fresh:
-                if _x_key(X[j]) in self.seen_x:
+                if feature_key(X[j]) in self.seen_x:
                     state.used.add(int(idx[j]))
             fresh = [j for j in fresh if int(idx[j]) not in state.used]
         if not fresh:
@@ -254,7 +237,7 @@ class UnitCollector:
         for j in self.rng.choice(fresh, size=size, replace=False):
             c = int(idx[j])
             if self.sampler.dedupe:
-                self.seen_x.add(_x_key(X[j]))
+                self.seen_x.add(feature_key(X[j]))
             res = self.solve(state, c)
             self.rows.append(self.row(state, c, bool(mirrored[c]), X[j], res))
             if len(self.rows) >= self.sampler.rows_per_unit:
@@ -298,9 +281,11 @@ class UnitCollector:
         self.solve_s += res.solve_time_s
         if not (res.feasible and float(np.linalg.norm(res.com_vel)) <= self.sampler.max_com_speed):
             return res
-        child = _State(cands.stances[c], np.asarray(res.com), np.asarray(res.com_vel), state.depth + 1)
+        child = _State(
+            cands.stances[c], np.asarray(res.com), np.asarray(res.com_vel), state.depth + 1
+        )
         if self.sampler.dedupe:
-            key = _state_key(child)
+            key = state_key(child.stance, child.com, child.com_vel)
             if key in self.seen_states:
                 return res
             self.seen_states.add(key)
@@ -314,7 +299,7 @@ class UnitCollector:
         j = int(cat_of[c])
         jdx, jX = groups[j]
         x = jX[int(np.flatnonzero(jdx == c)[0])]
-        key = (j, _x_key(x))
+        key = (j, feature_key(x))
         if self.sampler.dedupe and key in self.seen_side:
             return
         self.seen_side.add(key)
@@ -322,49 +307,6 @@ class UnitCollector:
 
     def row(self, state: _State, c: int, mirrored: bool, x: np.ndarray, res) -> dict:
         """The shard row of the solve of candidate ``c`` of ``state``."""
-        move = state.cands.moves[c]
-        return _row(state, move, mirrored, x, res, self.scene_seed, self.task.unit)
-
-
-def _state_key(state: _State) -> tuple:
-    """Equal stances (1 mm, 1 mrad) with equal CoM states (1 mm, 1 mm/s) share a key."""
-    poses = tuple(
-        (c.effector, *np.round(c.pose6() * 1e3).astype(int).tolist()) for c in state.stance.contacts
-    )
-    com = np.round(np.concatenate([state.com, state.com_vel]) * 1e3).astype(int)
-    return poses, tuple(com.tolist())
-
-
-def _x_key(x: np.ndarray) -> tuple:
-    """Canonical features rounded to 1e-3 (1 mm, 1 mrad, 1 mm/s)."""
-    return tuple(np.round(np.asarray(x, dtype=float) * 1e3).astype(int).tolist())
-
-
-def _row(state: _State, move, mirrored: bool, x: np.ndarray, res, scene_seed: int, unit: int):
-    origin, yaw = state.stance.feet_mean(), state.stance.feet_yaw()
-    feasible = bool(res.feasible)
-    if feasible:
-        com_c = poses_to_canonical(np.asarray(res.com), np.zeros(3), origin, yaw, mirrored)[0, :3]
-        vel_c = vectors_to_canonical(np.asarray(res.com_vel), yaw, mirrored)[0]
-    eff, new = move
-    return {
-        "x": np.asarray(x, dtype=np.float32),
-        "feasible": feasible,
-        "objective": float(res.objective) if feasible else None,
-        "com": com_c if feasible else None,
-        "com_vel": vel_c if feasible else None,
-        "mirrored": mirrored,
-        "stance_effectors": list(state.stance.effectors),
-        "stance_world": [c.pose6().tolist() for c in state.stance.contacts],
-        "move_effector": eff,
-        "new_pose_world": None if new is None else new.pose6().tolist(),
-        "com0_world": state.com.tolist(),
-        "com_vel0_world": state.com_vel.tolist(),
-        "com_world": np.asarray(res.com).tolist() if feasible else None,
-        "com_vel_world": np.asarray(res.com_vel).tolist() if feasible else None,
-        "scene_seed": scene_seed,
-        "unit": unit,
-        "status": str(res.status),
-        "iterations": int(res.iterations),
-        "solve_ms": float(1e3 * res.solve_time_s),
-    }
+        move, unit = state.cands.moves[c], self.task.unit
+        args = (state.stance, state.com, state.com_vel, move, mirrored, x, res)
+        return solve_row(*args, scene_seed=self.scene_seed, unit=unit)

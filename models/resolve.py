@@ -21,7 +21,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from models.hub import cache_root, fetch, load_index
-from models.registry import local_copy, model_version, parse, registered_names
+from models.registry import client, local_copy, model_version, parse, registered_names
 from models.tracking import sqlite_file
 from models.tracking import tracking_uri as default_uri
 from planner.bundle import BUNDLE_FILE, BundleError
@@ -63,6 +63,4 @@ def _registry(uri: str):
     db = sqlite_file(uri)
     if db is not None and not db.is_file():
         return None
-    from models.registry import client
-
     return client(uri)

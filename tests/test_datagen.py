@@ -264,14 +264,14 @@ def _unit(category: int, *overrides: str):
 def test_dedupe_keeps_no_two_equal_inputs_in_a_unit():
     """Walks come back to the start stance at rest (add a palm, break it): without dedupe a
     unit solves the same canonical transition again, with it never."""
-    from datagen.collect import _x_key
+    from datagen.rows import feature_key
 
     over = ["datagen.rows_per_unit=24", "datagen.max_solves_per_unit=60"]
     off = _unit(1, *over, "datagen.walk_before_palms=0", "datagen.dedupe=false")
     on = _unit(1, *over, "datagen.walk_before_palms=0")
-    keys_on = [_x_key(r["x"]) for r in on.rows]
+    keys_on = [feature_key(r["x"]) for r in on.rows]
     assert len(set(keys_on)) == len(keys_on) == 24
-    keys_off = [_x_key(r["x"]) for r in off.rows]
+    keys_off = [feature_key(r["x"]) for r in off.rows]
     assert len(set(keys_off)) < len(keys_off)  # the duplicates dedupe removes do occur
 
 

@@ -4,7 +4,6 @@ registry round trip, the model resolver's registry step and the Fig. 9 report.""
 from __future__ import annotations
 
 import json
-import os
 import subprocess
 import sys
 from pathlib import Path
@@ -37,7 +36,7 @@ MODULE_ARGS = {k: v for k, v in defaults("train/default.yaml").items() if k in M
 def tiny_data():
     """Real rows of the current dataset format: whole scenes, about 300 rows in each of the
     categories 0, 2, 3 and 4 (tests/data/v3)."""
-    return Path(os.environ.get("DYNCONTACT_TEST_DATA", ROOT / "tests" / "data" / "v3"))
+    return ROOT / "tests" / "data" / "v3"
 
 
 def mlflow_cfg(tmp_path, name, *overrides):

@@ -12,12 +12,12 @@ random_expand: 0.3
 max_com_speed: 1.5
 # scenes drawn per unit until one has the walls a palm category needs
 scene_tries: 20
-# never keep two equal states or solve two equal canonical inputs in a unit (false in v1)
+# never keep two equal states or solve two equal canonical inputs in a unit
 dedupe: true
-# steering solves in a row before the unit draws a new scene (null: never; v1)
+# steering solves in a row before the unit draws a new scene (null: never)
 steer_patience: 12
-# keep each steering solve as a row of its own category (false in v1): every solve is a row
+# keep each steering solve as a row of its own category: every solve is a row
 keep_steering: true
 # palm categories: each scene first walks a random 0..N foot steps before steering toward palms,
-# so palm transitions start from moving states as in the planner (0: steer at once; v1)
+# so palm transitions start from moving states as in the planner (0: steer at once)
 walk_before_palms: 8
