@@ -30,7 +30,7 @@ def free_port() -> int:
 
 
 @pytest.fixture
-def served(tmp_path):
+def served(tmp_path, monkeypatch):
     """The bundled default model under served/<name>/<version>/ and a zoo index pointing there."""
     entries, _ = load_index()
     entry = entries[NAME]
@@ -64,6 +64,9 @@ def served(tmp_path):
     for e in index["models"]:
         e.pop("bundled", None)
     (tmp_path / "zoo.yaml").write_text(yaml.safe_dump(index))
+    # registry copies and run artifacts (./mlartifacts) go to tmp_path, not the user's folders
+    monkeypatch.setenv("DYNCONTACT_CACHE", str(tmp_path / "cache"))
+    monkeypatch.chdir(tmp_path)
     yield {"url": url, "index": tmp_path / "zoo.yaml", "dir": dst, "root": root}
     proc.terminate()
     proc.wait(timeout=10)
