@@ -87,6 +87,41 @@ def _pos(x: np.ndarray) -> float:
     return float(np.max(x, initial=0.0)) if x.size else 0.0
 
 
+def _reach_violation(traj: Trajectory, robot: Robot) -> float:
+    """Largest reach-limit violation [m] over knots 1..N and the contacts held there: feet from
+    the CoM, palms from the shoulder (rigid on the CoM, turned with the knot's heading)."""
+    n = traj.n_intervals
+    p = np.asarray(traj.knot_position[1 : n + 1])  # (N, E, 3)
+    held = np.all(np.isfinite(p), axis=-1)
+    if not held.any():
+        return 0.0
+    # shoulder minus CoM in the feet frame; zero for feet (schedule.shoulder_offset_world)
+    off = np.array([shoulder_offset_world(robot, e, 0.0) for e in EFFECTORS])  # (E, 3)
+    h = np.asarray(traj.heading[1 : n + 1], dtype=float)[:, None]
+    c, s = np.cos(h), np.sin(h)
+    off_w = np.stack([c * off[:, 0] - s * off[:, 1], s * off[:, 0] + c * off[:, 1]], axis=-1)
+    off_w = np.concatenate([off_w, np.broadcast_to(off[:, 2], (n, len(EFFECTORS)))[..., None]], -1)
+    d = np.linalg.norm(np.asarray(traj.com[1 : n + 1])[:, None, :] + off_w - p, axis=-1)
+    lims = np.array([robot.reach(e) for e in EFFECTORS])  # (E, 2)
+    viol = np.maximum(lims[:, 0] - d, d - lims[:, 1])[held]
+    return float(max(0.0, viol.max()))
+
+
+def _box_violation(traj: Trajectory) -> float:
+    """Largest violation [m] of the CoM box at the knots that have one (heading frame)."""
+    n = traj.n_intervals
+    b = np.asarray(traj.box_center[1 : n + 1], dtype=float)
+    has = np.all(np.isfinite(b), axis=-1)
+    if not has.any():
+        return 0.0
+    h = np.asarray(traj.heading[1 : n + 1], dtype=float)[has]
+    d = np.asarray(traj.com[1 : n + 1])[has] - b[has]
+    ch, sh = np.cos(h), np.sin(h)
+    loc = np.stack([ch * d[:, 0] + sh * d[:, 1], -sh * d[:, 0] + ch * d[:, 1], d[:, 2]], axis=1)
+    lo, hi = np.asarray(traj.box_lo), np.asarray(traj.box_hi)
+    return float(max(0.0, (lo - loc).max(), (loc - hi).max()))
+
+
 def check_trajectory(traj: Trajectory, robot: Robot) -> CheckReport:
     """Recompute every optimizer constraint on ``traj``; see :class:`CheckReport`."""
     v: dict[str, float] = {}
@@ -131,27 +166,8 @@ def check_trajectory(traj: Trajectory, robot: Robot) -> CheckReport:
     v["cop"] = _pos(np.abs(cop[act]) - 0.5 * traj.cop_margin * sizes)
     ct = traj.torsion_factor * mu * 0.5 * sizes.min(axis=1)  # [m]
     v["torsion"] = _pos(np.abs(tq[act]) / weight - ct * fn)
-    reach = 0.0
-    for k in range(1, traj.n_intervals + 1):
-        for j, e in enumerate(EFFECTORS):
-            p = traj.knot_position[k, j]
-            if not np.all(np.isfinite(p)):
-                continue
-            d = np.linalg.norm(traj.com[k] + shoulder_offset_world(robot, e, traj.heading[k]) - p)
-            lo, hi = robot.reach(e)
-            reach = max(reach, lo - d, d - hi)
-    v["reach"] = reach
-    box = 0.0
-    lo, hi = np.asarray(traj.box_lo), np.asarray(traj.box_hi)
-    for k in range(1, traj.n_intervals + 1):
-        b = traj.box_center[k]
-        if not np.all(np.isfinite(b)):
-            continue
-        ch, sh = np.cos(traj.heading[k]), np.sin(traj.heading[k])
-        d = traj.com[k] - b
-        loc = np.array([ch * d[0] + sh * d[1], -sh * d[0] + ch * d[1], d[2]])
-        box = max(box, _pos(lo - loc), _pos(loc - hi))
-    v["com_box"] = box
+    v["reach"] = _reach_violation(traj, robot)
+    v["com_box"] = _box_violation(traj)
     v["initial_ang_mom"] = float(np.abs(traj.ang_mom[0]).max() / mass)
     v["final_velocity"] = float(np.abs(traj.lin_mom[-1]).max() / mass) if traj.final_rest else 0.0
     return CheckReport(v)
