@@ -17,6 +17,7 @@ from .config import INTEGRATION, OptimizerConfig
 from .problem import Built, assemble, build_nlp, masks_key
 from .result import SequenceResult, TransitionResult
 from .schedule import Move, Schedule, build_schedule, transition_schedule
+from .sequence import MappedSequences
 from .trajectory import make_trajectory
 
 SUCCESS = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
@@ -58,6 +59,8 @@ class CentroidalOptimizer:
         self.config = config.with_overrides(**overrides) if overrides else config
         self.builds: dict[tuple, Built] = {}
         self.build_count = 0
+        # whole sequences: one mapped build per horizon bucket (planner/optimizer/sequence.py)
+        self.sequences = MappedSequences(self.robot, self.config, self._solver_options)
 
     # ----------------------------------------------------------------------------- building
     def _solver_options(self) -> tuple[str, dict[str, Any]]:
@@ -99,6 +102,26 @@ class CentroidalOptimizer:
                 opts["equality"] = eq.tolist()
             solver = ca.nlpsol("centroidal", plugin, nlp, opts)
             self.builds[key] = Built(solver, lay, time.perf_counter() - t0, key)
+            self.build_count += 1
+        return self.builds[key]
+
+    def maps_sequence(self, sched: Schedule) -> bool:
+        """Whether a schedule is solved in a mapped bucket build (whole sequences with Ipopt
+        and shared structure; ``sequences.bucket = 0`` turns it off)."""
+        n = sched.n_intervals
+        return (
+            sched.final_rest
+            and self.sequences.bucket > 0
+            and self.config.solver == "ipopt"
+            and n >= 2
+            and not self.config.per_structure(n)
+        )
+
+    def sequence_built(self, n_intervals: int) -> Built:
+        """The cached mapped build whose bucket hosts an ``n_intervals`` sequence."""
+        key = ("sequence", self.sequences.horizon(n_intervals))
+        if key not in self.builds:
+            self.builds[key] = self.sequences.build(key[1])
             self.build_count += 1
         return self.builds[key]
 
@@ -214,8 +237,13 @@ class CentroidalOptimizer:
         vel_w: np.ndarray,
         warm_start: TransitionResult | None,
     ) -> TransitionResult:
-        built = self.built(sched.n_intervals, sched.masks())
-        args = assemble(built.layout, sched, self.robot, self.config, com_w, vel_w)
+        if self.maps_sequence(sched):
+            built, args = self.sequences.arguments(
+                self.sequence_built(sched.n_intervals), sched, com_w, vel_w
+            )
+        else:
+            built = self.built(sched.n_intervals, sched.masks())
+            args = assemble(built.layout, sched, self.robot, self.config, com_w, vel_w)
         warm = False
         raw = getattr(warm_start, "raw", None)
         if raw is not None and raw.get("key") == built.key:

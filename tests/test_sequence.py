@@ -1,0 +1,176 @@
+"""Mapped whole-sequence NLPs: the same NLP as the direct SX build, reused across lengths."""
+
+from __future__ import annotations
+
+import casadi as ca
+import numpy as np
+import pytest
+
+from planner.geometry import rpy_to_matrix
+from planner.optimizer import CentroidalOptimizer, OptimizerConfig, check_trajectory
+from planner.optimizer.problem import assemble, build_nlp
+from planner.optimizer.schedule import build_schedule
+from planner.optimizer.sequence import (
+    compose,
+    pad_arguments,
+    shared_layout,
+    stage_functions,
+    truncated,
+)
+from planner.robot import EFFECTORS, Robot
+from tests.problems import flat_stance, nominal_com, slope_stance, step, wall_palm
+
+ZERO = np.zeros(3)
+
+
+def assert_physical(res, robot: Robot) -> None:
+    """The independent checker on the returned arrays (as tests/test_optimizer.py's), plus the
+    final rest of a sequence."""
+    v = check_trajectory(res.trajectory, robot).violations
+    for key in ("dynamics_com", "dynamics_lin", "dynamics_ang"):
+        assert v[key] < 1e-6, (key, v[key])
+    for key in ("friction_cone", "friction_pyramid", "normal_force", "cop", "torsion"):
+        assert v[key] < 1e-5, (key, v[key])
+    assert v["reach"] < 1e-5 and v["com_box"] < 1e-5
+    assert np.linalg.norm(res.trajectory.lin_mom[-1]) / robot.mass < 1e-6
+    assert np.all(np.isnan(res.trajectory.force[~res.trajectory.active]))
+
+
+def recomputed_objective(traj, robot: Robot, config: OptimizerConfig) -> float:
+    """docs/optimizer.md's objective of a returned trajectory (SI momenta, rates and torques;
+    forces in body weights), from the arrays alone."""
+    w, weight, dt = config.weights, robot.weight, config.dt
+    lin_rate, ang_rate = np.diff(traj.lin_mom, axis=0) / dt, np.diff(traj.ang_mom, axis=0) / dt
+    total = w.lin_mom * np.sum(traj.lin_mom[1:] ** 2) + w.ang_mom * np.sum(traj.ang_mom[1:] ** 2)
+    total += w.lin_mom_rate * np.sum(lin_rate**2) + w.ang_mom_rate * np.sum(ang_rate**2)
+    for k, j in zip(*np.nonzero(traj.active), strict=True):
+        f = rpy_to_matrix(traj.rpy[k, j]).T @ traj.force[k, j] / weight
+        lx, ly = robot.support(EFFECTORS[j])
+        z = traj.cop[k, j]
+        total += w.force * f @ f + w.lateral_force * (f[0] ** 2 + f[1] ** 2)
+        total += w.cop * ((z[0] / lx) ** 2 + (z[1] / ly) ** 2) + w.torque * traj.torque_n[k, j] ** 2
+    return float(dt * total)
+
+
+@pytest.fixture(scope="module")
+def robot() -> Robot:
+    return Robot()
+
+
+def walk(moves: int, palm: bool = False) -> list:
+    """A flat walk of ``moves`` foot steps, with a wall palm placed first if ``palm``."""
+    st = flat_stance()
+    stances = [st]
+    if palm:
+        stances.append(st.with_contact(wall_palm("left_palm", st)))
+    for i in range(moves):
+        e = ("left_foot", "right_foot")[i % 2]
+        stances.append(stances[-1].with_contact(step(stances[-1], e, 0.25 if i else 0.12)[1]))
+    return stances
+
+
+def direct(robot: Robot) -> CentroidalOptimizer:
+    """The per-length SX build (the path before the mapped one)."""
+    opt = CentroidalOptimizer(robot)
+    opt.sequences.bucket = 0
+    return opt
+
+
+@pytest.mark.parametrize("n", [2, 5, 12])
+def test_layout_is_the_direct_builds(robot, n):
+    assert shared_layout(n) == build_nlp(n, robot, OptimizerConfig())[1]
+
+
+def test_mapped_derivatives_equal_the_direct_builds(robot):
+    """g, f, dg/dx, df/dx and the Lagrangian Hessian of the mapped NLP are the SX build's."""
+    cfg = OptimizerConfig()
+    stances = walk(2, palm=True)
+    sched = build_schedule(stances, robot, cfg, settle=True)
+    n = sched.n_intervals
+    sx, lay = build_nlp(n, robot, cfg)
+    args = assemble(lay, sched, robot, cfg, nominal_com(stances[0], robot), ZERO)
+    p = args["p"]
+    _, fns = compose(n, stage_functions(robot, cfg))
+    rng = np.random.default_rng(0)
+    x, lam, sigma = rng.normal(size=lay.nx), rng.normal(size=lay.ng), 0.7
+    lam_s, sig_s = ca.SX.sym("lam", lay.ng), ca.SX.sym("sigma")
+    hess = ca.triu(ca.hessian(sig_s * sx["f"] + ca.dot(lam_s, sx["g"]), sx["x"])[0])
+    ref = ca.Function(
+        "ref",
+        [sx["x"], sx["p"], sig_s, lam_s],
+        [sx["f"], sx["g"], ca.gradient(sx["f"], sx["x"]), ca.jacobian(sx["g"], sx["x"]), hess],
+    )(x, p, sigma, lam)
+    p_on = np.concatenate([p, np.ones(n)])
+    f, grad = fns["grad_f"](x, p_on)
+    g, jac = fns["jac_g"](x, p_on)
+    got = [f, g, grad, jac, fns["hess_lag"](x, p_on, sigma, lam)]
+    for a, b in zip(ref, got, strict=True):
+        a, b = np.asarray(ca.densify(a)), np.asarray(ca.densify(b))
+        np.testing.assert_allclose(b, a, rtol=1e-10, atol=1e-9 * max(1.0, np.abs(a).max()))
+
+
+@pytest.mark.parametrize("kind", ["walk", "palm_walk", "slope"])
+def test_same_optimum_as_the_direct_build(robot, kind):
+    """The mapped NLP is the direct one: same objective (rel 1e-6), same trajectory, and the
+    physics recomputed from the returned arrays holds."""
+    if kind == "slope":
+        st = slope_stance(np.deg2rad(10.0), mu=0.6)
+        stances = [st, st.with_contact(step(st, "left_foot", 0.15)[1])]
+    else:
+        stances = walk(3, palm=kind == "palm_walk")
+    com, vel = nominal_com(stances[0], robot), np.array([0.1, 0.0, 0.0])
+    ref = direct(robot).solve_sequence(stances, com, vel)
+    opt = CentroidalOptimizer(robot)
+    res = opt.solve_sequence(stances, com, vel)
+    assert list(opt.builds) == [("sequence", res.trajectory.n_intervals)]
+    assert ref.feasible and res.feasible, (ref.message, res.message)
+    assert res.objective == pytest.approx(ref.objective, rel=1e-6)
+    np.testing.assert_allclose(res.trajectory.com, ref.trajectory.com, atol=1e-6)
+    assert_physical(res, robot)
+    assert res.objective == pytest.approx(
+        recomputed_objective(res.trajectory, robot, opt.config), rel=1e-6
+    )
+    assert res.transition_starts == ref.transition_starts
+
+
+def test_shorter_sequence_in_a_bucket_and_two_lengths_share_one_build(robot):
+    """Bucket of 40 intervals: sequences of 25 and 35 intervals both solve in the one build, the
+    padding adds nothing to the objective (the direct build's optimum within solver
+    tolerance), and the trajectories have the sequences' own lengths."""
+    opt = CentroidalOptimizer(robot)
+    opt.sequences.bucket = 40
+    ref = direct(robot)
+    for moves in (2, 3):
+        stances = walk(moves)
+        com = nominal_com(stances[0], robot)
+        res = opt.solve_sequence(stances, com, ZERO)
+        want = ref.solve_sequence(stances, com, ZERO)
+        assert res.feasible, res.message
+        assert res.trajectory.n_intervals == 10 * moves + 5 < 40
+        assert res.objective == pytest.approx(want.objective, rel=1e-4)
+        assert_physical(res, robot)
+        assert res.objective == pytest.approx(
+            recomputed_objective(res.trajectory, robot, opt.config), rel=1e-6
+        )
+    assert opt.build_count == 1 and list(opt.builds) == [("sequence", 40)]
+    again = opt.solve_sequence(stances, com + 0.01, ZERO)  # re-solving never rebuilds
+    assert again.feasible and opt.build_count == 1
+
+
+def test_padding_arguments_hold_the_last_state(robot):
+    """Padding intervals: contacts fixed at zero, path rows unbounded, the guess holds x_n and
+    the switch ``on`` is 1 exactly on the real intervals."""
+    cfg = OptimizerConfig()
+    stances = walk(1)
+    sched = build_schedule(stances, robot, cfg, settle=True)
+    n, big = sched.n_intervals, 20
+    lay = shared_layout(big)
+    args = assemble(truncated(lay, n), sched, robot, cfg, nominal_com(stances[0], robot), ZERO)
+    out = pad_arguments(args, lay, n)
+    np.testing.assert_array_equal(out["p"][lay.np :], [1.0] * n + [0.0] * (big - n))
+    for k in range(n, big):
+        u = lay.u[k][0]
+        assert np.all(out["lbx"][u : u + 24] == 0) and np.all(out["ubx"][u : u + 24] == 0)
+        g = lay.g_friction[k][0]
+        assert np.all(np.isinf(out["lbg"][g : g + 24]))
+        np.testing.assert_array_equal(out["x0"][lay.x[k + 1] : lay.x[k + 1] + 9][3:6], 0.0)
