@@ -288,6 +288,8 @@ def main() -> None:
     nv = min(args.variants_n, args.n)
     subset = [p for k in STRUCTURES for p in problems[k][: max(1, nv // len(STRUCTURES))]]
     ratios = variant_ratios(opt, subset, fatrop=not args.no_fatrop)
+    from confirmation import confirmation_benchmark  # benchmarks/confirmation.py
+
     print(
         json.dumps(
             {
@@ -308,6 +310,7 @@ def main() -> None:
                 "sequence_feasible": seq.feasible,
                 "variant_time_ratios": {k: round(v, 3) for k, v in ratios.items()},
                 "per_structure": per_structure,
+                "confirmation_25_s": confirmation_benchmark(repeat=1)["confirmation_25_s"],
             }
         )
     )

@@ -1,0 +1,176 @@
+"""Whole-sequence confirmation of learned plans, build included, in a fresh process per solve.
+
+    OMP_NUM_THREADS=1 python benchmarks/confirmation.py [--repeat 3] [--baseline]
+    python benchmarks/confirmation.py --make outputs/corridor*.json   # refresh the plan set
+
+A learned plan is confirmed by ``CentroidalOptimizer.solve_sequence`` on its stances, from the
+scene's start CoM at rest (``ContactPlanner.optimize``). Each confirmation here runs in a new
+process with a new optimizer, so that it pays everything the first confirmation after start-up
+pays (stage functions, composition, nlpsol set-up, plugin loading), and is timed from the call:
+``wall_s`` = ``build_s`` + ``solve_s`` + assembly and the physics check; ``cpu_s`` is the same
+span's process CPU time (less sensitive to other jobs on a shared machine). ``--baseline`` also
+times the per-length SX build (``sequences.bucket = 0``), interleaved with the mapped one. The
+plans, ``benchmarks/data/confirmation_plans.json``, are the first 25 contacts of plans of the
+learned planner (cdyn-mlp3x256, ``time_limit=10``) on rubble_corridor seeds 0, 3, 6 and 11 (the
+seeds up to 11 whose plans had at least 25 contacts and whose 25-contact prefix is feasible;
+seed 0 is ``make demo``'s plan). Ends with one JSON line.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import multiprocessing as mp
+import os
+import sys
+import time
+from pathlib import Path
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+import numpy as np
+
+PLANS = Path(__file__).with_name("data") / "confirmation_plans.json"
+
+
+def compact_plan(plan: dict, contacts: int = 25) -> dict:
+    """A plan file's confirmation problem: its first ``contacts`` contacts (stances with each
+    contact's surface friction) and the start CoM [m]."""
+    mu = {s["id"]: float(s["mu"]) for s in plan["surfaces"]}
+    stances, seen = [], 0
+    for st in plan["stances"]:
+        # the start stance's contacts, then one per move that places an effector (not a break)
+        seen = len(st) if not stances else seen + int(len(st) >= len(stances[-1]))
+        stances.append([_rounded({**c, "mu": mu[c["surface"]]}) for c in st])
+        if seen >= contacts:
+            break
+    return {
+        "env": plan["env"],
+        "seed": plan["seed"],
+        "com": plan["predicted_com"][0],
+        "stances": stances,
+    }
+
+
+def _rounded(contact: dict) -> dict:
+    """Poses to 1e-10 (m, rad): a smaller file, and the plan is the problem it stores."""
+    return {k: [round(v, 10) for v in x] if isinstance(x, list) else x for k, x in contact.items()}
+
+
+def plan_stances(plan: dict) -> list:
+    """Stance objects of a compact plan."""
+    from planner.contact import Contact, Stance
+
+    return [
+        Stance(
+            tuple(
+                Contact(c["effector"], c["position"], c["rpy"], c["surface"], c["mu"]) for c in st
+            )
+        )
+        for st in plan["stances"]
+    ]
+
+
+def confirm(plan: dict, bucket: int | None = None) -> dict:
+    """Confirm one plan with a new optimizer; times [s] of the whole call and of its parts."""
+    from planner.optimizer import CentroidalOptimizer
+    from planner.robot import Robot
+
+    t0, c0 = time.perf_counter(), time.process_time()
+    opt = CentroidalOptimizer(Robot())
+    if bucket is not None:
+        opt.sequences.bucket = bucket
+    res = opt.solve_sequence(plan_stances(plan), plan["com"], np.zeros(3))
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+    return {
+        "wall_s": wall,
+        "cpu_s": cpu,
+        "build_s": opt.build_time_s,
+        "solve_s": res.solve_time_s,
+        "feasible": bool(res.feasible),
+        "objective": float(res.objective),
+        "iterations": res.iterations,
+        "intervals": res.trajectory.n_intervals if res.trajectory is not None else None,
+    }
+
+
+def _fresh(job: tuple[dict, int | None]) -> dict:
+    return confirm(*job)
+
+
+def _stats(rows: list[dict], key: str) -> tuple[float, float]:
+    v = np.array([r[key] for r in rows])
+    return float(np.median(v)), float(np.percentile(v, 90))
+
+
+def confirmation_benchmark(
+    path: str | Path = PLANS, repeat: int = 3, baseline: bool = False, verbose: bool = True
+) -> dict:
+    """Confirm every plan ``repeat`` times, each in a new process; print per-plan figures and
+    median / p90 over all confirmations. Returns the summary (``confirmation_25_s`` is the median
+    wall time, build included)."""
+    plans = json.loads(Path(path).read_text())["plans"]
+    variants = {"mapped": None, **({"sx_per_length": 0} if baseline else {})}
+    rows: dict[str, list[dict]] = {k: [] for k in variants}
+    ctx = mp.get_context("spawn")  # a new interpreter: nothing built or loaded before
+    for _ in range(repeat):
+        for i, plan in enumerate(plans):
+            for name, bucket in variants.items():  # interleaved: shared-machine load hits both
+                with ctx.Pool(1) as pool:
+                    r = pool.apply(_fresh, ((plan, bucket),))
+                rows[name].append({"plan": i, **r})
+    out: dict = {"plans": len(plans), "repeat": repeat}
+    for name, rs in rows.items():
+        med, p90 = _stats(rs, "wall_s")
+        out[name] = {"wall_median_s": round(med, 3), "wall_p90_s": round(p90, 3)}
+        for key in ("build_s", "solve_s", "cpu_s"):
+            out[name][key.replace("_s", "_median_s")] = round(_stats(rs, key)[0], 3)
+        out[name]["feasible"] = float(np.mean([r["feasible"] for r in rs]))
+        if verbose:
+            _print_rows(name, rs, len(plans))
+    if baseline:
+        ref = {r["plan"]: r["objective"] for r in rows["sx_per_length"]}
+        out["max_rel_objective_diff"] = max(
+            abs(r["objective"] - ref[r["plan"]]) / abs(ref[r["plan"]]) for r in rows["mapped"]
+        )
+    out["confirmation_25_s"] = out["mapped"]["wall_median_s"]
+    return out
+
+
+def _print_rows(name: str, rows: list[dict], n_plans: int) -> None:
+    print(f"{name}: plan intervals  build_s  solve_s  wall_s   cpu_s  iter  feasible  objective")
+    for i in range(n_plans):
+        rs = [r for r in rows if r["plan"] == i]
+        b, s, w, c = (
+            np.median([r[k] for r in rs]) for k in ("build_s", "solve_s", "wall_s", "cpu_s")
+        )
+        r0 = rs[0]
+        print(
+            f"  {i:4d} {r0['intervals']:9d} {b:8.3f} {s:8.3f} {w:7.3f} {c:7.3f}"
+            f" {r0['iterations']:5d}  {r0['feasible']!s:8}  {r0['objective']:.9g}"
+        )
+
+
+def make_plans(files: list[str], out: Path = PLANS, contacts: int = 25) -> None:
+    """Write the compact plan set from plan files of ``planner/run.py``."""
+    plans = [compact_plan(json.loads(Path(f).read_text()), contacts) for f in files]
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps({"contacts": contacts, "plans": plans}, separators=(",", ":")) + "\n")
+    print(f"wrote {len(plans)} plans to {out}")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--plans", default=str(PLANS))
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--baseline", action="store_true", help="also time the per-length SX build")
+    ap.add_argument("--make", nargs="+", metavar="PLAN_JSON", help="write the plan set")
+    args = ap.parse_args()
+    if args.make:
+        make_plans(args.make, Path(args.plans))
+        return
+    print(json.dumps(confirmation_benchmark(args.plans, args.repeat, args.baseline)))
+
+
+if __name__ == "__main__":
+    sys.exit(main())
