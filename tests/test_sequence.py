@@ -8,15 +8,10 @@ import pytest
 
 from planner.geometry import rpy_to_matrix
 from planner.optimizer import CentroidalOptimizer, OptimizerConfig, check_trajectory
+from planner.optimizer.buckets import pad_arguments, truncated
 from planner.optimizer.problem import assemble, build_nlp
 from planner.optimizer.schedule import build_schedule
-from planner.optimizer.sequence import (
-    compose,
-    pad_arguments,
-    shared_layout,
-    stage_functions,
-    truncated,
-)
+from planner.optimizer.sequence import compose, shared_layout, stage_functions
 from planner.robot import EFFECTORS, Robot
 from tests.problems import flat_stance, nominal_com, slope_stance, step, wall_palm
 

@@ -15,22 +15,16 @@ A stage's Lagrangian is linear in ``x_{k+1}`` (it enters only its gap row), so t
 block diagonal in the ``z_k`` and its nonzeros are the stages' in order; the Jacobian's are a
 fixed permutation of the stages', computed once per horizon with numpy.
 
-Horizons are bucketed: a build of N intervals hosts any sequence of n <= N. The extra
-intervals are inactive: a per-interval parameter ``on`` (1 real, 0 padding) multiplies the cost
-and the state increment (``x_{k+1} = x_k + on (F(x_k, u_k, s_k) - x_k)``), their contacts are
-fixed at zero and their path rows unbounded, so padding holds the last state and adds nothing
-to the objective: the optimum is the n-interval NLP's. Variables, parameters and rows keep
+A per-interval parameter ``on`` multiplies the cost and the state increment (``x_{k+1} = x_k +
+on (F(x_k, u_k, s_k) - x_k)``): 1 on real intervals, 0 on the padding with which a bucket build
+hosts a shorter sequence (:mod:`planner.optimizer.buckets`). Variables, parameters and rows keep
 :func:`build_nlp`'s order and :class:`Layout`, so ``assemble``, ``unpack`` and the trajectory
 code apply unchanged.
 """
 
 from __future__ import annotations
 
-import math
-import time
-from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
 
 import casadi as ca
 import numpy as np
@@ -46,20 +40,15 @@ from .problem import (
     NP_KNOT,
     NU,
     NX,
-    Built,
     Layout,
     _stage_functions,
-    assemble,
 )
-from .schedule import Schedule
 
 NZ = NX + NE * NU + 6  # variables of one interval: x_k, u_k (all effectors), s_k
 NPS = NP_KNOT + NP_CONTACT * NE  # parameters of one interval: knot k's, then its contacts'
 ROWS_FIRST = NX + 6 + NE * NG_FRICTION  # gap, wrench sums, friction
 NG_KNOT = NE + NG_BOX  # reach (one per effector), CoM box
 ROWS_INNER = ROWS_FIRST + NG_KNOT
-#: bucket size [intervals]: one build hosts every sequence of up to a multiple of this many
-BUCKET_INTERVALS = 1
 
 
 @dataclass
@@ -117,7 +106,8 @@ def stage_functions(robot: Robot, config: OptimizerConfig) -> StageFunctions:
         lam = ca.SX.sym("lam", g.shape[0])
         lag = sigma * cost + ca.dot(lam, g)
         # the Lagrangian is linear in x_{k+1}: the Hessian is block diagonal in the z_k
-        assert ca.jacobian(ca.gradient(lag, xn), ca.vertcat(z, xn)).nnz() == 0
+        if ca.jacobian(ca.gradient(lag, xn), ca.vertcat(z, xn)).nnz():
+            raise RuntimeError("stage Lagrangian not linear in x_{k+1}: compose() needs it")
         value.append(ca.Function(f"{name}_value", [z, xn, p, on], [g, cost]))
         jac.append(ca.Function(f"{name}_jac", [z, xn, p, on], [ca.jacobian(g, ca.vertcat(z, xn))]))
         grad.append(ca.Function(f"{name}_grad", [z, xn, p, on], [ca.gradient(cost, z)]))
@@ -166,26 +156,6 @@ def shared_layout(n: int) -> Layout:
         lay.g_wrench.append(g + NX)
         lay.g_friction.append([g + NX + 6 + NG_FRICTION * j for j in range(NE)])
     return lay
-
-
-def truncated(lay: Layout, n: int) -> Layout:
-    """The first n intervals of a bucket's layout, with the bucket's vector sizes."""
-    return Layout(
-        n=n,
-        x=lay.x[: n + 1],
-        u=lay.u[:n],
-        p_contact=lay.p_contact[:n],
-        p_knot=lay.p_knot[: n + 1],
-        g_friction=lay.g_friction[:n],
-        g_reach=lay.g_reach[: n + 1],
-        g_box=lay.g_box[: n + 1],
-        g_gap=lay.g_gap[:n],
-        s=lay.s[:n],
-        g_wrench=lay.g_wrench[:n],
-        nx=lay.nx,
-        np=lay.np,
-        ng=lay.ng,
-    )
 
 
 def _jacobian_pattern(n: int, st: StageFunctions) -> tuple[ca.Sparsity, list[int]]:
@@ -262,82 +232,3 @@ def compose(n: int, st: StageFunctions) -> tuple[dict[str, ca.MX], dict[str, ca.
         ),
     }
     return {"x": w, "p": p, "f": f, "g": g}, fns
-
-
-def pad_arguments(args: dict[str, np.ndarray], lay: Layout, n: int) -> dict[str, np.ndarray]:
-    """Complete ``assemble``'s arguments for an n-interval sequence in a bucket of ``lay.n``.
-
-    Padding intervals k >= n hold x_n: contacts fixed at zero, friction and knot rows
-    unbounded, guesses x_k = x_n (as bounded: its fixed parts), s_k = 0, so their gap and wrench
-    rows hold exactly from the first iterate; ``on`` (appended to p) is 1 on the n real intervals.
-    """
-    big, inf = lay.n, np.inf
-    x0, lbx, ubx = args["x0"], args["lbx"], args["ubx"]
-    lbg, ubg = args["lbg"], args["ubg"]
-    i_n = lay.x[n]
-    held = np.clip(x0[i_n : i_n + NX], lbx[i_n : i_n + NX], ubx[i_n : i_n + NX])
-    eye = np.eye(3).reshape(-1, order="F")
-    for k in range(n, big):
-        u0, g = lay.u[k][0], lay.g_friction[k][0]
-        lbx[u0 : u0 + NE * NU] = ubx[u0 : u0 + NE * NU] = x0[u0 : u0 + NE * NU] = 0.0
-        x0[lay.s[k] : lay.s[k] + 6] = 0.0
-        x0[lay.x[k + 1] : lay.x[k + 1] + NX] = held
-        lbg[g : g + NE * NG_FRICTION], ubg[g : g + NE * NG_FRICTION] = -inf, inf
-        r = lay.g_reach[k + 1]
-        lbg[r : r + NG_KNOT], ubg[r : r + NG_KNOT] = -inf, inf
-        for j in range(NE):
-            q = lay.p_contact[k] + NP_CONTACT * j
-            args["p"][q + 3 : q + 12] = eye
-    on = (np.arange(big) < n).astype(float)
-    return {**args, "p": np.concatenate([args["p"], on])}
-
-
-class MappedSequences:
-    """Mapped whole-sequence solvers, one per horizon bucket, built on first use.
-
-    Args:
-        robot: robot model.
-        config: optimizer configuration (weights, dt).
-        solver_options: ``() -> (plugin, nlpsol options)`` of the optimizer (Ipopt).
-        bucket: bucket size [intervals]; a sequence of n intervals is solved in the build of
-            ``bucket * ceil(n / bucket)`` intervals (1: one build per length, no padding).
-    """
-
-    def __init__(
-        self,
-        robot: Robot,
-        config: OptimizerConfig,
-        solver_options: Callable[[], tuple[str, dict[str, Any]]],
-        bucket: int = BUCKET_INTERVALS,
-    ) -> None:
-        self.robot, self.config, self.bucket = robot, config, int(bucket)
-        self._options = solver_options
-        self._stages: StageFunctions | None = None
-
-    def horizon(self, n: int) -> int:
-        """Intervals of the build hosting an n-interval sequence."""
-        return max(2, self.bucket * math.ceil(n / self.bucket))
-
-    def build(self, n_bucket: int) -> Built:
-        """Compose and initialise the solver of ``n_bucket`` intervals (timed, build_s [s])."""
-        t0 = time.perf_counter()
-        if self._stages is None:
-            self._stages = stage_functions(self.robot, self.config)
-        nlp, fns = compose(n_bucket, self._stages)
-        plugin, opts = self._options()
-        solver = ca.nlpsol("sequence", plugin, nlp, {**opts, **fns})
-        lay = shared_layout(n_bucket)
-        return Built(solver, lay, time.perf_counter() - t0, ("sequence", n_bucket))
-
-    def arguments(
-        self,
-        bucket: Built,
-        sched: Schedule,
-        com_world: np.ndarray,
-        com_vel_world: np.ndarray,
-    ) -> tuple[Built, dict[str, np.ndarray]]:
-        """(the bucket's solver with the schedule's layout, solver arguments) of a sequence."""
-        n = sched.n_intervals
-        view = Built(bucket.solver, truncated(bucket.layout, n), bucket.build_s, bucket.key)
-        args = assemble(view.layout, sched, self.robot, self.config, com_world, com_vel_world)
-        return view, pad_arguments(args, bucket.layout, n)

@@ -12,12 +12,12 @@ import numpy as np
 from planner.contact import Stance
 from planner.robot import Robot
 
+from .buckets import MappedSequences
 from .check import check_trajectory
 from .config import INTEGRATION, OptimizerConfig
 from .problem import Built, assemble, build_nlp, masks_key
 from .result import SequenceResult, TransitionResult
 from .schedule import Move, Schedule, build_schedule, transition_schedule
-from .sequence import MappedSequences
 from .trajectory import make_trajectory
 
 SUCCESS = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
