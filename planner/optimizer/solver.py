@@ -59,7 +59,7 @@ class CentroidalOptimizer:
         self.config = config.with_overrides(**overrides) if overrides else config
         self.builds: dict[tuple, Built] = {}
         self.build_count = 0
-        # whole sequences: one mapped build per horizon bucket (planner/optimizer/sequence.py)
+        # whole sequences: one mapped build per horizon bucket (planner/optimizer/buckets.py)
         self.sequences = MappedSequences(self.robot, self.config, self._solver_options)
 
     # ----------------------------------------------------------------------------- building
