@@ -28,6 +28,9 @@ workers: null
 ray:
   # null starts a local Ray with `workers` CPUs; "auto" joins a running cluster
   address: null
+  # runs of a task again after its worker died (rows are the same: a unit is a function of
+  # its seed); when they are spent the run stops naming the units, and a re-run completes them
+  max_retries: 3
 progress: true
 
 hydra:

@@ -47,6 +47,7 @@ from typing import Any
 import numpy as np
 from hydra.utils import instantiate
 
+from datagen.faults import UnitFault, checked_solve, crash_fault, transition_of
 from datagen.rows import feature_key, solve_row, state_key
 from planner.conf import yaml_defaults
 from planner.optimizer import OBJECTIVE_UNITS
@@ -89,6 +90,7 @@ class UnitResult:
     solve_s: float
     scenes: int = 1  # scenes drawn (steer_patience redraws)
     side_rows: dict[int, list[dict]] = field(default_factory=dict)  # keep_steering rows
+    faults: list[UnitFault] = field(default_factory=list)  # solve faults, or the unit's crash
 
 
 @dataclass
@@ -122,8 +124,20 @@ def _robot_and_optimizer(cfg: dict):
 
 
 def collect_unit(task: UnitTask) -> UnitResult:
-    """Run one unit; deterministic in ``(task.seed, task.category, task.unit)``."""
-    return UnitCollector(task).run()
+    """Run one unit; deterministic in ``(task.seed, task.category, task.unit)``.
+
+    Never raises an ``Exception``: a unit that crashes comes back without rows, its crash in
+    ``faults`` (datagen.faults), so that one bad unit does not stop a run.
+    """
+    collector = None
+    try:
+        collector = UnitCollector(task)
+        return collector.run()
+    except Exception as exc:
+        c = collector
+        fault = crash_fault(task.unit, exc, c.scene_seed if c else None)
+        solves, solve_s = (c.solves, c.solve_s) if c else (0, 0.0)
+        return UnitResult(task.unit, [], solves, solve_s, faults=[fault])
 
 
 class UnitCollector:
@@ -156,6 +170,7 @@ class UnitCollector:
         self.rows: list[dict] = []
         self.side: dict[int, list[dict]] = {}
         self.solves, self.solve_s, self.steering = 0, 0.0, 0
+        self.faults: list[UnitFault] = []
 
     def run(self) -> UnitResult:
         """Expand frontier states until the unit has its rows or has spent its solves."""
@@ -176,7 +191,9 @@ class UnitCollector:
             if not self.steer(state, walking):
                 self.frontier.pop(i)
         t = self.task
-        return UnitResult(t.unit, self.rows, self.solves, self.solve_s, self.scenes, self.side)
+        return UnitResult(
+            t.unit, self.rows, self.solves, self.solve_s, self.scenes, self.side, self.faults
+        )
 
     def draw_scene(self) -> None:
         """A new scene from the unit's seed sequence (redrawn while it has too few walls for the
@@ -239,7 +256,8 @@ class UnitCollector:
             if self.sampler.dedupe:
                 self.seen_x.add(feature_key(X[j]))
             res = self.solve(state, c)
-            self.rows.append(self.row(state, c, bool(mirrored[c]), X[j], res))
+            if res is not None:
+                self.rows.append(self.row(state, c, bool(mirrored[c]), X[j], res))
             if len(self.rows) >= self.sampler.rows_per_unit:
                 break
         return True
@@ -267,18 +285,24 @@ class UnitCollector:
         c = int(self.rng.choice(want))
         res = self.solve(state, c)
         self.steering += 0 if walking else 1
-        if self.sampler.keep_steering:
+        if self.sampler.keep_steering and res is not None:
             self.keep_side_row(state, c, res)
         return True
 
     def solve(self, state: _State, c: int):
         """Solve candidate ``c`` of ``state`` (never again from this state) and add the child
-        state to the frontier when it is feasible, slow enough and (with dedupe) new."""
+        state to the frontier when it is feasible, slow enough and (with dedupe) new; None after
+        recording a solve fault (datagen.faults), which is no label."""
         state.used.add(c)
         cands = state.cands
-        res = self.opt.solve_transition(state.stance, cands.moves[c], state.com, state.com_vel)
+        args = (state.stance, cands.moves[c], state.com, state.com_vel)
+        res, fault = checked_solve(self.opt, *args)
         self.solves += 1
         self.solve_s += res.solve_time_s
+        if fault is not None:
+            where = transition_of(*args, self.scene_seed)
+            self.faults.append(UnitFault(self.task.unit, "solve", fault, where))
+            return None
         if not (res.feasible and float(np.linalg.norm(res.com_vel)) <= self.sampler.max_com_speed):
             return res
         child = _State(

@@ -2,6 +2,12 @@
 
 Ordered results are what make a dataset independent of the number of workers and of the
 executor: shards are cut from the unit stream in unit order, whatever finished first.
+
+A worker that dies (killed, out of memory, a segfault in a native library) loses its task. Ray
+runs the task again on another worker, up to ``max_retries`` times, and the rows are the same,
+since a unit is a function of its seed. The local pool cannot retry: it stops with
+:class:`datagen.errors.TaskLostError` naming the task, instead of waiting forever for a result
+that will not come; every result yielded before stays valid, so a re-run resumes after them.
 """
 
 from __future__ import annotations
@@ -10,11 +16,16 @@ import multiprocessing as mp
 import os
 from collections import deque
 from collections.abc import Callable, Iterable, Iterator
+from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
 from typing import Any
 
+from datagen.errors import TaskLostError
 from planner.errors import UnknownChoiceError
 
 EXECUTORS = ("local", "ray")
+#: Ray's default: a task whose worker died runs again up to this many times
+RAY_MAX_RETRIES = 3
 
 
 def _init_worker() -> None:
@@ -29,6 +40,7 @@ def run_ordered(
     executor: str = "local",
     workers: int | None = None,
     ray_address: str | None = None,
+    max_retries: int = RAY_MAX_RETRIES,
 ) -> Iterator[Any]:
     """Apply ``fn`` to every task and yield the results in task order.
 
@@ -39,24 +51,49 @@ def run_ordered(
         workers: processes or Ray tasks in flight (default: all cores).
         ray_address: Ray cluster address (``auto`` for an existing cluster); None starts a local
             Ray with ``workers`` CPUs.
+        max_retries: Ray only: runs of a task again after its worker died.
+
+    Raises:
+        TaskLostError: a worker died with its task (Ray: on every try); names the task.
     """
     workers = workers or os.cpu_count() or 1
     if executor not in EXECUTORS:
         raise UnknownChoiceError("executor", executor, EXECUTORS)
     if executor == "ray":
-        yield from _ray(fn, tasks, workers, ray_address)
+        yield from _ray(fn, tasks, workers, ray_address, max_retries)
     elif workers == 1:
         _init_worker()
         for t in tasks:
             yield fn(t)
     else:
-        os.environ["OMP_NUM_THREADS"] = "1"
-        ctx = mp.get_context("spawn")
-        with ctx.Pool(workers, initializer=_init_worker) as pool:
-            yield from pool.imap(fn, tasks, chunksize=1)
+        yield from _pool(fn, tasks, workers)
 
 
-def _ray(fn, tasks, workers: int, address: str | None):
+def _pool(fn, tasks, workers: int):
+    os.environ["OMP_NUM_THREADS"] = "1"
+    ctx = mp.get_context("spawn")
+    pool = ProcessPoolExecutor(workers, mp_context=ctx, initializer=_init_worker)
+    window: deque = deque()
+    try:
+        for t in tasks:
+            window.append((t, pool.submit(fn, t)))
+            if len(window) >= 2 * workers:
+                yield _pool_result(*window.popleft())
+        while window:
+            yield _pool_result(*window.popleft())
+    finally:
+        # a run that has its rows stops here: drop the units queued beyond them
+        pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _pool_result(task, future):
+    try:
+        return future.result()
+    except BrokenProcessPool as exc:
+        raise TaskLostError(task, f"a local worker process died ({exc})") from exc
+
+
+def _ray(fn, tasks, workers: int, address: str | None, max_retries: int):
     import ray
 
     started = False
@@ -71,15 +108,26 @@ def _ray(fn, tasks, workers: int, address: str | None):
         else:
             ray.init(num_cpus=workers, **kwargs)
         started = True
+    # fn never raises on purpose (a crashed unit is a result): only lost workers are retried
+    remote = ray.remote(num_cpus=1, max_retries=int(max_retries), retry_exceptions=False)(fn)
+    window: deque = deque()
     try:
-        remote = ray.remote(num_cpus=1)(fn)
-        window: deque = deque()
         for t in tasks:
-            window.append(remote.remote(t))
+            window.append((t, remote.remote(t)))
             if len(window) >= 2 * workers:
-                yield ray.get(window.popleft())
+                yield _ray_result(ray, *window.popleft(), max_retries)
         while window:
-            yield ray.get(window.popleft())
+            yield _ray_result(ray, *window.popleft(), max_retries)
     finally:
+        for _, ref in window:
+            ray.cancel(ref)  # queued units beyond the rows needed; running ones finish
         if started:
             ray.shutdown()
+
+
+def _ray_result(ray, task, ref, max_retries: int):
+    try:
+        return ray.get(ref)
+    except ray.exceptions.RayError as exc:
+        cause = f"Ray: {type(exc).__name__} after {max_retries} retries ({str(exc)[:300]})"
+        raise TaskLostError(task, cause) from exc

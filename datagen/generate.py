@@ -1,70 +1,26 @@
-"""Generate one category's labelled transitions into a dataset version (resumable)."""
+"""Generate one category's labelled transitions into a dataset version (resumable).
+
+A run holds the category's writer lock (datagen.lock), first undoes what a killed run left
+(:meth:`datagen.shards.DatasetVersion.recover`), then goes on from the first work unit no shard
+holds. Units that crashed or had optimizer faults (datagen.faults) are recorded in their shard
+and the run goes on; a run stops when ``max_crashed_units`` units in a row crash (a broken
+config), or when an executor loses a unit (:class:`datagen.errors.UnitsLostError`).
+"""
 
 from __future__ import annotations
 
 import itertools
 import time
 from collections.abc import Mapping
-from dataclasses import dataclass, field
 
 from datagen.collect import UnitResult, UnitTask, collect_unit
+from datagen.errors import RunConfigError, TaskLostError, UnitsLostError
 from datagen.executor import run_ordered
 from datagen.shards import DatasetVersion
+from datagen.summary import GenerateSummary
 from planner.errors import ConfigError
 from planner.transitions import FEATURE_DIMS
 from planner.transitions.categories import feature_names
-
-
-@dataclass
-class GenerateSummary:
-    """What a run did: rows written now and in total, solves, time."""
-
-    category: int
-    version_dir: str
-    rows_total: int
-    rows_new: int = 0
-    feasible_new: int = 0
-    solves: int = 0
-    solve_s: float = 0.0
-    wall_s: float = 0.0
-    shards_new: list[str] = field(default_factory=list)
-    side_rows: dict[int, int] = field(default_factory=dict)  # rows added to other categories
-
-    @property
-    def rows_all(self) -> int:
-        """Rows this run added to the version, its category's and other categories'."""
-        return self.rows_new + sum(self.side_rows.values())
-
-    @property
-    def kept_fraction(self) -> float:
-        """Fraction of optimizer solves that ended up as dataset rows (any category)."""
-        return self.rows_all / self.solves if self.solves else float("nan")
-
-    def lines(self) -> list[str]:
-        ms = 1e3 * self.solve_s / self.solves if self.solves else float("nan")
-        feas = self.feasible_new / self.rows_new if self.rows_new else float("nan")
-        rate = self.rows_new / self.wall_s if self.wall_s else float("nan")
-        return [
-            f"category {self.category}: {self.rows_total} rows in {self.version_dir}",
-            f"  this run: {self.rows_new} rows ({feas:.1%} feasible) in {len(self.shards_new)} "
-            f"shards, {self.wall_s:.1f} s, {rate:.1f} rows/s"
-            + (
-                f"; {self.rows_all} rows with other categories', "
-                f"{self.rows_all / self.wall_s:.1f} rows/s"
-                if self.side_rows and self.wall_s
-                else ""
-            ),
-            *(
-                [
-                    "  steering rows kept in other categories: "
-                    + ", ".join(f"{k}: {v}" for k, v in sorted(self.side_rows.items()))
-                ]
-                if self.side_rows
-                else []
-            ),
-            f"  optimizer: {self.solves} solves, {ms:.1f} ms per solve, "
-            f"{self.kept_fraction:.1%} of solves kept as rows",
-        ]
 
 
 def generate(
@@ -79,7 +35,9 @@ def generate(
     executor: str = "local",
     workers: int | None = None,
     ray_address: str | None = None,
+    ray_max_retries: int = 3,
     max_empty_units: int = 200,
+    max_crashed_units: int = 10,
     progress: bool = True,
 ) -> GenerateSummary:
     """Collect ``n`` rows of ``category`` into ``<out_dir>/<version>``, continuing a stopped run.
@@ -95,43 +53,58 @@ def generate(
         generator: the resolved generator config (robot, optimizer, transitions, env, sampler)
             the version is bound to; work units rebuild their objects from it.
         executor, workers, ray_address: see :func:`datagen.executor.run_ordered`.
+        ray_max_retries: its ``max_retries``.
         max_empty_units: give up after this many consecutive units yield no row.
+        max_crashed_units: give up after this many consecutive units crash.
         progress: show a progress bar.
+
+    Raises:
+        LockHeldError: another live run writes this category of this version.
+        UnitsLostError: a worker died with a unit; names the units no shard holds yet.
     """
     if not 0 <= int(category) <= 9:
-        raise ConfigError(f"category must be in 0..9, got {category!r}")
-    if n < 0 or shard_size <= 0:
-        raise ConfigError(f"need n >= 0 and shard_size > 0, got n={n!r} shard_size={shard_size!r}")
+        raise RunConfigError("category", category, "valid choices: 0..9 or all")
+    if n < 0:  # 0 is a whole-version build's target for a category others filled
+        raise RunConfigError("n", n, "rows wanted, > 0")
+    if shard_size <= 0:
+        raise RunConfigError("shard_size", shard_size, "rows per shard, > 0")
     store = DatasetVersion(out_dir, version)
     bound = {"seed": int(seed), **generator}
     store.check_config(bound)
-    run_opts = {"executor": executor, "workers": workers, "ray_address": ray_address}
-    with store.writer(category):
-        return _collect(store, category, n, shard_size, bound, run_opts, max_empty_units, progress)
+    run_opts = {
+        "executor": executor,
+        "workers": workers,
+        "ray_address": ray_address,
+        "max_retries": ray_max_retries,
+    }
+    limits = (max_empty_units, max_crashed_units)
+    with store.writer(category) as lock:
+        summary = GenerateSummary(category, str(store.dir), 0, lock_line=lock.line())
+        summary.recovered = store.recover()
+        return _collect(store, summary, n, shard_size, bound, run_opts, limits, progress)
 
 
 def _collect(
     store: DatasetVersion,
-    category: int,
+    summary: GenerateSummary,
     n: int,
     shard_size: int,
     bound: dict,
     run_opts: dict,
-    max_empty_units: int,
+    limits: tuple[int, int],
     progress: bool,
 ) -> GenerateSummary:
     """The body of :func:`generate`, under the category's writer lock: go on from the first
     work unit that no shard of the category holds."""
-    store.clean_temporaries(category)
+    category = summary.category
     # rows other categories' runs left here (their steering solves) do not count toward n
     shards = [s for s in store.shards(category) if s.source == category]
-    done = sum(s.rows for s in shards)
+    done = summary.rows_total = sum(s.rows for s in shards)
     next_unit = max((s.units[1] for s in shards), default=0)
     store.drop_unfinished_side_shards(category, next_unit)
-    summary = GenerateSummary(category, str(store.dir), done)
     if done >= n:
         return summary
-    cutter = _ShardCutter(store, summary, n, shard_size, bound, next_unit, max_empty_units)
+    cutter = _ShardCutter(store, summary, n, shard_size, bound, next_unit, limits)
     tasks = (UnitTask(category, bound["seed"], u, bound) for u in itertools.count(next_unit))
     bar = _bar(n, done, category) if progress else None
     t0 = time.perf_counter()
@@ -144,6 +117,8 @@ def _collect(
                 cutter.flush(res.unit)
                 if summary.rows_total >= n:
                     break
+    except TaskLostError as exc:
+        raise UnitsLostError(category, exc.task.unit, cutter.first_unit, exc.cause) from exc
     finally:
         if bar is not None:
             bar.close()
@@ -167,14 +142,16 @@ class _ShardCutter:
         shard_size: int,
         bound: dict,
         first_unit: int,
-        max_empty_units: int,
+        limits: tuple[int, int],
     ):
         self.store, self.summary, self.bound = store, summary, bound
-        self.n, self.shard_size, self.max_empty_units = n, shard_size, max_empty_units
+        self.n, self.shard_size = n, shard_size
+        self.max_empty_units, self.max_crashed_units = limits
         self.first_unit = first_unit
         self.buffer: list[dict] = []
         self.side: dict[int, list[dict]] = {}  # steering rows of other categories
-        self.empty = 0  # consecutive units without a row
+        self.faults: list[dict] = []  # of the units since first_unit
+        self.empty = self.crashed = 0  # consecutive units without a row, that crashed
         self.feasible_seen = self.side_seen = 0
 
     def add(self, res: UnitResult) -> int:
@@ -182,12 +159,10 @@ class _ShardCutter:
         s = self.summary
         s.solves += res.solves
         s.solve_s += res.solve_s
-        self.empty = 0 if res.rows else self.empty + 1
-        if self.empty >= self.max_empty_units:
-            raise ConfigError(
-                f"category {s.category}: {self.empty} consecutive work units produced "
-                "no row; check the generator config"
-            )
+        s.units += 1
+        s.faults += res.faults
+        self.faults += [f.to_json() for f in res.faults]
+        self._check_progress(res)
         take = res.rows[: self.n - s.rows_total - len(self.buffer)]
         self.buffer.extend(take)
         for j, rows in res.side_rows.items():
@@ -195,6 +170,22 @@ class _ShardCutter:
             self.side_seen += len(rows)
         self.feasible_seen += sum(r["feasible"] for r in take)
         return len(take)
+
+    def _check_progress(self, res: UnitResult) -> None:
+        """Stop a run that only crashes or yields no row: its config is broken."""
+        crash = [f for f in res.faults if f.kind == "crash"]
+        self.crashed = self.crashed + 1 if crash else 0
+        if self.crashed >= self.max_crashed_units:
+            raise ConfigError(
+                f"category {self.summary.category}: {self.crashed} consecutive work units "
+                f"crashed, the last with {crash[0].line()}; check the generator config"
+            )
+        self.empty = 0 if res.rows else self.empty + 1
+        if self.empty >= self.max_empty_units:
+            raise ConfigError(
+                f"category {self.summary.category}: {self.empty} consecutive work units produced "
+                "no row; check the generator config"
+            )
 
     def full(self) -> bool:
         rows = self.summary.rows_total + len(self.buffer)
@@ -215,7 +206,6 @@ class _ShardCutter:
                 config=self.bound,
                 units=units,
                 source=category,
-                manifest=False,
             )
             s.side_rows[j] = s.side_rows.get(j, 0) + len(self.side[j])
         path = self.store.write_shard(
@@ -225,12 +215,13 @@ class _ShardCutter:
             feature_names=feature_names(category),
             config=self.bound,
             units=units,
+            faults=self.faults,
         )
         s.shards_new.append(str(path))
         s.rows_total += len(self.buffer)
         s.rows_new += len(self.buffer)
         s.feasible_new += sum(r["feasible"] for r in self.buffer)
-        self.buffer, self.side, self.first_unit = [], {}, last_unit + 1
+        self.buffer, self.side, self.faults, self.first_unit = [], {}, [], last_unit + 1
 
 
 def _show_progress(bar, taken: int, cutter: _ShardCutter, done: int) -> None:

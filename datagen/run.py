@@ -10,9 +10,13 @@ from omegaconf import DictConfig, OmegaConf
 
 from datagen.build import BuildSummary, build_all
 from datagen.collect import OPTIMIZER_FORMULATION
-from datagen.generate import GenerateSummary, generate
+from datagen.errors import RunConfigError
+from datagen.executor import EXECUTORS
+from datagen.generate import generate
+from datagen.summary import GenerateSummary
 from planner.cli import call_or_exit
-from planner.errors import ConfigError
+
+CATEGORY_CHOICES = "valid choices: 0..9 or all (every category, datagen.build)"
 
 
 def generator_config(cfg: DictConfig) -> dict:
@@ -31,29 +35,46 @@ def generator_config(cfg: DictConfig) -> dict:
     return {"env": env, **keep}
 
 
-def run(cfg: DictConfig) -> GenerateSummary | BuildSummary:
-    """Plain function behind the entry point (tests call it with a composed config)."""
-    common = dict(
-        n=int(cfg.n),
-        seed=int(cfg.seed),
+def _int(cfg: DictConfig, field: str, least: int, valid: str) -> int:
+    value = OmegaConf.select(cfg, field)
+    if isinstance(value, bool) or not isinstance(value, int) or value < least:
+        raise RunConfigError(field, value, valid)
+    return value
+
+
+def checked_options(cfg: DictConfig) -> dict:
+    """The run's options from ``cfg``, each checked (RunConfigError names the field, the value
+    and what is valid)."""
+    if cfg.executor not in EXECUTORS:
+        raise RunConfigError("executor", cfg.executor, EXECUTORS)
+    workers = cfg.workers
+    if workers is not None:
+        workers = _int(cfg, "workers", 1, "processes or Ray tasks, >= 1 (null: all cores)")
+    return dict(
+        n=_int(cfg, "n", 1, "rows wanted per category, an integer > 0"),
+        seed=_int(cfg, "seed", 0, "an integer >= 0"),
         version=str(cfg.version),
         out_dir=str(cfg.out_dir),
-        shard_size=int(cfg.shard_size),
+        shard_size=_int(cfg, "shard_size", 1, "rows per shard, an integer > 0"),
         generator=generator_config(cfg),
         executor=str(cfg.executor),
-        workers=cfg.workers,
+        workers=workers,
         ray_address=cfg.ray.address,
+        ray_max_retries=_int(cfg, "ray.max_retries", 0, "retries of a lost Ray task, >= 0"),
         progress=bool(cfg.progress),
     )
-    if str(cfg.category) == "all":
-        return build_all(**common)
-    try:
-        category = int(cfg.category)
-    except ValueError:
-        raise ConfigError(
-            f"category must be 0..9 or all, got {cfg.category!r} (conf/generate.yaml: category)"
-        ) from None
-    return generate(category=category, **common)
+
+
+def run(cfg: DictConfig) -> GenerateSummary | BuildSummary:
+    """Plain function behind the entry point (tests call it with a composed config)."""
+    category = cfg.category
+    if category == "all":
+        return build_all(**checked_options(cfg))
+    if isinstance(category, str) and category.isdigit():
+        category = int(category)
+    if not isinstance(category, int) or isinstance(category, bool) or category not in range(10):
+        raise RunConfigError("category", category, CATEGORY_CHOICES)
+    return generate(category=category, **checked_options(cfg))
 
 
 @hydra.main(version_base="1.3", config_path="../conf", config_name="generate")

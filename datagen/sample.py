@@ -1,7 +1,8 @@
 """``python datagen/sample.py datasets/v3 /tmp/v3-sample --rows 300``: a small real subset.
 
 Takes whole scenes (in unit order) of every category until ``--rows`` rows, so that a split by
-scene still works on the sample, and writes them with the original schema and metadata.
+scene still works on the sample, and writes them with the original schema and metadata, and a
+manifest of its own (which the loaders verify).
 """
 
 from __future__ import annotations
@@ -40,6 +41,7 @@ def sample(src: str | Path, dst: str | Path, rows: int) -> dict[int, int]:
             sub.replace_schema_metadata(meta), d / "part-00000.parquet", compression="zstd"
         )
         out[k] = sub.num_rows
+    DatasetVersion(dst.parent, dst.name).write_manifest(store.stored_config())
     return out
 
 

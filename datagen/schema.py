@@ -55,11 +55,14 @@ def shard_metadata(
     config: Mapping,
     units: tuple[int, int],
     source: int | None = None,
+    faults: Sequence[Mapping] = (),
 ) -> dict[bytes, bytes]:
     """Parquet key-value metadata: every shard says what it is and how it was made.
 
     ``source`` is the category whose run (and work units ``units``) produced the rows: the
     shard's own category, or another one whose steering solves landed here (keep_steering).
+    ``faults`` are the units' faults (:class:`datagen.faults.UnitFault` as JSON), written only
+    when there are some.
     """
     meta = {
         "dyncontact.schema": SHARD_SCHEMA,
@@ -70,6 +73,8 @@ def shard_metadata(
         "dyncontact.units": json.dumps(list(units)),
         "dyncontact.source_category": str(category if source is None else source),
     }
+    if faults:
+        meta["dyncontact.faults"] = json.dumps(list(faults), sort_keys=True)
     return {k.encode(): v.encode() for k, v in meta.items()}
 
 
@@ -86,6 +91,7 @@ def read_metadata(schema: pa.Schema) -> dict:
         "units": tuple(json.loads(raw["dyncontact.units"])),
         # a shard that does not say holds its own category's rows
         "source": int(raw.get("dyncontact.source_category", raw["dyncontact.category"])),
+        "faults": json.loads(raw.get("dyncontact.faults", "[]")),
     }
 
 

@@ -3,14 +3,16 @@
 Layout: ``<out_dir>/<version>/category=<k>/part-<nnnnn>.parquet`` and
 ``<out_dir>/<version>/manifest.json``. Shards are written to a temporary file and renamed, so a
 stopped run never leaves a partial shard. Each shard records the range of work units it holds,
-which is what resuming relies on; the manifest is a summary rebuilt from the shards under a lock
-(several categories may be generated at once into one version).
+which is what resuming relies on; the manifest is a summary rebuilt from the shards under the
+version lock, in the same hold as the rename (several categories may be generated at once into
+one version), so that a reader holding the lock never sees a shard the manifest does not list.
+A run killed between the rename and the manifest leaves a stale manifest, which the next run
+rebuilds (:meth:`DatasetVersion.recover`).
 """
 
 from __future__ import annotations
 
 import fcntl
-import hashlib
 import json
 import os
 from collections.abc import Mapping, Sequence
@@ -21,13 +23,10 @@ from pathlib import Path
 import pyarrow.parquet as pq
 
 from datagen.errors import ConfigMismatchError, DatasetError
-from datagen.schema import (
-    DATASET_SCHEMA,
-    read_metadata,
-    require_current,
-    rows_to_table,
-    shard_metadata,
-)
+from datagen.lock import writer_lock
+from datagen.schema import DATASET_SCHEMA, read_metadata, rows_to_table, shard_metadata
+from datagen.validate import validate_values
+from datagen.verify import TEMPORARY_GLOBS, sha256, verify_category
 
 
 @dataclass(frozen=True)
@@ -38,14 +37,7 @@ class ShardInfo:
     feasible: int
     units: tuple[int, int]
     source: int  # the category whose run wrote it (itself, or a run keeping steering rows)
-
-
-def sha256(path: Path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
+    faults: tuple = ()  # its units' faults (datagen.faults.UnitFault as JSON)
 
 
 def flatten(d: Mapping, prefix: str = "") -> dict[str, object]:
@@ -97,10 +89,13 @@ class DatasetVersion:
         """Complete shards of a category, in order; a corrupt shard raises naming the file.
 
         Args:
-            current: refuse a shard of a retired format (:func:`datagen.schema.require_current`),
-                as every reader of the rows does; the resume path counts shards without it
-                (its config check already refuses another generator config).
+            current: verify the category as every reader of the rows does
+                (:func:`datagen.verify.verify_category`: the current format, valid values, the
+                manifest's sha256 and rows); the resume path and the manifest's rebuild count
+                shards without it (the config check already refuses another generator config).
         """
+        if current:
+            verify_category(self.dir, category)
         out = []
         for path in sorted(self.category_dir(category).glob("part-*.parquet")):
             try:
@@ -109,8 +104,6 @@ class DatasetVersion:
                 feas = pq.read_table(path, columns=["feasible"]).column(0)
             except Exception as exc:  # report which file is broken
                 raise DatasetError(f"{path}: unreadable shard ({exc})") from exc
-            if current:
-                require_current(meta, path)
             out.append(
                 ShardInfo(
                     path,
@@ -119,6 +112,7 @@ class DatasetVersion:
                     int(sum(feas.to_pylist())),
                     meta["units"],
                     meta["source"],
+                    tuple(meta["faults"]),
                 )
             )
         return out
@@ -155,12 +149,16 @@ class DatasetVersion:
         config: Mapping,
         units: tuple[int, int],
         source: int | None = None,
-        manifest: bool = True,
+        faults: Sequence[Mapping] = (),
     ) -> Path:
-        """Atomically write the next shard of ``category`` (and refresh the manifest).
+        """Atomically write the next shard of ``category`` and refresh the manifest.
 
         The shard number is chosen under the version lock, so runs of other categories that add
         their steering rows here (``source``) never race the category's own run for a name.
+
+        Raises:
+            ShardError: a row holds a non-finite input or feasible label
+                (:func:`datagen.validate.validate_values`); nothing is written.
         """
         d = self.category_dir(category)
         d.mkdir(parents=True, exist_ok=True)
@@ -171,16 +169,17 @@ class DatasetVersion:
             config=config,
             units=units,
             source=source,
+            faults=faults,
         )
         table = rows_to_table(rows, input_size, meta)
         with self.lock():
             taken = [int(p.stem.split("-")[1]) for p in d.glob("part-*.parquet")]
             path = d / f"part-{max(taken, default=-1) + 1:05d}.parquet"
+            validate_values(table, path)
             tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
             pq.write_table(table, tmp, compression="zstd")
             os.replace(tmp, path)
-        if manifest:
-            self.write_manifest(config)
+            self._rebuild_manifest(config)
         return path
 
     def drop_unfinished_side_shards(self, source: int, from_unit: int) -> list[Path]:
@@ -188,87 +187,88 @@ class DatasetVersion:
         units >= ``from_unit``: a run stopped before its own shard of those units landed, and
         resuming redoes them."""
         gone = []
-        for k in self.categories():
-            if k == source:
-                continue
-            for s in self.shards(k):
-                if s.source == source and s.units[0] >= from_unit:
-                    s.path.unlink()
-                    gone.append(s.path)
-        if gone:
-            self.write_manifest()
+        with self.lock():
+            for k in self.categories():
+                if k == source:
+                    continue
+                for s in self.shards(k):
+                    if s.source == source and s.units[0] >= from_unit:
+                        s.path.unlink()
+                        gone.append(s.path)
+            if gone:
+                self._rebuild_manifest()
         return gone
 
     def write_manifest(self, config: Mapping | None = None) -> dict:
         """Rebuild manifest.json from the shards on disk (under the version lock)."""
         with self.lock():
-            cats = {}
-            total = 0
-            for k in self.categories():
-                shards = self.shards(k)
-                rows = sum(s.rows for s in shards)
-                feas = sum(s.feasible for s in shards)
-                total += rows
-                cats[str(k)] = {
-                    "rows": rows,
-                    "rows_from_other_runs": sum(s.rows for s in shards if s.source != k),
-                    "feasible_fraction": feas / rows if rows else None,
-                    "shards": [
-                        {
-                            "file": str(s.path.relative_to(self.dir)),
-                            "rows": s.rows,
-                            "feasible": s.feasible,
-                            "units": list(s.units),
-                            "source_category": s.source,
-                            "sha256": sha256(s.path),
-                        }
-                        for s in shards
-                    ],
-                }
-            config = config if config is not None else self.stored_config()
-            manifest = {
-                "schema": DATASET_SCHEMA,
-                "version": self.version,
-                "rows": total,
-                "categories": cats,
-                "config": config,
+            return self._rebuild_manifest(config)
+
+    def _rebuild_manifest(self, config: Mapping | None = None) -> dict:
+        """:meth:`write_manifest`, for a caller holding the version lock."""
+        cats = {}
+        total = 0
+        for k in self.categories():
+            shards = self.shards(k)
+            rows = sum(s.rows for s in shards)
+            feas = sum(s.feasible for s in shards)
+            total += rows
+            cats[str(k)] = {
+                "rows": rows,
+                "rows_from_other_runs": sum(s.rows for s in shards if s.source != k),
+                "feasible_fraction": feas / rows if rows else None,
+                "shards": [
+                    {
+                        "file": str(s.path.relative_to(self.dir)),
+                        "rows": s.rows,
+                        "feasible": s.feasible,
+                        "units": list(s.units),
+                        "source_category": s.source,
+                        "sha256": sha256(s.path),
+                        **({"faults": list(s.faults)} if s.faults else {}),
+                    }
+                    for s in shards
+                ],
             }
-            tmp = self.manifest_path.with_suffix(".json.tmp")
-            tmp.write_text(json.dumps(manifest, indent=1, sort_keys=False))
-            os.replace(tmp, self.manifest_path)
-            return manifest
+        config = config if config is not None else self.stored_config()
+        manifest = {
+            "schema": DATASET_SCHEMA,
+            "version": self.version,
+            "rows": total,
+            "categories": cats,
+            "config": config,
+        }
+        tmp = self.manifest_path.with_suffix(".json.tmp")
+        tmp.write_text(json.dumps(manifest, indent=1, sort_keys=False))
+        os.replace(tmp, self.manifest_path)
+        return manifest
 
-    @contextmanager
     def writer(self, category: int):
-        """Hold the category's writer lock for a run: a second concurrent run of the same
-        category and version fails at once instead of racing for shard numbers (and instead of
-        deleting the first run's temporary files)."""
-        d = self.category_dir(category)
-        self.dir.mkdir(parents=True, exist_ok=True)
-        # beside the category folder, which DVC tracks as an output
-        with open(self.dir / f".writer-category={category}.lock", "a+") as f:
-            try:
-                fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
-            except BlockingIOError:
-                f.seek(0)
-                holder = f.read().strip() or "unknown"
-                raise DatasetError(
-                    f"{d}: another run (pid {holder}) is writing category {category} of "
-                    f"version {self.version}; wait for it or stop it, then re-run to resume"
-                ) from None
-            f.seek(0)
-            f.truncate()
-            f.write(str(os.getpid()))
-            f.flush()
-            try:
-                yield
-            finally:
-                fcntl.flock(f, fcntl.LOCK_UN)
+        """The category's writer lock for a run (:func:`datagen.lock.writer_lock`): a second
+        concurrent run of the same category and version fails at once, naming the lock, instead
+        of racing for shard numbers; a lock left by a killed run is taken over."""
+        lock = self.dir / f".writer-category={category}.lock"  # beside the DVC-tracked folder
+        return writer_lock(lock, category, self.version)
 
-    def clean_temporaries(self, category: int) -> int:
-        """Remove temporary files left by a killed run (call under :meth:`writer`)."""
-        n = 0
-        for p in self.category_dir(category).glob(".part-*.tmp"):
-            p.unlink()
-            n += 1
-        return n
+    def recover(self) -> list[str]:
+        """Undo what a killed run left (call under :meth:`writer`): its temporary files, in any
+        category (a live writer's exist only while it holds the version lock), and a manifest
+        that does not list exactly the shards on disk. Returns what was done."""
+        done = []
+        with self.lock():
+            for pattern in TEMPORARY_GLOBS:
+                for p in self.dir.glob(pattern):
+                    p.unlink()
+                    done.append(f"removed {p.relative_to(self.dir)}")
+            if self._manifest_is_stale():
+                self._rebuild_manifest()
+                done.append("rebuilt manifest.json, which did not list the shards on disk")
+        return done
+
+    def _manifest_is_stale(self) -> bool:
+        on_disk = {str(p.relative_to(self.dir)) for p in self.dir.glob("category=*/part-*.parquet")}
+        if not self.manifest_path.exists():
+            return bool(on_disk)
+        manifest = json.loads(self.manifest_path.read_text())
+        listed = {s["file"] for c in manifest["categories"].values() for s in c["shards"]}
+        return listed != on_disk

@@ -1,4 +1,9 @@
-"""``python datagen/stats.py datasets/<version>``: per-category summary of a dataset version."""
+"""``python datagen/stats.py datasets/<version>``: per-category summary of a dataset version.
+
+``python datagen/stats.py --verify datasets/<version>`` checks every shard against the manifest
+(sha256, rows) and reads it (datagen.verify.verify_version); it names every bad file and exits
+with status 1 when there is one.
+"""
 
 from __future__ import annotations
 
@@ -10,6 +15,7 @@ import numpy as np
 import pyarrow.parquet as pq
 
 from datagen.shards import DatasetVersion
+from datagen.verify import read_manifest, verify_version
 
 
 def summarize(version_dir: str | Path) -> list[dict]:
@@ -74,13 +80,34 @@ def format_table(rows: list[dict]) -> str:
     return "\n".join(lines)
 
 
+def verify(version_dir: str | Path) -> int:
+    """Print what :func:`datagen.verify.verify_version` finds; 0 when nothing, else 1."""
+    problems = verify_version(version_dir)
+    for file, why in problems:
+        print(f"BAD {Path(version_dir) / file}: {why}", file=sys.stderr)
+    if problems:
+        bad = len({f for f, _ in problems})
+        print(f"{version_dir}: {bad} bad file(s); see datasets/README.md", file=sys.stderr)
+        return 1
+    m = read_manifest(Path(version_dir))
+    shards = sum(len(c["shards"]) for c in m["categories"].values())
+    print(
+        f"{version_dir}: {shards} shards in {len(m['categories'])} categories, {m['rows']} rows: "
+        "every shard readable, valid and as in manifest.json (sha256, rows)"
+    )
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__)
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("version_dir", help="a dataset version folder, e.g. datasets/v3")
+    ap.add_argument("--verify", action="store_true", help="check the shards against the manifest")
     args = ap.parse_args(argv)
     if not Path(args.version_dir).is_dir():
         print(f"error: {args.version_dir} is not a dataset version folder", file=sys.stderr)
         return 2
+    if args.verify:
+        return verify(args.version_dir)
     print(format_table(summarize(args.version_dir)))
     return 0
 

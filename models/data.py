@@ -18,6 +18,7 @@ from torch.utils.data import DataLoader, TensorDataset
 
 from datagen.errors import DatasetError
 from datagen.schema import read_metadata, require_current
+from datagen.verify import verify_category
 from planner.bundle import encode_inputs, log_objective, objective_median
 from planner.errors import DyncontactError
 
@@ -78,6 +79,7 @@ def load_category(data_dir: str | Path, category: int) -> CategoryData:
             f"{d}: no shards of category {category} (generate them with "
             f"`python datagen/run.py category={category}` or `dvc pull`)"
         )
+    verify_category(data_dir, category)  # names a truncated, altered, extra or invalid shard
     meta = read_metadata(pq.ParquetFile(files[0]).schema_arrow)
     require_current(meta, files[0])
     t = pq.read_table(files, columns=["x", "feasible", "objective", "com", "com_vel", "scene_seed"])
