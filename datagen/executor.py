@@ -74,23 +74,22 @@ def _pool(fn, tasks, workers: int):
     ctx = mp.get_context("spawn")
     pool = ProcessPoolExecutor(workers, mp_context=ctx, initializer=_init_worker)
     window: deque = deque()
+    task = None
     try:
-        for t in tasks:
-            window.append((t, pool.submit(fn, t)))
+        for task in tasks:
+            window.append((task, pool.submit(fn, task)))
             if len(window) >= 2 * workers:
-                yield _pool_result(*window.popleft())
+                yield window[0][1].result()
+                window.popleft()
         while window:
-            yield _pool_result(*window.popleft())
+            yield window[0][1].result()
+            window.popleft()
+    except BrokenProcessPool as exc:  # from a result or from submitting to the broken pool
+        lost = window[0][0] if window else task
+        raise TaskLostError(lost, f"a local worker process died ({exc})") from exc
     finally:
         # a run that has its rows stops here: drop the units queued beyond them
         pool.shutdown(wait=True, cancel_futures=True)
-
-
-def _pool_result(task, future):
-    try:
-        return future.result()
-    except BrokenProcessPool as exc:
-        raise TaskLostError(task, f"a local worker process died ({exc})") from exc
 
 
 def _ray(fn, tasks, workers: int, address: str | None, max_retries: int):

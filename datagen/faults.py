@@ -91,13 +91,11 @@ def transition_of(stance, move, com0, com_vel0, scene_seed: int) -> dict[str, An
 def crash_fault(unit: int, exc: BaseException, scene_seed: int | None) -> UnitFault:
     """The record of an exception that escaped a unit."""
     frames = traceback.extract_tb(exc.__traceback__)
-    frame = f"{frames[-1].filename}:{frames[-1].lineno} in {frames[-1].name}" if frames else "?"
-    return UnitFault(
-        unit,
-        "crash",
-        f"{type(exc).__name__}: {exc}",
-        {"scene_seed": scene_seed, "frame": frame},
-    )
+    # the deepest frame of the project's code says more than one inside a library (Hydra's)
+    ours = [f for f in frames if "site-packages" not in f.filename] or frames
+    frame = f"{ours[-1].filename}:{ours[-1].lineno} in {ours[-1].name}" if ours else "?"
+    error = " ".join(f"{type(exc).__name__}: {exc}".split())
+    return UnitFault(unit, "crash", error, {"scene_seed": scene_seed, "frame": frame})
 
 
 def fault_lines(faults: Iterable[UnitFault], units: int, show: int = 5) -> list[str]:

@@ -37,12 +37,13 @@ class LockState:
     def line(self) -> str | None:
         if self.stale is None:
             return None
+        pid, _, host = self.stale.partition(" ")
         state = {True: "its process is gone", False: "its process still exists"}.get(
-            self.stale_gone, "on another host"
+            self.stale_gone, "not checked: another host"
         )
         return (
-            f"  writer lock: took over {self.path} from pid {self.stale} ({state}); resumed "
-            "after its last complete shard"
+            f"  writer lock: took over {self.path} from pid {pid} on {host or '?'} ({state}); "
+            "resumed after its last complete shard"
         )
 
 

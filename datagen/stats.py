@@ -89,6 +89,9 @@ def verify(version_dir: str | Path) -> int:
         bad = len({f for f, _ in problems})
         print(f"{version_dir}: {bad} bad file(s); see datasets/README.md", file=sys.stderr)
         return 1
+    if not (Path(version_dir) / "manifest.json").exists():
+        print(f"{version_dir}: no shards yet")
+        return 0
     m = read_manifest(Path(version_dir))
     shards = sum(len(c["shards"]) for c in m["categories"].values())
     print(

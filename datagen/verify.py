@@ -97,12 +97,14 @@ def verify_version(version_dir: Path | str) -> list[tuple[str, str]]:
     """Every file of a version that disagrees with its manifest, as ``(file, why)``; empty when
     the version is sound (see the module doc)."""
     d = Path(version_dir)
+    on_disk = {str(p.relative_to(d)) for p in d.glob("category=*/part-*.parquet")}
+    if not on_disk and not (d / "manifest.json").exists():
+        return []  # a version without a shard yet: nothing to disagree
     try:
         manifest = read_manifest(d)
     except VerifyError as exc:
         return exc.problems
     listed = listed_shards(manifest)
-    on_disk = {str(p.relative_to(d)) for p in d.glob("category=*/part-*.parquet")}
     problems = []
     for file in sorted(on_disk | set(listed)):
         category = listed[file][0] if file in listed else int(file.split("/")[0].split("=")[1])

@@ -34,3 +34,74 @@ def test_ray_rows_equal_local_rows(tmp_path, local_ray):
     b = pq.read_table(tmp_path / "ray" / "v3" / "category=4").drop(["solve_ms"]).to_pylist()
     assert a == b
     assert dist.solves > 0 and dist.solve_s > 0
+
+
+def ray_workers_running(name: str) -> list:
+    """Ray worker processes whose title says they run the task ``name``."""
+    import psutil
+
+    out = []
+    for p in psutil.process_iter(["cmdline"]):
+        cmd = " ".join(p.info["cmdline"] or [])
+        if cmd.startswith(f"ray::{name}"):
+            out.append(p)
+    return out
+
+
+def run_killing_a_worker(out, *overrides):
+    """A Ray run into ``out`` during which one worker running a unit is killed with SIGKILL;
+    returns (the run's summary or exception, the killed pid)."""
+    import signal
+    import threading
+    import time
+
+    result: list = []
+
+    def target():
+        try:
+            result.append(run(config(out, *overrides)))
+        except Exception as exc:
+            result.append(exc)
+
+    t0 = time.monotonic()  # units an earlier run queued beyond its rows may still be running
+    while ray_workers_running("collect_unit") and time.monotonic() - t0 < 60:
+        time.sleep(0.05)
+    th = threading.Thread(target=target)
+    th.start()
+    killed = None
+    while th.is_alive() and killed is None:
+        running = ray_workers_running("collect_unit")
+        if running:
+            running[0].send_signal(signal.SIGKILL)
+            killed = running[0].pid
+        time.sleep(0.01)
+    th.join(timeout=300)
+    assert killed is not None, "no Ray worker ran collect_unit"
+    return result[0], killed
+
+
+RAY_RUN = ("category=4", "n=6", "shard_size=3", "executor=ray", "workers=2")
+
+
+def test_a_killed_ray_worker_is_retried_or_the_run_names_the_lost_units(tmp_path, local_ray):
+    """A worker killed mid-unit: Ray runs the unit again and the rows are the local run's; with
+    no retries the run stops naming the lost units, and a re-run completes them."""
+    from datagen.errors import UnitsLostError
+    from datagen.verify import keyed_rows, verify_version
+
+    run(config(tmp_path / "local", "category=4", "n=6", "shard_size=3", "workers=1"))
+    want = keyed_rows(tmp_path / "local" / "v3")
+    summary, pid = run_killing_a_worker(tmp_path / "retried", *RAY_RUN)
+    assert summary.rows_total == 6 and keyed_rows(tmp_path / "retried" / "v3") == want
+    print(f"\nkilled Ray worker pid {pid} running collect_unit: retried, rows == local run's")
+    out = tmp_path / "no_retries"
+    err, pid = run_killing_a_worker(out, *RAY_RUN, "ray.max_retries=0")
+    assert isinstance(err, UnitsLostError), err
+    assert f"work unit {err.failed_unit} was lost" in str(err) and "Re-run" in str(err)
+    assert verify_version(out / "v3") == []
+    again = run(config(out, *RAY_RUN))
+    assert keyed_rows(out / "v3") == want
+    print(
+        f"killed Ray worker pid {pid} with ray.max_retries=0: {str(err).splitlines()[0]}; "
+        f"re-run added {again.rows_new} rows, the version == local run's"
+    )
