@@ -91,7 +91,7 @@ def reference(tmp_path_factory):
     while proc.poll() is None and not first.exists():
         time.sleep(0.005)
     first_s = time.monotonic() - t0
-    stdout, stderr = proc.communicate(timeout=300)
+    _, stderr = proc.communicate(timeout=300)
     total_s = time.monotonic() - t0
     assert proc.returncode == 0, stderr.decode()[-2000:]
     rows = keyed_rows(out / V)
@@ -162,9 +162,7 @@ def test_a_second_run_fails_at_once_and_a_stale_lock_is_taken_over(tmp_path, ref
     assert lock_file(out).read_text().startswith(f"{proc.pid} ")
     assert not process_exists(proc.pid)
     s = run(config(out, *TINY))
-    assert (
-        s.lock_line and f"from pid {proc.pid}" in s.lock_line and "process is gone" in s.lock_line
-    )
+    assert f"from pid {proc.pid}" in s.lock_line and "process is gone" in s.lock_line
     assert keyed_rows(out / V) == reference["rows"]
     print(
         f"\nsecond run refused in {refused_s * 1e3:.0f} ms: {msg.splitlines()[0][:120]}...; "
@@ -201,10 +199,12 @@ def test_truncated_altered_or_extra_shards_are_named_by_verify_and_the_loaders(t
         v = tmp_path / how / V
         shutil.copytree(src, v)
         bad = corrupt(v, how)
-        for load in (lambda: DatasetVersion(v.parent, V).shards(0, current=True),
-                     lambda: load_category(v, 0)):  # fmt: skip
+        for loader in ("datagen", "models"):
             with pytest.raises((ShardError, VerifyError)) as err:
-                load()
+                if loader == "datagen":
+                    DatasetVersion(v.parent, V).shards(0, current=True)
+                else:
+                    load_category(v, 0)
             assert bad in str(err.value)
         named[how] = next(x for x in str(err.value).splitlines() if bad in x).strip()[:110]
     v = tmp_path / "all" / V
@@ -300,13 +300,13 @@ def test_optimizer_faults_and_crashed_units_are_recorded_and_the_run_goes_on(tmp
     t = pq.read_table(v.category_dir(0))
     rows = t.to_pylist()
     assert not crashed & {r["unit"] for r in rows}  # a crashed unit left no row
-    solved = {(r["move_effector"], json.dumps(r["new_pose_world"]), json.dumps(r["com0_world"]))
-              for r in rows}  # fmt: skip
-    for f in s.faults:
-        if f.kind == "solve":  # which transition: none of them is a row
-            w = f.where
-            key = (w["move_effector"], json.dumps(w["new_pose_world"]), json.dumps(w["com0_world"]))
-            assert key not in solved
+
+    def problem(r: dict) -> str:  # the world-frame transition of a row or a fault
+        return json.dumps([r[k] for k in ("move_effector", "new_pose_world", "com0_world")])
+
+    solved = {problem(r) for r in rows}
+    faulted = [problem(f.where) for f in s.faults if f.kind == "solve"]
+    assert faulted and not solved & set(faulted)  # which transition: none of them is a row
     assert "exception" not in t.column("status").to_pylist()
     v.shards(0, current=True)  # every label is finite: the loaders accept the version
     manifest = json.loads(v.manifest_path.read_text())
@@ -347,7 +347,7 @@ def _bad_table(t: pa.Table, case: str) -> pa.Table:
     if name == "objective":
         vals[feas] = float("nan")
     else:
-        vals[feas] = [float("inf")] + vals[feas][1:]
+        vals[feas] = [float("inf"), *vals[feas][1:]]
     col = pa.array(vals, type=t.schema.field(name).type)
     return t.set_column(t.column_names.index(name), name, col).replace_schema_metadata(meta)
 
@@ -372,10 +372,12 @@ def test_an_invalid_shard_is_refused_at_load_naming_it(tmp_path, case):
     pq.write_table(_bad_table(pq.read_table(v / file), case), v / file)
     reseal(v, file)
     msgs = []
-    for load in (lambda: DatasetVersion(tmp_path, V).shards(4, current=True),
-                 lambda: load_category(v, 4)):  # fmt: skip
+    for loader in ("datagen", "models"):
         with pytest.raises(ShardError) as err:
-            load()
+            if loader == "datagen":
+                DatasetVersion(tmp_path, V).shards(4, current=True)
+            else:
+                load_category(v, 4)
         assert err.value.path == v / file and err.value.field == BAD[case]
         msgs.append(str(err.value))
     assert msgs[0] == msgs[1]
