@@ -12,10 +12,12 @@ on a shared disk.
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import os
 import re
 import shutil
+import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from urllib.parse import urlparse
@@ -60,21 +62,51 @@ class ZooEntry:
         return base.rstrip("/") + "/" + rel
 
 
-def load_index(path: str | Path = INDEX) -> tuple[dict[str, ZooEntry], str | None]:
-    """({name: ZooEntry}, base_url) from a zoo index YAML."""
-    data = yaml.safe_load(Path(path).read_text())
-    entries = {}
-    for e in data.get("models", []):
-        files = tuple(ZooFile(f["name"], f["sha256"], f.get("url")) for f in e["files"])
-        entries[e["name"]] = ZooEntry(
-            e["name"],
-            int(e["version"]),
-            e.get("description", ""),
-            str(e.get("dataset_version", "")),
-            dict(e.get("metrics", {})),
-            files,
-            e.get("bundled"),
+#: what a zoo entry or file name may be: one path component, never "..", "/" or absolute
+SAFE_NAME = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9._-]*$")
+
+
+class ZooIndexError(DyncontactError):
+    """The zoo index is malformed or names an unsafe file path."""
+
+
+def _safe(name, index: Path, what: str) -> str:
+    if not isinstance(name, str) or not SAFE_NAME.match(name) or ".." in name:
+        raise ZooIndexError(
+            f"{index}: {what} {name!r} is not a plain file name (letters, digits, '._-'; no "
+            "'/', '..' or absolute path): a zoo name becomes a path in the cache"
         )
+    return name
+
+
+def load_index(path: str | Path = INDEX) -> tuple[dict[str, ZooEntry], str | None]:
+    """({name: ZooEntry}, base_url) from a zoo index YAML.
+
+    Raises:
+        ZooIndexError: a missing field, or an entry or file name that is not a plain file name
+            (it would place a download outside the cache).
+    """
+    path = Path(path)
+    data = yaml.safe_load(path.read_text())
+    entries = {}
+    try:
+        for e in data.get("models", []):
+            name = _safe(e["name"], path, "model name")
+            files = tuple(
+                ZooFile(_safe(f["name"], path, f"file of {name}"), f["sha256"], f.get("url"))
+                for f in e["files"]
+            )
+            entries[name] = ZooEntry(
+                name,
+                int(e["version"]),
+                e.get("description", ""),
+                str(e.get("dataset_version", "")),
+                dict(e.get("metrics", {})),
+                files,
+                e.get("bundled"),
+            )
+    except (KeyError, TypeError, ValueError, AttributeError) as exc:
+        raise ZooIndexError(f"{path}: malformed zoo index ({type(exc).__name__}: {exc})") from exc
     return entries, data.get("base_url")
 
 
@@ -122,37 +154,63 @@ def _copy_downloader(url: str, output_file, pooch_obj) -> None:
     shutil.copyfile(src, output_file)
 
 
+def _complete(folder: Path, entry: ZooEntry) -> bool:
+    return all(
+        (folder / f.name).is_file() and file_sha256(folder / f.name) == f.sha256
+        for f in entry.files
+    )
+
+
 def download(entry: ZooEntry, base: str | None, cache: str | Path | None = None) -> Path:
     """Download (or copy from a mirror folder) every file of ``entry``, each verified.
 
+    The files go into a hidden staging folder that becomes the cache folder only when every
+    file has arrived whole with its checksum; any failure deletes the staging folder, so the
+    cache never holds a partial or unverified entry.
+
     Raises:
-        ZooChecksumError: a file's hash differs (the file is deleted).
+        ZooChecksumError: a file's hash differs.
+        ZooDownloadError: an HTTP error, a redirect to another host or a truncated transfer.
     """
     import pooch
 
+    from models.download import http_downloader
+
     dst = Path(cache or cache_root() / "zoo") / entry.name / str(entry.version)
-    dst.mkdir(parents=True, exist_ok=True)
-    for f in entry.files:
-        url = entry.url(f, base)
-        downloader = _copy_downloader if _local_path(url) is not None else None
-        try:
-            pooch.retrieve(
-                url,
-                known_hash=f"sha256:{f.sha256}",
-                fname=f.name,
-                path=dst,
-                downloader=downloader,
-                progressbar=False,
-            )
-        except ValueError as exc:
-            m = re.search(r"expected (\S+) but got (\S+?)\.", str(exc))
-            got = m.group(2) if m else "unknown"
-            raise ZooChecksumError(
-                f"{f.name} of zoo model {entry.name}: sha256 mismatch (expected {f.sha256}, "
-                f"got {got}) from {url}; the file was deleted"
-            ) from exc
-    if not (dst / BUNDLE_FILE).is_file():
-        raise DyncontactError(f"zoo model {entry.name}: its files hold no {BUNDLE_FILE}")
+    if _complete(dst, entry):
+        return dst
+    dst.parent.mkdir(parents=True, exist_ok=True)
+    stage = Path(tempfile.mkdtemp(prefix=f".{entry.version}.", suffix=".partial", dir=dst.parent))
+    try:
+        for f in entry.files:
+            url = entry.url(f, base)
+            local = _local_path(url) is not None
+            try:
+                pooch.retrieve(
+                    url,
+                    known_hash=f"sha256:{f.sha256}",
+                    fname=f.name,
+                    path=stage,
+                    downloader=_copy_downloader if local else http_downloader,
+                    progressbar=False,
+                )
+            except ValueError as exc:
+                m = re.search(r"expected (\S+) but got (\S+?)\.", str(exc))
+                got = m.group(2) if m else "unknown"
+                raise ZooChecksumError(
+                    f"{f.name} of zoo model {entry.name}: sha256 mismatch (expected "
+                    f"{f.sha256}, got {got}) from {url}; nothing was kept"
+                ) from exc
+        if not (stage / BUNDLE_FILE).is_file():
+            raise DyncontactError(f"zoo model {entry.name}: its files hold no {BUNDLE_FILE}")
+        if dst.exists():
+            shutil.rmtree(dst)
+        os.replace(stage, dst)
+    except BaseException:
+        shutil.rmtree(stage, ignore_errors=True)
+        with contextlib.suppress(OSError):  # leave no empty folders behind either
+            dst.parent.rmdir()
+        raise
     return dst
 
 
@@ -170,6 +228,7 @@ def fetch(
     Raises:
         UnknownChoiceError: ``name`` is not in the index (the message lists the zoo).
         ZooChecksumError: a file's hash differs (names the file and both hashes).
+        ZooDownloadError: an HTTP error, a redirect to another host or a truncated transfer.
     """
     entries, index_base = load_index(index)
     if name not in entries:

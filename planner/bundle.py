@@ -17,6 +17,7 @@ learned relative to the final feet mean, which is added back.
 from __future__ import annotations
 
 import json
+import zipfile
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -35,6 +36,10 @@ REPLACE_COMMAND = "python models/zoo.py download cdyn-mlp3x256"
 
 class BundleError(DyncontactError):
     """A model bundle folder is missing files or has an unknown format."""
+
+
+class QueryError(DyncontactError, ValueError):
+    """A model was queried with inputs it cannot take (NaN or inf features)."""
 
 
 ENCODINGS = ("raw", "sincos", "rotation")
@@ -155,31 +160,18 @@ class ModelBundle:
     def __init__(self, path: str | Path):
         self.path = Path(path)
         meta_path = self.path / BUNDLE_FILE
-        if not meta_path.is_file():
-            raise BundleError(f"{self.path}: not a model bundle (no {BUNDLE_FILE})")
-        self.meta = json.loads(meta_path.read_text())
-        if self.meta.get("schema") != BUNDLE_SCHEMA:
-            raise BundleError(
-                f"{meta_path}: schema {self.meta.get('schema')!r}, expected {BUNDLE_SCHEMA!r}"
-            )
-        units = self.meta.get("objective_units")
-        if units != OBJECTIVE_UNITS:  # another objective is another optimum: other labels
-            raise BundleError(
-                f"{meta_path}: objective_units {units!r} (dataset "
-                f"{self.meta.get('dataset_version')!r}); the planner's optimizer uses "
-                f"{OBJECTIVE_UNITS!r}. Bundles trained on the retired scaled objective are no "
-                f"longer read: `{REPLACE_COMMAND}` gives the current default model"
-            )
+        self.meta = _read_meta(meta_path)
         self.nets: dict[tuple[int, str], Network] = {}
         for cat, entry in self.meta["categories"].items():
             for kind in ("classifier", "regressor"):
-                spec = entry[kind]
-                f = self.path / spec["file"]
-                if not f.is_file():
-                    raise BundleError(f"{f}: missing weight file of category {cat} {kind}")
-                with np.load(f, allow_pickle=False) as z:
-                    weights = {k: z[k].astype(np.float32) for k in z.files}
-                self.nets[(int(cat), kind)] = Network(kind, spec, weights)
+                spec = entry.get(kind) if isinstance(entry, Mapping) else None
+                if not isinstance(spec, Mapping) or not {"file", "input", "layers"} <= set(spec):
+                    raise BundleError(
+                        f"{meta_path}: category {cat} has no {kind} entry with file, input "
+                        "and layers"
+                    )
+                f = _weight_file(self.path, spec["file"], f"category {cat} {kind}")
+                self.nets[(int(cat), kind)] = Network(kind, spec, _load_weights(f))
 
     @property
     def name(self) -> str:
@@ -200,9 +192,93 @@ class ModelBundle:
         """(feasibility probability (K,), objective (K,), com (K, 3), com_vel (K, 3)),
         all in the canonical frame of the category's features ``X`` (K, dim)."""
         X = np.atleast_2d(np.asarray(X, dtype=np.float64))
+        check_finite(category, X, self.name)  # NaN in, NaN out: the search would follow it
         p = self.net(category, "classifier")(X)
         y = self.net(category, "regressor")(X)
         return p, y[:, 0], y[:, 1:4], y[:, 4:7]
+
+
+def _read_meta(meta_path: Path) -> dict:
+    """``bundle.json``, checked for its schema and objective units."""
+    if not meta_path.is_file():
+        raise BundleError(f"{meta_path.parent}: not a model bundle (no {BUNDLE_FILE})")
+    try:
+        meta = json.loads(meta_path.read_text(encoding="utf-8"))
+    except (ValueError, RecursionError) as exc:  # JSON syntax, or text that is no UTF-8
+        raise BundleError(f"{meta_path}: not valid JSON ({exc})") from exc
+    if not isinstance(meta, dict) or meta.get("schema") != BUNDLE_SCHEMA:
+        got = meta.get("schema") if isinstance(meta, dict) else type(meta).__name__
+        raise BundleError(f"{meta_path}: schema {got!r}, expected {BUNDLE_SCHEMA!r}")
+    units = meta.get("objective_units")
+    if units != OBJECTIVE_UNITS:  # another objective is another optimum: other labels
+        raise BundleError(
+            f"{meta_path}: objective_units {units!r} (dataset "
+            f"{meta.get('dataset_version')!r}); the planner's optimizer uses "
+            f"{OBJECTIVE_UNITS!r}. Bundles trained on the retired scaled objective are no "
+            f"longer read: `{REPLACE_COMMAND}` gives the current default model"
+        )
+    if not isinstance(meta.get("categories"), dict):
+        raise BundleError(f"{meta_path}: 'categories' must map category numbers to networks")
+    for cat in meta["categories"]:
+        if not str(cat).isdigit():
+            raise BundleError(f"{meta_path}: category {cat!r} is not a category number")
+    return meta
+
+
+def _weight_file(folder: Path, name, what: str) -> Path:
+    """The weight file ``name`` of a bundle: a plain file name inside the bundle folder (a
+    bundle from a registry or download must not read files elsewhere)."""
+    if (
+        not isinstance(name, str)
+        or not name
+        or name in (".", "..")
+        or "/" in name
+        or "\\" in name
+        or Path(name).is_absolute()
+    ):
+        raise BundleError(
+            f"{folder / BUNDLE_FILE}: {what} file {name!r} is not a plain file name inside the "
+            "bundle folder"
+        )
+    f = folder / name
+    if not f.is_file():
+        raise BundleError(f"{f}: missing weight file of {what}")
+    return f
+
+
+def _load_weights(f: Path) -> dict[str, np.ndarray]:
+    """The arrays of an ``.npz`` weight file, never unpickled: an object array, or a pickle
+    under an .npz name, is refused before any of its bytes is executed."""
+    try:
+        with np.load(f, allow_pickle=False) as z:
+            return {k: z[k].astype(np.float32) for k in z.files}
+    except (ValueError, OSError, EOFError, zipfile.BadZipFile, AttributeError) as exc:
+        # ValueError: "Cannot load file containing pickled data when allow_pickle=False" (a
+        # pickle file, or an object array inside the npz), or a non-numeric dtype;
+        # AttributeError: np.load returned a single array, not an npz archive
+        raise BundleError(
+            f"{f}: refused as a weight file ({exc}); bundles hold plain numeric arrays and "
+            "pickled objects are never loaded"
+        ) from exc
+
+
+def check_finite(category: int, X: np.ndarray, model: str) -> None:
+    """Raise :class:`QueryError` naming the features of ``X`` that hold NaN or inf."""
+    bad = ~np.isfinite(X)
+    if bad.any():
+        rows, cols = np.nonzero(bad)
+        names = _feature_names(category)
+        which = sorted({names[c] if c < len(names) else f"column {c}" for c in cols})
+        raise QueryError(
+            f"model {model}, category {category}: non-finite inputs in {len(set(rows))} of "
+            f"{len(X)} rows, features {which} (first: row {rows[0]}, value {X[rows[0], cols[0]]})"
+        )
+
+
+def _feature_names(category: int) -> list[str]:
+    from planner.transitions.categories import CATEGORIES, feature_names
+
+    return feature_names(category) if 0 <= category < len(CATEGORIES) else []
 
 
 def load_bundle(path: str | Path) -> ModelBundle:

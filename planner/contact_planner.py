@@ -21,6 +21,7 @@ from planner.conf import yaml_defaults
 from planner.contact import Stance
 from planner.errors import ConfigError
 from planner.oracles.base import DynamicsOracle, TransitionBatch
+from planner.prechecks import check_problem
 from planner.robot import Robot
 from planner.search.ana_star import AnaStar, SearchContext, SearchResult, Solution
 from planner.search.heuristic import make_heuristic
@@ -70,9 +71,12 @@ class PlannerParams:
         kw = {k: v for k, v in dict(cfg).items() if k in names}
         if "heuristic_options" in kw:
             kw["heuristic_options"] = dict(kw["heuristic_options"] or {})
-        for k in ("w_s", "w_dyn", "dyn_scale", "time_limit"):
+        for k in ("w_s", "w_dyn", "dyn_scale"):
             if k in kw and kw[k] is not None and not float(kw[k]) >= 0:
                 raise ConfigError(f"planner.{k} must be >= 0, got {kw[k]!r}")
+        tl = kw.get("time_limit")
+        if tl is not None and not float(tl) > 0:  # 0 s would end the search before it starts
+            raise ConfigError(f"planner.time_limit (time_limit=) must be > 0 [s], got {tl!r}")
         m = kw.get("max_expansions")
         if m is not None and not (isinstance(m, int) and not isinstance(m, bool) and m > 0):
             raise ConfigError(
@@ -130,6 +134,11 @@ class ContactPlanner:
         params: search parameters.
         optimizer: CentroidalOptimizer for the final sequence optimization (None: skip it).
         seed: seed of the epsilon-greedy choice.
+
+    Raises:
+        TerrainError: before any search, when the start stance is off its surfaces or not
+            statically balanced, or no ground surface reaches the goal
+            (:mod:`planner.prechecks`).
     """
 
     def __init__(
@@ -142,6 +151,7 @@ class ContactPlanner:
         optimizer=None,
         seed: int = 0,
     ):
+        check_problem(env, robot)  # a start off its surfaces or an unreachable goal: say so now
         self.env, self.robot, self.transitions, self.oracle = env, robot, transitions, oracle
         self.params = params or PlannerParams()
         self.optimizer, self.seed = optimizer, int(seed)

@@ -24,6 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
+from planner.atomic import write_text
 from planner.errors import DyncontactError
 from planner.geometry import rpy_to_matrix
 from planner.robot import Robot
@@ -233,13 +234,9 @@ def plan_to_dict(
 
 
 def write_plan(data: Mapping, path: str | Path) -> Path:
-    """Write a plan dictionary as JSON (atomically)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_suffix(path.suffix + ".tmp")
-    tmp.write_text(json.dumps(_clean(data), indent=1, allow_nan=False))
-    tmp.replace(path)
-    return path
+    """Write a plan dictionary as strict JSON, atomically (:mod:`planner.atomic`): a run killed
+    while writing leaves the previous file, or none, never a half-written one."""
+    return write_text(path, json.dumps(_clean(data), indent=1, allow_nan=False))
 
 
 def read_plan(path: str | Path) -> dict:

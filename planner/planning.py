@@ -14,6 +14,25 @@ from hydra.utils import get_method, instantiate
 from omegaconf import DictConfig, OmegaConf
 
 
+def _instantiate(node, **kwargs):
+    """``hydra.utils.instantiate``, but a DyncontactError raised by the target (an unknown scene,
+    an unknown solver) comes out as itself: Hydra would wrap it in an InstantiationException,
+    which the entry points' error handling does not know."""
+    from hydra.errors import InstantiationException
+
+    from planner.errors import DyncontactError
+
+    try:
+        return instantiate(node, **kwargs)
+    except InstantiationException as exc:
+        cause = exc.__cause__
+        while cause is not None and not isinstance(cause, DyncontactError):
+            cause = cause.__cause__
+        if cause is None:
+            raise
+        raise cause from exc
+
+
 def build(cfg: DictConfig, model: str | Path | None = None):
     """(env, robot, optimizer, ContactPlanner) from a composed plan config.
 
@@ -24,9 +43,9 @@ def build(cfg: DictConfig, model: str | Path | None = None):
     from planner.contact_planner import ContactPlanner, PlannerParams
     from planner.transitions import TransitionModel
 
-    env = instantiate(cfg.env)
-    robot = instantiate(cfg.robot)
-    optimizer = instantiate(cfg.optimizer, robot=robot) if cfg.get("optimizer") else None
+    env = _instantiate(cfg.env)
+    robot = _instantiate(cfg.robot)
+    optimizer = _instantiate(cfg.optimizer, robot=robot) if cfg.get("optimizer") else None
     transitions = TransitionModel.from_config(
         env, robot, OmegaConf.to_container(cfg.transitions, resolve=True)
     )

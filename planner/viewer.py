@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
+from planner.atomic import atomic_path
 from planner.contact import Contact
 from planner.robot import Robot
 from planner.terrain import Environment
@@ -162,7 +163,8 @@ def _png(env: Environment, contacts, com_paths, robot: Robot, path: Path) -> Non
     if com_paths:
         ax.legend(loc="upper left")
     fig.tight_layout()
-    fig.savefig(path)
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, format="png")
     plt.close(fig)
 
 
@@ -182,6 +184,9 @@ def render(
         com_paths: label -> (T, 3) CoM positions [m] in the world frame.
         robot: gives the support rectangle sizes (default :class:`Robot`).
 
+    Each file is written atomically: a run killed while writing leaves the previous file or
+    none, never a half-written one.
+
     Returns:
         (html path, png path).
     """
@@ -192,6 +197,7 @@ def render(
     stem.parent.mkdir(parents=True, exist_ok=True)
     html, png = stem.with_suffix(".html"), stem.with_suffix(".png")
     fig = _figure(env, contacts, com_paths, robot)
-    fig.write_html(html, include_plotlyjs=True, full_html=True)
+    with atomic_path(html) as tmp:  # each file whole or the previous one (planner.atomic)
+        fig.write_html(tmp, include_plotlyjs=True, full_html=True)
     _png(env, contacts, com_paths, robot, png)
     return html, png

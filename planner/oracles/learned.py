@@ -12,9 +12,15 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
+from planner.bundle import BUNDLE_FILE, BundleError
 from planner.errors import ConfigError
 from planner.oracles.base import DynamicsOracle, OracleResult, TransitionBatch
-from planner.transitions.categories import FEATURE_DIMS, com_state_to_world, encode_batch
+from planner.transitions.categories import (
+    FEATURE_DIMS,
+    com_state_to_world,
+    encode_batch,
+    feature_names,
+)
 
 
 @runtime_checkable
@@ -33,23 +39,56 @@ class TransitionPredictor(Protocol):
 
 
 def _check_bundle(bundle) -> None:
-    """Fail at start-up, not mid-search: every category present, inputs of the right size."""
+    """Fail at start-up, not mid-search: every category present, each network's inputs the
+    planner's features (count and names) and of the size its first layer takes."""
     cats = getattr(bundle, "categories", None)
     if cats is None:  # a duck-typed bundle without metadata
         return
+    where = getattr(bundle, "path", None)
+    where = f"{where / BUNDLE_FILE}" if where is not None else getattr(bundle, "name", "?")
     missing = sorted(set(range(len(FEATURE_DIMS))) - set(cats))
     if missing:
-        raise ConfigError(
-            f"model bundle {getattr(bundle, 'name', '?')} lacks categories "
-            f"{missing}; the learned planner needs all of 0..9"
+        raise BundleError(
+            f"{where}: model bundle {getattr(bundle, 'name', '?')} lacks categories "
+            f"{missing}; the learned planner needs all of 0..{len(FEATURE_DIMS) - 1}"
         )
     for k, entry in getattr(bundle, "meta", {}).get("categories", {}).items():
-        n = len(entry.get("feature_names", ()))
-        if n and n != FEATURE_DIMS[int(k)]:
-            raise ConfigError(
-                f"model bundle category {k}: {n} input features, the planner's "
-                f"category {k} has {FEATURE_DIMS[int(k)]}"
+        k = int(k)
+        names = list(entry.get("feature_names", ()))
+        if names and len(names) != FEATURE_DIMS[k]:
+            raise BundleError(
+                f"{where}: category {k}: {len(names)} input features, the planner's "
+                f"category {k} has {FEATURE_DIMS[k]}"
             )
+        want = feature_names(k)
+        diff = [(i, a, b) for i, (a, b) in enumerate(zip(names, want, strict=False)) if a != b]
+        if names and diff:
+            i, a, b = diff[0]
+            raise BundleError(
+                f"{where}: category {k}: feature {i} is {a!r}, the planner's is {b!r} "
+                f"({len(diff)} of {len(want)} names differ)"
+            )
+        if hasattr(bundle, "net"):
+            for kind in ("classifier", "regressor"):
+                _check_input_size(bundle.net(k, kind), k, kind, where)
+
+
+def _check_input_size(net, k: int, kind: str, where: str) -> None:
+    """The encoded features of category ``k`` match the network's stored input statistics and
+    its first linear layer."""
+    from planner.bundle import encode_inputs
+
+    n = encode_inputs(np.zeros((1, FEATURE_DIMS[k])), net.spec["input"]).shape[1]
+    sizes = {"input mean": len(net.spec["input"].get("mean", ())) or n}
+    first = next((op for op in net.spec["layers"] if op.get("op") == "linear"), None)
+    if first is not None and first.get("weight") in net.weights:
+        sizes["first layer"] = int(net.weights[first["weight"]].shape[-1])
+    bad = {what: m for what, m in sizes.items() if m != n}
+    if bad:
+        raise BundleError(
+            f"{where}: category {k} {kind}: input size {bad} where the planner's "
+            f"{FEATURE_DIMS[k]} features encode to {n}"
+        )
 
 
 class LearnedOracle(DynamicsOracle):
@@ -83,8 +122,10 @@ class LearnedOracle(DynamicsOracle):
             com_w, vel_w = com_state_to_world(
                 batch.stance, mirrored[rows], np.asarray(com_c), np.asarray(vel_c)
             )
-            out.feasible[rows] = np.asarray(prob) >= self.threshold
-            out.d_dyn[rows] = np.maximum(np.asarray(obj, dtype=float), 0.0)
+            # a non-finite prediction is no transition: its CoM would poison every query below
+            finite = np.isfinite(np.column_stack([prob, obj, com_w, vel_w])).all(axis=1)
+            out.feasible[rows] = (np.asarray(prob) >= self.threshold) & finite
+            out.d_dyn[rows] = np.maximum(np.nan_to_num(np.asarray(obj, dtype=float)), 0.0)
             out.com[rows], out.com_vel[rows] = com_w, vel_w
         self.calls += k
         self.time_s += time.perf_counter() - t0

@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from planner.atomic import write_text
 from planner.contact import Contact, Stance
 from planner.errors import DyncontactError, TerrainError
 from planner.terrain.surface import Surface
@@ -114,57 +115,72 @@ class Environment:
 
     @classmethod
     def from_dict(cls, d: Mapping, source: str | None = None) -> Environment:
+        """Validate and build an environment from its file mapping.
+
+        Raises:
+            TerrainError: naming ``source`` (the file), the field or surface and the fault; no
+                other exception type leaves this method for any input.
+        """
         if not isinstance(d, Mapping):  # e.g. an empty file (None) or a list
             raise TerrainError(
                 f"an environment must be a mapping, got {type(d).__name__}",
                 source=source or "<environment>",
             )
-        src = source or str(d.get("name", "<environment>"))
+        name = d.get("name")
+        src = source or (name if isinstance(name, str) else "<environment>")
         for key in ("surfaces", "start", "goal"):
             if key not in d:
                 raise TerrainError(f"missing top-level field {key!r}", source=src)
-        if not isinstance(d["surfaces"], Sequence) or not d["surfaces"]:
-            raise TerrainError("'surfaces' must be a non-empty list", source=src)
-        surfaces = tuple(Surface.from_dict(s, source=src) for s in d["surfaces"])
-        try:
-            start = Stance.from_list(d["start"])
-            goal = GoalRegion(
-                tuple(float(c) for c in d["goal"]["center"][:2]),
-                float(d["goal"].get("radius", 0.25)),
+        surfaces_in = d["surfaces"]
+        if not isinstance(surfaces_in, Sequence) or isinstance(surfaces_in, str) or not surfaces_in:
+            raise TerrainError(
+                f"'surfaces' must be a non-empty list, got {surfaces_in!r}", source=src
             )
-        except (DyncontactError, KeyError, TypeError, ValueError) as exc:
-            raise TerrainError(f"bad start or goal: {exc}", source=src) from exc
-        return cls(
-            str(d.get("name", Path(src).stem)), surfaces, start, goal, dict(d.get("meta", {}))
-        )
+        surfaces = tuple(Surface.from_dict(s, source=src) for s in surfaces_in)
+        ids = [str(s.id) for s in surfaces]
+        dup = sorted({i for i in ids if ids.count(i) > 1})
+        if dup:  # ids are compared as text: 1 and "1" would name the same surface in a plan
+            raise TerrainError(f"duplicate surface ids {dup}", source=src)
+        start = _start_from(d["start"], surfaces, src)
+        goal = _goal_from(d["goal"], src)
+        meta = d.get("meta") or {}
+        if not isinstance(meta, Mapping):
+            raise TerrainError(f"'meta' must be a mapping, got {meta!r}", source=src)
+        if name is not None and not isinstance(name, str):
+            raise TerrainError(f"'name' must be a string, got {name!r}", source=src)
+        return cls(name or Path(src).stem, surfaces, start, goal, dict(meta))
 
     def save(self, path: str | Path) -> Path:
         """Write YAML (``.yaml``/``.yml``) or JSON (``.json``); floats are written exactly."""
         path = Path(path)
         data = self.to_dict()
-        tmp = path.with_suffix(path.suffix + ".tmp")
         if path.suffix in (".yaml", ".yml"):
-            tmp.write_text(yaml.safe_dump(data, sort_keys=False))
+            text = yaml.safe_dump(data, sort_keys=False)
         elif path.suffix == ".json":
-            tmp.write_text(json.dumps(data, indent=1))
+            text = json.dumps(data, indent=1)
         else:
             raise TerrainError(
                 f"unknown file type {path.suffix!r}; valid: .yaml, .yml, .json", source=str(path)
             )
-        tmp.replace(path)
-        return path
+        return write_text(path, text)
 
     @classmethod
     def load(cls, path: str | Path) -> Environment:
         """Read and validate an environment file; errors name the file, surface and fault."""
         path = Path(path)
         try:
-            text = path.read_text()
+            text = path.read_text(encoding="utf-8")
         except OSError as exc:
             raise TerrainError(f"cannot read: {exc.strerror}", source=str(path)) from exc
+        except UnicodeDecodeError as exc:
+            raise TerrainError(
+                f"not UTF-8 text: {exc.reason} at byte {exc.start}", source=str(path)
+            ) from None
         try:
             data = json.loads(text) if path.suffix == ".json" else yaml.safe_load(text)
-        except (json.JSONDecodeError, yaml.YAMLError) as exc:
+        except (yaml.YAMLError, ValueError, RecursionError) as exc:
+            # ValueError: JSON syntax, or a YAML scalar out of range (a timestamp 2001-02-30);
+            # RecursionError: nesting deeper than the parser's stack
             raise TerrainError(
                 f"not valid {path.suffix[1:].upper()}: {exc}", source=str(path)
             ) from exc
@@ -173,6 +189,49 @@ class Environment:
     def contact_on(self, effector: str, position, rpy, surface_id) -> Contact:
         """A contact carrying its surface's friction coefficient."""
         return Contact(effector, position, rpy, surface_id, self.surface(surface_id).mu)
+
+
+def _start_from(items, surfaces: Sequence[Surface], src: str) -> Stance:
+    """The start stance of a file: a list of contacts, each on a surface of the file."""
+    if not isinstance(items, Sequence) or isinstance(items, str):
+        raise TerrainError(f"'start' must be a list of contacts, got {items!r}", source=src)
+    ids = {s.id for s in surfaces}
+    for i, c in enumerate(items):
+        if not isinstance(c, Mapping):
+            raise TerrainError(f"start contact {i} must be a mapping, got {c!r}", source=src)
+        missing = [k for k in ("effector", "position", "rpy") if k not in c]
+        if missing:
+            raise TerrainError(f"start contact {i}: missing fields {missing}", source=src)
+        sid = c.get("surface")
+        if sid is not None and (not isinstance(sid, (int, str)) or sid not in ids):
+            raise TerrainError(
+                f"start contact {i} ({c['effector']!r}): surface {sid!r} is not in the file; "
+                f"ids: {sorted(ids, key=str)}",
+                source=src,
+            )
+    try:
+        return Stance.from_list(list(items))
+    except (DyncontactError, TypeError, ValueError) as exc:
+        raise TerrainError(f"bad start stance: {exc}", source=src) from exc
+
+
+def _goal_from(goal, src: str) -> GoalRegion:
+    """The goal disc of a file: ``center`` (2 finite numbers [m]) and ``radius`` (> 0 [m])."""
+    if not isinstance(goal, Mapping) or "center" not in goal:
+        raise TerrainError(f"'goal' must be a mapping with a 'center', got {goal!r}", source=src)
+    center, radius = goal["center"], goal.get("radius", 0.25)
+    try:
+        c = np.asarray(center, dtype=float).reshape(-1)
+        r = float(radius)
+    except (TypeError, ValueError, OverflowError):
+        raise TerrainError(
+            f"goal center {center!r} or radius {radius!r} is not numeric", source=src
+        ) from None
+    if c.shape not in ((2,), (3,)) or not np.all(np.isfinite(c)):
+        raise TerrainError(f"goal center must be 2 finite numbers [m], got {center!r}", source=src)
+    if not (np.isfinite(r) and r > 0):
+        raise TerrainError(f"goal radius must be finite and > 0 [m], got {radius!r}", source=src)
+    return GoalRegion((float(c[0]), float(c[1])), r)
 
 
 def _plain(obj):

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
+from numbers import Integral
 
 import numpy as np
 
@@ -13,6 +14,8 @@ from planner.geometry import polygon_area_normal
 KINDS: tuple[str, ...] = ("ground", "wall")
 PLANARITY_TOL = 1e-6  # [m] largest vertex distance from the surface plane
 AREA_TOL = 1e-8  # [m^2]
+#: largest vertex coordinate [m]: far beyond any scene, small enough that areas cannot overflow
+COORD_MAX = 1e6
 
 
 @dataclass(frozen=True, eq=False)
@@ -53,24 +56,8 @@ class Surface:
         def fail(fault: str) -> TerrainError:
             return TerrainError(fault, source=source, surface=id)
 
-        if kind not in KINDS:
-            raise fail(f"unknown kind {kind!r}; valid choices: {', '.join(KINDS)}")
-        try:
-            mu = float(mu)
-        except (TypeError, ValueError):
-            raise fail(f"friction mu must be a number, got {mu!r}") from None
-        if not np.isfinite(mu) or mu <= 0:
-            raise fail(f"friction mu must be finite and > 0, got {mu!r}")
-        try:
-            v = np.asarray(vertices, dtype=float)
-        except (TypeError, ValueError):
-            raise fail(f"vertices must be a list of [x, y, z], got {vertices!r}") from None
-        if v.ndim != 2 or v.shape[1] != 3:
-            raise fail(f"vertices must have shape (N, 3), got {v.shape}")
-        if len(v) < 3:
-            raise fail(f"a polygon needs at least 3 vertices, got {len(v)}")
-        if not np.all(np.isfinite(v)):
-            raise fail("vertices contain NaN or inf")
+        mu = _check_fields(id, kind, mu, fail)
+        v = _check_vertices(vertices, fail)
         area_normal = polygon_area_normal(v)
         area = float(np.linalg.norm(area_normal))
         if area < AREA_TOL:
@@ -79,7 +66,10 @@ class Surface:
         if normal is None:
             n = n_wind
         else:
-            n = np.asarray(normal, dtype=float).reshape(-1)
+            try:
+                n = np.asarray(normal, dtype=float).reshape(-1)
+            except (TypeError, ValueError):
+                raise fail(f"normal must be a finite non-zero [x, y, z], got {normal!r}") from None
             if n.shape != (3,) or not np.all(np.isfinite(n)) or np.linalg.norm(n) < 1e-9:
                 raise fail(f"normal must be a finite non-zero [x, y, z], got {normal!r}")
             if abs(np.linalg.norm(n) - 1.0) > 1e-12:  # keep unit normals bit-exact (round trips)
@@ -162,6 +152,42 @@ class Surface:
             d.get("mu", 0.5),
             source=source,
         )
+
+
+def _check_fields(id, kind, mu, fail) -> float:
+    """Validate a surface's id, kind and friction; returns mu as a float."""
+    if isinstance(id, bool) or not isinstance(id, (Integral, str)):
+        raise fail(f"surface id must be an integer or a string, got {id!r}")
+    if not isinstance(kind, str) or kind not in KINDS:
+        raise fail(f"unknown kind {kind!r}; valid choices: {', '.join(KINDS)}")
+    if isinstance(mu, bool):
+        raise fail(f"friction mu must be a number, got {mu!r}")
+    try:
+        mu = float(mu)
+    except (TypeError, ValueError, OverflowError):
+        raise fail(f"friction mu must be a number, got {mu!r}") from None
+    if not np.isfinite(mu) or mu <= 0:
+        raise fail(f"friction mu must be finite and > 0, got {mu!r}")
+    return mu
+
+
+def _check_vertices(vertices, fail) -> np.ndarray:
+    """(N, 3) finite float vertices of at least 3 points, within ``COORD_MAX``."""
+    if isinstance(vertices, (str, bytes)):
+        raise fail(f"vertices must be a list of [x, y, z], got {vertices!r}")
+    try:
+        v = np.asarray(vertices, dtype=float)
+    except (TypeError, ValueError, OverflowError):
+        raise fail(f"vertices must be a list of [x, y, z], got {vertices!r}") from None
+    if v.ndim != 2 or v.shape[1] != 3:
+        raise fail(f"vertices must have shape (N, 3), got {v.shape}")
+    if len(v) < 3:
+        raise fail(f"a polygon needs at least 3 vertices, got {len(v)}")
+    if not np.all(np.isfinite(v)):
+        raise fail("vertices contain NaN or inf")
+    if np.abs(v).max() > COORD_MAX:
+        raise fail(f"a vertex coordinate exceeds {COORD_MAX:g} m: {np.abs(v).max():.3g}")
+    return v
 
 
 def rectangle(center, size: tuple[float, float], R: np.ndarray | None = None) -> np.ndarray:
