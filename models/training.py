@@ -27,9 +27,20 @@ from planner.bundle import Network
 
 
 def fit_network(
-    spec: MLPSpec, dm: TransitionDataModule, task: str, cfg: DictConfig, logger, workdir: Path
+    spec: MLPSpec,
+    dm: TransitionDataModule,
+    task: str,
+    cfg: DictConfig,
+    logger,
+    workdir: Path,
+    ckpt_path: Path | None = None,
 ):
-    """Fit one network with early stopping; returns the best checkpoint's module and path."""
+    """Fit one network with early stopping; returns the best checkpoint's module, its path and
+    the epochs trained.
+
+    Lightning writes ``workdir/<task>/last.ckpt`` after every epoch (and ``best.ckpt``); with
+    ``ckpt_path`` the fit continues from that checkpoint (epoch, optimizer, early stopping).
+    """
     import lightning as L
     from lightning.pytorch.callbacks import EarlyStopping, ModelCheckpoint
 
@@ -42,7 +53,9 @@ def fit_network(
         **{key: cfg.train[key] for key in MODULE_KEYS},
     )
     monitor = f"{module.prefix}_val_loss"
-    ckpt = ModelCheckpoint(dirpath=workdir / task, filename="best", monitor=monitor, save_top_k=1)
+    ckpt = ModelCheckpoint(
+        dirpath=workdir / task, filename="best", monitor=monitor, save_top_k=1, save_last=True
+    )
     stop = EarlyStopping(monitor=monitor, patience=cfg.train.patience)
     trainer = L.Trainer(
         max_epochs=int(cfg.max_epochs),
@@ -56,8 +69,8 @@ def fit_network(
         enable_model_summary=False,
         log_every_n_steps=10,
     )
-    trainer.fit(module, dm)
-    best = TransitionNet.load_from_checkpoint(ckpt.best_model_path)
+    trainer.fit(module, dm, ckpt_path=ckpt_path, weights_only=True)
+    best = TransitionNet.load_from_checkpoint(ckpt.best_model_path, weights_only=True)
     best.eval()
     return best, Path(ckpt.best_model_path), int(trainer.current_epoch)
 
@@ -168,15 +181,60 @@ def log_outputs(cfg: DictConfig, workdir: Path, part: Path, metrics: dict) -> No
         mlflow.log_artifact(str(workdir / f))
 
 
+def _fit_or_reuse(state, task, spec, dm, cfg, logger):
+    """The fitted network of ``task``: its best checkpoint when an earlier (killed) run
+    finished it, else a fit continued from its last checkpoint, else a fresh fit."""
+    import mlflow
+
+    from models.module import TransitionNet
+    from models.resume import resume_tags
+
+    if task in state.done:
+        done = state.done[task]
+        module = TransitionNet.load_from_checkpoint(done["best"], weights_only=True).eval()
+        return module, Path(done["best"]), int(done["epochs"])
+    last = state.last_checkpoint(task)
+    if last is not None:
+        mlflow.set_tags(resume_tags(state, task, last))
+        print(f"resuming the {task} of run {state.run_id} from {last[0]} (epoch {last[1]})")
+    module, ckpt, epochs = fit_network(
+        spec, dm, task, cfg, logger, state.folder, last[0] if last else None
+    )
+    state.finish_task(task, ckpt, epochs)
+    return module, ckpt, epochs
+
+
+def _start_run(state, exp_id: str, run_name: str):
+    """The MLflow run of ``state``: the one a killed run left unfinished, else a new one."""
+    import mlflow
+    from mlflow import MlflowClient
+
+    if state.run_id is not None:
+        try:
+            status = MlflowClient().get_run(state.run_id).info.status
+        except Exception:  # deleted, or another store: start over
+            status = None
+        if status == "RUNNING":
+            return mlflow.start_run(run_id=state.run_id), True
+        state.done.clear()
+    return mlflow.start_run(experiment_id=exp_id, run_name=run_name), False
+
+
 def train_category(cfg: DictConfig) -> dict:
     """Train both networks of ``cfg.category`` on ``cfg.data``; log everything to MLflow.
 
+    Resumable (:mod:`models.resume`): a run killed mid-fit and started again with the same
+    config continues its MLflow run from the last Lightning checkpoint.
+
     Returns:
-        {"run_id", "metrics", "category"}; the run holds the exported ``bundle_part``.
+        {"run_id", "metrics", "category", "resumed"}; the run holds the exported
+        ``bundle_part``.
     """
     import lightning as L
     import mlflow
     import torch
+
+    from models.resume import TrainingState
 
     spec = instantiate(cfg.arch)
     data, split = load_split(cfg)
@@ -184,12 +242,14 @@ def train_category(cfg: DictConfig) -> dict:
     L.seed_everything(int(cfg.seed), workers=True, verbose=False)
     exp_id = setup(cfg.mlflow.tracking_uri, cfg.mlflow.experiment, cfg.mlflow.artifact_root)
     run_name = f"{spec.name}-cat{data.category}"
-    with (
-        mlflow.start_run(experiment_id=exp_id, run_name=run_name) as run,
-        tempfile.TemporaryDirectory() as tmp,
-    ):
+    state = TrainingState.open(cfg, run_name)
+    active, resumed = _start_run(state, exp_id, run_name)
+    with active as run, tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
-        log_inputs(cfg, spec, data, split)
+        if not resumed:
+            log_inputs(cfg, spec, data, split)
+            state.run_id = run.info.run_id
+            state.save()
         logger = _RunLogger(tracking_uri=mlflow.get_tracking_uri(), run_id=run.info.run_id)
         part = tmp / "bundle_part"
         part.mkdir()
@@ -198,7 +258,7 @@ def train_category(cfg: DictConfig) -> dict:
             dm = TransitionDataModule(
                 data, split, task, spec.encoding, cfg.train.angle_margin, cfg.train.batch_size
             )
-            module, ckpt, epochs = fit_network(spec, dm, task, cfg, logger, tmp)
+            module, ckpt, epochs = _fit_or_reuse(state, task, spec, dm, cfg, logger)
             entry[task] = export_network(module, dm, task, data.category, part)
             mlflow.log_artifact(str(ckpt), artifact_path=f"checkpoints/{task}")
             m = evaluate_network(task, entry[task], part, data, dm.rows(2), tmp / FIGURES[task])
@@ -207,4 +267,10 @@ def train_category(cfg: DictConfig) -> dict:
         meta = part_meta(cfg, data, split, entry)
         (part / "category.json").write_text(json.dumps(meta, indent=1))
         log_outputs(cfg, tmp, part, metrics)
-        return {"run_id": run.info.run_id, "metrics": metrics, "category": data.category}
+    state.finish()
+    return {
+        "run_id": run.info.run_id,
+        "metrics": metrics,
+        "category": data.category,
+        "resumed": resumed,
+    }

@@ -44,7 +44,8 @@ def mlflow_cfg(tmp_path, name, *overrides):
         return compose(
             name,
             overrides=[f"mlflow.tracking_uri=sqlite:///{tmp_path}/mlflow.db", *overrides]
-            + ([f"mlflow.artifact_root={tmp_path}/mlartifacts"] if name != "report" else []),
+            + ([f"mlflow.artifact_root={tmp_path}/mlartifacts"] if name != "report" else [])
+            + ([f"train.checkpoint_root={tmp_path}/checkpoints"] if name == "train" else []),
         )
 
 
@@ -318,7 +319,9 @@ def check_export_matches_checkpoints(bundle, run_id: str, data, tmp_path) -> Non
         ("classifier", bundle.predict(4, x4)[0]),
         ("regressor", np.column_stack(bundle.predict(4, x4)[1:])),
     ):
-        net = TransitionNet.load_from_checkpoint(next((ck / kind).glob("*.ckpt"))).eval()
+        net = TransitionNet.load_from_checkpoint(
+            next((ck / kind).glob("*.ckpt")), weights_only=True
+        ).eval()
         spec = bundle.net(4, kind).spec
         h = (encode_inputs(x4, spec["input"]) - np.asarray(spec["input"]["mean"])) / np.asarray(
             spec["input"]["std"]
@@ -357,7 +360,7 @@ def test_planner_import_chain_is_free_of_ml_frameworks():
 
 
 def test_bundle_loading_never_unpickles(tmp_path):
-    from planner.bundle import ModelBundle
+    from planner.bundle import BundleError, ModelBundle
 
     spec = MLPSpec(name="mlp3x256", hidden=[256, 256, 256])
     ops, arrays = export_ops(spec.build(24, 1))
@@ -378,7 +381,7 @@ def test_bundle_loading_never_unpickles(tmp_path):
         },
     }
     (tmp_path / "bundle.json").write_text(json.dumps(meta))
-    with pytest.raises(ValueError, match="pickle"):
+    with pytest.raises(BundleError, match=r"c\.npz: refused as a weight file .*allow_pickle"):
         ModelBundle(tmp_path)
 
 

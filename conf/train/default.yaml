@@ -27,3 +27,6 @@ angle_margin: 0.35
 # torch CPU threads
 threads: 2
 progress: false
+# resumable training (models/resume.py): one folder per configuration with its last
+# checkpoints, found again when a killed run is started again; deleted when training ends
+checkpoint_root: checkpoints

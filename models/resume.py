@@ -1,0 +1,103 @@
+"""Resumable training: a checkpoint folder per training configuration, found again by a re-run.
+
+``models/train.py`` keeps, under ``train.checkpoint_root``, one folder per configuration
+(``<arch>-cat<k>-<key>``, the key a hash of the resolved config without its MLflow, progress,
+thread and checkpoint settings). It holds ``state.json`` (the MLflow run's id and the networks
+already fitted) and Lightning's checkpoints, ``<task>/last.ckpt`` after every epoch and
+``<task>/best.ckpt``. A run killed mid-fit and started again with the same configuration
+continues the same MLflow run from the last checkpoint and tags it ``resumed=true``,
+``resumed_from=<checkpoint>``, ``resumed_epoch=<epoch>``. The folder is deleted when training
+ends. Checkpoints are read with ``weights_only=True`` (no code in them is run).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import shutil
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from omegaconf import DictConfig, OmegaConf
+
+from planner.atomic import write_text
+
+STATE_FILE = "state.json"
+#: config entries that change where or how verbosely training runs, not what it trains
+NOT_IN_KEY = ("mlflow", "train.progress", "train.threads", "train.checkpoint_root")
+
+
+def config_key(cfg: DictConfig) -> str:
+    """12 hex digits identifying what ``cfg`` trains (see ``NOT_IN_KEY``)."""
+    d = OmegaConf.to_container(cfg, resolve=True)
+    for dotted in NOT_IN_KEY:
+        *parents, leaf = dotted.split(".")
+        node = d
+        for p in parents:
+            node = node.get(p, {})
+        node.pop(leaf, None)
+    return hashlib.sha256(json.dumps(d, sort_keys=True).encode()).hexdigest()[:12]
+
+
+@dataclass
+class TrainingState:
+    """The checkpoint folder of one training configuration and what it records.
+
+    Attributes:
+        folder: ``<checkpoint_root>/<run name>-<config key>``.
+        run_id: the MLflow run this configuration trains into (None before it starts).
+        done: task -> {"best": best checkpoint path, "epochs": epochs trained}.
+    """
+
+    folder: Path
+    run_id: str | None = None
+    done: dict = field(default_factory=dict)
+
+    @classmethod
+    def open(cls, cfg: DictConfig, run_name: str) -> TrainingState:
+        root = Path(str(cfg.train.get("checkpoint_root") or "checkpoints"))
+        folder = root / f"{run_name}-{config_key(cfg)}"
+        path = folder / STATE_FILE
+        if not path.is_file():
+            return cls(folder)
+        d = json.loads(path.read_text())
+        return cls(folder, d.get("run_id"), dict(d.get("done", {})))
+
+    def save(self) -> None:
+        """Record the state (atomically: a kill leaves the previous state)."""
+        write_text(self.folder / STATE_FILE, json.dumps({"run_id": self.run_id, "done": self.done}))
+
+    def task_folder(self, task: str) -> Path:
+        return self.folder / task
+
+    def last_checkpoint(self, task: str) -> tuple[Path, int] | None:
+        """(``<task>/last.ckpt``, the epoch it ends) when a readable one exists."""
+        import torch
+
+        path = self.task_folder(task) / "last.ckpt"
+        if not path.is_file():
+            return None
+        try:
+            ckpt = torch.load(path, map_location="cpu", weights_only=True)
+        except Exception as exc:  # unreadable: fit this task from its start instead
+            print(f"warning: {path} is unreadable ({exc}); fitting {task} from epoch 0")
+            return None
+        return path, int(ckpt.get("epoch", 0)) + 1
+
+    def finish_task(self, task: str, best: Path, epochs: int) -> None:
+        self.done[task] = {"best": str(best), "epochs": int(epochs)}
+        self.save()
+
+    def finish(self) -> None:
+        """Training ended: the checkpoints now live in the MLflow run; drop the folder."""
+        shutil.rmtree(self.folder, ignore_errors=True)
+
+
+def resume_tags(state: TrainingState, task: str, last: tuple[Path, int]) -> dict[str, str]:
+    """The MLflow tags that say a run continued from a checkpoint."""
+    return {
+        "resumed": "true",
+        "resumed_from": str(last[0].resolve()),
+        "resumed_epoch": str(last[1]),
+        "resumed_task": task,
+    }
