@@ -16,7 +16,10 @@ Memory: the resident set size after each trial (``/proc/self/status`` VmRSS) and
 peak (``getrusage`` ru_maxrss). ``rss_growth_mb`` is the RSS after the last trial minus the RSS
 after trial 10 (after trial 1 with fewer than 10 trials): what a leak would show once the caches
 (heuristic grids, the optimizer's compiled problems) are warm. The exit status is 1 when the
-peak or the growth passes its bound, or when a trial raised. The last line is JSON with
+peak or the growth passes its bound, or when a trial raised. The optimizer builds one NLP per
+sequence length and keeps it (``CentroidalOptimizer.builds``), so a new length costs memory
+once: ``rss_growth_no_build_mb`` sums the RSS changes of the trials after trial 10 that built no
+new NLP, the part of the growth a leak would have to explain. The last line is JSON with
 ``trials``, ``successes``, ``peak_rss_mb`` and ``rss_growth_mb``, among others.
 """
 
@@ -103,10 +106,13 @@ def quantiles(values) -> tuple[float | None, float | None]:
     return round(float(np.median(v)), 3), round(float(np.percentile(v, 90)), 3)
 
 
-def summarize(rows: list[dict], rss: list[float], args) -> dict:
+def summarize(rows: list[dict], rss: list[float], builds: list[int], args) -> dict:
     """The summary dictionary (the last line's JSON) of the trials."""
     warm = min(WARM_TRIAL, len(rss)) - 1
     growth = rss[-1] - rss[warm]
+    no_build = sum(
+        rss[i] - rss[i - 1] for i in range(warm + 1, len(rss)) if builds[i] == builds[i - 1]
+    )
     search_med, search_p90 = quantiles(r["search_s"] for r in rows)
     total_med, total_p90 = quantiles(r["total_s"] for r in rows)
     peak = peak_rss_mb()
@@ -124,6 +130,9 @@ def summarize(rows: list[dict], rss: list[float], args) -> dict:
         "rss_last_mb": round(rss[-1], 1),
         "rss_growth_mb": round(growth, 1),
         "rss_growth_from_trial": warm + 1,
+        "rss_growth_no_build_mb": round(no_build, 1),
+        "nlp_builds_warm": builds[warm],
+        "nlp_builds_last": builds[-1],
         "max_expansions": args.max_expansions,
         "time_limit_s": args.time_limit,
         "within_bounds": bool(peak <= args.max_peak_mb and growth <= args.max_growth_mb),
@@ -150,11 +159,12 @@ def main() -> int:
         max_sequences=args.max_sequences,
     )
     print(f"soak: {args.trials} rubble_field trials, model {bundle.name} ({bundle.path})")
-    rows, rss = [], []
+    rows, rss, builds = [], [], []
     for seed in range(args.trials):
         r = trial(seed, bundle, opt, params)
         rows.append(r)
         rss.append(rss_mb())
+        builds.append(opt.build_count)
         state = "ok  " if r["success"] else ("ERR " if r["error"] else "fail")
         search = "-" if r["search_s"] is None else f"{r['search_s']:.2f}"
         print(
@@ -162,7 +172,7 @@ def main() -> int:
             f"rss {rss[-1]:.0f} MiB: {r['reason']}",
             flush=True,
         )
-    s = summarize(rows, rss, args)
+    s = summarize(rows, rss, builds, args)
     for f in s["failures"]:
         print(f"failed: seed {f['seed']}: {f['reason']}")
     print(
@@ -173,7 +183,9 @@ def main() -> int:
     print(
         f"memory: peak {s['peak_rss_mb']} MiB (bound {args.max_peak_mb}), RSS after trial "
         f"{s['rss_growth_from_trial']} {s['rss_warm_mb']} MiB, after the last "
-        f"{s['rss_last_mb']} MiB: growth {s['rss_growth_mb']} MiB (bound {args.max_growth_mb})"
+        f"{s['rss_last_mb']} MiB: growth {s['rss_growth_mb']} MiB (bound {args.max_growth_mb}); "
+        f"NLPs built {s['nlp_builds_warm']} -> {s['nlp_builds_last']}, growth in trials that "
+        f"built none {s['rss_growth_no_build_mb']} MiB"
     )
     print(json.dumps(s))
     return 0 if s["within_bounds"] and s["errors"] == 0 else 1
