@@ -58,14 +58,16 @@ def check_goal(env: Environment) -> None:
     center = np.asarray(g.center, dtype=float)
     dist = {s.id: _xy_distance(s.vertices[:, :2], center) for s in env.ground}
     if not dist:
-        raise TerrainError("no ground surface: the feet have nothing to stand on", source=env.name)
+        raise TerrainError(
+            "no ground surface: the feet have nothing to stand on", source=env.source or env.name
+        )
     nearest = min(dist, key=dist.get)
     if dist[nearest] > g.radius:
         raise TerrainError(
             f"no ground surface reaches the goal region (center {list(g.center)} [m], radius "
             f"{g.radius} m); the nearest, surface {nearest!r}, is {dist[nearest]:.3f} m from "
             f"its center",
-            source=env.name,
+            source=env.source or env.name,
         )
 
 
@@ -78,7 +80,7 @@ def check_start(env: Environment, robot: Robot) -> None:
     for c in env.start.contacts:
         why = _off_surface(env, c)
         if why is not None:
-            raise TerrainError(f"start contact {c.effector}: {why}", source=env.name)
+            raise TerrainError(f"start contact {c.effector}: {why}", source=env.source or env.name)
     feasible, _ = QuasiStaticOracle(robot).static_feasible([env.start])
     if not feasible[0]:
         mu = sorted({float(c.mu) for c in env.start.contacts})
@@ -86,7 +88,7 @@ def check_start(env: Environment, robot: Robot) -> None:
             f"the start stance ({', '.join(env.start.effectors)}; friction {mu}) is not "
             "statically balanced: no contact forces inside the friction cones hold the robot's "
             "weight (quasi-static LP)",
-            source=env.name,
+            source=env.source or env.name,
         )
 
 

@@ -50,6 +50,7 @@ class Environment:
         start: start stance (contacts lie on the surfaces).
         goal: goal region of the mean feet position.
         meta: generator parameters (seed, dimensions) kept for provenance.
+        source: the file it was read from (None for a generated scene); errors name it.
     """
 
     name: str
@@ -57,6 +58,7 @@ class Environment:
     start: Stance
     goal: GoalRegion
     meta: Mapping = field(default_factory=dict)
+    source: str | None = None
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "surfaces", tuple(self.surfaces))
@@ -148,7 +150,7 @@ class Environment:
             raise TerrainError(f"'meta' must be a mapping, got {meta!r}", source=src)
         if name is not None and not isinstance(name, str):
             raise TerrainError(f"'name' must be a string, got {name!r}", source=src)
-        return cls(name or Path(src).stem, surfaces, start, goal, dict(meta))
+        return cls(name or Path(src).stem, surfaces, start, goal, dict(meta), source)
 
     def save(self, path: str | Path) -> Path:
         """Write YAML (``.yaml``/``.yml``) or JSON (``.json``); floats are written exactly."""
