@@ -182,3 +182,140 @@ def test_empty_or_list_file_names_the_file(tmp_path, text):
     path.write_text(text)
     with pytest.raises(TerrainError, match=r"empty\.yaml.*must be a mapping"):
         Environment.load(path)
+
+
+def _surface(d, **kw):
+    d["surfaces"][0].update(kw)
+
+
+def _drop(d, *keys):
+    node = d
+    for k in keys[:-1]:
+        node = node[k]
+    del node[keys[-1]]
+
+
+TILT = [[0, 0, 0], [1, 0, 0], [1, 1, 0.5], [0, 1, 0.5]]
+#: every fault the environment file validator knows: (edit of a valid file, message part)
+FILE_FAULTS = {
+    "not-a-mapping": (lambda d: d.clear() or d.update({"x": 1}), "missing top-level field"),
+    "no-surfaces": (lambda d: _drop(d, "surfaces"), "missing top-level field 'surfaces'"),
+    "no-start": (lambda d: _drop(d, "start"), "missing top-level field 'start'"),
+    "no-goal": (lambda d: _drop(d, "goal"), "missing top-level field 'goal'"),
+    "empty-surfaces": (lambda d: d.update(surfaces=[]), "'surfaces' must be a non-empty list"),
+    "surfaces-text": (lambda d: d.update(surfaces="abc"), "'surfaces' must be a non-empty list"),
+    "surface-not-mapping": (lambda d: d["surfaces"].append(3), "each surface must be a mapping"),
+    "surface-no-id": (lambda d: _drop(d, "surfaces", 0, "id"), "surface without an 'id'"),
+    "surface-no-vertices": (lambda d: _drop(d, "surfaces", 0, "vertices"), "missing field"),
+    "surface-unknown-field": (lambda d: _surface(d, colour="red"), "unknown fields ['colour']"),
+    "id-type": (lambda d: _surface(d, id=[1]), "surface id must be an integer or a string"),
+    "kind": (lambda d: _surface(d, kind="ceiling"), "unknown kind 'ceiling'"),
+    "mu-text": (lambda d: _surface(d, mu="slippery"), "friction mu must be a number, got"),
+    "mu-bool": (lambda d: _surface(d, mu=True), "friction mu must be a number, got True"),
+    "mu-zero": (lambda d: _surface(d, mu=0), "friction mu must be finite and > 0, got 0"),
+    "mu-nan": (lambda d: _surface(d, mu=float("nan")), "friction mu must be finite and > 0"),
+    "vertices-text": (lambda d: _surface(d, vertices="square"), "must be a list of [x, y, z]"),
+    "vertices-ragged": (lambda d: _surface(d, vertices=[[0, 0], [1, 0, 0]]), "must be a list"),
+    "vertices-shape": (lambda d: _surface(d, vertices=[[0, 0]] * 4), "shape (N, 3), got (4, 2)"),
+    "two-vertices": (lambda d: _surface(d, vertices=SQUARE[:2]), "at least 3 vertices, got 2"),
+    "vertex-inf": (
+        lambda d: _surface(d, vertices=[*SQUARE[:3], [0, float("inf"), 0]]),
+        "NaN or inf",
+    ),
+    "vertex-huge": (
+        lambda d: _surface(d, vertices=[[1e300 * x for x in v] for v in SQUARE]),
+        "a vertex coordinate exceeds",
+    ),
+    "zero-area": (lambda d: _surface(d, vertices=[[0, 0, 0], [1, 0, 0], [2, 0, 0]]), "zero area"),
+    "normal-text": (lambda d: _surface(d, normal="up"), "normal must be a finite non-zero"),
+    "normal-zero": (lambda d: _surface(d, normal=[0, 0, 0]), "normal must be a finite non-zero"),
+    "normal-tilted": (
+        lambda d: _surface(d, vertices=SQUARE, normal=[0, 0.2, 1]),
+        "normal is not perpendicular",
+    ),
+    "wrong-winding": (
+        lambda d: _surface(d, vertices=SQUARE[::-1], normal=[0, 0, 1]),
+        "wrong winding",
+    ),
+    "non-planar": (lambda d: _surface(d, vertices=[*TILT[:3], [0, 1, 0]]), "non-planar"),
+    "repeated-vertex": (
+        lambda d: _surface(d, vertices=[SQUARE[0], *SQUARE], normal=None),
+        "repeated consecutive vertices",
+    ),
+    "non-convex": (
+        lambda d: _surface(d, vertices=[[0, 0, 0], [2, 0, 0], [1, 0.2, 0], [2, 1, 0], [0, 1, 0]]),
+        "non-convex",
+    ),
+    "duplicate-ids": (
+        lambda d: d["surfaces"].append({**d["surfaces"][0]}),
+        "duplicate surface ids",
+    ),
+    "start-not-list": (lambda d: d.update(start={"left_foot": 1}), "'start' must be a list"),
+    "start-contact-text": (lambda d: d["start"].append("hand"), "start contact 2 must be a"),
+    "start-missing-field": (lambda d: _drop(d, "start", 0, "rpy"), "missing fields ['rpy']"),
+    "start-unknown-surface": (
+        lambda d: d["start"][0].update(surface=99),
+        "surface 99 is not in the file",
+    ),
+    "start-effector": (
+        lambda d: d["start"][0].update(effector="tail"),
+        "unknown end-effector 'tail'",
+    ),
+    "start-one-foot": (lambda d: d["start"].pop(), "stance needs both feet"),
+    "start-two-left": (
+        lambda d: d["start"][1].update(effector="left_foot"),
+        "two contacts for left_foot",
+    ),
+    "start-pose-nan": (
+        lambda d: d["start"][0].update(position=[0, float("nan"), 0]),
+        "non-finite pose",
+    ),
+    "start-pose-shape": (lambda d: d["start"][0].update(position=[0, 1]), "bad start stance"),
+    "goal-not-mapping": (lambda d: d.update(goal=[1, 2]), "'goal' must be a mapping with a"),
+    "goal-center-text": (lambda d: d["goal"].update(center="north"), "is not numeric"),
+    "goal-center-short": (lambda d: d["goal"].update(center=[1.0]), "2 finite numbers"),
+    "goal-center-nan": (
+        lambda d: d["goal"].update(center=[1.0, float("nan")]),
+        "2 finite numbers",
+    ),
+    "goal-radius": (lambda d: d["goal"].update(radius=-1), "goal radius must be finite and > 0"),
+    "meta": (lambda d: d.update(meta=[1, 2]), "'meta' must be a mapping"),
+    "name": (lambda d: d.update(name=7), "'name' must be a string, got 7"),
+}
+
+
+@pytest.mark.parametrize("fault", FILE_FAULTS)
+@pytest.mark.parametrize("suffix", [".yaml", ".json"])
+def test_every_validator_fault_names_the_file(tmp_path, fault, suffix):
+    edit, message = FILE_FAULTS[fault]
+    data = make_scene("wide_gap").to_dict()
+    edit(data)
+    path = tmp_path / f"scene{suffix}"
+    path.write_text(json.dumps(data) if suffix == ".json" else yaml.safe_dump(data))
+    with pytest.raises(TerrainError) as err:
+        Environment.load(path)
+    msg = str(err.value)
+    assert message in msg and str(path) in msg, msg
+    if suffix == ".yaml":
+        print(f"\n{fault}: {msg}")
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        (b"surfaces: [", "not valid YAML"),
+        (b"date: 2001-02-30\n", "not valid YAML"),  # a YAML timestamp out of range
+        (b"\xff\xfe\x00garbage", "not UTF-8 text"),
+        (b"[" * 100_000, "not valid YAML"),  # deeper than the parser's stack
+    ],
+)
+def test_unparsable_files_name_the_file(tmp_path, text, message):
+    path = tmp_path / "scene.yaml"
+    path.write_bytes(text)
+    with pytest.raises(TerrainError, match=message) as err:
+        Environment.load(path)
+    assert str(path) in str(err.value)
+    with pytest.raises(TerrainError, match="cannot read"):
+        Environment.load(tmp_path / "missing.yaml")
+    with pytest.raises(TerrainError, match=r"unknown file type '\.txt'; valid: \.yaml"):
+        make_scene("wide_gap").save(tmp_path / "scene.txt")
