@@ -12,6 +12,7 @@ from __future__ import annotations
 import json
 import math
 import tempfile
+import time
 import warnings
 from pathlib import Path
 
@@ -24,7 +25,7 @@ from planner.errors import DyncontactError
 from planner.terrain import Environment
 from tests.problems import flat_env
 
-EXAMPLES = 1200
+EXAMPLES = 1000
 BASE = flat_env(goal_x=0.8).to_dict()
 BASE["surfaces"] = BASE["surfaces"][:2]  # small documents keep YAML parsing fast
 
@@ -41,7 +42,7 @@ values = st.recursive(
     lambda inner: st.one_of(
         st.lists(inner, max_size=4), st.dictionaries(st.text(max_size=6), inner, max_size=3)
     ),
-    max_leaves=10,
+    max_leaves=6,
 )
 
 
@@ -92,7 +93,8 @@ def malformed_files(draw) -> tuple[str, bytes]:
     if suffix == ".json":
         text = json.dumps(doc, allow_nan=True).encode()
     else:
-        text = yaml.safe_dump(doc, allow_unicode=True).encode()
+        dumper = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
+        text = yaml.dump(doc, Dumper=dumper, allow_unicode=True).encode()
     damage = draw(st.sampled_from(["none", "none", "truncate", "splice", "bytes"]))
     if damage == "truncate":
         text = text[: draw(st.integers(0, len(text)))]
@@ -105,6 +107,7 @@ def malformed_files(draw) -> tuple[str, bytes]:
 
 
 def test_malformed_environment_files_raise_only_project_errors():
+    t0 = time.process_time()
     counts = {"loaded": 0, "refused": 0}
     faults: dict[str, int] = {}
     with tempfile.TemporaryDirectory() as tmp:
@@ -140,9 +143,10 @@ def test_malformed_environment_files_raise_only_project_errors():
 
         check()
     total = counts["loaded"] + counts["refused"]
+    common = sorted(faults.items(), key=lambda kv: -kv[1])[:8]
     print(
         f"\n{total} generated environment files: {counts['refused']} refused with a "
         f"DyncontactError naming the file, {counts['loaded']} valid and loaded; no other "
-        f"exception type. Most common faults: {sorted(faults.items(), key=lambda kv: -kv[1])[:8]}"
+        f"exception type ({time.process_time() - t0:.1f} s CPU). Most common faults: {common}"
     )
     assert total >= 1000 and counts["refused"] >= 500

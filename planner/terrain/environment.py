@@ -17,6 +17,8 @@ from planner.errors import DyncontactError, TerrainError
 from planner.terrain.surface import Surface
 
 SCHEMA = "dyncontact.env/1"
+#: YAML's safe loader, in C when libyaml is there (same types, about 10x faster on scene files)
+LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
 @dataclass(frozen=True)
@@ -179,7 +181,7 @@ class Environment:
                 f"not UTF-8 text: {exc.reason} at byte {exc.start}", source=str(path)
             ) from None
         try:
-            data = json.loads(text) if path.suffix == ".json" else yaml.safe_load(text)
+            data = json.loads(text) if path.suffix == ".json" else yaml.load(text, Loader=LOADER)
         except (yaml.YAMLError, ValueError, RecursionError) as exc:
             # ValueError: JSON syntax, or a YAML scalar out of range (a timestamp 2001-02-30);
             # RecursionError: nesting deeper than the parser's stack
