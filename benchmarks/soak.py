@@ -16,11 +16,13 @@ Memory: the resident set size after each trial (``/proc/self/status`` VmRSS) and
 peak (``getrusage`` ru_maxrss). ``rss_growth_mb`` is the RSS after the last trial minus the RSS
 after trial 10 (after trial 1 with fewer than 10 trials): what a leak would show once the caches
 (heuristic grids, the optimizer's compiled problems) are warm. The exit status is 1 when the
-peak or the growth passes its bound, or when a trial raised. The optimizer builds one NLP per
-sequence length and keeps it (``CentroidalOptimizer.builds``), so a new length costs memory
-once: ``rss_growth_no_build_mb`` sums the RSS changes of the trials after trial 10 that built no
-new NLP, the part of the growth a leak would have to explain. The last line is JSON with
-``trials``, ``successes``, ``peak_rss_mb`` and ``rss_growth_mb``, among others.
+peak passes its bound, or the growth passes ``--max-growth-mb`` plus ``--mb-per-build`` for
+each NLP built after trial 10, or the growth in trials that built none passes
+``--max-growth-mb``, or when a trial raised. The optimizer builds one NLP per sequence length
+and keeps it (``CentroidalOptimizer.builds``, about 50 MiB each for long sequences), so a new
+length costs memory once: ``rss_growth_no_build_mb`` sums the RSS changes of the trials after
+trial 10 that built no new NLP, the part of the growth a leak would have to explain. The last
+line is JSON with ``trials``, ``successes``, ``peak_rss_mb`` and ``rss_growth_mb``, among others.
 """
 
 from __future__ import annotations
@@ -135,7 +137,11 @@ def summarize(rows: list[dict], rss: list[float], builds: list[int], args) -> di
         "nlp_builds_last": builds[-1],
         "max_expansions": args.max_expansions,
         "time_limit_s": args.time_limit,
-        "within_bounds": bool(peak <= args.max_peak_mb and growth <= args.max_growth_mb),
+        "within_bounds": bool(
+            peak <= args.max_peak_mb
+            and no_build <= args.max_growth_mb
+            and growth <= args.max_growth_mb + args.mb_per_build * (builds[-1] - builds[warm])
+        ),
     }
 
 
@@ -146,7 +152,12 @@ def main() -> int:
     ap.add_argument("--max-expansions", type=int, default=300, help="search budget per trial")
     ap.add_argument("--time-limit", type=float, default=10.0, help="search time limit [s]")
     ap.add_argument("--max-sequences", type=int, default=3, help="sequences optimized per trial")
-    ap.add_argument("--max-growth-mb", type=float, default=150.0, help="RSS growth bound [MiB]")
+    ap.add_argument(
+        "--max-growth-mb", type=float, default=150.0, help="RSS growth bound [MiB], new NLPs aside"
+    )
+    ap.add_argument(
+        "--mb-per-build", type=float, default=80.0, help="RSS allowed per new NLP build [MiB]"
+    )
     ap.add_argument("--max-peak-mb", type=float, default=4000.0, help="peak RSS bound [MiB]")
     args = ap.parse_args()
     if args.trials < 1:
@@ -183,9 +194,10 @@ def main() -> int:
     print(
         f"memory: peak {s['peak_rss_mb']} MiB (bound {args.max_peak_mb}), RSS after trial "
         f"{s['rss_growth_from_trial']} {s['rss_warm_mb']} MiB, after the last "
-        f"{s['rss_last_mb']} MiB: growth {s['rss_growth_mb']} MiB (bound {args.max_growth_mb}); "
+        f"{s['rss_last_mb']} MiB: growth {s['rss_growth_mb']} MiB; "
         f"NLPs built {s['nlp_builds_warm']} -> {s['nlp_builds_last']}, growth in trials that "
-        f"built none {s['rss_growth_no_build_mb']} MiB"
+        f"built none {s['rss_growth_no_build_mb']} MiB (bound {args.max_growth_mb}; "
+        f"{args.mb_per_build} MiB more per build)"
     )
     print(json.dumps(s))
     return 0 if s["within_bounds"] and s["errors"] == 0 else 1

@@ -111,8 +111,6 @@ def test_train_register_and_plan_against_a_server(server, tmp_path, monkeypatch)
     assert folder.is_relative_to(tmp_path / "cache" / "registry")
     bundle = load_bundle(folder)
     assert bundle.categories == (4,)
-    with pytest.raises(UnknownChoiceError, match=r"cdyn-srv \(registered in http://127"):
-        resolve_model("cdyn-nope", uri)
     plan = [
         "env=rubble_field",
         "+env.rows=3",
@@ -123,6 +121,10 @@ def test_train_register_and_plan_against_a_server(server, tmp_path, monkeypatch)
         "viewer=false",
         f"out={tmp_path}/plan.json",
     ]
+    # an unknown name through planner/run.py: the error lists the server's models and the zoo's
+    with pytest.raises(UnknownChoiceError, match=r"cdyn-srv \(registered in http://127") as err:
+        run(cfg("plan", *plan, "model=cdyn-nope"))
+    assert "cdyn-mlp3x256 (zoo)" in str(err.value)
     # the planner finds the one-category model by name on the server, and refuses it
     with pytest.raises(BundleError, match=r"cdyn-srv.*lacks categories \[0, 1, 2, 3, 5"):
         run(cfg("plan", *plan, "model=cdyn-srv"))
@@ -134,6 +136,7 @@ def test_train_register_and_plan_against_a_server(server, tmp_path, monkeypatch)
     print(
         f"over HTTP in {time.monotonic() - t0:.1f} s: trained run {trained['run_id']}, "
         f"registered cdyn-srv v{reg['version']}, resolved it to {folder}; the planner refused "
-        f"it by name (category 4 only) and planned with cdyn-mlp3x256 registered on the "
+        f"it by name (category 4 only), listed the server's names for an unknown one "
+        f"({err.value}), and planned with cdyn-mlp3x256 registered on the "
         f"server: {data['message']}"
     )
