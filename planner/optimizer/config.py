@@ -96,7 +96,19 @@ class OptimizerConfig:
         solver: "ipopt" or "fatrop" (CasADi nlpsol plugin name).
         ipopt: Ipopt options (without the "ipopt." prefix), merged over the defaults
             (a partial mapping changes only the options it names).
-        solver_options: extra options for the nlpsol plugin when ``solver`` is not "ipopt".
+        solver_options: extra options for the nlpsol plugin when ``solver`` is not "ipopt"
+            (fatrop: ``structure_detection: manual`` declares the stage structure from the
+            layout; ``fatrop:`` holds fatrop's own options).
+        reach_certificate: before solving, look for a proof that no CoM meets the reach limits
+            and the CoM box within ``feasibility_tol`` at some knot (planner.optimizer.fast);
+            a transition so proved infeasible is not solved. Never rejects a transition whose
+            solution the checker would accept. Off here (not in ipopt.yaml: dataset v3's bound
+            config); conf/optimizer/fast.yaml turns it on.
+        fallback: "none" or "ipopt": re-solve with Ipopt (``ipopt`` options) a solve of another
+            ``solver`` that ends infeasible with an iterate violating the limits by at most
+            ``fallback_max_violation``.
+        fallback_max_violation: that bound (the checker's scaled units, as ``feasibility_tol``);
+            a failed iterate further from feasible is the verdict.
     """
 
     dt: float
@@ -114,6 +126,9 @@ class OptimizerConfig:
     solver: str
     ipopt: dict[str, Any]
     solver_options: dict[str, Any] = field(default_factory=dict)
+    reach_certificate: bool = False
+    fallback: str = "none"
+    fallback_max_violation: float = 0.0
 
     def __post_init__(self) -> None:
         w = self.weights
@@ -147,6 +162,16 @@ class OptimizerConfig:
             )
         if self.solver not in ("ipopt", "fatrop"):
             raise ConfigError(f"optimizer.solver must be 'ipopt' or 'fatrop', got {self.solver!r}")
+        if self.fallback not in ("none", "ipopt"):
+            raise ConfigError(
+                f"optimizer.fallback must be 'none' or 'ipopt', got {self.fallback!r}"
+            )
+        if not self.fallback_max_violation >= 0:
+            raise ConfigError(
+                "optimizer.fallback_max_violation must be >= 0, got "
+                f"{self.fallback_max_violation!r}"
+            )
+        object.__setattr__(self, "reach_certificate", bool(self.reach_certificate))
         ipopt = {**defaults(_CONF)["ipopt"], **_plain(dict(self.ipopt or {}))}
         object.__setattr__(self, "ipopt", ipopt)
         object.__setattr__(self, "solver_options", _plain(dict(self.solver_options or {})))

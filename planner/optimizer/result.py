@@ -155,6 +155,9 @@ class TransitionResult:
         violations: per constraint family, from planner.optimizer.check.
         integration: time integration scheme name.
         warm: the solve was warm started.
+        solver: what gave the verdict: the nlpsol plugin ("ipopt", "fatrop"),
+            "ipopt_fallback" (fatrop stalled, Ipopt re-solved) or "reach_certificate"
+            (proved infeasible before any solve); empty for invalid input.
     """
 
     feasible: bool
@@ -171,6 +174,7 @@ class TransitionResult:
     integration: str = "semi_implicit_euler"
     warm: bool = False
     raw: dict[str, Any] | None = field(default=None, repr=False)
+    solver: str = ""
 
     @classmethod
     def failed(cls, status: str, message: str, n_dims: int = 3) -> TransitionResult:

@@ -14,6 +14,7 @@ from planner.robot import Robot
 
 from .check import check_trajectory
 from .config import INTEGRATION, OptimizerConfig
+from .fast import fatrop_options, reach_certificate
 from .problem import Built, assemble, build_nlp, masks_key
 from .result import SequenceResult, TransitionResult
 from .schedule import Move, Schedule, build_schedule, transition_schedule
@@ -58,6 +59,8 @@ class CentroidalOptimizer:
         self.config = config.with_overrides(**overrides) if overrides else config
         self.builds: dict[tuple, Built] = {}
         self.build_count = 0
+        self._nlps: dict[tuple, dict] = {}  # symbolic NLPs kept for the fallback solver
+        self._fallbacks: dict[tuple, ca.Function] = {}
 
     # ----------------------------------------------------------------------------- building
     def _solver_options(self) -> tuple[str, dict[str, Any]]:
@@ -90,17 +93,24 @@ class CentroidalOptimizer:
             t0 = time.perf_counter()
             nlp, lay = build_nlp(n_intervals, self.robot, self.config, key_masks)
             plugin, opts = self._solver_options()
-            if plugin == "fatrop":  # structure detection needs the equality rows
-                eq = np.zeros(lay.ng, dtype=bool)
-                for i in lay.g_gap:
-                    eq[i : i + 9] = True
-                for i in lay.g_wrench:
-                    eq[i : i + 6] = True
-                opts["equality"] = eq.tolist()
+            if plugin == "fatrop":
+                opts = fatrop_options(opts, lay)
             solver = ca.nlpsol("centroidal", plugin, nlp, opts)
             self.builds[key] = Built(solver, lay, time.perf_counter() - t0, key)
             self.build_count += 1
+            if self.config.fallback != "none":
+                self._nlps[key] = nlp
         return self.builds[key]
+
+    def fallback_solver(self, key: tuple) -> ca.Function:
+        """Ipopt (``config.ipopt``) on the NLP of build ``key``, built on first use; its build
+        time counts in that build's ``build_s``."""
+        if key not in self._fallbacks:
+            t0 = time.perf_counter()
+            opts = {"ipopt": self.config.ipopt_options, "print_time": False, "error_on_fail": False}
+            self._fallbacks[key] = ca.nlpsol("centroidal_ipopt", "ipopt", self._nlps[key], opts)
+            self.builds[key].build_s += time.perf_counter() - t0
+        return self._fallbacks[key]
 
     @property
     def build_time_s(self) -> float:
@@ -214,18 +224,51 @@ class CentroidalOptimizer:
         vel_w: np.ndarray,
         warm_start: TransitionResult | None,
     ) -> TransitionResult:
+        cfg = self.config
+        t0 = time.perf_counter()
+        if cfg.reach_certificate:
+            cert = reach_certificate(
+                sched, self.robot, cfg.final_com_lo, cfg.final_com_hi, cfg.feasibility_tol
+            )
+            if cert is not None:
+                res = TransitionResult.failed("reach_certificate", cert.message())
+                res.solve_time_s, res.solver = time.perf_counter() - t0, "reach_certificate"
+                return res
+        check_s = time.perf_counter() - t0
         built = self.built(sched.n_intervals, sched.masks())
-        args = assemble(built.layout, sched, self.robot, self.config, com_w, vel_w)
+        args = assemble(built.layout, sched, self.robot, cfg, com_w, vel_w)
         warm = False
         raw = getattr(warm_start, "raw", None)
         if raw is not None and raw.get("key") == built.key:
             args["x0"] = np.clip(raw["x"], args["lbx"], args["ubx"])
             args["lam_x0"], args["lam_g0"] = raw["lam_x"], raw["lam_g"]
             warm = True
+        res = self._run(built.solver, built, sched, args, cfg.solver)
+        # A fast solve that stalls short of optimality (fatrop's stage-wise factorisation needs
+        # large regularisation on some indefinite Hessians) ends near a feasible point: Ipopt
+        # re-solves those; an iterate far from feasible is the verdict (no second solve).
+        if (
+            not res.feasible
+            and cfg.fallback == "ipopt"
+            and cfg.solver != "ipopt"
+            and res.max_violation <= cfg.fallback_max_violation
+        ):
+            first = res
+            res = self._run(self.fallback_solver(built.key), built, sched, args, "ipopt_fallback")
+            res.solve_time_s += first.solve_time_s
+            res.iterations += first.iterations
+        res.solve_time_s += check_s
+        res.warm = warm
+        return res
+
+    def _run(
+        self, solver: ca.Function, built: Built, sched: Schedule, args: dict, name: str
+    ) -> TransitionResult:
+        """One nlpsol call on assembled arguments, checked by recomputation."""
         t0 = time.perf_counter()
-        sol = built.solver(**args)
+        sol = solver(**args)
         solve_s = time.perf_counter() - t0
-        stats = built.solver.stats()
+        stats = solver.stats()
         status = str(stats.get("return_status", "unknown"))
         success = bool(stats.get("success", False)) or status in SUCCESS
         x = np.asarray(sol["x"]).ravel()
@@ -238,8 +281,8 @@ class CentroidalOptimizer:
         elif not success:
             message = f"solver: {status}"
         else:
-            name, val = report.worst()
-            message = f"solver converged but {name} violated by {val:.3g}"
+            name_, val = report.worst()
+            message = f"solver converged but {name_} violated by {val:.3g}"
         objective = float(sol["f"])
         return TransitionResult(
             feasible=feasible,
@@ -254,7 +297,7 @@ class CentroidalOptimizer:
             max_violation=viol,
             violations=report.violations,
             integration=INTEGRATION,
-            warm=warm,
+            solver=name,
             raw={
                 "key": built.key,
                 "x": x,
