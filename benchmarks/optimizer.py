@@ -5,10 +5,15 @@ Usage::
     OMP_NUM_THREADS=1 python benchmarks/optimizer.py            # 200 instances per structure
     OMP_NUM_THREADS=1 python benchmarks/optimizer.py --n 20     # quick run
 
-Prints per-structure median / p90 solve time [ms], iterations and converged fraction, the NLP
-build time, the cost of known-infeasible transitions, a 20-transition sequence, solver option
-variants as time ratios against the default (same instances, same process, interleaved) and,
-last, one JSON line with the headline figures. Times are solve times only (no NLP build).
+Solves every instance with the fast path (``--optimizer``, conf/optimizer/fast.yaml), Ipopt as
+in ipopt.yaml and the reference (ipopt_reference.yaml: tol 1e-8), interleaved instance by
+instance, and prints per structure median / p90 time [ms], iterations and converged fraction of
+each; the agreement gate of the fast path with the reference (benchmarks/agreement.py); the NLP
+build time; the cost of known-infeasible transitions; a 20-transition sequence; option variants
+as time ratios against the fast path (same instances, interleaved) and, last, one JSON line with
+the headline figures. Transition times are solve times only (the reach certificate, the solver
+calls and a fallback solve included; no NLP build); ``build_s`` and ``sequence_build_s`` are
+builds.
 """
 
 from __future__ import annotations
@@ -22,6 +27,16 @@ from pathlib import Path
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import numpy as np
+from agreement import (
+    dataset_problems,
+    gate,
+    load_optimizer,
+    print_gate,
+    real_infeasible_figures,
+    solve_interleaved,
+    summarize,
+    variant_ratios,
+)
 
 from planner.contact import Contact, Stance
 from planner.optimizer import CentroidalOptimizer
@@ -29,42 +44,6 @@ from planner.problems import flat_stance, nominal_com, tilted_rpy, wall_palm
 from planner.robot import Robot
 
 STRUCTURES = ("foot_move", "add_palm", "foot_move_with_palm", "break_palm")
-#: dataset categories holding each structure (Fig. 3): 0 move a foot, 1 add a palm,
-#: 2 move the inner foot (one palm), 4 break the palm
-CATEGORY_OF = {"foot_move": 0, "add_palm": 1, "foot_move_with_palm": 2, "break_palm": 4}
-
-
-def dataset_problems(version_dir: str, n: int, seed: int) -> dict[str, list]:
-    """Transitions the planner met in tilted_random scenes: the world-frame problems stored in a
-    dataset version's provenance columns (each row is one scene's real planner state)."""
-    import pyarrow.parquet as pq
-
-    rng = np.random.default_rng(seed)
-    out = {}
-    for kind, k in CATEGORY_OF.items():
-        rows = pq.read_table(Path(version_dir) / f"category={k}").to_pylist()
-        pick = rng.choice(len(rows), size=min(n, len(rows)), replace=False)
-        probs = []
-        for i in pick:
-            r = rows[int(i)]
-            st = Stance(
-                tuple(
-                    Contact(e, p[:3], p[3:], None, 0.5)
-                    for e, p in zip(r["stance_effectors"], r["stance_world"], strict=True)
-                )
-            )
-            pose = r["new_pose_world"]
-            new = None if pose is None else Contact(r["move_effector"], pose[:3], pose[3:], None)
-            probs.append(
-                (
-                    st,
-                    (r["move_effector"], new),
-                    np.array(r["com0_world"]),
-                    np.array(r["com_vel0_world"]),
-                )
-            )
-        out[kind] = probs
-    return out
 
 
 def random_feet(rng: np.random.Generator) -> Stance:
@@ -127,20 +106,6 @@ def walk_sequence(n_moves: int) -> list[Stance]:
     return stances
 
 
-def summarize(results: list) -> dict:
-    t = np.array([r.solve_time_s for r in results]) * 1e3
-    it = np.array([r.iterations for r in results])
-    ok = np.array([r.feasible for r in results])
-    tf = t[ok] if ok.any() else t
-    return {
-        "median_ms": float(np.median(t)),
-        "p90_ms": float(np.percentile(t, 90)),
-        "median_ms_feasible": float(np.median(tf)),
-        "iter_median": float(np.median(it)),
-        "converged": float(ok.mean()),
-    }
-
-
 def run_variant(opt: CentroidalOptimizer, problems: list, warm: bool = False) -> list:
     return opt.solve_transitions(problems, warm_start=warm)
 
@@ -151,13 +116,14 @@ def parse_args() -> argparse.Namespace:
     ap.add_argument("--variants-n", type=int, default=60, help="instances per option variant")
     ap.add_argument("--seq-moves", type=int, default=20, help="moves in the sequence")
     ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--no-fatrop", action="store_true")
+    ap.add_argument("--optimizer", default="fast", help="conf/optimizer file of the fast path")
+    ap.add_argument("--no-variants", action="store_true")
     ap.add_argument(
         "--source",
         default="auto",
         choices=("auto", "dataset", "synthetic"),
-        help="dataset: transitions the planner met in tilted_random scenes (from "
-        "--data); synthetic: random stances; auto: dataset when present",
+        help="dataset: transitions the planner met in tilted_random scenes, every category of "
+        "--data (--n per category); synthetic: random stances; auto: dataset when present",
     )
     ap.add_argument("--data", default="datasets/v3")
     return ap.parse_args()
@@ -170,18 +136,23 @@ def _line(name: str, s: dict, extra: str = "") -> str:
     )
 
 
-def per_structure_figures(opt: CentroidalOptimizer, problems: dict) -> tuple[dict, dict]:
-    """(summary of every solve, {structure: rounded summary}), one line printed per structure."""
-    all_res, per_structure = [], {}
-    for k in STRUCTURES:
-        res = run_variant(opt, problems[k])
-        all_res += res
-        s = summarize(res)
-        per_structure[k] = {key: round(v, 3) for key, v in s.items()}
-        print(_line(k, s))
-    total = summarize(all_res)
-    print(_line("all", total, f"  (builds: {opt.build_count}, {opt.build_time_s:.2f} s)"))
-    return total, per_structure
+def per_structure_figures(results: dict, opts: dict) -> tuple[dict, dict]:
+    """({optimizer: summary of all its solves}, {structure: rounded summary of the fast path});
+    one line per structure and optimizer."""
+    totals, per_structure = {}, {}
+    for name, by_structure in results.items():
+        print(f"{name} ({opts[name].config.solver}):")
+        for k, res in by_structure.items():
+            s = summarize(res)
+            print("  " + _line(k, s))
+            if name == "fast":
+                per_structure[k] = {key: round(v, 3) for key, v in s.items()}
+        totals[name] = summarize([r for res in by_structure.values() for r in res])
+        o = opts[name]
+        print(
+            "  " + _line("all", totals[name], f"  ({o.build_count} builds, {o.build_time_s:.2f} s)")
+        )
+    return totals, per_structure
 
 
 def infeasible_figures(opt: CentroidalOptimizer, rng: np.random.Generator, n: int) -> dict:
@@ -194,7 +165,9 @@ def infeasible_figures(opt: CentroidalOptimizer, rng: np.random.Generator, n: in
         d = rng.uniform(1.5, 1.9) * np.array([np.cos(yaw), np.sin(yaw), 0.0])
         new = Contact("left_foot", c.position + d, c.rpy, "g", 0.5)
         far.append((st, ("left_foot", new), nominal_com(st, opt.robot), rng.uniform(-0.3, 0.3, 3)))
-    s = summarize(run_variant(opt, far))
+    res = run_variant(opt, far)
+    s = summarize(res)
+    s["certified"] = float(np.mean([r.solver == "reach_certificate" for r in res]))
     print(_line("infeasible (1.5-1.9 m)", s).replace("converged", "wrongly feasible"))
     return s
 
@@ -213,95 +186,71 @@ def sequence_figures(opt: CentroidalOptimizer, n_moves: int) -> tuple[object, fl
     return seq, build_s
 
 
-VARIANTS = {
-    "limited_memory": {"ipopt": {"hessian_approximation": "limited-memory", "max_iter": 200}},
-    "mu_monotone": {"ipopt": {"mu_strategy": "monotone"}},
-    "tol_1e-6": {"ipopt": {"tol": 1e-6, "acceptable_tol": 1e-5}},
-    "tol_1e-3": {"ipopt": {"tol": 1e-3, "acceptable_tol": 1e-2}},
-    "max_iter_100": {"ipopt": {"max_iter": 100}},
-    "shared_structure": {"structure": "shared"},
-    "fatrop": {"solver": "fatrop"},
-}
-
-
-def variant_ratios(opt: CentroidalOptimizer, subset: list, fatrop: bool) -> dict[str, float]:
-    """Median-time ratio of each option variant to the default on the same instances; the
-    default and the variant are solved alternately, instance by instance, so that load from
-    other processes on this 2-core machine affects both alike."""
-    print(f"variants on {len(subset)} instances (time ratio to the default, interleaved):")
-    ratios: dict[str, float] = {}
-
-    def compare(name: str, solve) -> None:
-        base, var = [], []
-        for i, p in enumerate(subset):
-            base.append(opt.solve_transition(*p))
-            var.append(solve(i, p, var))
-        b, v = summarize(base), summarize(var)
-        ratios[name] = v["median_ms"] / b["median_ms"]
-        print(
-            f"  {name:22s} x{ratios[name]:.2f} time  converged {v['converged']:.2f} "
-            f"(default {b['converged']:.2f})  iter {v['iter_median']:.0f} "
-            f"(default {b['iter_median']:.0f})  max |d objective| {_obj_diff(base, var):.1e}"
-        )
-
-    for name, over in VARIANTS.items():
-        if name == "fatrop" and not fatrop:
-            continue
-        try:
-            o = CentroidalOptimizer(opt.robot, **over)
-            compare(name, lambda i, p, var, o=o: o.solve_transition(*p))
-            print(f"  {'':22s} builds {o.build_count} ({o.build_time_s:.2f} s)")
-        except Exception as exc:  # a variant that fails is reported, the others still run
-            print(f"  {name} failed: {type(exc).__name__}: {exc}")
-    compare(
-        "warm_start_previous",
-        lambda i, p, var: opt.solve_transition(*p, warm_start=var[i - 1] if i else None),
+def load_problems(args: argparse.Namespace, robot: Robot, rng) -> tuple[dict, bool]:
+    use_data = args.source == "dataset" or (
+        args.source == "auto" and (Path(args.data) / "category=4").is_dir()
     )
-    # warm start from the solution of a slightly perturbed instance (the planner's use case)
-    seeds = run_variant(opt, [(st, mv, com + 0.01, vel) for st, mv, com, vel in subset])
-    compare("warm_start_neighbour", lambda i, p, var: opt.solve_transition(*p, warm_start=seeds[i]))
-    return ratios
+    if use_data:
+        print(f"transitions from {args.data} (tilted_random scenes, planner CoM states)")
+        return dataset_problems(args.data, args.n, args.seed), True
+    print("synthetic transitions (random stances, see make_problem)")
+    return {k: [make_problem(rng, robot, k) for _ in range(args.n)] for k in STRUCTURES}, False
 
 
 def main() -> None:
     args = parse_args()
     robot = Robot()
     rng = np.random.default_rng(args.seed)
-    use_data = args.source == "dataset" or (
-        args.source == "auto" and (Path(args.data) / "category=4").is_dir()
-    )
-    if use_data:
-        problems = dataset_problems(args.data, args.n, args.seed)
-        print(f"transitions from {args.data} (tilted_random scenes, planner CoM states)")
-    else:
-        problems = {k: [make_problem(rng, robot, k) for _ in range(args.n)] for k in STRUCTURES}
-        print("synthetic transitions (random stances, see make_problem)")
-    opt = CentroidalOptimizer(robot)
+    problems, use_data = load_problems(args, robot, rng)
+    opts = {
+        "fast": load_optimizer(robot, args.optimizer),
+        "ipopt": load_optimizer(robot, "ipopt"),
+        "reference": load_optimizer(robot, "ipopt_reference"),
+    }
+    opt = opts["fast"]
     t0 = time.perf_counter()
     opt.built(10, [(True, True, False, False)] * 5 + [(True, False, False, False)] * 5)
     build_s = time.perf_counter() - t0
     print(f"NLP build (10 intervals, one structure): {build_s * 1e3:.0f} ms")
-    total, per_structure = per_structure_figures(opt, problems)
-    n_builds, build_total = opt.build_count, opt.build_time_s
+    results = solve_interleaved(opts, problems)
+    totals, per_structure = per_structure_figures(results, opts)
+    g = gate(results["reference"], results["fast"])
+    print_gate(args.optimizer, g)
+    real_inf = real_infeasible_figures(results["reference"], results["fast"])
     infeasible = infeasible_figures(opt, rng, max(4, args.n // 10))
     seq, seq_build_s = sequence_figures(opt, args.seq_moves)
-    nv = min(args.variants_n, args.n)
-    subset = [p for k in STRUCTURES for p in problems[k][: max(1, nv // len(STRUCTURES))]]
-    ratios = variant_ratios(opt, subset, fatrop=not args.no_fatrop)
+    ratios = {}
+    if not args.no_variants:
+        per = max(1, min(args.variants_n, args.n) // len(problems))
+        subset = [p for k in problems for p in problems[k][:per]]
+        ref_sub = [r for k in problems for r in results["reference"][k][:per]]
+        ratios = variant_ratios(opt, subset, ref_sub, args.optimizer)
+    fast, ipopt, ref = totals["fast"], totals["ipopt"], totals["reference"]
     print(
         json.dumps(
             {
                 "n_per_structure": args.n,
                 "source": "dataset" if use_data else "synthetic",
-                "transition_median_ms": round(total["median_ms"], 2),
-                "transition_p90_ms": round(total["p90_ms"], 2),
-                "transition_iter_median": total["iter_median"],
-                "converged_fraction": round(total["converged"], 4),
+                "optimizer": args.optimizer,
+                "transition_median_ms": round(fast["median_ms"], 2),
+                "transition_p90_ms": round(fast["p90_ms"], 2),
+                "transition_iter_median": fast["iter_median"],
+                "converged_fraction": round(fast["converged"], 4),
+                "reference_median_ms": round(ref["median_ms"], 2),
+                "ipopt_median_ms": round(ipopt["median_ms"], 2),
+                "ipopt_p90_ms": round(ipopt["p90_ms"], 2),
+                "speedup": round(ipopt["median_ms"] / fast["median_ms"], 2),
+                "feasibility_agreement": round(g.feasibility_agreement, 4),
+                "label_agreement": round(g.label_agreement, 4),
+                "gate_passed": g.passed,
+                "gate_instances": g.n,
                 "build_s": round(build_s, 3),
-                "transition_builds": n_builds,
-                "transition_build_total_s": round(build_total, 3),
+                "transition_builds": opt.build_count,
+                "transition_build_total_s": round(opt.build_time_s, 3),
                 "infeasible_median_ms": round(infeasible["median_ms"], 2),
                 "infeasible_wrongly_feasible": infeasible["converged"],
+                "infeasible_certified": infeasible["certified"],
+                "real_infeasible": real_inf,
                 "sequence_moves": args.seq_moves,
                 "sequence_s": round(seq.solve_time_s, 3),
                 "sequence_build_s": round(seq_build_s, 3),
@@ -311,17 +260,6 @@ def main() -> None:
             }
         )
     )
-
-
-def _obj_diff(base: list, res: list) -> float:
-    """Largest relative objective difference where both solves are feasible."""
-    base_obj = [r.objective if r.feasible else float("nan") for r in base]
-    d = [
-        abs(a - r.objective) / max(1e-9, abs(a))
-        for a, r in zip(base_obj, res, strict=True)
-        if r.feasible and np.isfinite(a)
-    ]
-    return max(d) if d else float("nan")
 
 
 if __name__ == "__main__":

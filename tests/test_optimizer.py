@@ -329,3 +329,126 @@ def test_retired_options_are_refused(robot):
     for retired in ({"objective_units": "scaled"}, {"lift_wrench": False}):
         with pytest.raises(ConfigError, match=r"unknown optimizer option.*valid: dt"):
             CentroidalOptimizer(robot, **retired)
+
+
+# ------------------------------------------------------------------- the fast path (issue 14)
+def _from_conf(robot: Robot, name: str, **over) -> CentroidalOptimizer:
+    from planner.conf import defaults
+
+    return CentroidalOptimizer(robot, **{**defaults(f"optimizer/{name}.yaml"), **over})
+
+
+@pytest.fixture(scope="module")
+def fast(robot):
+    return _from_conf(robot, "fast")
+
+
+@pytest.fixture(scope="module")
+def reference(robot):
+    return _from_conf(robot, "ipopt_reference")
+
+
+def shared_problems(robot: Robot) -> list:
+    """The test problems above: flat steps (at rest and in motion), the palm structures, a step
+    on tilted feet."""
+    st = flat_stance()
+    com = nominal_com(st, robot)
+    palm = wall_palm("left_palm", st)
+    with_palm = st.with_contact(palm)
+    slope = slope_stance(np.deg2rad(15.0), mu=0.8)
+    return [
+        (st, step(st, "left_foot", 0.3), com, ZERO),
+        (st, step(st, "left_foot", 0.3, 0.05), com, np.array([0.3, 0.1, 0.0])),
+        (st, step(st, "right_foot", 0.25, -0.05), com + [0.02, 0, 0], np.array([0.1, 0.05, 0])),
+        (st, ("left_palm", palm), com, ZERO),
+        (with_palm, step(with_palm, "right_foot", 0.2), com, ZERO),
+        (with_palm, ("left_palm", None), com, ZERO),
+        (slope, step(slope, "left_foot", 0.2), nominal_com(slope, robot), ZERO),
+    ]
+
+
+def test_fast_path_is_physical_and_agrees_with_the_reference(fast, reference, robot):
+    """The fast path's labels: recomputed physics, and the gate's tolerances against Ipopt at
+    tol 1e-8 (1 mm final CoM, 1 mm/s final velocity, 1e-3 relative objective)."""
+    for prob in shared_problems(robot):
+        ref, res = reference.solve_transition(*prob), fast.solve_transition(*prob)
+        assert ref.feasible and res.feasible, (res.solver, res.message)
+        assert res.solver in ("fatrop", "ipopt_fallback")
+        assert_physical(res, robot)
+        assert np.linalg.norm(res.com - ref.com) <= 1e-3
+        assert np.linalg.norm(res.com_vel - ref.com_vel) <= 1e-3
+        assert res.objective == pytest.approx(ref.objective, rel=1e-3)
+        want = objective_from_trajectory(res.trajectory, robot, fast.config)
+        assert res.objective == pytest.approx(want, rel=1e-6)
+
+
+def test_fatrop_labels_do_not_depend_on_the_order_of_solves(robot):
+    """Adding the left and the right palm share the interval pattern but not the rows of the
+    final knot: solved one after the other on one optimizer they give what a fresh optimizer
+    gives (CasADi's fatrop interface keeps stale multipliers of unbounded rows)."""
+    st = flat_stance()
+    com = nominal_com(st, robot)
+    left, right = wall_palm("left_palm", st), wall_palm("right_palm", st)
+    o = _from_conf(robot, "fast", fallback="none")
+    o.solve_transition(st, ("left_palm", left), com, np.array([0.2, 0.1, 0.0]))
+    after = o.solve_transition(st, ("right_palm", right), com, ZERO)
+    fresh = _from_conf(robot, "fast", fallback="none").solve_transition(
+        st, ("right_palm", right), com, ZERO
+    )
+    assert after.feasible and fresh.feasible
+    assert after.iterations == fresh.iterations
+    assert after.objective == pytest.approx(fresh.objective, rel=1e-12)
+
+
+def test_manual_fatrop_structure_is_the_detected_one(robot, reference):
+    """The declared stages are those fatrop's detection finds; both solve to the reference's
+    label (their iterates differ: the detected problem is not passed in the same form)."""
+    from planner.optimizer.fast import fatrop_structure
+
+    st = flat_stance()
+    prob = (st, step(st, "left_foot", 0.3), nominal_com(st, robot), ZERO)
+    auto = _from_conf(robot, "fast", solver_options={"structure_detection": "auto"})
+    manual = _from_conf(robot, "fast")
+    a, m = auto.solve_transition(*prob), manual.solve_transition(*prob)
+    (built,) = auto.builds.values()
+    stats = built.solver.stats()
+    declared = fatrop_structure(built.layout)
+    assert [declared[k] for k in ("nx", "nu", "ng")] == [stats[k] for k in ("nx", "nu", "ng")]
+    ref = reference.solve_transition(*prob)
+    for res in (a, m):
+        assert res.feasible and res.objective == pytest.approx(ref.objective, rel=1e-3)
+        assert np.linalg.norm(res.com_vel - ref.com_vel) <= 1e-3
+
+
+def test_reach_certificate_rejects_only_the_unreachable(fast, reference, robot):
+    """The certificate never fires on a transition the reference solves; it proves the 1.5 m
+    step and the foot below leg reach infeasible without a solve."""
+    from planner.optimizer.fast import reach_certificate
+    from planner.optimizer.schedule import transition_schedule
+
+    cfg = fast.config
+    for prob in shared_problems(robot):
+        sched = transition_schedule(prob[0], prob[1], robot, cfg)
+        tol = cfg.feasibility_tol
+        assert reach_certificate(sched, robot, cfg.final_com_lo, cfg.final_com_hi, tol) is None
+    st = flat_stance()
+    com = nominal_com(st, robot)
+    for move in (step(st, "left_foot", 1.5), step(st, "left_foot", 0.0, 0.0, -1.2)):
+        res = fast.solve_transition(st, move, com, ZERO)
+        assert not res.feasible and res.solver == "reach_certificate" and res.iterations == 0
+        assert "reach certificate" in res.message
+        assert not reference.solve_transition(st, move, com, ZERO).feasible
+
+
+def test_a_stalled_fast_solve_falls_back_to_ipopt(robot, step_result):
+    st = flat_stance()
+    prob = (st, step(st, "left_foot", 0.3), nominal_com(st, robot), ZERO)
+    capped = {"solver_options": {"fatrop": {"max_iter": 3}}}
+    res = _from_conf(robot, "fast", **capped, fallback_max_violation=1e9).solve_transition(*prob)
+    assert res.feasible and res.solver == "ipopt_fallback" and res.iterations > 3
+    assert res.objective == pytest.approx(step_result.objective, rel=1e-9)
+    # an iterate further from feasible than fallback_max_violation is the verdict
+    res = _from_conf(robot, "fast", **capped, fallback_max_violation=0.0).solve_transition(*prob)
+    assert not res.feasible and res.solver == "fatrop"
+    with pytest.raises(ConfigError, match="'none' or 'ipopt'"):
+        CentroidalOptimizer(robot, fallback="snopt")

@@ -10,7 +10,7 @@ import casadi as ca
 import numpy as np
 
 from planner.contact import Stance
-from planner.robot import Robot
+from planner.robot import EFFECTORS, Robot
 
 from .check import check_trajectory
 from .config import INTEGRATION, OptimizerConfig
@@ -63,9 +63,9 @@ class CentroidalOptimizer:
         self._fallbacks: dict[tuple, ca.Function] = {}
 
     # ----------------------------------------------------------------------------- building
-    def _solver_options(self) -> tuple[str, dict[str, Any]]:
+    def _solver_options(self, solver: str | None = None) -> tuple[str, dict[str, Any]]:
         cfg = self.config
-        if cfg.solver == "ipopt":
+        if (solver or cfg.solver) == "ipopt":
             return "ipopt", {
                 "ipopt": cfg.ipopt_options,
                 "print_time": False,
@@ -84,21 +84,38 @@ class CentroidalOptimizer:
                 opts[k] = v
         return cfg.solver, opts
 
-    def built(self, n_intervals: int, masks: Sequence[Sequence[bool]] | None = None) -> Built:
-        """The cached NLP for ``n_intervals`` (and ``masks`` if structures are not shared)."""
+    def built(
+        self,
+        n_intervals: int,
+        masks: Sequence[Sequence[bool]] | None = None,
+        knots: Sequence[Sequence[bool]] | None = None,
+    ) -> Built:
+        """The cached NLP for ``n_intervals`` (and ``masks`` if structures are not shared).
+
+        fatrop (``solver``) solves per-structure builds only, one build per pattern of the
+        contacts bounding each knot's reach (``knots``, EFFECTORS order); shared builds use
+        Ipopt. CasADi 3.8's fatrop interface leaves the multipliers of rows without bounds at
+        their values from the previous solve, and they enter the Hessian: on a build whose
+        unbounded rows change between solves (the reach row of a palm placed in one instance
+        and not in the next) labels would depend on the order of the solves.
+        """
         per = masks is not None and self.config.per_structure(n_intervals)
         key_masks = masks_key(masks) if per else None
-        key = (n_intervals, key_masks)
+        plugin, opts = self._solver_options()
+        if not per:
+            plugin, opts = "ipopt", self._solver_options("ipopt")[1]
+        key: tuple = (n_intervals, key_masks)
+        if plugin == "fatrop" and knots is not None:
+            key = (n_intervals, key_masks, masks_key(knots))
         if key not in self.builds:
             t0 = time.perf_counter()
             nlp, lay = build_nlp(n_intervals, self.robot, self.config, key_masks)
-            plugin, opts = self._solver_options()
             if plugin == "fatrop":
                 opts = fatrop_options(opts, lay)
             solver = ca.nlpsol("centroidal", plugin, nlp, opts)
             self.builds[key] = Built(solver, lay, time.perf_counter() - t0, key)
             self.build_count += 1
-            if self.config.fallback != "none":
+            if self.config.fallback != "none" and plugin != "ipopt":
                 self._nlps[key] = nlp
         return self.builds[key]
 
@@ -107,7 +124,7 @@ class CentroidalOptimizer:
         time counts in that build's ``build_s``."""
         if key not in self._fallbacks:
             t0 = time.perf_counter()
-            opts = {"ipopt": self.config.ipopt_options, "print_time": False, "error_on_fail": False}
+            opts = self._solver_options("ipopt")[1]
             self._fallbacks[key] = ca.nlpsol("centroidal_ipopt", "ipopt", self._nlps[key], opts)
             self.builds[key].build_s += time.perf_counter() - t0
         return self._fallbacks[key]
@@ -235,7 +252,8 @@ class CentroidalOptimizer:
                 res.solve_time_s, res.solver = time.perf_counter() - t0, "reach_certificate"
                 return res
         check_s = time.perf_counter() - t0
-        built = self.built(sched.n_intervals, sched.masks())
+        knots = [[e in c for e in EFFECTORS] for c in sched.knot_contacts]
+        built = self.built(sched.n_intervals, sched.masks(), knots)
         args = assemble(built.layout, sched, self.robot, cfg, com_w, vel_w)
         warm = False
         raw = getattr(warm_start, "raw", None)
@@ -250,7 +268,7 @@ class CentroidalOptimizer:
         if (
             not res.feasible
             and cfg.fallback == "ipopt"
-            and cfg.solver != "ipopt"
+            and built.key in self._nlps
             and res.max_violation <= cfg.fallback_max_violation
         ):
             first = res

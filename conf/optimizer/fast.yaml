@@ -1,0 +1,23 @@
+# The fast transition path (issue 14; docs/optimizer.md#the-fast-path): fatrop on the declared
+# stage structure, Ipopt (ipopt.yaml's options) re-solving the few transitions fatrop stalls on,
+# and a reach certificate that rejects transitions no CoM can reach before any solve. Sequences
+# (shared builds) are solved by Ipopt. Every other key as in ipopt.yaml.
+defaults:
+  - ipopt
+  - _self_
+
+solver: fatrop
+solver_options:
+  # the stages as built (planner.optimizer.fast.fatrop_structure); auto detects the same
+  structure_detection: manual
+  fatrop:
+    # 1e-5 leaves the final barrier term at about 1e-3 of the smallest objectives (0.01)
+    tol: 1.0e-6
+    # feasible transitions converge in a median of 14 iterations, 99 % within 40 (real planner
+    # transitions); a stalled solve goes to the fallback at the cap
+    max_iter: 40
+reach_certificate: true
+fallback: ipopt
+# a stalled fatrop iterate that already meets the checker's limits is re-solved; one that
+# violates them by more is the verdict (infeasible)
+fallback_max_violation: 1.0e-3

@@ -1,0 +1,13 @@
+# The reference of the fast path's agreement gate (issue 14, benchmarks/agreement.py): Ipopt at
+# tol 1e-8, every other option as in ipopt.yaml. About 1.1-1.5x ipopt.yaml's time; a reference,
+# not a labeller.
+defaults:
+  - ipopt
+  - _self_
+
+ipopt:
+  tol: 1.0e-8
+  acceptable_tol: 1.0e-8
+  constr_viol_tol: 1.0e-9
+  acceptable_constr_viol_tol: 1.0e-9
+  max_iter: 300
