@@ -356,10 +356,11 @@ def shared_problems(robot: Robot) -> list:
     palm = wall_palm("left_palm", st)
     with_palm = st.with_contact(palm)
     slope = slope_stance(np.deg2rad(15.0), mu=0.8)
+    ahead = com + np.array([0.02, 0.0, 0.0])
     return [
         (st, step(st, "left_foot", 0.3), com, ZERO),
         (st, step(st, "left_foot", 0.3, 0.05), com, np.array([0.3, 0.1, 0.0])),
-        (st, step(st, "right_foot", 0.25, -0.05), com + [0.02, 0, 0], np.array([0.1, 0.05, 0])),
+        (st, step(st, "right_foot", 0.25, -0.05), ahead, np.array([0.1, 0.05, 0])),
         (st, ("left_palm", palm), com, ZERO),
         (with_palm, step(with_palm, "right_foot", 0.2), com, ZERO),
         (with_palm, ("left_palm", None), com, ZERO),
