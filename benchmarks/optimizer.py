@@ -242,7 +242,7 @@ def main() -> None:
                 "speedup": round(ipopt["median_ms"] / fast["median_ms"], 2),
                 "feasibility_agreement": round(g.feasibility_agreement, 4),
                 "label_agreement": round(g.label_agreement, 4),
-                "gate_passed": g.passed,
+                "gate_passed": bool(g.passed),
                 "gate_instances": g.n,
                 "build_s": round(build_s, 3),
                 "transition_builds": opt.build_count,
@@ -254,7 +254,7 @@ def main() -> None:
                 "sequence_moves": args.seq_moves,
                 "sequence_s": round(seq.solve_time_s, 3),
                 "sequence_build_s": round(seq_build_s, 3),
-                "sequence_feasible": seq.feasible,
+                "sequence_feasible": bool(seq.feasible),
                 "variant_time_ratios": {k: round(v, 3) for k, v in ratios.items()},
                 "per_structure": per_structure,
             }

@@ -445,11 +445,10 @@ def test_a_stalled_fast_solve_falls_back_to_ipopt(robot, step_result):
     st = flat_stance()
     prob = (st, step(st, "left_foot", 0.3), nominal_com(st, robot), ZERO)
     capped = {"solver_options": {"fatrop": {"max_iter": 3}}}
-    res = _from_conf(robot, "fast", **capped, fallback_max_violation=1e9).solve_transition(*prob)
+    res = _from_conf(robot, "fast", **capped).solve_transition(*prob)
     assert res.feasible and res.solver == "ipopt_fallback" and res.iterations > 3
     assert res.objective == pytest.approx(step_result.objective, rel=1e-9)
-    # an iterate further from feasible than fallback_max_violation is the verdict
-    res = _from_conf(robot, "fast", **capped, fallback_max_violation=0.0).solve_transition(*prob)
+    res = _from_conf(robot, "fast", **capped, fallback="none").solve_transition(*prob)
     assert not res.feasible and res.solver == "fatrop"
     with pytest.raises(ConfigError, match="'none' or 'ipopt'"):
         CentroidalOptimizer(robot, fallback="snopt")

@@ -17,7 +17,6 @@ solver_options:
     # transitions); a stalled solve goes to the fallback at the cap
     max_iter: 40
 reach_certificate: true
+# every fatrop solve that ends infeasible is re-solved by Ipopt: only Ipopt or the reach
+# certificate declares a transition infeasible
 fallback: ipopt
-# a stalled fatrop iterate that already meets the checker's limits is re-solved; one that
-# violates them by more is the verdict (infeasible)
-fallback_max_violation: 1.0e-3

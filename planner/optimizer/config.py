@@ -104,11 +104,11 @@ class OptimizerConfig:
             a transition so proved infeasible is not solved. Never rejects a transition whose
             solution the checker would accept. Off here (not in ipopt.yaml: dataset v3's bound
             config); conf/optimizer/fast.yaml turns it on.
-        fallback: "none" or "ipopt": re-solve with Ipopt (``ipopt`` options) a solve of another
-            ``solver`` that ends infeasible with an iterate violating the limits by at most
-            ``fallback_max_violation``.
-        fallback_max_violation: that bound (the checker's scaled units, as ``feasibility_tol``);
-            a failed iterate further from feasible is the verdict.
+        fallback: "none" or "ipopt": re-solve with Ipopt (``ipopt`` options) every solve of
+            another ``solver`` that ends infeasible, so that only Ipopt (or the reach
+            certificate) declares a transition infeasible. fatrop's iterate at its cap is no
+            verdict: stalled feasible transitions and infeasible ones both violate the limits
+            by 1e-3 to 1e-1 there (docs/optimizer.md).
     """
 
     dt: float
@@ -128,7 +128,6 @@ class OptimizerConfig:
     solver_options: dict[str, Any] = field(default_factory=dict)
     reach_certificate: bool = False
     fallback: str = "none"
-    fallback_max_violation: float = 0.0
 
     def __post_init__(self) -> None:
         w = self.weights
@@ -165,11 +164,6 @@ class OptimizerConfig:
         if self.fallback not in ("none", "ipopt"):
             raise ConfigError(
                 f"optimizer.fallback must be 'none' or 'ipopt', got {self.fallback!r}"
-            )
-        if not self.fallback_max_violation >= 0:
-            raise ConfigError(
-                "optimizer.fallback_max_violation must be >= 0, got "
-                f"{self.fallback_max_violation!r}"
             )
         object.__setattr__(self, "reach_certificate", bool(self.reach_certificate))
         ipopt = {**defaults(_CONF)["ipopt"], **_plain(dict(self.ipopt or {}))}

@@ -262,15 +262,10 @@ class CentroidalOptimizer:
             args["lam_x0"], args["lam_g0"] = raw["lam_x"], raw["lam_g"]
             warm = True
         res = self._run(built.solver, built, sched, args, cfg.solver)
-        # A fast solve that stalls short of optimality (fatrop's stage-wise factorisation needs
-        # large regularisation on some indefinite Hessians) ends near a feasible point: Ipopt
-        # re-solves those; an iterate far from feasible is the verdict (no second solve).
-        if (
-            not res.feasible
-            and cfg.fallback == "ipopt"
-            and built.key in self._nlps
-            and res.max_violation <= cfg.fallback_max_violation
-        ):
+        # fatrop stalls on some feasible transitions (inertia correction stuck at large
+        # regularisation, dual infeasibility stuck near 1e-2) and its iterate at the cap is no
+        # verdict: Ipopt re-solves every failed fast solve.
+        if not res.feasible and cfg.fallback == "ipopt" and built.key in self._nlps:
             first = res
             res = self._run(self.fallback_solver(built.key), built, sched, args, "ipopt_fallback")
             res.solve_time_s += first.solve_time_s
