@@ -12,11 +12,12 @@ vars:
 
 stages:
   # The current dataset version, built as one whole version: the categories run one after
-  # another and each counts the steering rows the runs before it left in its folder.
+  # another and each counts the steering rows the runs before it left in its folder. v3 is
+  # bound to the Ipopt labeller it was built with (optimizer=ipopt), not to the fast default.
   datagen_v3:
     cmd: >-
       python datagen/run.py category=all n=${n} version=v3 seed=${seed}
-      shard_size=${shard_size} workers=${workers} progress=false
+      shard_size=${shard_size} workers=${workers} progress=false optimizer=ipopt
     deps:
       - datagen
       - planner

@@ -4,7 +4,7 @@
 defaults:
   - env: tilted_random
   - robot: humanoid
-  - optimizer: ipopt
+  - optimizer: fast
   - transitions: paper38
   - datagen: default
   - hydra: dyncontact

@@ -4,7 +4,7 @@
 defaults:
   - env: rubble_field
   - robot: humanoid
-  - optimizer: ipopt
+  - optimizer: fast
   - planner: quasi_static
   - transitions: paper60
   - hydra: dyncontact

@@ -13,9 +13,9 @@ solver_options:
   fatrop:
     # 1e-5 leaves the final barrier term at about 1e-3 of the smallest objectives (0.01)
     tol: 1.0e-6
-    # feasible transitions converge in a median of 14 iterations, 99 % within 40 (real planner
-    # transitions); a stalled solve goes to the fallback at the cap
-    max_iter: 40
+    # converged solves of real planner transitions: median 16 iterations, 95 % within 25;
+    # 15 % stall whatever the cap (to 200) and go to the fallback at it
+    max_iter: 30
 reach_certificate: true
 # every fatrop solve that ends infeasible is re-solved by Ipopt: only Ipopt or the reach
 # certificate declares a transition infeasible

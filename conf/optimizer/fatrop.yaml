@@ -1,5 +1,6 @@
 # CasADi's fatrop (structure-exploiting interior point, stage-wise structure detection).
-# Measured about 0.8x Ipopt's median time but a lower converged fraction; see docs/optimizer.md.
+# fatrop alone at tol 1e-4: its labels miss the agreement gate on small objectives and it stalls
+# on some transitions; fast.yaml is the form that keeps Ipopt's labels (docs/optimizer.md).
 defaults:
   - ipopt
   - _self_

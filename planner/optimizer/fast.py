@@ -11,12 +11,15 @@ that the checker would accept exists, whatever the solver.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from planner.robot import EFFECTORS, Robot
 
+from .config import OptimizerConfig
 from .problem import NE, NU, NX, Layout
 from .schedule import Schedule, shoulder_offset_world
 
@@ -146,3 +149,28 @@ def fatrop_options(opts: dict, lay: Layout) -> dict:
     if out.get("structure_detection") == "manual":
         out.update(fatrop_structure(lay))
     return out
+
+
+def solver_options(
+    config: OptimizerConfig, solver: str | None = None
+) -> tuple[str, dict[str, Any]]:
+    """(nlpsol plugin, options) of ``solver`` (default ``config.solver``): Ipopt with the
+    ``ipopt`` options, or another plugin with ``solver_options`` merged over fatrop's defaults."""
+    if (solver or config.solver) == "ipopt":
+        return "ipopt", {
+            "ipopt": config.ipopt_options,
+            "print_time": False,
+            "error_on_fail": False,
+        }
+    opts: dict[str, Any] = {
+        "structure_detection": "auto",
+        "print_time": False,
+        "error_on_fail": False,
+        "fatrop": {"print_level": 0, "tol": config.ipopt_options["tol"], "max_iter": 200},
+    }
+    for k, v in config.solver_options.items():
+        if isinstance(v, Mapping) and isinstance(opts.get(k), dict):
+            opts[k] = {**opts[k], **v}
+        else:
+            opts[k] = v
+    return config.solver, opts

@@ -14,7 +14,7 @@ from planner.robot import EFFECTORS, Robot
 
 from .check import check_trajectory
 from .config import INTEGRATION, OptimizerConfig
-from .fast import fatrop_options, reach_certificate
+from .fast import fatrop_options, reach_certificate, solver_options
 from .problem import Built, assemble, build_nlp, masks_key
 from .result import SequenceResult, TransitionResult
 from .schedule import Move, Schedule, build_schedule, transition_schedule
@@ -64,25 +64,7 @@ class CentroidalOptimizer:
 
     # ----------------------------------------------------------------------------- building
     def _solver_options(self, solver: str | None = None) -> tuple[str, dict[str, Any]]:
-        cfg = self.config
-        if (solver or cfg.solver) == "ipopt":
-            return "ipopt", {
-                "ipopt": cfg.ipopt_options,
-                "print_time": False,
-                "error_on_fail": False,
-            }
-        opts = {
-            "structure_detection": "auto",
-            "print_time": False,
-            "error_on_fail": False,
-            "fatrop": {"print_level": 0, "tol": cfg.ipopt_options["tol"], "max_iter": 200},
-        }
-        for k, v in cfg.solver_options.items():
-            if isinstance(v, Mapping) and isinstance(opts.get(k), dict):
-                opts[k] = {**opts[k], **v}
-            else:
-                opts[k] = v
-        return cfg.solver, opts
+        return solver_options(self.config, solver)
 
     def built(
         self,
