@@ -96,7 +96,19 @@ class OptimizerConfig:
         solver: "ipopt" or "fatrop" (CasADi nlpsol plugin name).
         ipopt: Ipopt options (without the "ipopt." prefix), merged over the defaults
             (a partial mapping changes only the options it names).
-        solver_options: extra options for the nlpsol plugin when ``solver`` is not "ipopt".
+        solver_options: extra options for the nlpsol plugin when ``solver`` is not "ipopt"
+            (fatrop: ``structure_detection: manual`` declares the stage structure from the
+            layout; ``fatrop:`` holds fatrop's own options).
+        reach_certificate: before solving, look for a proof that no CoM meets the reach limits
+            and the CoM box within ``feasibility_tol`` at some knot (planner.optimizer.fast);
+            a transition so proved infeasible is not solved. Never rejects a transition whose
+            solution the checker would accept. Off here (not in ipopt.yaml: dataset v3's bound
+            config); conf/optimizer/fast.yaml turns it on.
+        fallback: "none" or "ipopt": re-solve with Ipopt (``ipopt`` options) every solve of
+            another ``solver`` that ends infeasible, so that only Ipopt (or the reach
+            certificate) declares a transition infeasible. fatrop's iterate at its cap is no
+            verdict: stalled feasible transitions and infeasible ones both violate the limits
+            by 1e-3 to 1e-1 there (docs/optimizer.md).
     """
 
     dt: float
@@ -114,6 +126,8 @@ class OptimizerConfig:
     solver: str
     ipopt: dict[str, Any]
     solver_options: dict[str, Any] = field(default_factory=dict)
+    reach_certificate: bool = False
+    fallback: str = "none"
 
     def __post_init__(self) -> None:
         w = self.weights
@@ -147,6 +161,11 @@ class OptimizerConfig:
             )
         if self.solver not in ("ipopt", "fatrop"):
             raise ConfigError(f"optimizer.solver must be 'ipopt' or 'fatrop', got {self.solver!r}")
+        if self.fallback not in ("none", "ipopt"):
+            raise ConfigError(
+                f"optimizer.fallback must be 'none' or 'ipopt', got {self.fallback!r}"
+            )
+        object.__setattr__(self, "reach_certificate", bool(self.reach_certificate))
         ipopt = {**defaults(_CONF)["ipopt"], **_plain(dict(self.ipopt or {}))}
         object.__setattr__(self, "ipopt", ipopt)
         object.__setattr__(self, "solver_options", _plain(dict(self.solver_options or {})))

@@ -10,11 +10,12 @@ import casadi as ca
 import numpy as np
 
 from planner.contact import Stance
-from planner.robot import Robot
+from planner.robot import EFFECTORS, Robot
 
 from .buckets import MappedSequences
 from .check import check_trajectory
 from .config import INTEGRATION, OptimizerConfig
+from .fast import fatrop_options, reach_certificate, solver_options
 from .problem import Built, assemble, build_nlp, masks_key
 from .result import SequenceResult, TransitionResult
 from .schedule import Move, Schedule, build_schedule, transition_schedule
@@ -60,59 +61,58 @@ class CentroidalOptimizer:
         self.builds: dict[tuple, Built] = {}
         self.build_count = 0
         # whole sequences: one mapped build per horizon bucket (planner/optimizer/buckets.py)
-        self.sequences = MappedSequences(self.robot, self.config, self._solver_options)
+        self.sequences = MappedSequences(
+            self.robot, self.config, lambda: self._solver_options("ipopt")
+        )
+        self._nlps: dict[tuple, dict] = {}  # symbolic NLPs kept for the fallback solver
+        self._fallbacks: dict[tuple, ca.Function] = {}
 
     # ----------------------------------------------------------------------------- building
-    def _solver_options(self) -> tuple[str, dict[str, Any]]:
-        cfg = self.config
-        if cfg.solver == "ipopt":
-            return "ipopt", {
-                "ipopt": cfg.ipopt_options,
-                "print_time": False,
-                "error_on_fail": False,
-            }
-        opts = {
-            "structure_detection": "auto",
-            "print_time": False,
-            "error_on_fail": False,
-            "fatrop": {"print_level": 0, "tol": cfg.ipopt_options["tol"], "max_iter": 200},
-        }
-        for k, v in cfg.solver_options.items():
-            if isinstance(v, Mapping) and isinstance(opts.get(k), dict):
-                opts[k] = {**opts[k], **v}
-            else:
-                opts[k] = v
-        return cfg.solver, opts
+    def _solver_options(self, solver: str | None = None) -> tuple[str, dict[str, Any]]:
+        return solver_options(self.config, solver)
 
-    def built(self, n_intervals: int, masks: Sequence[Sequence[bool]] | None = None) -> Built:
-        """The cached NLP for ``n_intervals`` (and ``masks`` if structures are not shared)."""
+    def built(
+        self,
+        n_intervals: int,
+        masks: Sequence[Sequence[bool]] | None = None,
+        knots: Sequence[Sequence[bool]] | None = None,
+    ) -> Built:
+        """The cached NLP for ``n_intervals`` (and ``masks`` if structures are not shared).
+
+        fatrop (``solver``) solves per-structure builds only, one build per pattern of the
+        contacts bounding each knot's reach (``knots``, EFFECTORS order); shared builds use
+        Ipopt. CasADi 3.8's fatrop interface leaves the multipliers of rows without bounds at
+        their values from the previous solve, and they enter the Hessian: on a build whose
+        unbounded rows change between solves (the reach row of a palm placed in one instance
+        and not in the next) labels would depend on the order of the solves.
+        """
         per = masks is not None and self.config.per_structure(n_intervals)
         key_masks = masks_key(masks) if per else None
-        key = (n_intervals, key_masks)
+        plugin, opts = self._solver_options()
+        if not per:
+            plugin, opts = "ipopt", self._solver_options("ipopt")[1]
+        key: tuple = (n_intervals, key_masks)
+        if plugin == "fatrop" and knots is not None:
+            key = (n_intervals, key_masks, masks_key(knots))
         if key not in self.builds:
             t0 = time.perf_counter()
             nlp, lay = build_nlp(n_intervals, self.robot, self.config, key_masks)
-            plugin, opts = self._solver_options()
-            if plugin == "fatrop":  # structure detection needs the equality rows
-                eq = np.zeros(lay.ng, dtype=bool)
-                for i in lay.g_gap:
-                    eq[i : i + 9] = True
-                for i in lay.g_wrench:
-                    eq[i : i + 6] = True
-                opts["equality"] = eq.tolist()
+            if plugin == "fatrop":
+                opts = fatrop_options(opts, lay)
             solver = ca.nlpsol("centroidal", plugin, nlp, opts)
             self.builds[key] = Built(solver, lay, time.perf_counter() - t0, key)
             self.build_count += 1
+            if self.config.fallback != "none" and plugin != "ipopt":
+                self._nlps[key] = nlp
         return self.builds[key]
 
     def maps_sequence(self, sched: Schedule) -> bool:
-        """Whether a schedule is solved in a mapped bucket build (whole sequences with Ipopt
-        and shared structure; ``sequences.bucket = 0`` turns it off)."""
+        """Whether a schedule is solved in a mapped bucket build (whole sequences of shared
+        structure, which always use Ipopt; ``sequences.bucket = 0`` turns it off)."""
         n = sched.n_intervals
         return (
             sched.final_rest
             and self.sequences.bucket > 0
-            and self.config.solver == "ipopt"
             and n >= 2
             and not self.config.per_structure(n)
         )
@@ -124,6 +124,16 @@ class CentroidalOptimizer:
             self.builds[key] = self.sequences.build(key[1])
             self.build_count += 1
         return self.builds[key]
+
+    def fallback_solver(self, key: tuple) -> ca.Function:
+        """Ipopt (``config.ipopt``) on the NLP of build ``key``, built on first use; its build
+        time counts in that build's ``build_s``."""
+        if key not in self._fallbacks:
+            t0 = time.perf_counter()
+            opts = self._solver_options("ipopt")[1]
+            self._fallbacks[key] = ca.nlpsol("centroidal_ipopt", "ipopt", self._nlps[key], opts)
+            self.builds[key].build_s += time.perf_counter() - t0
+        return self._fallbacks[key]
 
     @property
     def build_time_s(self) -> float:
@@ -237,23 +247,54 @@ class CentroidalOptimizer:
         vel_w: np.ndarray,
         warm_start: TransitionResult | None,
     ) -> TransitionResult:
+        cfg = self.config
+        t0 = time.perf_counter()
+        if cfg.reach_certificate:
+            cert = reach_certificate(
+                sched, self.robot, cfg.final_com_lo, cfg.final_com_hi, cfg.feasibility_tol
+            )
+            if cert is not None:
+                res = TransitionResult.failed("reach_certificate", cert.message())
+                res.solve_time_s, res.solver = time.perf_counter() - t0, "reach_certificate"
+                return res
+        check_s = time.perf_counter() - t0
         if self.maps_sequence(sched):
             built, args = self.sequences.arguments(
                 self.sequence_built(sched.n_intervals), sched, com_w, vel_w
             )
         else:
-            built = self.built(sched.n_intervals, sched.masks())
-            args = assemble(built.layout, sched, self.robot, self.config, com_w, vel_w)
+            knots = [[e in c for e in EFFECTORS] for c in sched.knot_contacts]
+            built = self.built(sched.n_intervals, sched.masks(), knots)
+            args = assemble(built.layout, sched, self.robot, cfg, com_w, vel_w)
         warm = False
         raw = getattr(warm_start, "raw", None)
         if raw is not None and raw.get("key") == built.key:
             args["x0"] = np.clip(raw["x"], args["lbx"], args["ubx"])
             args["lam_x0"], args["lam_g0"] = raw["lam_x"], raw["lam_g"]
             warm = True
+        # shared builds (and mapped sequences) are Ipopt's whatever cfg.solver says
+        plugin = cfg.solver if cfg.per_structure(sched.n_intervals) else "ipopt"
+        res = self._run(built.solver, built, sched, args, plugin)
+        # fatrop stalls on some feasible transitions (inertia correction stuck at large
+        # regularisation, dual infeasibility stuck near 1e-2) and its iterate at the cap is no
+        # verdict: Ipopt re-solves every failed fast solve.
+        if not res.feasible and cfg.fallback == "ipopt" and built.key in self._nlps:
+            first = res
+            res = self._run(self.fallback_solver(built.key), built, sched, args, "ipopt_fallback")
+            res.solve_time_s += first.solve_time_s
+            res.iterations += first.iterations
+        res.solve_time_s += check_s
+        res.warm = warm
+        return res
+
+    def _run(
+        self, solver: ca.Function, built: Built, sched: Schedule, args: dict, name: str
+    ) -> TransitionResult:
+        """One nlpsol call on assembled arguments, checked by recomputation."""
         t0 = time.perf_counter()
-        sol = built.solver(**args)
+        sol = solver(**args)
         solve_s = time.perf_counter() - t0
-        stats = built.solver.stats()
+        stats = solver.stats()
         status = str(stats.get("return_status", "unknown"))
         success = bool(stats.get("success", False)) or status in SUCCESS
         x = np.asarray(sol["x"]).ravel()
@@ -266,8 +307,8 @@ class CentroidalOptimizer:
         elif not success:
             message = f"solver: {status}"
         else:
-            name, val = report.worst()
-            message = f"solver converged but {name} violated by {val:.3g}"
+            name_, val = report.worst()
+            message = f"solver converged but {name_} violated by {val:.3g}"
         objective = float(sol["f"])
         return TransitionResult(
             feasible=feasible,
@@ -282,7 +323,7 @@ class CentroidalOptimizer:
             max_violation=viol,
             violations=report.violations,
             integration=INTEGRATION,
-            warm=warm,
+            solver=name,
             raw={
                 "key": built.key,
                 "x": x,

@@ -1,0 +1,22 @@
+# The fast transition path (issue 14; docs/optimizer.md#the-fast-path): fatrop on the declared
+# stage structure, Ipopt (ipopt.yaml's options) re-solving the few transitions fatrop stalls on,
+# and a reach certificate that rejects transitions no CoM can reach before any solve. Sequences
+# (shared builds) are solved by Ipopt. Every other key as in ipopt.yaml.
+defaults:
+  - ipopt
+  - _self_
+
+solver: fatrop
+solver_options:
+  # the stages as built (planner.optimizer.fast.fatrop_structure); auto detects the same
+  structure_detection: manual
+  fatrop:
+    # 1e-5 leaves the final barrier term at about 1e-3 of the smallest objectives (0.01)
+    tol: 1.0e-6
+    # converged solves of real planner transitions: median 16 iterations, 95 % within 25;
+    # 15 % stall whatever the cap (to 200) and go to the fallback at it
+    max_iter: 30
+reach_certificate: true
+# every fatrop solve that ends infeasible is re-solved by Ipopt: only Ipopt or the reach
+# certificate declares a transition infeasible
+fallback: ipopt
