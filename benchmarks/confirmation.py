@@ -71,13 +71,20 @@ def plan_stances(plan: dict) -> list:
     ]
 
 
-def confirm(plan: dict, bucket: int | None = None) -> dict:
-    """Confirm one plan with a new optimizer; times [s] of the whole call and of its parts."""
+#: variants: (sequences.patterns, sequences.bucket); None leaves the default
+VARIANTS = {"patterns": (True, None), "mapped": (False, None), "sx_per_length": (False, 0)}
+
+
+def confirm(plan: dict, variant: str = "patterns") -> dict:
+    """Confirm one plan with a new optimizer in a ``VARIANTS`` build; times [s] of the whole
+    call and of its parts, and the result (objective, final CoM [m])."""
     from planner.optimizer import CentroidalOptimizer
     from planner.robot import Robot
 
     t0, c0 = time.perf_counter(), time.process_time()
     opt = CentroidalOptimizer(Robot())
+    patterns, bucket = VARIANTS[variant]
+    opt.sequences.patterns = patterns
     if bucket is not None:
         opt.sequences.bucket = bucket
     res = opt.solve_sequence(plan_stances(plan), plan["com"], np.zeros(3))
@@ -90,11 +97,12 @@ def confirm(plan: dict, bucket: int | None = None) -> dict:
         "feasible": bool(res.feasible),
         "objective": float(res.objective),
         "iterations": res.iterations,
+        "com": res.com.tolist(),
         "intervals": res.trajectory.n_intervals if res.trajectory is not None else None,
     }
 
 
-def _fresh(job: tuple[dict, int | None]) -> dict:
+def _fresh(job: tuple[dict, str]) -> dict:
     return confirm(*job)
 
 
@@ -110,14 +118,14 @@ def confirmation_benchmark(
     median / p90 over all confirmations. Returns the summary (``confirmation_25_s`` is the median
     wall time, build included)."""
     plans = json.loads(Path(path).read_text())["plans"]
-    variants = {"mapped": None, **({"sx_per_length": 0} if baseline else {})}
+    variants = ["patterns", "mapped"] + (["sx_per_length"] if baseline else [])
     rows: dict[str, list[dict]] = {k: [] for k in variants}
     ctx = mp.get_context("spawn")  # a new interpreter: nothing built or loaded before
     for _ in range(repeat):
         for i, plan in enumerate(plans):
-            for name, bucket in variants.items():  # interleaved: shared-machine load hits both
+            for name in variants:  # interleaved: shared-machine load hits all
                 with ctx.Pool(1) as pool:
-                    r = pool.apply(_fresh, ((plan, bucket),))
+                    r = pool.apply(_fresh, ((plan, name),))
                 rows[name].append({"plan": i, **r})
     out: dict = {"plans": len(plans), "repeat": repeat}
     for name, rs in rows.items():
@@ -128,13 +136,24 @@ def confirmation_benchmark(
         out[name]["feasible"] = float(np.mean([r["feasible"] for r in rs]))
         if verbose:
             _print_rows(name, rs, len(plans))
-    if baseline:
-        ref = {r["plan"]: r["objective"] for r in rows["sx_per_length"]}
-        out["max_rel_objective_diff"] = max(
-            abs(r["objective"] - ref[r["plan"]]) / abs(ref[r["plan"]]) for r in rows["mapped"]
-        )
-    out["confirmation_25_s"] = out["mapped"]["wall_median_s"]
+    ref = {r["plan"]: r for r in rows["mapped"]}  # the confirmation before per-pattern builds
+    for name in variants:
+        if name != "mapped":
+            out[name].update(_agreement(rows[name], ref))
+    out["confirmation_25_s"] = out["patterns"]["wall_median_s"]
     return out
+
+
+def _agreement(rows: list[dict], ref: dict[int, dict]) -> dict:
+    """Largest differences to the reference rows of the same plan: objective (relative), final
+    CoM [m], and whether every feasibility verdict is equal."""
+    rel = [
+        abs(r["objective"] - ref[r["plan"]]["objective"]) / abs(ref[r["plan"]]["objective"])
+        for r in rows
+    ]
+    com = [np.linalg.norm(np.subtract(r["com"], ref[r["plan"]]["com"])) for r in rows]
+    same = all(r["feasible"] == ref[r["plan"]]["feasible"] for r in rows)
+    return {"max_rel_objective_diff": max(rel), "max_com_diff_m": max(com), "same_verdicts": same}
 
 
 def _print_rows(name: str, rows: list[dict], n_plans: int) -> None:

@@ -2,13 +2,16 @@
 
 from __future__ import annotations
 
+import itertools
+
 import casadi as ca
 import numpy as np
 import pytest
 
 from planner.geometry import rpy_to_matrix
 from planner.optimizer import CentroidalOptimizer, OptimizerConfig, check_trajectory
-from planner.optimizer.buckets import pad_arguments, truncated
+from planner.optimizer.buckets import MappedSequences, pad_arguments, truncated
+from planner.optimizer.patterns import compose_patterns, pattern_layout, runs
 from planner.optimizer.problem import assemble, build_nlp
 from planner.optimizer.schedule import build_schedule
 from planner.optimizer.sequence import compose, shared_layout, stage_functions
@@ -67,7 +70,14 @@ def walk(moves: int, palm: bool = False) -> list:
 def direct(robot: Robot) -> CentroidalOptimizer:
     """The per-length SX build (the path before the mapped one)."""
     opt = CentroidalOptimizer(robot)
-    opt.sequences.bucket = 0
+    opt.sequences.patterns, opt.sequences.bucket = False, 0
+    return opt
+
+
+def mapped(robot: Robot) -> CentroidalOptimizer:
+    """The shared mapped build (all four effectors on every interval), one per length."""
+    opt = CentroidalOptimizer(robot)
+    opt.sequences.patterns = False
     return opt
 
 
@@ -76,16 +86,9 @@ def test_layout_is_the_direct_builds(robot, n):
     assert shared_layout(n) == build_nlp(n, robot, OptimizerConfig())[1]
 
 
-def test_mapped_derivatives_equal_the_direct_builds(robot):
-    """g, f, dg/dx, df/dx and the Lagrangian Hessian of the mapped NLP are the SX build's."""
-    cfg = OptimizerConfig()
-    stances = walk(2, palm=True)
-    sched = build_schedule(stances, robot, cfg, settle=True)
-    n = sched.n_intervals
-    sx, lay = build_nlp(n, robot, cfg)
-    args = assemble(lay, sched, robot, cfg, nominal_com(stances[0], robot), ZERO)
-    p = args["p"]
-    _, fns = compose(n, stage_functions(robot, cfg))
+def _assert_derivatives_equal(sx: dict, lay, p: np.ndarray, fns: dict) -> None:
+    """g, f, dg/dx, df/dx and the Lagrangian Hessian of composed functions are the SX NLP's
+    at a random point (``on`` = 1 appended to p)."""
     rng = np.random.default_rng(0)
     x, lam, sigma = rng.normal(size=lay.nx), rng.normal(size=lay.ng), 0.7
     lam_s, sig_s = ca.SX.sym("lam", lay.ng), ca.SX.sym("sigma")
@@ -95,7 +98,7 @@ def test_mapped_derivatives_equal_the_direct_builds(robot):
         [sx["x"], sx["p"], sig_s, lam_s],
         [sx["f"], sx["g"], ca.gradient(sx["f"], sx["x"]), ca.jacobian(sx["g"], sx["x"]), hess],
     )(x, p, sigma, lam)
-    p_on = np.concatenate([p, np.ones(n)])
+    p_on = np.concatenate([p, np.ones(lay.n)])
     f, grad = fns["grad_f"](x, p_on)
     g, jac = fns["jac_g"](x, p_on)
     got = [f, g, grad, jac, fns["hess_lag"](x, p_on, sigma, lam)]
@@ -104,10 +107,42 @@ def test_mapped_derivatives_equal_the_direct_builds(robot):
         np.testing.assert_allclose(b, a, rtol=1e-10, atol=1e-9 * max(1.0, np.abs(a).max()))
 
 
+def test_mapped_derivatives_equal_the_direct_builds(robot):
+    """The shared mapped NLP's functions are the shared SX build's."""
+    cfg = OptimizerConfig()
+    stances = walk(2, palm=True)
+    sched = build_schedule(stances, robot, cfg, settle=True)
+    n = sched.n_intervals
+    sx, lay = build_nlp(n, robot, cfg)
+    args = assemble(lay, sched, robot, cfg, nominal_com(stances[0], robot), ZERO)
+    _assert_derivatives_equal(sx, lay, args["p"], compose(n, stage_functions(robot, cfg))[1])
+
+
+def test_pattern_nlp_is_the_per_structure_build(robot):
+    """Per-pattern composition: build_nlp(n, masks)'s layout and functions, runs covering the
+    horizon once, and only the first interval's pattern built in the first-interval variant."""
+    cfg = OptimizerConfig()
+    stances = walk(2, palm=True)
+    sched = build_schedule(stances, robot, cfg, settle=True)
+    masks = sched.masks()
+    sx, lay = build_nlp(sched.n_intervals, robot, cfg, masks)
+    assert pattern_layout(masks) == lay
+    r = runs(masks)
+    assert r[0] == (0, 1) and r[-1][1] == len(masks)
+    assert all(a == b0 for (_, a), (b0, _) in itertools.pairwise(r))
+    assert all(len({masks[k] for k in range(a, b)}) == 1 for a, b in r)
+    seq = MappedSequences(robot, cfg, lambda: ("ipopt", {}))
+    _, fns = compose_patterns(masks, seq.stages)
+    args = assemble(lay, sched, robot, cfg, nominal_com(stances[0], robot), ZERO)
+    _assert_derivatives_equal(sx, lay, args["p"], fns)
+    assert sorted(v for _, v in seq._stages) == [0] + [1] * len(set(masks[1:]))
+
+
+@pytest.mark.parametrize("patterns", [False, True])
 @pytest.mark.parametrize("kind", ["walk", "palm_walk", "slope"])
-def test_same_optimum_as_the_direct_build(robot, kind):
-    """The mapped NLP is the direct one: same objective (rel 1e-6), same trajectory, and the
-    physics recomputed from the returned arrays holds."""
+def test_same_optimum_as_the_direct_build(robot, kind, patterns):
+    """The mapped NLP (shared or per pattern) is the direct one: same objective (rel 1e-6),
+    same trajectory, and the physics recomputed from the returned arrays holds."""
     if kind == "slope":
         st = slope_stance(np.deg2rad(10.0), mu=0.6)
         stances = [st, st.with_contact(step(st, "left_foot", 0.15)[1])]
@@ -116,11 +151,17 @@ def test_same_optimum_as_the_direct_build(robot, kind):
     com, vel = nominal_com(stances[0], robot), np.array([0.1, 0.0, 0.0])
     ref = direct(robot).solve_sequence(stances, com, vel)
     opt = CentroidalOptimizer(robot)
+    opt.sequences.patterns = patterns
     res = opt.solve_sequence(stances, com, vel)
-    assert list(opt.builds) == [("sequence", res.trajectory.n_intervals)]
+    sched = build_schedule(stances, robot, opt.config, settle=True)
+    key = ("sequence_patterns", sched.masks()) if patterns else ("sequence", len(sched.masks()))
+    assert list(opt.builds) == [key]
     assert ref.feasible and res.feasible, (ref.message, res.message)
     assert res.objective == pytest.approx(ref.objective, rel=1e-6)
-    np.testing.assert_allclose(res.trajectory.com, ref.trajectory.com, atol=1e-6)
+    # per pattern the KKT system differs (no fixed contacts), so do Ipopt's iterates: the
+    # optimum agrees within the solver tolerance, not to rounding
+    atol = 2e-5 if patterns else 1e-6
+    np.testing.assert_allclose(res.trajectory.com, ref.trajectory.com, atol=atol)
     assert_physical(res, robot)
     assert res.objective == pytest.approx(
         recomputed_objective(res.trajectory, robot, opt.config), rel=1e-6
@@ -132,7 +173,7 @@ def test_shorter_sequence_in_a_bucket_and_two_lengths_share_one_build(robot):
     """Bucket of 40 intervals: sequences of 25 and 35 intervals both solve in the one build, the
     padding adds nothing to the objective (the direct build's optimum within solver
     tolerance), and the trajectories have the sequences' own lengths."""
-    opt = CentroidalOptimizer(robot)
+    opt = mapped(robot)
     opt.sequences.bucket = 40
     ref = direct(robot)
     for moves in (2, 3):
@@ -169,3 +210,20 @@ def test_padding_arguments_hold_the_last_state(robot):
         g = lay.g_friction[k][0]
         assert np.all(np.isinf(out["lbg"][g : g + 24]))
         np.testing.assert_array_equal(out["x0"][lay.x[k + 1] : lay.x[k + 1] + 9][3:6], 0.0)
+
+
+def test_pattern_builds_reuse_stage_functions_and_never_rebuild(robot):
+    """Per-pattern builds: one per pattern sequence (two lengths: two builds), the second
+    builds no stage function its patterns share with the first, and re-solving an instance of
+    a built sequence (another start CoM) never rebuilds."""
+    opt = CentroidalOptimizer(robot)
+    assert opt.sequences.patterns
+    stances = walk(3)
+    com = nominal_com(stances[0], robot)
+    assert opt.solve_sequence(stances[:3], com, ZERO).feasible
+    cached = len(opt.sequences._stages)
+    res = opt.solve_sequence(stances, com, ZERO)
+    assert res.feasible and opt.build_count == 2
+    assert len(opt.sequences._stages) == cached  # a flat walk: the same patterns
+    again = opt.solve_sequence(stances, com + 0.01, ZERO)
+    assert again.feasible and opt.build_count == 2

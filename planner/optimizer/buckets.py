@@ -20,9 +20,10 @@ import numpy as np
 from planner.robot import Robot
 
 from .config import OptimizerConfig
-from .problem import NE, NG_FRICTION, NP_CONTACT, NU, NX, Built, Layout, assemble
+from .patterns import compose_patterns, pattern_layout
+from .problem import NE, NG_FRICTION, NP_CONTACT, NU, NX, Built, Layout, Masks, assemble
 from .schedule import Schedule
-from .sequence import NG_KNOT, StageFunctions, compose, shared_layout, stage_functions
+from .sequence import ALL, NG_KNOT, StageFunctions, compose, shared_layout, stage_functions
 
 #: bucket size [intervals]: a build of ``BUCKET_INTERVALS * ceil(n / BUCKET_INTERVALS)``
 #: intervals hosts an n-interval sequence. 1 builds each length exactly: padding changed Ipopt's
@@ -79,7 +80,14 @@ def pad_arguments(args: dict[str, np.ndarray], lay: Layout, n: int) -> dict[str,
 
 
 class MappedSequences:
-    """Mapped whole-sequence solvers, one per horizon bucket, built on first use.
+    """Mapped whole-sequence solvers: one per contact-pattern sequence (``patterns``, the
+    default) or one per horizon bucket, built on first use.
+
+    With ``patterns`` each interval carries only its active effectors
+    (:mod:`planner.optimizer.patterns`): 15-30 % less time per Ipopt iteration at the same
+    optimum (docs/optimizer.md#whole-sequence-confirmation), for a composition per sequence
+    (~0.05 s with nlpsol set-up) instead of one per length; stage functions are cached per
+    pattern. ``patterns = False`` goes back to the buckets.
 
     Args:
         robot: robot model.
@@ -97,8 +105,18 @@ class MappedSequences:
         bucket: int = BUCKET_INTERVALS,
     ) -> None:
         self.robot, self.config, self.bucket = robot, config, int(bucket)
+        self.patterns = True
         self._options = solver_options
-        self._stages: StageFunctions | None = None
+        self._stages: dict[tuple, StageFunctions] = {}
+
+    def stages(self, mask: tuple[bool, ...] = ALL, variant: int | None = None) -> StageFunctions:
+        """The stage functions of an interval with active effectors ``mask`` (cached): both
+        variants, or only ``variant`` (0: first interval, 1: the others)."""
+        key = (mask, variant)
+        if key not in self._stages:
+            which = (0, 1) if variant is None else (variant,)
+            self._stages[key] = stage_functions(self.robot, self.config, mask, which)
+        return self._stages[key]
 
     def horizon(self, n: int) -> int:
         """Intervals of the build hosting an n-interval sequence."""
@@ -107,13 +125,20 @@ class MappedSequences:
     def build(self, n_bucket: int) -> Built:
         """Compose and initialise the solver of ``n_bucket`` intervals (timed, build_s [s])."""
         t0 = time.perf_counter()
-        if self._stages is None:
-            self._stages = stage_functions(self.robot, self.config)
-        nlp, fns = compose(n_bucket, self._stages)
+        nlp, fns = compose(n_bucket, self.stages())
         plugin, opts = self._options()
         solver = ca.nlpsol("sequence", plugin, nlp, {**opts, **fns})
         lay = shared_layout(n_bucket)
         return Built(solver, lay, time.perf_counter() - t0, ("sequence", n_bucket))
+
+    def build_patterns(self, masks: Masks) -> Built:
+        """Compose and initialise the solver of a sequence of patterns ``masks`` (timed)."""
+        t0 = time.perf_counter()
+        nlp, fns = compose_patterns(masks, self.stages)
+        plugin, opts = self._options()
+        solver = ca.nlpsol("sequence", plugin, nlp, {**opts, **fns})
+        key = ("sequence_patterns", masks)
+        return Built(solver, pattern_layout(masks), time.perf_counter() - t0, key)
 
     def arguments(
         self,
@@ -122,8 +147,12 @@ class MappedSequences:
         com_world: np.ndarray,
         com_vel_world: np.ndarray,
     ) -> tuple[Built, dict[str, np.ndarray]]:
-        """(the bucket's solver with the schedule's layout, solver arguments) of a sequence."""
+        """(the bucket's solver with the schedule's layout, solver arguments) of a sequence;
+        a pattern build (``key[0] == "sequence_patterns"``) is its own layout, ``on`` all 1."""
         n = sched.n_intervals
+        if bucket.key[0] == "sequence_patterns":
+            args = assemble(bucket.layout, sched, self.robot, self.config, com_world, com_vel_world)
+            return bucket, {**args, "p": np.concatenate([args["p"], np.ones(n)])}
         view = Built(bucket.solver, truncated(bucket.layout, n), bucket.build_s, bucket.key)
         args = assemble(view.layout, sched, self.robot, self.config, com_world, com_vel_world)
         return view, pad_arguments(args, bucket.layout, n)

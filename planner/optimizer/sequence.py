@@ -49,6 +49,7 @@ NPS = NP_KNOT + NP_CONTACT * NE  # parameters of one interval: knot k's, then it
 ROWS_FIRST = NX + 6 + NE * NG_FRICTION  # gap, wrench sums, friction
 NG_KNOT = NE + NG_BOX  # reach (one per effector), CoM box
 ROWS_INNER = ROWS_FIRST + NG_KNOT
+ALL = (True,) * NE  # every effector carried: the shared NLP's interval
 
 
 @dataclass
@@ -57,34 +58,40 @@ class StageFunctions:
 
     ``value[i](z, xn, p, on) -> (g, c)``, ``jac[i] -> dg/d[z, xn]``, ``grad[i] -> dc/dz``,
     ``hess[i](z, p, on, sigma, lam) -> triu d2(sigma c + lam' g)/dz2`` with i = 0 for the first
-    interval (no knot rows) and 1 for the others; ``c`` already includes dt and ``on``.
+    interval (no knot rows) and 1 for the others (None where not built); ``c`` already
+    includes dt and ``on``.
     ``knot(x, pk) -> g``, ``knot_jac``, ``knot_hess(x, pk, lam)`` for the last knot.
     """
 
-    value: tuple[ca.Function, ca.Function]
-    jac: tuple[ca.Function, ca.Function]
-    grad: tuple[ca.Function, ca.Function]
-    hess: tuple[ca.Function, ca.Function]
+    value: tuple[ca.Function | None, ca.Function | None]
+    jac: tuple[ca.Function | None, ca.Function | None]
+    grad: tuple[ca.Function | None, ca.Function | None]
+    hess: tuple[ca.Function | None, ca.Function | None]
     knot: ca.Function
     knot_jac: ca.Function
     knot_hess: ca.Function
 
 
 def _stage_expressions(
-    robot: Robot, config: OptimizerConfig
+    robot: Robot, config: OptimizerConfig, mask: tuple[bool, ...] = ALL
 ) -> tuple[list, list, ca.SX, ca.Function]:
     """Symbols [z, xn, p, on], rows [gap, wrench, friction, knot], the weighted cost and the
-    knot function (reach, box)."""
+    knot function (reach, box) of an interval whose active effectors are ``mask`` (EFFECTORS
+    order): z holds only their u, and only their friction rows exist (the per-structure
+    build's interval); p holds every effector's contact parameters, as in the shared NLP."""
     fns = _stage_functions(robot, config)
-    z, xn = ca.SX.sym("z", NZ), ca.SX.sym("xn", NX)
+    active = [j for j in range(NE) if mask[j]]
+    nz = NX + NU * len(active) + 6
+    z, xn = ca.SX.sym("z", nz), ca.SX.sym("xn", NX)
     p, on = ca.SX.sym("p", NPS), ca.SX.sym("on")
-    x, u, s = z[0:NX], z[NX : NX + NE * NU], z[NX + NE * NU :]
+    x, u, s = z[0:NX], z[NX : nz - 6], z[nz - 6 :]
     pk, pc = p[0:NP_KNOT], p[NP_KNOT:]
     fsum, msum = ca.SX.zeros(3), ca.SX.zeros(3)
     fric, costs = [], []
-    for j, e in enumerate(EFFECTORS):
+    for i, j in enumerate(active):
+        e = EFFECTORS[j]
         q = pc[NP_CONTACT * j : NP_CONTACT * (j + 1)]
-        fw, mom, fr, cost = fns[e](x, u[NU * j : NU * (j + 1)], q)
+        fw, mom, fr, cost = fns[e](x, u[NU * i : NU * (i + 1)], q)
         fsum, msum = fsum + fw, msum + mom
         fric.append(fr)
         costs.append(cost)
@@ -97,22 +104,31 @@ def _stage_expressions(
     return [z, xn, p, on], rows, config.dt * on * ca.sum1(ca.vertcat(*costs)), fns["knot"]
 
 
-def stage_functions(robot: Robot, config: OptimizerConfig) -> StageFunctions:
-    """Build the stage functions and their derivatives (SX, once per optimizer; ~50 ms)."""
-    (z, xn, p, on), rows, cost, knot = _stage_expressions(robot, config)
+def stage_functions(
+    robot: Robot,
+    config: OptimizerConfig,
+    mask: tuple[bool, ...] = ALL,
+    variants: tuple[int, ...] = (0, 1),
+) -> StageFunctions:
+    """Build the stage functions and their derivatives (SX, once per optimizer and contact
+    pattern ``mask``; ~6 ms per variant). ``variants`` (0: first interval, 1: the others)
+    names those built; the others are None (a sequence has one first interval, so the
+    per-pattern builds need variant 0 of one pattern only)."""
+    (z, xn, p, on), rows, cost, knot = _stage_expressions(robot, config, mask)
     sigma = ca.SX.sym("sigma")
-    value, jac, grad, hess = [], [], [], []
-    for name, g in (("first", ca.vertcat(*rows[:-2])), ("inner", ca.vertcat(*rows))):
+    value, jac, grad, hess = [None, None], [None, None], [None, None], [None, None]
+    for i in variants:
+        name, g = ("first", ca.vertcat(*rows[:-2])) if i == 0 else ("inner", ca.vertcat(*rows))
         lam = ca.SX.sym("lam", g.shape[0])
         lag = sigma * cost + ca.dot(lam, g)
         # the Lagrangian is linear in x_{k+1}: the Hessian is block diagonal in the z_k
         if ca.jacobian(ca.gradient(lag, xn), ca.vertcat(z, xn)).nnz():
             raise RuntimeError("stage Lagrangian not linear in x_{k+1}: compose() needs it")
-        value.append(ca.Function(f"{name}_value", [z, xn, p, on], [g, cost]))
-        jac.append(ca.Function(f"{name}_jac", [z, xn, p, on], [ca.jacobian(g, ca.vertcat(z, xn))]))
-        grad.append(ca.Function(f"{name}_grad", [z, xn, p, on], [ca.gradient(cost, z)]))
+        value[i] = ca.Function(f"{name}_value", [z, xn, p, on], [g, cost])
+        jac[i] = ca.Function(f"{name}_jac", [z, xn, p, on], [ca.jacobian(g, ca.vertcat(z, xn))])
+        grad[i] = ca.Function(f"{name}_grad", [z, xn, p, on], [ca.gradient(cost, z)])
         h = ca.triu(ca.hessian(lag, z)[0])
-        hess.append(ca.Function(f"{name}_hess", [z, p, on, sigma, lam], [h]))
+        hess[i] = ca.Function(f"{name}_hess", [z, p, on, sigma, lam], [h])
     x, pk = ca.SX.sym("x", NX), ca.SX.sym("pk", NP_KNOT)
     gk = ca.vertcat(*knot(x, pk))
     lam_k = ca.SX.sym("lam", NG_KNOT)

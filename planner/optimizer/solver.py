@@ -16,7 +16,7 @@ from .buckets import MappedSequences
 from .check import check_trajectory
 from .config import INTEGRATION, OptimizerConfig
 from .fast import fatrop_options, reach_certificate, solver_options
-from .problem import Built, assemble, build_nlp, masks_key
+from .problem import Built, Masks, assemble, build_nlp, masks_key
 from .result import SequenceResult, TransitionResult
 from .schedule import Move, Schedule, build_schedule, transition_schedule
 from .trajectory import make_trajectory
@@ -117,11 +117,17 @@ class CentroidalOptimizer:
             and not self.config.per_structure(n)
         )
 
-    def sequence_built(self, n_intervals: int) -> Built:
-        """The cached mapped build whose bucket hosts an ``n_intervals`` sequence."""
-        key = ("sequence", self.sequences.horizon(n_intervals))
+    def sequence_built(self, n_intervals: int, masks: Masks | None = None) -> Built:
+        """The cached mapped build of a sequence: of its patterns ``masks`` when
+        ``sequences.patterns`` (and masks are given), else the bucket hosting ``n_intervals``."""
+        if masks is not None and self.sequences.patterns:
+            key: tuple = ("sequence_patterns", masks_key(masks))
+            make = lambda: self.sequences.build_patterns(key[1])  # noqa: E731
+        else:
+            key = ("sequence", self.sequences.horizon(n_intervals))
+            make = lambda: self.sequences.build(key[1])  # noqa: E731
         if key not in self.builds:
-            self.builds[key] = self.sequences.build(key[1])
+            self.builds[key] = make()
             self.build_count += 1
         return self.builds[key]
 
@@ -260,7 +266,7 @@ class CentroidalOptimizer:
         check_s = time.perf_counter() - t0
         if self.maps_sequence(sched):
             built, args = self.sequences.arguments(
-                self.sequence_built(sched.n_intervals), sched, com_w, vel_w
+                self.sequence_built(sched.n_intervals, sched.masks()), sched, com_w, vel_w
             )
         else:
             knots = [[e in c for e in EFFECTORS] for c in sched.knot_contacts]
