@@ -8,8 +8,10 @@ scene's start CoM at rest (``ContactPlanner.optimize``). Each confirmation here 
 process with a new optimizer, so that it pays everything the first confirmation after start-up
 pays (stage functions, composition, nlpsol set-up, plugin loading), and is timed from the call:
 ``wall_s`` = ``build_s`` + ``solve_s`` + assembly and the physics check; ``cpu_s`` is the same
-span's process CPU time (less sensitive to other jobs on a shared machine). ``--baseline`` also
-times the per-length SX build (``sequences.bucket = 0``), interleaved with the mapped one. The
+span's process CPU time (less sensitive to other jobs on a shared machine). The default (mapped)
+path is interleaved with the per-pattern build (``sequences.patterns``, with and without
+Ipopt's iterative refinement); ``--baseline`` also times the per-length SX build
+(``sequences.bucket = 0``). The
 plans, ``benchmarks/data/confirmation_plans.json``, are the first 25 contacts of plans of the
 learned planner (cdyn-mlp3x256, ``time_limit=10``) on rubble_corridor seeds 0, 3, 6 and 11 (the
 seeds up to 11 whose plans had at least 25 contacts and whose 25-contact prefix is feasible;
@@ -71,8 +73,13 @@ def plan_stances(plan: dict) -> list:
     ]
 
 
-#: variants: (sequences.patterns, sequences.bucket); None leaves the default
-VARIANTS = {"patterns": (True, None), "mapped": (False, None), "sx_per_length": (False, 0)}
+#: variants: (sequences.patterns, sequences.bucket, sequences.ipopt); None leaves the default
+VARIANTS = {
+    "mapped": (None, None, None),  # the default path
+    "patterns": (True, None, None),
+    "patterns_norefine": (True, None, {"min_refinement_steps": 0}),
+    "sx_per_length": (False, 0, None),
+}
 
 
 def confirm(plan: dict, variant: str = "patterns") -> dict:
@@ -83,8 +90,11 @@ def confirm(plan: dict, variant: str = "patterns") -> dict:
 
     t0, c0 = time.perf_counter(), time.process_time()
     opt = CentroidalOptimizer(Robot())
-    patterns, bucket = VARIANTS[variant]
-    opt.sequences.patterns = patterns
+    patterns, bucket, ipopt = VARIANTS[variant]
+    if patterns is not None:
+        opt.sequences.patterns = patterns
+    if ipopt is not None:
+        opt.sequences.ipopt = ipopt
     if bucket is not None:
         opt.sequences.bucket = bucket
     res = opt.solve_sequence(plan_stances(plan), plan["com"], np.zeros(3))
@@ -118,7 +128,7 @@ def confirmation_benchmark(
     median / p90 over all confirmations. Returns the summary (``confirmation_25_s`` is the median
     wall time, build included)."""
     plans = json.loads(Path(path).read_text())["plans"]
-    variants = ["patterns", "mapped"] + (["sx_per_length"] if baseline else [])
+    variants = ["mapped", "patterns", "patterns_norefine"] + (["sx_per_length"] * baseline)
     rows: dict[str, list[dict]] = {k: [] for k in variants}
     ctx = mp.get_context("spawn")  # a new interpreter: nothing built or loaded before
     for _ in range(repeat):
@@ -136,11 +146,11 @@ def confirmation_benchmark(
         out[name]["feasible"] = float(np.mean([r["feasible"] for r in rs]))
         if verbose:
             _print_rows(name, rs, len(plans))
-    ref = {r["plan"]: r for r in rows["mapped"]}  # the confirmation before per-pattern builds
+    ref = {r["plan"]: r for r in rows["mapped"]}  # the default confirmation
     for name in variants:
         if name != "mapped":
             out[name].update(_agreement(rows[name], ref))
-    out["confirmation_25_s"] = out["patterns"]["wall_median_s"]
+    out["confirmation_25_s"] = out["mapped"]["wall_median_s"]
     return out
 
 

@@ -217,7 +217,7 @@ def test_pattern_builds_reuse_stage_functions_and_never_rebuild(robot):
     builds no stage function its patterns share with the first, and re-solving an instance of
     a built sequence (another start CoM) never rebuilds."""
     opt = CentroidalOptimizer(robot)
-    assert opt.sequences.patterns
+    opt.sequences.patterns = True
     stances = walk(3)
     com = nominal_com(stances[0], robot)
     assert opt.solve_sequence(stances[:3], com, ZERO).feasible

@@ -30,6 +30,12 @@ from .sequence import ALL, NG_KNOT, StageFunctions, compose, shared_layout, stag
 #: iterates and cost 13 % per iteration for 15 padded intervals, a build ~0.1 s (cached per length)
 BUCKET_INTERVALS = 1
 
+#: Ipopt options of whole sequences over the optimizer's (none: the same solves as transitions'
+#: Ipopt). ``min_refinement_steps: 0`` gave the same iterates and optima (objectives within
+#: 2e-15) and 0-10 % less time per iteration in one process, nothing measurable in fresh
+#: processes on the shared machine (docs/optimizer.md#whole-sequence-confirmation)
+SEQUENCE_IPOPT: dict[str, Any] = {}
+
 
 def truncated(lay: Layout, n: int) -> Layout:
     """The first n intervals of a bucket's layout, with the bucket's vector sizes."""
@@ -80,14 +86,15 @@ def pad_arguments(args: dict[str, np.ndarray], lay: Layout, n: int) -> dict[str,
 
 
 class MappedSequences:
-    """Mapped whole-sequence solvers: one per contact-pattern sequence (``patterns``, the
-    default) or one per horizon bucket, built on first use.
+    """Mapped whole-sequence solvers: one per horizon bucket (the default) or, with
+    ``patterns = True``, one per contact-pattern sequence; built on first use.
 
     With ``patterns`` each interval carries only its active effectors
-    (:mod:`planner.optimizer.patterns`): 15-30 % less time per Ipopt iteration at the same
-    optimum (docs/optimizer.md#whole-sequence-confirmation), for a composition per sequence
-    (~0.05 s with nlpsol set-up) instead of one per length; stage functions are cached per
-    pattern. ``patterns = False`` goes back to the buckets.
+    (:mod:`planner.optimizer.patterns`): about 17 % less time per Ipopt iteration at the same
+    optimum (objectives within 4e-8), for a build per sequence (0.07 s, and 0.14-0.2 s for the
+    first one, which builds the stage functions of each pattern) instead of one per length
+    (0.05 s). A first confirmation after start-up gains nothing: the build eats the saving
+    (docs/optimizer.md#whole-sequence-confirmation), hence off by default.
 
     Args:
         robot: robot model.
@@ -105,7 +112,9 @@ class MappedSequences:
         bucket: int = BUCKET_INTERVALS,
     ) -> None:
         self.robot, self.config, self.bucket = robot, config, int(bucket)
-        self.patterns = True
+        self.patterns = False
+        #: Ipopt options of sequence builds, over the optimizer's (``SEQUENCE_IPOPT``)
+        self.ipopt: dict[str, Any] = dict(SEQUENCE_IPOPT)
         self._options = solver_options
         self._stages: dict[tuple, StageFunctions] = {}
 
@@ -122,12 +131,18 @@ class MappedSequences:
         """Intervals of the build hosting an n-interval sequence."""
         return max(2, self.bucket * math.ceil(n / self.bucket))
 
+    def options(self) -> dict[str, Any]:
+        """nlpsol options of sequence builds: the optimizer's Ipopt ones, ``self.ipopt`` over
+        its ``ipopt`` options."""
+        opts = dict(self._options()[1])
+        opts["ipopt"] = {**opts.get("ipopt", {}), **self.ipopt}
+        return opts
+
     def build(self, n_bucket: int) -> Built:
         """Compose and initialise the solver of ``n_bucket`` intervals (timed, build_s [s])."""
         t0 = time.perf_counter()
         nlp, fns = compose(n_bucket, self.stages())
-        plugin, opts = self._options()
-        solver = ca.nlpsol("sequence", plugin, nlp, {**opts, **fns})
+        solver = ca.nlpsol("sequence", "ipopt", nlp, {**self.options(), **fns})
         lay = shared_layout(n_bucket)
         return Built(solver, lay, time.perf_counter() - t0, ("sequence", n_bucket))
 
@@ -135,8 +150,7 @@ class MappedSequences:
         """Compose and initialise the solver of a sequence of patterns ``masks`` (timed)."""
         t0 = time.perf_counter()
         nlp, fns = compose_patterns(masks, self.stages)
-        plugin, opts = self._options()
-        solver = ca.nlpsol("sequence", plugin, nlp, {**opts, **fns})
+        solver = ca.nlpsol("sequence", "ipopt", nlp, {**self.options(), **fns})
         key = ("sequence_patterns", masks)
         return Built(solver, pattern_layout(masks), time.perf_counter() - t0, key)
 
