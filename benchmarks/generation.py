@@ -1,13 +1,18 @@
 """Data generation throughput: labelled rows per second per core, local and on Ray.
 
-    python benchmarks/generation.py [--rows 600] [--categories 0,4,7] [--no-ray]
+    python benchmarks/generation.py [--rows 600] [--categories 0,4,7] [--no-ray] [--one-worker]
+        [--baseline ipopt]
 
 Runs the real generator (datagen.generate, conf/generate.yaml's defaults) into a temporary
 folder for each category with (a) the local executor and one worker, (b) the local executor
 with all cores and (c) Ray on a local cluster with all cores; the JSON line gives (b) and (c)
-per core as a fraction of (a) (the parallel efficiency). Prints per-category rates, time per
-optimizer solve, the share of solves kept as rows and the feasible share, and ends with one JSON
-line. `rows_per_s_per_core` counts every labelled row a run writes (with keep_steering, its
+per core as a fraction of (a) (the parallel efficiency). (a) is repeated, interleaved category
+by category in the same process, with ``optimizer=<--baseline>`` (default ipopt, the previous
+default; ``none`` skips it), and one-worker runs also report CPU time (time.process_time: the
+worker is this process), which a machine shared with other work inflates less than wall time.
+``--one-worker`` runs (a) and its baseline only. Prints per-category rates, time per optimizer
+solve, the share of solves kept as rows and the feasible share, and ends with one JSON line.
+`rows_per_s_per_core` counts every labelled row a run writes (with keep_steering, its
 steering solves are rows of their own categories); `rows_per_s_per_core_requested_category` only
 the rows of the category asked for, which is what sets the time of a 10 x 100k dataset (the
 extrapolations assume the measured categories' mix and linear scaling).
@@ -29,10 +34,13 @@ from datagen.run import generator_config
 from planner.conf import CONF_DIR
 
 
-def run_once(category: int, rows: int, executor: str, workers: int, out: str) -> dict:
+def run_once(
+    category: int, rows: int, executor: str, workers: int, out: str, optimizer: str | None = None
+) -> dict:
+    overrides = [f"category={category}"] + ([f"optimizer={optimizer}"] if optimizer else [])
     with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
-        cfg = compose("generate", overrides=[f"category={category}"])
-    t0 = time.perf_counter()
+        cfg = compose("generate", overrides=overrides)
+    t0, c0 = time.perf_counter(), time.process_time()
     s = generate(
         category=category,
         n=rows,
@@ -45,9 +53,10 @@ def run_once(category: int, rows: int, executor: str, workers: int, out: str) ->
         workers=workers,
         progress=False,
     )
-    wall = time.perf_counter() - t0
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     return {
         "category": category,
+        "optimizer": optimizer or "default",
         "executor": executor,
         "workers": workers,
         # every labelled row the run wrote: its category's and, with keep_steering, the
@@ -58,6 +67,11 @@ def run_once(category: int, rows: int, executor: str, workers: int, out: str) ->
         "rows_per_s": s.rows_all / wall,
         "rows_per_s_per_core": s.rows_all / wall / workers,
         "category_rows_per_s_per_core": s.rows_new / wall / workers,
+        # with one local worker the generator runs in this process: its CPU time is the run's
+        "cpu_s": cpu if workers == 1 and executor == "local" else None,
+        "category_rows_per_cpu_s": s.rows_new / cpu
+        if workers == 1 and executor == "local"
+        else None,
         "solves": s.solves,
         "ms_per_solve": 1e3 * s.solve_s / max(1, s.solves),
         "kept": s.kept_fraction,
@@ -106,6 +120,13 @@ def main() -> None:
     ap.add_argument("--rows", type=int, default=600)
     ap.add_argument("--categories", default="0,4,7")
     ap.add_argument("--no-ray", action="store_true")
+    ap.add_argument("--one-worker", action="store_true", help="only the one-worker runs")
+    ap.add_argument(
+        "--baseline",
+        default="ipopt",
+        help="optimizer config of the one-worker baseline, run interleaved in this process "
+        "(none: no baseline)",
+    )
     ap.add_argument(
         "--build-rows",
         type=int,
@@ -117,22 +138,36 @@ def main() -> None:
     os.environ["OMP_NUM_THREADS"] = "1"
     cores = os.cpu_count() or 1
     cats = [int(c) for c in args.categories.split(",")]
-    modes = [("local", 1), ("local", cores)] + ([] if args.no_ray else [("ray", cores)])
+    base = None if args.baseline == "none" else args.baseline
+    runs = [("local", 1, None)] + ([("local", 1, base)] if base else [])
+    modes = [runs] + [[("local", cores, None)]] + ([] if args.no_ray else [[("ray", cores, None)]])
+    modes = modes[:1] if args.one_worker else modes
     results = []
-    for executor, workers in modes:
-        for k in cats:
-            with tempfile.TemporaryDirectory() as out:
-                r = run_once(k, args.rows, executor, workers, out)
-            results.append(r)
-            print(
-                f"{executor:6s} x{workers} cat {k}: {r['rows']} rows ({r['rows_category']} of "
-                f"category {k}) in {r['wall_s']:.1f} s = "
-                f"{r['rows_per_s_per_core']:.1f} rows/s/core; {r['ms_per_solve']:.1f} ms/solve, "
-                f"{r['kept']:.0%} of solves kept, {r['feasible']:.0%} feasible",
-                flush=True,
-            )
+    for mode in modes:
+        for k in cats:  # the baseline interleaved: both see the same load on a shared machine
+            for executor, workers, opt in mode:
+                with tempfile.TemporaryDirectory() as out:
+                    r = run_once(k, args.rows, executor, workers, out, opt)
+                results.append(r)
+                print(line(r), flush=True)
     build = time_build(args.build_rows) if args.build_rows else None
     print(json.dumps(summarize(results, cats, args.rows, cores, build)))
+
+
+def line(r: dict) -> str:
+    cpu = (
+        f"; CPU {r['cpu_s']:.1f} s = {r['category_rows_per_cpu_s']:.1f} category rows/CPU-s"
+        if r["cpu_s"] is not None
+        else ""
+    )
+    return (
+        f"{r['executor']:6s} x{r['workers']} {r['optimizer']:8s} cat {r['category']}: "
+        f"{r['rows']} rows ({r['rows_category']} of category {r['category']}) in "
+        f"{r['wall_s']:.1f} s = {r['rows_per_s_per_core']:.1f} rows/s/core, "
+        f"{r['category_rows_per_s_per_core']:.1f} of the category{cpu}; "
+        f"{r['ms_per_solve']:.1f} ms/solve, {r['kept']:.0%} of solves kept, "
+        f"{r['feasible']:.0%} feasible"
+    )
 
 
 def summarize(results: list[dict], cats: list[int], rows: int, cores: int, build) -> dict:
@@ -140,12 +175,14 @@ def summarize(results: list[dict], cats: list[int], rows: int, cores: int, build
     time a 10 x 100k dataset would take."""
 
     def rate(ex, w):
-        rs = [r for r in results if r["executor"] == ex and r["workers"] == w]
+        rs = [r for r in ours if r["executor"] == ex and r["workers"] == w]
         return sum(r["rows"] for r in rs) / sum(r["wall_s"] * w for r in rs) if rs else None
 
+    ours = [r for r in results if r["optimizer"] == "default"]
     one, local_all, ray = rate("local", 1), rate("local", cores), rate("ray", cores)
-    own = [r for r in results if r["executor"] == "local" and r["workers"] == 1]
+    own = [r for r in ours if r["executor"] == "local" and r["workers"] == 1]
     own_rate = sum(r["rows_category"] for r in own) / sum(r["wall_s"] for r in own)
+    base = [r for r in results if r["optimizer"] != "default"]
     return {
         "rows_per_s_per_core": one,
         "rows_per_s_per_core_requested_category": own_rate,
@@ -157,6 +194,8 @@ def summarize(results: list[dict], cats: list[int], rows: int, cores: int, build
         "ms_per_solve_median": float(np.median([r["ms_per_solve"] for r in results])),
         "kept_fraction_median": float(np.median([r["kept"] for r in results])),
         "rows_per_s_per_core_by_category": {r["category"]: r["rows_per_s_per_core"] for r in own},
+        "requested_category_rows_per_s_per_core_by_category": by_category(own),
+        "baseline": {"optimizer": base[0]["optimizer"], **by_category(base)} if base else None,
         "categories": cats,
         "rows_per_category": rows,
         # 10 x 100k rows of the requested categories: steering rows of other categories do not
@@ -168,6 +207,14 @@ def summarize(results: list[dict], cats: list[int], rows: int, cores: int, build
         "hours_10x100k_one_core_build": (
             1e6 / build["dataset_rows_per_s_per_core"] / 3600 if build else None
         ),
+    }
+
+
+def by_category(runs: list[dict]) -> dict:
+    """One-worker rates of the requested category's rows, per wall second and per CPU second."""
+    return {
+        "wall": {r["category"]: r["category_rows_per_s_per_core"] for r in runs},
+        "cpu": {r["category"]: r["category_rows_per_cpu_s"] for r in runs},
     }
 
 
