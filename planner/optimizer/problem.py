@@ -17,10 +17,10 @@ from dataclasses import dataclass, field
 import casadi as ca
 import numpy as np
 
-from planner.robot import EFFECTORS, Robot
+from planner.robot import EFFECTORS, PALMS, Robot
 
 from .config import OptimizerConfig
-from .schedule import Schedule, shoulder_offset_world
+from .schedule import Schedule
 
 NX, NU, NE = 9, 6, len(EFFECTORS)
 NP_CONTACT = 14  # p (3), R (9, column-major), pyramid coefficient, torsion coefficient [m]
@@ -186,6 +186,28 @@ def build_nlp(
     return {"x": ca.vertcat(*xs), "p": ca.vertcat(*ps), "f": f, "g": ca.vertcat(*gs)}, lay
 
 
+_EYE_F = np.eye(3).reshape(-1, order="F")
+_FRICTION_LO = np.array([-np.inf, 0.0, -np.inf, 0.0, -np.inf, 0.0])
+_FRICTION_HI = np.array([0.0, np.inf, 0.0, np.inf, 0.0, np.inf])
+
+
+def _effector_constants(robot: Robot, config: OptimizerConfig) -> list[tuple]:
+    """Per effector (EFFECTORS order): squared reach bounds, support (lx, ly), the shoulder's
+    offset from the CoM in the feet frame (None for feet) and the control bounds."""
+    out = []
+    for e in EFFECTORS:
+        rlo, rhi = robot.reach(e)
+        lx, ly = robot.support(e)
+        off = None
+        if e in PALMS:  # as schedule.shoulder_offset_world, whose rotation is done per knot
+            off = robot.shoulder_in_feet_frame(e) - np.array([0.0, 0.0, robot.com_height])
+        hx, hy = 0.5 * lx * config.cop_margin, 0.5 * ly * config.cop_margin
+        lo = np.array([-np.inf, -np.inf, 0.0, -hx, -hy, -np.inf])
+        hi = np.array([np.inf, np.inf, np.inf, hx, hy, np.inf])
+        out.append(((rlo**2, rhi**2), (lx, ly), off, lo, hi))
+    return out
+
+
 def assemble(
     lay: Layout,
     sched: Schedule,
@@ -200,7 +222,6 @@ def assemble(
     lbx, ubx = np.full(lay.nx, -inf), np.full(lay.nx, inf)
     lbg, ubg = np.zeros(lay.ng), np.zeros(lay.ng)
     x0 = np.zeros(lay.nx)
-    lo, hi = np.asarray(config.final_com_lo), np.asarray(config.final_com_hi)
     # Initial state fixed; guess: CoM moving linearly to the last box centre.
     i0 = lay.x[0]
     lbx[i0 : i0 + 3] = ubx[i0 : i0 + 3] = com_world
@@ -210,29 +231,48 @@ def assemble(
         iN = lay.x[n]
         lbx[iN + 3 : iN + 6] = ubx[iN + 3 : iN + 6] = 0.0
     target = sched.box_center[n] if np.all(np.isfinite(sched.box_center[n])) else com_world
-    for k in range(n + 1):
-        x0[lay.x[k] : lay.x[k] + 3] = com_world + (target - com_world) * k / n
-        x0[lay.x[k] + 3 : lay.x[k] + 6] = (target - com_world) / (n * config.dt)
+    d = target - com_world
+    xi = np.asarray(lay.x)[:, None] + np.arange(3)
+    # elementwise as the per-knot expressions com + d * k / n and d / (n dt): the same bits
+    x0[xi] = com_world + d * np.arange(n + 1)[:, None] / n
+    x0[xi + 3] = d / (n * config.dt)
     x0[i0 : i0 + 6] = np.concatenate([com_world, com_vel_world])
-    for k in range(n + 1):
-        pk, contacts = lay.p_knot[k], sched.knot_contacts[k]
+    consts = _effector_constants(robot, config)
+    _assemble_knots(lay, sched, config, consts, p, lbg, ubg)
+    _assemble_intervals(lay, sched, config, consts, p, x0, lbx, ubx, lbg, ubg)
+    return {"x0": x0, "lbx": lbx, "ubx": ubx, "lbg": lbg, "ubg": ubg, "p": p}
+
+
+def _assemble_knots(lay, sched, config, consts, p, lbg, ubg) -> None:
+    """Knot parameters (reach centres, box centre, heading) and the reach and box bounds."""
+    lo, hi = np.asarray(config.final_com_lo), np.asarray(config.final_com_hi)
+    finite = np.isfinite(np.asarray(sched.box_center, dtype=float)).all(axis=1)
+    for k in range(lay.n + 1):
+        pk, contacts, gi = lay.p_knot[k], sched.knot_contacts[k], lay.g_reach[k]
+        h = sched.heading[k]
+        ch, sh = np.cos(h), np.sin(h)
         for j, e in enumerate(EFFECTORS):
             c = contacts.get(e)
             if c is not None:
-                off = shoulder_offset_world(robot, e, float(sched.heading[k]))
-                p[pk + 3 * j : pk + 3 * j + 3] = c.position - off
-            gi = lay.g_reach[k]
+                o = consts[j][2]  # feet: no offset (x - 0.0 is x, bit for bit)
+                if o is None:
+                    p[pk + 3 * j : pk + 3 * j + 3] = c.position
+                else:
+                    off = np.array([ch * o[0] - sh * o[1], sh * o[0] + ch * o[1], o[2]])
+                    p[pk + 3 * j : pk + 3 * j + 3] = c.position - off
             if gi is not None:
-                rlo, rhi = robot.reach(e)
-                lbg[gi + j], ubg[gi + j] = (rlo**2, rhi**2) if c is not None else (-inf, inf)
-        b = sched.box_center[k]
-        ok = bool(np.all(np.isfinite(b)))
-        p[pk + 3 * NE : pk + 3 * NE + 3] = b if ok else 0.0
-        p[pk + 3 * NE + 3 : pk + 3 * NE + 5] = np.cos(sched.heading[k]), np.sin(sched.heading[k])
+                lbg[gi + j], ubg[gi + j] = consts[j][0] if c is not None else (-np.inf, np.inf)
+        ok = bool(finite[k])
+        p[pk + 3 * NE : pk + 3 * NE + 3] = sched.box_center[k] if ok else 0.0
+        p[pk + 3 * NE + 3 : pk + 3 * NE + 5] = ch, sh
         gb = lay.g_box[k]
         if gb is not None:
-            lbg[gb : gb + 3], ubg[gb : gb + 3] = (lo, hi) if ok else (-inf, inf)
-    for k in range(n):
+            lbg[gb : gb + 3], ubg[gb : gb + 3] = (lo, hi) if ok else (-np.inf, np.inf)
+
+
+def _assemble_intervals(lay, sched, config, consts, p, x0, lbx, ubx, lbg, ubg) -> None:
+    """Contact parameters, control and friction bounds, and the foot-force guess."""
+    for k in range(lay.n):
         contacts = sched.interval_contacts[k]
         n_feet = sum(e.endswith("foot") for e in contacts)
         for j, e in enumerate(EFFECTORS):
@@ -242,29 +282,25 @@ def assemble(
             if c is None:
                 if ui is not None:
                     lbx[ui : ui + NU] = ubx[ui : ui + NU] = 0.0
-                    lbg[gi : gi + NG_FRICTION], ubg[gi : gi + NG_FRICTION] = -inf, inf
-                p[q + 3 : q + 12] = np.eye(3).reshape(-1, order="F")
+                    lbg[gi : gi + NG_FRICTION], ubg[gi : gi + NG_FRICTION] = -np.inf, np.inf
+                p[q + 3 : q + 12] = _EYE_F
                 continue
             if ui is None:
                 raise ValueError(f"NLP built without {e} on interval {k}")
-            lx, ly = robot.support(e)
+            _, (lx, ly), _, lo, hi = consts[j]
             p[q : q + 3] = c.position
             p[q + 3 : q + 12] = c.rotation.reshape(-1, order="F")
             p[q + 12] = c.mu / np.sqrt(2.0)
             p[q + 13] = config.torsion_factor * c.mu * 0.5 * min(lx, ly)
-            hx, hy = 0.5 * lx * config.cop_margin, 0.5 * ly * config.cop_margin
-            lbx[ui : ui + NU] = [-inf, -inf, 0.0, -hx, -hy, -inf]
-            ubx[ui : ui + NU] = [inf, inf, inf, hx, hy, inf]
-            lbg[gi : gi + NG_FRICTION] = [-inf, 0.0, -inf, 0.0, -inf, 0.0]
-            ubg[gi : gi + NG_FRICTION] = [0.0, inf, 0.0, inf, 0.0, inf]
+            lbx[ui : ui + NU], ubx[ui : ui + NU] = lo, hi
+            lbg[gi : gi + NG_FRICTION], ubg[gi : gi + NG_FRICTION] = _FRICTION_LO, _FRICTION_HI
             if e.endswith("foot") and n_feet:
                 x0[ui + 2] = 1.0 / (n_feet * max(c.normal[2], 0.3))
-    return {"x0": x0, "lbx": lbx, "ubx": ubx, "lbg": lbg, "ubg": ubg, "p": p}
 
 
 def unpack(lay: Layout, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """States (N+1, 9) and controls (N, 4, 6) (zeros where absent) from a solution vector."""
-    states = np.stack([x[i : i + NX] for i in lay.x])
+    states = x[np.asarray(lay.x)[:, None] + np.arange(NX)]
     ctrl = np.zeros((lay.n, NE, NU))
     for k, row in enumerate(lay.u):
         for j, i in enumerate(row):
