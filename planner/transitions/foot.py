@@ -99,6 +99,10 @@ def shoulder_world(robot: Robot, palm: str, feet_mean: np.ndarray, heading: np.n
     return np.asarray(feet_mean) + rotate_z(robot.shoulder_in_feet_frame(palm), heading)
 
 
+#: other-foot poses whose placed step sets a FootTransitions keeps
+_CACHE_SIZE = 4096
+
+
 def reach_ok(dist: np.ndarray, reach: tuple[float, float]) -> np.ndarray:
     return (dist >= reach[0]) & (dist <= reach[1])
 
@@ -119,10 +123,44 @@ class FootTransitions:
         self.ids = [s.id for s in env.surfaces]
         self.mus = np.array([s.mu for s in env.surfaces])
         self._steps = {f: steps.for_foot(f) for f in ("left_foot", "right_foot")}
+        self._cache: dict[tuple, tuple | None] = {}
 
     def candidates(self, stance: Stance, foot: str) -> list[Contact]:
         """Valid new contacts of ``foot`` (the other foot stays), in step-set order."""
         other = stance["right_foot" if foot == "left_foot" else "left_foot"]
+        placed = self._placed(foot, other)
+        if placed is None:
+            return []
+        pos, yaw, idx, R, ok, made = placed
+        ok = ok & self.kinematic_ok(stance, foot, pos, yaw, other)
+        cur = stance[foot]
+        moved = (np.linalg.norm(pos - cur.position, axis=1) >= self.limits.min_move) | (
+            np.abs(wrap_angle(yaw - cur.yaw)) > np.deg2rad(1.0)
+        )
+        ok &= moved
+        sel = np.flatnonzero(ok)
+        if len(sel) == 0:
+            return []
+        new = [int(i) for i in sel if int(i) not in made]
+        if new:  # matrix_to_rpy works row by row: the same angles in any batch
+            rpy = matrix_to_rpy(R[new])
+            for j, i in enumerate(new):
+                made[i] = Contact(foot, pos[i], rpy[j], self.ids[idx[i]], float(self.mus[idx[i]]))
+        return [made[int(i)] for i in sel]
+
+    def _placed(self, foot: str, other: Contact):
+        """The step set placed on the terrain from ``other``: (positions, yaws, surfaces, frames,
+        footprint inside, {row: Contact}), or None when no step lands on the ground.
+
+        It depends on the other foot's pose alone, and walks meet the same pose again and again
+        (a foot that stays while the other moves, states of one stance at other CoM states):
+        cached per pose for the scene (contacts are immutable, so they are shared too).
+        """
+        key = (foot, other.position.tobytes(), other.rpy.tobytes())
+        if key in self._cache:
+            return self._cache[key]
+        if len(self._cache) >= _CACHE_SIZE:  # a bound, never reached by a work unit
+            self._cache.clear()
         st = self._steps[foot]
         yaw_o = other.yaw
         xy = (
@@ -132,28 +170,17 @@ class FootTransitions:
         yaw = wrap_angle(yaw_o + st[:, 2])
         idx, z, n = self.queries.project_vertical(xy, "ground", max_tilt=self.robot.max_foot_tilt)
         keep = idx >= 0
-        if not np.any(keep):
-            return []
-        xy, yaw, idx, z, n = xy[keep], yaw[keep], idx[keep], z[keep], n[keep]
-        pos = np.c_[xy, z]
-        R = frame_from_normal(n, yaw)
-        ok = self.queries.footprint_inside(
-            idx, pos, R, self.robot.foot_size, self.limits.foot_margin
-        )
-        ok &= self.kinematic_ok(stance, foot, pos, yaw, other)
-        cur = stance[foot]
-        moved = (np.linalg.norm(pos - cur.position, axis=1) >= self.limits.min_move) | (
-            np.abs(wrap_angle(yaw - cur.yaw)) > np.deg2rad(1.0)
-        )
-        ok &= moved
-        sel = np.flatnonzero(ok)
-        if len(sel) == 0:
-            return []
-        rpy = matrix_to_rpy(R[sel])
-        return [
-            Contact(foot, pos[i], rpy[j], self.ids[idx[i]], float(self.mus[idx[i]]))
-            for j, i in enumerate(sel)
-        ]
+        placed = None
+        if np.any(keep):
+            xy, yaw, idx, z, n = xy[keep], yaw[keep], idx[keep], z[keep], n[keep]
+            pos = np.c_[xy, z]
+            R = frame_from_normal(n, yaw)
+            ok = self.queries.footprint_inside(
+                idx, pos, R, self.robot.foot_size, self.limits.foot_margin
+            )
+            placed = (pos, yaw, idx, R, ok, {})
+        self._cache[key] = placed
+        return placed
 
     def kinematic_ok(
         self, stance: Stance, foot: str, pos: np.ndarray, yaw: np.ndarray, other: Contact

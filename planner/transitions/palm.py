@@ -63,6 +63,10 @@ class PalmDirections:
         return d.reshape(-1, 3)
 
 
+#: pairs of feet poses whose wall hits a PalmTransitions keeps
+_CACHE_SIZE = 4096
+
+
 class PalmTransitions:
     """Palm candidates of a stance by ray casting against the scene's walls.
 
@@ -82,6 +86,7 @@ class PalmTransitions:
         self.mus = np.array([s.mu for s in env.surfaces])
         self._local = {p: directions.local(p) for p in ("left_palm", "right_palm")}
         self._walls = env.queries.indices("wall") if self.has_walls else np.zeros(0, dtype=int)
+        self._cache: dict[tuple, tuple | None] = {}
 
     def cast(self, origin: np.ndarray, dirs: np.ndarray, max_distance: float):
         """First front-side wall hit of rays from one origin (the same answer as
@@ -117,6 +122,41 @@ class PalmTransitions:
         """New contacts of ``palm`` reachable from ``stance``'s feet (empty without walls)."""
         if not self.has_walls:
             return []
+        hits = self._hits(stance, palm)
+        if hits is None:
+            return []
+        idx, pts, R, inside, keys, made = hits
+        if palm in stance:
+            inside = inside & (
+                np.linalg.norm(pts - stance[palm].position, axis=1) >= self.limits.min_move
+            )
+        sel = [int(i) for i in np.flatnonzero(inside)]
+        new = [i for i in sel if i not in made]
+        if new:  # matrix_to_rpy works row by row: the same angles in any batch
+            rpy = matrix_to_rpy(R[new])
+            for j, i in enumerate(new):
+                made[i] = Contact(palm, pts[i], rpy[j], self.ids[idx[i]], float(self.mus[idx[i]]))
+        out, seen = [], set()
+        for i in sel:
+            if keys[i] in seen:  # two rays can hit the same point (a corner)
+                continue
+            seen.add(keys[i])
+            out.append(made[i])
+        return out
+
+    def _hits(self, stance: Stance, palm: str):
+        """The fan's wall hits from ``stance``'s feet: (surfaces, points, frames, footprint
+        inside, rounded points, {row: Contact}), or None when no ray reaches a wall.
+
+        It depends on the feet alone, which many states share (a palm added or broken, one
+        stance at other CoM states): cached per pair of feet poses for the scene.
+        """
+        feet = [stance[f] for f in ("left_foot", "right_foot")]
+        key = (palm, *[b for c in feet for b in (c.position.tobytes(), c.rpy.tobytes())])
+        if key in self._cache:
+            return self._cache[key]
+        if len(self._cache) >= _CACHE_SIZE:  # a bound, never reached by a work unit
+            self._cache.clear()
         r, q = self.robot, self.env.queries
         heading = stance.feet_yaw()
         origin = shoulder_world(r, palm, stance.feet_mean(), np.array([heading]))[0]
@@ -125,20 +165,12 @@ class PalmTransitions:
         dirs = np.c_[c * loc[:, 0] - s * loc[:, 1], s * loc[:, 0] + c * loc[:, 1], loc[:, 2]]
         idx, pts, dist = self.cast(origin, dirs, r.arm_reach[1])
         ok = (idx >= 0) & (dist >= r.arm_reach[0]) & (dist <= r.arm_reach[1])
-        if not np.any(ok):
-            return []
-        idx, pts = idx[ok], pts[ok]
-        R = frame_from_normal(q.normals[idx], heading)
-        inside = q.footprint_inside(idx, pts, R, r.palm_size, self.limits.palm_margin)
-        if palm in stance:
-            inside &= np.linalg.norm(pts - stance[palm].position, axis=1) >= self.limits.min_move
-        sel = np.flatnonzero(inside)
-        rpy = matrix_to_rpy(R[sel])
-        out, seen = [], set()
-        for j, i in enumerate(sel):
-            key = tuple(np.round(pts[i], 3))
-            if key in seen:  # two rays can hit the same point (a corner)
-                continue
-            seen.add(key)
-            out.append(Contact(palm, pts[i], rpy[j], self.ids[idx[i]], float(self.mus[idx[i]])))
-        return out
+        hits = None
+        if np.any(ok):
+            idx, pts = idx[ok], pts[ok]
+            R = frame_from_normal(q.normals[idx], heading)
+            inside = q.footprint_inside(idx, pts, R, r.palm_size, self.limits.palm_margin)
+            keys = [tuple(np.round(p, 3)) for p in pts]
+            hits = (idx, pts, R, inside, keys, {})
+        self._cache[key] = hits
+        return hits
