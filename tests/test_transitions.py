@@ -164,3 +164,29 @@ def test_features_invariant_to_yaw_and_translation_and_mirror():
     # the inverse map returns the CoM state to the world
     pw, vw = com_state_to_world(st3, [mir3], x3[None, -6:-3], x3[None, -3:])
     assert np.allclose(pw[0], com * [1, -1, 1]) and np.allclose(vw[0], vel * [1, -1, 1])
+
+
+def _same_contacts(a, b):
+    assert [m[0] for m in a.moves] == [m[0] for m in b.moves]
+    for (_, x), (_, y) in zip(a.moves, b.moves, strict=True):
+        if x is None or y is None:
+            assert x is y
+            continue
+        assert (x.effector, x.surface, x.mu) == (y.effector, y.surface, y.mu)
+        assert x.position.tobytes() == y.position.tobytes()
+        assert x.rpy.tobytes() == y.rpy.tobytes()
+
+
+def test_cached_candidates_are_those_of_a_fresh_model():
+    """The foot and palm caches (per other-foot pose, per pair of feet poses) change nothing:
+    along a walk that comes back to cached poses, with palms added and broken, every stance's
+    candidates equal a fresh model's, bit for bit."""
+    env = make_scene("rubble_corridor", seed=0)
+    tm = TransitionModel.from_config(env, ROBOT, "paper60")
+    rng = np.random.default_rng(0)
+    st = env.start
+    for _ in range(12):
+        cands = tm.candidates(st)
+        _same_contacts(cands, TransitionModel.from_config(env, ROBOT, "paper60").candidates(st))
+        assert len(tm.candidates(st)) == len(cands)  # from the caches
+        st = cands.stances[int(rng.integers(len(cands)))]
