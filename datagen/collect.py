@@ -40,17 +40,15 @@ counts all solves so that a run reports the fraction that ended in the dataset.
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-from hydra.utils import instantiate
 
 from datagen.faults import UnitFault, checked_solve, crash_fault, transition_of
+from datagen.objects import build_scene, robot_and_optimizer
 from datagen.rows import feature_key, solve_row, state_key
 from planner.conf import yaml_defaults
-from planner.optimizer import OBJECTIVE_UNITS
 from planner.robot import FEET
 from planner.transitions import TransitionModel, encode_batch
 from planner.transitions.categories import needs_walls, palms_before
@@ -104,25 +102,6 @@ class _State:
     used: set = field(default_factory=set)  # candidate indices already solved from here
 
 
-#: The optimizer's fixed formulation, recorded in a version's generator config beside its
-#: options (datagen.run.generator_config) and dropped before the optimizer is built: the
-#: objective's units, which readers check (datagen.schema.require_current), and its lifted wrench
-#: sums, which the bound config of dataset v3 states, so that v3 still resumes and re-runs.
-OPTIMIZER_FORMULATION = {"objective_units": OBJECTIVE_UNITS, "lift_wrench": True}
-
-_PROCESS_CACHE: dict[str, tuple] = {}
-
-
-def _robot_and_optimizer(cfg: dict):
-    """Per-process robot and optimizer: the NLP is built once per worker, not per unit."""
-    key = json.dumps([cfg["robot"], cfg["optimizer"]], sort_keys=True)
-    if key not in _PROCESS_CACHE:
-        robot = instantiate(cfg["robot"])
-        opt_cfg = {k: v for k, v in cfg["optimizer"].items() if k not in OPTIMIZER_FORMULATION}
-        _PROCESS_CACHE[key] = (robot, instantiate(opt_cfg, robot=robot))
-    return _PROCESS_CACHE[key]
-
-
 def collect_unit(task: UnitTask) -> UnitResult:
     """Run one unit; deterministic in ``(task.seed, task.category, task.unit)``.
 
@@ -157,7 +136,7 @@ class UnitCollector:
         self.rng = np.random.default_rng(
             np.random.SeedSequence([task.seed, task.category, task.unit])
         )
-        self.robot, self.opt = _robot_and_optimizer(self.cfg)
+        self.robot, self.opt = robot_and_optimizer(self.cfg)
         self.need_palms = palms_before(self.k)
         self.need_walls = needs_walls(self.k)
         self.model: TransitionModel | None = None
@@ -202,7 +181,7 @@ class UnitCollector:
         self.steering = 0
         for _ in range(self.sampler.scene_tries):
             self.scene_seed = int(self.rng.integers(2**31 - 1))
-            env = instantiate(self.cfg["env"], seed=self.scene_seed)
+            env = build_scene(self.cfg["env"], self.scene_seed)
             if len(env.walls) >= self.need_walls:
                 break
         self.model = TransitionModel.from_config(env, self.robot, self.cfg["transitions"])

@@ -9,10 +9,10 @@ import hydra
 from omegaconf import DictConfig, OmegaConf
 
 from datagen.build import BuildSummary, build_all
-from datagen.collect import OPTIMIZER_FORMULATION
 from datagen.errors import RunConfigError
 from datagen.executor import EXECUTORS
 from datagen.generate import generate
+from datagen.objects import OPTIMIZER_FORMULATION
 from datagen.summary import GenerateSummary
 from planner.cli import call_or_exit
 
@@ -22,7 +22,7 @@ CATEGORY_CHOICES = "valid choices: 0..9 or all (every category, datagen.build)"
 def generator_config(cfg: DictConfig) -> dict:
     """The resolved config a dataset version is bound to (what determines the labels).
 
-    It records the optimizer's fixed formulation (:data:`datagen.collect.OPTIMIZER_FORMULATION`)
+    It records the optimizer's fixed formulation (:data:`datagen.objects.OPTIMIZER_FORMULATION`)
     with its options, so that readers can refuse rows labelled with another objective.
     """
     keep = {

@@ -1,0 +1,40 @@
+"""A work unit's objects: the per-process robot and optimizer, and its scenes, built from the
+version's bound generator config."""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Mapping
+
+from hydra.utils import get_method, instantiate
+
+from planner.optimizer import OBJECTIVE_UNITS
+from planner.terrain import Environment
+
+#: The optimizer's fixed formulation, recorded in a version's generator config beside its
+#: options (datagen.run.generator_config) and dropped before the optimizer is built: the
+#: objective's units, which readers check (datagen.schema.require_current), and its lifted wrench
+#: sums, which the bound config of dataset v3 states, so that v3 still resumes and re-runs.
+OPTIMIZER_FORMULATION = {"objective_units": OBJECTIVE_UNITS, "lift_wrench": True}
+
+_PROCESS_CACHE: dict[str, tuple] = {}
+
+
+def robot_and_optimizer(cfg: dict):
+    """Per-process robot and optimizer: the NLP is built once per worker, not per unit."""
+    key = json.dumps([cfg["robot"], cfg["optimizer"]], sort_keys=True)
+    if key not in _PROCESS_CACHE:
+        robot = instantiate(cfg["robot"])
+        opt_cfg = {k: v for k, v in cfg["optimizer"].items() if k not in OPTIMIZER_FORMULATION}
+        _PROCESS_CACHE[key] = (robot, instantiate(opt_cfg, robot=robot))
+    return _PROCESS_CACHE[key]
+
+
+def build_scene(env_cfg: Mapping, seed: int) -> Environment:
+    """``instantiate(env_cfg, seed=seed)`` without Hydra's per-call config handling (a unit draws
+    a scene for every redraw): the bound config is plain JSON, and with only scalar arguments the
+    target's call is the same; other configs still go through Hydra."""
+    kwargs = {k: v for k, v in env_cfg.items() if k != "_target_"}
+    if "_target_" not in env_cfg or any(isinstance(v, (Mapping, list)) for v in kwargs.values()):
+        return instantiate(env_cfg, seed=seed)
+    return get_method(env_cfg["_target_"])(**{**kwargs, "seed": seed})
