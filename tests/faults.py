@@ -51,3 +51,12 @@ def crashing_scene(name: str, seed: int, crash_period: int = 4, **kwargs):
     if seed % int(crash_period) == 0:
         raise ValueError(f"injected scene generator crash (seed {seed})")
     return make_scene(name, seed=seed, **kwargs)
+
+
+def slow_scene(name: str, seed: int, delay_s: float = 1.0, **kwargs):
+    """``planner.scenes.make_scene`` after ``delay_s`` [s]: a unit that is surely still running
+    when a test kills its worker (the scene, hence every row, is unchanged)."""
+    import time
+
+    time.sleep(float(delay_s))
+    return make_scene(name, seed=seed, **kwargs)

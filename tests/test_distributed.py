@@ -80,7 +80,17 @@ def run_killing_a_worker(out, *overrides):
     return result[0], killed
 
 
-RAY_RUN = ("category=4", "n=6", "shard_size=3", "executor=ray", "workers=2")
+# each scene takes a second to draw, so the worker killed while it runs collect_unit is mid-unit
+# (without it the kill could land as the unit returns, and nothing would be lost)
+RAY_RUN = (
+    "category=4",
+    "n=6",
+    "shard_size=3",
+    "executor=ray",
+    "workers=2",
+    "env._target_=tests.faults.slow_scene",
+    "+env.delay_s=1.0",
+)
 
 
 def test_a_killed_ray_worker_is_retried_or_the_run_names_the_lost_units(tmp_path, local_ray):

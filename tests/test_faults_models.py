@@ -38,7 +38,7 @@ def test_train_killed_mid_fit_resumes_the_same_run(tmp_path):
     import torch
     from mlflow import MlflowClient
 
-    epochs = 8
+    epochs = 20  # a fit long enough that the kill lands inside it, even on an idle machine
     uri = f"sqlite:///{tmp_path}/mlflow.db"
     cmd = [
         sys.executable,
