@@ -9,12 +9,12 @@ import pytest
 
 from planner.errors import ConfigError
 from planner.optimizer import (
-    INTEGRATION,
     CentroidalOptimizer,
     OptimizerConfig,
     check_trajectory,
 )
 from planner.robot import Robot
+from tests.physics import assert_physical, objective_from_trajectory
 from tests.problems import (
     flat_stance,
     foot,
@@ -27,7 +27,6 @@ from tests.problems import (
 )
 
 ZERO = np.zeros(3)
-TOL_DYN = 1e-6
 
 
 @pytest.fixture(scope="module")
@@ -44,35 +43,6 @@ def opt(robot: Robot) -> CentroidalOptimizer:
 def step_result(opt, robot):
     st = flat_stance()
     return opt.solve_transition(st, step(st, "left_foot", 0.3), nominal_com(st, robot), ZERO)
-
-
-def assert_physical(res, robot: Robot, final_rest: bool = False) -> None:
-    """Recompute every constraint on the returned trajectory."""
-    traj = res.trajectory
-    rep = check_trajectory(traj, robot)
-    v = rep.violations
-    for key in ("dynamics_com", "dynamics_lin", "dynamics_ang"):
-        assert v[key] < TOL_DYN, (key, v[key])
-    for key in ("friction_cone", "friction_pyramid", "normal_force", "cop", "torsion"):
-        assert v[key] < 1e-5, (key, v[key])
-    assert v["reach"] < 1e-5 and v["com_box"] < 1e-5
-    assert traj.integration == INTEGRATION == res.integration
-    # Direct spot checks, independent of the checker's code paths.
-    act = traj.active
-    f_c = np.einsum("neji,nej->nei", _rot(traj.rpy[act]), traj.force[act][:, None, :])[:, 0]
-    assert np.all(f_c[:, 2] >= -1e-6 * robot.weight)
-    mu = traj.mu[act]
-    assert np.all(np.hypot(f_c[:, 0], f_c[:, 1]) <= mu * f_c[:, 2] + 1e-5 * robot.weight)
-    assert np.all(np.isnan(traj.force[~act]))
-    if final_rest:
-        assert np.linalg.norm(traj.lin_mom[-1]) / robot.mass < 1e-6
-    np.testing.assert_allclose(res.com, traj.com[-1])
-
-
-def _rot(rpy: np.ndarray) -> np.ndarray:
-    from planner.geometry import rpy_to_matrix
-
-    return rpy_to_matrix(rpy)[:, None]
 
 
 def test_flat_step_feasible_and_physical(step_result, robot):
@@ -277,32 +247,6 @@ def test_both_feet_on_a_30_degree_slope_needs_friction(opt, mu, feasible):
     for speed in (0.0, 0.5):
         res = opt.solve_transition(st, ("left_foot", new), com, speed * down)
         assert res.feasible is feasible, (mu, speed, res.status, res.max_violation)
-
-
-def objective_from_trajectory(traj, robot: Robot, config: OptimizerConfig) -> float:
-    """The documented objective (docs/optimizer.md), recomputed from a returned trajectory:
-    momenta, rates and torques in SI units, forces in body weights, independently of the NLP's
-    expressions (which hold scaled quantities)."""
-    w = config.weights
-    weight = robot.mass * float(np.linalg.norm(robot.gravity))
-    dt = traj.dt[:, None]
-    lin, ang = traj.lin_mom, traj.ang_mom
-    lin_rate = np.diff(traj.lin_mom, axis=0) / dt
-    ang_rate = np.diff(traj.ang_mom, axis=0) / dt
-    total = w.lin_mom * np.sum(lin[1:] ** 2) + w.ang_mom * np.sum(ang[1:] ** 2)
-    total += w.lin_mom_rate * np.sum(lin_rate**2) + w.ang_mom_rate * np.sum(ang_rate**2)
-    from planner.geometry import rpy_to_matrix
-    from planner.robot import EFFECTORS
-
-    for k, j in zip(*np.nonzero(traj.active), strict=True):
-        f_c = rpy_to_matrix(traj.rpy[k, j]).T @ traj.force[k, j] / weight
-        lx, ly = robot.support(EFFECTORS[j])
-        z = traj.cop[k, j]
-        total += w.force * f_c @ f_c + w.lateral_force * (f_c[0] ** 2 + f_c[1] ** 2)
-        total += w.cop * ((z[0] / lx) ** 2 + (z[1] / ly) ** 2)
-        total += w.torque * traj.torque_n[k, j] ** 2
-    assert np.allclose(traj.dt, config.dt)
-    return float(config.dt * total)
 
 
 def test_objective_recomputed_from_trajectory(robot):

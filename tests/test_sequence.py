@@ -8,46 +8,17 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from planner.geometry import rpy_to_matrix
-from planner.optimizer import CentroidalOptimizer, OptimizerConfig, check_trajectory
+from planner.optimizer import CentroidalOptimizer, OptimizerConfig
 from planner.optimizer.buckets import MappedSequences, pad_arguments, truncated
 from planner.optimizer.patterns import compose_patterns, pattern_layout, runs
 from planner.optimizer.problem import assemble, build_nlp
 from planner.optimizer.schedule import build_schedule
 from planner.optimizer.sequence import compose, shared_layout, stage_functions
-from planner.robot import EFFECTORS, Robot
+from planner.robot import Robot
+from tests.physics import assert_physical, objective_from_trajectory
 from tests.problems import flat_stance, nominal_com, slope_stance, step, wall_palm
 
 ZERO = np.zeros(3)
-
-
-def assert_physical(res, robot: Robot) -> None:
-    """The independent checker on the returned arrays (as tests/test_optimizer.py's), plus the
-    final rest of a sequence."""
-    v = check_trajectory(res.trajectory, robot).violations
-    for key in ("dynamics_com", "dynamics_lin", "dynamics_ang"):
-        assert v[key] < 1e-6, (key, v[key])
-    for key in ("friction_cone", "friction_pyramid", "normal_force", "cop", "torsion"):
-        assert v[key] < 1e-5, (key, v[key])
-    assert v["reach"] < 1e-5 and v["com_box"] < 1e-5
-    assert np.linalg.norm(res.trajectory.lin_mom[-1]) / robot.mass < 1e-6
-    assert np.all(np.isnan(res.trajectory.force[~res.trajectory.active]))
-
-
-def recomputed_objective(traj, robot: Robot, config: OptimizerConfig) -> float:
-    """docs/optimizer.md's objective of a returned trajectory (SI momenta, rates and torques;
-    forces in body weights), from the arrays alone."""
-    w, weight, dt = config.weights, robot.weight, config.dt
-    lin_rate, ang_rate = np.diff(traj.lin_mom, axis=0) / dt, np.diff(traj.ang_mom, axis=0) / dt
-    total = w.lin_mom * np.sum(traj.lin_mom[1:] ** 2) + w.ang_mom * np.sum(traj.ang_mom[1:] ** 2)
-    total += w.lin_mom_rate * np.sum(lin_rate**2) + w.ang_mom_rate * np.sum(ang_rate**2)
-    for k, j in zip(*np.nonzero(traj.active), strict=True):
-        f = rpy_to_matrix(traj.rpy[k, j]).T @ traj.force[k, j] / weight
-        lx, ly = robot.support(EFFECTORS[j])
-        z = traj.cop[k, j]
-        total += w.force * f @ f + w.lateral_force * (f[0] ** 2 + f[1] ** 2)
-        total += w.cop * ((z[0] / lx) ** 2 + (z[1] / ly) ** 2) + w.torque * traj.torque_n[k, j] ** 2
-    return float(dt * total)
 
 
 @pytest.fixture(scope="module")
@@ -162,9 +133,9 @@ def test_same_optimum_as_the_direct_build(robot, kind, patterns):
     # optimum agrees within the solver tolerance, not to rounding
     atol = 2e-5 if patterns else 1e-6
     np.testing.assert_allclose(res.trajectory.com, ref.trajectory.com, atol=atol)
-    assert_physical(res, robot)
+    assert_physical(res, robot, final_rest=True)
     assert res.objective == pytest.approx(
-        recomputed_objective(res.trajectory, robot, opt.config), rel=1e-6
+        objective_from_trajectory(res.trajectory, robot, opt.config), rel=1e-6
     )
     assert res.transition_starts == ref.transition_starts
 
@@ -184,9 +155,9 @@ def test_shorter_sequence_in_a_bucket_and_two_lengths_share_one_build(robot):
         assert res.feasible, res.message
         assert res.trajectory.n_intervals == 10 * moves + 5 < 40
         assert res.objective == pytest.approx(want.objective, rel=1e-4)
-        assert_physical(res, robot)
+        assert_physical(res, robot, final_rest=True)
         assert res.objective == pytest.approx(
-            recomputed_objective(res.trajectory, robot, opt.config), rel=1e-6
+            objective_from_trajectory(res.trajectory, robot, opt.config), rel=1e-6
         )
     assert opt.build_count == 1 and list(opt.builds) == [("sequence", 40)]
     again = opt.solve_sequence(stances, com + 0.01, ZERO)  # re-solving never rebuilds
