@@ -20,3 +20,8 @@ reach_certificate: true
 # every fatrop solve that ends infeasible is re-solved by Ipopt: only Ipopt or the reach
 # certificate declares a transition infeasible
 fallback: ipopt
+# the fallback's (and whole sequences') Ipopt runs to 100 iterations rather than ipopt.yaml's
+# 50: at 50 it gave up on 2 of 400 real transitions that the reference solves (feasibility
+# agreement 0.995); at 100 on none (1.000), at about 35 ms more per truly infeasible row
+ipopt:
+  max_iter: 100
