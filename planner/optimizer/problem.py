@@ -52,12 +52,14 @@ class Layout:
 
 @dataclass
 class Built:
-    """A built NLP: solver function, layout and build time [s]."""
+    """A built NLP: solver function, layout, build time [s], cache key and the nlpsol plugin
+    that solves it."""
 
     solver: ca.Function
     layout: Layout
     build_s: float
     key: tuple
+    plugin: str = "ipopt"
 
 
 def _stage_functions(robot: Robot, config: OptimizerConfig) -> dict[str, ca.Function]:

@@ -100,7 +100,7 @@ class CentroidalOptimizer:
             if plugin == "fatrop":
                 opts = fatrop_options(opts, lay)
             solver = ca.nlpsol("centroidal", plugin, nlp, opts)
-            self.builds[key] = Built(solver, lay, time.perf_counter() - t0, key)
+            self.builds[key] = Built(solver, lay, time.perf_counter() - t0, key, plugin)
             self.build_count += 1
             if self.config.fallback != "none" and plugin != "ipopt":
                 self._nlps[key] = nlp
@@ -278,9 +278,7 @@ class CentroidalOptimizer:
             args["x0"] = np.clip(raw["x"], args["lbx"], args["ubx"])
             args["lam_x0"], args["lam_g0"] = raw["lam_x"], raw["lam_g"]
             warm = True
-        # shared builds (and mapped sequences) are Ipopt's whatever cfg.solver says
-        plugin = cfg.solver if cfg.per_structure(sched.n_intervals) else "ipopt"
-        res = self._run(built.solver, built, sched, args, plugin)
+        res = self._run(built.solver, built, sched, args, built.plugin)
         # fatrop stalls on some feasible transitions (inertia correction stuck at large
         # regularisation, dual infeasibility stuck near 1e-2) and its iterate at the cap is no
         # verdict: Ipopt re-solves every failed fast solve.
