@@ -17,7 +17,7 @@ import torch
 from torch.utils.data import DataLoader, TensorDataset
 
 from datagen.errors import DatasetError
-from datagen.schema import read_metadata, require_current
+from datagen.schema import read_metadata
 from datagen.verify import verify_category
 from planner.bundle import encode_inputs, log_objective, objective_median
 from planner.errors import DyncontactError
@@ -79,9 +79,10 @@ def load_category(data_dir: str | Path, category: int) -> CategoryData:
             f"{d}: no shards of category {category} (generate them with "
             f"`python datagen/run.py category={category}` or `dvc pull`)"
         )
-    verify_category(data_dir, category)  # names a truncated, altered, extra or invalid shard
+    # names a truncated, altered, extra, invalid or retired-format shard (validate_shard runs
+    # require_current on each)
+    verify_category(data_dir, category)
     meta = read_metadata(pq.ParquetFile(files[0]).schema_arrow)
-    require_current(meta, files[0])
     t = pq.read_table(files, columns=["x", "feasible", "objective", "com", "com_vel", "scene_seed"])
     x = np.stack(t.column("x").to_numpy(zero_copy_only=False)).astype(np.float64)
     feas = t.column("feasible").to_numpy(zero_copy_only=False).astype(bool)
