@@ -13,7 +13,6 @@ on a shared disk.
 from __future__ import annotations
 
 import contextlib
-import hashlib
 import os
 import re
 import shutil
@@ -24,6 +23,7 @@ from urllib.parse import urlparse
 
 import yaml
 
+from datagen.verify import sha256
 from planner.bundle import BUNDLE_FILE
 from planner.errors import DyncontactError, UnknownChoiceError
 
@@ -115,11 +115,6 @@ def cache_root() -> Path:
     return Path(os.environ.get("DYNCONTACT_CACHE", Path.home() / ".cache" / "dyncontact"))
 
 
-def file_sha256(path: Path) -> str:
-    with open(path, "rb") as f:
-        return hashlib.file_digest(f, "sha256").hexdigest()
-
-
 def bundled_folder(entry: ZooEntry) -> Path:
     """The repository folder of a bundled entry, every file checked against the index.
 
@@ -129,7 +124,7 @@ def bundled_folder(entry: ZooEntry) -> Path:
     folder = REPO / str(entry.bundled)
     for f in entry.files:
         p = folder / f.name
-        got = file_sha256(p) if p.is_file() else "no file"
+        got = sha256(p) if p.is_file() else "no file"
         if got != f.sha256:
             raise ZooChecksumError(
                 f"{p} of zoo model {entry.name}: sha256 mismatch (expected {f.sha256}, got "
@@ -156,8 +151,7 @@ def _copy_downloader(url: str, output_file, pooch_obj) -> None:
 
 def _complete(folder: Path, entry: ZooEntry) -> bool:
     return all(
-        (folder / f.name).is_file() and file_sha256(folder / f.name) == f.sha256
-        for f in entry.files
+        (folder / f.name).is_file() and sha256(folder / f.name) == f.sha256 for f in entry.files
     )
 
 
@@ -276,7 +270,7 @@ def index_entry(
     files = []
     for p in sorted(bundle_dir.iterdir()):
         if p.is_file():
-            entry = {"name": p.name, "sha256": file_sha256(p)}
+            entry = {"name": p.name, "sha256": sha256(p)}
             if url_prefix:
                 entry["url"] = f"{url_prefix.rstrip('/')}/{p.name}"
             files.append(entry)
