@@ -31,12 +31,14 @@ def _off_surface(env: Environment, contact) -> str | None:
     else:
         candidates = list(q.indices(kind))
     p = contact.position
-    for i in candidates:
-        plane = abs(float((p - q.vertices[i, 0]) @ q.normals[i]))
-        dist = np.einsum("vi,vi->v", p - q.vertices[i], q.inward[i])
-        valid = np.linalg.norm(q.inward[i], axis=1) > 0.5
-        if plane <= CONTACT_TOL and np.all((dist >= -CONTACT_TOL) | ~valid):
-            return None
+    on = q.points_inside(
+        np.asarray(candidates, dtype=int),
+        np.repeat(p[None], len(candidates), axis=0),
+        margin=-CONTACT_TOL,
+        plane_tol=CONTACT_TOL,
+    )
+    if on.any():
+        return None
     where = f"surface {contact.surface!r}" if contact.surface is not None else f"any {kind} surface"
     return f"position {np.round(p, 4).tolist()} [m] is not on {where}"
 

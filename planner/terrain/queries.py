@@ -121,8 +121,11 @@ class TerrainQueries:
         on_plane = np.abs(np.einsum("ki,ki->k", position - V[:, 0], self.normals[s])) < 1e-6
         return ok & inside & on_plane
 
-    def points_inside(self, surface: np.ndarray, points: np.ndarray, margin: float = 0.0):
-        """Whether points (K, 3) lie on their surfaces' planes and inside their polygons."""
+    def points_inside(
+        self, surface: np.ndarray, points: np.ndarray, margin: float = 0.0, plane_tol: float = 1e-6
+    ):
+        """Whether points (K, 3) lie on their surfaces' planes (within ``plane_tol`` [m]) and
+        inside their polygons by ``margin`` [m] (negative: outside by at most that much)."""
         surface = np.asarray(surface)
         s = np.where(surface >= 0, surface, 0)
         V, N = self.vertices[s], self.inward[s]
@@ -130,7 +133,7 @@ class TerrainQueries:
         valid = np.linalg.norm(N, axis=2) > 0.5
         inside = np.all((dist >= margin) | ~valid, axis=1)
         plane = np.abs(np.einsum("ki,ki->k", points - V[:, 0], self.normals[s]))
-        return (surface >= 0) & inside & (plane < 1e-6)
+        return (surface >= 0) & inside & (plane <= plane_tol)
 
     # -- ray casting ----------------------------------------------------------------------------
     @cached_property
