@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import fcntl
 import json
-import os
 from collections.abc import Mapping, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
@@ -27,6 +26,7 @@ from datagen.lock import writer_lock
 from datagen.schema import DATASET_SCHEMA, read_metadata, rows_to_table, shard_metadata
 from datagen.validate import validate_values
 from datagen.verify import TEMPORARY_GLOBS, sha256, verify_category
+from planner.atomic import atomic_path, write_text
 
 
 @dataclass(frozen=True)
@@ -176,9 +176,8 @@ class DatasetVersion:
             taken = [int(p.stem.split("-")[1]) for p in d.glob("part-*.parquet")]
             path = d / f"part-{max(taken, default=-1) + 1:05d}.parquet"
             validate_values(table, path)
-            tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-            pq.write_table(table, tmp, compression="zstd")
-            os.replace(tmp, path)
+            with atomic_path(path) as tmp:
+                pq.write_table(table, tmp, compression="zstd")
             self._rebuild_manifest(config)
         return path
 
@@ -238,9 +237,7 @@ class DatasetVersion:
             "categories": cats,
             "config": config,
         }
-        tmp = self.manifest_path.with_suffix(".json.tmp")
-        tmp.write_text(json.dumps(manifest, indent=1, sort_keys=False))
-        os.replace(tmp, self.manifest_path)
+        write_text(self.manifest_path, json.dumps(manifest, indent=1, sort_keys=False))
         return manifest
 
     def writer(self, category: int):

@@ -28,7 +28,7 @@ from datagen.schema import DATASET_SCHEMA, read_metadata
 from datagen.validate import validate_shard
 
 #: temporary files of a write in progress (datagen.shards): none is left once a run has ended
-TEMPORARY_GLOBS = ("category=*/.part-*.tmp", "manifest.json.tmp")
+TEMPORARY_GLOBS = ("category=*/.part-*.tmp", ".manifest.json.*.tmp")
 
 
 def sha256(path: Path) -> str:
