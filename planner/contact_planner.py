@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Mapping
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, field, fields
 
 import numpy as np
 
@@ -94,8 +94,9 @@ class PlanResult:
         sequence: the SequenceResult of the chosen solution (None when none was optimized).
         chosen: index in ``search.solutions`` of the chosen solution (None without solutions).
         tested_sequences: number of whole-sequence optimizations run (Fig. 8 column 3).
-        dynamics_s: time spent in those optimizations [s].
+        dynamics_s: wall time of those optimizations, builds included [s].
         message: human-readable outcome.
+        confirmations: (solution index, wall [s], feasible) of each optimization, in order.
     """
 
     search: SearchResult
@@ -104,6 +105,7 @@ class PlanResult:
     tested_sequences: int = 0
     dynamics_s: float = 0.0
     message: str = ""
+    confirmations: list[tuple[int, float, bool]] = field(default_factory=list)
 
     @property
     def planning_success(self) -> bool:
@@ -260,8 +262,23 @@ class ContactPlanner:
             self, self.params.epsilon, self.seed, tl, max_expansions=self.params.max_expansions
         ).run()
 
-    def optimize(self, search: SearchResult) -> PlanResult:
-        """Whole-sequence optimization from the latest solution back until one is feasible."""
+    def confirm(self, solution: Solution):
+        """Whole-sequence optimization of one solution: (SequenceResult, wall [s], build
+        included)."""
+        t0 = time.perf_counter()
+        stances = [s.stance for s in solution.state.path()]
+        res = self.optimizer.solve_sequence(stances, self.start_com, np.zeros(3))
+        return res, time.perf_counter() - t0
+
+    def optimize(self, search: SearchResult, cache: dict | None = None) -> PlanResult:
+        """Whole-sequence optimization from the latest solution back until one is feasible.
+
+        Args:
+            search: the ANA* result.
+            cache: solution index -> :meth:`confirm`'s (result, wall [s]); entries found there
+                are not solved again but their wall counts in ``dynamics_s`` (the experiments
+                confirm in both orders without solving a sequence twice).
+        """
         out = PlanResult(search)
         sols: list[Solution] = search.solutions
         if not sols:
@@ -275,16 +292,18 @@ class ContactPlanner:
         order = list(range(len(sols) - 1, -1, -1))
         if self.params.max_sequences is not None:
             order = order[: int(self.params.max_sequences)]
-        t0 = time.perf_counter()
+        cache = {} if cache is None else cache
         for i in order:
-            stances = [s.stance for s in sols[i].state.path()]
-            res = self.optimizer.solve_sequence(stances, self.start_com, np.zeros(3))
+            if i not in cache:
+                cache[i] = self.confirm(sols[i])
+            res, wall = cache[i]
             out.tested_sequences += 1
+            out.dynamics_s += wall
+            out.confirmations.append((i, wall, bool(res.feasible)))
             if out.sequence is None or res.feasible:
                 out.sequence, out.chosen = res, i
             if res.feasible:
                 break
-        out.dynamics_s = time.perf_counter() - t0
         if out.sequence.feasible:
             out.message = (
                 f"dynamically feasible plan: solution {out.chosen + 1} of {len(sols)}, "

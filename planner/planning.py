@@ -33,6 +33,14 @@ def _instantiate(node, **kwargs):
         raise cause from exc
 
 
+def build_scene(cfg: DictConfig):
+    """(env, robot, optimizer) of a composed plan config; optimizer None without one."""
+    env = _instantiate(cfg.env)
+    robot = _instantiate(cfg.robot)
+    optimizer = _instantiate(cfg.optimizer, robot=robot) if cfg.get("optimizer") else None
+    return env, robot, optimizer
+
+
 def build(cfg: DictConfig, model: str | Path | None = None):
     """(env, robot, optimizer, ContactPlanner) from a composed plan config.
 
@@ -43,9 +51,7 @@ def build(cfg: DictConfig, model: str | Path | None = None):
     from planner.contact_planner import ContactPlanner, PlannerParams
     from planner.transitions import TransitionModel
 
-    env = _instantiate(cfg.env)
-    robot = _instantiate(cfg.robot)
-    optimizer = _instantiate(cfg.optimizer, robot=robot) if cfg.get("optimizer") else None
+    env, robot, optimizer = build_scene(cfg)
     transitions = TransitionModel.from_config(
         env, robot, OmegaConf.to_container(cfg.transitions, resolve=True)
     )

@@ -10,8 +10,8 @@ import pytest
 
 from tests.conftest import ROOT
 
-#: entry-point scripts of the planner: the one place allowed to wire a registered model in
-PLANNER_ENTRY_POINTS = {"run.py"}
+#: entry-point scripts of the planner: the only places allowed to wire a registered model in
+PLANNER_ENTRY_POINTS = {"run.py", "evaluate.py"}
 MAX_FUNCTION_LINES = 80
 #: the search loop is one function on purpose (its state lives in locals for speed)
 LONG_ALLOWED = {("planner/search/ana_star.py", "AnaStar.run")}

@@ -1,0 +1,45 @@
+"""Run one of the paper's experiments: ``python planner/evaluate.py experiment=<name>``.
+
+``<name>`` is a file of conf/experiment/ (fig8, fig7, fig10, smoke). Stores one JSON record per
+trial under ``results/<name>/trials/`` (an interrupted run resumes), runs trials in ``workers=``
+processes with a progress line per trial, writes the table (markdown and CSV) and the PNG plots
+under ``results/<name>/`` and prints the table. ``run(cfg)`` is the plain function tests import;
+the work is :func:`planner.experiments.protocol.evaluate`.
+"""
+
+from __future__ import annotations
+
+import hydra
+from omegaconf import DictConfig
+
+from planner.cli import call_or_exit
+from planner.experiments.protocol import evaluate
+
+
+def run(cfg: DictConfig, progress=None) -> dict:
+    """Resolve ``model=`` to a bundle folder when the experiment has learned-planner trials,
+    then evaluate. As in planner/run.py, the entry point is where the model registry meets the
+    planner."""
+    model = None
+    if cfg.get("model") is not None and "learned" in _planners(cfg):
+        from models.resolve import resolve_model
+
+        model = resolve_model(str(cfg.model), cfg.mlflow.tracking_uri)
+    return evaluate(cfg, model, progress=progress)
+
+
+def _planners(cfg: DictConfig) -> list[str]:
+    return [str(p) for p in (cfg.get("planners") or [])] + [str(a) for a in cfg.get("arms") or []]
+
+
+@hydra.main(version_base="1.3", config_path="../conf", config_name="evaluate")
+def main(cfg: DictConfig) -> None:
+    out = call_or_exit(run, cfg)
+    print(f"{out['out_dir']}: {out['ran']} trial(s) run, {out['skipped']} resumed")
+    print(out["table"])
+    for f in out["files"]:
+        print(f"  {f}")
+
+
+if __name__ == "__main__":
+    main()
