@@ -4,9 +4,9 @@ Reads the records of another experiment (``source``, default fig8; no trial is r
 dynamically feasible trial of the ``planners`` (the learned planner: the quasi-static oracle
 predicts no objective), x = the sum of the oracle's objective over the reported plan's edges
 (``SearchState.d_dyn``) and y = the whole-sequence optimizer's objective of that plan, both in the
-optimizer's objective units. A robust linear fit (Huber loss, its scale from the residuals'
-median absolute deviation) and the Pearson and Spearman coefficients, over both scenes and per
-scene.
+optimizer's objective units. A robust linear fit (Huber loss by reweighted least squares, the
+scale from the residuals' median absolute deviation) and the Pearson and Spearman coefficients,
+over both scenes and per scene.
 """
 
 from __future__ import annotations
@@ -38,15 +38,22 @@ def trials(cfg: DictConfig) -> list:
 
 
 def huber_fit(x: np.ndarray, y: np.ndarray, k: float = 1.345) -> tuple[float, float]:
-    """(slope, intercept) of a linear fit with Huber's loss, scale 1.4826 MAD of the least-
-    squares residuals (k = 1.345: 95 % efficiency at normal residuals)."""
-    from scipy.optimize import least_squares
-
-    a0 = np.polyfit(x, y, 1)
-    r0 = y - np.polyval(a0, x)
-    scale = 1.4826 * np.median(np.abs(r0 - np.median(r0))) or 1.0
-    fit = least_squares(lambda a: y - np.polyval(a, x), a0, loss="huber", f_scale=k * scale)
-    return float(fit.x[0]), float(fit.x[1])
+    """(slope, intercept) of a linear fit with Huber's loss by iteratively reweighted least
+    squares, the scale re-estimated each step as 1.4826 x the residuals' median absolute
+    deviation (k = 1.345: 95 % efficiency at normal residuals), as robust linear models do."""
+    a = np.polyfit(x, y, 1)
+    for _ in range(100):
+        r = y - np.polyval(a, x)
+        scale = 1.4826 * np.median(np.abs(r - np.median(r)))
+        if not scale > 0:
+            break
+        w = np.minimum(1.0, k * scale / np.maximum(np.abs(r), 1e-300))
+        a_new = np.polyfit(x, y, 1, w=np.sqrt(w))  # polyfit weights multiply the residuals
+        if np.allclose(a_new, a, rtol=1e-10, atol=1e-12):
+            a = a_new
+            break
+        a = a_new
+    return float(a[0]), float(a[1])
 
 
 def points(records: list[dict], planners) -> list[dict]:
