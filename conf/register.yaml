@@ -13,6 +13,11 @@ data: datasets/v3
 runs: null
 alias: champion
 description: "Paper architecture (3 x 256 ReLU MLP) trained on ${data}"
+# each category's feasibility threshold, chosen on its validation scenes and stored in
+# bundle.json: the lowest threshold that passes at most this share of the infeasible validation
+# transitions as feasible (null: store none, the planner then uses 0.5)
+threshold:
+  max_infeasible_passed: 0.05
 # also keep the bundle folder here (the zoo's bundled entry lives in models/zoo/)
 out: null
 mlflow:

@@ -14,7 +14,17 @@ data: datasets/v3
 split: test
 # models to put side by side (overrides `model`): compare=NAME1,NAME2 or compare=[NAME1,NAME2]
 compare: null
-# output stem: writes <out>.md and <out>.csv
+# the compared models are paired against: first (the first named) or best_val (the best of them
+# on their validation scenes: min-over-categories balanced accuracy, then ROC-AUC, then CoM MAE)
+reference: first
+# the paired scene bootstrap of compare: draws (scene resamples) and seed
+bootstrap:
+  draws: 1000
+  seed: 0
+# feasibility threshold of the classifier scores: null: each bundle's per category (0.5 where
+# it stores none), a number: that one for every category
+threshold: null
+# output stem: writes <out>.md, <out>.csv and <out>.calibration.png
 out: outputs/report
 mlflow:
   tracking_uri: null

@@ -1,4 +1,5 @@
-"""Assemble a bundle (all categories) from per-category training runs."""
+"""Assemble a bundle (all categories) from per-category training runs, and choose each
+category's feasibility threshold on its validation scenes."""
 
 from __future__ import annotations
 
@@ -6,12 +7,15 @@ import json
 import shutil
 from pathlib import Path
 
-from planner.bundle import BUNDLE_FILE, BUNDLE_SCHEMA
-from planner.errors import DyncontactError
+import numpy as np
+
+from planner.bundle import BUNDLE_FILE, BUNDLE_SCHEMA, DEFAULT_THRESHOLD
+from planner.errors import ConfigError, DyncontactError
 from planner.optimizer import OBJECTIVE_UNITS
 
 HEADLINE = (
     "test_accuracy",
+    "test_balanced_accuracy",
     "test_roc_auc",
     "test_mae_objective",
     "test_mae_com_mm",
@@ -39,7 +43,8 @@ def summarize(metrics: dict[str, dict[str, float]]) -> dict[str, float]:
     for m in HEADLINE:
         vals = [v[m] for v in metrics.values() if m in v]
         if vals:
-            worst_is_min = m in ("test_accuracy", "test_roc_auc")  # else an error: worst = max
+            # scores: the worst is the min; errors: the max
+            worst_is_min = m in ("test_accuracy", "test_balanced_accuracy", "test_roc_auc")
             summary[f"mean_{m}"] = sum(vals) / len(vals)
             summary[f"{'min' if worst_is_min else 'max'}_{m}"] = (
                 min(vals) if worst_is_min else max(vals)
@@ -90,3 +95,59 @@ def build_bundle(client, runs: dict[int, str], name: str, out: Path, description
     }
     (out / BUNDLE_FILE).write_text(json.dumps(meta, indent=1))
     return out
+
+
+def calibrate_thresholds(
+    bundle_dir: str | Path, data_dir: str | Path, max_infeasible_passed: float
+) -> dict[str, dict]:
+    """Choose each category's feasibility threshold on its validation scenes and store it in
+    the bundle's ``bundle.json`` (``categories.<k>.threshold``).
+
+    The threshold is the lowest whose rate of validation infeasible rows passed as feasible is
+    at most ``max_infeasible_passed`` (:func:`models.metrics.choose_threshold`); the test scenes
+    are never looked at. A category without infeasible validation rows (or without data in
+    ``data_dir``) keeps ``DEFAULT_THRESHOLD`` and its entry says why.
+
+    Returns:
+        {category: the stored threshold entry}.
+
+    Raises:
+        ConfigError: ``max_infeasible_passed`` is not a rate in [0, 1].
+    """
+    from models.data import NoShardsError, load_category
+    from models.metrics import choose_threshold
+    from planner.bundle import load_bundle
+
+    rate = max_infeasible_passed
+    if isinstance(rate, bool) or not isinstance(rate, int | float) or not 0 <= rate <= 1:
+        raise ConfigError(f"threshold.max_infeasible_passed must be a rate in [0, 1], got {rate!r}")
+    bundle = load_bundle(bundle_dir)
+    meta_path = Path(bundle_dir) / BUNDLE_FILE
+    meta = json.loads(meta_path.read_text())
+    out = {}
+    for k in bundle.categories:
+        try:
+            data = load_category(data_dir, k)
+        except NoShardsError:
+            out[str(k)] = _threshold_entry({"reason": f"no shards of category {k} in {data_dir}"})
+            continue
+        val = np.flatnonzero(np.isin(data.scene, meta["categories"][str(k)]["split"]["val_scenes"]))
+        p = bundle.predict(k, data.x[val])[0]
+        chosen = choose_threshold(data.feasible[val], p, float(rate))
+        out[str(k)] = _threshold_entry({**chosen, "data": str(data_dir)})
+    for k, entry in out.items():
+        meta["categories"][k]["threshold"] = entry
+    meta_path.write_text(json.dumps(meta, indent=1))
+    return out
+
+
+def _threshold_entry(chosen: dict) -> dict:
+    """The ``threshold`` record of bundle.json: the value the planner uses (the default where
+    none could be chosen), the rate, the split it was chosen on and what it achieved there."""
+    value = chosen.get("threshold")
+    return {
+        "value": DEFAULT_THRESHOLD if value is None else value,
+        "chosen": value is not None,
+        "split": "val",
+        **{k: v for k, v in chosen.items() if k != "threshold"},
+    }

@@ -52,6 +52,12 @@ class ZooEntry:
     metrics: dict = field(default_factory=dict)
     files: tuple[ZooFile, ...] = ()
     bundled: str | None = None
+    #: {"split", "data", "categories": {k: {score: value}}} on the bundle's test scenes
+    held_out: dict = field(default_factory=dict)
+    #: the same on its validation scenes: what the default model is chosen on
+    validation: dict = field(default_factory=dict)
+    #: {"batch1": us, "batch64": us} per sample (models.timing)
+    inference_us: dict = field(default_factory=dict)
 
     def url(self, f: ZooFile, base: str | None) -> str:
         if f.url and re.match(r"^[a-z]+://", f.url):
@@ -104,10 +110,19 @@ def load_index(path: str | Path = INDEX) -> tuple[dict[str, ZooEntry], str | Non
                 dict(e.get("metrics", {})),
                 files,
                 e.get("bundled"),
+                dict(e.get("held_out") or {}),
+                dict(e.get("validation") or {}),
+                dict(e.get("inference_us_per_sample") or {}),
             )
     except (KeyError, TypeError, ValueError, AttributeError) as exc:
         raise ZooIndexError(f"{path}: malformed zoo index ({type(exc).__name__}: {exc})") from exc
     return entries, data.get("base_url")
+
+
+def zoo_default(path: str | Path = INDEX) -> str | None:
+    """The index's ``default`` model name (the one chosen on validation scenes), if any."""
+    data = yaml.safe_load(Path(path).read_text()) or {}
+    return data.get("default")
 
 
 def cache_root() -> Path:
@@ -257,28 +272,3 @@ def download_and_register(
             "dataset_version": entry.dataset_version,
         },
     )
-
-
-def index_entry(
-    bundle_dir: str | Path, name: str, version: int, description: str, url_prefix: str | None = None
-) -> dict:
-    """A zoo.yaml entry for a bundle folder (file list with sha256), for publishing."""
-    import json
-
-    bundle_dir = Path(bundle_dir)
-    meta = json.loads((bundle_dir / BUNDLE_FILE).read_text())
-    files = []
-    for p in sorted(bundle_dir.iterdir()):
-        if p.is_file():
-            entry = {"name": p.name, "sha256": sha256(p)}
-            if url_prefix:
-                entry["url"] = f"{url_prefix.rstrip('/')}/{p.name}"
-            files.append(entry)
-    return {
-        "name": name,
-        "version": version,
-        "description": description,
-        "dataset_version": meta.get("dataset_version"),
-        "metrics": {k: round(float(v), 5) for k, v in meta.get("metrics", {}).items()},
-        "files": files,
-    }

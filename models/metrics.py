@@ -1,8 +1,31 @@
-"""Test metrics of Fig. 9 and the classifier's usual scores, in numpy."""
+"""Test metrics of Fig. 9 and the classifier's scores, in numpy.
+
+The feasibility classifier is scored with metrics that its base rate cannot meet: on a category
+where 98 % of the rows are feasible, "always feasible" has 98 % accuracy, a balanced accuracy
+of 0.5 and no infeasible recall. Probabilities ``p`` are of the *feasible* class; the infeasible
+class is the positive one of ``infeasible_precision`` / ``infeasible_recall`` (the planner's
+costly error is an infeasible transition passed as feasible).
+"""
 
 from __future__ import annotations
 
 import numpy as np
+
+#: why a metric that needs both classes is n/a (see :func:`missing_class`)
+NO_INFEASIBLE = "no infeasible rows"
+NO_FEASIBLE = "no feasible rows"
+
+
+def missing_class(y: np.ndarray) -> str | None:
+    """The reason ROC-AUC and balanced accuracy are undefined on labels ``y``, else None."""
+    y = np.asarray(y, dtype=bool)
+    if len(y) == 0:
+        return "no rows"
+    if y.all():
+        return NO_INFEASIBLE
+    if not y.any():
+        return NO_FEASIBLE
+    return None
 
 
 def roc_auc(y: np.ndarray, p: np.ndarray) -> float:
@@ -24,23 +47,96 @@ def roc_auc(y: np.ndarray, p: np.ndarray) -> float:
     return float((ranks[y].sum() - n_pos * (n_pos + 1) / 2) / (n_pos * n_neg))
 
 
+def _ratio(num: int, den: int) -> float:
+    return num / den if den else float("nan")
+
+
 def classifier_metrics(y: np.ndarray, p: np.ndarray, threshold: float = 0.5) -> dict[str, float]:
-    """accuracy, precision, recall, ROC-AUC and Brier score of probabilities ``p``."""
+    """Scores of feasibility probabilities ``p`` against labels ``y`` (True: feasible).
+
+    A row is predicted feasible when ``p >= threshold``. ``balanced_accuracy`` is the mean of
+    the feasible and the infeasible recall (0.5 for a constant prediction); it and ``roc_auc``
+    are NaN when a class is absent (:func:`missing_class` says which). ``precision`` and
+    ``recall`` are the feasible class's, ``infeasible_*`` the infeasible class's.
+    """
     y = np.asarray(y, dtype=bool)
-    pred = np.asarray(p) >= threshold
+    p = np.asarray(p, dtype=float)
+    pred = p >= threshold
     tp, fp = int(np.sum(pred & y)), int(np.sum(pred & ~y))
     fn, tn = int(np.sum(~pred & y)), int(np.sum(~pred & ~y))
+    recall, inf_recall = _ratio(tp, tp + fn), _ratio(tn, tn + fp)
     return {
         "accuracy": (tp + tn) / max(1, len(y)),
-        "precision": tp / (tp + fp) if tp + fp else float("nan"),
-        "recall": tp / (tp + fn) if tp + fn else float("nan"),
+        "balanced_accuracy": 0.5 * (recall + inf_recall),
+        "precision": _ratio(tp, tp + fp),
+        "recall": recall,
+        "infeasible_precision": _ratio(tn, tn + fn),
+        "infeasible_recall": inf_recall,
         "roc_auc": roc_auc(y, p),
-        "brier": float(np.mean((np.asarray(p) - y) ** 2)),
+        "brier": float(np.mean((p - y) ** 2)) if len(y) else float("nan"),
         "feasible_fraction": float(y.mean()) if len(y) else float("nan"),
+        "threshold": float(threshold),
         "tp": tp,
         "fp": fp,
         "fn": fn,
         "tn": tn,
+    }
+
+
+def reliability(y: np.ndarray, p: np.ndarray, bins: int = 10) -> dict[str, np.ndarray]:
+    """The calibration (reliability) curve: per equal-width probability bin, the mean
+    predicted probability, the observed feasible fraction and the row count (empty bins NaN)."""
+    y = np.asarray(y, dtype=float)
+    p = np.asarray(p, dtype=float)
+    b = np.clip((p * bins).astype(int), 0, bins - 1)
+    count = np.bincount(b, minlength=bins).astype(float)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        mean_p = np.bincount(b, weights=p, minlength=bins) / count
+        frac = np.bincount(b, weights=y, minlength=bins) / count
+    return {"edges": np.linspace(0.0, 1.0, bins + 1), "mean_p": mean_p, "frac": frac, "n": count}
+
+
+def choose_threshold(y: np.ndarray, p: np.ndarray, max_infeasible_passed: float) -> dict:
+    """The lowest feasibility threshold whose false-feasible rate on (y, p) is within a rate.
+
+    The false-feasible rate of a threshold t is the fraction of infeasible rows with
+    ``p >= t``; it only falls as t rises, so the lowest admissible t lies just above the
+    probability of the infeasible row ranked ``floor(rate * n_infeasible) + 1``-th from the
+    top. Every t up to the next probability of any row has the same confusion on these rows;
+    the midpoint of the two is returned, so that the binding infeasible row is not on the edge.
+
+    Args:
+        y: labels (True: feasible), p: feasibility probabilities, both (N,); the validation
+            rows, never the test ones.
+        max_infeasible_passed: the stated rate of infeasible rows passed as feasible, in [0, 1].
+
+    Returns:
+        {"threshold", "max_infeasible_passed", "n_rows", "n_infeasible", "infeasible_passed",
+        "feasible_passed", "reason"}: with no infeasible row the threshold is None (the caller
+        keeps its default) and ``reason`` says why.
+    """
+    rate = float(max_infeasible_passed)
+    if not 0.0 <= rate <= 1.0:
+        raise ValueError(f"max_infeasible_passed must lie in [0, 1], got {rate!r}")
+    y, p = np.asarray(y, dtype=bool), np.asarray(p, dtype=float)
+    out = {"max_infeasible_passed": rate, "n_rows": len(y), "n_infeasible": int((~y).sum())}
+    q = np.sort(p[~y])[::-1]  # infeasible probabilities, highest first
+    if len(q) == 0:
+        return {**out, "threshold": None, "reason": "no infeasible rows in the validation scenes"}
+    allowed = int(np.floor(rate * len(q) + 1e-9))
+    if allowed >= len(q):
+        t = 0.0
+    else:
+        binding = q[allowed]
+        above = p[p > binding]
+        # capped at 1: a bundle stores a probability (rows at p == 1 then pass, and are counted)
+        t = 0.5 * (binding + above.min()) if len(above) else min(1.0, np.nextafter(binding, 2))
+    return {
+        **out,
+        "threshold": float(t),
+        "infeasible_passed": float(np.mean(p[~y] >= t)),
+        "feasible_passed": float(np.mean(p[y] >= t)) if y.any() else None,
+        "reason": None,
     }
 
 

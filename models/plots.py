@@ -47,3 +47,40 @@ def objective_png(actual: np.ndarray, pred: np.ndarray, path: Path, title: str) 
     fig.savefig(path)
     plt.close(fig)
     return path
+
+
+def reliability_png(curves: dict[int, dict], path: Path, title: str) -> Path:
+    """Calibration of the feasibility classifier: one panel per category, the observed feasible
+    fraction of each probability bin against its mean predicted probability (the diagonal is
+    perfect calibration; the marker area follows the bin's row count).
+
+    Args:
+        curves: {category: :func:`models.metrics.reliability` of its rows, plus "base_rate"}.
+    """
+    plt = _plt()
+    cats = sorted(curves)
+    cols = min(5, max(1, len(cats)))
+    rows = -(-len(cats) // cols) or 1
+    fig, axes = plt.subplots(rows, cols, figsize=(2.6 * cols, 2.6 * rows), dpi=110, squeeze=False)
+    for ax in axes.flat[len(cats) :]:
+        ax.set_axis_off()
+    for ax, k in zip(axes.flat, cats, strict=False):
+        c = curves[k]
+        ok = c["n"] > 0
+        ax.plot([0, 1], [0, 1], "k--", linewidth=0.7)
+        size = 8 + 60 * c["n"][ok] / max(1.0, c["n"].max())
+        ax.plot(c["mean_p"][ok], c["frac"][ok], "-", color="tab:blue", linewidth=0.8)
+        ax.scatter(c["mean_p"][ok], c["frac"][ok], s=size, color="tab:blue")
+        ax.set_xlim(0, 1)
+        ax.set_ylim(0, 1)
+        ax.set_title(f"cat {k}: n {int(c['n'].sum())}, base {c['base_rate']:.1%}", fontsize=8)
+        ax.tick_params(labelsize=7)
+    for ax in axes[-1]:
+        ax.set_xlabel("predicted p(feasible)", fontsize=7)
+    for ax in axes[:, 0]:
+        ax.set_ylabel("observed feasible", fontsize=7)
+    fig.suptitle(title, fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+    return path

@@ -19,7 +19,7 @@ def register(cfg: DictConfig) -> dict:
     import mlflow
     from mlflow import MlflowClient
 
-    from models.bundling import build_bundle, latest_runs
+    from models.bundling import build_bundle, calibrate_thresholds, latest_runs
     from models.registry import register_bundle
     from models.tracking import setup
 
@@ -35,6 +35,8 @@ def register(cfg: DictConfig) -> dict:
         print(f"warning: no run for categories {missing}; the bundle leaves them out")
     with tempfile.TemporaryDirectory() as tmp:
         bundle = build_bundle(client, runs, cfg.name, Path(tmp) / cfg.name, cfg.description)
+        rate = cfg.threshold.max_infeasible_passed
+        thresholds = calibrate_thresholds(bundle, cfg.data, rate) if rate is not None else {}
         meta = (bundle / "bundle.json").read_text()
         tags = {"dataset": cfg.data, "architecture": cfg.arch.name}
         mv = register_bundle(
@@ -53,6 +55,7 @@ def register(cfg: DictConfig) -> dict:
         "alias": cfg.alias,
         "runs": runs,
         "metrics": metrics,
+        "thresholds": thresholds,
     }
 
 
@@ -65,6 +68,15 @@ def main(cfg: DictConfig) -> None:
     )
     for k, v in res["metrics"].items():
         print(f"  {k}: {v:.4g}")
+    for k, t in res["thresholds"].items():
+        how = f"default kept: {t['reason']}"
+        if t["chosen"]:
+            feas = t["feasible_passed"]
+            how = (
+                f"{t['infeasible_passed']:.1%} of {t['n_infeasible']} infeasible and "
+                f"{'-' if feas is None else f'{feas:.1%}'} of the feasible validation rows pass"
+            )
+        print(f"  category {k} threshold {t['value']:.4f} ({how})")
 
 
 if __name__ == "__main__":

@@ -13,6 +13,10 @@ import hydra
 from omegaconf import DictConfig, ListConfig
 
 from planner.cli import call_or_exit
+from planner.errors import UnknownChoiceError
+
+#: which model the others of ``compare=`` are paired against
+REFERENCES = ("first", "best_val")
 
 
 def model_refs(cfg: DictConfig) -> list[str]:
@@ -26,10 +30,9 @@ def model_refs(cfg: DictConfig) -> list[str]:
 
 
 def report(cfg: DictConfig) -> dict:
-    """Evaluate one model (or several with ``compare``); write markdown and CSV."""
-    from pathlib import Path
-
-    from models.reporting import compare_markdown, evaluate, markdown, write
+    """Evaluate one model (or several with ``compare``); write markdown, CSV and calibration
+    PNGs."""
+    from models.reporting import evaluate, markdown, write
     from models.resolve import resolve_model
     from planner.bundle import load_bundle
 
@@ -37,20 +40,57 @@ def report(cfg: DictConfig) -> dict:
     bundles = {ref: load_bundle(resolve_model(ref, cfg.mlflow.tracking_uri)) for ref in refs}
     # split=unseen in a comparison: rows that none of the models trained on, the same for all
     others = list(bundles.values()) if cfg.split == "unseen" else []
-    tables = {ref: evaluate(b, cfg.data, cfg.split, unseen_by=others) for ref, b in bundles.items()}
+    tables = {
+        ref: evaluate(b, cfg.data, cfg.split, unseen_by=others, threshold=cfg.threshold)
+        for ref, b in bundles.items()
+    }
     if len(refs) == 1:
         title = f"{refs[0]} on {cfg.data} ({cfg.split} split)"
-        md, cs = write(tables[refs[0]], cfg.out, title)
+        files = write(tables[refs[0]], cfg.out, title)
         return {
             "text": markdown(tables[refs[0]], title),
-            "files": [str(md), str(cs)],
+            "files": [str(f) for f in files],
             "rows": tables[refs[0]],
         }
-    text = compare_markdown(tables)
-    out = Path(str(cfg.out)).with_suffix(".compare.md")
+    return compare(cfg, bundles, tables, others)
+
+
+def compare(cfg: DictConfig, bundles: dict, tables: dict, others: list) -> dict:
+    """The comparison of ``compare=``: per-model calibration PNGs and ``<out>.compare.md``
+    with paired differences from the reference (``reference``: ``first``, or ``best_val``: the
+    best of the models on their validation scenes, by :mod:`models.leaderboard`'s rule)."""
+    import re
+    from pathlib import Path
+
+    from models.comparison import compare_markdown
+    from models.leaderboard import rank, table_scores
+    from models.plots import reliability_png
+    from models.reporting import CI_LEVEL, calibration_curves, evaluate
+
+    out = Path(str(cfg.out))
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(text + "\n")
-    return {"text": text, "files": [str(out)], "rows": tables}
+    refs, files = list(tables), []
+    if cfg.reference not in REFERENCES:
+        raise UnknownChoiceError("reference", cfg.reference, REFERENCES)
+    reference, note = refs[0], "the first model named"
+    if cfg.reference == "best_val":
+        val = {
+            r: table_scores(evaluate(b, cfg.data, "val", unseen_by=others, threshold=cfg.threshold))
+            for r, b in bundles.items()
+        }
+        reference, note = rank(val)[0], "the best on validation scenes"
+    for ref, rows in tables.items():
+        png = out.with_name(f"{out.name}.{re.sub(r'[^A-Za-z0-9_.-]+', '_', ref)}.calibration.png")
+        files.append(str(reliability_png(calibration_curves(rows), png, f"calibration: {ref}")))
+    title = f"### {', '.join(refs)} on {cfg.data} ({cfg.split} split)"
+    title += f"; reference {reference}: {note}"
+    body = compare_markdown(
+        tables, reference, int(cfg.bootstrap.draws), int(cfg.bootstrap.seed), CI_LEVEL
+    )
+    text = title + "\n\n" + body
+    md = out.with_suffix(".compare.md")
+    md.write_text(text + "\n")
+    return {"text": text, "files": [str(md), *files], "rows": tables, "reference": reference}
 
 
 def compare_as_list(argv: Sequence[str]) -> list[str]:

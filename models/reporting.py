@@ -1,4 +1,11 @@
-"""The Fig. 9 table: per-category accuracy and regression errors of a bundle on a dataset."""
+"""The Fig. 9 table and the classifier's scores: per category, on one split by scene.
+
+Accuracy is never shown without the feasible base rate beside it: on a category that is 98 %
+feasible, "always feasible" scores 98 %. The classifier table adds what the base rate cannot
+meet: balanced accuracy, ROC-AUC, the infeasible class's precision and recall, and the Brier
+score, at the threshold the planner uses (the bundle's per category unless ``threshold`` is
+given). A reliability PNG shows each category's calibration.
+"""
 
 from __future__ import annotations
 
@@ -9,9 +16,15 @@ from pathlib import Path
 import numpy as np
 
 from models.data import CategoryData, NoShardsError, load_category
-from models.metrics import classifier_metrics, regressor_metrics, scene_bootstrap
+from models.metrics import (
+    classifier_metrics,
+    missing_class,
+    regressor_metrics,
+    reliability,
+    scene_bootstrap,
+)
 from planner.bundle import ModelBundle
-from planner.errors import DyncontactError, UnknownChoiceError
+from planner.errors import UnknownChoiceError
 
 #: Fig. 9 of the paper: accuracy [%], mean actual objective, MAE objective, CoM [mm], vel [mm/s]
 PAPER = {
@@ -32,6 +45,13 @@ COLUMNS = (
     "feasible_fraction",
     "accuracy",
     "paper_accuracy",
+    "balanced_accuracy",
+    "roc_auc",
+    "roc_auc_note",
+    "infeasible_precision",
+    "infeasible_recall",
+    "brier",
+    "threshold",
     "mean_objective",
     "paper_mean_objective",
     "mae_objective",
@@ -45,6 +65,14 @@ COLUMNS = (
     "mae_com_mm_hi",
     "mae_com_vel_mm_s_lo",
     "mae_com_vel_mm_s_hi",
+)
+#: the classifier's scores that its base rate cannot meet (infeasible: the positive class)
+CLASSIFIER_SCORES = (
+    "balanced_accuracy",
+    "roc_auc",
+    "infeasible_precision",
+    "infeasible_recall",
+    "brier",
 )
 #: the rows a report scores (see :func:`evaluate`)
 SPLITS = ("test", "val", "unseen", "all")
@@ -67,12 +95,16 @@ def split_rows(scene: np.ndarray, split: str, own: dict, others: Sequence[dict] 
     return np.arange(len(scene))
 
 
-def category_row(bundle: ModelBundle, data: CategoryData, idx: np.ndarray) -> dict:
-    """The Fig. 9 row of ``bundle`` on rows ``idx`` of one category, the paper's beside it."""
+def category_row(
+    bundle: ModelBundle, data: CategoryData, idx: np.ndarray, threshold: float | None = None
+) -> dict:
+    """The Fig. 9 row of ``bundle`` on rows ``idx`` of one category, the paper's beside it, and
+    the classifier's scores at ``threshold`` (None: the bundle's threshold of the category)."""
     k = data.category
     p, obj, com, vel = bundle.predict(k, data.x[idx])
-    c = classifier_metrics(data.feasible[idx], p)
+    t = bundle.threshold(k) if threshold is None else float(threshold)
     f = data.feasible[idx]
+    c = classifier_metrics(f, p, t)
     y = data.y[idx][f]
     r = regressor_metrics(y, np.column_stack([obj, com, vel])[f]) if f.any() else {}
     # per feasible row, the mean over axes of the absolute error [mm], [mm/s]: their row mean
@@ -90,6 +122,9 @@ def category_row(bundle: ModelBundle, data: CategoryData, idx: np.ndarray) -> di
         "feasible_fraction": c["feasible_fraction"],
         "accuracy": c["accuracy"],
         "paper_accuracy": paper[0] / 100,
+        **{q: c[q] for q in CLASSIFIER_SCORES},
+        "roc_auc_note": missing_class(f) or "",
+        "threshold": t,
         "mean_objective": r.get("mean_objective", np.nan),
         "paper_mean_objective": paper[1],
         "mae_objective": r.get("mae_objective", np.nan),
@@ -104,6 +139,8 @@ def category_row(bundle: ModelBundle, data: CategoryData, idx: np.ndarray) -> di
         "mae_com_vel_mm_s_lo": ci["vel"][0],
         "mae_com_vel_mm_s_hi": ci["vel"][1],
         "_errors": err,
+        # every scored row: labels, probabilities and predictions (paired classifier intervals)
+        "_clf": {"scene": data.scene[idx], "y": f, "p": p, "pred": p >= t},
     }
 
 
@@ -112,6 +149,7 @@ def evaluate(
     data_dir: str | Path,
     split: str = "test",
     unseen_by: Sequence[ModelBundle] = (),
+    threshold: float | None = None,
 ) -> list[dict]:
     """Per-category metrics of ``bundle`` on ``data_dir`` (categories without shards there are
     left out).
@@ -122,6 +160,7 @@ def evaluate(
             ``unseen``: every row of a scene the bundle was not trained on; ``all``: every row.
         unseen_by: with ``unseen``, also leave out the training scenes of these bundles, so that
             models trained on different data are scored on the same rows (``compare``).
+        threshold: the feasibility threshold of the classifier scores; None: the bundle's.
     """
     if split not in SPLITS:
         raise UnknownChoiceError("split", split, SPLITS)
@@ -135,13 +174,41 @@ def evaluate(
         others = [o.meta["categories"][str(k)]["split"] for o in unseen_by if k in o.categories]
         idx = split_rows(data.scene, split, own, others)
         if len(idx):
-            rows.append(category_row(bundle, data, idx))
+            rows.append(category_row(bundle, data, idx, threshold))
     return rows
+
+
+def _pct(v: float) -> str:
+    return "n/a" if not np.isfinite(v) else f"{v:.1%}"
+
+
+def _num(v: float, fmt: str = ".3f") -> str:
+    return "n/a" if not np.isfinite(v) else format(v, fmt)
+
+
+def classifier_markdown(rows: list[dict]) -> list[str]:
+    """The classifier table: accuracy beside its base rate, and the scores the base rate
+    cannot meet (n/a with the reason where a class is absent)."""
+    lines = [
+        "| cat | rows | feasible base rate | accuracy | balanced accuracy | ROC-AUC | "
+        "infeasible precision | infeasible recall | Brier | threshold |",
+        "|" + "---|" * 10,
+    ]
+    for r in rows:
+        note = f" ({r['roc_auc_note']})" if r["roc_auc_note"] else ""
+        lines.append(
+            f"| {r['category']} | {r['test_rows']} | {_pct(r['feasible_fraction'])} | "
+            f"{_pct(r['accuracy'])} | {_num(r['balanced_accuracy'])}{note} | "
+            f"{_num(r['roc_auc'])}{note} | {_num(r['infeasible_precision'])} | "
+            f"{_num(r['infeasible_recall'])} | {_num(r['brier'], '.4f')} | "
+            f"{r['threshold']:.3f} |"
+        )
+    return lines
 
 
 def markdown(rows: list[dict], title: str) -> str:
     head = (
-        "| cat | test rows | feasible | accuracy (paper) | mean objective (paper) | "
+        "| cat | test rows | feasible base rate | accuracy (paper) | mean objective (paper) | "
         "MAE objective (paper) | MAE CoM mm (paper) | MAE vel mm/s (paper) | test scenes | "
         f"CoM mm {CI_LEVEL:.0%} CI | vel mm/s {CI_LEVEL:.0%} CI |"
     )
@@ -160,77 +227,46 @@ def markdown(rows: list[dict], title: str) -> str:
     lines += [
         "",
         "Objectives are in the paper's SI units, times dt = 0.2 s. The "
-        f"{CI_LEVEL:.0%} intervals resample the test scenes (rows of a scene stay together).",
+        f"{CI_LEVEL:.0%} intervals resample the test scenes (rows of a scene stay together). "
+        "An accuracy is only as good as its distance from the feasible base rate (a classifier "
+        "that always says feasible scores the base rate); the paper's accuracy sits beside ours.",
+        "",
+        "#### Feasibility classifier",
+        "",
+        *classifier_markdown(rows),
+        "",
+        "Infeasible is the positive class of precision and recall: infeasible recall is the "
+        "share of infeasible transitions the planner rejects. Balanced accuracy is the mean of "
+        "the feasible and infeasible recalls (0.5 for a constant answer). Scores at the "
+        "threshold shown (the bundle's per category, 0.5 where it stores none).",
         "",
     ]
     return "\n".join(lines)
 
 
-def paired_difference(a: dict, b: dict, quantity: str = "vel") -> tuple[float, float, float]:
-    """Mean of ``b``'s minus ``a``'s per-row error and its paired scene-bootstrap interval.
-
-    ``a`` and ``b`` are rows of :func:`evaluate` for one category on the same data and split; a
-    negative difference means ``b`` errs less. Both models are scored on the same rows, so the
-    scene-to-scene spread that widens each model's own interval cancels in the difference.
-
-    Raises:
-        DyncontactError: if the two rows were not scored on the same test rows.
-    """
-    ea, eb = a["_errors"], b["_errors"]
-    if not np.array_equal(ea["scene"], eb["scene"]):
-        raise DyncontactError(
-            f"category {a['category']}: the two models were scored on different test rows "
-            "(their bundles hold different test scenes); compare them with split=unseen"
-        )
-    d = eb[quantity] - ea[quantity]
-    lo, hi = scene_bootstrap(d, ea["scene"], level=CI_LEVEL)
-    return float(d.mean()) if len(d) else float("nan"), lo, hi
+def calibration_curves(rows: list[dict], bins: int = 10) -> dict[int, dict]:
+    """The reliability curve of each category's scored rows (for plots.reliability_png)."""
+    return {
+        r["category"]: {
+            **reliability(r["_clf"]["y"], r["_clf"]["p"], bins),
+            "base_rate": r["feasible_fraction"],
+        }
+        for r in rows
+    }
 
 
-def write(rows: list[dict], out_stem: str | Path, title: str) -> tuple[Path, Path]:
+def write(rows: list[dict], out_stem: str | Path, title: str) -> tuple[Path, Path, Path]:
+    """``<out>.md``, ``<out>.csv`` and the reliability plot ``<out>.calibration.png``."""
+    from models.plots import reliability_png
+
     out = Path(out_stem)
     out.parent.mkdir(parents=True, exist_ok=True)
     md, cs = out.with_suffix(".md"), out.with_suffix(".csv")
+    png = out.with_suffix(".calibration.png")
     md.write_text(markdown(rows, title))
     with open(cs, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=COLUMNS, extrasaction="ignore")
         w.writeheader()
         w.writerows(rows)
-    return md, cs
-
-
-def compare_markdown(tables: dict[str, list[dict]]) -> str:
-    """Models side by side; beside every model after the first, its velocity MAE minus the
-    first's with the paired scene-bootstrap interval where both were scored on the same rows."""
-    names = list(tables)
-    base = names[0]
-    head = "| cat | " + " | ".join(
-        f"{n} acc | {n} CoM mm | {n} vel mm/s"
-        + (f" | vel - {base} ({CI_LEVEL:.0%} CI)" if i else "")
-        for i, n in enumerate(names)
-    )
-    lines = [head + " |", "|---|" + "---|---|---|" * len(names) + "---|" * (len(names) - 1)]
-    cats = sorted({r["category"] for t in tables.values() for r in t})
-    for k in cats:
-        ref = next((r for r in tables[base] if r["category"] == k), None)
-        cells = []
-        for i, n in enumerate(names):
-            r = next((r for r in tables[n] if r["category"] == k), None)
-            cells.append(
-                "- | - | -"
-                if r is None
-                else f"{r['accuracy']:.1%} | {r['mae_com_mm']:.1f} | {r['mae_com_vel_mm_s']:.1f}"
-            )
-            if i:
-                same = (
-                    r is not None
-                    and ref is not None
-                    and np.array_equal(r["_errors"]["scene"], ref["_errors"]["scene"])
-                )
-                if same:
-                    m, lo, hi = paired_difference(ref, r)
-                    cells.append(f"{m:+.1f} ({lo:+.1f} to {hi:+.1f})")
-                else:  # different held-out scenes: no paired figure
-                    cells.append("-")
-        lines.append(f"| {k} | " + " | ".join(cells) + " |")
-    return "\n".join(lines)
+    reliability_png(calibration_curves(rows), png, f"calibration: {title}")
+    return md, cs, png

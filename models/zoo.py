@@ -1,14 +1,19 @@
 """The model zoo command.
 
     python models/zoo.py list
+    python models/zoo.py rank
     python models/zoo.py download NAME [--base-url URL] [--tracking-uri URI]
-    python models/zoo.py publish BUNDLE_DIR NAME --version N [--description TEXT]
+    python models/zoo.py publish BUNDLE_DIR NAME --version N [--description TEXT] [--data DIR]
 
+``list`` prints the leaderboard (held-out scores per model, inference time per sample, the
+default marked ``*``) and each entry. ``rank`` orders the entries by their *validation* scores
+with the rule of :mod:`models.leaderboard` and names the one that should be the default.
 ``download`` fetches a published bundle (a bundled one is its repository folder), verifies every
 sha256 and registers it in the MLflow registry under NAME (alias champion). Planning with a zoo
 model needs no download: ``planner/run.py planner=learned model=NAME`` finds a zoo name by itself
-(:mod:`models.resolve`). ``publish`` prints the zoo.yaml entry (file list and checksums) of a
-bundle folder.
+(:mod:`models.resolve`). ``publish`` prints the zoo.yaml entry of a bundle folder: file list and
+checksums and, with ``--data``, its per-category held-out and validation scores on that dataset
+and its inference time.
 """
 
 from __future__ import annotations
@@ -16,15 +21,56 @@ from __future__ import annotations
 import argparse
 import sys
 
-from models.hub import INDEX, download_and_register, index_entry, load_index
+from models.hub import INDEX, download_and_register, load_index, zoo_default
 from planner.errors import DyncontactError
 
 
-def main(argv: list[str] | None = None) -> int:
+def list_text(index) -> str:
+    """The leaderboard table, then each entry's description and headline metrics."""
+    from models.leaderboard import leaderboard
+
+    entries, base = load_index(index)
+    default = zoo_default(index)
+    lines = [leaderboard(entries, default), ""]
+    lines.append(
+        "Held-out (test) scenes of each entry's dataset; * the default (chosen on validation "
+        "scenes: `python models/zoo.py rank`); '-' not published for that entry."
+    )
+    for e in entries.values():
+        size = f"{len(e.files)} files"
+        where = "bundled in the repository" if e.bundled else (base or "no base URL")
+        lines.append(f"{e.name} v{e.version} (dataset {e.dataset_version}, {size}, {where})")
+        lines.append(f"    {e.description}")
+        lines += [f"    {k}: {v}" for k, v in e.metrics.items()]
+    return "\n".join(lines)
+
+
+def rank_text(index) -> str:
+    """The entries best first on their validation scores, and which one the rule picks."""
+    from models.leaderboard import rank, rank_key
+
+    entries, _ = load_index(index)
+    scored = {n: e.validation.get("categories", {}) for n, e in entries.items()}
+    unscored = [n for n, s in scored.items() if not s]
+    order = rank({n: s for n, s in scored.items() if s})
+    lines = ["rule: min-over-categories balanced accuracy, then ROC-AUC, then max CoM MAE"]
+    for i, n in enumerate(order, 1):
+        bal, auc, com = rank_key(scored[n])
+        lines.append(f"{i}. {n}: min bal. acc. {bal:.3f}, min ROC-AUC {auc:.3f}, CoM {-com:.1f} mm")
+    lines += [f"-  {n}: no validation scores published" for n in unscored]
+    default = zoo_default(index)
+    best = order[0] if order else None
+    lines.append(f"best on validation: {best or 'none (no entry has validation scores)'}")
+    lines.append(f"index default: {default}" + ("" if best in (None, default) else " (differs)"))
+    return "\n".join(lines)
+
+
+def _parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="models/zoo.py", description="dyncontact model zoo")
     ap.add_argument("--index", default=str(INDEX), help="zoo index YAML (default models/zoo.yaml)")
     sub = ap.add_subparsers(dest="cmd", required=True)
-    sub.add_parser("list", help="list the published checkpoints")
+    sub.add_parser("list", help="the leaderboard and the published checkpoints")
+    sub.add_parser("rank", help="rank the entries on their validation scores")
     d = sub.add_parser("download", help="fetch, verify and register a checkpoint")
     d.add_argument("name")
     d.add_argument("--base-url", default=None, help="mirror URL or folder ($DYNCONTACT_ZOO_URL)")
@@ -34,17 +80,17 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("name")
     p.add_argument("--version", type=int, default=1)
     p.add_argument("--description", default="")
-    args = ap.parse_args(argv)
+    p.add_argument("--data", default=None, help="dataset folder: add held-out/validation scores")
+    return ap
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
     try:
         if args.cmd == "list":
-            entries, base = load_index(args.index)
-            for e in entries.values():
-                size = f"{len(e.files)} files"
-                where = "bundled in the repository" if e.bundled else (base or "no base URL")
-                print(f"{e.name} v{e.version} (dataset {e.dataset_version}, {size}, {where})")
-                print(f"    {e.description}")
-                for k, v in e.metrics.items():
-                    print(f"    {k}: {v}")
+            print(list_text(args.index))
+        elif args.cmd == "rank":
+            print(rank_text(args.index))
         elif args.cmd == "download":
             mv = download_and_register(args.name, args.base_url, args.tracking_uri, args.index)
             print(
@@ -54,7 +100,11 @@ def main(argv: list[str] | None = None) -> int:
         else:
             import yaml
 
-            entry = index_entry(args.bundle_dir, args.name, args.version, args.description)
+            from models.publishing import index_entry
+
+            entry = index_entry(
+                args.bundle_dir, args.name, args.version, args.description, data_dir=args.data
+            )
             print(yaml.safe_dump([entry], sort_keys=False))
     except DyncontactError as exc:
         print(f"error: {exc}", file=sys.stderr)

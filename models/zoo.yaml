@@ -6,7 +6,14 @@
 # folder path works as a local mirror. A `bundled` entry ships inside the repository and is used
 # from that folder (its files checked against these sha256), never downloaded.
 # Regenerate an entry with: python models/zoo.py publish models/zoo/NAME NAME --version N
+#   --data datasets/vN (adds held_out and validation: per-category scores on the bundle's test
+#   and validation scenes, and inference_us_per_sample: {batch1, batch64} measured on publishing)
+# `python models/zoo.py list` prints the leaderboard; `python models/zoo.py rank` ranks the
+# entries on their validation scores (models/leaderboard.py states the rule).
 base_url: null
+# the default model: the best on validation scenes by `zoo.py rank`'s rule once entries publish
+# validation scores; cdyn-mlp3x256 (the paper's architecture) until then
+default: cdyn-mlp3x256
 models:
 - name: cdyn-mlp3x256
   version: 4

@@ -32,6 +32,8 @@ BUNDLE_SCHEMA = "dyncontact.bundle/1"
 BUNDLE_FILE = "bundle.json"
 #: the command that gives the current default model (named when an older bundle is refused)
 REPLACE_COMMAND = "python models/zoo.py download cdyn-mlp3x256"
+#: the feasibility threshold of a category whose bundle stores none (bundles before issue 15)
+DEFAULT_THRESHOLD = 0.5
 
 
 class BundleError(DyncontactError):
@@ -188,6 +190,17 @@ class ModelBundle:
             )
         return self.nets[(category, kind)]
 
+    def threshold(self, category: int) -> float:
+        """The category's feasibility threshold: the probability at or above which the planner
+        counts a transition feasible. ``bundle.json`` stores it per category (``threshold.value``,
+        chosen on validation scenes for a stated rate of infeasible transitions passed as
+        feasible, see models/bundling.py); a bundle or category without one gets
+        ``DEFAULT_THRESHOLD``."""
+        self.net(category, "classifier")  # an unknown category is an error naming the valid ones
+        entry = self.meta["categories"][str(category)].get("threshold") or {}
+        value = entry.get("value") if isinstance(entry, Mapping) else None
+        return DEFAULT_THRESHOLD if value is None else float(value)
+
     def predict(self, category: int, X: np.ndarray):
         """(feasibility probability (K,), objective (K,), com (K, 3), com_vel (K, 3)),
         all in the canonical frame of the category's features ``X`` (K, dim)."""
@@ -219,10 +232,28 @@ def _read_meta(meta_path: Path) -> dict:
         )
     if not isinstance(meta.get("categories"), dict):
         raise BundleError(f"{meta_path}: 'categories' must map category numbers to networks")
-    for cat in meta["categories"]:
+    for cat, entry in meta["categories"].items():
         if not str(cat).isdigit():
             raise BundleError(f"{meta_path}: category {cat!r} is not a category number")
+        _check_threshold(meta_path, cat, entry)
     return meta
+
+
+def _check_threshold(meta_path: Path, cat: str, entry) -> None:
+    """A stored threshold is absent, null or a probability in [0, 1] (a value beyond 1 would
+    silently make every transition infeasible)."""
+    th = entry.get("threshold") if isinstance(entry, Mapping) else None
+    if th is None:
+        return
+    value = th.get("value") if isinstance(th, Mapping) else th
+    ok = value is None or (
+        isinstance(value, int | float) and not isinstance(value, bool) and 0.0 <= value <= 1.0
+    )
+    if not isinstance(th, Mapping) or not ok:
+        raise BundleError(
+            f"{meta_path}: categories.{cat}.threshold.value must be a probability in [0, 1] "
+            f"or null, got {value!r}"
+        )
 
 
 def _weight_file(folder: Path, name, what: str) -> Path:

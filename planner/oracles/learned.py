@@ -8,11 +8,12 @@ This module imports no torch, lightning or mlflow.
 from __future__ import annotations
 
 import time
+import warnings
 from typing import Protocol, runtime_checkable
 
 import numpy as np
 
-from planner.bundle import BUNDLE_FILE, BundleError
+from planner.bundle import BUNDLE_FILE, DEFAULT_THRESHOLD, BundleError
 from planner.errors import ConfigError
 from planner.oracles.base import DynamicsOracle, OracleResult, TransitionBatch
 from planner.transitions.categories import (
@@ -91,24 +92,58 @@ def _check_input_size(net, k: int, kind: str, where: str) -> None:
         )
 
 
+def bundle_thresholds(bundle) -> dict[int, float]:
+    """{category: threshold} stored in ``bundle`` (``ModelBundle.threshold``); a predictor
+    without stored thresholds gets ``DEFAULT_THRESHOLD`` for every category."""
+    get = getattr(bundle, "threshold", None)
+    cats = getattr(bundle, "categories", None) or range(len(FEATURE_DIMS))
+    return {int(k): float(get(k)) if callable(get) else DEFAULT_THRESHOLD for k in cats}
+
+
 class LearnedOracle(DynamicsOracle):
-    """Feasibility = classifier probability >= ``threshold``; d_dyn = predicted objective.
+    """Feasibility = classifier probability >= the category's threshold; d_dyn = predicted
+    objective.
 
     Args:
         bundle: a :class:`TransitionPredictor` (a :class:`planner.bundle.ModelBundle`).
-        threshold: probability above which a transition counts as feasible.
+        threshold: probability at or above which a transition counts as feasible, for every
+            category. None (the default, ``planner.oracle.threshold: null``): each category's
+            threshold stored in the bundle (chosen on validation scenes for a stated rate of
+            infeasible transitions passed as feasible), 0.5 where the bundle stores none. A
+            number overrides the stored ones, with a warning naming them.
     """
 
     name = "learned"
 
-    def __init__(self, bundle: TransitionPredictor, threshold: float = 0.5):
+    def __init__(self, bundle: TransitionPredictor, threshold: float | None = None):
         if not isinstance(bundle, TransitionPredictor):
             raise ConfigError(
                 f"LearnedOracle needs a TransitionPredictor, got {type(bundle).__name__}"
             )
         _check_bundle(bundle)
-        self.bundle, self.threshold = bundle, float(threshold)
+        self.bundle = bundle
+        stored = bundle_thresholds(bundle)
+        if threshold is None:
+            self.thresholds, self.threshold_source = stored, "bundle"
+        else:
+            t = float(threshold)
+            if not 0.0 <= t <= 1.0:
+                raise ConfigError(f"planner.oracle.threshold must lie in [0, 1], got {threshold}")
+            self.thresholds = dict.fromkeys(stored, t)
+            self.threshold_source = "planner.oracle.threshold"
+            if any(v != t for v in stored.values()):
+                warnings.warn(
+                    f"planner.oracle.threshold={t} overrides the bundle's per-category "
+                    f"thresholds {stored}",
+                    stacklevel=2,
+                )
         self.calls, self.time_s = 0, 0.0
+
+    @property
+    def threshold(self) -> float | None:
+        """The one threshold of every category, or None when they differ."""
+        values = set(self.thresholds.values())
+        return values.pop() if len(values) == 1 else None
 
     def evaluate(self, batch: TransitionBatch) -> OracleResult:
         t0 = time.perf_counter()
@@ -124,7 +159,8 @@ class LearnedOracle(DynamicsOracle):
             )
             # a non-finite prediction is no transition: its CoM would poison every query below
             finite = np.isfinite(np.column_stack([prob, obj, com_w, vel_w])).all(axis=1)
-            out.feasible[rows] = (np.asarray(prob) >= self.threshold) & finite
+            t = self.thresholds.get(cat, DEFAULT_THRESHOLD)
+            out.feasible[rows] = (np.asarray(prob) >= t) & finite
             out.d_dyn[rows] = np.maximum(np.nan_to_num(np.asarray(obj, dtype=float)), 0.0)
             out.com[rows], out.com_vel[rows] = com_w, vel_w
         self.calls += k

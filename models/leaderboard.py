@@ -1,0 +1,117 @@
+"""Ranking models, and the zoo's leaderboard table.
+
+The default model is the best on **validation** scenes (the bundles' early-stopping scenes),
+never on test ones, so that the published test figures stay unseen by the choice. The rule
+(:func:`rank_key`), applied to per-category validation scores:
+
+1. the highest worst-category balanced accuracy (the planner is only as good as its worst
+   category, and balanced accuracy is the score the base rate cannot meet), rounded to 0.001;
+2. then the highest worst-category ROC-AUC, rounded to 0.001;
+3. then the lowest worst-category final CoM MAE [mm].
+
+Categories where a score is n/a (a class absent from the validation scenes) are left out of that
+score's minimum; a model with no defined score ranks below every model that has one.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+
+#: the per-category scores of a zoo entry's ``held_out`` / ``validation`` tables
+ENTRY_SCORES = (
+    "n",
+    "base_rate",
+    "accuracy",
+    "balanced_accuracy",
+    "roc_auc",
+    "mae_com_mm",
+    "mae_com_vel_mm_s",
+)
+
+#: the headline metric (zoo entries before issue 15) that stands in for a leaderboard figure
+HEADLINE_FALLBACK = {
+    "mean_roc_auc": "mean_test_roc_auc",
+    "min_roc_auc": "min_test_roc_auc",
+    "max_mae_com_mm": "max_test_mae_com_mm",
+}
+
+
+def _finite(values) -> list[float]:
+    out = []
+    for v in values:
+        if v is not None and math.isfinite(float(v)):
+            out.append(float(v))
+    return out
+
+
+def summary(per_category: Mapping) -> dict[str, float | None]:
+    """Mean and worst over categories ({category: {score: value}}) of the ranked scores."""
+    out: dict[str, float | None] = {}
+    for q, worst in (("balanced_accuracy", min), ("roc_auc", min), ("mae_com_mm", max)):
+        vals = _finite(c.get(q) for c in per_category.values())
+        out[f"mean_{q}"] = sum(vals) / len(vals) if vals else None
+        out[f"{worst.__name__}_{q}"] = worst(vals) if vals else None
+    return out
+
+
+def rank_key(per_category: Mapping) -> tuple[float, float, float]:
+    """The sort key of the ranking rule (module docstring): larger is better."""
+    s = summary(per_category)
+    bal, auc, com = s["min_balanced_accuracy"], s["min_roc_auc"], s["max_mae_com_mm"]
+    return (
+        round(bal, 3) if bal is not None else -math.inf,
+        round(auc, 3) if auc is not None else -math.inf,
+        -com if com is not None else -math.inf,
+    )
+
+
+def rank(validation: Mapping[str, Mapping]) -> list[str]:
+    """Model names, best first, by :func:`rank_key` of their validation scores
+    ({name: {category: {score: value}}}); ties keep the given order."""
+    return sorted(validation, key=lambda n: rank_key(validation[n]), reverse=True)
+
+
+def table_scores(rows: list[dict]) -> dict[int, dict]:
+    """{category: {score: value}} of rows of :func:`models.reporting.evaluate`, as a zoo entry
+    stores them (NaN as None: YAML and JSON keep no NaN)."""
+    keys = {"n": "test_rows", "base_rate": "feasible_fraction"}
+    out = {}
+    for r in rows:
+        vals = {q: r[keys.get(q, q)] for q in ENTRY_SCORES}
+        out[int(r["category"])] = {
+            q: (None if v is None or not math.isfinite(float(v)) else round(float(v), 6))
+            for q, v in vals.items()
+        }
+        out[int(r["category"])]["n"] = int(r["test_rows"])
+    return out
+
+
+def _fmt(v, spec: str) -> str:
+    return "-" if v is None else format(v, spec)
+
+
+def leaderboard(entries: Mapping, default: str | None) -> str:
+    """One row per zoo entry: mean/min balanced accuracy and ROC-AUC and max CoM MAE on its
+    held-out scenes, inference time per sample; ``*`` marks the default. Entries without the
+    per-category figures fall back to their headline metrics where those hold the figure, else
+    print ``-``."""
+    head = (
+        "| | model | dataset | bal. acc. mean | bal. acc. min | ROC-AUC mean | ROC-AUC min | "
+        "CoM MAE max mm | us/sample b1 | us/sample b64 |"
+    )
+    lines = [head, "|" + "---|" * 10]
+    for e in entries.values():
+        s = summary(e.held_out.get("categories", {}))
+        for key, headline in HEADLINE_FALLBACK.items():
+            if s[key] is None:  # an entry published before the per-category figures
+                s[key] = e.metrics.get(headline)
+        t = e.inference_us
+        lines.append(
+            f"| {'*' if e.name == default else ''} | {e.name} v{e.version} | "
+            f"{e.dataset_version} | {_fmt(s['mean_balanced_accuracy'], '.3f')} | "
+            f"{_fmt(s['min_balanced_accuracy'], '.3f')} | {_fmt(s['mean_roc_auc'], '.3f')} | "
+            f"{_fmt(s['min_roc_auc'], '.3f')} | {_fmt(s['max_mae_com_mm'], '.1f')} | "
+            f"{_fmt(t.get('batch1'), '.1f')} | {_fmt(t.get('batch64'), '.2f')} |"
+        )
+    return "\n".join(lines)

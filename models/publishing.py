@@ -1,0 +1,61 @@
+"""Publishing a zoo entry: a bundle folder's file list with sha256 and, given the dataset, its
+per-category held-out and validation scores and inference time (the leaderboard's figures)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from datagen.verify import sha256
+from planner.bundle import BUNDLE_FILE
+
+
+def index_entry(
+    bundle_dir: str | Path,
+    name: str,
+    version: int,
+    description: str,
+    url_prefix: str | None = None,
+    data_dir: str | Path | None = None,
+) -> dict:
+    """A zoo.yaml entry for a bundle folder (file list with sha256), for publishing.
+
+    With ``data_dir`` the entry also gets the bundle's per-category scores on its held-out
+    (test) and validation scenes of that dataset, and its inference time per sample at batch 1
+    and 64 measured here (:func:`models.timing.inference_us_per_sample`).
+    """
+    bundle_dir = Path(bundle_dir)
+    meta = json.loads((bundle_dir / BUNDLE_FILE).read_text())
+    files = []
+    for p in sorted(bundle_dir.iterdir()):
+        if p.is_file():
+            entry = {"name": p.name, "sha256": sha256(p)}
+            if url_prefix:
+                entry["url"] = f"{url_prefix.rstrip('/')}/{p.name}"
+            files.append(entry)
+    out = {
+        "name": name,
+        "version": version,
+        "description": description,
+        "dataset_version": meta.get("dataset_version"),
+        "metrics": {k: round(float(v), 5) for k, v in meta.get("metrics", {}).items()},
+    }
+    if data_dir is not None:
+        out.update(scored_entry(bundle_dir, data_dir))
+    return {**out, "files": files}
+
+
+def scored_entry(bundle_dir: str | Path, data_dir: str | Path) -> dict:
+    """``held_out``, ``validation`` and ``inference_us_per_sample`` of a zoo entry."""
+    from models.leaderboard import table_scores
+    from models.reporting import evaluate
+    from models.timing import inference_us_per_sample
+    from planner.bundle import load_bundle
+
+    bundle = load_bundle(bundle_dir)
+    out = {}
+    for key, split in (("held_out", "test"), ("validation", "val")):
+        scores = table_scores(evaluate(bundle, data_dir, split))
+        out[key] = {"split": split, "data": str(data_dir), "categories": scores}
+    out["inference_us_per_sample"] = inference_us_per_sample(bundle)
+    return out
