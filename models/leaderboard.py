@@ -102,9 +102,10 @@ def leaderboard(entries: Mapping, default: str | None) -> str:
     )
     lines = [head, "|" + "---|" * 10]
     for e in entries.values():
-        s = summary(e.held_out.get("categories", {}))
+        per_category = e.held_out.get("categories", {})
+        s = summary(per_category)
         for key, headline in HEADLINE_FALLBACK.items():
-            if s[key] is None:  # an entry published before the per-category figures
+            if not per_category:  # an entry published before the per-category figures
                 s[key] = e.metrics.get(headline)
         t = e.inference_us
         lines.append(

@@ -207,9 +207,10 @@ def test_train_register_resolve_report(tiny_data, tmp_path, monkeypatch):
     import mlflow
     from mlflow import MlflowClient
 
+    from models.comparison import paired_difference
     from models.registry import register_bundle
     from models.report import report
-    from models.reporting import evaluate, paired_difference
+    from models.reporting import evaluate
     from models.resolve import resolve_model
     from planner.bundle import load_bundle
     from planner.errors import UnknownChoiceError
@@ -290,8 +291,9 @@ def test_train_register_resolve_report(tiny_data, tmp_path, monkeypatch):
         assert r["test_scenes"] == len(sp["val_scenes"])
         assert not set(sp["val_scenes"]) & set(sp["test_scenes"])
     # a model against itself: the paired difference and its interval are exactly zero
-    diff = paired_difference(out["rows"][0], out["rows"][0])
-    assert diff == (0.0, 0.0, 0.0)
+    for q in ("vel", "com"):
+        assert paired_difference(out["rows"][0], out["rows"][0], q) == (0.0, 0.0, 0.0)
+    check_thresholds(bundle, tiny_data)
     # compare: the user's comma spelling and Hydra's list name the same models
     from models.report import compare_as_list, model_refs
 
@@ -299,7 +301,34 @@ def test_train_register_resolve_report(tiny_data, tmp_path, monkeypatch):
     assert argv[1] == "compare=[cdyn-test,models:/cdyn-test/1]"
     cmp = mlflow_cfg(tmp_path, "report", argv[1], f"data={tiny_data}", f"out={tmp_path}/c")
     assert model_refs(cmp) == ["cdyn-test", "models:/cdyn-test/1"]
-    assert "vel - cdyn-test" in report(cmp)["text"]
+    text = report(cmp)["text"]
+    assert "Paired differences: model minus cdyn-test" in text
+    paired = text.split("Paired differences")[1].splitlines()
+    diff_row = next(ln for ln in paired if ln.startswith("| 0 | models:/cdyn-test/1 |"))
+    assert "+0.0 (+0.0 to +0.0)" in diff_row  # itself: zero, interval zero
+
+
+def check_thresholds(bundle, data_dir) -> None:
+    """Registration chose each category's threshold on its validation scenes: recomputed here,
+    the stored rate of infeasible validation rows passed is the true one and within the stated
+    rate, and no lower threshold on these rows would be."""
+    for k in bundle.categories:
+        th = bundle.meta["categories"][str(k)]["threshold"]
+        assert th["split"] == "val" and th["max_infeasible_passed"] == 0.05
+        data = load_category(data_dir, k)
+        val = np.isin(data.scene, bundle.meta["categories"][str(k)]["split"]["val_scenes"])
+        p = bundle.predict(k, data.x[val])[0]
+        infeasible = ~data.feasible[val]
+        assert th["n_infeasible"] == infeasible.sum() and th["n_rows"] == val.sum()
+        assert bundle.threshold(k) == th["value"]
+        if not infeasible.any():  # nothing to choose on: the default, and why
+            assert not th["chosen"] and th["value"] == 0.5 and "no infeasible" in th["reason"]
+            continue
+        passed = p[infeasible] >= th["value"]
+        assert th["chosen"] and th["infeasible_passed"] == passed.mean() <= 0.05
+        lower = p[p < th["value"]]
+        if len(lower):  # the next probability down would pass too many infeasible rows
+            assert np.mean(p[infeasible] >= lower.max()) > 0.05
 
 
 def check_export_matches_checkpoints(bundle, run_id: str, data, tmp_path) -> None:

@@ -1,0 +1,308 @@
+"""Classifier scores the base rate cannot meet, thresholds chosen on validation scenes and
+stored in the bundle, the paired scene-bootstrap comparison and the zoo leaderboard: numpy
+metrics against hand-computed values, and the published bundle on the fixture rows
+(tests/data/v3)."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+import warnings
+
+import numpy as np
+import pytest
+import yaml
+from hydra import compose, initialize_config_dir
+
+from models.bootstrap import paired_interval, weighted_balanced_accuracy, weighted_roc_auc
+from models.metrics import choose_threshold, classifier_metrics, missing_class, roc_auc
+from planner.bundle import BundleError, load_bundle
+from tests.conftest import CONF, ROOT
+
+BUNDLED = ROOT / "models" / "zoo" / "cdyn-mlp3x256"
+DATA = ROOT / "tests" / "data" / "v3"
+
+
+def test_classifier_scores_by_hand():
+    # 6 feasible, 4 infeasible; predicted feasible at p >= 0.5
+    y = np.array([1, 1, 1, 1, 1, 1, 0, 0, 0, 0], dtype=bool)
+    p = np.array([0.9, 0.8, 0.7, 0.6, 0.4, 0.3, 0.8, 0.2, 0.1, 0.45])
+    m = classifier_metrics(y, p)
+    assert (m["tp"], m["fn"], m["fp"], m["tn"]) == (4, 2, 1, 3)
+    assert m["accuracy"] == pytest.approx(7 / 10) and m["feasible_fraction"] == 0.6
+    assert m["balanced_accuracy"] == pytest.approx(0.5 * (4 / 6 + 3 / 4))
+    assert m["infeasible_precision"] == pytest.approx(3 / 5)  # 3 of 5 rejected are infeasible
+    assert m["infeasible_recall"] == pytest.approx(3 / 4)  # 3 of 4 infeasible rejected
+    assert m["brier"] == pytest.approx(np.mean((p - y) ** 2))
+    # the base rate's classifier: always feasible scores the base rate, balanced accuracy 0.5
+    const = classifier_metrics(y, np.ones(10))
+    assert const["accuracy"] == 0.6 and const["balanced_accuracy"] == 0.5
+    assert const["infeasible_recall"] == 0.0 and np.isnan(const["infeasible_precision"])
+    # a threshold moves the predictions
+    assert classifier_metrics(y, p, threshold=0.85)["tp"] == 1
+
+
+def test_roc_auc_ties_and_one_class_splits():
+    # feasible {0.5, 0.8}, infeasible {0.5, 0.2}: pairs 0.5-0.5 tie (1/2), three ordered
+    y = np.array([1, 0, 1, 0], dtype=bool)
+    p = np.array([0.5, 0.5, 0.8, 0.2])
+    assert roc_auc(y, p) == pytest.approx(3.5 / 4)
+    assert roc_auc(y, np.full(4, 0.3)) == 0.5  # all tied
+    assert roc_auc(y, 1 - p) == pytest.approx(0.5 / 4)
+    one = np.ones(3, dtype=bool)
+    m = classifier_metrics(one, np.array([0.9, 0.2, 0.6]))
+    assert np.isnan(m["roc_auc"]) and np.isnan(m["balanced_accuracy"])
+    assert missing_class(one) == "no infeasible rows" and missing_class(~one) == "no feasible rows"
+    assert missing_class(y) is None and missing_class(np.array([], bool)) == "no rows"
+
+
+def test_weighted_scores_are_the_scores_of_repeated_rows():
+    """A bootstrap weight is a row repeated: the weighted ROC-AUC and balanced accuracy equal
+    the plain ones on the rows repeated that often (ties included)."""
+    rng = np.random.default_rng(3)
+    y = rng.random(60) < 0.7
+    p = np.round(rng.random(60), 1)  # many ties
+    w = rng.integers(0, 4, size=(5, 60)).astype(float)
+    auc = weighted_roc_auc(y, p)(w)
+    bal = weighted_balanced_accuracy(y, p >= 0.5)(w)
+    for d in range(5):
+        rep = np.repeat(np.arange(60), w[d].astype(int))
+        assert auc[d] == pytest.approx(roc_auc(y[rep], p[rep]), abs=1e-12)
+        want = classifier_metrics(y[rep], p[rep])["balanced_accuracy"]
+        assert bal[d] == pytest.approx(want, abs=1e-12)
+
+
+def test_paired_interval_resamples_scenes():
+    rng = np.random.default_rng(0)
+    scenes = np.repeat(np.arange(30), 8)
+    y = rng.random(240) < 0.6
+    p = np.clip(0.4 * y + 0.6 * rng.random(240), 0, 1)
+    a = weighted_roc_auc(y, p)
+    assert paired_interval(a, a, scenes) == (0.0, 0.0, 0.0)
+    # b: the scores of a, made better on every infeasible row; a strictly positive interval
+    b = weighted_roc_auc(y, np.where(y, p, 0.5 * p))
+    diff, lo, hi = paired_interval(a, b, scenes, draws=500, seed=1)
+    assert 0 < lo <= diff <= hi
+    assert paired_interval(a, b, scenes, draws=500, seed=1) == (diff, lo, hi)  # seeded
+
+
+def test_threshold_by_hand_and_on_ties():
+    y = np.array([0, 0, 0, 0, 0, 1, 1, 1, 1], dtype=bool)
+    p = np.array([0.9, 0.7, 0.4, 0.3, 0.1, 0.95, 0.8, 0.6, 0.5])
+    # 20 % of 5 infeasible: one may pass; the 2nd highest (0.7) must not: midway to 0.8
+    t = choose_threshold(y, p, 0.2)
+    assert t["threshold"] == pytest.approx(0.75) and t["infeasible_passed"] == 0.2
+    assert t["feasible_passed"] == 0.5 and t["n_infeasible"] == 5 and t["reason"] is None
+    assert choose_threshold(y, p, 0.0)["threshold"] == pytest.approx(0.925)  # above 0.9
+    assert choose_threshold(y, p, 1.0)["threshold"] == 0.0  # all may pass
+    # tied infeasible rows pass or fail together: one allowed, two tied at the top, none pass
+    tied = choose_threshold(np.array([0, 0, 0, 1], bool), np.array([0.7, 0.7, 0.2, 0.9]), 0.34)
+    assert tied["threshold"] == pytest.approx(0.8) and tied["infeasible_passed"] == 0.0
+    none = choose_threshold(np.ones(4, bool), np.array([0.2, 0.5, 0.7, 0.9]), 0.05)
+    assert none["threshold"] is None and "no infeasible rows" in none["reason"]
+    with pytest.raises(ValueError, match="max_infeasible_passed must lie in"):
+        choose_threshold(y, p, 1.5)
+
+
+def test_threshold_is_the_lowest_within_the_rate():
+    rng = np.random.default_rng(7)
+    for _ in range(20):
+        y = rng.random(200) < 0.8
+        p = np.round(rng.random(200) * (0.5 + 0.5 * y), 2)
+        rate = float(rng.choice([0.0, 0.05, 0.1, 0.3]))
+        t = choose_threshold(y, p, rate)["threshold"]
+        assert np.mean(p[~y] >= t) <= rate
+        lower = p[p < t]
+        if len(lower):  # the next row down would break the rate
+            assert np.mean(p[~y] >= lower.max()) > rate
+
+
+@pytest.fixture(scope="module")
+def calibrated_once(tmp_path_factory):
+    """A copy of the published bundle whose validation scenes are every fixture scene that is
+    not one of its test scenes (the published split holds no infeasible fixture row), with
+    thresholds chosen on them. The published folder itself is never written."""
+    from models.bundling import calibrate_thresholds
+    from models.data import load_category
+
+    folder = tmp_path_factory.mktemp("bundle") / "calibrated"
+    shutil.copytree(BUNDLED, folder)
+    meta = json.loads((folder / "bundle.json").read_text())
+    for k in (0, 2, 3, 4):
+        split = meta["categories"][str(k)]["split"]
+        scenes = np.unique(load_category(DATA, k).scene)
+        split["val_scenes"] = sorted(set(scenes.tolist()) - set(split["test_scenes"]))
+        split["train_scenes"] = sorted(set(split["train_scenes"]) - set(split["val_scenes"]))
+    (folder / "bundle.json").write_text(json.dumps(meta))
+    return folder, calibrate_thresholds(folder, DATA, 0.05)
+
+
+@pytest.fixture
+def calibrated(calibrated_once, tmp_path):
+    """A private copy of :func:`calibrated_once` (a test may break it)."""
+    folder, chosen = calibrated_once
+    shutil.copytree(folder, tmp_path / "calibrated")
+    return tmp_path / "calibrated", chosen
+
+
+def test_calibrated_bundle_stores_thresholds_old_ones_default(calibrated):
+    folder, chosen = calibrated
+    old, new = load_bundle(BUNDLED), load_bundle(folder)
+    assert all(old.threshold(k) == 0.5 for k in old.categories)  # published before issue 15
+    meta = json.loads((folder / "bundle.json").read_text())["categories"]
+    for k in range(10):
+        th = meta[str(k)]["threshold"]
+        assert th == chosen[str(k)] and th["split"] == "val"
+        assert new.threshold(k) == th["value"]
+        if k in (1, 5, 6, 7, 8, 9):  # no rows of these categories in the fixture
+            assert th["value"] == 0.5 and not th["chosen"] and "no shards" in th["reason"]
+    # the fixture's categories hold infeasible validation rows: thresholds chosen on them
+    for k in ("0", "2", "3", "4"):
+        th = meta[k]["threshold"]
+        assert th["chosen"] and th["n_infeasible"] > 0 and th["infeasible_passed"] <= 0.05
+    bad = json.loads((folder / "bundle.json").read_text())
+    bad["categories"]["3"]["threshold"]["value"] = 1.5
+    (folder / "bundle.json").write_text(json.dumps(bad))
+    with pytest.raises(BundleError, match=r"categories\.3\.threshold\.value must be .* got 1\.5"):
+        load_bundle(folder)
+
+
+def test_learned_oracle_uses_the_bundle_thresholds_unless_set(calibrated, tmp_path):
+    from planner.oracles import LearnedOracle, TransitionBatch, make_oracle
+    from planner.robot import Robot
+    from planner.scenes import make_scene
+    from planner.transitions import TransitionModel
+    from planner.transitions.categories import encode_batch
+
+    env = make_scene("steep_slope")
+    robot = Robot()
+    cands = TransitionModel.from_config(env, robot, "paper60").candidates(env.start)
+    com = np.array([0.0, 0.0, 1.0])
+    batch = TransitionBatch(env.start, cands.moves, cands.stances, com, np.zeros(3))
+    folder = tmp_path / "set"
+    shutil.copytree(BUNDLED, folder)
+    bundle = load_bundle(folder)
+    _, _, groups = encode_batch(batch.stance, batch.moves, batch.com, batch.com_vel)
+    prob = {k: bundle.predict(k, X)[0] for k, (_, X) in groups.items()}
+    meta = json.loads((folder / "bundle.json").read_text())
+    for k, p in prob.items():  # a threshold inside each category's probabilities
+        meta["categories"][str(k)]["threshold"] = {"value": float(np.median(p))}
+    (folder / "bundle.json").write_text(json.dumps(meta))
+    bundle = load_bundle(folder)
+    want = np.zeros(len(batch), bool)
+    for k, (rows, _) in groups.items():
+        want[rows] = prob[k] >= bundle.threshold(k)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # no override: no warning
+        oracle = make_oracle("learned", bundle=bundle, threshold=None)
+    res = oracle.evaluate(batch)
+    assert oracle.threshold_source == "bundle"
+    np.testing.assert_array_equal(res.feasible, want)
+    with pytest.warns(UserWarning, match=r"planner.oracle.threshold=0.5 overrides"):
+        fixed = LearnedOracle(bundle, threshold=0.5)
+    assert fixed.threshold == 0.5 and fixed.threshold_source == "planner.oracle.threshold"
+    every = np.zeros(len(batch), bool)
+    for k, (rows, _) in groups.items():
+        every[rows] = prob[k] >= 0.5
+    np.testing.assert_array_equal(fixed.evaluate(batch).feasible, every)
+    assert not np.array_equal(want, every)  # the stored thresholds made a difference
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # an old bundle and 0.5: nothing is overridden
+        assert LearnedOracle(load_bundle(BUNDLED), 0.5).threshold == 0.5
+    assert LearnedOracle(load_bundle(BUNDLED)).thresholds == dict.fromkeys(range(10), 0.5)
+    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
+        cfg = compose("plan", overrides=["planner=learned"])
+    assert cfg.planner.oracle.threshold is None  # the bundle's, by default
+
+
+def report_cfg(tmp_path, *overrides):
+    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
+        return compose(
+            "report",
+            overrides=[f"data={DATA}", f"out={tmp_path}/r", "bootstrap.draws=200", *overrides],
+        )
+
+
+def test_report_prints_base_rates_scores_and_calibration(calibrated, tmp_path):
+    from models.report import report
+
+    folder, _ = calibrated
+    out = report(report_cfg(tmp_path, f"model={folder}", "split=val"))
+    assert (tmp_path / "r.calibration.png").stat().st_size > 0
+    rows = {r["category"]: r for r in out["rows"]}
+    assert sorted(rows) == [0, 2, 3, 4]  # the fixture's validation scenes of the bundle
+    for k, r in rows.items():
+        assert r["threshold"] == load_bundle(folder).threshold(k)
+        # on the scenes it was chosen on, the threshold keeps its promise: <= 5 % passed
+        assert r["infeasible_recall"] >= 0.95
+        m = classifier_metrics(r["_clf"]["y"], r["_clf"]["p"], r["threshold"])
+        assert r["balanced_accuracy"] == m["balanced_accuracy"] or (
+            np.isnan(m["balanced_accuracy"]) and r["roc_auc_note"]
+        )
+    text = out["text"]
+    assert "| cat | rows | feasible base rate | accuracy | balanced accuracy | ROC-AUC |" in text
+    for line in text.splitlines():  # every accuracy printed has its base rate in the row
+        if line.startswith("| 2 |"):
+            assert f"{rows[2]['feasible_fraction']:.1%}" in line
+    with open(tmp_path / "r.csv") as f:
+        header = f.readline().strip().split(",")
+    assert header[2:6] == ["feasible_fraction", "accuracy", "paper_accuracy", "balanced_accuracy"]
+
+
+def test_compare_pairs_against_the_best_on_validation(calibrated, tmp_path):
+    from models.report import report
+
+    folder, _ = calibrated
+    ov = ["split=all", "reference=best_val", f"compare=[{BUNDLED},{folder}]"]
+    out = report(report_cfg(tmp_path, *ov))
+    assert out["reference"] in (str(BUNDLED), str(folder))
+    text = out["text"]
+    assert f"reference {out['reference']}: the best on validation scenes" in text
+    paired = text.split("Paired differences")[1]
+    # the same networks: ROC-AUC and MAEs differ by exactly 0; only the threshold moved
+    row0 = next(ln for ln in paired.splitlines() if ln.startswith("| 0 |"))
+    assert "+0.000 (+0.000 to +0.000)" in row0 and "+0.0 (+0.0 to +0.0)" in row0
+    assert len(list(tmp_path.glob("r.*.calibration.png"))) == 2
+
+
+def test_zoo_publish_list_and_rank(calibrated, tmp_path):
+    from models.leaderboard import rank
+    from models.publishing import index_entry
+
+    folder, _ = calibrated
+    entry = index_entry(folder, "cdyn-cal", 1, "calibrated copy", data_dir=DATA)
+    assert sorted(entry["held_out"]["categories"]) == [0]  # the bundle's test scenes here
+    assert sorted(entry["validation"]["categories"]) == [0, 2, 3, 4]
+    assert set(entry["inference_us_per_sample"]) == {"batch1", "batch64"}
+    assert all(v > 0 for v in entry["inference_us_per_sample"].values())
+    index = yaml.safe_load((ROOT / "models" / "zoo.yaml").read_text())
+    index["models"][0]["bundled"] = str(BUNDLED)
+    index["models"].append({**entry, "bundled": str(folder)})
+    index["default"] = "cdyn-cal"
+    path = tmp_path / "zoo.yaml"
+    path.write_text(yaml.safe_dump(index, sort_keys=False))
+    run = [sys.executable, "models/zoo.py", "--index", str(path)]
+    res = subprocess.run([*run, "list"], cwd=ROOT, capture_output=True, text=True, timeout=60)
+    assert res.returncode == 0, res.stderr
+    board = [ln for ln in res.stdout.splitlines() if ln.startswith("| ")]
+    held = entry["held_out"]["categories"][0]
+    # the published entry: its headline metrics where they hold the figure, else "-"
+    assert board[1] == "|  | cdyn-mlp3x256 v4 | v3 | - | - | 0.786 | 0.152 | 9.9 | - | - |"
+    # the new one: its held-out scenes here are category 0's, all feasible: scores n/a ("-")
+    assert held["roc_auc"] is None and held["balanced_accuracy"] is None
+    t = entry["inference_us_per_sample"]
+    assert board[2] == (
+        f"| * | cdyn-cal v1 | v3 | - | - | - | - | {held['mae_com_mm']:.1f} | "
+        f"{t['batch1']:.1f} | {t['batch64']:.2f} |"
+    )
+    res = subprocess.run([*run, "rank"], cwd=ROOT, capture_output=True, text=True, timeout=60)
+    assert res.returncode == 0, res.stderr
+    assert "best on validation: cdyn-cal" in res.stdout
+    assert "cdyn-mlp3x256: no validation scores published" in res.stdout
+    better = {0: {"balanced_accuracy": 0.95, "roc_auc": 0.97, "mae_com_mm": 8.0}}
+    worse_auc = {0: {"balanced_accuracy": 0.9504, "roc_auc": 0.90, "mae_com_mm": 5.0}}
+    undefined = {0: {"balanced_accuracy": None, "roc_auc": None, "mae_com_mm": 1.0}}
+    # balanced accuracy rounded to 0.001 ties, so ROC-AUC decides; undefined ranks last
+    assert rank({"u": undefined, "w": worse_auc, "b": better}) == ["b", "w", "u"]
