@@ -49,7 +49,7 @@ ROOT = Path(__file__).resolve().parents[1]
 class RecordingOracle(LearnedOracle):
     """The learned oracle, keeping every batch it evaluates."""
 
-    def __init__(self, bundle, threshold: float = 0.5):
+    def __init__(self, bundle, threshold: float | None = None):
         super().__init__(bundle, threshold)
         self.batches = []
 
