@@ -55,7 +55,7 @@ def make_oracle(
     if unknown:  # a typo such as planner.oracle.treshold must not pass silently
         raise ConfigError(f"unknown option(s) {unknown} of the {kind} oracle; valid: {valid}")
     if kind == "quasi_static":
-        return QuasiStaticOracle(robot, **options)
+        return QuasiStaticOracle(robot, optimizer, **options)
     if kind == "optimizer":
         return OptimizerOracle(optimizer, **options)
     if bundle is None:

@@ -1,17 +1,30 @@
-"""Quasi-static oracle: static equilibrium of each new stance by one LP (paper VIII, [8]).
+"""Quasi-static oracle: a contact transition is feasible when it can be walked statically (paper
+section VIII's baseline, with the optimizer's contact and kinematic model).
 
-Each contact's wrench cone is spanned by forces at the 4 corners of its support rectangle, each
-inside a friction pyramid of ``n_edges`` edges lying on the true cone (an inner, conservative
-linearisation). The CoM is a decision variable on the XY plane, bounded to the XY bounding box of
-the feet rectangles (origin inside: the feet mean), at ``com_height`` above the mean feet position,
-pulled towards the feet mean by a small L1 cost. Static balance requires
+The optimizer's transition from stance S0 by the move (e, target) to S1 (planner/optimizer/
+schedule.py) has phase 1 in S0 (the CoM shifts), phase 2 in the held stance H = S0 without e
+(e in the air; a palm being added: H = S0; a palm being broken: H = S1), and touchdown at its
+last knot. Its knot constraints bound the CoM by the reach of S0's contacts (at the heading of
+S0) up to lift-off, of H during the swing, and of S1 (at the heading of S1) plus the CoM box at
+touchdown. Quasi-statically (velocity 0 throughout) the CoM c is held still from lift-off to
+touchdown, so c must be
 
-    sum_i lam_i u_i = -g / |g|                  (forces, in body weights)
-    sum_i lam_i (p_i x u_i) + F x c = 0          (moments about the origin, F = -g / |g|)
+* statically balanced on H (planner.oracles.static_balance: the optimizer's inner friction
+  pyramid, CoP rectangle and torsion limit, one LP);
+* within reach of every contact of S0 at S0's heading (lift-off: e is still at its old place)
+  and of S1 at S1's heading (touchdown: e at its target), hence of H;
+* inside the optimizer's final CoM box of S1 (``com_box``; the box binds at touchdown).
 
-with lam >= 0. All K children of an expansion go into one block-diagonal LP with elastic slacks
-on the equalities; minimising the total slack decouples the blocks, and a block is feasible when
-its slack is below ``tol``. Solved with scipy's HiGHS. No dynamics cost, CoM velocity zero.
+Continuity: for a fixed stance S, the set B(S) of static CoMs balanced on S and within its
+reach limits (max-reach balls, min-reach half-spaces) is convex: it is the projection of a
+polyhedron (forces, c) intersected with convex sets of c. H is a subset of S0 and of S1, so a
+c balanced on H is balanced on S0 and S1 (the other contacts carry nothing). The parent's CoM
+c0 was this oracle's answer for the move into S0, so it lies in B(S0), and c lies in B(S0)
+too: the straight line c0 -> c stays in B(S0) (phase 1), c is held through the swing, and after
+touchdown c lies in B(S1), where the next transition starts. So the continuity is implied and
+not checked, except at the root, whose CoM (the scene's nominal start CoM) is not this oracle's
+answer: there it is checked once (balanced on S0 and within reach, c fixed). The CoM after the
+transition, reported as ``com`` (velocity 0, objective 0), is c.
 """
 
 from __future__ import annotations
@@ -19,134 +32,131 @@ from __future__ import annotations
 import time
 
 import numpy as np
-from scipy.optimize import linprog
-from scipy.sparse import block_diag, csr_matrix, hstack
 
+from planner.conf import defaults
 from planner.contact import Stance
+from planner.optimizer.config import OptimizerConfig
 from planner.oracles.base import DynamicsOracle, OracleResult, TransitionBatch
-from planner.robot import FEET, Robot
+from planner.oracles.static_balance import BalanceProblem, BalanceSolution, StaticBalanceLP
+from planner.robot import Robot
+
+_CONF = "planner/quasi_static.yaml"
 
 
-def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Row-wise cross product of (K, 3) arrays (np.cross is slow on small arrays)."""
-    return np.stack(
-        [
-            a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1],
-            a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
-            a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0],
-        ],
-        axis=1,
-    )
-
-
-def _skew(v: np.ndarray) -> np.ndarray:
-    x, y, z = v
-    return np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
+def _options() -> dict:
+    """The oracle's defaults: conf/planner/quasi_static.yaml's ``oracle`` keys."""
+    opts = defaults(_CONF)["oracle"]
+    for k in ("_target_", "kind"):
+        opts.pop(k, None)
+    return opts
 
 
 class QuasiStaticOracle(DynamicsOracle):
-    """Static balance of the stances after each transition.
+    """Quasi-static feasibility of each transition (see the module docstring).
 
     Args:
-        robot: mass, gravity, support sizes, com_height.
-        n_edges: edges of each linearised friction pyramid (>= 3).
-        tol: largest total slack [body weights] of a feasible stance.
+        robot: mass, gravity, supports, reach limits, shoulder offsets, com_height.
+        optimizer: a CentroidalOptimizer or an OptimizerConfig whose constraint parameters
+            (cop_margin, torsion_factor, final_com_lo/hi) apply; None: the config defaults.
+        tol: largest total LP slack of a feasible transition [body weights, m].
+        lever_shares: shares of the torsion's lever-term bound charged to the tangential force
+            (1) rather than to the CoP offset (0), tried in turn (static_balance's ``s``).
+        com_box: also require the optimizer's final CoM box of the stance after the move.
+        reach_tol: largest reach-ball violation of a returned CoM [m].
+        max_cut_rounds: cutting-plane rounds of the reach balls.
+        (None: the value in conf/planner/quasi_static.yaml.)
     """
 
     name = "quasi_static"
 
-    def __init__(self, robot: Robot, n_edges: int = 4, tol: float = 1e-7):
-        self.robot, self.n_edges, self.tol = robot, int(n_edges), float(tol)
-        g = np.asarray(robot.gravity, dtype=float)
-        self.F = -g / np.linalg.norm(g)
-        th = 2 * np.pi * np.arange(self.n_edges) / self.n_edges
-        self._edges_unit = np.c_[np.cos(th), np.sin(th), np.zeros_like(th)]
+    def __init__(
+        self,
+        robot: Robot,
+        optimizer=None,
+        tol: float | None = None,
+        lever_shares: list[float] | None = None,
+        com_box: bool | None = None,
+        reach_tol: float | None = None,
+        max_cut_rounds: int | None = None,
+    ):
+        given = {
+            "tol": tol,
+            "lever_shares": lever_shares,
+            "com_box": com_box,
+            "reach_tol": reach_tol,
+            "max_cut_rounds": max_cut_rounds,
+        }
+        opts = {**_options(), **{k: v for k, v in given.items() if v is not None}}
+        config = getattr(optimizer, "config", optimizer)
+        self.config: OptimizerConfig = OptimizerConfig() if config is None else config
+        self.robot, self.com_box = robot, bool(opts.pop("com_box"))
+        self.lp = StaticBalanceLP(robot, self.config, **opts)
         self.calls, self.time_s = 0, 0.0
-        self.pull = 1e-3  # [1/m] cost pulling the CoM to the feet mean; < 1 keeps slack first
-        self._Fx = _skew(self.F)  # F x c = Fx @ c
-        self._b = np.concatenate([self.F, -self._Fx[:, 2] * robot.com_height])
-        self._cache: dict = {}
+        self._own: dict[bytes, None] = {}  # CoMs this oracle returned (parents known balanced)
+        self._root: dict[tuple, bool] = {}
 
-    def _generators(self, c) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(unit generators U (4E, 3), moments p x U about the world origin, corners (4, 3)) of
-        one contact, cached by pose (children of an expansion share most contacts)."""
-        key = (c.effector, c.position.tobytes(), c.rpy.tobytes(), c.mu)
-        hit = self._cache.get(key)
-        if hit is None:
-            lx, ly = 0.5 * np.asarray(self.robot.support(c.effector))
-            R = c.rotation
-            loc = np.array([[lx, ly, 0], [-lx, ly, 0], [-lx, -ly, 0], [lx, -ly, 0]])
-            pts = c.position + loc @ R.T  # (4, 3)
-            u = (self._edges_unit * c.mu + np.array([0.0, 0.0, 1.0])) @ R.T
-            u /= np.linalg.norm(u, axis=1, keepdims=True)  # (E, 3) world
-            P = np.repeat(pts, len(u), axis=0)
-            U = np.tile(u, (4, 1))
-            hit = (U, _cross(P, U), pts)
-            if len(self._cache) > 200_000:
-                self._cache.clear()
-            self._cache[key] = hit
-        return hit
+    def _box(self, stance: Stance):
+        centre = stance.feet_mean() + np.array([0.0, 0.0, self.robot.com_height])
+        return (centre, stance.feet_yaw()) if self.com_box else None, centre
 
-    def _block(self, stance: Stance):
-        """(A (6, n), b (6,), n_lambda, origin, com bounds) of one stance's equilibrium."""
-        origin = stance.feet_mean()
-        gens = [self._generators(c) for c in stance.contacts]
-        U = np.concatenate([g[0] for g in gens])
-        Mo = np.concatenate([g[1] for g in gens]) - _cross(origin[None], U)
-        cxy = (
-            np.concatenate(
-                [
-                    g[2][:, :2]
-                    for g, c in zip(gens, stance.contacts, strict=True)
-                    if c.effector in FEET
-                ]
-            )
-            - origin[:2]
+    def transition_problem(self, before: Stance, move, after: Stance) -> BalanceProblem:
+        """The static balance problem of one transition (held stance, reach set, box)."""
+        effector = move[0]
+        held = tuple(c for c in before.contacts if c.effector != effector)
+        h0, h1 = before.feet_yaw(), after.feet_yaw()
+        reach = tuple((c, h0) for c in before.contacts) + tuple((c, h1) for c in after.contacts)
+        box, centre = self._box(after)
+        return BalanceProblem(held, reach, box, centre)
+
+    def stance_problem(self, stance: Stance, com: np.ndarray | None = None) -> BalanceProblem:
+        """Static balance of a stance held still (with its CoM box), at ``com`` if given."""
+        h = stance.feet_yaw()
+        box, centre = self._box(stance)
+        fixed = com is not None
+        c_nom = np.asarray(com, dtype=float) if fixed else centre
+        return BalanceProblem(
+            stance.contacts, tuple((c, h) for c in stance.contacts), box, c_nom, fixed
         )
-        n = len(U)
-        A = np.zeros((6, n + 4))  # lam, then c_xy = d+ - d- relative to the feet mean
-        A[:3, :n] = U.T
-        A[3:, :n] = Mo.T
-        A[3:, n : n + 2] = self._Fx[:, :2]
-        A[3:, n + 2 :] = -self._Fx[:, :2]
-        return A, self._b, n, origin, (cxy.min(0), cxy.max(0))
+
+    def solve(self, problems: list[BalanceProblem]) -> list[BalanceSolution]:
+        """The LP's solutions (forces, CoPs, torques, CoM) of ``problems``."""
+        return self.lp.solve(problems)
 
     def static_feasible(self, stances: list[Stance]) -> tuple[np.ndarray, np.ndarray]:
-        """(feasible (K,), CoM (K, 3) world [m]) of the stances, one LP for all."""
-        k = len(stances)
-        if k == 0:
-            return np.zeros(0, dtype=bool), np.zeros((0, 3))
-        blocks = [self._block(s) for s in stances]
-        A = block_diag([blk[0] for blk in blocks], format="csr")
-        eye = csr_matrix(np.eye(6 * k))
-        A_eq = hstack([A, eye, -eye], format="csr")
-        b_eq = np.concatenate([blk[1] for blk in blocks])
-        bounds = []
-        cost = []
-        for _, _, n, _, (lo, hi) in blocks:
-            bounds += [(0, None)] * n + [(0, hi[0]), (0, hi[1]), (0, -lo[0]), (0, -lo[1])]
-            cost += [0.0] * n + [self.pull] * 4
-        bounds += [(0, None)] * (12 * k)
-        nx = A.shape[1]
-        cost = np.concatenate([cost, np.ones(12 * k)])
-        res = linprog(cost, A_eq=A_eq, b_eq=b_eq, bounds=bounds, method="highs")
-        com = np.full((k, 3), np.nan)
-        if res.status != 0:
-            return np.zeros(k, dtype=bool), com
-        x = res.x
-        slack = x[nx:].reshape(2, k, 6).sum(axis=(0, 2))
-        feasible = slack <= self.tol
-        col = 0
-        for i, (_, _, n, origin, _) in enumerate(blocks):
-            cxy = x[col + n : col + n + 2] - x[col + n + 2 : col + n + 4]
-            com[i] = origin + np.array([cxy[0], cxy[1], self.robot.com_height])
-            col += n + 4
+        """(feasible (K,), CoM (K, 3) world [m]) of stances held still, one LP for all."""
+        sols = self.solve([self.stance_problem(s) for s in stances])
+        feasible = np.array([s.feasible for s in sols], dtype=bool)
+        com = np.array([s.com for s in sols]).reshape(-1, 3)
         return feasible, com
+
+    def _parent_ok(self, batch: TransitionBatch) -> bool:
+        """Whether the batch's CoM is a static CoM of its stance (checked at the root only)."""
+        com = np.asarray(batch.com, dtype=float)
+        if com.tobytes() in self._own:
+            return True
+        key = (hash(batch.stance), com.tobytes())
+        if key not in self._root:
+            self._root[key] = self.solve([self.stance_problem(batch.stance, com)])[0].feasible
+        return self._root[key]
 
     def evaluate(self, batch: TransitionBatch) -> OracleResult:
         t0 = time.perf_counter()
         k = len(batch)
-        feasible, com = self.static_feasible(batch.stances)
+        out = OracleResult.empty(k)
+        if k and self._parent_ok(batch):
+            probs = [
+                self.transition_problem(batch.stance, m, s)
+                for m, s in zip(batch.moves, batch.stances, strict=True)
+            ]
+            for j, sol in enumerate(self.solve(probs)):
+                out.feasible[j] = sol.feasible
+                if sol.feasible:
+                    out.com[j] = sol.com
+                    if len(self._own) > 200_000:
+                        self._own.clear()
+                    self._own[sol.com.tobytes()] = None
+        out.d_dyn[:] = 0.0
+        out.com_vel[:] = 0.0
         self.calls += k
         self.time_s += time.perf_counter() - t0
-        return OracleResult(feasible, np.zeros(k), com, np.zeros((k, 3)))
+        return out
