@@ -171,22 +171,23 @@ class StaticBalanceLP:
     def com_rows(self, prob: BalanceProblem, cuts: list) -> tuple[np.ndarray, np.ndarray]:
         """Rows (A (r, 3), b (r,)) of A c <= b: reach planes, min-reach half-spaces, the box."""
         q, radii, normals = self.centres(prob)
-        rows, rhs = [], []
-        for i in range(len(q)):
-            for u in (*_DIRS, *[u for j, u in cuts if j == i]):
-                rows.append(u)
-                rhs.append(radii[i, 1] + u @ q[i])
-            rows.append(-normals[i])
-            rhs.append(-radii[i, 0] - normals[i] @ q[i])
+        m = len(q)
+        # tangent planes u . c <= r_max + u . q of every ball, then its cuts, then min reach
+        rows = [np.tile(_DIRS, (m, 1))]
+        rhs = [(radii[:, 1, None] + q @ _DIRS.T).reshape(-1)]
+        for j, u in cuts:
+            rows.append(u[None])
+            rhs.append(np.array([radii[j, 1] + u @ q[j]]))
+        rows.append(-normals)
+        rhs.append(-radii[:, 0] - np.einsum("ij,ij->i", normals, q))
         if prob.box is not None:
             centre, h = prob.box
             ch, sh = np.cos(h), np.sin(h)
             axes = np.array([[ch, sh, 0.0], [-sh, ch, 0.0], [0.0, 0.0, 1.0]])
             lo, hi = np.asarray(self.config.final_com_lo), np.asarray(self.config.final_com_hi)
-            for k in range(3):
-                rows += [axes[k], -axes[k]]
-                rhs += [hi[k] + axes[k] @ centre, -lo[k] - axes[k] @ centre]
-        return np.array(rows).reshape(-1, 3), np.array(rhs)
+            rows += [axes, -axes]
+            rhs += [hi + axes @ centre, -lo - axes @ centre]
+        return np.concatenate(rows), np.concatenate(rhs)
 
     def _block(self, prob: BalanceProblem, cuts: list, s: float):
         """Dense LP block: (A_eq, b_eq, A_ub, b_ub, cost, upper bounds) of one problem.
