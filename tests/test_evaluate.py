@@ -74,11 +74,17 @@ def test_smoke_writes_records_table_and_plots(smoke_run):
 def test_first_confirmed_time_is_search_time_plus_every_confirmation(smoke_run):
     """Recomputed from the record: found_at of the accepted solution + the wall of each
     confirmation in the order found up to it; the paper order's count matches its walls."""
+    confirmed = 0
     for rec in load_records(smoke_run[0] / "smoke"):
         walls = {c["index"]: c for c in rec["confirmations"]}
         assert len(walls) == len(rec["confirmations"])  # no sequence solved twice
         i = rec["first_confirmed_index"]
-        assert i is not None and walls[i]["feasible"]
+        if i is None:  # a failure: no time, and no confirmation accepted any solution
+            assert rec["first_confirmed_s"] is None
+            assert not any(c["feasible"] for c in rec["confirmations"])
+            continue
+        confirmed += 1
+        assert walls[i]["feasible"]
         assert all(not walls[j]["feasible"] for j in range(i))
         expect = rec["solutions"][i]["found_at_s"] + sum(walls[j]["wall_s"] for j in range(i + 1))
         assert rec["first_confirmed_s"] == pytest.approx(expect, rel=1e-9)
@@ -90,6 +96,7 @@ def test_first_confirmed_time_is_search_time_plus_every_confirmation(smoke_run):
             assert rec["predicted_objective_sum"] > 0
         else:
             assert rec["predicted_objective_sum"] == 0
+    assert confirmed >= 2  # both learned trials confirm within 40 expansions
 
 
 def test_rerun_resumes_and_a_partial_record_is_rerun(smoke_run, tmp_path):
