@@ -51,12 +51,13 @@ COLUMNS = [
 
 
 def trials(cfg: DictConfig) -> list[Trial]:
-    """Every (scene, planner, seed) of ``scenes`` x ``planners`` x ``seeds``."""
+    """Every (scene, planner, seed) of ``scenes`` x ``planners`` x ``seeds``, seed by seed: an
+    interrupted run holds the same seeds for every scene and planner."""
     return [
         Trial(str(scene), seed, str(planner))
+        for seed in seeds(cfg)
         for scene in cfg.scenes
         for planner in cfg.planners
-        for seed in seeds(cfg)
     ]
 
 
