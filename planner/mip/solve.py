@@ -218,38 +218,33 @@ def plan_mip(
     # the cap covers the whole trial: SCIP gets what the build left of it
     _configure(model, float(time_limit_s) - build_s, seed, opts)
     model.optimize()
-    solve_s = time.perf_counter() - t0
+    return _result(env, built, int(n_contacts), time.perf_counter() - t0, build_s)
+
+
+def _result(env: Environment, built: _Built, n_contacts: int, solve_s: float, build_s: float):
+    """The :class:`MipResult` of a solved model."""
+    model = built.model
     status = str(model.getStatus())
     stats = {
-        "variables": model.getNVars(),
-        "binaries": model.getNBinVars(),
-        "constraints": model.getNConss(),
+        "variables": model.getNVars(transformed=False),
+        "binaries": sum(len(c) for c in built.fs.choice),
+        "constraints": model.getNConss(transformed=False),
         "regions_per_step": [len(c) for c in built.fs.choice[2:]],
         "nodes": model.getNNodes(),
     }
     sols = model.getSols()
     if not sols or status not in _FOUND:
-        return MipResult(
-            False,
-            status,
-            [],
-            solve_s,
-            build_s,
-            None,
-            int(n_contacts),
-            f"SCIP stopped with status {status} and no solution",
-            stats=stats,
-        )
+        msg = f"SCIP stopped with status {status} and no solution"
+        return MipResult(False, status, [], solve_s, build_s, None, n_contacts, msg, stats=stats)
     first = min(sols, key=model.getSolTime)
-    stances = read_stances(env, built, model, model.getBestSol())
     return MipResult(
         True,
         status,
-        stances,
+        read_stances(env, built, model, model.getBestSol()),
         solve_s,
         build_s,
         float(model.getObjVal()),
-        int(n_contacts),
+        n_contacts,
         f"SCIP {status}: {len(sols)} solution(s), gap {model.getGap():.3g}",
         first_solution_s=build_s + float(model.getSolTime(first)),
         gap=float(model.getGap()),
