@@ -171,6 +171,10 @@ def _configure(model, time_limit_s: float, seed: int, opts: MipOptions) -> None:
     model.setParam("randomization/randomseedshift", int(seed) % 2**31)
     model.setParam("parallel/maxnthreads", int(opts.threads))
     model.setParam("lp/threads", int(opts.threads))
+    # SCIP's wheel links its own Ipopt and MUMPS; calling them in a process that has loaded
+    # CasADi's corrupts the heap (munmap_chunk(): invalid pointer, in subnlp on the convex reach
+    # rows). The NLP relaxation is only used by heuristics here: off.
+    model.setParam("nlp/disable", True)
     if opts.emphasis != "default":
         model.setEmphasis(getattr(ps.SCIP_PARAMEMPHASIS, opts.emphasis.upper()))
 
