@@ -96,23 +96,28 @@ def _ms(values: list[float]) -> str:
 
 
 def table(records: list[dict]) -> str:
-    """Markdown table per contact count: mean ± std over the trials with a solution [s]."""
+    """Markdown table per contact count: counts, and mean ± std [s] over the trials with a
+    solution (time to a confirmed sequence: build + solve + confirmation of the reported one)."""
     rows = [
-        "| contacts | solved / trials | statuses | first solution [s] | reported solution [s] "
-        "| confirmed (reported) | confirmed (first) | confirmation [s] |",
-        "|---|---|---|---|---|---|---|---|",
+        "| contacts | solved / trials | SCIP status | first solution [s] | first confirmed "
+        "| reported solution [s] | final gap | reported confirmed | confirmation [s] "
+        "| to a confirmed sequence [s] |",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for n in sorted({r["n_contacts"] for r in records}):
         rs = [r for r in records if r["n_contacts"] == n]
         ok = [r for r in rs if r["found"]]
+        conf = [r for r in ok if r.get("confirmed")]
         statuses = ", ".join(
             f"{s} {sum(r['status'] == s for r in rs)}" for s in sorted({r["status"] for r in rs})
         )
+        gaps = f"{max(r['gap'] for r in ok):.3f} max" if ok else "-"
         rows.append(
             f"| {n} | {len(ok)}/{len(rs)} | {statuses} "
-            f"| {_ms([r['first_solution_s'] for r in ok])} | {_ms([r['solve_s'] for r in ok])} "
-            f"| {sum(bool(r.get('confirmed')) for r in ok)}/{len(ok)} "
+            f"| {_ms([r['first_solution_s'] for r in ok])} "
             f"| {sum(bool(r.get('first_confirmed')) for r in ok)}/{len(ok)} "
-            f"| {_ms([r['confirm_s'] for r in ok])} |"
+            f"| {_ms([r['solve_s'] for r in ok])} | {gaps} "
+            f"| {len(conf)}/{len(ok)} | {_ms([r['confirm_s'] for r in ok])} "
+            f"| {_ms([r['solve_s'] + r['confirm_s'] for r in conf])} |"
         )
     return "\n".join(rows)
