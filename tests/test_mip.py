@@ -120,6 +120,16 @@ def test_rubble_field_plan_goes_to_the_sequence_optimizer():
         assert out.result.max_violation <= OptimizerConfig().feasibility_tol
 
 
+def test_options_come_from_the_conf_node():
+    from hydra import compose, initialize_config_dir
+    from hydra.utils import instantiate
+
+    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
+        cfg = compose(overrides=["+mip=default", "mip.gap=0.1"])
+    assert instantiate(cfg.mip) == MipOptions.of(cfg.mip) == MipOptions.of({"gap": 0.1})
+    assert MipOptions().gap == 0.05  # conf/mip/default.yaml's
+
+
 def test_bad_options_and_counts_are_named():
     with pytest.raises(ConfigError, match=r"unknown mip option.*'gapp'"):
         MipOptions.of({"gapp": 0.1})

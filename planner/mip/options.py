@@ -94,9 +94,11 @@ class MipOptions:
         if isinstance(options, MipOptions):
             return options
         names = {f.name for f in fields(cls)}
+        # a composed Hydra node (conf/mip/default.yaml) may come as is
+        options = {str(k): v for k, v in options.items() if k not in ("_target_", "_convert_")}
         unknown = sorted(set(options) - names)
         if unknown:
             raise ConfigError(
                 f"unknown mip option(s) {unknown}; valid (see {_FILE}): {', '.join(sorted(names))}"
             )
-        return replace(cls(), **dict(options))
+        return replace(cls(), **options)
