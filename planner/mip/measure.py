@@ -49,9 +49,17 @@ def trial(seed: int, n_contacts: int, cap_s: float, robot: Robot, optimizer, opt
     rec.update(confirmed=best.feasible, confirm_status=best.status, confirm_s=best.wall_s)
     if res.first_stances and _key(res.first_stances) != _key(res.stances):
         first = confirm(replace(res, stances=res.first_stances), optimizer, com0)
-        rec.update(first_confirmed=first.feasible, first_confirm_s=first.wall_s)
+        rec.update(
+            first_confirmed=first.feasible,
+            first_confirm_status=first.status,
+            first_confirm_s=first.wall_s,
+        )
     else:
-        rec.update(first_confirmed=best.feasible, first_confirm_s=best.wall_s)
+        rec.update(
+            first_confirmed=best.feasible,
+            first_confirm_status=best.status,
+            first_confirm_s=best.wall_s,
+        )
     return rec
 
 
