@@ -12,7 +12,17 @@ from omegaconf import OmegaConf
 
 from tests.conftest import CONF, ROOT
 
-GROUPS = ("env", "robot", "optimizer", "planner", "transitions", "arch", "datagen", "train")
+GROUPS = (
+    "env",
+    "robot",
+    "optimizer",
+    "planner",
+    "transitions",
+    "arch",
+    "datagen",
+    "train",
+    "mip",
+)
 
 
 def options():
@@ -70,6 +80,7 @@ def test_entry_points_are_thin_hydra_wrappers(script: Path):
         ("planner.robot:Robot", "robot/humanoid.yaml"),
         ("planner.contact_planner:PlannerParams", "planner/search.yaml"),
         ("datagen.collect:SamplerConfig", "datagen/default.yaml"),
+        ("planner.mip:MipOptions", "mip/default.yaml"),
     ],
 )
 def test_dataclass_defaults_are_the_yaml_defaults(cls, conf_file):
