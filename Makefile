@@ -49,9 +49,10 @@ mlflow-ui: setup
 	$(BIN)/mlflow ui --backend-store-uri sqlite:///mlflow.db \
 		--default-artifact-root ./mlartifacts --host 127.0.0.1 --port 5000
 
-# Dataset v3 (10 categories x 20000 rows; resumable) and the default model trained on it.
+# Dataset v4 (10 categories x 100000 rows): pulled from the DVC remote you configure, or rebuilt
+# (resumable) without one, then checked against the committed manifest (datasets/README.md).
 data: setup
-	$(BIN)/dvc repro datagen_v3
+	$(PYTHON) datagen/fetch.py
 
 train: setup
 	$(PYTHON) models/train.py -m category=0,1,2,3,4,5,6,7,8,9 arch=mlp3x256 data=datasets/v3

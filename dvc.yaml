@@ -1,9 +1,12 @@
 # Data and model pipeline. `dvc repro` regenerates what changed; `dvc push` stores the shards in
-# the default remote (a local directory, see .dvc/config; S3 in datasets/README.md).
+# the remote the user configures (none ships: datasets/README.md shows an S3, an HTTP and a local
+# one); `make data` pulls v4 from it, or rebuilds it without one (datagen/fetch.py).
 # The datagen stage resumes into its category folders (persist: the shards are never deleted
 # before a run; a version is bound to its generator config).
 vars:
   - n: 20000
+    # dataset v4's rows per category (the paper's size)
+    n_v4: 100000
     shard_size: 5000
     seed: 0
     workers: 2
@@ -18,9 +21,38 @@ stages:
     cmd: >-
       python datagen/run.py category=all n=${n} version=v3 seed=${seed}
       shard_size=${shard_size} workers=${workers} progress=false optimizer=ipopt
-    deps:
-      - datagen
-      - planner
+      env=tilted_random datagen=default
+    # what decides the labels: the label code's import graph (tests/test_dvc.py checks it), not
+    # the search, the oracles or the docs, whose changes leave a dataset as it is
+    deps: &label_code
+      - datagen/__init__.py
+      - datagen/build.py
+      - datagen/collect.py
+      - datagen/errors.py
+      - datagen/executor.py
+      - datagen/faults.py
+      - datagen/generate.py
+      - datagen/lock.py
+      - datagen/objects.py
+      - datagen/rows.py
+      - datagen/run.py
+      - datagen/schema.py
+      - datagen/shards.py
+      - datagen/summary.py
+      - datagen/validate.py
+      - datagen/verify.py
+      - planner/__init__.py
+      - planner/atomic.py
+      - planner/cli.py
+      - planner/conf.py
+      - planner/contact.py
+      - planner/errors.py
+      - planner/geometry.py
+      - planner/robot.py
+      - planner/optimizer
+      - planner/scenes
+      - planner/terrain
+      - planner/transitions
     params:
       - conf/generate.yaml:
           - seed
@@ -50,6 +82,71 @@ stages:
           persist: true
       - datasets/v3/category=9:
           persist: true
+
+  # Dataset v4 (issue 15): the scenes widened to the feasibility boundary (conf/env/
+  # tilted_random_v4.yaml, conf/datagen/v4.yaml), labelled by the fast solve path (the default).
+  datagen_v4:
+    cmd: >-
+      python datagen/run.py category=all n=${n_v4} version=v4 seed=${seed}
+      shard_size=${shard_size} workers=${workers} progress=false
+    deps: *label_code
+    params:
+      - conf/generate.yaml:
+          - seed
+      - conf/datagen/default.yaml:
+      - conf/datagen/v4.yaml:
+      - conf/optimizer/ipopt.yaml:
+      - conf/optimizer/fast.yaml:
+      - conf/robot/humanoid.yaml:
+      - conf/transitions/paper38.yaml:
+      - conf/env/tilted_random.yaml:
+      - conf/env/tilted_random_v4.yaml:
+    outs:
+      - datasets/v4/category=0:
+          persist: true
+      - datasets/v4/category=1:
+          persist: true
+      - datasets/v4/category=2:
+          persist: true
+      - datasets/v4/category=3:
+          persist: true
+      - datasets/v4/category=4:
+          persist: true
+      - datasets/v4/category=5:
+          persist: true
+      - datasets/v4/category=6:
+          persist: true
+      - datasets/v4/category=7:
+          persist: true
+      - datasets/v4/category=8:
+          persist: true
+      - datasets/v4/category=9:
+          persist: true
+
+  # v4's validation and test rows (datagen.split.scene_parts), committed in git (cache: false) so
+  # that the reports run on a fresh clone without the training rows.
+  heldout_v4:
+    cmd: python datagen/heldout.py datasets/v4 datasets/v4-heldout
+    deps:
+      - datasets/v4/category=0
+      - datasets/v4/category=1
+      - datasets/v4/category=2
+      - datasets/v4/category=3
+      - datasets/v4/category=4
+      - datasets/v4/category=5
+      - datasets/v4/category=6
+      - datasets/v4/category=7
+      - datasets/v4/category=8
+      - datasets/v4/category=9
+      - datagen/heldout.py
+      - datagen/split.py
+    params:
+      - conf/train/default.yaml:
+          - split
+          - split_seed
+    outs:
+      - datasets/v4-heldout:
+          cache: false
 
   # Train the published default on the version (both networks of all 10 categories, tracked in
   # MLflow), register it and write the bundle into the zoo's bundled entry (git-tracked, hence

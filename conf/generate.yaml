@@ -1,12 +1,14 @@
 # python datagen/run.py category=7 n=100000 [seed= workers= shard_size= version= out_dir= executor=local|ray]
 # Collects labelled transitions of one category by running the planner's expansion with the
 # optimizer in the loop on random tilted_random scenes (paper section VII, Fig. 3).
+# The defaults build dataset v4 (its scenes and sampler: env=tilted_random_v4 datagen=v4); v3 is
+# `version=v3 env=tilted_random datagen=default optimizer=ipopt` (dvc.yaml's datagen_v3).
 defaults:
-  - env: tilted_random
+  - env: tilted_random_v4
   - robot: humanoid
   - optimizer: fast
   - transitions: paper38
-  - datagen: default
+  - datagen: v4
   - hydra: dyncontact
   - _self_
 
@@ -18,7 +20,7 @@ n: 1000
 # base seed: work unit u of category k explores scene seed derived from (seed, k, u)
 seed: 0
 # dataset version folder under out_dir; a version is bound to its generator config
-version: v3
+version: v4
 out_dir: datasets
 # rows per Parquet shard (the last one may hold fewer)
 shard_size: 5000

@@ -49,9 +49,9 @@ from datagen.faults import UnitFault, checked_solve, crash_fault, transition_of
 from datagen.objects import build_scene, robot_and_optimizer
 from datagen.rows import feature_key, solve_row, state_key
 from planner.conf import yaml_defaults
-from planner.robot import FEET
+from planner.robot import FEET, PALMS
 from planner.transitions import TransitionModel, encode_batch
-from planner.transitions.categories import needs_walls, palms_before
+from planner.transitions.categories import CATEGORIES, needs_walls, palms_before
 
 
 @dataclass(frozen=True)
@@ -70,6 +70,14 @@ class SamplerConfig:
     steer_patience: int | None
     keep_steering: bool
     walk_before_palms: int
+    # (lo, hi) [m/s]: each scene's start state moves at a uniform speed in [lo, hi] in a uniform
+    # horizontal direction; (0, 0), dataset v3's (its bound config predates the key), starts at
+    # rest. conf/datagen/v4.yaml sets it.
+    start_com_speed: tuple[float, float] = (0.0, 0.0)
+    # palm-move categories (4, 5, 6, 8, 9): once a scene's walk holds the category's palms, it
+    # first makes a random 0..N foot steps with them held, so that the feet reach stances only
+    # the palms make feasible (0, dataset v3's, solves targets at once). conf/datagen/v4.yaml.
+    walk_with_palms: int = 0
 
 
 @dataclass(frozen=True)
@@ -97,6 +105,7 @@ class _State:
     com: np.ndarray
     com_vel: np.ndarray
     depth: int = 0  # transitions from the scene's start
+    held: int = -1  # transitions made since the category's palms were reached (-1: not there)
     cands: Any = None  # the transition model's candidates, computed on first expansion
     enc: Any = None  # their categories, mirroring and features
     used: set = field(default_factory=set)  # candidate indices already solved from here
@@ -143,6 +152,9 @@ class UnitCollector:
         self.frontier: list[_State] = []
         self.scene_seed, self.scenes = -1, 0
         self.walk_steps = 0  # foot steps the current scene walks before steering toward palms
+        self.held_steps = 0  # foot steps it then makes with the category's palms held
+        moves_palm = CATEGORIES[self.k].moved in PALMS
+        self.walks_held = bool(self.sampler.walk_with_palms and self.need_palms and moves_palm)
         self.seen_states: set = set()
         self.seen_x: set = set()
         self.seen_side: set = set()
@@ -164,7 +176,7 @@ class UnitCollector:
             state = self.expand(i)
             if state is None:
                 continue
-            walking = state.depth < self.walk_steps
+            walking = state.depth < self.walk_steps or 0 <= state.held < self.held_steps
             if not walking and self.solve_targets(state):
                 continue
             if not self.steer(state, walking):
@@ -185,9 +197,21 @@ class UnitCollector:
             if len(env.walls) >= self.need_walls:
                 break
         self.model = TransitionModel.from_config(env, self.robot, self.cfg["transitions"])
-        self.frontier = [_State(env.start, env.start_com(self.robot.com_height), np.zeros(3))]
+        com = env.start_com(self.robot.com_height)
+        self.frontier = [_State(env.start, com, self.start_com_vel())]
         if self.sampler.walk_before_palms and self.k:
             self.walk_steps = int(self.rng.integers(self.sampler.walk_before_palms + 1))
+        if self.walks_held:
+            self.held_steps = int(self.rng.integers(self.sampler.walk_with_palms + 1))
+
+    def start_com_vel(self) -> np.ndarray:
+        """The start state's CoM velocity [m/s], world frame: at rest unless ``start_com_speed``
+        asks for motion (drawn only then, so that v3's units keep their draws)."""
+        lo, hi = (float(v) for v in self.sampler.start_com_speed)
+        if hi <= 0.0:
+            return np.zeros(3)
+        speed, heading = self.rng.uniform(lo, hi), self.rng.uniform(-np.pi, np.pi)
+        return np.array([speed * np.cos(heading), speed * np.sin(heading), 0.0])
 
     def pick(self) -> int:
         """Index of the frontier state to expand: the newest, or with probability
@@ -284,9 +308,11 @@ class UnitCollector:
             return None
         if not (res.feasible and float(np.linalg.norm(res.com_vel)) <= self.sampler.max_com_speed):
             return res
-        child = _State(
-            cands.stances[c], np.asarray(res.com), np.asarray(res.com_vel), state.depth + 1
+        stance = cands.stances[c]
+        held = (
+            -1 if len(stance.palms) != self.need_palms else state.held + 1 if state.held >= 0 else 0
         )
+        child = _State(stance, np.asarray(res.com), np.asarray(res.com_vel), state.depth + 1, held)
         if self.sampler.dedupe:
             key = state_key(child.stance, child.com, child.com_vel)
             if key in self.seen_states:

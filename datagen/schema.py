@@ -5,6 +5,7 @@ The names of ``x``'s entries are :func:`planner.transitions.categories.feature_n
 
 from __future__ import annotations
 
+import hashlib
 import json
 from collections.abc import Mapping, Sequence
 
@@ -78,6 +79,32 @@ def shard_metadata(
     return {k.encode(): v.encode() for k, v in meta.items()}
 
 
+#: columns that differ between two builds of the same rows (timings): not in the labels' hash
+UNHASHED_COLUMNS = ("solve_ms",)
+LABELS_KEY = b"dyncontact.labels_sha256"
+
+
+def labels_sha256(table: pa.Table) -> str:
+    """sha256 of a shard's row values without its timings (:data:`UNHASHED_COLUMNS`).
+
+    A rebuild of a version gives the same rows, labels included, but other solve times, so its
+    files differ from the published ones; this hash, which the manifest records per shard, does
+    not. It hashes the values (column names, then each column as JSON), not a file or buffer
+    layout, so a table read back from Parquet or cut from a larger one hashes as its rows do.
+    """
+    h = hashlib.sha256()
+    for name in table.column_names:
+        if name not in UNHASHED_COLUMNS:
+            h.update(json.dumps([name, table.column(name).to_pylist()]).encode())
+    return h.hexdigest()
+
+
+def with_labels_sha256(table: pa.Table) -> pa.Table:
+    """``table`` with :func:`labels_sha256` of its rows in its metadata."""
+    meta = {**(table.schema.metadata or {}), LABELS_KEY: labels_sha256(table).encode()}
+    return table.replace_schema_metadata(meta)
+
+
 def read_metadata(schema: pa.Schema) -> dict:
     """Decode :func:`shard_metadata` from a Parquet file's schema."""
     raw = {k.decode(): v.decode() for k, v in (schema.metadata or {}).items()}
@@ -92,6 +119,8 @@ def read_metadata(schema: pa.Schema) -> dict:
         # a shard that does not say holds its own category's rows
         "source": int(raw.get("dyncontact.source_category", raw["dyncontact.category"])),
         "faults": json.loads(raw.get("dyncontact.faults", "[]")),
+        # v4 on; v3's shards predate it
+        "labels_sha256": raw.get(LABELS_KEY.decode()),
     }
 
 

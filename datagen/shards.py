@@ -23,7 +23,13 @@ import pyarrow.parquet as pq
 
 from datagen.errors import ConfigMismatchError, DatasetError
 from datagen.lock import writer_lock
-from datagen.schema import DATASET_SCHEMA, read_metadata, rows_to_table, shard_metadata
+from datagen.schema import (
+    DATASET_SCHEMA,
+    read_metadata,
+    rows_to_table,
+    shard_metadata,
+    with_labels_sha256,
+)
 from datagen.validate import validate_values
 from datagen.verify import TEMPORARY_GLOBS, sha256, verify_category
 from planner.atomic import atomic_path, write_text
@@ -38,6 +44,7 @@ class ShardInfo:
     units: tuple[int, int]
     source: int  # the category whose run wrote it (itself, or a run keeping steering rows)
     faults: tuple = ()  # its units' faults (datagen.faults.UnitFault as JSON)
+    labels_sha256: str | None = None  # datagen.schema.labels_sha256 (v4 on)
 
 
 def flatten(d: Mapping, prefix: str = "") -> dict[str, object]:
@@ -113,6 +120,7 @@ class DatasetVersion:
                     meta["units"],
                     meta["source"],
                     tuple(meta["faults"]),
+                    meta["labels_sha256"],
                 )
             )
         return out
@@ -171,7 +179,7 @@ class DatasetVersion:
             source=source,
             faults=faults,
         )
-        table = rows_to_table(rows, input_size, meta)
+        table = with_labels_sha256(rows_to_table(rows, input_size, meta))
         with self.lock():
             taken = [int(p.stem.split("-")[1]) for p in d.glob("part-*.parquet")]
             path = d / f"part-{max(taken, default=-1) + 1:05d}.parquet"
@@ -224,6 +232,7 @@ class DatasetVersion:
                         "units": list(s.units),
                         "source_category": s.source,
                         "sha256": sha256(s.path),
+                        **({"labels_sha256": s.labels_sha256} if s.labels_sha256 else {}),
                         **({"faults": list(s.faults)} if s.faults else {}),
                     }
                     for s in shards

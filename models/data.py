@@ -18,6 +18,7 @@ from torch.utils.data import DataLoader, TensorDataset
 
 from datagen.errors import DatasetError
 from datagen.schema import read_metadata
+from datagen.split import scene_parts
 from datagen.verify import verify_category
 from planner.bundle import encode_inputs, log_objective, objective_median
 from planner.errors import DyncontactError
@@ -130,12 +131,22 @@ def com_anchor(feature_names: list[str]) -> dict[str, list[int]]:
     return {"left": cols("left_foot"), "right": cols("right_foot")}
 
 
-def split_by_scene(scene: np.ndarray, fractions=(0.8, 0.1, 0.1), seed: int = 0):
+#: versions split by a shuffle of the category's scenes; every later one by scene seed alone
+SHUFFLED_SPLIT_VERSIONS = ("v1", "v2", "v3")
+
+
+def split_by_scene(scene: np.ndarray, fractions=(0.8, 0.1, 0.1), seed: int = 0, version=None):
     """(train, val, test) row indices with every scene on one side only.
 
-    Scenes are shuffled with ``seed``; validation and test get at least one scene each (when
-    there are three or more), training the rest.
+    For v1-v3 (and ``version=None``) scenes are shuffled with ``seed``; validation and test get
+    at least one scene each (when there are three or more), training the rest. From v4 on a
+    scene's side is a hash of its seed and ``seed`` (datagen.split.scene_parts), the function the
+    committed held-out rows (datasets/v4-heldout) are cut with, so they are this split's
+    validation and test rows.
     """
+    if version is not None and version not in SHUFFLED_SPLIT_VERSIONS:
+        parts = scene_parts(scene, fractions, seed)
+        return tuple(np.flatnonzero(parts == p) for p in range(3))
     scenes = np.unique(scene)
     rng = np.random.default_rng(seed)
     rng.shuffle(scenes)

@@ -20,7 +20,7 @@ from planner.transitions.categories import feature_names
 from tests.conftest import CONF, DATAGEN_SMALL, ROOT
 from tests.conftest import generate_config as config
 
-V = "v3"  # the default version of conf/generate.yaml
+V = "v4"  # the default version of conf/generate.yaml
 
 
 def test_shards_are_self_describing_and_labels_real(tmp_path):
@@ -346,7 +346,7 @@ def test_fixture_rows_regenerate_exactly_from_their_bound_config():
     config its shard carries, gives the same rows."""
     from datagen.collect import UnitTask, collect_unit
 
-    (shard,) = [s for s in DatasetVersion(ROOT / "tests" / "data", V).shards(3) if s.source == 3]
+    (shard,) = [s for s in DatasetVersion(ROOT / "tests" / "data", "v3").shards(3) if s.source == 3]
     t = pq.read_table(shard.path)
     cfg = read_metadata(t.schema)["config"]
     stored = t.filter(pc.equal(t.column("unit"), 0))
@@ -376,6 +376,7 @@ def test_walk_before_palms_starts_palm_transitions_in_motion():
             "datagen.rows_per_unit=12",
             "datagen.max_solves_per_unit=60",
             f"datagen.walk_before_palms={walk}",
+            "datagen.start_com_speed=[0,0]",  # v4's start in motion aside: the walk's effect
         )
         assert u.rows and all(r["move_effector"].endswith("palm") for r in u.rows)
         speeds[walk] = [np.linalg.norm(r["com_vel0_world"]) for r in u.rows]

@@ -31,7 +31,7 @@ from datagen.verify import TEMPORARY_GLOBS, keyed_rows, sha256, verify_version
 from tests.conftest import DATAGEN_SMALL, ROOT
 from tests.conftest import generate_config as config
 
-V = "v3"
+V = "v4"  # the default version of conf/generate.yaml
 TINY = ("category=0", "n=48", "shard_size=4", "workers=1")
 ENV = {**os.environ, "PYTHONPATH": str(ROOT), "OMP_NUM_THREADS": "1"}
 
@@ -367,7 +367,7 @@ def test_an_invalid_shard_is_refused_at_load_naming_it(tmp_path, case):
     from models.data import load_category
 
     v = tmp_path / V
-    shutil.copytree(ROOT / "tests" / "data" / V, v)
+    shutil.copytree(ROOT / "tests" / "data" / "v3", v)  # the fixture
     file = "category=4/part-00000.parquet"
     pq.write_table(_bad_table(pq.read_table(v / file), case), v / file)
     reseal(v, file)

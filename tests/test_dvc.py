@@ -1,8 +1,9 @@
-"""`dvc repro` of the datagen stage, made tiny, in a temporary copy of the project, then push and
-pull."""
+"""`dvc repro` of the datagen stages, made tiny, in a temporary copy of the project, then push and
+pull; `make data` (datagen/fetch.py) with and without a remote; the stages' deps."""
 
 from __future__ import annotations
 
+import json
 import os
 import re
 import shutil
@@ -33,7 +34,7 @@ def project_copy(tmp_path) -> Path:
         else:
             shutil.copy(src, dst / name)
     spec = yaml.safe_load((dst / "dvc.yaml").read_text())
-    spec["vars"][0].update({"n": 2, "shard_size": 2, "seed": 0, "workers": 1})
+    spec["vars"][0].update({"n": 2, "n_v4": 2, "shard_size": 2, "seed": 0, "workers": 1})
     (dst / "dvc.yaml").write_text(yaml.safe_dump(spec, sort_keys=False))
     (dst / "conf" / "datagen" / "default.yaml").write_text(
         (ROOT / "conf" / "datagen" / "default.yaml")
@@ -44,18 +45,81 @@ def project_copy(tmp_path) -> Path:
     return dst
 
 
-def test_dvc_repro_push_pull(project_copy, tmp_path):
-    env = {
+DVC = str(Path(sys.executable).parent / "dvc")
+LABEL_STAGES = ("datagen_v3", "datagen_v4")
+
+
+def dvc_env(project: Path) -> dict:
+    return {
         **os.environ,
         "DVC_NO_ANALYTICS": "1",
         "OMP_NUM_THREADS": "1",
+        "PYTHONPATH": str(project),
         "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}",
     }
-    dvc = str(Path(sys.executable).parent / "dvc")
-    p = project_copy
+
+
+def init_dvc(p: Path, env: dict) -> None:
     sh("git", "init", "-q", cwd=p, env=env)
-    sh(dvc, "init", "-q", cwd=p, env=env)
-    sh(dvc, "config", "core.analytics", "false", cwd=p, env=env)
+    sh(DVC, "init", "-q", cwd=p, env=env)
+    sh(DVC, "config", "core.analytics", "false", cwd=p, env=env)
+
+
+#: a real work unit of each kind (a foot move, palms added and broken), then the modules loaded
+_LABEL_MODULES = """
+import sys
+from datagen.collect import UnitTask, collect_unit
+from datagen.run import generator_config
+from tests.conftest import generate_config
+for k in (0, 1):
+    over = ("datagen.max_solves_per_unit=40", f"category={k}")
+    cfg = generator_config(generate_config("/unused", *over))
+    assert collect_unit(UnitTask(k, 0, 0, cfg)).rows
+for name, m in sorted(sys.modules.items()):
+    if name.split(".")[0] in ("planner", "datagen") and getattr(m, "__file__", None):
+        print(m.__file__)
+"""
+
+
+def covered(path: str, deps: list[str]) -> bool:
+    return any(path == d or path.startswith(d.rstrip("/") + "/") for d in deps)
+
+
+def test_label_stages_depend_on_the_label_code_only():
+    """Every module a labelling run imports is a dep of both datagen stages, and the search, the
+    oracles, the planner's front end and the docs are not: changing them leaves a dataset
+    valid (issue 15)."""
+    res = subprocess.run(
+        [sys.executable, "-c", _LABEL_MODULES],
+        cwd=ROOT,
+        env={**os.environ, "PYTHONPATH": str(ROOT)},
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert res.returncode == 0, res.stderr
+    used = sorted(str(Path(f).resolve().relative_to(ROOT)) for f in res.stdout.split())
+    assert "planner/optimizer/fast.py" in used and "planner/scenes/tilted_random.py" in used
+    stages = yaml.safe_load((ROOT / "dvc.yaml").read_text())["stages"]
+    for name in LABEL_STAGES:
+        deps = stages[name]["deps"]
+        assert [f for f in used if not covered(f, deps)] == [], name
+        for other in (
+            "planner/search/ana_star.py",
+            "planner/oracles/learned.py",
+            "docs/planner.md",
+            "planner/contact_planner.py",
+            "planner/viewer.py",
+            "datagen/stats.py",
+        ):
+            assert not covered(other, deps), (name, other)
+
+
+def test_dvc_repro_push_pull(project_copy, tmp_path):
+    env = dvc_env(project_copy)
+    dvc = DVC
+    p = project_copy
+    init_dvc(p, env)
     sh(dvc, "remote", "add", "-d", "local", str(tmp_path / "remote"), cwd=p, env=env)
     # datagen_v3 feeds train, which feeds report (those train on real data: not run here)
     md = sh(dvc, "dag", "--md", cwd=p, env=env)
@@ -77,6 +141,48 @@ def test_dvc_repro_push_pull(project_copy, tmp_path):
     sh(dvc, "pull", "datagen_v3", cwd=p, env=env)
     assert shard.exists()
     # a changed generator parameter makes the stage stale
+    # the search and the docs are not label code: the stage stays up to date
+    (p / "planner" / "search" / "ana_star.py").write_text("# another search\n")
+    assert "up to date" in sh(dvc, "status", "datagen_v3", cwd=p, env=env).lower()
     cfg = p / "conf" / "datagen" / "default.yaml"
     cfg.write_text(cfg.read_text().replace("targets_per_state: 4", "targets_per_state: 3"))
     assert "datagen_v3" in sh(dvc, "status", "datagen_v3", cwd=p, env=env)
+
+
+def test_make_data_rebuilds_without_a_remote_and_pulls_with_one(project_copy, tmp_path):
+    """`make data` (datagen/fetch.py): no remote, one line and a rebuild; a rebuild again gives
+    the committed labels; a local remote's pull gives the committed files; a shard that differs
+    from the committed manifest fails, named."""
+    from datagen.fetch import NO_REMOTE
+
+    p, env = project_copy, dvc_env(project_copy)
+    init_dvc(p, env)
+    fetch = [sys.executable, "datagen/fetch.py"]
+
+    def make_data(code: int = 0):
+        res = subprocess.run(fetch, cwd=p, env=env, capture_output=True, text=True, timeout=600)
+        assert res.returncode == code, f"{res.stdout}\n{res.stderr}"
+        assert "Traceback" not in res.stdout + res.stderr
+        return res
+
+    first = make_data()
+    assert first.stdout.splitlines()[0] == NO_REMOTE
+    v4 = p / "datasets" / "v4"
+    assert (v4 / "category=9").is_dir() and (v4 / "manifest.json").exists()
+    parts = [v4 / f"category={k}" for k in range(10)]
+    for d in parts:
+        shutil.rmtree(d)
+    again = make_data()  # against the committed manifest, by the labels (solve times differ)
+    assert "labels_sha256, rows" in again.stdout.splitlines()[-1]
+    sh(DVC, "remote", "add", "-d", "store", str(tmp_path / "remote"), cwd=p, env=env)
+    sh(DVC, "push", "datagen_v4", cwd=p, env=env)
+    for d in parts:
+        shutil.rmtree(d)
+    pulled = make_data()
+    assert "pulled datagen_v4" in pulled.stdout and "(sha256, rows)" in pulled.stdout
+    manifest = json.loads((v4 / "manifest.json").read_text())
+    shard = manifest["categories"]["9"]["shards"][0]
+    shard["sha256"] = "0" * 64
+    (v4 / "manifest.json").write_text(json.dumps(manifest))
+    bad = make_data(code=1)
+    assert f"BAD {v4}/{shard['file']}" in bad.stderr

@@ -20,17 +20,38 @@ def tilted_random(
     wall_probability: float = 0.8,
     goal_distance: float = 2.5,
     mu: float = 0.5,
+    max_step_height: float = 0.0,
+    wall_tilt_deg: float | None = None,
 ) -> Environment:
     """A grid of ground tiles, each tilted randomly in x and y, and up to one wall per side.
 
     Each wall exists with ``wall_probability``; its distance from the path's centre line is uniform
     in ``wall_distance`` [m] and its orientation is rotated about vertical by up to
-    +/- wall_yaw_deg and tilted like the ground. The first tile row is flat so that every scene has
-    a valid start stance. Reproducible from ``seed``.
+    +/- wall_yaw_deg and tilted and leaned within +/- ``wall_tilt_deg`` [deg] (None: like the
+    ground, ``max_tilt_deg``). With ``max_step_height`` [m] > 0 every tile but the first row is
+    raised by a uniform height in [0, max_step_height], so neighbouring tiles make steps up and
+    down of up to that height (the transition model's ``max_step_height`` is the edge of the step
+    set). The first tile row is flat and at height 0 so that every scene has a valid start
+    stance. Reproducible from ``seed``; the defaults give dataset v3's scenes, draw for draw.
     """
     rng = np.random.default_rng(seed)
     tilts = random_tilts(rng, rows * cols, max_tilt_deg)
     tilts[:cols] = 0.0
+    walls = _walls(
+        rng,
+        rows * cols,
+        rows * pitch,
+        pitch,
+        wall_distance,
+        wall_yaw_deg,
+        wall_probability,
+        max_tilt_deg if wall_tilt_deg is None else wall_tilt_deg,
+        mu,
+    )
+    # drawn after the walls, so that the default (no steps) keeps v3's scenes draw for draw
+    heights = np.zeros(rows * cols)
+    if max_step_height > 0.0:
+        heights[cols:] = rng.uniform(0.0, max_step_height, size=(rows - 1) * cols)
     y0 = -0.5 * (cols - 1) * pitch
     surfaces = []
     for r in range(rows):
@@ -39,25 +60,46 @@ def tilted_random(
             surfaces.append(
                 tile(
                     i,
-                    ((r - 0.5) * pitch, y0 + c * pitch, 0.0),
+                    ((r - 0.5) * pitch, y0 + c * pitch, heights[i]),
                     (pitch - gap, pitch - gap),
                     roll=tilts[i, 0],
                     pitch=tilts[i, 1],
                     mu=mu,
                 )
             )
-    length = rows * pitch
+    surfaces = tuple(surfaces + walls)
+    meta = {
+        "generator": "tilted_random",
+        "seed": seed,
+        "max_tilt_deg": max_tilt_deg,
+        "walls": len(walls),
+    }
+    if max_step_height > 0.0:
+        meta["max_step_height"] = max_step_height
+    return Environment(
+        "tilted_random",
+        surfaces,
+        stance_on(surfaces, (0.0, 0.0)),
+        GoalRegion((goal_distance, 0.0), 0.3),
+        meta,
+    )
+
+
+def _walls(rng, first_id, length, pitch, distance, yaw_deg, probability, tilt_deg, mu) -> list:
+    """Up to one wall per side of the path: present with ``probability``, at a uniform distance
+    in ``distance`` [m] from the centre line, yawed by up to +/- ``yaw_deg`` and tilted and
+    leaned by up to +/- ``tilt_deg`` [deg]; 3 m long and 2 m high, centred 1.2 m up."""
     walls = []
     for sign in (1.0, -1.0):
-        if rng.uniform() > wall_probability:
+        if rng.uniform() > probability:
             continue
-        dist = rng.uniform(*wall_distance)
-        dyaw = np.deg2rad(rng.uniform(-wall_yaw_deg, wall_yaw_deg))
-        tilt, lean = random_tilts(rng, 1, max_tilt_deg)[0]
+        dist = rng.uniform(*distance)
+        dyaw = np.deg2rad(rng.uniform(-yaw_deg, yaw_deg))
+        tilt, lean = random_tilts(rng, 1, tilt_deg)[0]
         yaw = -sign * np.pi / 2 + dyaw
         walls.append(
             wall(
-                len(surfaces) + len(walls),
+                first_id + len(walls),
                 (0.5 * length - 0.75 * pitch, sign * dist, 1.2),
                 length,
                 2.0,
@@ -67,17 +109,4 @@ def tilted_random(
                 mu=mu,
             )
         )
-    surfaces = tuple(surfaces + walls)
-    meta = {
-        "generator": "tilted_random",
-        "seed": seed,
-        "max_tilt_deg": max_tilt_deg,
-        "walls": len(walls),
-    }
-    return Environment(
-        "tilted_random",
-        surfaces,
-        stance_on(surfaces, (0.0, 0.0)),
-        GoalRegion((goal_distance, 0.0), 0.3),
-        meta,
-    )
+    return walls

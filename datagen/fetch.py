@@ -1,0 +1,127 @@
+"""``make data``: dataset v4 from the DVC remote, or rebuilt, and checked against git either way.
+
+With a DVC remote configured (``dvc remote list`` names one), pulls the ``datagen_v4`` stage's
+shards; without one, or when the pull fails, says so in one line and rebuilds them with
+``dvc repro datagen_v4`` (which resumes a partial build). Then checks the shards against the
+manifest committed in git as it was before the run (sha256 and rows of every shard, no shard
+missing or extra) and reads each one (datagen.verify.verify_version). Exit status 0 only when
+both hold; DVC's own output is kept out of sight unless a step fails.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+from datagen.verify import verify_version
+
+STAGE = "datagen_v4"
+VERSION_DIR = Path("datasets/v4")
+NO_REMOTE = "no DVC remote configured (see datasets/README.md); rebuilding v4 with dvc repro"
+
+
+def dvc_executable() -> str:
+    """The ``dvc`` beside this Python (the project's venv), else the one on PATH."""
+    here = Path(sys.executable).parent / "dvc"
+    return str(here) if here.exists() else (shutil.which("dvc") or "dvc")
+
+
+def dvc(*args: str, cwd: Path, quiet: bool = True) -> subprocess.CompletedProcess:
+    """Run ``dvc args`` in ``cwd`` (captured when ``quiet``)."""
+    return subprocess.run([dvc_executable(), *args], cwd=cwd, capture_output=quiet, text=True)
+
+
+def remotes(root: Path) -> list[str]:
+    """Names of the configured DVC remotes (empty when none, or when DVC cannot say)."""
+    res = dvc("remote", "list", cwd=root)
+    return (
+        [ln.split()[0] for ln in res.stdout.splitlines() if ln.strip()]
+        if res.returncode == 0
+        else []
+    )
+
+
+def shard_table(manifest: dict, key: str = "sha256") -> dict[str, tuple[int, str]]:
+    """``{file: (rows, key's checksum)}`` of every shard a manifest lists."""
+    return {
+        s["file"]: (s["rows"], s.get(key))
+        for c in manifest.get("categories", {}).values()
+        for s in c["shards"]
+    }
+
+
+def manifest_differences(committed: dict, current: dict, key: str = "sha256") -> list[str]:
+    """What differs between two manifests' shards, one line per shard (empty: the same).
+
+    ``key``: ``sha256`` compares the files (a pull); ``labels_sha256`` the rows without their
+    solve times (a rebuild, whose timings differ: datagen.schema.labels_sha256).
+    """
+    a, b = shard_table(committed, key), shard_table(current, key)
+    out = [f"{f}: missing (the committed manifest lists it)" for f in sorted(set(a) - set(b))]
+    out += [f"{f}: not in the committed manifest" for f in sorted(set(b) - set(a))]
+    out += [
+        f"{f}: rows, {key} {b[f]} != committed {a[f]}"
+        for f in sorted(set(a) & set(b))
+        if a[f] != b[f]
+    ]
+    return out
+
+
+def fetch(root: Path, stage: str = STAGE, version_dir: Path = VERSION_DIR) -> int:
+    """Pull or rebuild ``stage``, then check ``version_dir`` (relative to ``root``); exit status."""
+    manifest = root / version_dir / "manifest.json"
+    committed = json.loads(manifest.read_text()) if manifest.exists() else None
+    names = remotes(root)
+    if names:
+        pulled = dvc("pull", stage, cwd=root)
+        if pulled.returncode != 0:
+            last = (pulled.stderr.strip().splitlines() or ["no output"])[-1]
+            print(
+                f"dvc pull from remote {names[0]!r} failed ({last}); rebuilding v4 with dvc repro",
+                flush=True,
+            )
+            names = []
+        else:
+            print(f"pulled {stage} from DVC remote {names[0]!r}", flush=True)
+    else:
+        print(NO_REMOTE, flush=True)
+    if not names:
+        built = dvc("repro", stage, cwd=root, quiet=False)
+        if built.returncode != 0:
+            print(f"error: dvc repro {stage} failed (exit {built.returncode})", file=sys.stderr)
+            return built.returncode
+    return check(root / version_dir, committed, "sha256" if names else "labels_sha256")
+
+
+def check(version_dir: Path, committed: dict | None, key: str = "sha256") -> int:
+    """Shards of ``version_dir`` against the committed manifest (by ``key``, see
+    :func:`manifest_differences`) and against their own (every file); exit status."""
+    problems = [f"{f}: {why}" for f, why in verify_version(version_dir)]
+    if committed is None:
+        print(f"{version_dir}: no committed manifest.json; checked against the rebuilt one only")
+    else:
+        current = json.loads((version_dir / "manifest.json").read_text())
+        problems += manifest_differences(committed, current, key)
+    for p in problems:
+        print(f"BAD {version_dir}/{p}", file=sys.stderr)
+    if problems:
+        print(f"{version_dir}: {len(problems)} problem(s); see datasets/README.md", file=sys.stderr)
+        return 1
+    rows = json.loads((version_dir / "manifest.json").read_text())["rows"]
+    print(f"{version_dir}: {rows} rows, every shard as in the committed manifest ({key}, rows)")
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--root", default=".", help="the project checkout (where dvc.yaml is)")
+    args = ap.parse_args(argv)
+    return fetch(Path(args.root).resolve())
+
+
+if __name__ == "__main__":
+    sys.exit(main())
