@@ -36,6 +36,7 @@ stages:
       - datagen/objects.py
       - datagen/rows.py
       - datagen/run.py
+      - datagen/sampler.py
       - datagen/schema.py
       - datagen/shards.py
       - datagen/summary.py

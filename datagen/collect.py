@@ -48,36 +48,10 @@ import numpy as np
 from datagen.faults import UnitFault, checked_solve, crash_fault, transition_of
 from datagen.objects import build_scene, robot_and_optimizer
 from datagen.rows import feature_key, solve_row, state_key
-from planner.conf import yaml_defaults
+from datagen.sampler import SamplerConfig
 from planner.robot import FEET, PALMS
 from planner.transitions import TransitionModel, encode_batch
 from planner.transitions.categories import CATEGORIES, needs_walls, palms_before
-
-
-@dataclass(frozen=True)
-@yaml_defaults("datagen/default.yaml")
-class SamplerConfig:
-    """Exploration parameters of a work unit; the defaults, and what each one does, are in
-    conf/datagen/default.yaml."""
-
-    rows_per_unit: int
-    max_solves_per_unit: int
-    targets_per_state: int
-    random_expand: float
-    max_com_speed: float
-    scene_tries: int
-    dedupe: bool
-    steer_patience: int | None
-    keep_steering: bool
-    walk_before_palms: int
-    # (lo, hi) [m/s]: each scene's start state moves at a uniform speed in [lo, hi] in a uniform
-    # horizontal direction; (0, 0), dataset v3's (its bound config predates the key), starts at
-    # rest. conf/datagen/v4.yaml sets it.
-    start_com_speed: tuple[float, float] = (0.0, 0.0)
-    # palm-move categories (4, 5, 6, 8, 9): once a scene's walk holds the category's palms, it
-    # first makes a random 0..N foot steps with them held, so that the feet reach stances only
-    # the palms make feasible (0, dataset v3's, solves targets at once). conf/datagen/v4.yaml.
-    walk_with_palms: int = 0
 
 
 @dataclass(frozen=True)
@@ -177,7 +151,7 @@ class UnitCollector:
             if state is None:
                 continue
             walking = state.depth < self.walk_steps or 0 <= state.held < self.held_steps
-            if not walking and self.solve_targets(state):
+            if not walking and self.solve_targets(self.in_motion(state)):
                 continue
             if not self.steer(state, walking):
                 self.frontier.pop(i)
@@ -212,6 +186,18 @@ class UnitCollector:
             return np.zeros(3)
         speed, heading = self.rng.uniform(lo, hi), self.rng.uniform(-np.pi, np.pi)
         return np.array([speed * np.cos(heading), speed * np.sin(heading), 0.0])
+
+    def in_motion(self, state: _State) -> _State:
+        """``state``, or with probability ``target_motion`` the same stance and CoM position
+        moving at a velocity drawn as the start's; it shares the candidates solved."""
+        p = self.sampler.target_motion
+        if p <= 0.0 or self.rng.uniform() >= p:
+            return state
+        vel = self.start_com_vel()
+        enc = encode_batch(state.stance, state.cands.moves, state.com, vel)
+        return _State(
+            state.stance, state.com, vel, state.depth, state.held, state.cands, enc, state.used
+        )
 
     def pick(self) -> int:
         """Index of the frontier state to expand: the newest, or with probability

@@ -254,10 +254,14 @@ def test_a_shard_of_a_retired_format_is_refused_where_it_is_read(tmp_path, units
     assert repr(units) in str(err.value)
 
 
+#: the mechanics below are v3's sampler on v3's scenes (tests/test_datagen_v4.py: v4's additions)
+V3_GENERATOR = ("env=tilted_random", "datagen=default")
+
+
 def _unit(category: int, *overrides: str):
     from datagen.collect import UnitTask, collect_unit
 
-    cfg = generator_config(config("/unused", f"category={category}", *overrides))
+    cfg = generator_config(config("/unused", f"category={category}", *V3_GENERATOR, *overrides))
     return collect_unit(UnitTask(category, 0, 0, cfg))
 
 
@@ -376,7 +380,6 @@ def test_walk_before_palms_starts_palm_transitions_in_motion():
             "datagen.rows_per_unit=12",
             "datagen.max_solves_per_unit=60",
             f"datagen.walk_before_palms={walk}",
-            "datagen.start_com_speed=[0,0]",  # v4's start in motion aside: the walk's effect
         )
         assert u.rows and all(r["move_effector"].endswith("palm") for r in u.rows)
         speeds[walk] = [np.linalg.norm(r["com_vel0_world"]) for r in u.rows]

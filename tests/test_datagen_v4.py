@@ -53,16 +53,31 @@ def test_start_state_moves_at_the_asked_speed():
         assert np.isclose(np.linalg.norm(v0), speed, atol=1e-12) and v0[2] == 0.0
 
 
+def test_target_motion_solves_targets_from_moving_states():
+    """With target_motion 1 every target row starts at a speed drawn as the start's; the rows
+    still come from the unit's walk (more than one stance)."""
+    u, _ = _unit(
+        0,
+        "datagen.start_com_speed=[0.5,0.5]",
+        "datagen.target_motion=1.0",
+        "datagen.rows_per_unit=8",
+    )
+    speeds = [np.linalg.norm(r["com_vel0_world"]) for r in u.rows]
+    assert len(u.rows) == 8 and np.allclose(speeds, 0.5, atol=1e-12)
+    assert len({json.dumps(r["stance_world"]) for r in u.rows}) > 1
+
+
 def test_walk_with_palms_moves_the_feet_before_the_targets():
     """A break-the-palm unit walks with its palm held: it keeps foot moves with a palm (categories
     2 and 3) as steering rows, where without the walk it makes one only when a state offers no
-    target (1 of its 21 steering rows here, against 25 of 56 with the walk)."""
+    target (2 of its 8 steering rows here, against 36 of 55 with the walk)."""
     moves = {}
     for walk in (0, 6):
         u, _ = _unit(
             4,
             f"datagen.walk_with_palms={walk}",
             "datagen.walk_before_palms=0",
+            "datagen.target_motion=0",
             "datagen.rows_per_unit=8",
             "datagen.max_solves_per_unit=60",
         )

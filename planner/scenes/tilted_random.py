@@ -22,6 +22,7 @@ def tilted_random(
     mu: float = 0.5,
     max_step_height: float = 0.0,
     wall_tilt_deg: float | None = None,
+    slope_deg: float = 0.0,
 ) -> Environment:
     """A grid of ground tiles, each tilted randomly in x and y, and up to one wall per side.
 
@@ -31,7 +32,9 @@ def tilted_random(
     ground, ``max_tilt_deg``). With ``max_step_height`` [m] > 0 every tile but the first row is
     raised by a uniform height in [0, max_step_height], so neighbouring tiles make steps up and
     down of up to that height (the transition model's ``max_step_height`` is the edge of the step
-    set). The first tile row is flat and at height 0 so that every scene has a valid start
+    set). With ``slope_deg`` [deg] > 0 the scene also has a slope: one roll and pitch, uniform in
+    +/- slope_deg, added to every tile past the first row, so that both feet can stand on tiles
+    tilted the same way (independent tilts seldom do). The first tile row is flat and at height 0 so that every scene has a valid start
     stance. Reproducible from ``seed``; the defaults give dataset v3's scenes, draw for draw.
     """
     rng = np.random.default_rng(seed)
@@ -52,6 +55,8 @@ def tilted_random(
     heights = np.zeros(rows * cols)
     if max_step_height > 0.0:
         heights[cols:] = rng.uniform(0.0, max_step_height, size=(rows - 1) * cols)
+    if slope_deg > 0.0:
+        tilts[cols:] += random_tilts(rng, 1, slope_deg)[0]
     y0 = -0.5 * (cols - 1) * pitch
     surfaces = []
     for r in range(rows):
@@ -74,8 +79,8 @@ def tilted_random(
         "max_tilt_deg": max_tilt_deg,
         "walls": len(walls),
     }
-    if max_step_height > 0.0:
-        meta["max_step_height"] = max_step_height
+    if max_step_height > 0.0 or slope_deg > 0.0:
+        meta.update(max_step_height=max_step_height, slope_deg=slope_deg)
     return Environment(
         "tilted_random",
         surfaces,
