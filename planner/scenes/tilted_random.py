@@ -34,8 +34,9 @@ def tilted_random(
     down of up to that height (the transition model's ``max_step_height`` is the edge of the step
     set). With ``slope_deg`` [deg] > 0 the scene also has a slope: one roll and pitch, uniform in
     +/- slope_deg, added to every tile past the first row, so that both feet can stand on tiles
-    tilted the same way (independent tilts seldom do). The first tile row is flat and at height 0 so that every scene has a valid start
-    stance. Reproducible from ``seed``; the defaults give dataset v3's scenes, draw for draw.
+    tilted the same way (independent tilts seldom do). The first tile row is flat and at height 0
+    so that every scene has a valid start stance. Reproducible from ``seed``; the defaults give
+    dataset v3's scenes, draw for draw.
     """
     rng = np.random.default_rng(seed)
     tilts = random_tilts(rng, rows * cols, max_tilt_deg)
