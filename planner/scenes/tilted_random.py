@@ -52,12 +52,7 @@ def tilted_random(
         max_tilt_deg if wall_tilt_deg is None else wall_tilt_deg,
         mu,
     )
-    # drawn after the walls, so that the default (no steps) keeps v3's scenes draw for draw
-    heights = np.zeros(rows * cols)
-    if max_step_height > 0.0:
-        heights[cols:] = rng.uniform(0.0, max_step_height, size=(rows - 1) * cols)
-    if slope_deg > 0.0:
-        tilts[cols:] += random_tilts(rng, 1, slope_deg)[0]
+    heights = _steps_and_slope(rng, tilts, cols, max_step_height, slope_deg)
     y0 = -0.5 * (cols - 1) * pitch
     surfaces = []
     for r in range(rows):
@@ -116,3 +111,15 @@ def _walls(rng, first_id, length, pitch, distance, yaw_deg, probability, tilt_de
             )
         )
     return walls
+
+
+def _steps_and_slope(rng, tilts: np.ndarray, cols: int, step: float, slope_deg: float):
+    """Tile heights [m] (tiles past the first row U(0, step)) and, in place, the scene's slope
+    added to those tiles' ``tilts`` [rad]. Drawn after the walls and only when asked for, so
+    that the defaults keep v3's scenes draw for draw."""
+    heights = np.zeros(len(tilts))
+    if step > 0.0:
+        heights[cols:] = rng.uniform(0.0, step, size=len(tilts) - cols)
+    if slope_deg > 0.0:
+        tilts[cols:] += random_tilts(rng, 1, slope_deg)[0]
+    return heights
