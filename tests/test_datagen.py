@@ -20,7 +20,7 @@ from planner.transitions.categories import feature_names
 from tests.conftest import CONF, DATAGEN_SMALL, ROOT
 from tests.conftest import generate_config as config
 
-V = "v3"  # the default version of conf/generate.yaml
+V = "v4"  # the default version of conf/generate.yaml
 
 
 def test_shards_are_self_describing_and_labels_real(tmp_path):
@@ -254,10 +254,14 @@ def test_a_shard_of_a_retired_format_is_refused_where_it_is_read(tmp_path, units
     assert repr(units) in str(err.value)
 
 
+#: the mechanics below are v3's sampler on v3's scenes (tests/test_datagen_v4.py: v4's additions)
+V3_GENERATOR = ("env=tilted_random", "datagen=default")
+
+
 def _unit(category: int, *overrides: str):
     from datagen.collect import UnitTask, collect_unit
 
-    cfg = generator_config(config("/unused", f"category={category}", *overrides))
+    cfg = generator_config(config("/unused", f"category={category}", *V3_GENERATOR, *overrides))
     return collect_unit(UnitTask(category, 0, 0, cfg))
 
 
@@ -346,7 +350,7 @@ def test_fixture_rows_regenerate_exactly_from_their_bound_config():
     config its shard carries, gives the same rows."""
     from datagen.collect import UnitTask, collect_unit
 
-    (shard,) = [s for s in DatasetVersion(ROOT / "tests" / "data", V).shards(3) if s.source == 3]
+    (shard,) = [s for s in DatasetVersion(ROOT / "tests" / "data", "v3").shards(3) if s.source == 3]
     t = pq.read_table(shard.path)
     cfg = read_metadata(t.schema)["config"]
     stored = t.filter(pc.equal(t.column("unit"), 0))
