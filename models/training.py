@@ -110,7 +110,10 @@ def load_split(cfg: DictConfig) -> tuple[CategoryData, tuple]:
     data = load_category(cfg.data, int(cfg.category))
     if cfg.train.max_rows is not None:
         data = data.subset(first_scenes(data.scene, int(cfg.train.max_rows)))
-    return data, split_by_scene(data.scene, tuple(cfg.train.split), int(cfg.train.split_seed))
+    split = split_by_scene(
+        data.scene, tuple(cfg.train.split), int(cfg.train.split_seed), version=data.version
+    )
+    return data, split
 
 
 def evaluate_network(

@@ -30,8 +30,8 @@ def test_ray_rows_equal_local_rows(tmp_path, local_ray):
         config(tmp_path / "ray", "category=4", "n=6", "shard_size=3", "executor=ray", "workers=2")
     )
     assert local.rows_total == dist.rows_total == 6
-    a = pq.read_table(tmp_path / "local" / "v3" / "category=4").drop(["solve_ms"]).to_pylist()
-    b = pq.read_table(tmp_path / "ray" / "v3" / "category=4").drop(["solve_ms"]).to_pylist()
+    a = pq.read_table(tmp_path / "local" / "v4" / "category=4").drop(["solve_ms"]).to_pylist()
+    b = pq.read_table(tmp_path / "ray" / "v4" / "category=4").drop(["solve_ms"]).to_pylist()
     assert a == b
     assert dist.solves > 0 and dist.solve_s > 0
 
@@ -100,17 +100,17 @@ def test_a_killed_ray_worker_is_retried_or_the_run_names_the_lost_units(tmp_path
     from datagen.verify import keyed_rows, verify_version
 
     run(config(tmp_path / "local", "category=4", "n=6", "shard_size=3", "workers=1"))
-    want = keyed_rows(tmp_path / "local" / "v3")
+    want = keyed_rows(tmp_path / "local" / "v4")
     summary, pid = run_killing_a_worker(tmp_path / "retried", *RAY_RUN)
-    assert summary.rows_total == 6 and keyed_rows(tmp_path / "retried" / "v3") == want
+    assert summary.rows_total == 6 and keyed_rows(tmp_path / "retried" / "v4") == want
     print(f"\nkilled Ray worker pid {pid} running collect_unit: retried, rows == local run's")
     out = tmp_path / "no_retries"
     err, pid = run_killing_a_worker(out, *RAY_RUN, "ray.max_retries=0")
     assert isinstance(err, UnitsLostError), err
     assert f"work unit {err.failed_unit} was lost" in str(err) and "Re-run" in str(err)
-    assert verify_version(out / "v3") == []
+    assert verify_version(out / "v4") == []
     again = run(config(out, *RAY_RUN))
-    assert keyed_rows(out / "v3") == want
+    assert keyed_rows(out / "v4") == want
     print(
         f"killed Ray worker pid {pid} with ray.max_retries=0: {str(err).splitlines()[0]}; "
         f"re-run added {again.rows_new} rows, the version == local run's"
