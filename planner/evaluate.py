@@ -9,6 +9,11 @@ the work is :func:`planner.experiments.protocol.evaluate`.
 
 from __future__ import annotations
 
+import os
+
+# before numpy and the solvers load, so that workers=1 (trials in this process) runs single-threaded
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
 import hydra
 from omegaconf import DictConfig
 
@@ -29,7 +34,8 @@ def run(cfg: DictConfig, progress=None) -> dict:
 
 
 def _planners(cfg: DictConfig) -> list[str]:
-    return [str(p) for p in (cfg.get("planners") or [])] + [str(a) for a in cfg.get("arms") or []]
+    """fig7's ``arms`` when set, else ``planners`` (fig8, fig10)."""
+    return [str(p) for p in (cfg.get("arms") or cfg.get("planners") or [])]
 
 
 @hydra.main(version_base="1.3", config_path="../conf", config_name="evaluate")

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import shutil
+import sys
 
 import numpy as np
 import pytest
@@ -12,7 +13,7 @@ from hydra import compose, initialize_config_dir
 from planner.errors import ConfigError, DyncontactError
 from planner.evaluate import run
 from planner.experiments import aggregate as agg
-from planner.experiments import fig8
+from planner.experiments import fig7, fig8
 from planner.experiments.fig10 import huber_fit
 from planner.experiments.records import load_records, read_record, record_path
 from tests.conftest import CONF
@@ -147,12 +148,28 @@ def test_fig7_search_arms_and_a_clear_error_without_planner_mip(tmp_path):
     out = run(cfg)
     assert out["ran"] == 2 and "| learned | 1/1 | 0 |" in out["table"]
     assert "0.098 ± 0.037" in out["table"]
-    try:
-        import planner.mip  # noqa: F401
-    except ImportError:
-        cfg.arms = ["mip"]
-        with pytest.raises(DyncontactError, match=r"planner\.mip"):
-            run(cfg)
+
+
+def test_fig7_mip_arm_is_confirmed_and_capped(tmp_path, monkeypatch):
+    cfg = evaluate_config(
+        "experiment=fig7", f"out_root={tmp_path}", "seeds=1", "time_limit=20", "arms=[mip]"
+    )
+    cfg.mip_contacts = [12]
+    out = run(cfg)
+    (rec,) = out["records"]
+    assert rec["planner"] == "mip" and rec["contacts"] == 12
+    assert len(rec["confirmations"]) == int(rec["planning_success"])
+    if rec["confirmed"]:  # the time is the MIP call's plus the confirmation's wall
+        wall = rec["confirmations"][0]["wall_s"]
+        assert rec["first_confirmed_s"] == pytest.approx(rec["search_s"] + wall)
+    # a sequence confirmed after the cap is a failure in the table, not a late success
+    late = {**rec, "confirmed": True, "first_confirmed_s": 25.0}
+    (row,) = fig7.rows([late], cfg)
+    assert row["confirmed"] == "0/1" and row["gave_up"] == 1 and row["median"] == 20.0
+    # without planner.mip the arm stops before any trial with an error naming it
+    monkeypatch.setitem(sys.modules, "planner.mip", None)
+    with pytest.raises(DyncontactError, match=r"planner\.mip"):
+        run(evaluate_config("experiment=fig7", f"out_root={tmp_path / 'x'}", "arms=[mip]"))
 
 
 def record(t, planned=True, feasible=True, **kw):

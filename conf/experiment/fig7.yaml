@@ -11,8 +11,7 @@ mip_contacts: [12, 18, 24]
 mip: null
 seeds: 20
 time_limit: 30
-# the planners' searches are those of fig8 (plan.overrides); planners= lists the search arms
-planners: [learned, quasi_static]
+# the learned and quasi-static arms search as in fig8 (conf/evaluate.yaml's plan.overrides)
 # Lin et al. ICRA 2019, Fig. 7 (/work/shared/paper.txt): mean, std [s] over rubble-field trials
 paper:
   learned: [0.098, 0.037]

@@ -94,12 +94,12 @@ def mip_trial(cfg: DictConfig, trial: Trial, options: dict | None) -> dict:
     }
     if not res.found:
         return out
-    t0 = time.perf_counter()
-    seq = optimizer.solve_sequence(list(res.stances), env.start_com(robot.com_height), np.zeros(3))
-    wall = time.perf_counter() - t0
-    ok = bool(seq.feasible)
+    from planner.mip import confirm
+
+    conf = confirm(res, optimizer, env.start_com(robot.com_height))
+    seq, wall, ok = conf.result, conf.wall_s, conf.feasible
     out.update(
-        confirmations=[{"index": 0, "wall_s": wall, "feasible": ok, "status": seq.status}],
+        confirmations=[{"index": 0, "wall_s": wall, "feasible": ok, "status": conf.status}],
         tested_sequences=1,
         confirmed=ok,
         dynamics_success=ok,
@@ -128,11 +128,19 @@ def _paper(cfg: DictConfig, arm: str) -> dict:
     return {"paper": f"{v[0]} ± {v[1]}", "paper_mean": float(v[0]), "paper_std": float(v[1])}
 
 
+def within_cap(t: float | None, cap: float) -> float | None:
+    """A time to a confirmed sequence [s], or None when there is none within ``cap`` [s]: a
+    sequence confirmed after the cap counts as a failure, never as a late success."""
+    return t if t is not None and t <= cap else None
+
+
 def rows(records: list[dict], cfg: DictConfig) -> list[dict]:
     """One row per arm: confirmed count, mean and std over the confirmed, capped median."""
     out = []
+    cap = float(cfg.time_limit)
     for (arm,), recs in agg.group(({**r, "arm": _arm(r)} for r in records), "arm").items():
-        mean, std, n = agg.mean_std(r["first_confirmed_s"] for r in recs)
+        times = [within_cap(r["first_confirmed_s"], cap) for r in recs]
+        mean, std, n = agg.mean_std(times)
         out.append(
             {
                 "arm": arm,
@@ -140,9 +148,7 @@ def rows(records: list[dict], cfg: DictConfig) -> list[dict]:
                 "gave_up": len(recs) - n,
                 "mean": mean,
                 "std": std,
-                "median": agg.median_with_budget(
-                    (r["first_confirmed_s"] for r in recs), cfg.time_limit
-                ),
+                "median": agg.median_with_budget(times, cap),
                 **_paper(cfg, arm),
             }
         )
@@ -154,8 +160,8 @@ def report(records: list[dict], cfg: DictConfig, out_dir: Path) -> tuple[str, li
     note = (
         f"Fig. 7 protocol on {cfg.scene}: time to a dynamically feasible (confirmed) contact "
         f"sequence, cap {cfg.time_limit:g} s per trial. Mean and std over the confirmed seeds; "
-        "'gave up': seeds without a confirmed sequence within the cap; the median counts those "
-        "as the cap."
+        "'gave up': seeds without a confirmed sequence within the cap (one confirmed later "
+        "counts as given up); the median counts those as the cap."
     )
     table_rows = rows(records, cfg)
     md_path, csv_path, md = write_table(out_dir, "table", table_rows, COLUMNS, note)

@@ -115,14 +115,15 @@ def check_resumable(jobs: list[dict], folder: Path) -> None:
         rec = read_record(path)
         if rec is None:
             continue
-        if rec.get("config") != job["config"] or rec.get("model") != job["model"]:
+        same = all(rec.get(k) == job[k] for k in ("config", "model", "mip_options"))
+        if not same:
             diff = sorted(
                 k
                 for k in set(rec.get("config", {})) | set(job["config"])
                 if rec.get("config", {}).get(k) != job["config"].get(k)
             )
             raise ConfigError(
-                f"{path}: recorded with another config (differs in {diff or ['model']}); "
+                f"{path}: recorded with another config (differs in {diff or ['model or mip']}); "
                 f"use another name= for this protocol or delete {folder / 'trials'}"
             )
 
