@@ -115,7 +115,7 @@ def calibrate_thresholds(
         ConfigError: ``max_infeasible_passed`` is not a rate in [0, 1].
     """
     from models.data import NoShardsError, load_category
-    from models.metrics import choose_threshold
+    from models.metrics import choose_threshold, classifier_metrics
     from planner.bundle import load_bundle
 
     rate = max_infeasible_passed
@@ -131,14 +131,41 @@ def calibrate_thresholds(
         except NoShardsError:
             out[str(k)] = _threshold_entry({"reason": f"no shards of category {k} in {data_dir}"})
             continue
-        val = np.flatnonzero(np.isin(data.scene, meta["categories"][str(k)]["split"]["val_scenes"]))
+        split = meta["categories"][str(k)]["split"]
+        val = np.flatnonzero(np.isin(data.scene, split["val_scenes"]))
         p = bundle.predict(k, data.x[val])[0]
         chosen = choose_threshold(data.feasible[val], p, float(rate))
-        out[str(k)] = _threshold_entry({**chosen, "data": str(data_dir)})
+        entry = _threshold_entry({**chosen, "data": str(data_dir)})
+        # the bundle's test metrics are at 0.5, as trained; these are at the planner's threshold
+        # (chosen above on validation rows only, then scored on the test scenes)
+        test = np.flatnonzero(np.isin(data.scene, split.get("test_scenes", [])))
+        if len(test):
+            m = classifier_metrics(
+                data.feasible[test], bundle.predict(k, data.x[test])[0], entry["value"]
+            )
+            # NaN (a class absent from the test scenes) is stored as null: JSON has no NaN
+            entry["test_at_threshold"] = {
+                key: None if m[key] != m[key] else m[key] for key in TEST_AT_THRESHOLD
+            }
+        out[str(k)] = entry
     for k, entry in out.items():
         meta["categories"][k]["threshold"] = entry
     meta_path.write_text(json.dumps(meta, indent=1))
     return out
+
+
+#: the test scores stored beside a chosen threshold (``test_at_threshold``)
+TEST_AT_THRESHOLD = (
+    "feasible_fraction",
+    "accuracy",
+    "balanced_accuracy",
+    "infeasible_recall",
+    "infeasible_precision",
+    "tp",
+    "fp",
+    "fn",
+    "tn",
+)
 
 
 def _threshold_entry(chosen: dict) -> dict:
@@ -147,7 +174,9 @@ def _threshold_entry(chosen: dict) -> dict:
     value = chosen.get("threshold")
     return {
         "value": DEFAULT_THRESHOLD if value is None else value,
-        "chosen": value is not None,
+        # not chosen: no infeasible validation row, or even the highest threshold passes more
+        # infeasible rows than the rate (rows at p = 1); ``reason`` says which
+        "chosen": value is not None and not chosen.get("reason"),
         "split": "val",
         **{k: v for k, v in chosen.items() if k != "threshold"},
     }

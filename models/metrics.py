@@ -131,12 +131,18 @@ def choose_threshold(y: np.ndarray, p: np.ndarray, max_infeasible_passed: float)
         above = p[p > binding]
         # capped at 1: a bundle stores a probability (rows at p == 1 then pass, and are counted)
         t = 0.5 * (binding + above.min()) if len(above) else min(1.0, np.nextafter(binding, 2))
+    passed = float(np.mean(p[~y] >= t))
+    over = passed > rate + 1e-12  # infeasible rows at p = 1 pass any threshold
     return {
         **out,
         "threshold": float(t),
-        "infeasible_passed": float(np.mean(p[~y] >= t)),
+        "infeasible_passed": passed,
         "feasible_passed": float(np.mean(p[y] >= t)) if y.any() else None,
-        "reason": None,
+        "reason": (
+            f"infeasible rows at p = 1 pass every threshold: {passed:.3f} passed > {rate:g}"
+            if over
+            else None
+        ),
     }
 
 

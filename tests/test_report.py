@@ -17,6 +17,7 @@ import yaml
 from hydra import compose, initialize_config_dir
 
 from models.bootstrap import paired_interval, weighted_balanced_accuracy, weighted_roc_auc
+from models.data import load_category
 from models.metrics import choose_threshold, classifier_metrics, missing_class, roc_auc
 from planner.bundle import BundleError, load_bundle
 from tests.conftest import CONF, ROOT
@@ -104,6 +105,10 @@ def test_threshold_by_hand_and_on_ties():
     assert none["threshold"] is None and "no infeasible rows" in none["reason"]
     with pytest.raises(ValueError, match="max_infeasible_passed must lie in"):
         choose_threshold(y, p, 1.5)
+    # infeasible rows at p = 1 pass even the highest threshold: the rate is not met, and said
+    top = choose_threshold(np.array([0, 0, 1, 1], bool), np.array([1.0, 0.2, 1.0, 0.6]), 0.0)
+    assert top["threshold"] == 1.0 and top["infeasible_passed"] == 0.5
+    assert "pass every threshold" in top["reason"]
 
 
 def test_threshold_is_the_lowest_within_the_rate():
@@ -162,6 +167,15 @@ def test_calibrated_bundle_stores_thresholds_old_ones_default(calibrated):
     for k in ("0", "2", "3", "4"):
         th = meta[k]["threshold"]
         assert th["chosen"] and th["n_infeasible"] > 0 and th["infeasible_passed"] <= 0.05
+        # scored on the test scenes at the chosen threshold: the counts are the test rows'
+        test = th.get("test_at_threshold")
+        data = load_category(DATA, int(k))
+        rows = np.isin(data.scene, meta[k]["split"]["test_scenes"])
+        assert (test is None) == (not rows.any())
+        if test is None:
+            continue
+        assert test["tp"] + test["fp"] + test["fn"] + test["tn"] == rows.sum()
+        assert test["tn"] + test["fp"] == (~data.feasible[rows]).sum()
     bad = json.loads((folder / "bundle.json").read_text())
     bad["categories"]["3"]["threshold"]["value"] = 1.5
     (folder / "bundle.json").write_text(json.dumps(bad))
