@@ -7,7 +7,7 @@ export OMP_NUM_THREADS ?= 1
 export DVC_NO_ANALYTICS ?= 1
 export MPLBACKEND ?= Agg
 
-.PHONY: setup demo test lint format bench mlflow-ui data train clean
+.PHONY: setup demo test lint format bench mlflow-ui data data-v3 train clean
 
 # Create .venv only if missing, then install the project and its pinned dependencies.
 $(VENV)/.installed: pyproject.toml constraints.txt
@@ -54,6 +54,11 @@ mlflow-ui: setup
 data: setup
 	$(PYTHON) datagen/fetch.py
 
+# Dataset v3, the version the published default model is trained on (zoo version 4).
+data-v3: setup
+	$(BIN)/dvc repro datagen_v3
+
+# The published default model, retrained on v3 (make data-v3 first) and registered.
 train: setup
 	$(PYTHON) models/train.py -m category=0,1,2,3,4,5,6,7,8,9 arch=mlp3x256 data=datasets/v3
 	$(PYTHON) models/register.py name=cdyn-mlp3x256 arch=mlp3x256 data=datasets/v3

@@ -181,9 +181,12 @@ stages:
       - models/registry.py
       - models/register.py
       - planner/bundle.py
+      - datagen/split.py
     params:
       - conf/train/default.yaml:
       - conf/arch/mlp3x256.yaml:
+      - conf/register.yaml:
+          - threshold
     outs:
       - models/zoo/cdyn-mlp3x256:
           cache: false
@@ -206,8 +209,15 @@ stages:
       - datasets/${zoo_version}/category=8
       - datasets/${zoo_version}/category=9
       - models/reporting.py
+      - models/report.py
+      - models/metrics.py
+      - models/plots.py
+    params:
+      - conf/report.yaml:
     outs:
       - reports/cdyn-mlp3x256.md:
+          cache: false
+      - reports/cdyn-mlp3x256.calibration.png:
           cache: false
     plots:
       - reports/cdyn-mlp3x256.csv:
