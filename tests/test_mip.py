@@ -116,8 +116,10 @@ def test_rubble_field_plan_goes_to_the_sequence_optimizer():
     assert isinstance(out.result, SequenceResult) and out.wall_s > 0
     assert out.feasible == out.result.feasible and out.status == out.result.status
     assert len(out.result.stances) == 11
-    if out.feasible:  # the optimizer's own recomputed violation is within its tolerance
-        assert out.result.max_violation <= OptimizerConfig().feasibility_tol
+    # every 12-contact point-contact plan of seeds 0-4 confirms (docs/mip.md); the optimizer's
+    # own recomputed violation is within its tolerance
+    assert out.feasible, out.status
+    assert out.result.max_violation <= OptimizerConfig().feasibility_tol
 
 
 def test_options_come_from_the_conf_node():

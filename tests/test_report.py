@@ -271,7 +271,9 @@ def test_compare_pairs_against_the_best_on_validation(calibrated, tmp_path):
     folder, _ = calibrated
     ov = ["split=all", "reference=best_val", f"compare=[{BUNDLED},{folder}]"]
     out = report(report_cfg(tmp_path, *ov))
-    assert out["reference"] in (str(BUNDLED), str(folder))
+    # the calibrated copy passes fewer infeasible validation rows (category 4: balanced accuracy
+    # 0.5 at the published 0.5 threshold), so it is the best on validation
+    assert out["reference"] == str(folder)
     text = out["text"]
     assert f"reference {out['reference']}: the best on validation scenes" in text
     paired = text.split("Paired differences")[1]
