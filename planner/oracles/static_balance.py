@@ -219,7 +219,9 @@ class StaticBalanceLP:
         return A_eq, b_eq, A_ub, b_ub, cost, upper
 
     def _lp(self, probs, cuts, s):
-        """Solve problems ``probs`` with their cuts in one LP; (status ok, [x of each])."""
+        """Solve problems ``probs`` with their cuts in one LP: [x of each, None where no answer].
+        A batch HiGHS cannot solve is solved block by block, so that one block's numerical
+        failure does not refuse its siblings."""
         parts = [self._block(p, c, s) for p, c in zip(probs, cuts, strict=True)]
         A_eq = block_diag([b[0] for b in parts], format="csr")
         A_ub = block_diag([b[2] for b in parts], format="csr")
@@ -234,9 +236,11 @@ class StaticBalanceLP:
             method="highs",
         )
         if res.status != 0:
-            return False, []
+            if len(probs) == 1:
+                return [None]
+            return [self._lp([p], [c], s)[0] for p, c in zip(probs, cuts, strict=True)]
         sizes = np.cumsum([0] + [b[4].size for b in parts])
-        return True, [res.x[a:b] for a, b in itertools.pairwise(sizes)]
+        return [res.x[a:b] for a, b in itertools.pairwise(sizes)]
 
     def solve(self, probs: list[BalanceProblem]) -> list[BalanceSolution]:
         """Solutions of ``probs``: each lever share in turn on the problems still refused."""
@@ -259,19 +263,20 @@ class StaticBalanceLP:
         for _ in range(self.max_cut_rounds + 1):
             if not todo:
                 break
-            ok, xs = self._lp([probs[i] for i in todo], [cuts[i] for i in todo], s)
-            if not ok:
-                break
+            xs = self._lp([probs[i] for i in todo], [cuts[i] for i in todo], s)
             again = []
             for i, x in zip(todo, xs, strict=True):
+                if x is None:  # no LP answer: refused (out[i] stays None until the end)
+                    continue
                 sol, cut = self._read(probs[i], x)
                 out[i] = sol
                 if cut is not None:
                     cuts[i].append(cut)
                     again.append(i)
             todo = again
-        for i in todo:  # still outside a ball after the last round (or no LP answer)
-            out[i] = self._infeasible(probs[i])
+        for i, sol in enumerate(out):  # outside a ball after the last round, or no LP answer
+            if sol is None or i in todo:
+                out[i] = self._infeasible(probs[i])
         return out  # type: ignore[return-value]
 
     def _infeasible(self, prob: BalanceProblem) -> BalanceSolution:
