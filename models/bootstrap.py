@@ -87,16 +87,21 @@ def paired_interval(
     draws: int = 1000,
     seed: int = 0,
     level: float = 0.9,
+    min_defined: float = 0.9,
 ) -> tuple[float, float, float]:
     """(b - a on all rows, lo, hi): the difference of one statistic between two models on the
-    same rows and its ``level`` scene-bootstrap interval; NaN where no draw defines it."""
+    same rows and its ``level`` scene-bootstrap interval.
+
+    A draw whose resampled scenes lack a class leaves ROC-AUC and balanced accuracy undefined;
+    the interval is NaN unless at least ``min_defined`` of the draws define it (an interval
+    over the few draws that happen to hold both classes would be a conditional one)."""
     n = len(scenes)
     full = np.ones((1, n))
     diff = float((b(full) - a(full))[0]) if n else float("nan")
     d = np.concatenate([b(w) - a(w) for w in scene_weights(scenes, draws, seed)]) if n else []
     d = np.asarray(d, dtype=float)
     d = d[np.isfinite(d)]
-    if len(d) == 0:
+    if len(d) == 0 or len(d) < min_defined * draws:
         return diff, float("nan"), float("nan")
     tail = 50.0 * (1.0 - level)
     lo, hi = np.percentile(d, [tail, 100.0 - tail])

@@ -279,7 +279,10 @@ def test_compare_pairs_against_the_best_on_validation(calibrated, tmp_path):
     paired = text.split("Paired differences")[1]
     # the same networks: ROC-AUC and MAEs differ by exactly 0; only the threshold moved
     row0 = next(ln for ln in paired.splitlines() if ln.startswith("| 0 |"))
-    assert "+0.000 (+0.000 to +0.000)" in row0 and "+0.0 (+0.0 to +0.0)" in row0
+    # (category 0's few infeasible rows sit in few scenes: under 90 % of the scene draws hold
+    # both classes, so the ROC-AUC interval is left undefined rather than conditional)
+    cells = [c.strip() for c in row0.strip("|").split("|")]
+    assert cells[3] == "+0.000" and cells[4] == cells[5] == "+0.0 (+0.0 to +0.0)"
     assert len(list(tmp_path.glob("r.*.calibration.png"))) == 2
 
 
