@@ -8,7 +8,9 @@ folder for each category with (a) the local executor and one worker, (b) the loc
 with all cores and (c) Ray on a local cluster with all cores; the JSON line gives (b) and (c)
 per core as a fraction of (a) (the parallel efficiency). (a) is repeated, interleaved category
 by category in the same process, with ``optimizer=<--baseline>`` (default ipopt, the previous
-default; ``none`` skips it), and one-worker runs also report CPU time (time.process_time: the
+default; ``none`` skips it; ``v3``: dataset v3's generator, ``env=tilted_random
+datagen=default``, with the default optimizer, which measures what v4's wider scenes and palm
+walks cost against v3's), and one-worker runs also report CPU time (time.process_time: the
 worker is this process), which a machine shared with other work inflates less than wall time.
 ``--one-worker`` runs (a) and its baseline only. Prints per-category rates, time per optimizer
 solve, the share of solves kept as rows and the feasible share, and ends with one JSON line.
@@ -33,11 +35,16 @@ from datagen.generate import generate
 from datagen.run import generator_config
 from planner.conf import CONF_DIR
 
+#: baselines that are a generator, not an optimizer: their overrides of conf/generate.yaml
+GENERATOR_BASELINES = {"v3": ["env=tilted_random", "datagen=default"]}
+
 
 def run_once(
     category: int, rows: int, executor: str, workers: int, out: str, optimizer: str | None = None
 ) -> dict:
-    overrides = [f"category={category}"] + ([f"optimizer={optimizer}"] if optimizer else [])
+    """One generator run; ``optimizer`` is an optimizer config or a GENERATOR_BASELINES key."""
+    extra = GENERATOR_BASELINES.get(optimizer) or ([f"optimizer={optimizer}"] if optimizer else [])
+    overrides = [f"category={category}", *extra]
     with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
         cfg = compose("generate", overrides=overrides)
     t0, c0 = time.perf_counter(), time.process_time()
@@ -124,7 +131,8 @@ def main() -> None:
     ap.add_argument(
         "--baseline",
         default="ipopt",
-        help="optimizer config of the one-worker baseline, run interleaved in this process "
+        help="optimizer config of the one-worker baseline, run interleaved in this process, "
+        f"or a generator ({', '.join(GENERATOR_BASELINES)}: that dataset's scenes and sampler) "
         "(none: no baseline)",
     )
     ap.add_argument(
