@@ -73,18 +73,29 @@ def test_every_planner_reaches_the_goal_of_a_flat_scene(kind, optimizer):
 
 
 def test_time_limit_honoured_by_the_planner():
+    """The search checks its deadline between expansions: it may overrun the limit by at most
+    the expansion running when the limit passed (measured here: each oracle call is timed), not
+    by a machine-dependent constant."""
     env = make_scene("rubble_field", seed=1)
     tm = TransitionModel.from_config(env, ROBOT, "paper60")
-    planner = ContactPlanner(
-        env,
-        ROBOT,
-        tm,
-        make_oracle("quasi_static", robot=ROBOT),
-        PlannerParams(time_limit=1.0, epsilon=0.5),
-    )
+    oracle = make_oracle("quasi_static", robot=ROBOT)
+    calls: list[float] = []
+    evaluate = oracle.evaluate
+
+    def timed(batch):
+        t = time.perf_counter()
+        out = evaluate(batch)
+        calls.append(time.perf_counter() - t)
+        return out
+
+    oracle.evaluate = timed
+    planner = ContactPlanner(env, ROBOT, tm, oracle, PlannerParams(time_limit=1.0, epsilon=0.5))
     t0 = time.perf_counter()
     res = planner.search()
-    assert time.perf_counter() - t0 <= 1.1 and res.elapsed_s <= 1.1
+    wall = time.perf_counter() - t0
+    assert res.elapsed_s >= 0.99  # it ran to its limit (the open list is not exhausted in 1 s)
+    # the overrun: the last expansion (its oracle call and its bookkeeping, ~ms)
+    assert wall - 1.0 <= max(calls) + 0.05 and res.elapsed_s <= wall
 
 
 def test_steep_slope_has_no_quasi_static_plan(tmp_path, capsys):
