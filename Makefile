@@ -21,7 +21,7 @@ setup: $(VENV)/.installed
 # Plans the rubble corridor with hands and feet using the default model, which ships in the
 # repository (models/zoo/cdyn-mlp3x256); writes outputs/demo.json, .html and .png.
 demo: setup
-	$(PYTHON) planner/run.py env=rubble_corridor planner=learned model=cdyn-mlp3x256 \
+	$(PYTHON) planner/run.py env=rubble_corridor planner=learned model=default \
 		time_limit=10 out=outputs/demo.json
 
 # The whole test suite (what CI runs).

@@ -1,6 +1,6 @@
 """Where a model's held-out regression error sits: scenes, speeds, unbalanceable stances.
 
-    python benchmarks/error_anatomy.py [--model models/zoo/cdyn-mlp3x256] [--data DIR]
+    python benchmarks/error_anatomy.py [--model default] [--data DIR]
         [--categories 0,1,...] [--mu 0.5]
 
 For each category, on the model's own held-out scenes (the split stored in the bundle; ``--data``
@@ -154,7 +154,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument(
         "--model",
-        default=str(ROOT / "models" / "zoo" / "cdyn-mlp3x256"),
+        default="default",
         help="a bundle folder, registered model or zoo name (models.resolve)",
     )
     ap.add_argument("--data", help="dataset folder (default: the bundle's dataset version)")

@@ -1,6 +1,6 @@
 """Per-transition inference time of a model bundle for batch sizes 1, 16, 64 and 256.
 
-    python benchmarks/inference.py [--model models/zoo/cdyn-mlp3x256] [--repeats 200]
+    python benchmarks/inference.py [--model default] [--repeats 200]
 
 Times the planner's numpy forward pass (classifier + regressor of one category, as the learned
 oracle calls them) and, in the same process, the same networks in torch (the baseline), and
@@ -67,7 +67,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument(
         "--model",
-        default="models/zoo/cdyn-mlp3x256",
+        default="default",
         help="a bundle folder, registered model or zoo name (models.resolve)",
     )
     ap.add_argument("--category", type=int, default=7)

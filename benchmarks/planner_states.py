@@ -1,6 +1,6 @@
 """Model error on the transitions the learned planner queries, beside the held-out-scene figures.
 
-    python benchmarks/planner_states.py [--model models/zoo/cdyn-mlp3x256] [--scene tilted_random]
+    python benchmarks/planner_states.py [--model default] [--scene tilted_random]
         [--seeds 10] [--search-s 2] [--per-category 60] [--data DIR] [--save q.npz]
         [--compare NAME,...] [--queries q.npz]
 
@@ -203,7 +203,7 @@ def _bundle(ref: str):
 
 def parse_args() -> argparse.Namespace:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--model", default=str(ROOT / "models" / "zoo" / "cdyn-mlp3x256"))
+    ap.add_argument("--model", default="default")
     ap.add_argument("--compare", default="", help="more models scored on the same queries")
     ap.add_argument("--scene", default="tilted_random")
     ap.add_argument("--seeds", type=int, default=10)

@@ -1,6 +1,6 @@
 """Soak test: many seeded rubble scenes planned with the learned planner in one process.
 
-    python benchmarks/soak.py [--trials 100] [--model cdyn-mlp3x256] [--max-expansions 300]
+    python benchmarks/soak.py [--trials 100] [--model default] [--max-expansions 300]
         [--time-limit 10] [--max-sequences 3] [--max-growth-mb 150] [--max-peak-mb 4000]
 
 Trial ``i`` plans ``rubble_field`` with scene seed ``i`` and search seed ``i``: ANA* with the
@@ -148,7 +148,7 @@ def summarize(rows: list[dict], rss: list[float], builds: list[int], args) -> di
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--trials", type=int, default=100)
-    ap.add_argument("--model", default="cdyn-mlp3x256", help="models.resolve reference")
+    ap.add_argument("--model", default="default", help="models.resolve reference")
     ap.add_argument("--max-expansions", type=int, default=300, help="search budget per trial")
     ap.add_argument("--time-limit", type=float, default=10.0, help="search time limit [s]")
     ap.add_argument("--max-sequences", type=int, default=3, help="sequences optimized per trial")

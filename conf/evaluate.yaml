@@ -28,7 +28,8 @@ plan:
   # the paper's section VIII settings: w_s 3, w_dyn 0.1, epsilon 0.1
   overrides: [planner.w_s=3.0, planner.w_dyn=0.1, planner.epsilon=0.1]
 # learned planner's model (models.resolve.resolve_model): bundle folder, registered or zoo name
-model: cdyn-mlp3x256
+# `default`: models/zoo.yaml's `default:` entry
+model: default
 mlflow:
   # null: $MLFLOW_TRACKING_URI, else sqlite:///mlflow.db
   tracking_uri: null

@@ -6,7 +6,8 @@ defaults:
 
 # the model to report: a bundle folder, a registered model (NAME: its champion,
 # models:/NAME@ALIAS, models:/NAME/VERSION) or a zoo name, looked up in that order
-model: cdyn-mlp3x256
+# `default`: models/zoo.yaml's `default:` entry
+model: default
 data: datasets/v3
 # test: the bundle's held-out scenes; val: its early-stopping scenes (choose recipes on these);
 # unseen: rows of scenes it was not trained on (with compare:

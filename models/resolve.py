@@ -2,6 +2,9 @@
 
 :func:`resolve_model` tries, in this order, and takes the first that matches:
 
+0. **``default``**: the zoo index's ``default:`` entry (models/zoo.yaml), the one source of the
+   default model's name; configs and scripts say ``model=default`` rather than a name.
+
 1. **A bundle folder**: a path holding ``bundle.json``, used as it is.
 2. **The MLflow registry**: ``models:/NAME@ALIAS``, ``models:/NAME/VERSION``, or a bare
    ``NAME`` registered there (its ``champion`` alias), in the store at ``tracking_uri`` (else
@@ -20,12 +23,27 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from models.hub import cache_root, fetch, load_index
+from models.hub import cache_root, fetch, load_index, zoo_default
 from models.registry import client, local_copy, model_version, parse, registered_names
 from models.tracking import sqlite_file
 from models.tracking import tracking_uri as default_uri
 from planner.bundle import BUNDLE_FILE, BundleError
 from planner.errors import UnknownChoiceError
+
+#: the reference that names the zoo index's default model
+DEFAULT = "default"
+
+
+def default_name() -> str:
+    """The default model's name: models/zoo.yaml's ``default:``.
+
+    Raises:
+        BundleError: the index names no default.
+    """
+    name = zoo_default()
+    if not name:
+        raise BundleError("models/zoo.yaml: field 'default' is missing; name the model there")
+    return str(name)
 
 
 def resolve_model(ref: str | Path, tracking_uri: str | None = None) -> Path:
@@ -39,6 +57,8 @@ def resolve_model(ref: str | Path, tracking_uri: str | None = None) -> Path:
         ZooChecksumError: a zoo file differs from the index.
     """
     ref = str(ref)
+    if ref == DEFAULT:
+        ref = default_name()
     if (Path(ref) / BUNDLE_FILE).is_file():
         return Path(ref)
     if "/" in ref and not ref.startswith("models:/"):

@@ -198,3 +198,17 @@ def test_bundled_file_with_another_checksum_is_refused(tmp_path):
     with pytest.raises(ZooChecksumError, match=r"cat3_regressor.npz of zoo model .* got [0-9a-f]"):
         fetch(NAME, index=tmp_path / "zoo.yaml", cache=tmp_path / "cache")
     assert not (tmp_path / "cache").exists()
+
+
+def test_default_names_the_index_default(tmp_path, monkeypatch):
+    """``model=default`` is the zoo index's ``default:`` entry, the one source of that name."""
+    from models.hub import zoo_default
+    from models.resolve import resolve_model
+
+    monkeypatch.chdir(tmp_path)  # no mlflow.db here: the zoo answers
+    monkeypatch.delenv("MLFLOW_TRACKING_URI", raising=False)
+    name = zoo_default()
+    assert name in load_index()[0]
+    assert resolve_model("default") == resolve_model(name)
+    for conf in ("evaluate.yaml", "report.yaml"):
+        assert yaml.safe_load((CONF / conf).read_text())["model"] == "default"
