@@ -105,6 +105,11 @@ def choose_threshold(y: np.ndarray, p: np.ndarray, max_infeasible_passed: float)
     top. Every t up to the next probability of any row has the same confusion on these rows;
     the midpoint of the two is returned, so that the binding infeasible row is not on the edge.
 
+    A positive rate below ``1 / n_infeasible`` cannot be resolved on these rows: it lets no
+    infeasible row pass, so the threshold would be set by the single most confident infeasible
+    row (on 7 rows at 5 %, a threshold of 0.9999998 that passed no feasible row either). Such a
+    category gets no threshold (None, with the reason), as one without infeasible rows.
+
     Args:
         y: labels (True: feasible), p: feasibility probabilities, both (N,); the validation
             rows, never the test ones.
@@ -123,6 +128,14 @@ def choose_threshold(y: np.ndarray, p: np.ndarray, max_infeasible_passed: float)
     q = np.sort(p[~y])[::-1]  # infeasible probabilities, highest first
     if len(q) == 0:
         return {**out, "threshold": None, "reason": "no infeasible rows in the validation scenes"}
+    if 0.0 < rate and rate * len(q) < 1.0 - 1e-9:
+        need = int(np.ceil(1.0 / rate - 1e-9))
+        return {
+            **out,
+            "threshold": None,
+            "reason": f"{len(q)} infeasible validation rows cannot resolve a rate of {rate:g} "
+            f"(it needs at least {need})",
+        }
     allowed = int(np.floor(rate * len(q) + 1e-9))
     if allowed >= len(q):
         t = 0.0

@@ -24,6 +24,9 @@ from tests.conftest import CONF, ROOT
 
 BUNDLED = ROOT / "models" / "zoo" / "cdyn-mlp3x256"
 DATA = ROOT / "tests" / "data" / "v3"
+#: the fixture's rate of infeasible rows passed: its categories hold 3-16 infeasible rows, and a
+#: rate resolves only on at least 1 / rate of them
+RATE = 0.25
 
 
 def test_classifier_scores_by_hand():
@@ -101,6 +104,10 @@ def test_threshold_by_hand_and_on_ties():
     # tied infeasible rows pass or fail together: one allowed, two tied at the top, none pass
     tied = choose_threshold(np.array([0, 0, 0, 1], bool), np.array([0.7, 0.7, 0.2, 0.9]), 0.34)
     assert tied["threshold"] == pytest.approx(0.8) and tied["infeasible_passed"] == 0.0
+    # 2 infeasible rows cannot resolve 20 %: no threshold rather than one above the top row
+    few = choose_threshold(np.array([0, 0, 1, 1], bool), np.array([0.99, 0.2, 0.6, 0.9]), 0.2)
+    assert few["threshold"] is None and "needs at least 5" in few["reason"]
+    assert choose_threshold(y, p, 0.19)["threshold"] is None  # 5 rows: 19 % allows none
     none = choose_threshold(np.ones(4, bool), np.array([0.2, 0.5, 0.7, 0.9]), 0.05)
     assert none["threshold"] is None and "no infeasible rows" in none["reason"]
     with pytest.raises(ValueError, match="max_infeasible_passed must lie in"):
@@ -141,7 +148,7 @@ def calibrated_once(tmp_path_factory):
         split["val_scenes"] = sorted(set(scenes.tolist()) - set(split["test_scenes"]))
         split["train_scenes"] = sorted(set(split["train_scenes"]) - set(split["val_scenes"]))
     (folder / "bundle.json").write_text(json.dumps(meta))
-    return folder, calibrate_thresholds(folder, DATA, 0.05)
+    return folder, calibrate_thresholds(folder, DATA, RATE)
 
 
 @pytest.fixture
@@ -164,9 +171,15 @@ def test_calibrated_bundle_stores_thresholds_old_ones_default(calibrated):
         if k in (1, 5, 6, 7, 8, 9):  # no rows of these categories in the fixture
             assert th["value"] == 0.5 and not th["chosen"] and "no shards" in th["reason"]
     # the fixture's categories hold infeasible validation rows: thresholds chosen on them
+    # (where at least 1 / RATE of them resolve the rate; fewer are refused, and said)
+    resolved = [k for k in ("0", "2", "3", "4") if meta[k]["threshold"]["n_infeasible"] * RATE >= 1]
+    assert resolved
     for k in ("0", "2", "3", "4"):
         th = meta[k]["threshold"]
-        assert th["chosen"] and th["n_infeasible"] > 0 and th["infeasible_passed"] <= 0.05
+        if k not in resolved:
+            assert not th["chosen"] and "cannot resolve" in th["reason"] and th["value"] == 0.5
+            continue
+        assert th["chosen"] and th["infeasible_passed"] <= RATE
         # scored on the test scenes at the chosen threshold: the counts are the test rows'
         test = th.get("test_at_threshold")
         data = load_category(DATA, int(k))
@@ -249,8 +262,9 @@ def test_report_prints_base_rates_scores_and_calibration(calibrated, tmp_path):
     assert sorted(rows) == [0, 2, 3, 4]  # the fixture's validation scenes of the bundle
     for k, r in rows.items():
         assert r["threshold"] == load_bundle(folder).threshold(k)
-        # on the scenes it was chosen on, the threshold keeps its promise: <= 5 % passed
-        assert r["infeasible_recall"] >= 0.95
+        # on the scenes it was chosen on, a chosen threshold keeps its promise: <= RATE passed
+        if load_bundle(folder).meta["categories"][str(k)]["threshold"]["chosen"]:
+            assert r["infeasible_recall"] >= 1 - RATE
         m = classifier_metrics(r["_clf"]["y"], r["_clf"]["p"], r["threshold"])
         assert r["balanced_accuracy"] == m["balanced_accuracy"] or (
             np.isnan(m["balanced_accuracy"]) and r["roc_auc_note"]
