@@ -95,8 +95,8 @@ def _bands(values, errors, edges) -> list[dict]:
 
 
 def anatomy(bundle, data_dir: Path, category: int, mu: float) -> dict:
+    from models.bootstrap import scene_bootstrap
     from models.data import load_category
-    from models.metrics import scene_bootstrap
 
     d = load_category(data_dir, category)
     test_scenes = bundle.meta["categories"][str(category)]["split"]["test_scenes"]

@@ -151,7 +151,7 @@ def paired_differences(scores: dict, labelled: dict, base: str) -> dict:
     """Per compared model and category: the mean of its per-query velocity error minus
     ``base``'s [mm/s], with a 90 % interval that resamples the planner's scenes (queries of one
     scene are correlated). Needs queries saved with their scene seed (``seed{k}``)."""
-    from models.metrics import scene_bootstrap
+    from models.bootstrap import scene_bootstrap
 
     out: dict = {}
     for name, sc in scores.items():

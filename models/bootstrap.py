@@ -1,4 +1,4 @@
-"""Paired scene bootstrap of classifier and regression metrics.
+"""Scene bootstrap: the scene resample, the interval of a mean, and paired metric intervals.
 
 Rows of one scene are correlated (a walk visits similar states), so a resample draws *scenes*
 with replacement and weighs each row by how often its scene was drawn. Two models scored on the
@@ -16,23 +16,76 @@ import numpy as np
 Statistic = Callable[[np.ndarray], np.ndarray]
 
 
+def scene_draws(
+    n_scenes: int, draws: int = 1000, seed: int = 0, chunk: int = 250
+) -> Iterator[np.ndarray]:
+    """Scene counts of ``draws`` resamples, in chunks of shape (<= chunk, n_scenes).
+
+    Each draw picks ``n_scenes`` scenes with replacement; entry (d, s) is how often draw d
+    picked scene s, so every row sums to ``n_scenes``. Seeded, and the chunking does not change
+    the draws: the same (n_scenes, draws, seed) give the same counts for any ``chunk``.
+    """
+    rng = np.random.default_rng(seed)
+    done = 0
+    while done < draws:
+        m = min(chunk, draws - done)
+        yield rng.multinomial(n_scenes, np.full(n_scenes, 1.0 / max(1, n_scenes)), size=m)
+        done += m
+
+
 def scene_weights(
     scenes: np.ndarray, draws: int = 1000, seed: int = 0, chunk: int = 250
 ) -> Iterator[np.ndarray]:
     """Row weights of ``draws`` scene resamples, in chunks of (<= chunk, N).
 
-    Each draw picks as many scenes as there are, with replacement; a row's weight is the number
-    of times its scene was picked. Seeded: the same scenes give the same draws.
+    Each draw picks as many scenes as there are, with replacement (:func:`scene_draws`); a row's
+    weight is the number of times its scene was picked. Seeded: the same scenes give the same
+    draws.
     """
     _, inv = np.unique(np.asarray(scenes), return_inverse=True)
     n_scenes = int(inv.max()) + 1 if len(inv) else 0
-    rng = np.random.default_rng(seed)
-    done = 0
-    while done < draws:
-        m = min(chunk, draws - done)
-        counts = rng.multinomial(n_scenes, np.full(n_scenes, 1.0 / max(1, n_scenes)), size=m)
+    for counts in scene_draws(n_scenes, draws, seed, chunk):
         yield counts[:, inv].astype(float)
-        done += m
+
+
+def scene_bootstrap(
+    errors: np.ndarray,
+    scenes: np.ndarray,
+    n_boot: int = 2000,
+    level: float = 0.9,
+    seed: int = 0,
+) -> tuple[float, float]:
+    """Interval of the row-mean of ``errors`` when the test *scenes* are resampled.
+
+    Rows of one scene are correlated (a walk visits similar states), and a few scenes can carry
+    most of a held-out MAE, so the interval resamples scenes with replacement, not rows: the
+    uncertainty of a figure measured on a few dozen held-out scenes. For two models scored on
+    the same rows, pass the per-row difference of their errors to get a paired interval.
+
+    Args:
+        errors: per-row error, shape (N,), in the unit of the reported figure.
+        scenes: per-row scene id, shape (N,).
+        n_boot: bootstrap resamples.
+        level: central coverage of the interval (0.9: the 5th to the 95th percentile).
+        seed: resampling seed (the interval is deterministic).
+
+    Returns:
+        (lo, hi); (NaN, NaN) without rows.
+    """
+    errors, scenes = np.asarray(errors, dtype=float), np.asarray(scenes)
+    if errors.shape != scenes.shape:
+        raise ValueError(f"errors {errors.shape} and scenes {scenes.shape} differ in shape")
+    if len(errors) == 0:
+        return float("nan"), float("nan")
+    _, inv = np.unique(scenes, return_inverse=True)
+    sums = np.bincount(inv, weights=errors)
+    counts = np.bincount(inv).astype(float)
+    # per scene, not per row: a draw's mean is (counts . scene sums) / (counts . scene sizes)
+    draw = np.concatenate(list(scene_draws(len(sums), n_boot, seed)))
+    means = (draw @ sums) / (draw @ counts)
+    tail = 50.0 * (1.0 - level)
+    lo, hi = np.percentile(means, [tail, 100.0 - tail])
+    return float(lo), float(hi)
 
 
 def weighted_mean(values: np.ndarray) -> Statistic:

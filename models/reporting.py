@@ -15,14 +15,9 @@ from pathlib import Path
 
 import numpy as np
 
+from models.bootstrap import scene_bootstrap
 from models.data import CategoryData, NoShardsError, load_category
-from models.metrics import (
-    classifier_metrics,
-    missing_class,
-    regressor_metrics,
-    reliability,
-    scene_bootstrap,
-)
+from models.metrics import classifier_metrics, missing_class, regressor_metrics, reliability
 from planner.bundle import ModelBundle
 from planner.errors import UnknownChoiceError
 

@@ -120,7 +120,7 @@ def test_metrics_against_hand_computed_values():
 
 
 def test_scene_bootstrap_resamples_scenes_not_rows():
-    from models.metrics import scene_bootstrap
+    from models.bootstrap import scene_bootstrap
 
     rng = np.random.default_rng(0)
     scenes = np.repeat(np.arange(40), 25)
@@ -136,6 +136,20 @@ def test_scene_bootstrap_resamples_scenes_not_rows():
     assert scene_bootstrap(per_scene[scenes], scenes) == scene_bootstrap(per_scene[scenes], scenes)
     with pytest.raises(ValueError, match="differ in shape"):
         scene_bootstrap(np.zeros(3), np.zeros(4))
+
+
+def test_scene_draws_pick_every_scene_count_seeded_and_chunk_free():
+    """The one scene multinomial (models.bootstrap.scene_draws) behind both bootstraps."""
+    from models.bootstrap import scene_draws, scene_weights
+
+    d = np.concatenate(list(scene_draws(7, draws=600, seed=3, chunk=250)))
+    assert d.shape == (600, 7) and (d.sum(axis=1) == 7).all()  # each draw picks 7 scenes
+    assert (d == np.concatenate(list(scene_draws(7, 600, seed=3, chunk=600)))).all()
+    assert not (d == np.concatenate(list(scene_draws(7, 600, seed=4)))).all()
+    scenes = np.array([5, 5, 9, 2, 9, 9])  # row weights are their scene's count in the draw
+    (w,) = scene_weights(scenes, draws=50, seed=3, chunk=50)
+    (c,) = scene_draws(3, draws=50, seed=3, chunk=50)
+    assert (w == c[:, [1, 1, 2, 0, 2, 2]]).all()
 
 
 def test_first_scenes_keeps_whole_scenes_in_shard_order():
