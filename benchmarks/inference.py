@@ -13,13 +13,13 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import time
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import numpy as np
 
 from models.resolve import resolve_model
+from models.timing import time_calls
 from planner.bundle import encode_inputs, load_bundle
 from planner.transitions import FEATURE_DIMS
 
@@ -51,16 +51,6 @@ def torch_nets(bundle, category):
         model.load_state_dict(state)
         out.append((net, model))
     return out
-
-
-def time_calls(fn, repeats: int) -> np.ndarray:
-    fn()  # warm up
-    t = np.empty(repeats)
-    for i in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        t[i] = time.perf_counter() - t0
-    return t
 
 
 def main() -> None:

@@ -3,11 +3,23 @@
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 
 import numpy as np
 
 from planner.bundle import ModelBundle
 from planner.transitions import FEATURE_DIMS
+
+
+def time_calls(fn: Callable[[], object], repeats: int) -> np.ndarray:
+    """Wall times [s] of ``repeats`` calls of ``fn`` after one untimed warm-up call."""
+    fn()  # warm up: first-call allocations and caches are not the steady state
+    t = np.empty(repeats)
+    for i in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        t[i] = time.perf_counter() - t0
+    return t
 
 
 def inference_us_per_sample(
@@ -25,12 +37,7 @@ def inference_us_per_sample(
         per_cat = []
         for k in bundle.categories:
             x = rng.normal(size=(b, FEATURE_DIMS[k]))
-            bundle.predict(k, x)  # warm up
-            t = np.empty(repeats)
-            for i in range(repeats):
-                t0 = time.perf_counter()
-                bundle.predict(k, x)
-                t[i] = time.perf_counter() - t0
+            t = time_calls(lambda k=k, x=x: bundle.predict(k, x), repeats)
             per_cat.append(np.median(t) / b)
         out[f"batch{b}"] = round(1e6 * float(np.mean(per_cat)), 3)
     return out
