@@ -18,16 +18,17 @@ def with_budget(values: Iterable[float | None], budget: float) -> np.ndarray:
     return np.array([budget if v is None else float(v) for v in values], dtype=float)
 
 
-def median_with_budget(values: Iterable[float | None], budget: float) -> float | None:
-    """Median over all trials, a failure counting as ``budget``; None without trials."""
-    v = with_budget(values, budget)
-    return float(np.median(v)) if len(v) else None
-
-
 def percentile_with_budget(values: Iterable[float | None], budget: float, q: float) -> float | None:
-    """``q``-th percentile over all trials, a failure counting as ``budget``."""
+    """``q``-th percentile over all trials, a failure counting as ``budget``; None without
+    trials."""
     v = with_budget(values, budget)
     return float(np.percentile(v, q)) if len(v) else None
+
+
+def median_with_budget(values: Iterable[float | None], budget: float) -> float | None:
+    """Median over all trials (:func:`percentile_with_budget` at q = 50), a failure counting as
+    ``budget``; None without trials."""
+    return percentile_with_budget(values, budget, 50.0)
 
 
 def mean_std(values: Iterable[float | None]) -> tuple[float | None, float | None, int]:
