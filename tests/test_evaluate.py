@@ -162,6 +162,11 @@ def test_fig7_mip_arm_is_confirmed_and_capped(tmp_path, monkeypatch):
     if rec["confirmed"]:  # the time is the MIP call's plus the confirmation's wall
         wall = rec["confirmations"][0]["wall_s"]
         assert rec["first_confirmed_s"] == pytest.approx(rec["search_s"] + wall)
+    if rec["planning_success"]:  # SCIP's first incumbent, within the MIP call's wall
+        assert 0 < rec["mip"]["build_s"] <= rec["first_incumbent_s"] <= rec["search_s"]
+    # the time to the gap is the reported solve's, kept only when SCIP stopped at the gap
+    reached = rec["planning_success"] and rec["mip"]["status"] in ("gaplimit", "optimal")
+    assert rec["gap_reached_s"] == (rec["mip"]["solve_s"] if reached else None)
     # a sequence confirmed after the cap is a failure in the table, not a late success
     late = {**rec, "confirmed": True, "first_confirmed_s": 25.0}
     (row,) = fig7.rows([late], cfg)

@@ -122,6 +122,19 @@ def test_rubble_field_plan_goes_to_the_sequence_optimizer():
     assert out.result.max_violation <= OptimizerConfig().feasibility_tol
 
 
+def test_measure_trial_confirms_the_reported_and_the_first_solution(tmp_path):
+    from planner.mip.measure import run, table
+
+    opts = {"solutions": 2}  # stop at SCIP's second incumbent: a first and a reported one
+    (rec,) = run(tmp_path / "m.jsonl", seeds=(0,), contacts=(12,), cap_s=20.0, options=opts)
+    assert rec["found"] and rec["footsteps_ok"], rec["status"]
+    assert 0 < rec["build_s"] <= rec["first_solution_s"] <= rec["solve_s"] + 1e-9
+    assert rec["confirmed"] and rec["first_confirmed"], (rec["confirm_status"], rec)
+    assert rec["confirm_s"] > 0 and rec["first_confirm_s"] > 0
+    assert "| 12 | 1/1 |" in table([rec])
+    assert run(tmp_path / "m.jsonl", seeds=(0,), contacts=(12,)) == [rec]  # resumed, not rerun
+
+
 def test_options_come_from_the_conf_node():
     from hydra import compose, initialize_config_dir
     from hydra.utils import instantiate

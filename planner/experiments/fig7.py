@@ -7,8 +7,9 @@ whole-sequence optimizer; its time is the wall time of the MIP call (build and s
 confirmation's. Every trial is capped at ``time_limit`` [s]. Mean and standard deviation over
 the confirmed seeds as in Fig. 7, with the count of seeds where the arm gave up beside them.
 
-The MIP arm needs ``planner.mip.plan_mip(env, robot, n_contacts, time_limit_s, seed, options)``
-(a MipResult with found, status, stances, solve_s, build_s, objective, message).
+The MIP arm needs ``planner.mip`` (:func:`planner.mip.attempt.plan_and_confirm`, the solve that
+docs/mip.md's measurement shares); its records also keep SCIP's first incumbent
+(``first_incumbent_s``) and time to the gap limit (``gap_reached_s``).
 """
 
 from __future__ import annotations
@@ -65,24 +66,28 @@ def trials(cfg: DictConfig) -> list[Trial]:
 
 
 def mip_trial(cfg: DictConfig, trial: Trial, options: dict | None) -> dict:
-    """One MIP trial: plan with ``n_contacts`` contacts, confirm its sequence."""
+    """One MIP trial: plan with ``n_contacts`` contacts, confirm its sequence
+    (:func:`planner.mip.attempt.plan_and_confirm`). Beside the Fig. 7 fields the record keeps
+    SCIP's ``first_incumbent_s``, ``gap_reached_s`` and ``final_gap``."""
     from planner.planning import build_scene
 
-    plan_mip = require_mip()
+    require_mip()
+    from planner.mip import plan_and_confirm
+
     t0 = time.perf_counter()
     env, robot, optimizer = build_scene(cfg)
     setup_s = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    res = plan_mip(
-        env, robot, trial.n_contacts, float(cfg.time_limit), seed=trial.seed, options=options
+    att = plan_and_confirm(
+        env, robot, optimizer, trial.n_contacts, float(cfg.time_limit), trial.seed, options
     )
-    mip_s = time.perf_counter() - t0
+    res, mip_s = att.res, att.mip_s
     out = {
         "setup_s": setup_s,
         "planning_success": bool(res.found),
         "first_solution_s": mip_s if res.found else None,
         "search_s": mip_s,
         "mip": {k: getattr(res, k, None) for k in ("status", "solve_s", "build_s", "objective")},
+        **att.solver_times(),
         "message": str(getattr(res, "message", "")),
         **{k: None for k in ("first_confirmed_s", "actual_objective", "metrics", "uses_palms")},
         "confirmed": False,
@@ -94,9 +99,7 @@ def mip_trial(cfg: DictConfig, trial: Trial, options: dict | None) -> dict:
     }
     if not res.found:
         return out
-    from planner.mip import confirm
-
-    conf = confirm(res, optimizer, env.start_com(robot.com_height))
+    conf = att.confirmation
     seq, wall, ok = conf.result, conf.wall_s, conf.feasible
     out.update(
         confirmations=[{"index": 0, "wall_s": wall, "feasible": ok, "status": conf.status}],

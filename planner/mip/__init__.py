@@ -7,9 +7,12 @@ the first solve, not here.
 Public API:
     plan_mip(env, robot, n_contacts, time_limit_s, seed=0, options=None) -> MipResult;
     confirm(res, optimizer, start_com) -> Confirmation; check_footsteps(env, stances, ...);
+    plan_and_confirm(env, robot, optimizer, n_contacts, cap_s, seed, options) -> MipAttempt
+    (one trial's solve, shared by Fig. 7's MIP arm and planner.mip.measure);
     MipOptions (conf/mip/default.yaml).
 """
 
+from .attempt import MipAttempt, plan_and_confirm
 from .check import Confirmation, FootstepReport, check_footsteps, confirm
 from .layout import StepLimits
 from .options import MipOptions
@@ -18,11 +21,13 @@ from .solve import MipResult, plan_mip, step_limits
 __all__ = [
     "Confirmation",
     "FootstepReport",
+    "MipAttempt",
     "MipOptions",
     "MipResult",
     "StepLimits",
     "check_footsteps",
     "confirm",
+    "plan_and_confirm",
     "plan_mip",
     "step_limits",
 ]

@@ -2,8 +2,10 @@
 confirmed by the whole-sequence optimizer (docs/mip.md has the command and the table).
 
 One JSON line per trial goes to ``out`` as soon as it ends; a rerun skips the trials already
-there (resume). The Fig. 7 experiment runner (planner/evaluate.py) is the full protocol; this is
-the planner's own check.
+there (resume). The solve is Fig. 7's (:func:`planner.mip.attempt.plan_and_confirm`, whose
+first incumbent and time to the gap fig7's records keep too); on top of it this script rechecks
+the footholds and confirms SCIP's first solution as well. The Fig. 7 experiment runner
+(planner/evaluate.py) is the full protocol, all arms timed in one process.
 """
 
 from __future__ import annotations
@@ -16,17 +18,20 @@ from pathlib import Path
 
 import numpy as np
 
+from planner.mip.attempt import plan_and_confirm
 from planner.mip.check import check_footsteps, confirm
-from planner.mip.solve import plan_mip, step_limits
+from planner.mip.solve import step_limits
 from planner.optimizer import CentroidalOptimizer
 from planner.robot import Robot
 from planner.scenes.rubble import rubble_field
 
 
 def trial(seed: int, n_contacts: int, cap_s: float, robot: Robot, optimizer, options=None) -> dict:
-    """One trial: plan, recheck the footholds, confirm the best and the first solution."""
+    """One trial: plan and confirm (Fig. 7's solve, :func:`plan_and_confirm`), recheck the
+    footholds, and confirm SCIP's first solution as well."""
     env = rubble_field(seed=seed)
-    res = plan_mip(env, robot, n_contacts, cap_s, seed=seed, options=options)
+    att = plan_and_confirm(env, robot, optimizer, n_contacts, cap_s, seed, options)
+    res, best = att.res, att.confirmation
     rec = {
         "seed": seed,
         "n_contacts": n_contacts,
@@ -44,10 +49,9 @@ def trial(seed: int, n_contacts: int, cap_s: float, robot: Robot, optimizer, opt
         return rec
     lim, _ = step_limits("paper60")
     rec["footsteps_ok"] = check_footsteps(env, res.stances, lim, robot.foot_size).ok()
-    com0 = env.start_com(robot.com_height)
-    best = confirm(res, optimizer, com0)
     rec.update(confirmed=best.feasible, confirm_status=best.status, confirm_s=best.wall_s)
     if res.first_stances and _key(res.first_stances) != _key(res.stances):
+        com0 = env.start_com(robot.com_height)
         first = confirm(replace(res, stances=res.first_stances), optimizer, com0)
         rec.update(
             first_confirmed=first.feasible,
