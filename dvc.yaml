@@ -181,6 +181,7 @@ stages:
       - models/registry.py
       - models/register.py
       - planner/bundle.py
+      - planner/network.py
       - datagen/split.py
     params:
       - conf/train/default.yaml:
@@ -211,6 +212,7 @@ stages:
       - models/reporting.py
       - models/report.py
       - models/metrics.py
+      - models/bootstrap.py
       - models/plots.py
     params:
       - conf/report.yaml:

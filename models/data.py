@@ -231,7 +231,7 @@ class TransitionDataModule(L.LightningDataModule):
                 "scale": scale.tolist(),
                 "names": list(TARGETS),
                 "com_anchor": self.anchor,
-                # planner.bundle.objective_from_log inverts it (in Network)
+                # planner.network.objective_from_log inverts it (in Network)
                 "objective_log1p": self.objective_median,
                 "objective_log1p_max": self.objective_log1p_max,
             }

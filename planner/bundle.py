@@ -4,14 +4,8 @@ A bundle is a folder with ``bundle.json`` and one ``.npz`` weight file per netwo
 needs numpy only (no torch, no unpickling): the JSON lists each network's layers as plain ops
 (``linear``, ``relu``, ``layernorm``, ``residual``) whose arrays are named entries of its npz.
 
-Networks run in float32, as trained. Inputs are standardised with the statistics stored in the
-bundle; an optional ``sincos`` or ``rotation`` encoding (see :func:`encode_inputs`) replaces
-the angle features before standardisation. Regressor outputs are
-(objective, com xyz, com_vel xyz) in the canonical frame: the objective through a ReLU (never
-negative), then un-scaled with the stored output scale and offset and, when the output spec has
-``objective_log1p``, taken back from log units (:func:`objective_from_log`); when it has a
-``com_anchor`` (the input columns of the final left and right foot positions), the CoM was
-learned relative to the final feet mean, which is added back.
+The networks and how they run are :mod:`planner.network`'s (float32, input encodings, output
+un-scaling); this module reads, checks and serves them.
 """
 
 from __future__ import annotations
@@ -19,14 +13,40 @@ from __future__ import annotations
 import json
 import zipfile
 from collections.abc import Mapping
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from planner.errors import DyncontactError, UnknownChoiceError
-from planner.geometry import rpy_to_matrix
+from planner.network import (
+    ENCODINGS,
+    BundleError,
+    Network,
+    encode_inputs,
+    log_objective,
+    objective_from_log,
+    objective_median,
+)
 from planner.optimizer.config import OBJECTIVE_UNITS
+
+# re-exported: the network names were defined here before planner.network held them
+__all__ = [
+    "BUNDLE_FILE",
+    "BUNDLE_SCHEMA",
+    "DEFAULT_THRESHOLD",
+    "ENCODINGS",
+    "REPLACE_COMMAND",
+    "BundleError",
+    "ModelBundle",
+    "Network",
+    "QueryError",
+    "check_finite",
+    "encode_inputs",
+    "load_bundle",
+    "log_objective",
+    "objective_from_log",
+    "objective_median",
+]
 
 BUNDLE_SCHEMA = "dyncontact.bundle/1"
 BUNDLE_FILE = "bundle.json"
@@ -36,120 +56,8 @@ REPLACE_COMMAND = "python models/zoo.py download cdyn-mlp3x256"
 DEFAULT_THRESHOLD = 0.5
 
 
-class BundleError(DyncontactError):
-    """A model bundle folder is missing files or has an unknown format."""
-
-
 class QueryError(DyncontactError, ValueError):
     """A model was queried with inputs it cannot take (NaN or inf features)."""
-
-
-ENCODINGS = ("raw", "sincos", "rotation")
-
-
-def encode_inputs(x: np.ndarray, spec: Mapping) -> np.ndarray:
-    """Apply the input encoding of ``spec`` to the angle columns ``angle_idx``.
-
-    ``raw`` keeps the angles; ``sincos`` replaces each by its sine and cosine; ``rotation``
-    replaces each (roll, pitch, yaw) triple by the contact frame's x axis and normal (the first
-    and third columns of R = Rz Ry Rx, 6 values): continuous, and the normal that sets the
-    friction cone is an input instead of a trigonometric function the network must learn.
-    """
-    x = np.asarray(x, dtype=np.float64)
-    enc = spec.get("encoding", "raw")
-    if enc == "raw":
-        return x
-    idx = np.asarray(spec["angle_idx"], dtype=int)
-    keep = np.setdiff1d(np.arange(x.shape[1]), idx)
-    if enc == "sincos":
-        return np.concatenate([x[:, keep], np.sin(x[:, idx]), np.cos(x[:, idx])], axis=1)
-    if enc != "rotation":
-        raise UnknownChoiceError("input encoding", enc, ENCODINGS)
-    if len(idx) % 3 or np.any(np.diff(idx.reshape(-1, 3), axis=1) != 1):
-        raise BundleError(f"rotation encoding needs consecutive roll, pitch, yaw columns: {idx}")
-    rpy = x[:, idx].reshape(len(x), -1, 3)
-    rot = rpy_to_matrix(rpy)  # (N, poses, 3, 3)
-    axes = np.concatenate([rot[..., :, 0], rot[..., :, 2]], axis=-1).reshape(len(x), -1)
-    return np.concatenate([x[:, keep], axes], axis=1)
-
-
-def objective_median(objective: np.ndarray) -> float:
-    """J_median of the regressor's log-objective target: the median of the training rows'
-    objectives, floored so that J / J_median stays finite."""
-    return float(max(np.median(objective), 1e-9))
-
-
-def log_objective(objective: np.ndarray, median: float) -> np.ndarray:
-    """The regressor's objective target log(1 + J / J_median).
-
-    The SI objective spans about seven decades; in log units its typical values stay O(1)
-    beside the CoM targets. A negative J (solver noise) counts as 0, so the target stays >= 0
-    under the network's ReLU.
-    """
-    return np.log1p(np.maximum(objective, 0.0) / median)
-
-
-def objective_from_log(y: np.ndarray, median: float, y_max: float | None = None) -> np.ndarray:
-    """Inverse of :func:`log_objective`: J = J_median expm1(y), with y first clamped at
-    ``y_max`` (the largest target trained on) so that extrapolation in log units never predicts
-    objectives beyond any label."""
-    y = np.asarray(y, dtype=np.float64)
-    if y_max is not None:
-        y = np.minimum(y, float(y_max))
-    return float(median) * np.expm1(y)
-
-
-def _run_ops(ops, h: np.ndarray, w: Mapping[str, np.ndarray]) -> np.ndarray:
-    for op in ops:
-        kind = op["op"]
-        if kind == "linear":
-            h = h @ w[op["weight"]].T + w[op["bias"]]
-        elif kind == "relu":
-            h = np.maximum(h, 0.0)
-        elif kind == "layernorm":
-            mu = h.mean(axis=1, keepdims=True)
-            var = h.var(axis=1, keepdims=True)
-            h = (h - mu) / np.sqrt(var + op["eps"]) * w[op["weight"]] + w[op["bias"]]
-        elif kind == "residual":
-            h = h + _run_ops(op["body"], h, w)
-        else:
-            raise BundleError(
-                f"unknown layer op {kind!r}; valid: linear, relu, layernorm, residual"
-            )
-    return h
-
-
-@dataclass
-class Network:
-    """One exported network: input spec, layer ops and weights."""
-
-    kind: str  # "classifier" or "regressor"
-    spec: dict
-    weights: dict[str, np.ndarray]
-
-    def forward(self, x: np.ndarray) -> np.ndarray:
-        """Batched forward pass on raw canonical features (K, dim) -> raw outputs."""
-        inp = self.spec["input"]
-        h = (encode_inputs(x, inp) - np.asarray(inp["mean"])) / np.asarray(inp["std"])
-        # float32 like the trained torch networks: half the memory traffic of float64
-        return _run_ops(self.spec["layers"], h.astype(np.float32), self.weights).astype(np.float64)
-
-    def __call__(self, x: np.ndarray) -> np.ndarray:
-        out = self.forward(np.atleast_2d(x))
-        if self.kind == "classifier":
-            return 1.0 / (1.0 + np.exp(-out[:, 0]))
-        o = self.spec["output"]
-        y = np.concatenate([np.maximum(out[:, :1], 0.0), out[:, 1:]], axis=1)
-        y = y * np.asarray(o["scale"]) + np.asarray(o["offset"])
-        if "objective_log1p" in o:
-            y[:, 0] = objective_from_log(
-                y[:, 0], float(o["objective_log1p"]), o.get("objective_log1p_max")
-            )
-        if "com_anchor" in o:  # the CoM was learned relative to the final feet mean
-            a = o["com_anchor"]
-            x = np.atleast_2d(x)
-            y[:, 1:4] += 0.5 * (x[:, a["left"]] + x[:, a["right"]])
-        return y
 
 
 class ModelBundle:
