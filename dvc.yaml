@@ -40,8 +40,10 @@ stages:
       - datagen/schema.py
       - datagen/shards.py
       - datagen/summary.py
+      - datagen/unit.py
       - datagen/validate.py
       - datagen/verify.py
+      - datagen/walk.py
       - planner/__init__.py
       - planner/atomic.py
       - planner/cli.py

@@ -102,7 +102,7 @@ def label_queries(queries, opt, per_category: int, rng) -> dict[str, np.ndarray]
             xs.append(x)
             feas.append(bool(res.feasible))
             labels.append(np.full(6, np.nan))
-            if res.feasible:  # the label as the data generator writes it (datagen/collect.py)
+            if res.feasible:  # the label as the data generator writes it (datagen/walk.py)
                 origin, yaw, m = stance.feet_mean(), stance.feet_yaw(), bool(mirrored)
                 com_c = poses_to_canonical(np.asarray(res.com), np.zeros(3), origin, yaw, m)
                 labels[-1] = np.concatenate(

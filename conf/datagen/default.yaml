@@ -1,4 +1,4 @@
-# How a work unit explores a tilted_random scene (see datagen/collect.py and datasets/README.md).
+# How a work unit explores a tilted_random scene (see datagen/walk.py and datasets/README.md).
 _target_: datagen.collect.SamplerConfig
 # rows a unit keeps for the requested category before it stops
 rows_per_unit: 48
