@@ -40,8 +40,10 @@ stages:
       - datagen/schema.py
       - datagen/shards.py
       - datagen/summary.py
+      - datagen/unit.py
       - datagen/validate.py
       - datagen/verify.py
+      - datagen/walk.py
       - planner/__init__.py
       - planner/atomic.py
       - planner/cli.py
@@ -181,6 +183,7 @@ stages:
       - models/registry.py
       - models/register.py
       - planner/bundle.py
+      - planner/network.py
       - datagen/split.py
     params:
       - conf/train/default.yaml:
@@ -211,6 +214,7 @@ stages:
       - models/reporting.py
       - models/report.py
       - models/metrics.py
+      - models/bootstrap.py
       - models/plots.py
     params:
       - conf/report.yaml:

@@ -102,7 +102,7 @@ def label_queries(queries, opt, per_category: int, rng) -> dict[str, np.ndarray]
             xs.append(x)
             feas.append(bool(res.feasible))
             labels.append(np.full(6, np.nan))
-            if res.feasible:  # the label as the data generator writes it (datagen/collect.py)
+            if res.feasible:  # the label as the data generator writes it (datagen/walk.py)
                 origin, yaw, m = stance.feet_mean(), stance.feet_yaw(), bool(mirrored)
                 com_c = poses_to_canonical(np.asarray(res.com), np.zeros(3), origin, yaw, m)
                 labels[-1] = np.concatenate(
@@ -151,7 +151,7 @@ def paired_differences(scores: dict, labelled: dict, base: str) -> dict:
     """Per compared model and category: the mean of its per-query velocity error minus
     ``base``'s [mm/s], with a 90 % interval that resamples the planner's scenes (queries of one
     scene are correlated). Needs queries saved with their scene seed (``seed{k}``)."""
-    from models.metrics import scene_bootstrap
+    from models.bootstrap import scene_bootstrap
 
     out: dict = {}
     for name, sc in scores.items():
