@@ -1,24 +1,40 @@
-"""Model error on the transitions the learned planner queries, beside the held-out-scene figures.
+"""The classifier's skill and the regressor's error on the transitions the learned planner asks
+about, on held-out scenes (hard ones included), beside the held-out-scene figures.
 
-    python benchmarks/planner_states.py [--model default] [--scene tilted_random]
-        [--seeds 10] [--search-s 2] [--per-category 60] [--data DIR] [--save q.npz]
+    python benchmarks/planner_states.py [--model default]
+        [--scene tilted_random_v4,steep_slope,rubble_field] [--seeds 10] [--seed-offset 10000]
+        [--search-s 2] [--per-category 60] [--threshold P] [--data DIR] [--save q.npz]
         [--compare NAME,...] [--queries q.npz]
 
 The Fig. 9 table scores a model on held-out rows of a dataset, whose states come from the data
-generator's walks. What the planner needs is accuracy on the transitions it evaluates itself.
-This runs the learned planner (the model as its oracle, the default planner parameters) on
-``--scene`` seeds for ``--search-s`` each and records every transition batch the oracle
-evaluates: the expanded states, with the CoM states the network predicted for them, and all
-their candidate moves. It then draws up to ``--per-category`` of those queries per category
-(seeded), labels each with the centroidal optimizer (a real solve of exactly that query), and
-prints per category: the classifier's accuracy against the optimizer, the regressor's MAE of the
-final CoM [mm] and velocity [mm/s] on the optimizer-feasible queries, and the median initial
-and final CoM speeds [m/s]; beside them the same MAEs and speeds on the dataset's held-out
-scenes (each model's own dataset version, or ``--data``). ``--compare`` scores more models
-(bundle folders or registered names) on the same labelled queries and prints each one's
-per-query velocity error minus the first model's, with a 90 % interval that resamples the
-planner's scenes; ``--save`` keeps the labelled queries and ``--queries`` scores on saved ones
-without planning again. The last line is one JSON object.
+generator's walks. What the planner needs is skill on the transitions it evaluates itself. This
+runs the learned planner (the model as its oracle, the default planner parameters) for
+``--search-s`` on ``--seeds`` seeds of each ``--scene`` (names of conf/env: ``tilted_random_v4``
+has tiles tilted up to the foot's 35 deg limit, ``steep_slope`` is the paper's 30 deg slope at
+the friction coefficient of conf/env/steep_slope.yaml, 0.5; each scene's mu is printed) and
+records every transition batch the oracle evaluates. Seeds are held out: they run from
+``--seed-offset``, and a seed in any scored bundle's stored training or validation split is
+skipped (why this makes them held out: planner/experiments/queries.py). It then draws up to
+``--per-category`` queries per scene and category (seeded), labels each with the centroidal
+optimizer (a real solve of exactly that query), and prints:
+
+- per scene and category, and pooled over the scenes: the planner's queries, those labelled,
+  the optimizer-feasible base rate, and the classifier's accuracy, balanced accuracy, ROC-AUC
+  and infeasible recall at its threshold (each category's stored in the bundle, 0.5 where none;
+  ``--threshold`` overrides it for the planner and the scores); a score that needs a class the
+  rows lack is n/a with the reason. The pooled row mixes the scenes as labelled (up to
+  ``--per-category`` each), not in the planner's proportions.
+- per category (all scenes): accuracy at the same threshold, the regressor's MAE of the final
+  CoM [mm] and velocity [mm/s] on the optimizer-feasible queries, and the median initial and
+  final CoM speeds [m/s]; beside them the same MAEs and speeds on the dataset's held-out scenes
+  (each model's own dataset version, or ``--data``).
+
+``--compare`` scores more models (bundle folders or registered names) on the same labelled
+queries and prints each one's per-query velocity error minus the first model's, with a 90 %
+interval that resamples the planner's scenes; ``--save`` keeps the labelled queries (with each
+query's scene name and seed) and ``--queries`` scores on saved ones without planning again (a
+file saved before queries kept their scene name needs the one ``--scene`` it was planned on).
+The last line is one JSON object.
 """
 
 from __future__ import annotations
@@ -33,94 +49,32 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import numpy as np
 
+from models.metrics import classifier_metrics, missing_class
 from models.resolve import resolve_model
 from planner.bundle import load_bundle
-from planner.contact_planner import ContactPlanner, PlannerParams
+from planner.errors import ConfigError
+from planner.experiments.queries import (
+    categories,
+    env_config,
+    held_out_seeds,
+    label_queries,
+    load_queries,
+    planner_queries,
+    trained_scenes,
+)
 from planner.optimizer import CentroidalOptimizer
-from planner.oracles.learned import LearnedOracle
+from planner.oracles.learned import bundle_thresholds
 from planner.robot import Robot
-from planner.scenes import make_scene
-from planner.transitions import TransitionModel, encode_batch
-from planner.transitions.categories import poses_to_canonical, vectors_to_canonical
 
 ROOT = Path(__file__).resolve().parents[1]
+DEFAULT_SCENES = "tilted_random_v4,steep_slope,rubble_field"
 
 
-class RecordingOracle(LearnedOracle):
-    """The learned oracle, keeping every batch it evaluates."""
-
-    def __init__(self, bundle, threshold: float | None = None):
-        super().__init__(bundle, threshold)
-        self.batches = []
-
-    def evaluate(self, batch):
-        self.batches.append(batch)
-        return super().evaluate(batch)
-
-
-def planner_queries(bundle, scene: str, seeds: int, search_s: float, robot: Robot, opt) -> list:
-    """(category, stance, move, com, com_vel, x, mirrored, seed) of every transition evaluated."""
-    out = []
-    for seed in range(seeds):
-        env = make_scene(scene, seed=seed)
-        tm = TransitionModel.from_config(env, robot, "paper60")
-        oracle = RecordingOracle(bundle)
-        planner = ContactPlanner(env, robot, tm, oracle, PlannerParams(), opt, seed=seed)
-        res = planner.search(search_s)
-        print(
-            f"{scene} seed {seed}: {res.expansions} expansions, {oracle.calls} queries, "
-            f"{len(res.solutions)} solutions",
-            flush=True,
-        )
-        for b in oracle.batches:
-            _, mirrored, groups = encode_batch(b.stance, b.moves, b.com, b.com_vel)
-            for cat, (rows, X) in groups.items():
-                out += [
-                    (int(cat), b.stance, b.moves[int(r)], b.com, b.com_vel, x, mirrored[r], seed)
-                    for r, x in zip(rows, X, strict=True)
-                ]
-    return out
-
-
-def label_queries(queries, opt, per_category: int, rng) -> dict[str, np.ndarray]:
-    """Optimizer labels of up to ``per_category`` queries per category, as arrays per category
-    ``k``: ``x{k}`` (features), ``feasible{k}``, ``com{k}`` and ``com_vel{k}`` (final CoM state in
-    the canonical frame of ``x``, NaN where infeasible), ``seed{k}`` (the scene seed the query came
-    from) and ``queries{k}`` (how many there were)."""
-    by_cat: dict[int, list] = {}
-    for q in queries:
-        by_cat.setdefault(q[0], []).append(q)
-    out: dict[str, np.ndarray] = {}
-    for cat in sorted(by_cat):
-        pool = by_cat[cat]
-        pick = rng.choice(len(pool), size=min(per_category, len(pool)), replace=False)
-        xs, feas, labels, seeds = [], [], [], []
-        for i in pick:
-            _, stance, move, com, com_vel, x, mirrored, seed = pool[int(i)]
-            seeds.append(seed)
-            res = opt.solve_transition(stance, move, com, com_vel)
-            xs.append(x)
-            feas.append(bool(res.feasible))
-            labels.append(np.full(6, np.nan))
-            if res.feasible:  # the label as the data generator writes it (datagen/collect.py)
-                origin, yaw, m = stance.feet_mean(), stance.feet_yaw(), bool(mirrored)
-                com_c = poses_to_canonical(np.asarray(res.com), np.zeros(3), origin, yaw, m)
-                labels[-1] = np.concatenate(
-                    [com_c[0, :3], vectors_to_canonical(np.asarray(res.com_vel), yaw, m)[0]]
-                )
-        lab = np.array(labels)
-        out.update({f"x{cat}": np.array(xs), f"feasible{cat}": np.array(feas)})
-        out.update({f"com{cat}": lab[:, :3], f"com_vel{cat}": lab[:, 3:]})
-        out[f"queries{cat}"] = np.array(len(pool))
-        out[f"seed{cat}"] = np.array(seeds)
-    return out
-
-
-def score(bundle, labelled: dict[str, np.ndarray]) -> dict:
-    """Per category: the bundle's accuracy and regression MAEs on labelled queries."""
+def score(bundle, labelled: dict[str, np.ndarray], thresholds: dict[int, float]) -> dict:
+    """Per category: the bundle's accuracy (at ``thresholds``) and regression MAEs on labelled
+    queries."""
     out = {}
-    cats = sorted(int(k[1:]) for k in labelled if k.startswith("x") and k[1:].isdigit())
-    for cat in cats:
+    for cat in categories(labelled):
         x, feas = labelled[f"x{cat}"], labelled[f"feasible{cat}"].astype(bool)
         prob, _, com, vel = bundle.predict(cat, x)
         f = feas
@@ -130,7 +84,7 @@ def score(bundle, labelled: dict[str, np.ndarray]) -> dict:
             "queries": int(labelled[f"queries{cat}"]),
             "labelled": len(x),
             "optimizer_feasible": float(f.mean()),
-            "accuracy": float(((np.asarray(prob) >= 0.5) == f).mean()),
+            "accuracy": float(((np.asarray(prob) >= thresholds[cat]) == f).mean()),
             "mae_com_mm": 1e3 * float(np.abs(com[f] - labelled[f"com{cat}"][f]).mean())
             if f.any()
             else None,
@@ -150,7 +104,8 @@ def score(bundle, labelled: dict[str, np.ndarray]) -> dict:
 def paired_differences(scores: dict, labelled: dict, base: str) -> dict:
     """Per compared model and category: the mean of its per-query velocity error minus
     ``base``'s [mm/s], with a 90 % interval that resamples the planner's scenes (queries of one
-    scene are correlated). Needs queries saved with their scene seed (``seed{k}``)."""
+    scene are correlated; a scene is its name and seed). Needs queries saved with their scene
+    seed (``seed{k}``)."""
     from models.metrics import scene_bootstrap
 
     out: dict = {}
@@ -162,7 +117,8 @@ def paired_differences(scores: dict, labelled: dict, base: str) -> dict:
             key = f"seed{cat}"
             if key not in labelled or not len(r["_vel_err"]):
                 continue
-            scenes = labelled[key][labelled[f"feasible{cat}"].astype(bool)]
+            ids = np.char.add(labelled[f"scene{cat}"].astype(str), labelled[key].astype(str))
+            scenes = ids[labelled[f"feasible{cat}"].astype(bool)]
             d = r["_vel_err"] - scores[base][cat]["_vel_err"]
             lo, hi = scene_bootstrap(d, scenes)
             n = len(np.unique(scenes))
@@ -196,6 +152,41 @@ def held_out(bundle, data: Path) -> dict:
     return out
 
 
+def classifier_row(y: np.ndarray, p: np.ndarray, threshold: float) -> dict:
+    """The classifier's scores on labels ``y`` (True: optimizer-feasible) at ``threshold``; a
+    score that needs a class the rows lack is None, the reason in ``na``."""
+    y = np.asarray(y, dtype=bool)
+    m, why = classifier_metrics(y, p, threshold), missing_class(y)
+    keep = lambda key, ok: float(m[key]) if ok else None  # noqa: E731
+    return {
+        "labelled": len(y),
+        "feasible_rate": keep("feasible_fraction", len(y) > 0),
+        "accuracy": keep("accuracy", len(y) > 0),
+        "balanced_accuracy": keep("balanced_accuracy", why is None),
+        "roc_auc": keep("roc_auc", why is None),
+        "infeasible_recall": keep("infeasible_recall", bool((~y).any())),
+        "threshold": float(threshold),
+        "na": why,
+    }
+
+
+def classifier_scores(bundle, labelled: dict, thresholds: dict[int, float]) -> dict:
+    """``{"scenes": {scene: {cat: row}}, "pooled": {cat: row}}``: :func:`classifier_row` per
+    scene and category and over all scenes, each with the planner's query count ``queries``."""
+    scenes = [str(s) for s in labelled["scenes"]]
+    out: dict = {"scenes": {s: {} for s in scenes}, "pooled": {}}
+    for cat in categories(labelled):
+        y = labelled[f"feasible{cat}"].astype(bool)
+        p = np.asarray(bundle.predict(cat, labelled[f"x{cat}"])[0])
+        where, counts = labelled[f"scene{cat}"].astype(str), labelled.get(f"scene_queries{cat}")
+        for i, s in enumerate(scenes):
+            row = classifier_row(y[where == s], p[where == s], thresholds[cat])
+            out["scenes"][s][cat] = {"queries": None if counts is None else int(counts[i]), **row}
+        row = classifier_row(y, p, thresholds[cat])
+        out["pooled"][cat] = {"queries": int(labelled[f"queries{cat}"]), **row}
+    return out
+
+
 def _bundle(ref: str):
     """The bundle a model reference names (a folder, a registered model or a zoo name)."""
     return load_bundle(resolve_model(ref))
@@ -205,37 +196,61 @@ def parse_args() -> argparse.Namespace:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--model", default="default")
     ap.add_argument("--compare", default="", help="more models scored on the same queries")
-    ap.add_argument("--scene", default="tilted_random")
-    ap.add_argument("--seeds", type=int, default=10)
+    ap.add_argument("--scene", default=DEFAULT_SCENES, help="comma list of conf/env names")
+    ap.add_argument("--seeds", type=int, default=10, help="seeds per scene")
+    ap.add_argument("--seed-offset", type=int, default=10_000, help="the first scene seed")
     ap.add_argument("--search-s", type=float, default=2.0)
-    ap.add_argument("--per-category", type=int, default=60)
+    ap.add_argument("--per-category", type=int, default=60, help="labelled per scene, category")
+    ap.add_argument("--threshold", type=float, help="feasibility threshold of every category")
     ap.add_argument(
         "--data", help="dataset of the held-out figures (default: each model's own version)"
     )
     ap.add_argument("--save", help="write the labelled queries to this .npz (see label_queries)")
     ap.add_argument("--queries", help="score on labelled queries saved by --save instead")
-    return ap.parse_args()
+    args = ap.parse_args()
+    args.scenes = [s.strip() for s in args.scene.split(",") if s.strip()]
+    if not args.scenes:
+        raise ConfigError(f"--scene: no scene name in {args.scene!r}")
+    if args.threshold is not None and not 0.0 <= args.threshold <= 1.0:
+        raise ConfigError(f"--threshold must lie in [0, 1], got {args.threshold}")
+    return args
 
 
-def labelled_queries(args: argparse.Namespace, bundle) -> dict[str, np.ndarray]:
-    """The queries saved with ``--queries``, else those of planning runs, labelled (and saved
-    with ``--save``)."""
+def labelled_queries(args: argparse.Namespace, models: dict) -> tuple[dict, dict]:
+    """(the queries saved with ``--queries``, else those of planning runs, labelled and saved
+    with ``--save``; the seeds: ``planned`` on every scene, ``skipped`` as a scored model's
+    training or validation scenes, ``refused`` {scene: {seed: why}} by the planner)."""
     if args.queries:
-        with np.load(args.queries) as z:
-            return {k: z[k] for k in z.files}
+        return load_queries(args.queries, args.scenes), {}
+    for s in args.scenes:  # an unknown name fails before any planning
+        env_config(s)
+    exclude = trained_scenes(models.values())
+    seeds, skipped = held_out_seeds(args.seeds, args.seed_offset, exclude)
+    if skipped:
+        print(f"seeds {skipped} skipped: training or validation scenes of a scored model")
     robot = Robot()
     opt = CentroidalOptimizer(robot)
-    queries = planner_queries(bundle, args.scene, args.seeds, args.search_s, robot, opt)
-    labelled = label_queries(queries, opt, args.per_category, np.random.default_rng(0))
+    bundle, queries, mu, refused = models[args.model], [], {}, {}
+    for s in args.scenes:
+        q, mu[s], refused[s] = planner_queries(
+            bundle, s, seeds, args.search_s, robot, opt, args.threshold
+        )
+        queries += q
+    rng = np.random.default_rng(0)
+    labelled = label_queries(queries, opt, args.per_category, rng, mu, args.scenes)
     if args.save:
         np.savez_compressed(args.save, **labelled)
-    return labelled
+    return labelled, {"planned": seeds, "skipped": skipped, "refused": refused}
+
+
+def _fmt(v, f: str, none: str = "-") -> str:
+    return none if v is None else format(v, f)
 
 
 def print_tables(scores: dict, held: dict, dirs: dict, paired: dict) -> None:
     """Per model: the planner-query figures beside the held-out ones; then the paired
     differences against the first model."""
-    fmt = lambda v, f: "-" if v is None else format(v, f)  # noqa: E731
+    fmt = _fmt
     for name, planner in scores.items():
         print(f"{name}: on the planner's queries || on {dirs[name]}'s held-out scenes")
         print(
@@ -264,20 +279,47 @@ def print_tables(scores: dict, held: dict, dirs: dict, paired: dict) -> None:
             print(f"{cat} | {d['mean']:+.1f} | {d['lo']:+.1f} to {d['hi']:+.1f} | {d['scenes']}")
 
 
+def print_classifier(name: str, cl: dict, mu: dict[str, str]) -> None:
+    """The classifier table of :func:`classifier_scores`: per scene and category, then pooled."""
+    print(f"{name}: classifier on the planner's queries, at its threshold (feasible: base rate)")
+    print("scene | mu | cat | queries | labelled | feasible | acc | bal acc | ROC-AUC | "
+          "infeasible recall | threshold")  # fmt: skip
+    rows = [(s, mu.get(s, "?"), c, r) for s, by in cl["scenes"].items() for c, r in by.items()]
+    for s, m, cat, r in [*rows, *(("all", "-", c, r) for c, r in cl["pooled"].items())]:
+        na = f"n/a ({r['na']})"
+        print(
+            f"{s} | {m} | {cat} | {_fmt(r['queries'], 'd')} | {r['labelled']} | "
+            f"{_fmt(r['feasible_rate'], '.1%', na)} | {_fmt(r['accuracy'], '.1%', na)} | "
+            f"{_fmt(r['balanced_accuracy'], '.3f', na)} | {_fmt(r['roc_auc'], '.3f', na)} | "
+            f"{_fmt(r['infeasible_recall'], '.1%', na)} | {r['threshold']:.3f}",
+            flush=True,
+        )
+
+
 def main() -> None:
     args = parse_args()
     t0 = time.perf_counter()
-    bundle = _bundle(args.model)
-    labelled = labelled_queries(args, bundle)
-    models = {args.model: bundle, **{m: _bundle(m) for m in args.compare.split(",") if m}}
-    scores = {name: score(b, labelled) for name, b in models.items()}
+    models = {args.model: _bundle(args.model)}
+    models.update({m: _bundle(m) for m in args.compare.split(",") if m and m != args.model})
+    labelled, seeds = labelled_queries(args, models)
+    thresholds = {
+        n: bundle_thresholds(b)
+        if args.threshold is None
+        else dict.fromkeys(bundle_thresholds(b), args.threshold)
+        for n, b in models.items()
+    }
+    scores = {n: score(b, labelled, thresholds[n]) for n, b in models.items()}
+    classifier = {n: classifier_scores(b, labelled, thresholds[n]) for n, b in models.items()}
     dirs = {
         n: Path(args.data) if args.data else ROOT / "datasets" / b.meta["dataset_version"]
         for n, b in models.items()
     }
     held = {n: held_out(b, dirs[n]) if dirs[n].is_dir() else {} for n, b in models.items()}
     paired = paired_differences(scores, labelled, args.model)
+    mu = dict(zip(labelled["scenes"].tolist(), labelled["scene_mu"].tolist(), strict=True))
     print_tables(scores, held, dirs, paired)
+    for name, cl in classifier.items():
+        print_classifier(name, cl, mu)
     for sc in scores.values():
         for r in sc.values():
             r.pop("_vel_err")
@@ -291,6 +333,13 @@ def main() -> None:
         "held_out": held,
         "paired_vel_difference": paired,
         "wall_s": time.perf_counter() - t0,
+        "scenes": labelled["scenes"].tolist(),
+        "scene_mu": mu,
+        "seed_offset": args.seed_offset,
+        "planner_seeds": seeds,
+        "thresholds": thresholds[args.model],
+        "classifier": classifier[args.model],
+        "compare_classifier": {k: v for k, v in classifier.items() if k != args.model},
     }
     print(json.dumps(summary))
 
