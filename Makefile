@@ -49,19 +49,19 @@ mlflow-ui: setup
 	$(BIN)/mlflow ui --backend-store-uri sqlite:///mlflow.db \
 		--default-artifact-root ./mlartifacts --host 127.0.0.1 --port 5000
 
-# Dataset v4 (10 categories x 100000 rows): pulled from the DVC remote you configure, or rebuilt
+# Dataset v4 (2,000 own rows per category, dvc.yaml's n_v4; the paper's 100,000 is 30 CPU hours): pulled from the DVC remote you configure, or rebuilt
 # (resumable) without one, then checked against the committed manifest (datasets/README.md).
 data: setup
 	$(PYTHON) datagen/fetch.py
 
-# Dataset v3, the version the published default model is trained on (zoo version 4).
+# Dataset v3, the version the previous default model cdyn-mlp3x256 (zoo version 4) is trained on.
 data-v3: setup
 	$(BIN)/dvc repro datagen_v3
 
-# The published default model, retrained on v3 (make data-v3 first) and registered.
+# The zoo on v4 (make data first): three architectures, same recipe, each registered as
+# cdyn-v4-<arch> with its bundle in models/zoo/ (dvc.yaml's train stage).
 train: setup
-	$(PYTHON) models/train.py -m category=0,1,2,3,4,5,6,7,8,9 arch=mlp3x256 data=datasets/v3
-	$(PYTHON) models/register.py name=cdyn-mlp3x256 arch=mlp3x256 data=datasets/v3
+	$(BIN)/dvc repro train
 
 clean:
 	rm -rf outputs multirun .pytest_cache

@@ -5,13 +5,15 @@
 # before a run; a version is bound to its generator config).
 vars:
   - n: 20000
-    # dataset v4's rows per category (the paper's size)
-    n_v4: 100000
+    # dataset v4's own rows per category: the committed build (datasets/v4/manifest.json) has
+    # 2,000 (42,855 rows, 18 min on 2 cores); the paper's size is 100,000 (about 2.1 M rows,
+    # 30 CPU hours at this build's 19.6 rows/s/core): set n_v4: 100000 and `dvc repro datagen_v4`
+    n_v4: 2000
     shard_size: 5000
     seed: 0
     workers: 2
     # the version the published default model is trained on and reported against
-    zoo_version: v3
+    zoo_version: v4
 
 stages:
   # The current dataset version, built as one whole version: the categories run one after
@@ -151,15 +153,21 @@ stages:
       - datasets/v4-heldout:
           cache: false
 
-  # Train the published default on the version (both networks of all 10 categories, tracked in
-  # MLflow), register it and write the bundle into the zoo's bundled entry (git-tracked, hence
-  # cache: false). Republish with `python models/zoo.py publish models/zoo/cdyn-mlp3x256 ...`.
+  # Train the zoo on the version: three architectures with the same recipe (both networks of
+  # all 10 categories, tracked in MLflow), register them and write their bundles into models/zoo/.
+  # The default (cdyn-v4-resmlp, the best on validation scenes) is git-tracked (cache: false);
+  # the others are DVC outputs (`dvc push` publishes them). Republish the index entries with
+  # `python models/zoo.py publish models/zoo/NAME NAME --version N --data datasets/v4-heldout`.
   train:
     cmd: >-
-      python models/train.py -m category=0,1,2,3,4,5,6,7,8,9 arch=mlp3x256
-      data=datasets/${zoo_version}
-      && python models/register.py name=cdyn-mlp3x256 arch=mlp3x256 data=datasets/${zoo_version}
-      out=models/zoo/cdyn-mlp3x256
+      python models/train.py -m category=0,1,2,3,4,5,6,7,8,9 arch=mlp3x256,resmlp,mlp4x512
+      data=datasets/${zoo_version} train.threads=1
+      && python models/register.py name=cdyn-v4-resmlp arch=resmlp data=datasets/${zoo_version}
+      out=models/zoo/cdyn-v4-resmlp
+      && python models/register.py name=cdyn-v4-mlp3x256 arch=mlp3x256
+      data=datasets/${zoo_version} out=models/zoo/cdyn-v4-mlp3x256
+      && python models/register.py name=cdyn-v4-mlp4x512 arch=mlp4x512
+      data=datasets/${zoo_version} out=models/zoo/cdyn-v4-mlp4x512
     deps:
       - datasets/${zoo_version}/category=0
       - datasets/${zoo_version}/category=1
@@ -188,29 +196,25 @@ stages:
     params:
       - conf/train/default.yaml:
       - conf/arch/mlp3x256.yaml:
+      - conf/arch/resmlp.yaml:
+      - conf/arch/mlp4x512.yaml:
       - conf/register.yaml:
           - threshold
     outs:
-      - models/zoo/cdyn-mlp3x256:
+      - models/zoo/cdyn-v4-resmlp:
           cache: false
+      - models/zoo/cdyn-v4-mlp3x256
+      - models/zoo/cdyn-v4-mlp4x512
 
-  # The Fig. 9 table of that bundle on the version's held-out scenes.
+  # The Fig. 9 table of the default bundle on v4's held-out (test) scenes, from the committed
+  # held-out rows, so it reproduces on a fresh clone.
   report:
     cmd: >-
-      python models/report.py model=models/zoo/cdyn-mlp3x256 data=datasets/${zoo_version}
-      out=reports/cdyn-mlp3x256
+      python models/report.py model=models/zoo/cdyn-v4-resmlp data=datasets/v4-heldout
+      out=reports/cdyn-v4-resmlp
     deps:
-      - models/zoo/cdyn-mlp3x256
-      - datasets/${zoo_version}/category=0
-      - datasets/${zoo_version}/category=1
-      - datasets/${zoo_version}/category=2
-      - datasets/${zoo_version}/category=3
-      - datasets/${zoo_version}/category=4
-      - datasets/${zoo_version}/category=5
-      - datasets/${zoo_version}/category=6
-      - datasets/${zoo_version}/category=7
-      - datasets/${zoo_version}/category=8
-      - datasets/${zoo_version}/category=9
+      - models/zoo/cdyn-v4-resmlp
+      - datasets/v4-heldout
       - models/reporting.py
       - models/report.py
       - models/metrics.py
@@ -219,10 +223,10 @@ stages:
     params:
       - conf/report.yaml:
     outs:
-      - reports/cdyn-mlp3x256.md:
+      - reports/cdyn-v4-resmlp.md:
           cache: false
-      - reports/cdyn-mlp3x256.calibration.png:
+      - reports/cdyn-v4-resmlp.calibration.png:
           cache: false
     plots:
-      - reports/cdyn-mlp3x256.csv:
+      - reports/cdyn-v4-resmlp.csv:
           cache: false

@@ -1,4 +1,4 @@
-# python models/register.py name=cdyn-mlp3x256 [arch=mlp3x256 data=datasets/v3 alias=champion]
+# python models/register.py name=cdyn-v4-resmlp arch=resmlp [data=datasets/v4 alias=champion]
 # Bundles the classifier and regressor of every category from training runs into one registered
 # model version. runs: {category: run_id} picks runs by hand; otherwise the newest finished run of
 # `arch` trained on `data` is taken for each category.
@@ -8,11 +8,11 @@ defaults:
   - hydra: dyncontact
   - _self_
 
-name: cdyn-mlp3x256
-data: datasets/v3
+name: cdyn-v4-${arch.name}
+data: datasets/v4
 runs: null
 alias: champion
-description: "Paper architecture (3 x 256 ReLU MLP) trained on ${data}"
+description: "${arch.name} trained on ${data}"
 # each category's feasibility threshold, chosen on its validation scenes and stored in
 # bundle.json: the lowest threshold that passes at most this share of the infeasible validation
 # transitions as feasible (null: store none, the planner then uses 0.5)

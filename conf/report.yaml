@@ -1,4 +1,4 @@
-# python models/report.py model=NAME [data=datasets/v3 split=test]
+# python models/report.py model=NAME [data=datasets/v4-heldout split=test]
 # python models/report.py compare=NAME1,NAME2
 defaults:
   - hydra: dyncontact
@@ -8,7 +8,7 @@ defaults:
 # models:/NAME@ALIAS, models:/NAME/VERSION) or a zoo name, looked up in that order
 # `default`: models/zoo.yaml's `default:` entry
 model: default
-data: datasets/v3
+data: datasets/v4-heldout
 # test: the bundle's held-out scenes; val: its early-stopping scenes (choose recipes on these);
 # unseen: rows of scenes it was not trained on (with compare:
 # that none of the compared models was trained on, so all are scored on the same rows); all: all

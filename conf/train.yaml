@@ -1,4 +1,4 @@
-# python models/train.py category=7 arch=mlp3x256 [data=datasets/v3 max_epochs=100]
+# python models/train.py category=7 arch=mlp3x256 [data=datasets/v4 max_epochs=100]
 # Sweep: python models/train.py -m category=0,1,2,3,4,5,6,7,8,9 arch=mlp3x256,resmlp
 defaults:
   # the network architecture (conf/arch/)
@@ -9,7 +9,7 @@ defaults:
 
 category: 0
 # a dataset version folder
-data: datasets/v3
+data: datasets/v4
 max_epochs: 100
 seed: 0
 mlflow:
