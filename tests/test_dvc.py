@@ -121,11 +121,12 @@ def test_dvc_repro_push_pull(project_copy, tmp_path):
     p = project_copy
     init_dvc(p, env)
     sh(dvc, "remote", "add", "-d", "local", str(tmp_path / "remote"), cwd=p, env=env)
-    # datagen_v3 feeds train, which feeds report (those train on real data: not run here)
+    # datagen_v4 feeds train (the zoo) and the held-out rows, which feed report (those train on
+    # real data: not run here)
     md = sh(dvc, "dag", "--md", cwd=p, env=env)
     names = dict(re.findall(r'(node\d+)\["([^"]+)"\]', md))
     edges = {(names[a], names[b]) for a, b in re.findall(r"(node\d+)-->(node\d+)", md)}
-    assert {("datagen_v3", "train"), ("train", "report")} <= edges, edges
+    assert {("datagen_v4", "train"), ("train", "report"), ("heldout_v4", "report")} <= edges, edges
     out = sh(dvc, "repro", "datagen_v3", cwd=p, env=env)
     assert "datagen_v3" in out
     shard = p / "datasets" / "v3" / "category=0" / "part-00000.parquet"

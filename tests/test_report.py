@@ -311,6 +311,7 @@ def test_zoo_publish_list_and_rank(calibrated, tmp_path):
     assert set(entry["inference_us_per_sample"]) == {"batch1", "batch64"}
     assert all(v > 0 for v in entry["inference_us_per_sample"].values())
     index = yaml.safe_load((ROOT / "models" / "zoo.yaml").read_text())
+    index["models"] = [e for e in index["models"] if e["name"] == "cdyn-mlp3x256"]
     index["models"][0]["bundled"] = str(BUNDLED)
     index["models"].append({**entry, "bundled": str(folder)})
     index["default"] = "cdyn-cal"

@@ -212,3 +212,41 @@ def test_default_names_the_index_default(tmp_path, monkeypatch):
     assert resolve_model("default") == resolve_model(name)
     for conf in ("evaluate.yaml", "report.yaml"):
         assert yaml.safe_load((CONF / conf).read_text())["model"] == "default"
+
+
+def test_index_default_is_the_best_on_validation_and_shipped():
+    """The committed index's default is the entry `zoo.py rank` puts first (validation scores
+    only), it ships in the repository, and every scored entry was scored on the same split."""
+    from models.hub import zoo_default
+    from models.leaderboard import rank
+
+    entries = load_index()[0]
+    scored = {n: e.validation["categories"] for n, e in entries.items() if e.validation}
+    assert len(scored) >= 3  # the v4 zoo: three architectures
+    assert rank(scored)[0] == zoo_default()
+    assert entries[zoo_default()].bundled
+    assert {e.validation["split"] for e in entries.values() if e.validation} == {"val"}
+    assert {e.held_out["split"] for e in entries.values() if e.held_out} == {"test"}
+    assert len({e.validation["data"] for e in entries.values() if e.validation}) == 1
+
+
+def test_default_scores_reproduce_from_the_committed_heldout_rows():
+    """A fresh clone has v4's held-out rows: the default's published held-out and validation
+    scores come out of them again (the same rows, the same scenes, the same numbers)."""
+    from models.hub import zoo_default
+    from models.leaderboard import table_scores
+    from models.reporting import evaluate
+    from planner.bundle import load_bundle
+
+    entry = load_index()[0][zoo_default()]
+    bundle = load_bundle(REPO / entry.bundled)
+    for published, split in ((entry.held_out, "test"), (entry.validation, "val")):
+        again = table_scores(evaluate(bundle, REPO / published["data"], split))
+        assert sorted(again) == sorted(published["categories"])
+        for k, scores in published["categories"].items():
+            for key, value in scores.items():
+                if value is None:  # a score the rows cannot define (one class only)
+                    assert again[k][key] is None, (split, k, key)
+                else:
+                    want = pytest.approx(value, rel=1e-5, abs=1e-6)
+                    assert again[k][key] == want, (split, k, key)
