@@ -19,7 +19,7 @@ $(VENV)/.installed: pyproject.toml constraints.txt
 setup: $(VENV)/.installed
 
 # Plans the rubble corridor with hands and feet using the default model, which ships in the
-# repository (models/zoo/cdyn-mlp3x256); writes outputs/demo.json, .html and .png.
+# repository (models/zoo.yaml's default, models/zoo/cdyn-v4-resmlp); writes outputs/demo.json, .html and .png.
 demo: setup
 	$(PYTHON) planner/run.py env=rubble_corridor planner=learned model=default \
 		time_limit=10 out=outputs/demo.json
@@ -49,7 +49,7 @@ mlflow-ui: setup
 	$(BIN)/mlflow ui --backend-store-uri sqlite:///mlflow.db \
 		--default-artifact-root ./mlartifacts --host 127.0.0.1 --port 5000
 
-# Dataset v4 (2,000 own rows per category, dvc.yaml's n_v4; the paper's 100,000 is 30 CPU hours): pulled from the DVC remote you configure, or rebuilt
+# Dataset v4 (n = 2,000 rows per category at least, dvc.yaml's n_v4; the paper's 100,000 is 30 CPU hours): pulled from the DVC remote you configure, or rebuilt
 # (resumable) without one, then checked against the committed manifest (datasets/README.md).
 data: setup
 	$(PYTHON) datagen/fetch.py

@@ -5,8 +5,8 @@
 # before a run; a version is bound to its generator config).
 vars:
   - n: 20000
-    # dataset v4's own rows per category: the committed build (datasets/v4/manifest.json) has
-    # 2,000 (42,855 rows, 18 min on 2 cores); the paper's size is 100,000 (about 2.1 M rows,
+    # dataset v4's n (rows per category, own plus the other runs' steering rows): the committed
+    # build (datasets/v4/manifest.json) has 2,000 (42,855 rows, 18 min on 2 cores); the paper's size is 100,000 (about 2.1 M rows,
     # 30 CPU hours at this build's 19.6 rows/s/core): set n_v4: 100000 and `dvc repro datagen_v4`
     n_v4: 2000
     shard_size: 5000
@@ -220,6 +220,9 @@ stages:
       - models/metrics.py
       - models/bootstrap.py
       - models/plots.py
+      - models/data.py
+      - planner/bundle.py
+      - planner/network.py
     params:
       - conf/report.yaml:
     outs:

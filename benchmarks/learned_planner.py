@@ -1,6 +1,6 @@
 """The learned planner on the paper's scenes: time to a first dynamically feasible plan.
 
-    python benchmarks/learned_planner.py [--model models/zoo/cdyn-mlp3x256] [--seeds 20]
+    python benchmarks/learned_planner.py [--model default] [--seeds 20]
         [--search-s 2] [--optimizer-seeds 5] [--optimizer-time-limit 60]
 
 For each rubble_field seed, the trial of planner/experiments/trial.py (the protocol of
@@ -137,7 +137,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument(
         "--model",
-        default="models/zoo/cdyn-mlp3x256",
+        default="default",
         help="a bundle folder, registered model or zoo name (models.resolve)",
     )
     ap.add_argument("--seeds", type=int, default=20)

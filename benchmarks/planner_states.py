@@ -187,6 +187,14 @@ def classifier_scores(bundle, labelled: dict, thresholds: dict[int, float]) -> d
     return out
 
 
+def _held_out_dir(bundle) -> Path:
+    """The bundle's dataset version folder, or its committed held-out rows
+    (``datasets/<version>-heldout``) where a fresh clone has no training shards."""
+    full = ROOT / "datasets" / bundle.meta["dataset_version"]
+    heldout = full.with_name(full.name + "-heldout")
+    return full if any(full.glob("category=*/*.parquet")) or not heldout.is_dir() else heldout
+
+
 def _bundle(ref: str):
     """The bundle a model reference names (a folder, a registered model or a zoo name)."""
     return load_bundle(resolve_model(ref))
@@ -310,10 +318,7 @@ def main() -> None:
     }
     scores = {n: score(b, labelled, thresholds[n]) for n, b in models.items()}
     classifier = {n: classifier_scores(b, labelled, thresholds[n]) for n, b in models.items()}
-    dirs = {
-        n: Path(args.data) if args.data else ROOT / "datasets" / b.meta["dataset_version"]
-        for n, b in models.items()
-    }
+    dirs = {n: Path(args.data) if args.data else _held_out_dir(b) for n, b in models.items()}
     held = {n: held_out(b, dirs[n]) if dirs[n].is_dir() else {} for n, b in models.items()}
     paired = paired_differences(scores, labelled, args.model)
     mu = dict(zip(labelled["scenes"].tolist(), labelled["scene_mu"].tolist(), strict=True))
@@ -325,6 +330,7 @@ def main() -> None:
             r.pop("_vel_err")
     summary = {
         "model": args.model,
+        "model_dir": str(resolve_model(args.model)),  # what the reference named at run time
         "scene": args.scene,
         "seeds": args.seeds,
         "search_s": args.search_s,

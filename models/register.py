@@ -1,4 +1,4 @@
-"""``python models/register.py name=cdyn-mlp3x256 arch=mlp3x256``: bundle the categories' newest
+"""``python models/register.py name=cdyn-v4-resmlp arch=resmlp``: bundle the categories' newest
 runs of an architecture and register them as a new version."""
 
 from __future__ import annotations

@@ -19,7 +19,7 @@ models:
 - name: cdyn-v4-resmlp
   version: 1
   description: 'Residual MLP (256-wide stem, 4 pre-LayerNorm residual blocks) per network, trained on
-    dataset v4 (2,000 own rows per category; the recipe of conf/train/default.yaml); the default model:
+    dataset v4 (n = 2,000, at least 2,000 rows per category; the recipe of conf/train/default.yaml); the default model:
     the best on v4 validation scenes (models/leaderboard.py)'
   dataset_version: v4
   metrics:

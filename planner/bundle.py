@@ -50,7 +50,7 @@ __all__ = [
 
 BUNDLE_SCHEMA = "dyncontact.bundle/1"
 BUNDLE_FILE = "bundle.json"
-#: the command that gives the current default model (named when an older bundle is refused)
+#: a command that gives a bundle in the current format (named when an older bundle is refused)
 REPLACE_COMMAND = "python models/zoo.py download cdyn-mlp3x256"
 #: the feasibility threshold of a category whose bundle stores none (bundles before issue 15)
 DEFAULT_THRESHOLD = 0.5
