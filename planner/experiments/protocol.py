@@ -16,8 +16,8 @@ from pathlib import Path
 
 from omegaconf import DictConfig, OmegaConf
 
-from planner.conf import CONF_DIR
 from planner.errors import ConfigError, UnknownChoiceError
+from planner.experiments.configs import compose
 from planner.experiments.records import (
     code_version,
     load_records,
@@ -53,16 +53,6 @@ def seeds(cfg: DictConfig) -> list[int]:
     raise ConfigError(f"seeds must be a positive count or a list of integers, got {s!r}")
 
 
-def _compose(overrides: list[str]) -> DictConfig:
-    from hydra import compose, initialize_config_dir
-    from hydra.core.global_hydra import GlobalHydra
-
-    if GlobalHydra.instance().is_initialized():  # inside @hydra.main or a test's initialize
-        return compose("plan", overrides=overrides)
-    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
-        return compose("plan", overrides=overrides)
-
-
 def plan_config(cfg: DictConfig, trial: Trial, cache: dict | None = None) -> dict:
     """The resolved plan config of ``trial`` (composed once per scene and planner)."""
     cache = {} if cache is None else cache
@@ -82,7 +72,7 @@ def plan_config(cfg: DictConfig, trial: Trial, cache: dict | None = None) -> dic
         ]
         if cfg.get("max_expansions") is not None:
             overrides.append(f"planner.max_expansions={int(cfg.max_expansions)}")
-        cache[key] = OmegaConf.to_container(_compose(overrides), resolve=False)
+        cache[key] = OmegaConf.to_container(compose("plan", overrides), resolve=False)
     node = OmegaConf.create(cache[key])
     node.seed = int(trial.seed)
     node.model = str(cfg.model) if trial.planner == "learned" else None

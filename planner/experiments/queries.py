@@ -65,18 +65,13 @@ def env_names() -> list[str]:
 
 def env_config(name: str) -> dict:
     """``conf/env/<name>.yaml`` composed (its defaults list merged), interpolations unresolved."""
-    from hydra import compose, initialize_config_dir
-    from hydra.core.global_hydra import GlobalHydra
     from omegaconf import OmegaConf
+
+    from planner.experiments.configs import compose
 
     if name not in env_names():
         raise UnknownChoiceError("scene (a conf/env config)", name, env_names())
-    if GlobalHydra.instance().is_initialized():
-        cfg = compose(config_name=None, overrides=[f"+env={name}"])
-    else:
-        with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
-            cfg = compose(config_name=None, overrides=[f"+env={name}"])
-    return OmegaConf.to_container(cfg.env, resolve=False)
+    return OmegaConf.to_container(compose(None, [f"+env={name}"]).env, resolve=False)
 
 
 def build_env(node: dict, seed: int) -> Environment:
