@@ -41,15 +41,15 @@ COLUMNS = [
 
 
 def require_mip():
-    """``planner.mip.plan_mip``, or a DyncontactError naming the missing module."""
+    """``planner.mip.plan_and_confirm``, or a DyncontactError naming the missing module."""
     try:
-        from planner.mip import plan_mip
+        from planner.mip import plan_and_confirm
     except ImportError as exc:
         raise DyncontactError(
-            f"fig7's mip arm needs planner.mip.plan_mip, which this checkout lacks ({exc}); "
-            "run the other arms with 'arms=[learned,quasi_static]'"
+            f"fig7's mip arm needs planner.mip.plan_and_confirm, which this checkout lacks "
+            f"({exc}); run the other arms with 'arms=[learned,quasi_static]'"
         ) from None
-    return plan_mip
+    return plan_and_confirm
 
 
 def trials(cfg: DictConfig) -> list[Trial]:
@@ -71,9 +71,7 @@ def mip_trial(cfg: DictConfig, trial: Trial, options: dict | None) -> dict:
     SCIP's ``first_incumbent_s``, ``gap_reached_s`` and ``final_gap``."""
     from planner.planning import build_scene
 
-    require_mip()
-    from planner.mip import plan_and_confirm
-
+    plan_and_confirm = require_mip()
     t0 = time.perf_counter()
     env, robot, optimizer = build_scene(cfg)
     setup_s = time.perf_counter() - t0
