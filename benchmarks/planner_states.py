@@ -195,11 +195,6 @@ def _held_out_dir(bundle) -> Path:
     return full if any(full.glob("category=*/*.parquet")) or not heldout.is_dir() else heldout
 
 
-def _bundle(ref: str):
-    """The bundle a model reference names (a folder, a registered model or a zoo name)."""
-    return load_bundle(resolve_model(ref))
-
-
 def parse_args() -> argparse.Namespace:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--model", default="default")
@@ -307,8 +302,9 @@ def print_classifier(name: str, cl: dict, mu: dict[str, str]) -> None:
 def main() -> None:
     args = parse_args()
     t0 = time.perf_counter()
-    models = {args.model: _bundle(args.model)}
-    models.update({m: _bundle(m) for m in args.compare.split(",") if m and m != args.model})
+    refs = [args.model] + [m for m in args.compare.split(",") if m and m != args.model]
+    folders = {m: resolve_model(m) for m in refs}  # resolved once: a registry lookup costs
+    models = {m: load_bundle(folder) for m, folder in folders.items()}
     labelled, seeds = labelled_queries(args, models)
     thresholds = {
         n: bundle_thresholds(b)
@@ -330,7 +326,7 @@ def main() -> None:
             r.pop("_vel_err")
     summary = {
         "model": args.model,
-        "model_dir": str(resolve_model(args.model)),  # what the reference named at run time
+        "model_dir": str(folders[args.model]),  # what the reference named at run time
         "scene": args.scene,
         "seeds": args.seeds,
         "search_s": args.search_s,
