@@ -35,6 +35,7 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 import numpy as np
 from scipy.optimize import linprog
 
+from models.metrics import row_abs_error
 from models.resolve import resolve_model
 from planner.bundle import load_bundle
 from planner.geometry import rpy_to_matrix
@@ -106,7 +107,7 @@ def anatomy(bundle, data_dir: Path, category: int, mu: float) -> dict:
     from scipy.stats import spearmanr
 
     obj_rank = float(spearmanr(obj, obj_true).correlation) if len(te) > 2 else float("nan")
-    err = 1e3 * np.abs(vel - d.y[te, 4:7]).mean(axis=1)
+    err = row_abs_error(d.y[te, 4:7], vel)
     scenes = d.scene[te]
     per_scene = sorted(
         ((err[scenes == s].sum(), err[scenes == s].mean()) for s in np.unique(scenes)),

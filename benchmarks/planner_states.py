@@ -34,7 +34,7 @@ queries and prints each one's per-query velocity error minus the first model's, 
 interval that resamples the planner's scenes; ``--save`` keeps the labelled queries (with each
 query's scene name and seed) and ``--queries`` scores on saved ones without planning again (a
 file saved before queries kept their scene name needs the one ``--scene`` it was planned on).
-The last line is one JSON object.
+The last line is one JSON object. The scores are models/query_scores.py's.
 """
 
 from __future__ import annotations
@@ -49,12 +49,11 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import numpy as np
 
-from models.metrics import classifier_metrics, missing_class
+from models.query_scores import classifier_scores, held_out, paired_differences, score
 from models.resolve import resolve_model
 from planner.bundle import load_bundle
 from planner.errors import ConfigError
 from planner.experiments.queries import (
-    categories,
     env_config,
     held_out_seeds,
     label_queries,
@@ -68,123 +67,6 @@ from planner.robot import Robot
 
 ROOT = Path(__file__).resolve().parents[1]
 DEFAULT_SCENES = "tilted_random_v4,steep_slope,rubble_field"
-
-
-def score(bundle, labelled: dict[str, np.ndarray], thresholds: dict[int, float]) -> dict:
-    """Per category: the bundle's accuracy (at ``thresholds``) and regression MAEs on labelled
-    queries."""
-    out = {}
-    for cat in categories(labelled):
-        x, feas = labelled[f"x{cat}"], labelled[f"feasible{cat}"].astype(bool)
-        prob, _, com, vel = bundle.predict(cat, x)
-        f = feas
-        err = 1e3 * np.abs(vel[f] - labelled[f"com_vel{cat}"][f]).mean(axis=1)
-        out[cat] = {
-            "_vel_err": err,  # per optimizer-feasible query [mm/s], for paired comparisons
-            "queries": int(labelled[f"queries{cat}"]),
-            "labelled": len(x),
-            "optimizer_feasible": float(f.mean()),
-            "accuracy": float(((np.asarray(prob) >= thresholds[cat]) == f).mean()),
-            "mae_com_mm": 1e3 * float(np.abs(com[f] - labelled[f"com{cat}"][f]).mean())
-            if f.any()
-            else None,
-            "mae_vel_mm_s": 1e3 * float(np.abs(vel[f] - labelled[f"com_vel{cat}"][f]).mean())
-            if f.any()
-            else None,
-            "speed0_median": float(np.median(np.linalg.norm(x[:, -3:], axis=1))),
-            "speed_final_median": float(
-                np.median(np.linalg.norm(labelled[f"com_vel{cat}"][f], axis=1))
-            )
-            if f.any()
-            else None,
-        }
-    return out
-
-
-def paired_differences(scores: dict, labelled: dict, base: str) -> dict:
-    """Per compared model and category: the mean of its per-query velocity error minus
-    ``base``'s [mm/s], with a 90 % interval that resamples the planner's scenes (queries of one
-    scene are correlated; a scene is its name and seed). Needs queries saved with their scene
-    seed (``seed{k}``)."""
-    from models.bootstrap import scene_bootstrap
-
-    out: dict = {}
-    for name, sc in scores.items():
-        if name == base:
-            continue
-        out[name] = {}
-        for cat, r in sc.items():
-            key = f"seed{cat}"
-            if key not in labelled or not len(r["_vel_err"]):
-                continue
-            ids = np.char.add(labelled[f"scene{cat}"].astype(str), labelled[key].astype(str))
-            scenes = ids[labelled[f"feasible{cat}"].astype(bool)]
-            d = r["_vel_err"] - scores[base][cat]["_vel_err"]
-            lo, hi = scene_bootstrap(d, scenes)
-            n = len(np.unique(scenes))
-            out[name][cat] = {"mean": float(d.mean()), "lo": lo, "hi": hi, "scenes": n}
-    return out
-
-
-def held_out(bundle, data: Path) -> dict:
-    """Per category: the Fig. 9 MAEs on the bundle's own held-out scenes (the split stored in the
-    bundle, as models/report.py uses it) and the median CoM speeds there."""
-    from models.data import NoShardsError, load_category
-    from models.metrics import regressor_metrics
-
-    out = {}
-    for cat in bundle.categories:
-        try:
-            d = load_category(data, cat)
-        except NoShardsError as exc:  # a category not generated (yet): its columns stay "-"
-            print(f"held-out figures: {exc}", flush=True)
-            continue
-        test_scenes = bundle.meta["categories"][str(cat)]["split"]["test_scenes"]
-        te = np.flatnonzero(np.isin(d.scene, test_scenes) & d.feasible)
-        _, obj, com, vel = bundle.predict(cat, d.x[te])
-        m = regressor_metrics(d.y[te], np.column_stack([obj, com, vel]))
-        out[cat] = {
-            "mae_com_mm": m["mae_com_mm"],
-            "mae_vel_mm_s": m["mae_com_vel_mm_s"],
-            "speed0_median": float(np.median(np.linalg.norm(d.x[te, -3:], axis=1))),
-            "speed_final_median": float(np.median(np.linalg.norm(d.y[te, 4:7], axis=1))),
-        }
-    return out
-
-
-def classifier_row(y: np.ndarray, p: np.ndarray, threshold: float) -> dict:
-    """The classifier's scores on labels ``y`` (True: optimizer-feasible) at ``threshold``; a
-    score that needs a class the rows lack is None, the reason in ``na``."""
-    y = np.asarray(y, dtype=bool)
-    m, why = classifier_metrics(y, p, threshold), missing_class(y)
-    keep = lambda key, ok: float(m[key]) if ok else None  # noqa: E731
-    return {
-        "labelled": len(y),
-        "feasible_rate": keep("feasible_fraction", len(y) > 0),
-        "accuracy": keep("accuracy", len(y) > 0),
-        "balanced_accuracy": keep("balanced_accuracy", why is None),
-        "roc_auc": keep("roc_auc", why is None),
-        "infeasible_recall": keep("infeasible_recall", bool((~y).any())),
-        "threshold": float(threshold),
-        "na": why,
-    }
-
-
-def classifier_scores(bundle, labelled: dict, thresholds: dict[int, float]) -> dict:
-    """``{"scenes": {scene: {cat: row}}, "pooled": {cat: row}}``: :func:`classifier_row` per
-    scene and category and over all scenes, each with the planner's query count ``queries``."""
-    scenes = [str(s) for s in labelled["scenes"]]
-    out: dict = {"scenes": {s: {} for s in scenes}, "pooled": {}}
-    for cat in categories(labelled):
-        y = labelled[f"feasible{cat}"].astype(bool)
-        p = np.asarray(bundle.predict(cat, labelled[f"x{cat}"])[0])
-        where, counts = labelled[f"scene{cat}"].astype(str), labelled.get(f"scene_queries{cat}")
-        for i, s in enumerate(scenes):
-            row = classifier_row(y[where == s], p[where == s], thresholds[cat])
-            out["scenes"][s][cat] = {"queries": None if counts is None else int(counts[i]), **row}
-        row = classifier_row(y, p, thresholds[cat])
-        out["pooled"][cat] = {"queries": int(labelled[f"queries{cat}"]), **row}
-    return out
 
 
 def _held_out_dir(bundle) -> Path:

@@ -169,8 +169,15 @@ def regressor_metrics(y: np.ndarray, pred: np.ndarray) -> dict[str, float]:
     return {
         "mean_objective": float(np.mean(y[:, 0])),
         "mae_objective": float(np.mean(np.abs(e[:, 0]))),
-        "mae_com_mm": float(1e3 * np.mean(np.abs(e[:, 1:4]))),
-        "mae_com_vel_mm_s": float(1e3 * np.mean(np.abs(e[:, 4:7]))),
+        "mae_com_mm": float(np.mean(row_abs_error(y[:, 1:4], pred[:, 1:4]))),
+        "mae_com_vel_mm_s": float(np.mean(row_abs_error(y[:, 4:7], pred[:, 4:7]))),
         "dist_com_mm": float(1e3 * np.mean(np.linalg.norm(e[:, 1:4], axis=1))),
         "dist_com_vel_mm_s": float(1e3 * np.mean(np.linalg.norm(e[:, 4:7], axis=1))),
     }
+
+
+def row_abs_error(y: np.ndarray, pred: np.ndarray, scale: float = 1e3) -> np.ndarray:
+    """Per row, the mean over axes of ``|pred - y|`` times ``scale`` (1e3: [m] to [mm], [m/s] to
+    [mm/s]). Their mean is the MAE (every row has the same axes); the per-row errors are what
+    scene intervals and paired comparisons resample."""
+    return scale * np.abs(np.asarray(pred) - np.asarray(y)).mean(axis=1)

@@ -17,7 +17,13 @@ import numpy as np
 
 from models.bootstrap import scene_bootstrap
 from models.data import CategoryData, NoShardsError, load_category
-from models.metrics import classifier_metrics, missing_class, regressor_metrics, reliability
+from models.metrics import (
+    classifier_metrics,
+    missing_class,
+    regressor_metrics,
+    reliability,
+    row_abs_error,
+)
 from planner.bundle import ModelBundle
 from planner.errors import UnknownChoiceError
 
@@ -106,8 +112,8 @@ def category_row(
     # is the MAE; kept (not in the CSV) for the intervals and paired comparisons
     err = {
         "scene": data.scene[idx][f],
-        "com": 1e3 * np.abs(com[f] - y[:, 1:4]).mean(axis=1),
-        "vel": 1e3 * np.abs(vel[f] - y[:, 4:7]).mean(axis=1),
+        "com": row_abs_error(y[:, 1:4], com[f]),
+        "vel": row_abs_error(y[:, 4:7], vel[f]),
     }
     ci = {q: scene_bootstrap(err[q], err["scene"], level=CI_LEVEL) for q in ("com", "vel")}
     paper = PAPER[k]
