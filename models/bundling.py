@@ -115,7 +115,7 @@ def calibrate_thresholds(
         ConfigError: ``max_infeasible_passed`` is not a rate in [0, 1].
     """
     from models.data import NoShardsError, load_category
-    from models.metrics import choose_threshold, classifier_metrics
+    from models.metrics import choose_threshold, classifier_metrics, finite_or_none
     from planner.bundle import load_bundle
 
     rate = max_infeasible_passed
@@ -144,9 +144,7 @@ def calibrate_thresholds(
                 data.feasible[test], bundle.predict(k, data.x[test])[0], entry["value"]
             )
             # NaN (a class absent from the test scenes) is stored as null: JSON has no NaN
-            entry["test_at_threshold"] = {
-                key: None if m[key] != m[key] else m[key] for key in TEST_AT_THRESHOLD
-            }
+            entry["test_at_threshold"] = {key: finite_or_none(m[key]) for key in TEST_AT_THRESHOLD}
         out[str(k)] = entry
     for k, entry in out.items():
         meta["categories"][k]["threshold"] = entry

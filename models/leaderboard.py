@@ -18,6 +18,8 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 
+from models.metrics import finite_or_none
+
 #: the per-category scores of a zoo entry's ``held_out`` / ``validation`` tables
 ENTRY_SCORES = (
     "n",
@@ -38,11 +40,7 @@ HEADLINE_FALLBACK = {
 
 
 def _finite(values) -> list[float]:
-    out = []
-    for v in values:
-        if v is not None and math.isfinite(float(v)):
-            out.append(float(v))
-    return out
+    return [float(v) for v in values if finite_or_none(v) is not None]
 
 
 def summary(per_category: Mapping) -> dict[str, float | None]:
@@ -79,9 +77,9 @@ def table_scores(rows: list[dict]) -> dict[int, dict]:
     out = {}
     for r in rows:
         vals = {q: r[keys.get(q, q)] for q in ENTRY_SCORES}
+        finite = {q: finite_or_none(v) for q, v in vals.items()}
         out[int(r["category"])] = {
-            q: (None if v is None or not math.isfinite(float(v)) else round(float(v), 6))
-            for q, v in vals.items()
+            q: None if v is None else round(float(v), 6) for q, v in finite.items()
         }
         out[int(r["category"])]["n"] = int(r["test_rows"])
     return out

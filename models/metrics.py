@@ -9,6 +9,8 @@ costly error is an infeasible transition passed as feasible).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 #: why a metric that needs both classes is n/a (see :func:`missing_class`)
@@ -181,3 +183,9 @@ def row_abs_error(y: np.ndarray, pred: np.ndarray, scale: float = 1e3) -> np.nda
     [mm/s]). Their mean is the MAE (every row has the same axes); the per-row errors are what
     scene intervals and paired comparisons resample."""
     return scale * np.abs(np.asarray(pred) - np.asarray(y)).mean(axis=1)
+
+
+def finite_or_none(value):
+    """``value`` as JSON and YAML store a score: None where it is undefined (None, NaN, or
+    infinite: neither format keeps NaN), else ``value`` itself (an int stays an int)."""
+    return None if value is None or not math.isfinite(float(value)) else value

@@ -19,7 +19,13 @@ from models.data import (
     load_category,
     split_by_scene,
 )
-from models.metrics import classifier_metrics, roc_auc
+from models.metrics import (
+    classifier_metrics,
+    finite_or_none,
+    regressor_metrics,
+    roc_auc,
+    row_abs_error,
+)
 from models.module import MODULE_KEYS
 from models.nets import MLPSpec, export_ops
 from planner.bundle import Network, encode_inputs
@@ -117,6 +123,22 @@ def test_metrics_against_hand_computed_values():
     assert m["precision"] == pytest.approx(2 / 3) and m["recall"] == pytest.approx(2 / 3)
     assert m["brier"] == pytest.approx(np.mean((p - y) ** 2))
     assert roc_auc(y, p) == pytest.approx(5 / 6)  # 5 of 6 positive-negative pairs ordered
+
+
+def test_row_errors_and_mae_by_hand():
+    """Per row the mean absolute error over axes [mm]; the Fig. 9 MAE is their mean."""
+    y = np.array([[0.0, 0.0, 0.0], [1.0, 2.0, 3.0]])  # [m]
+    pred = y + np.array([[0.001, -0.002, 0.003], [0.0, 0.0, -0.012]])
+    assert row_abs_error(y, pred) == pytest.approx([2.0, 4.0])  # (1+2+3)/3, 12/3 [mm]
+    cols = np.column_stack([np.ones(2), y, 2 * y])  # objective, CoM [m], velocity [m/s]
+    m = regressor_metrics(cols, np.column_stack([np.ones(2), pred, 2 * pred]))
+    assert m["mae_com_mm"] == pytest.approx(3.0) and m["mae_com_vel_mm_s"] == pytest.approx(6.0)
+    assert m["mae_objective"] == 0.0
+
+
+def test_finite_or_none_keeps_what_json_can_store():
+    assert [finite_or_none(v) for v in (float("nan"), float("inf"), None)] == [None] * 3
+    assert finite_or_none(0.25) == 0.25 and type(finite_or_none(np.int64(3))) is np.int64
 
 
 def test_scene_bootstrap_resamples_scenes_not_rows():
