@@ -44,7 +44,6 @@ def test_group_option_composes_and_instantiates(group, option):
         # nodes that need live objects get them the way the entry points pass them
         live = {"robot": instantiate(cfg.robot)} if group == "optimizer" else {}
         obj = instantiate(node, **live)
-        assert obj is not None
         assert type(obj).__module__.split(".")[0] in {"planner", "datagen", "models"}
     else:  # plain parameter groups must still be non-empty mappings
         assert len(node) > 0

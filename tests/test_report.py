@@ -260,15 +260,19 @@ def test_report_prints_base_rates_scores_and_calibration(calibrated, tmp_path):
     assert (tmp_path / "r.calibration.png").stat().st_size > 0
     rows = {r["category"]: r for r in out["rows"]}
     assert sorted(rows) == [0, 2, 3, 4]  # the fixture's validation scenes of the bundle
+    stored = json.loads((folder / "bundle.json").read_text())["categories"]
     for k, r in rows.items():
-        assert r["threshold"] == load_bundle(folder).threshold(k)
+        assert r["threshold"] == stored[str(k)]["threshold"]["value"]  # as bundle.json holds it
         # on the scenes it was chosen on, a chosen threshold keeps its promise: <= RATE passed
-        if load_bundle(folder).meta["categories"][str(k)]["threshold"]["chosen"]:
+        if stored[str(k)]["threshold"]["chosen"]:
             assert r["infeasible_recall"] >= 1 - RATE
-        m = classifier_metrics(r["_clf"]["y"], r["_clf"]["p"], r["threshold"])
-        assert r["balanced_accuracy"] == m["balanced_accuracy"] or (
-            np.isnan(m["balanced_accuracy"]) and r["roc_auc_note"]
-        )
+        # balanced accuracy recounted: the mean of the two classes' recalls at the threshold
+        y, passed = r["_clf"]["y"], r["_clf"]["p"] >= r["threshold"]
+        if y.all() or not y.any():
+            assert np.isnan(r["balanced_accuracy"]) and r["roc_auc_note"]
+        else:
+            bal = 0.5 * (passed[y].mean() + (~passed[~y]).mean())
+            assert r["balanced_accuracy"] == pytest.approx(bal, abs=1e-12)
     text = out["text"]
     assert "| cat | rows | feasible base rate | accuracy | balanced accuracy | ROC-AUC |" in text
     for line in text.splitlines():  # every accuracy printed has its base rate in the row
