@@ -94,6 +94,10 @@ stages:
     cmd: >-
       python datagen/run.py category=all n=${n_v4} version=v4 seed=${seed}
       shard_size=${shard_size} workers=${workers} progress=false
+      optimizer.momentum_certificate=off
+    # v4 was built before the momentum certificate, which changes the status and iterations
+    # columns of infeasible rows (not which rows, nor any feasible label): pinned off, a rebuild
+    # gives the committed manifest's labels_sha256
     deps: *label_code
     params:
       - conf/generate.yaml:

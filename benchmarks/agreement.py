@@ -31,6 +31,7 @@ def summarize(results: list) -> dict:
     return {
         "median_ms": float(np.median(t)),
         "p90_ms": float(np.percentile(t, 90)),
+        "mean_ms": float(np.mean(t)),
         "median_ms_feasible": float(np.median(tf)),
         "iter_median": float(np.median(it)),
         "converged": float(ok.mean()),
@@ -145,20 +146,27 @@ def print_gate(name: str, g: Gate) -> None:
         )
 
 
+CERTIFICATES = ("reach_certificate", "momentum_certificate")
+
+
 def real_infeasible_figures(reference: dict, fast: dict) -> dict:
-    """The fast path on the rows the reference finds infeasible: time and how each was told."""
-    rows = [
-        b for k in reference for a, b in zip(reference[k], fast[k], strict=True) if not a.feasible
-    ]
+    """The fast path on the rows the reference finds infeasible: time and how each was told;
+    and how many rows the reference solves a certificate rejected (must be 0)."""
+    pairs = [(a, b) for k in reference for a, b in zip(reference[k], fast[k], strict=True)]
+    rows = [b for a, b in pairs if not a.feasible]
+    wrong = int(sum(b.solver in CERTIFICATES for a, b in pairs if a.feasible))
     if not rows:
-        return {"n": 0}
+        return {"n": 0, "feasible_certified": wrong}
     t = np.array([r.solve_time_s for r in rows]) * 1e3
     out = {
         "n": len(rows),
         "median_ms": round(float(np.median(t)), 2),
         "p90_ms": round(float(np.percentile(t, 90)), 2),
-        "certified": int(sum(r.solver == "reach_certificate" for r in rows)),
+        "certified": int(sum(r.solver in CERTIFICATES for r in rows)),
+        "reach_certified": int(sum(r.solver == "reach_certificate" for r in rows)),
+        "momentum_certified": int(sum(r.solver == "momentum_certificate" for r in rows)),
         "wrongly_feasible": int(sum(r.feasible for r in rows)),
+        "feasible_certified": wrong,
     }
     print(f"reference-infeasible rows, fast path: {out}")
     return out
@@ -171,6 +179,8 @@ VARIANTS = {
     "structure_auto": {"solver_options": {"structure_detection": "auto"}},
     "no_fallback": {"fallback": "none"},
     "no_certificate": {"reach_certificate": False},
+    "no_momentum_certificate": {"momentum_certificate": "off"},
+    "momentum_first": {"momentum_certificate": "first"},
 }
 
 

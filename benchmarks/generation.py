@@ -36,7 +36,11 @@ from datagen.run import generator_config
 from planner.conf import CONF_DIR
 
 #: baselines that are a generator, not an optimizer: their overrides of conf/generate.yaml
-GENERATOR_BASELINES = {"v3": ["env=tilted_random", "datagen=default"]}
+GENERATOR_BASELINES = {
+    "v3": ["env=tilted_random", "datagen=default"],
+    # the fast path without its linear-momentum certificate (the default before it)
+    "no_momentum": ["optimizer.momentum_certificate=off"],
+}
 
 
 def run_once(

@@ -221,7 +221,7 @@ def main() -> None:
     seq, seq_build_s = sequence_figures(opt, args.seq_moves)
     ratios = {}
     if not args.no_variants:
-        per = max(1, min(args.variants_n, args.n) // len(problems))
+        per = max(1, min(args.variants_n // len(problems), args.n))
         subset = [p for k in problems for p in problems[k][:per]]
         ref_sub = [r for k in problems for r in results["reference"][k][:per]]
         ratios = variant_ratios(opt, subset, ref_sub, args.optimizer)
@@ -236,6 +236,8 @@ def main() -> None:
                 "optimizer": args.optimizer,
                 "transition_median_ms": round(fast["median_ms"], 2),
                 "transition_p90_ms": round(fast["p90_ms"], 2),
+                "transition_mean_ms": round(fast["mean_ms"], 2),
+                "ipopt_mean_ms": round(ipopt["mean_ms"], 2),
                 "transition_iter_median": fast["iter_median"],
                 "converged_fraction": round(fast["converged"], 4),
                 "reference_median_ms": round(ref["median_ms"], 2),

@@ -17,6 +17,10 @@ solver_options:
     # 15 % stall whatever the cap (to 200) and go to the fallback at it
     max_iter: 30
 reach_certificate: true
+# where a fatrop solve failed, an LP of the linear-momentum dynamics, friction pyramids, reach
+# and CoM box (planner.optimizer.momentum) proves most infeasible transitions so in about 4 ms,
+# before the Ipopt fallback would run to its cap; off | fallback | first (before any solve)
+momentum_certificate: fallback
 # every fatrop solve that ends infeasible is re-solved by Ipopt: only Ipopt or the reach
 # certificate declares a transition infeasible
 fallback: ipopt

@@ -23,6 +23,9 @@ INTEGRATION = "semi_implicit_euler"
 
 _CONF = "optimizer/ipopt.yaml"
 
+#: Where the linear-momentum certificate runs (OptimizerConfig.momentum_certificate)
+MOMENTUM_CERTIFICATE = ("off", "fallback", "first")
+
 
 @dataclass(frozen=True)
 @yaml_defaults(_CONF, key="weights")
@@ -104,6 +107,13 @@ class OptimizerConfig:
             a transition so proved infeasible is not solved. Never rejects a transition whose
             solution the checker would accept. Off here (not in ipopt.yaml: dataset v3's bound
             config); conf/optimizer/fast.yaml turns it on.
+        momentum_certificate: "off", "fallback" or "first": look for a proof that no force in
+            the friction pyramids moves the CoM within reach into the CoM box (the LP of
+            planner.optimizer.momentum, which relaxes the checker's own limits), either where a
+            fast solve failed, before its Ipopt fallback ("fallback"), or before any solve
+            ("first"). A transition so proved infeasible is not solved (further). Never rejects
+            a transition whose solution the checker would accept. Off here; fast.yaml turns it
+            on.
         fallback: "none" or "ipopt": re-solve with Ipopt (``ipopt`` options) every solve of
             another ``solver`` that ends infeasible, so that only Ipopt (or the reach
             certificate) declares a transition infeasible. fatrop's iterate at its cap is no
@@ -127,6 +137,7 @@ class OptimizerConfig:
     ipopt: dict[str, Any]
     solver_options: dict[str, Any] = field(default_factory=dict)
     reach_certificate: bool = False
+    momentum_certificate: str = "off"
     fallback: str = "none"
 
     def __post_init__(self) -> None:
@@ -164,6 +175,11 @@ class OptimizerConfig:
         if self.fallback not in ("none", "ipopt"):
             raise ConfigError(
                 f"optimizer.fallback must be 'none' or 'ipopt', got {self.fallback!r}"
+            )
+        if self.momentum_certificate not in MOMENTUM_CERTIFICATE:
+            raise ConfigError(
+                f"optimizer.momentum_certificate must be one of {', '.join(MOMENTUM_CERTIFICATE)}"
+                f", got {self.momentum_certificate!r}"
             )
         object.__setattr__(self, "reach_certificate", bool(self.reach_certificate))
         ipopt = {**defaults(_CONF)["ipopt"], **_plain(dict(self.ipopt or {}))}

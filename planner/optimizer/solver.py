@@ -16,6 +16,7 @@ from .buckets import MappedSequences
 from .check import check_trajectory
 from .config import INTEGRATION, OptimizerConfig
 from .fast import fatrop_options, reach_certificate, solver_options
+from .momentum import MomentumCertifier
 from .problem import Built, Masks, assemble, build_nlp, masks_key
 from .result import SequenceResult, TransitionResult
 from .schedule import Move, Schedule, build_schedule, transition_schedule
@@ -66,6 +67,7 @@ class CentroidalOptimizer:
         )
         self._nlps: dict[tuple, dict] = {}  # symbolic NLPs kept for the fallback solver
         self._fallbacks: dict[tuple, ca.Function] = {}
+        self.momentum = MomentumCertifier()  # the LPs of config.momentum_certificate
 
     # ----------------------------------------------------------------------------- building
     def _solver_options(self, solver: str | None = None) -> tuple[str, dict[str, Any]]:
@@ -260,9 +262,11 @@ class CentroidalOptimizer:
                 sched, self.robot, cfg.final_com_lo, cfg.final_com_hi, cfg.feasibility_tol
             )
             if cert is not None:
-                res = TransitionResult.failed("reach_certificate", cert.message())
-                res.solve_time_s, res.solver = time.perf_counter() - t0, "reach_certificate"
-                return res
+                return self._certified("reach_certificate", cert.message(), t0)
+        if cfg.momentum_certificate == "first":
+            mcert = self.momentum(sched, self.robot, com_w, vel_w, cfg)
+            if mcert is not None:
+                return self._certified("momentum_certificate", mcert.message(), t0)
         check_s = time.perf_counter() - t0
         if self.maps_sequence(sched):
             built, args = self.sequences.arguments(
@@ -284,11 +288,29 @@ class CentroidalOptimizer:
         # verdict: Ipopt re-solves every failed fast solve.
         if not res.feasible and cfg.fallback == "ipopt" and built.key in self._nlps:
             first = res
+            # most failed fast solves of infeasible transitions are proved so by the LP in a
+            # few ms, where Ipopt would run to its cap (docs/optimizer.md)
+            if cfg.momentum_certificate == "fallback":
+                t1 = time.perf_counter()
+                mcert = self.momentum(sched, self.robot, com_w, vel_w, cfg)
+                if mcert is not None:
+                    out = self._certified("momentum_certificate", mcert.message(), t1)
+                    out.solve_time_s += first.solve_time_s + check_s
+                    out.iterations = first.iterations
+                    return out
+                check_s += time.perf_counter() - t1
             res = self._run(self.fallback_solver(built.key), built, sched, args, "ipopt_fallback")
             res.solve_time_s += first.solve_time_s
             res.iterations += first.iterations
         res.solve_time_s += check_s
         res.warm = warm
+        return res
+
+    @staticmethod
+    def _certified(name: str, message: str, t0: float) -> TransitionResult:
+        """An infeasible result proved by certificate ``name`` (no solve), timed from t0."""
+        res = TransitionResult.failed(name, message)
+        res.solve_time_s, res.solver = time.perf_counter() - t0, name
         return res
 
     def _run(
