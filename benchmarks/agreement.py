@@ -7,6 +7,7 @@ hits all alike); the gate compares the fast path's verdicts and labels with the 
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -15,6 +16,7 @@ import numpy as np
 from planner.conf import defaults
 from planner.contact import Contact, Stance
 from planner.optimizer import CentroidalOptimizer
+from planner.optimizer.schedule import transition_schedule
 from planner.robot import Robot
 
 #: required shares (issue 14): verdicts that agree; labels within tolerance where both feasible
@@ -169,6 +171,36 @@ def real_infeasible_figures(reference: dict, fast: dict) -> dict:
         "feasible_certified": wrong,
     }
     print(f"reference-infeasible rows, fast path: {out}")
+    return out
+
+
+def momentum_figures(opt: CentroidalOptimizer, problems: dict, reference: dict) -> dict:
+    """The linear-momentum LP alone (planner.optimizer.momentum) on every instance: its time
+    (what ``momentum_certificate: first`` adds to a solve, and all it costs on an infeasible
+    one) and how many of the reference's infeasible and feasible rows it certifies (the
+    latter must be 0)."""
+    t, hit, feasible = [], [], []
+    for k, probs in problems.items():
+        for (stance, move, com, vel), ref in zip(probs, reference[k], strict=True):
+            sched = transition_schedule(stance, move, opt.robot, opt.config)
+            t0 = time.perf_counter()
+            cert = opt.momentum(sched, opt.robot, np.asarray(com), np.asarray(vel), opt.config)
+            t.append(time.perf_counter() - t0)
+            hit.append(cert is not None)
+            feasible.append(ref.feasible)
+    ms, hit, feasible = np.array(t) * 1e3, np.array(hit), np.array(feasible)
+    out = {
+        "median_ms": round(float(np.median(ms)), 2),
+        "p90_ms": round(float(np.percentile(ms, 90)), 2),
+        "infeasible_median_ms": round(float(np.median(ms[~feasible])), 2)
+        if (~feasible).any()
+        else None,
+        "reference_infeasible": int((~feasible).sum()),
+        "infeasible_certified": int((hit & ~feasible).sum()),
+        "feasible_certified": int((hit & feasible).sum()),
+        "lp_builds": opt.momentum.n_builds,
+    }
+    print(f"momentum LP alone on every instance: {out}")
     return out
 
 

@@ -8,10 +8,12 @@ Usage::
 Solves every instance with the fast path (``--optimizer``, conf/optimizer/fast.yaml), Ipopt as
 in ipopt.yaml and the reference (ipopt_reference.yaml: tol 1e-8), interleaved instance by
 instance, and prints per structure median / p90 time [ms], iterations and converged fraction of
-each; the agreement gate of the fast path with the reference (benchmarks/agreement.py); the NLP
+each; the agreement gate of the fast path with the reference (benchmarks/agreement.py); the
+fast path on the reference's infeasible rows; the linear-momentum LP alone on every instance
+(its time, and what it certifies among the reference's infeasible and feasible rows); the NLP
 build time; the cost of known-infeasible transitions; a 20-transition sequence; option variants
 as time ratios against the fast path (same instances, interleaved) and, last, one JSON line with
-the headline figures. Transition times are solve times only (the reach certificate, the solver
+the headline figures. Transition times are solve times only (the certificates, the solver
 calls and a fallback solve included; no NLP build); ``build_s`` and ``sequence_build_s`` are
 builds.
 """
@@ -31,6 +33,7 @@ from agreement import (
     dataset_problems,
     gate,
     load_optimizer,
+    momentum_figures,
     print_gate,
     real_infeasible_figures,
     solve_interleaved,
@@ -217,6 +220,7 @@ def main() -> None:
     g = gate(results["reference"], results["fast"])
     print_gate(args.optimizer, g)
     real_inf = real_infeasible_figures(results["reference"], results["fast"])
+    momentum = momentum_figures(opt, problems, results["reference"])
     infeasible = infeasible_figures(opt, rng, max(4, args.n // 10))
     seq, seq_build_s = sequence_figures(opt, args.seq_moves)
     ratios = {}
@@ -255,6 +259,7 @@ def main() -> None:
                 "infeasible_wrongly_feasible": infeasible["converged"],
                 "infeasible_certified": infeasible["certified"],
                 "real_infeasible": real_inf,
+                "momentum_lp": momentum,
                 "sequence_moves": args.seq_moves,
                 "sequence_s": round(seq.solve_time_s, 3),
                 "sequence_build_s": round(seq_build_s, 3),
