@@ -208,6 +208,7 @@ def momentum_figures(opt: CentroidalOptimizer, problems: dict, reference: dict) 
 VARIANTS = {
     "fatrop_tol_1e-4": {"solver_options": {"fatrop": {"tol": 1e-4}}},
     "fatrop_tol_1e-5": {"solver_options": {"fatrop": {"tol": 1e-5}}},
+    "fatrop_max_iter_20": {"solver_options": {"fatrop": {"max_iter": 20}}},
     "structure_auto": {"solver_options": {"structure_detection": "auto"}},
     "no_fallback": {"fallback": "none"},
     "no_certificate": {"reach_certificate": False},
@@ -218,12 +219,15 @@ VARIANTS = {
 
 def variant_ratios(
     opt: CentroidalOptimizer, subset: list, reference: list, name: str
-) -> dict[str, float]:
-    """Median-time ratio of each variant to the fast path on the same instances, solved
-    alternately instance by instance (load from other processes hits both), with the label
-    agreement of each with the reference."""
+) -> dict[str, dict[str, float]]:
+    """Median-, mean- and p90-time ratios ({"median": {variant: ratio}, "mean": ..., "p90":
+    ...}) of each variant to the fast path on the same instances, solved alternately instance
+    by instance (load from other processes hits both), with the label agreement of each with
+    the reference."""
     print(f"variants on {len(subset)} instances (time ratio to the fast path, interleaved):")
     ratios: dict[str, float] = {}
+    means: dict[str, float] = {}
+    p90s: dict[str, float] = {}
     ref = {"subset": reference}
 
     def compare(vname: str, solve) -> None:
@@ -233,9 +237,11 @@ def variant_ratios(
             var.append(solve(i, p, var))
         b, v = summarize(base), summarize(var)
         ratios[vname] = v["median_ms"] / b["median_ms"]
+        means[vname], p90s[vname] = v["mean_ms"] / b["mean_ms"], v["p90_ms"] / b["p90_ms"]
         g = gate(ref, {"subset": var})
         print(
-            f"  {vname:22s} x{ratios[vname]:.2f} time  converged {v['converged']:.2f} "
+            f"  {vname:23s} x{ratios[vname]:.2f} median, x{means[vname]:.2f} mean, "
+            f"x{p90s[vname]:.2f} p90  converged {v['converged']:.2f} "
             f"(fast {b['converged']:.2f})  iter {v['iter_median']:.0f} (fast "
             f"{b['iter_median']:.0f})  vs reference: feasibility {g.feasibility_agreement:.3f}"
             f" labels {g.label_agreement:.3f}"
@@ -254,7 +260,7 @@ def variant_ratios(
     # warm start from the solution of a slightly perturbed instance (the planner's use case)
     seeds = opt.solve_transitions([(st, mv, com + 0.01, vel) for st, mv, com, vel in subset])
     compare("warm_start_neighbour", lambda i, p, var: opt.solve_transition(*p, warm_start=seeds[i]))
-    return ratios
+    return {"median": ratios, "mean": means, "p90": p90s}
 
 
 def dataset_problems(version_dir: str, n: int, seed: int) -> dict[str, list]:

@@ -264,7 +264,11 @@ def main() -> None:
                 "sequence_s": round(seq.solve_time_s, 3),
                 "sequence_build_s": round(seq_build_s, 3),
                 "sequence_feasible": bool(seq.feasible),
-                "variant_time_ratios": {k: round(v, 3) for k, v in ratios.items()},
+                "variant_time_ratios": {
+                    k: round(v, 3) for k, v in ratios.get("median", {}).items()
+                },
+                "variant_mean_ratios": {k: round(v, 3) for k, v in ratios.get("mean", {}).items()},
+                "variant_p90_ratios": {k: round(v, 3) for k, v in ratios.get("p90", {}).items()},
                 "per_structure": per_structure,
                 "confirmation_25_s": confirmation_benchmark(repeat=1)["confirmation_25_s"],
             }
