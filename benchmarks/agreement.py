@@ -13,8 +13,8 @@ from pathlib import Path
 
 import numpy as np
 
+from datagen.rows import row_problem
 from planner.conf import defaults
-from planner.contact import Contact, Stance
 from planner.optimizer import CentroidalOptimizer
 from planner.optimizer.schedule import transition_schedule
 from planner.robot import Robot
@@ -274,18 +274,6 @@ def dataset_problems(version_dir: str, n: int, seed: int) -> dict[str, list]:
     for folder in sorted(Path(version_dir).glob("category=*")):
         rows = pq.read_table(folder).to_pylist()
         pick = rng.choice(len(rows), size=min(n, len(rows)), replace=False)
-        probs = []
-        for i in sorted(pick):
-            r = rows[int(i)]
-            st = Stance(
-                tuple(
-                    Contact(e, p[:3], p[3:], None, 0.5)
-                    for e, p in zip(r["stance_effectors"], r["stance_world"], strict=True)
-                )
-            )
-            pose = r["new_pose_world"]
-            new = None if pose is None else Contact(r["move_effector"], pose[:3], pose[3:], None)
-            com0, vel0 = np.array(r["com0_world"]), np.array(r["com_vel0_world"])
-            probs.append((st, (r["move_effector"], new), com0, vel0))
+        probs = [row_problem(rows[int(i)]) for i in sorted(pick)]
         out[folder.name] = probs
     return out

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from planner.contact import Stance
+from planner.contact import Contact, Stance
 from planner.transitions.categories import Move, poses_to_canonical, vectors_to_canonical
 
 
@@ -49,6 +49,23 @@ def solve_row(
         "iterations": int(res.iterations),
         "solve_ms": float(1e3 * res.solve_time_s),
     }
+
+
+def row_problem(row: dict, mu: float = 0.5) -> tuple[Stance, Move, np.ndarray, np.ndarray]:
+    """The world-frame transition problem a row was solved from: (stance, move, com0 [m],
+    com_vel0 [m/s]), read from its provenance columns, the inverse of :func:`solve_row`.
+
+    Rows do not store friction: ``mu`` is given to every contact (the tilted_random scenes'
+    surfaces, which datasets v3 and v4 were generated on, all have mu = 0.5)."""
+    stance = Stance(
+        tuple(
+            Contact(e, p[:3], p[3:], None, mu)
+            for e, p in zip(row["stance_effectors"], row["stance_world"], strict=True)
+        )
+    )
+    pose, eff = row["new_pose_world"], row["move_effector"]
+    new = None if pose is None else Contact(eff, pose[:3], pose[3:], None, mu)
+    return stance, (eff, new), np.array(row["com0_world"]), np.array(row["com_vel0_world"])
 
 
 def state_key(stance: Stance, com: np.ndarray, com_vel: np.ndarray) -> tuple:

@@ -12,7 +12,8 @@ import numpy as np
 import pyarrow.parquet as pq
 import pytest
 
-from planner.contact import Contact, Stance
+from datagen.rows import row_problem
+from planner.contact import Contact
 from planner.errors import ConfigError
 from planner.optimizer import CentroidalOptimizer, OptimizerConfig, check_trajectory
 from planner.optimizer.momentum import MomentumCertifier, build_momentum_lp
@@ -124,20 +125,9 @@ def test_where_the_fast_path_uses_it(robot):
         OptimizerConfig(momentum_certificate="always")
 
 
-def _heldout_rows(category: int, limit: int) -> list[dict]:
+def _heldout_rows(category: int, limit: int) -> list[tuple]:
     rows = pq.read_table(HELDOUT / f"category={category}").to_pylist()[:limit]
-    out = []
-    for r in rows:
-        st = Stance(
-            tuple(
-                Contact(e, p[:3], p[3:], None, 0.5)
-                for e, p in zip(r["stance_effectors"], r["stance_world"], strict=True)
-            )
-        )
-        pose = r["new_pose_world"]
-        new = None if pose is None else Contact(r["move_effector"], pose[:3], pose[3:], None)
-        out.append((st, (r["move_effector"], new), r["com0_world"], r["com_vel0_world"], r))
-    return out
+    return [(*row_problem(r), r) for r in rows]
 
 
 @pytest.mark.parametrize("category", [0, 6])
