@@ -17,7 +17,7 @@ from planner.contact import Contact
 from planner.errors import ConfigError
 from planner.optimizer import CentroidalOptimizer, OptimizerConfig, check_trajectory
 from planner.optimizer.momentum import MomentumCertifier, build_momentum_lp
-from planner.optimizer.schedule import transition_schedule
+from planner.optimizer.schedule import build_schedule, transition_schedule
 from planner.robot import EFFECTORS, Robot
 from tests.problems import flat_stance, nominal_com, slope_stance, step, wall_palm
 
@@ -145,3 +145,26 @@ def test_no_labelled_feasible_row_is_certified(robot, config, category):
     assert counts[True] > 50 and counts[False] > 10
     assert hits[True] == 0
     assert hits[False] >= 0.5 * counts[False]
+
+
+def test_a_whole_sequence_is_a_point_of_its_lp(robot, config):
+    """Sequences (boxes at every transition end, a settle phase ending at rest): the optimum of
+    a palm walk is a point of its LP, and ``first`` leaves the walk feasible."""
+    st = flat_stance()
+    stances = [st, st.with_contact(wall_palm("left_palm", st))]
+    for i, e in enumerate(("left_foot", "right_foot", "left_foot")):
+        stances.append(stances[-1].with_contact(step(stances[-1], e, 0.25 if i else 0.12)[1]))
+    com = nominal_com(st, robot)
+    res = CentroidalOptimizer(robot, momentum_certificate="first").solve_sequence(
+        stances, com, np.zeros(3)
+    )
+    assert res.feasible, res.message
+    sched = build_schedule(stances, robot, config, settle=True)
+    lp = build_momentum_lp(
+        sched, robot, com, np.zeros(3), config.final_com_lo, config.final_com_hi, config.dt, SLACK
+    )
+    x = lp_point(lp, res.trajectory, robot)
+    assert lp.violation(x) == 0.0
+    y = x.copy()
+    y[6 * sched.n_intervals + 3] += 0.1  # moving at the end: the rest bound binds
+    assert lp.violation(y) > 0.05
