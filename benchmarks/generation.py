@@ -38,8 +38,10 @@ from planner.conf import CONF_DIR
 #: baselines that are a generator, not an optimizer: their overrides of conf/generate.yaml
 GENERATOR_BASELINES = {
     "v3": ["env=tilted_random", "datagen=default"],
-    # the fast path without its linear-momentum certificate (the default before it)
+    # the fast path without its linear-momentum certificate
     "no_momentum": ["optimizer.momentum_certificate=off"],
+    # the fast path dataset v4 was built with (dvc.yaml's datagen_v4 pins)
+    "v4_fast": ["optimizer.momentum_certificate=off", "optimizer.ipopt_from_speed=null"],
 }
 
 

@@ -318,7 +318,10 @@ def test_fast_path_is_physical_and_agrees_with_the_reference(fast, reference, ro
     for prob in shared_problems(robot):
         ref, res = reference.solve_transition(*prob), fast.solve_transition(*prob)
         assert ref.feasible and res.feasible, (res.solver, res.message)
-        assert res.solver in ("fatrop", "ipopt_fallback")
+        assert res.solver in ("fatrop", "ipopt_fallback", "ipopt_direct")
+        # starts faster than ipopt_from_speed go to Ipopt directly, the others to fatrop first
+        moving = np.linalg.norm(prob[3]) > fast.config.ipopt_from_speed
+        assert (res.solver == "ipopt_direct") == moving
         assert_physical(res, robot)
         assert np.linalg.norm(res.com - ref.com) <= 1e-3
         assert np.linalg.norm(res.com_vel - ref.com_vel) <= 1e-3

@@ -114,6 +114,10 @@ class OptimizerConfig:
             ("first"). A transition so proved infeasible is not solved (further). Never rejects
             a transition whose solution the checker would accept. Off here; fast.yaml turns it
             on.
+        ipopt_from_speed: transitions whose initial CoM speed exceeds this [m/s] skip the fast
+            solver and are solved by Ipopt (``ipopt`` options), after the momentum certificate
+            when it is on; None: never. Only with ``fallback: ipopt``, on the builds that the
+            fast solver would solve. Most of fatrop's stalls start in motion (docs/optimizer.md).
         fallback: "none" or "ipopt": re-solve with Ipopt (``ipopt`` options) every solve of
             another ``solver`` that ends infeasible, so that only Ipopt (or the reach
             certificate) declares a transition infeasible. fatrop's iterate at its cap is no
@@ -138,6 +142,7 @@ class OptimizerConfig:
     solver_options: dict[str, Any] = field(default_factory=dict)
     reach_certificate: bool = False
     momentum_certificate: str = "off"
+    ipopt_from_speed: float | None = None
     fallback: str = "none"
 
     def __post_init__(self) -> None:
@@ -181,6 +186,13 @@ class OptimizerConfig:
                 f"optimizer.momentum_certificate must be one of {', '.join(MOMENTUM_CERTIFICATE)}"
                 f", got {self.momentum_certificate!r}"
             )
+        if self.ipopt_from_speed is not None:
+            v = float(self.ipopt_from_speed)
+            if not v >= 0:
+                raise ConfigError(
+                    f"optimizer.ipopt_from_speed must be >= 0 [m/s] or null, got {v!r}"
+                )
+            object.__setattr__(self, "ipopt_from_speed", v)
         object.__setattr__(self, "reach_certificate", bool(self.reach_certificate))
         ipopt = {**defaults(_CONF)["ipopt"], **_plain(dict(self.ipopt or {}))}
         object.__setattr__(self, "ipopt", ipopt)

@@ -263,11 +263,7 @@ class CentroidalOptimizer:
             )
             if cert is not None:
                 return self._certified("reach_certificate", cert.message(), t0)
-        if cfg.momentum_certificate == "first":
-            mcert = self.momentum(sched, self.robot, com_w, vel_w, cfg)
-            if mcert is not None:
-                return self._certified("momentum_certificate", mcert.message(), t0)
-        check_s = time.perf_counter() - t0
+        fast = False
         if self.maps_sequence(sched):
             built, args = self.sequences.arguments(
                 self.sequence_built(sched.n_intervals, sched.masks()), sched, com_w, vel_w
@@ -276,34 +272,58 @@ class CentroidalOptimizer:
             knots = [[e in c for e in EFFECTORS] for c in sched.knot_contacts]
             built = self.built(sched.n_intervals, sched.masks(), knots)
             args = assemble(built.layout, sched, self.robot, cfg, com_w, vel_w)
+            fast = cfg.fallback == "ipopt" and built.key in self._nlps
+        # most of fatrop's stalls start in motion: those go to Ipopt directly (docs/optimizer.md)
+        direct = fast and cfg.ipopt_from_speed is not None
+        direct = direct and float(np.linalg.norm(vel_w)) > cfg.ipopt_from_speed
+        if cfg.momentum_certificate == "first" or (direct and cfg.momentum_certificate != "off"):
+            mcert = self.momentum(sched, self.robot, com_w, vel_w, cfg)
+            if mcert is not None:
+                return self._certified("momentum_certificate", mcert.message(), t0)
+        check_s = time.perf_counter() - t0
         warm = False
         raw = getattr(warm_start, "raw", None)
         if raw is not None and raw.get("key") == built.key:
             args["x0"] = np.clip(raw["x"], args["lbx"], args["ubx"])
             args["lam_x0"], args["lam_g0"] = raw["lam_x"], raw["lam_g"]
             warm = True
-        res = self._run(built.solver, built, sched, args, built.plugin)
-        # fatrop stalls on some feasible transitions (inertia correction stuck at large
-        # regularisation, dual infeasibility stuck near 1e-2) and its iterate at the cap is no
-        # verdict: Ipopt re-solves every failed fast solve.
-        if not res.feasible and cfg.fallback == "ipopt" and built.key in self._nlps:
-            first = res
-            # most failed fast solves of infeasible transitions are proved so by the LP in a
-            # few ms, where Ipopt would run to its cap (docs/optimizer.md)
-            if cfg.momentum_certificate == "fallback":
-                t1 = time.perf_counter()
-                mcert = self.momentum(sched, self.robot, com_w, vel_w, cfg)
-                if mcert is not None:
-                    out = self._certified("momentum_certificate", mcert.message(), t1)
-                    out.solve_time_s += first.solve_time_s + check_s
-                    out.iterations = first.iterations
-                    return out
-                check_s += time.perf_counter() - t1
-            res = self._run(self.fallback_solver(built.key), built, sched, args, "ipopt_fallback")
-            res.solve_time_s += first.solve_time_s
-            res.iterations += first.iterations
+        if direct:
+            res = self._run(self.fallback_solver(built.key), built, sched, args, "ipopt_direct")
+        else:
+            res = self._run(built.solver, built, sched, args, built.plugin)
+            if not res.feasible and fast:
+                res = self._after_fast_failure(res, built, sched, args, com_w, vel_w)
         res.solve_time_s += check_s
         res.warm = warm
+        return res
+
+    def _after_fast_failure(
+        self,
+        first: TransitionResult,
+        built: Built,
+        sched: Schedule,
+        args: dict,
+        com_w: np.ndarray,
+        vel_w: np.ndarray,
+    ) -> TransitionResult:
+        """After a failed fatrop solve: the momentum certificate (``fallback``), else the Ipopt
+        re-solve. fatrop stalls on some feasible transitions (inertia correction stuck at large
+        regularisation, dual infeasibility near 1e-2), and its iterate at the cap is no verdict;
+        most of the failed solves of infeasible transitions are proved so by the LP in a few ms,
+        where Ipopt would run to its cap."""
+        t1 = time.perf_counter()
+        lp_s = 0.0
+        if self.config.momentum_certificate == "fallback":
+            mcert = self.momentum(sched, self.robot, com_w, vel_w, self.config)
+            if mcert is not None:
+                out = self._certified("momentum_certificate", mcert.message(), t1)
+                out.solve_time_s += first.solve_time_s
+                out.iterations = first.iterations
+                return out
+            lp_s = time.perf_counter() - t1
+        res = self._run(self.fallback_solver(built.key), built, sched, args, "ipopt_fallback")
+        res.solve_time_s += first.solve_time_s + lp_s
+        res.iterations += first.iterations
         return res
 
     @staticmethod
