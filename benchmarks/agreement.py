@@ -214,9 +214,8 @@ VARIANTS = {
     "no_certificate": {"reach_certificate": False},
     "no_momentum_certificate": {"momentum_certificate": "off"},
     "momentum_first": {"momentum_certificate": "first"},
-    "no_ipopt_from_speed": {"ipopt_from_speed": None},
+    "ipopt_from_speed_0.2": {"ipopt_from_speed": 0.2},
     "ipopt_from_speed_0.1": {"ipopt_from_speed": 0.1},
-    "v4_fast": {"momentum_certificate": "off", "ipopt_from_speed": None},
 }
 
 

@@ -34,6 +34,10 @@ ray:
   # its seed); when they are spent the run stops naming the units, and a re-run completes them
   max_retries: 3
 progress: true
+# the generator solves real planner transitions, whose moving starts fatrop mostly stalls on:
+# those go to Ipopt directly (OptimizerConfig.ipopt_from_speed [m/s]; docs/optimizer.md)
+optimizer:
+  ipopt_from_speed: 0.2
 
 hydra:
   sweep:

@@ -318,16 +318,31 @@ def test_fast_path_is_physical_and_agrees_with_the_reference(fast, reference, ro
     for prob in shared_problems(robot):
         ref, res = reference.solve_transition(*prob), fast.solve_transition(*prob)
         assert ref.feasible and res.feasible, (res.solver, res.message)
-        assert res.solver in ("fatrop", "ipopt_fallback", "ipopt_direct")
-        # starts faster than ipopt_from_speed go to Ipopt directly, the others to fatrop first
-        moving = np.linalg.norm(prob[3]) > fast.config.ipopt_from_speed
-        assert (res.solver == "ipopt_direct") == moving
+        assert res.solver in ("fatrop", "ipopt_fallback")
         assert_physical(res, robot)
         assert np.linalg.norm(res.com - ref.com) <= 1e-3
         assert np.linalg.norm(res.com_vel - ref.com_vel) <= 1e-3
         assert res.objective == pytest.approx(ref.objective, rel=1e-3)
         want = objective_from_trajectory(res.trajectory, robot, fast.config)
         assert res.objective == pytest.approx(want, rel=1e-6)
+
+
+def test_moving_starts_go_to_ipopt_with_the_same_labels(reference, robot):
+    """``ipopt_from_speed``: starts faster than it skip fatrop (Ipopt with the fallback's
+    options), the others do not; labels within the gate's tolerances either way."""
+    routed = _from_conf(robot, "fast", ipopt_from_speed=0.2)
+    solvers = []
+    for prob in shared_problems(robot):
+        ref, res = reference.solve_transition(*prob), routed.solve_transition(*prob)
+        assert ref.feasible and res.feasible, (res.solver, res.message)
+        moving = np.linalg.norm(prob[3]) > 0.2
+        assert (res.solver == "ipopt_direct") == moving
+        assert np.linalg.norm(res.com - ref.com) <= 1e-3
+        assert res.objective == pytest.approx(ref.objective, rel=1e-3)
+        solvers.append(res.solver)
+    assert "ipopt_direct" in solvers and "fatrop" in solvers  # both branches ran
+    with pytest.raises(ConfigError, match="ipopt_from_speed"):
+        OptimizerConfig(ipopt_from_speed=-1.0)
 
 
 def test_fatrop_labels_do_not_depend_on_the_order_of_solves(robot):

@@ -21,10 +21,11 @@ reach_certificate: true
 # and CoM box (planner.optimizer.momentum) proves most infeasible transitions so in about 4 ms,
 # before the Ipopt fallback would run to its cap; off | fallback | first (before any solve)
 momentum_certificate: fallback
-# transitions starting faster than this [m/s] go to Ipopt directly (after the certificate):
-# fatrop stalls on most of them. Chosen on v4's real transitions (benchmarks/optimizer.py
-# --seed 1), checked on another draw (--seed 2): docs/optimizer.md. null: never
-ipopt_from_speed: 0.2
+# transitions starting faster than this [m/s] go to Ipopt directly (after the certificate).
+# null here: on the planner's real transitions fatrop stalls on most moving starts (0.2 cut the
+# mean by 11-14 %), on the synthetic set of benchmarks/optimizer.py it does not (0.2 doubled the
+# median); conf/generate.yaml sets 0.2 for data generation (docs/optimizer.md)
+ipopt_from_speed: null
 # every fatrop solve that ends infeasible is re-solved by Ipopt: only Ipopt or the reach
 # certificate declares a transition infeasible
 fallback: ipopt
