@@ -94,11 +94,10 @@ stages:
     cmd: >-
       python datagen/run.py category=all n=${n_v4} version=v4 seed=${seed}
       shard_size=${shard_size} workers=${workers} progress=false
-      optimizer.momentum_certificate=off optimizer.ipopt_from_speed=null
-    # v4 was built before the momentum certificate and the Ipopt route for moving starts: the
-    # one changes the status and iterations columns of infeasible rows (not which rows, nor any
-    # feasible label), the other which solver labels a row. Pinned off, a rebuild gives the
-    # committed manifest's labels_sha256
+      optimizer.momentum_certificate=off
+    # v4 was built before the momentum certificate, which changes the status and iterations
+    # columns of infeasible rows (not which rows, nor any label: datagen.shards.NON_BINDING):
+    # pinned off, a rebuild gives the committed manifest's labels_sha256
     deps: *label_code
     params:
       - conf/generate.yaml:

@@ -1,7 +1,7 @@
 """Data generation throughput: labelled rows per second per core, local and on Ray.
 
     python benchmarks/generation.py [--rows 600] [--categories 0,4,7] [--no-ray] [--one-worker]
-        [--baseline ipopt]
+        [--baseline ipopt] [--set optimizer.ipopt_from_speed=0.2]
 
 Runs the real generator (datagen.generate, conf/generate.yaml's defaults) into a temporary
 folder for each category with (a) the local executor and one worker, (b) the local executor
@@ -10,8 +10,10 @@ per core as a fraction of (a) (the parallel efficiency). (a) is repeated, interl
 by category in the same process, with ``optimizer=<--baseline>`` (default ipopt, the previous
 default; ``none`` skips it; ``v3``: dataset v3's generator, ``env=tilted_random
 datagen=default``, with the default optimizer, which measures what v4's wider scenes and palm
-walks cost against v3's), and one-worker runs also report CPU time (time.process_time: the
-worker is this process), which a machine shared with other work inflates less than wall time.
+walks cost against v3's; ``no_momentum``: the fast path without its momentum certificate), and
+``--set`` overrides apply to the generator under test only. One-worker runs also report CPU
+time (time.process_time: the worker is this process), which a machine shared with other work
+inflates less than wall time.
 ``--one-worker`` runs (a) and its baseline only. Prints per-category rates, time per optimizer
 solve, the share of solves kept as rows and the feasible share, and ends with one JSON line.
 `rows_per_s_per_core` counts every labelled row a run writes (with keep_steering, its
@@ -38,19 +40,24 @@ from planner.conf import CONF_DIR
 #: baselines that are a generator, not an optimizer: their overrides of conf/generate.yaml
 GENERATOR_BASELINES = {
     "v3": ["env=tilted_random", "datagen=default"],
-    # the fast path without its linear-momentum certificate
+    # the fast path without its linear-momentum certificate (the one dataset v4 was built with)
     "no_momentum": ["optimizer.momentum_certificate=off"],
-    # the fast path dataset v4 was built with (dvc.yaml's datagen_v4 pins)
-    "v4_fast": ["optimizer.momentum_certificate=off", "optimizer.ipopt_from_speed=null"],
 }
 
 
 def run_once(
-    category: int, rows: int, executor: str, workers: int, out: str, optimizer: str | None = None
+    category: int,
+    rows: int,
+    executor: str,
+    workers: int,
+    out: str,
+    optimizer: str | None = None,
+    sets: tuple[str, ...] = (),
 ) -> dict:
-    """One generator run; ``optimizer`` is an optimizer config or a GENERATOR_BASELINES key."""
+    """One generator run; ``optimizer`` is an optimizer config or a GENERATOR_BASELINES key
+    (the baseline), None the generator as configured, with the ``sets`` overrides."""
     extra = GENERATOR_BASELINES.get(optimizer) or ([f"optimizer={optimizer}"] if optimizer else [])
-    overrides = [f"category={category}", *extra]
+    overrides = [f"category={category}", *(extra if optimizer else sets)]
     with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
         cfg = compose("generate", overrides=overrides)
     t0, c0 = time.perf_counter(), time.process_time()
@@ -142,6 +149,14 @@ def main() -> None:
         "(none: no baseline)",
     )
     ap.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="override of conf/generate.yaml for the generator under test (not the baseline), "
+        "e.g. optimizer.ipopt_from_speed=0.2; repeatable",
+    )
+    ap.add_argument(
         "--build-rows",
         type=int,
         default=0,
@@ -161,7 +176,7 @@ def main() -> None:
         for k in cats:  # the baseline interleaved: both see the same load on a shared machine
             for executor, workers, opt in mode:
                 with tempfile.TemporaryDirectory() as out:
-                    r = run_once(k, args.rows, executor, workers, out, opt)
+                    r = run_once(k, args.rows, executor, workers, out, opt, tuple(args.set))
                 results.append(r)
                 print(line(r), flush=True)
     build = time_build(args.build_rows) if args.build_rows else None

@@ -3,6 +3,8 @@
 # optimizer in the loop on random tilted_random scenes (paper section VII, Fig. 3).
 # The defaults build dataset v4 (its scenes and sampler: env=tilted_random_v4 datagen=v4); v3 is
 # `version=v3 env=tilted_random datagen=default optimizer=ipopt` (dvc.yaml's datagen_v3).
+# A new version may add optimizer.ipopt_from_speed=0.2 (moving starts to Ipopt: 1.7-2x the rows
+# per second on v4's scenes; it changes which solver labels a row, so v4 cannot take it).
 defaults:
   - env: tilted_random_v4
   - robot: humanoid
@@ -34,10 +36,6 @@ ray:
   # its seed); when they are spent the run stops naming the units, and a re-run completes them
   max_retries: 3
 progress: true
-# the generator solves real planner transitions, whose moving starts fatrop mostly stalls on:
-# those go to Ipopt directly (OptimizerConfig.ipopt_from_speed [m/s]; docs/optimizer.md)
-optimizer:
-  ipopt_from_speed: 0.2
 
 hydra:
   sweep:

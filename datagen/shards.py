@@ -58,10 +58,20 @@ def flatten(d: Mapping, prefix: str = "") -> dict[str, object]:
     return out
 
 
+#: Generator-config keys that do not bind a version: they change how a verdict is reached, not
+#: which rows are written nor any feature or label (x, feasible, objective, com, com_vel). The
+#: momentum certificate proves infeasible what the Ipopt fallback would find infeasible; v4
+#: rebuilt with it gave the same 42,855 rows and labels bit for bit (docs/optimizer.md). Each
+#: shard still records the value it was written with.
+NON_BINDING = ("optimizer.momentum_certificate",)
+
+
 def config_differences(old: Mapping, new: Mapping) -> dict[str, tuple[object, object]]:
-    """Flattened keys whose values differ between two generator configs."""
+    """Flattened keys whose values differ between two generator configs (``NON_BINDING``
+    keys excepted)."""
     a, b = flatten(old), flatten(new)
-    return {k: (a.get(k), b.get(k)) for k in sorted(set(a) | set(b)) if a.get(k) != b.get(k)}
+    keys = sorted((set(a) | set(b)) - set(NON_BINDING))
+    return {k: (a.get(k), b.get(k)) for k in keys if a.get(k) != b.get(k)}
 
 
 class DatasetVersion:

@@ -12,7 +12,7 @@ import pytest
 from datagen.errors import ConfigMismatchError, DatasetError
 from datagen.run import generator_config, run
 from datagen.schema import read_metadata
-from datagen.shards import DatasetVersion, config_differences, sha256
+from datagen.shards import DatasetVersion, config_differences, flatten, sha256
 from planner.contact import Contact, Stance
 from planner.optimizer import OBJECTIVE_UNITS
 from planner.transitions import FEATURE_DIMS
@@ -213,22 +213,40 @@ def test_a_second_concurrent_run_of_a_category_is_refused(tmp_path):
     assert s.rows_total == 4 and not tmp.exists()  # a dead run's temporary is cleaned
 
 
-def test_the_datagen_stage_resumes_dataset_v3():
-    """`make data` (dvc repro datagen_v3) goes on with the published version: the generator
-    config of the stage's command is the one v3 is bound to."""
-    import yaml
+def _bound_and_current(version: str, overrides: list[str]) -> tuple[dict, dict]:
     from hydra import compose, initialize_config_dir
 
-    spec = yaml.safe_load((ROOT / "dvc.yaml").read_text())
-    cmd = spec["stages"]["datagen_v3"]["cmd"]
-    for key, value in spec["vars"][0].items():
-        cmd = cmd.replace("${" + key + "}", str(value))
-    overrides = cmd.split("datagen/run.py", 1)[1].split()
     with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
         cfg = compose("generate", overrides=overrides)
-    bound = json.loads((ROOT / "datasets" / "v3" / "manifest.json").read_text())["config"]
-    current = json.loads(json.dumps({"seed": int(cfg.seed), **generator_config(cfg)}))
-    assert cfg.version == "v3" and config_differences(bound, current) == {}
+    assert cfg.version == version
+    bound = json.loads((ROOT / "datasets" / version / "manifest.json").read_text())["config"]
+    return bound, json.loads(json.dumps({"seed": int(cfg.seed), **generator_config(cfg)}))
+
+
+@pytest.mark.parametrize("stage,version", [("datagen_v3", "v3"), ("datagen_v4", "v4")])
+def test_the_datagen_stages_resume_their_versions(stage, version):
+    """`make data` (dvc repro datagen_v3 / datagen_v4) goes on with the published version: the
+    generator config of the stage's command is the one the version is bound to."""
+    import yaml
+
+    spec = yaml.safe_load((ROOT / "dvc.yaml").read_text())
+    cmd = spec["stages"][stage]["cmd"]
+    for key, value in spec["vars"][0].items():
+        cmd = cmd.replace("${" + key + "}", str(value))
+    bound, current = _bound_and_current(version, cmd.split("datagen/run.py", 1)[1].split())
+    assert config_differences(bound, current) == {}
+
+
+def test_the_default_generator_extends_v4():
+    """`python datagen/run.py category=7 n=100000` on a fresh clone goes on with v4: the
+    defaults differ from v4's bound config only in keys that bind no version (the momentum
+    certificate, which v4 predates); a solver change would."""
+    bound, current = _bound_and_current("v4", ["category=7"])
+    assert flatten(current)["optimizer.momentum_certificate"] == "fallback"
+    assert "optimizer.momentum_certificate" not in flatten(bound)
+    assert config_differences(bound, current) == {}
+    _, routed = _bound_and_current("v4", ["category=7", "optimizer.ipopt_from_speed=0.2"])
+    assert config_differences(bound, routed) == {"optimizer.ipopt_from_speed": (None, 0.2)}
 
 
 @pytest.mark.parametrize("units", ["scaled", None])

@@ -22,9 +22,10 @@ reach_certificate: true
 # before the Ipopt fallback would run to its cap; off | fallback | first (before any solve)
 momentum_certificate: fallback
 # transitions starting faster than this [m/s] go to Ipopt directly (after the certificate).
-# null here: on the planner's real transitions fatrop stalls on most moving starts (0.2 cut the
-# mean by 11-14 %), on the synthetic set of benchmarks/optimizer.py it does not (0.2 doubled the
-# median); conf/generate.yaml sets 0.2 for data generation (docs/optimizer.md)
+# null: on the planner's real transitions fatrop stalls on most moving starts (0.2 cut the mean
+# by 11-14 %), on the synthetic set of benchmarks/optimizer.py it does not (0.2 doubled the
+# median), and it changes which solver labels a row, so a dataset version is bound to it
+# (docs/optimizer.md)
 ipopt_from_speed: null
 # every fatrop solve that ends infeasible is re-solved by Ipopt: only Ipopt or the reach
 # certificate declares a transition infeasible
