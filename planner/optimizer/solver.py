@@ -263,6 +263,7 @@ class CentroidalOptimizer:
             )
             if cert is not None:
                 return self._certified("reach_certificate", cert.message(), t0)
+        check_s = time.perf_counter() - t0  # solve times exclude the build and assemble
         fast = False
         if self.maps_sequence(sched):
             built, args = self.sequences.arguments(
@@ -277,10 +278,13 @@ class CentroidalOptimizer:
         direct = fast and cfg.ipopt_from_speed is not None
         direct = direct and float(np.linalg.norm(vel_w)) > cfg.ipopt_from_speed
         if cfg.momentum_certificate == "first" or (direct and cfg.momentum_certificate != "off"):
+            t1 = time.perf_counter()
             mcert = self.momentum(sched, self.robot, com_w, vel_w, cfg)
             if mcert is not None:
-                return self._certified("momentum_certificate", mcert.message(), t0)
-        check_s = time.perf_counter() - t0
+                out = self._certified("momentum_certificate", mcert.message(), t1)
+                out.solve_time_s += check_s
+                return out
+            check_s += time.perf_counter() - t1
         warm = False
         raw = getattr(warm_start, "raw", None)
         if raw is not None and raw.get("key") == built.key:
