@@ -273,3 +273,38 @@ def _is_loader(node) -> bool:
             or (node.func.attr == "fit" and any(k.arg == "ckpt_path" for k in node.keywords))
         )
     )
+
+
+def _setup_after(barrier, uri: str, root: str, locked: bool) -> str:
+    """One process of the race below: wait for the other, then create the store and experiment."""
+    import contextlib
+
+    from models import tracking
+
+    if not locked:
+        tracking.store_lock = lambda uri: contextlib.nullcontext()
+    barrier.wait()
+    return tracking.setup(uri, "race", artifact_root=root)
+
+
+def test_two_processes_creating_one_sqlite_store_do_not_race(tmp_path):
+    """Two sweeps started together on a fresh clone both create ``mlflow.db``: MLflow's
+    migrations must run once (they failed with "duplicate column name: step" before the lock)."""
+    import multiprocessing as mp
+
+    ctx = mp.get_context("spawn")
+    uri = f"sqlite:///{tmp_path / 'mlflow.db'}"
+    with ctx.Manager() as manager, ctx.Pool(2) as pool:
+        barrier = manager.Barrier(2)
+        jobs = [
+            pool.apply_async(_setup_after, (barrier, uri, str(tmp_path / "art"), True))
+            for _ in range(2)
+        ]
+        ids = [j.get(timeout=120) for j in jobs]
+    assert ids[0] == ids[1]
+    import sqlite3
+
+    with sqlite3.connect(tmp_path / "mlflow.db") as db:
+        names = [r[0] for r in db.execute("SELECT name FROM experiments")]
+    assert names.count("race") == 1, names
+    assert (tmp_path / "mlflow.db.lock").exists()
