@@ -6,9 +6,9 @@
 vars:
   - n: 20000
     # dataset v4's n (rows per category, own plus the other runs' steering rows): the committed
-    # build (datasets/v4/manifest.json) has 2,000 (42,855 rows, 18 min on 2 cores); the paper's size is 100,000 (about 2.1 M rows,
-    # 30 CPU hours at this build's 19.6 rows/s/core): set n_v4: 100000 and `dvc repro datagen_v4`
-    n_v4: 2000
+    # build (datasets/v4/manifest.json) has 6,000 (128,125 rows, 29 min on 2 cores); the paper's size is 100,000 (about 2.1 M rows,
+    # 16 CPU hours at this build's 36.3 rows/s/core): set n_v4: 100000 and `dvc repro datagen_v4`
+    n_v4: 6000
     shard_size: 5000
     seed: 0
     workers: 2
@@ -94,10 +94,9 @@ stages:
     cmd: >-
       python datagen/run.py category=all n=${n_v4} version=v4 seed=${seed}
       shard_size=${shard_size} workers=${workers} progress=false
-      optimizer.momentum_certificate=off
-    # v4 was built before the momentum certificate, which changes the status and iterations
-    # columns of infeasible rows (not which rows, nor any label: datagen.shards.NON_BINDING):
-    # pinned off, a rebuild gives the committed manifest's labels_sha256
+    # labelled with the momentum certificate (fast.yaml's default): it writes the same rows and
+    # labels as without it (datagen.shards.NON_BINDING) but its own status and iterations
+    # columns of the infeasible rows it proves, which the manifest's labels_sha256 covers
     deps: *label_code
     params:
       - conf/generate.yaml:

@@ -17,702 +17,703 @@ base_url: null
 default: cdyn-v4-resmlp
 models:
 - name: cdyn-v4-resmlp
-  version: 1
+  version: 2
   description: 'Residual MLP (256-wide stem, 4 pre-LayerNorm residual blocks) per network, trained on
-    dataset v4 (n = 2,000, at least 2,000 rows per category; the recipe of conf/train/default.yaml); the default model:
-    the best on v4 validation scenes (models/leaderboard.py)'
+    dataset v4 (n = 6,000, at least 6,000 rows per category; the recipe of conf/train/default.yaml); the
+    default model: the best on v4 validation scenes (models/leaderboard.py)'
   dataset_version: v4
-  metrics:
-    mean_test_accuracy: 0.9736
-    min_test_accuracy: 0.91534
-    mean_test_balanced_accuracy: 0.89039
-    min_test_balanced_accuracy: 0.75
-    mean_test_roc_auc: 0.98528
-    min_test_roc_auc: 0.96473
-    mean_test_mae_objective: 1458.77507
-    max_test_mae_objective: 9035.80351
-    mean_test_mae_com_mm: 21.46023
-    max_test_mae_com_mm: 35.2575
-    mean_test_mae_com_vel_mm_s: 32.03793
-    max_test_mae_com_vel_mm_s: 44.77394
-  held_out:
-    split: test
-    data: datasets/v4-heldout
-    categories:
-      0:
-        n: 1066
-        base_rate: 0.576923
-        accuracy: 0.964353
-        balanced_accuracy: 0.960532
-        roc_auc: 0.997433
-        mae_com_mm: 13.331204
-        mae_com_vel_mm_s: 36.659802
-      1:
-        n: 378
-        base_rate: 0.600529
-        accuracy: 0.915344
-        balanced_accuracy: 0.900691
-        roc_auc: 0.967733
-        mae_com_mm: 16.020034
-        mae_com_vel_mm_s: 40.193164
-      2:
-        n: 548
-        base_rate: 0.866788
-        accuracy: 0.958029
-        balanced_accuracy: 0.917823
-        roc_auc: 0.96473
-        mae_com_mm: 20.847648
-        mae_com_vel_mm_s: 38.317634
-      3:
-        n: 548
-        base_rate: 0.881387
-        accuracy: 0.934307
-        balanced_accuracy: 0.956076
-        roc_auc: 0.99003
-        mae_com_mm: 21.076744
-        mae_com_vel_mm_s: 44.773939
-      4:
-        n: 178
-        base_rate: 0.977528
-        accuracy: 0.988764
-        balanced_accuracy: 0.75
-        roc_auc: 1.0
-        mae_com_mm: 31.084705
-        mae_com_vel_mm_s: 44.22975
-      5:
-        n: 107
-        base_rate: 1.0
-        accuracy: 1.0
-        balanced_accuracy: null
-        roc_auc: null
-        mae_com_mm: 21.027262
-        mae_com_vel_mm_s: 28.276674
-      6:
-        n: 102
-        base_rate: 0.77451
-        accuracy: 0.960784
-        balanced_accuracy: 0.959274
-        roc_auc: 0.991745
-        mae_com_mm: 14.600857
-        mae_com_vel_mm_s: 15.744768
-      7:
-        n: 350
-        base_rate: 1.0
-        accuracy: 1.0
-        balanced_accuracy: null
-        roc_auc: null
-        mae_com_mm: 18.728189
-        mae_com_vel_mm_s: 14.581849
-      8:
-        n: 92
-        base_rate: 1.0
-        accuracy: 1.0
-        balanced_accuracy: null
-        roc_auc: null
-        mae_com_mm: 22.628177
-        mae_com_vel_mm_s: 36.717333
-      9:
-        n: 144
-        base_rate: 1.0
-        accuracy: 1.0
-        balanced_accuracy: null
-        roc_auc: null
-        mae_com_mm: 35.257503
-        mae_com_vel_mm_s: 20.884413
-  validation:
-    split: val
-    data: datasets/v4-heldout
-    categories:
-      0:
-        n: 1176
-        base_rate: 0.630102
-        accuracy: 0.972789
-        balanced_accuracy: 0.96844
-        roc_auc: 0.997729
-        mae_com_mm: 13.829766
-        mae_com_vel_mm_s: 33.487831
-      1:
-        n: 410
-        base_rate: 0.807317
-        accuracy: 0.982927
-        balanced_accuracy: 0.97497
-        roc_auc: 0.99782
-        mae_com_mm: 11.017382
-        mae_com_vel_mm_s: 7.851462
-      2:
-        n: 615
-        base_rate: 0.920325
-        accuracy: 0.98374
-        balanced_accuracy: 0.972525
-        roc_auc: 0.996971
-        mae_com_mm: 16.270798
-        mae_com_vel_mm_s: 27.456531
-      3:
-        n: 715
-        base_rate: 0.923077
-        accuracy: 0.959441
-        balanced_accuracy: 0.961364
-        roc_auc: 0.990496
-        mae_com_mm: 19.31539
-        mae_com_vel_mm_s: 42.904763
-      4:
-        n: 246
-        base_rate: 0.96748
-        accuracy: 0.99187
-        balanced_accuracy: 0.935399
-        roc_auc: 0.990546
-        mae_com_mm: 15.941178
-        mae_com_vel_mm_s: 17.332548
-      5:
-        n: 249
-        base_rate: 0.963855
-        accuracy: 0.963855
-        balanced_accuracy: 0.5
-        roc_auc: 0.994444
-        mae_com_mm: 28.806962
-        mae_com_vel_mm_s: 38.198934
-      6:
-        n: 295
-        base_rate: 0.891525
-        accuracy: 0.938983
-        balanced_accuracy: 0.952056
-        roc_auc: 0.987167
-        mae_com_mm: 19.748181
-        mae_com_vel_mm_s: 15.125485
-      7:
-        n: 661
-        base_rate: 0.98941
-        accuracy: 0.98941
-        balanced_accuracy: 0.5
-        roc_auc: 0.936654
-        mae_com_mm: 25.418515
-        mae_com_vel_mm_s: 43.571845
-      8:
-        n: 279
-        base_rate: 0.992832
-        accuracy: 0.992832
-        balanced_accuracy: 0.5
-        roc_auc: 0.98556
-        mae_com_mm: 22.561737
-        mae_com_vel_mm_s: 42.748923
-      9:
-        n: 320
-        base_rate: 1.0
-        accuracy: 1.0
-        balanced_accuracy: null
-        roc_auc: null
-        mae_com_mm: 20.819922
-        mae_com_vel_mm_s: 29.991951
-  inference_us_per_sample:
-    batch1: 454.377
-    batch64: 47.107
   bundled: models/zoo/cdyn-v4-resmlp
+  metrics:
+    mean_test_accuracy: 0.97608
+    min_test_accuracy: 0.95353
+    mean_test_balanced_accuracy: 0.77264
+    min_test_balanced_accuracy: 0.5
+    mean_test_roc_auc: 0.94718
+    min_test_roc_auc: 0.73862
+    mean_test_mae_objective: 965.6536
+    max_test_mae_objective: 2691.40939
+    mean_test_mae_com_mm: 15.88809
+    max_test_mae_com_mm: 26.22788
+    mean_test_mae_com_vel_mm_s: 27.04398
+    max_test_mae_com_vel_mm_s: 55.48683
+  held_out:
+    split: test
+    data: datasets/v4-heldout
+    categories:
+      0:
+        n: 3556
+        base_rate: 0.552587
+        accuracy: 0.956693
+        balanced_accuracy: 0.952141
+        roc_auc: 0.998214
+        mae_com_mm: 8.383046
+        mae_com_vel_mm_s: 21.289606
+      1:
+        n: 1175
+        base_rate: 0.706383
+        accuracy: 0.961702
+        balanced_accuracy: 0.93817
+        roc_auc: 0.985364
+        mae_com_mm: 10.270494
+        mae_com_vel_mm_s: 18.024618
+      2:
+        n: 1571
+        base_rate: 0.897518
+        accuracy: 0.947167
+        balanced_accuracy: 0.934805
+        roc_auc: 0.984503
+        mae_com_mm: 17.323987
+        mae_com_vel_mm_s: 46.937223
+      3:
+        n: 1574
+        base_rate: 0.884371
+        accuracy: 0.959975
+        balanced_accuracy: 0.936774
+        roc_auc: 0.981302
+        mae_com_mm: 14.06605
+        mae_com_vel_mm_s: 30.191991
+      4:
+        n: 671
+        base_rate: 0.925484
+        accuracy: 0.928465
+        balanced_accuracy: 0.924573
+        roc_auc: 0.984219
+        mae_com_mm: 17.296475
+        mae_com_vel_mm_s: 21.45858
+      5:
+        n: 396
+        base_rate: 0.987374
+        accuracy: 0.987374
+        balanced_accuracy: 0.5
+        roc_auc: 0.738619
+        mae_com_mm: 23.320811
+        mae_com_vel_mm_s: 30.412189
+      6:
+        n: 426
+        base_rate: 0.880282
+        accuracy: 0.960094
+        balanced_accuracy: 0.909569
+        roc_auc: 0.984157
+        mae_com_mm: 11.911526
+        mae_com_vel_mm_s: 12.415473
+      7:
+        n: 927
+        base_rate: 0.996764
+        accuracy: 0.996764
+        balanced_accuracy: 0.5
+        roc_auc: 0.99062
+        mae_com_mm: 13.107698
+        mae_com_vel_mm_s: 13.239847
+      8:
+        n: 476
+        base_rate: 0.991597
+        accuracy: 0.991597
+        balanced_accuracy: 0.5
+        roc_auc: 0.877648
+        mae_com_mm: 16.972935
+        mae_com_vel_mm_s: 20.98348
+      9:
+        n: 476
+        base_rate: 1.0
+        accuracy: 1.0
+        balanced_accuracy: null
+        roc_auc: null
+        mae_com_mm: 26.227884
+        mae_com_vel_mm_s: 55.486832
+  validation:
+    split: val
+    data: datasets/v4-heldout
+    categories:
+      0:
+        n: 3991
+        base_rate: 0.56452
+        accuracy: 0.972438
+        balanced_accuracy: 0.969933
+        roc_auc: 0.997715
+        mae_com_mm: 9.046204
+        mae_com_vel_mm_s: 25.824871
+      1:
+        n: 1245
+        base_rate: 0.783133
+        accuracy: 0.981526
+        balanced_accuracy: 0.970798
+        roc_auc: 0.997504
+        mae_com_mm: 10.037059
+        mae_com_vel_mm_s: 10.597982
+      2:
+        n: 1963
+        base_rate: 0.900662
+        accuracy: 0.952114
+        balanced_accuracy: 0.952885
+        roc_auc: 0.992221
+        mae_com_mm: 15.449712
+        mae_com_vel_mm_s: 26.134961
+      3:
+        n: 1994
+        base_rate: 0.888164
+        accuracy: 0.961384
+        balanced_accuracy: 0.956703
+        roc_auc: 0.99169
+        mae_com_mm: 14.936606
+        mae_com_vel_mm_s: 26.94912
+      4:
+        n: 721
+        base_rate: 0.957004
+        accuracy: 0.958391
+        balanced_accuracy: 0.962856
+        roc_auc: 0.990884
+        mae_com_mm: 12.694383
+        mae_com_vel_mm_s: 10.438319
+      5:
+        n: 729
+        base_rate: 0.987654
+        accuracy: 0.987654
+        balanced_accuracy: 0.5
+        roc_auc: 0.998611
+        mae_com_mm: 16.242995
+        mae_com_vel_mm_s: 16.944352
+      6:
+        n: 749
+        base_rate: 0.946595
+        accuracy: 0.982644
+        balanced_accuracy: 0.967243
+        roc_auc: 0.993054
+        mae_com_mm: 12.540259
+        mae_com_vel_mm_s: 11.148108
+      7:
+        n: 1941
+        base_rate: 0.996394
+        accuracy: 0.996394
+        balanced_accuracy: 0.5
+        roc_auc: 0.975329
+        mae_com_mm: 16.027963
+        mae_com_vel_mm_s: 22.296219
+      8:
+        n: 859
+        base_rate: 0.996508
+        accuracy: 0.996508
+        balanced_accuracy: 0.5
+        roc_auc: 0.884346
+        mae_com_mm: 16.028894
+        mae_com_vel_mm_s: 18.83418
+      9:
+        n: 736
+        base_rate: 1.0
+        accuracy: 1.0
+        balanced_accuracy: null
+        roc_auc: null
+        mae_com_mm: 19.315417
+        mae_com_vel_mm_s: 18.246567
+  inference_us_per_sample:
+    batch1: 751.304
+    batch64: 42.817
   files:
   - name: bundle.json
-    sha256: be409867abd18f1a3b16a4494837f2586d5d1f613533131703b567d5f65507aa
+    sha256: 03d6c49943d3ebb75c31ec11b3c36be02ac3eca40d33abaf09e9253627edafbc
   - name: cat0_classifier.npz
-    sha256: f451eef3604f5d826784a306e4c45cd9e8a9b3d79d35ac4f8b02de6b1029803f
+    sha256: e2b350543fbc99a9e1738f54772f438f53ee2154c1cc6a419e95962a10640ce6
   - name: cat0_regressor.npz
-    sha256: 584a2734024ce0b0be26241dca2bb2aec2a3db00cd0b9da2fe6baf83ce38b434
+    sha256: c20bbc8c54eddf81a064bc0aefe5367075a255148110e3bb1d08cbe6edf87679
   - name: cat1_classifier.npz
-    sha256: 483af84e12f80ea41297796ce1797ee36d38f8f704abe9f454906a0504a07d36
+    sha256: f2cbeaac9159f6bd077f8590f492daac78d484896d2376d521bc80909c6a6a38
   - name: cat1_regressor.npz
-    sha256: 79a0830dc8522fee94b976b3df66e17450f627d42dde14aea72baec810a5b67c
+    sha256: 15efce45c31521f1806107305411f85509e109a46a48ab91bca3f30c82afa9fe
   - name: cat2_classifier.npz
-    sha256: 5ea7b8c3c30fbf93c96ec804359c7e2246e2795d505caf485c430fbf195f6b5a
+    sha256: 89320fed1b3746efd0a5722d5bc99949ecb11eacec8480200bd314007eb5a0a1
   - name: cat2_regressor.npz
-    sha256: 24c782b27c2392b61e42889560512122bf0a25e47aa635642984d1c7e5f364ac
+    sha256: 02d14e811f95f3c90d68e355aa6ced674b51ad8c6ae267431ce48cec35a451eb
   - name: cat3_classifier.npz
-    sha256: 065514567343eef072b493438c037b3cdcdc978c04c41ca11f7eb6166785304d
+    sha256: 29a8d882e6e2df818f343410ff75fd9a014da9bafba26975c8c7adf585f16657
   - name: cat3_regressor.npz
-    sha256: dbc003401542407b5d419c58d4a54d77d5cc6df1c6071a216c0321d2f13c2d9f
+    sha256: 315efa86b78bdeed704dafbd395e40d05e9799f2e1c6d8a20a858f21c5d50ad5
   - name: cat4_classifier.npz
-    sha256: ae405e6072153d6e032d6723ea190c433ff242851c0c444a990fa2c2451c108a
+    sha256: aa556c2c64a65ecd19e5e3abc94345fbf6fa3014d91e34260e7af94cca2ffa44
   - name: cat4_regressor.npz
-    sha256: bf5e9dbb086d7de98188bec5999f2dd7e62e5c6928114f663072b849f27cec3a
+    sha256: 4fba76cd454c42ac5df577359c999a1b2a64cf4037f0f6053585b53ac8f94ea5
   - name: cat5_classifier.npz
-    sha256: e4e6f1f02b8b16a9dde42761fa104a6973568c735722daa7a86ee8c03ee5e455
+    sha256: 6fa10b7216b01d3a27a627c225e890c25719cbea969fbeca7b2106a581e9ec51
   - name: cat5_regressor.npz
-    sha256: 34d4c7686f737f57b05408de829cda472d4af3dca1412d39f288522590a20488
+    sha256: 6541d6a66f6f8ec6dfba690cb765c39852de1316e94d2407b6726238642ccd6e
   - name: cat6_classifier.npz
-    sha256: 31b518d77c68163b49556cad3bcc1d34319b232096748dc81fedb291e5df83e3
+    sha256: b67f7e064bcb71b0afcfca4a358f2f6219113b0b9519c14787cf010834060f95
   - name: cat6_regressor.npz
-    sha256: 72c393519053cd87528a3c3732988e95cca6255958bab9f91e2e50345144209a
+    sha256: e4e55fc4948006107fda7869a97c8a908e03b7f63af1f2e5c372d8f379763081
   - name: cat7_classifier.npz
-    sha256: 93550d45b576a7a283889df538eaaa674fede1ffce872860f75922fed346f2be
+    sha256: 97cc22475cc17c300dd8536afdf9335f8be9303b8c352c441a2b3fa43d55fc70
   - name: cat7_regressor.npz
-    sha256: ff03f2e83fafddde1b26c74a857c3c69827699ea9c5b871299cbf882b4bcb93b
+    sha256: 01f572af974ced32bf95ba021625ef1e2247f983139fefb5aacb750740506f35
   - name: cat8_classifier.npz
-    sha256: b2aaac6016059c5d403396e897f8605238494be0968200b1cc34e571b92973f9
+    sha256: 446b0c85e5b88a82751371c98bbc8f6e723347e777f60f5e8cbee941e088d8c1
   - name: cat8_regressor.npz
-    sha256: c3fa10a77bd448acb1a5acca14294d3773f121ef970a3f9a625cc2119f666006
+    sha256: 3d53148738bed501ef6eeee084d27f8b3f2fb4296276f704b186cd4a1ac03a71
   - name: cat9_classifier.npz
-    sha256: 7eaae8c06c291e73ffbbd8e77f0438fbdd9fe57b0b3b6cf9a4778d63e33d17c6
+    sha256: 744dade3cc101cdaef40b5673f8c6083e01dd892a9ae36ed3bf5ab101c49e282
   - name: cat9_regressor.npz
-    sha256: 449a6df3d7c1c1fe851809a5b78a5a79da403aeca8098d39d23d823c995eca8c
+    sha256: c10aafa0f0128c3548b0386a8be78b5cd41cb950090c2cc2e9b72f6d4f7c54e0
 - name: cdyn-v4-mlp3x256
-  version: 1
-  description: The paper's architecture (3 x 256 ReLU MLP per network) trained on dataset v4 with the
-    same recipe
+  version: 2
+  description: The paper's architecture (3 x 256 ReLU MLP per network) trained on dataset v4 (n = 6,000)
+    with the same recipe
   dataset_version: v4
   metrics:
-    mean_test_accuracy: 0.96984
-    min_test_accuracy: 0.90476
-    mean_test_balanced_accuracy: 0.8492
-    min_test_balanced_accuracy: 0.5
-    mean_test_roc_auc: 0.96735
-    min_test_roc_auc: 0.93103
-    mean_test_mae_objective: 1886.60303
-    max_test_mae_objective: 9804.45221
-    mean_test_mae_com_mm: 22.77799
-    max_test_mae_com_mm: 35.6933
-    mean_test_mae_com_vel_mm_s: 31.93023
-    max_test_mae_com_vel_mm_s: 47.2335
+    mean_test_accuracy: 0.97197
+    min_test_accuracy: 0.94043
+    mean_test_balanced_accuracy: 0.77065
+    min_test_balanced_accuracy: 0.47826
+    mean_test_roc_auc: 0.71763
+    min_test_roc_auc: 0.009
+    mean_test_mae_objective: 1107.67344
+    max_test_mae_objective: 2725.86738
+    mean_test_mae_com_mm: 16.88182
+    max_test_mae_com_mm: 25.45901
+    mean_test_mae_com_vel_mm_s: 26.6214
+    max_test_mae_com_vel_mm_s: 53.99604
   held_out:
     split: test
     data: datasets/v4-heldout
     categories:
       0:
-        n: 1066
-        base_rate: 0.576923
-        accuracy: 0.95591
-        balanced_accuracy: 0.952919
-        roc_auc: 0.995158
-        mae_com_mm: 16.811561
-        mae_com_vel_mm_s: 40.556803
+        n: 3556
+        base_rate: 0.552587
+        accuracy: 0.955849
+        balanced_accuracy: 0.951198
+        roc_auc: 0.998399
+        mae_com_mm: 11.695284
+        mae_com_vel_mm_s: 26.134471
       1:
-        n: 378
-        base_rate: 0.600529
-        accuracy: 0.904762
-        balanced_accuracy: 0.886338
-        roc_auc: 0.962774
-        mae_com_mm: 17.543734
-        mae_com_vel_mm_s: 40.085077
+        n: 1175
+        base_rate: 0.706383
+        accuracy: 0.954894
+        balanced_accuracy: 0.929116
+        roc_auc: 0.991273
+        mae_com_mm: 10.379629
+        mae_com_vel_mm_s: 16.142214
       2:
-        n: 548
-        base_rate: 0.866788
-        accuracy: 0.95438
-        balanced_accuracy: 0.904124
-        roc_auc: 0.956482
-        mae_com_mm: 22.232222
-        mae_com_vel_mm_s: 33.912489
+        n: 1571
+        base_rate: 0.897518
+        accuracy: 0.958625
+        balanced_accuracy: 0.91918
+        roc_auc: 0.991185
+        mae_com_mm: 20.297576
+        mae_com_vel_mm_s: 47.176809
       3:
-        n: 548
-        base_rate: 0.881387
-        accuracy: 0.804745
-        balanced_accuracy: 0.889234
-        roc_auc: 0.986144
-        mae_com_mm: 22.434317
-        mae_com_vel_mm_s: 41.611532
+        n: 1574
+        base_rate: 0.884371
+        accuracy: 0.968869
+        balanced_accuracy: 0.946579
+        roc_auc: 0.991131
+        mae_com_mm: 16.175275
+        mae_com_vel_mm_s: 31.499387
       4:
-        n: 178
-        base_rate: 0.977528
-        accuracy: 0.977528
-        balanced_accuracy: 0.5
-        roc_auc: 0.931034
-        mae_com_mm: 32.495888
-        mae_com_vel_mm_s: 47.233497
+        n: 671
+        base_rate: 0.925484
+        accuracy: 0.90611
+        balanced_accuracy: 0.903301
+        roc_auc: 0.970177
+        mae_com_mm: 18.455613
+        mae_com_vel_mm_s: 21.692411
       5:
-        n: 107
-        base_rate: 1.0
-        accuracy: 1.0
-        balanced_accuracy: null
-        roc_auc: null
-        mae_com_mm: 20.459757
-        mae_com_vel_mm_s: 21.172781
+        n: 396
+        base_rate: 0.987374
+        accuracy: 0.944444
+        balanced_accuracy: 0.478261
+        roc_auc: 0.500767
+        mae_com_mm: 23.980231
+        mae_com_vel_mm_s: 30.830855
       6:
-        n: 102
-        base_rate: 0.77451
-        accuracy: 0.862745
-        balanced_accuracy: 0.911392
-        roc_auc: 0.972482
-        mae_com_mm: 15.196922
-        mae_com_vel_mm_s: 14.79935
+        n: 426
+        base_rate: 0.880282
+        accuracy: 0.957746
+        balanced_accuracy: 0.908235
+        roc_auc: 0.967791
+        mae_com_mm: 12.385221
+        mae_com_vel_mm_s: 11.608582
       7:
-        n: 350
-        base_rate: 1.0
-        accuracy: 1.0
-        balanced_accuracy: null
-        roc_auc: null
-        mae_com_mm: 19.392985
-        mae_com_vel_mm_s: 11.91905
+        n: 927
+        base_rate: 0.996764
+        accuracy: 0.996764
+        balanced_accuracy: 0.5
+        roc_auc: 0.038961
+        mae_com_mm: 14.050546
+        mae_com_vel_mm_s: 11.782383
       8:
-        n: 92
-        base_rate: 1.0
-        accuracy: 1.0
-        balanced_accuracy: null
-        roc_auc: null
-        mae_com_mm: 25.519234
-        mae_com_vel_mm_s: 38.753321
+        n: 476
+        base_rate: 0.991597
+        accuracy: 0.991597
+        balanced_accuracy: 0.5
+        roc_auc: 0.009004
+        mae_com_mm: 15.939855
+        mae_com_vel_mm_s: 15.35084
       9:
-        n: 144
+        n: 476
         base_rate: 1.0
         accuracy: 1.0
         balanced_accuracy: null
         roc_auc: null
-        mae_com_mm: 35.693299
-        mae_com_vel_mm_s: 29.258447
+        mae_com_mm: 25.45901
+        mae_com_vel_mm_s: 53.99604
   validation:
     split: val
     data: datasets/v4-heldout
     categories:
       0:
-        n: 1176
-        base_rate: 0.630102
-        accuracy: 0.962585
-        balanced_accuracy: 0.960343
-        roc_auc: 0.994242
-        mae_com_mm: 18.281842
-        mae_com_vel_mm_s: 41.076838
+        n: 3991
+        base_rate: 0.56452
+        accuracy: 0.974442
+        balanced_accuracy: 0.971708
+        roc_auc: 0.998331
+        mae_com_mm: 12.328809
+        mae_com_vel_mm_s: 31.498439
       1:
-        n: 410
-        base_rate: 0.807317
-        accuracy: 0.985366
-        balanced_accuracy: 0.976481
-        roc_auc: 0.997552
-        mae_com_mm: 13.001263
-        mae_com_vel_mm_s: 7.505068
+        n: 1245
+        base_rate: 0.783133
+        accuracy: 0.972691
+        balanced_accuracy: 0.965157
+        roc_auc: 0.994651
+        mae_com_mm: 9.970716
+        mae_com_vel_mm_s: 9.038833
       2:
-        n: 615
-        base_rate: 0.920325
-        accuracy: 0.986992
-        balanced_accuracy: 0.974291
-        roc_auc: 0.97833
-        mae_com_mm: 19.312148
-        mae_com_vel_mm_s: 25.666261
+        n: 1963
+        base_rate: 0.900662
+        accuracy: 0.978604
+        balanced_accuracy: 0.96759
+        roc_auc: 0.994141
+        mae_com_mm: 17.255207
+        mae_com_vel_mm_s: 26.358088
       3:
-        n: 715
-        base_rate: 0.923077
-        accuracy: 0.811189
-        balanced_accuracy: 0.881061
-        roc_auc: 0.984848
-        mae_com_mm: 20.226072
-        mae_com_vel_mm_s: 43.47868
+        n: 1994
+        base_rate: 0.888164
+        accuracy: 0.978435
+        balanced_accuracy: 0.966302
+        roc_auc: 0.993065
+        mae_com_mm: 16.105632
+        mae_com_vel_mm_s: 26.729862
       4:
-        n: 246
-        base_rate: 0.96748
-        accuracy: 0.99187
-        balanced_accuracy: 0.875
-        roc_auc: 1.0
-        mae_com_mm: 17.619446
-        mae_com_vel_mm_s: 17.280483
+        n: 721
+        base_rate: 0.957004
+        accuracy: 0.909847
+        balanced_accuracy: 0.937494
+        roc_auc: 0.98892
+        mae_com_mm: 13.849486
+        mae_com_vel_mm_s: 9.511458
       5:
-        n: 249
-        base_rate: 0.963855
-        accuracy: 0.963855
-        balanced_accuracy: 0.5
-        roc_auc: 0.934259
-        mae_com_mm: 29.844458
-        mae_com_vel_mm_s: 32.709963
+        n: 729
+        base_rate: 0.987654
+        accuracy: 0.990398
+        balanced_accuracy: 0.885417
+        roc_auc: 0.996914
+        mae_com_mm: 19.244318
+        mae_com_vel_mm_s: 16.293594
       6:
-        n: 295
-        base_rate: 0.891525
-        accuracy: 0.789831
-        balanced_accuracy: 0.868405
-        roc_auc: 0.941896
-        mae_com_mm: 20.051646
-        mae_com_vel_mm_s: 14.610392
+        n: 749
+        base_rate: 0.946595
+        accuracy: 0.982644
+        balanced_accuracy: 0.967243
+        roc_auc: 0.996721
+        mae_com_mm: 13.037151
+        mae_com_vel_mm_s: 9.279877
       7:
-        n: 661
-        base_rate: 0.98941
-        accuracy: 0.98941
+        n: 1941
+        base_rate: 0.996394
+        accuracy: 0.996394
         balanced_accuracy: 0.5
-        roc_auc: 0.195282
-        mae_com_mm: 26.288712
-        mae_com_vel_mm_s: 41.89235
+        roc_auc: 0.56057
+        mae_com_mm: 17.117958
+        mae_com_vel_mm_s: 20.533052
       8:
-        n: 279
-        base_rate: 0.992832
-        accuracy: 0.992832
+        n: 859
+        base_rate: 0.996508
+        accuracy: 0.996508
         balanced_accuracy: 0.5
-        roc_auc: 1.0
-        mae_com_mm: 21.757386
-        mae_com_vel_mm_s: 39.488436
+        roc_auc: 0.669003
+        mae_com_mm: 16.063038
+        mae_com_vel_mm_s: 15.72096
       9:
-        n: 320
+        n: 736
         base_rate: 1.0
         accuracy: 1.0
         balanced_accuracy: null
         roc_auc: null
-        mae_com_mm: 22.051912
-        mae_com_vel_mm_s: 29.69131
+        mae_com_mm: 18.759955
+        mae_com_vel_mm_s: 15.108839
   inference_us_per_sample:
-    batch1: 148.629
-    batch64: 9.544
+    batch1: 73.723
+    batch64: 8.828
   files:
   - name: bundle.json
-    sha256: 435e0c548c391ce583989b125282565b3b93fc6ffa3ea8052017b740851acd96
+    sha256: 0f089aba673b10ea90b57d1748c7cd913b14201bba5e49f1c80fdb3c0b674768
   - name: cat0_classifier.npz
-    sha256: e6d2764bbdcc2b47ef187900bf8031eef9bc49ba4724df33c5ef65a33c4cc524
+    sha256: 9598f5adaa8b7611e7052e586cc15116ac45d19d72a677f8d5346f3e721c99f8
   - name: cat0_regressor.npz
-    sha256: 910bf9bc82ae9e7fcfe3dda9a997b77de039a5aa435d46733b6d842b941f0345
+    sha256: aeb2483b53f4ca2416dfd58d1624c32a9cae019b5a5c6cf425e504b8cabc097f
   - name: cat1_classifier.npz
-    sha256: 9f4295796a2648064193874efdfe1d70206ca89712ceec49e6c0e33f53a8fb1c
+    sha256: 7f99b23dd01adb0896d7ae0637660992fe9bac58c042fc80f97f039c060a5912
   - name: cat1_regressor.npz
-    sha256: e22fbc817ea6def4ce0f9b48d80a8a650a730e6bd6f05a165cf149bd5e762de4
+    sha256: c64a37e554e9e80fa7a2a4fe2fb4ae212eb9c89d23a31980304de8096e721275
   - name: cat2_classifier.npz
-    sha256: 59a9df86df5a6be0e5696d2c61e47d8084ff757b8fcc6966a0f85ae1697ad54e
+    sha256: 057bd8f2f3597fc9c885f279bfa3963d564b69cdb7359c97be67e24970c51f8a
   - name: cat2_regressor.npz
-    sha256: ca45e0217ff763d57a7d54a65dbdf045e54491df2b6cded31accfd04bd932a25
+    sha256: 96f742aa8f63a820abedff55da4547eb9574892a320600d415c02a9ac792b920
   - name: cat3_classifier.npz
-    sha256: 56c0ba869aaf473d15915d10743a27471bd17407f1ced79e39ec27ca878842b9
+    sha256: e96c146baaa1de78a0c87b5867897f2c9e0d862afbc428aab336e3c5aef4ef5b
   - name: cat3_regressor.npz
-    sha256: fa524fecfa79ff3302570194d465fd7edef871646b30a23abf21c57b49176133
+    sha256: 3dbfca205a4c81f0d814f32d5677e4b99008c84b48c9f1222f8b89d2b0fa9fdb
   - name: cat4_classifier.npz
-    sha256: 62c8b90691ea78f69da9ef804e2fa12e2181b40663365ea5b691f84d16e1f2fd
+    sha256: 68f480e729f70212770ebd88bc12ce41fe345f45c089acafd94c80ed3268b80c
   - name: cat4_regressor.npz
-    sha256: 1ba0d4a64fbbe25d07383be149cb4163d6643ff60dece50e9e171d91e4ce5248
+    sha256: 670d5f14b15be8fd1ca810e5753532f12f9c4a141dc4dcbcd7a2603359190181
   - name: cat5_classifier.npz
-    sha256: 693d199eef9a3586c049a13a141220b8459263e1d27c5147f708ca3b8c841e03
+    sha256: 1d6c6572805c35cf29f28d7a0143af2df3c353025f03d8a0393157bce605e418
   - name: cat5_regressor.npz
-    sha256: 94b04ff50fb4b310b4d73bb5f385fbadd02de441c7e4ef7677d53908404562d9
+    sha256: c16792aba25ad67893cae6c74e1815a05221a2b1a3016af9c03865d63d0451f2
   - name: cat6_classifier.npz
-    sha256: 5092e446e71960156a57beca6099ed0d8aceb32c030e6685b94a243a55be7487
+    sha256: d55d8d44baf7779ae32ad936ae83f037cc20949b63716c66ca26f9e062213e60
   - name: cat6_regressor.npz
-    sha256: 075046d6c5e62ba2d44c68860644c8be0e13b6e10e8e6e7513b5bd771e82b0b2
+    sha256: 5828d051f95132fc139e4d822154bd5983a67217deb54e00b6c39d7b61fb4739
   - name: cat7_classifier.npz
-    sha256: 2019e2569713580f4da6aed5b51ab3346b240a174a58cb26f5984430c92a37f3
+    sha256: b6d58d92e0433a001e46a3548b5e092c7bd6d6c2767c387da9d9b3cf239365ac
   - name: cat7_regressor.npz
-    sha256: 3fb43f4604d2784167fd7fd7e030d38c3f3e8d2c3346da6eabcbb4f4da5dde14
+    sha256: b79b4847280af315671b5d318c203a3f8332c0222132092a4267199e4f9762b4
   - name: cat8_classifier.npz
-    sha256: 22eb0be34c41f62594e284eb5d7092691c8f4cfa544185ecd12f8f7fa58463d1
+    sha256: 688842bdd27205f72d4e415cf57305c607cebd570851e52f476db82f57555fd1
   - name: cat8_regressor.npz
-    sha256: ece0e6561b4a59df521c6e7890bccd4504b9ccbb64588cbdc786f152c8137296
+    sha256: d8f5932a207a210c9098db6fcaa341a62012027f37710e9a72d97f8c95a23c64
   - name: cat9_classifier.npz
-    sha256: 4e67fbe514cb66511de256245caebf325c7edf9b1bbed66a97c66f185864448f
+    sha256: 745e89960b192394635a26054bb656467e4a861258f309d425424698638a6582
   - name: cat9_regressor.npz
-    sha256: 3528a35f3e2786e588d81e05f77fa55cfcb49ff470c8c57d4f828e251c1dea68
+    sha256: 0199484cdf52a79b0465cdef50627b1e2b2cd0198cf178e40d37ad7bcfca1941
 - name: cdyn-v4-mlp4x512
-  version: 1
-  description: 4 x 512 ReLU MLP per network (wider and deeper) trained on dataset v4 with the same recipe
+  version: 2
+  description: 4 x 512 ReLU MLP per network (wider and deeper) trained on dataset v4 (n = 6,000) with
+    the same recipe
   dataset_version: v4
   metrics:
-    mean_test_accuracy: 0.96786
-    min_test_accuracy: 0.87037
-    mean_test_balanced_accuracy: 0.84627
-    min_test_balanced_accuracy: 0.5
-    mean_test_roc_auc: 0.9698
-    min_test_roc_auc: 0.94298
-    mean_test_mae_objective: 1948.38131
-    max_test_mae_objective: 10937.65714
-    mean_test_mae_com_mm: 23.39291
-    max_test_mae_com_mm: 37.158
-    mean_test_mae_com_vel_mm_s: 32.86487
-    max_test_mae_com_vel_mm_s: 46.69517
+    mean_test_accuracy: 0.97482
+    min_test_accuracy: 0.94638
+    mean_test_balanced_accuracy: 0.77055
+    min_test_balanced_accuracy: 0.49233
+    mean_test_roc_auc: 0.8002
+    min_test_roc_auc: 0.01695
+    mean_test_mae_objective: 1157.66648
+    max_test_mae_objective: 3084.16918
+    mean_test_mae_com_mm: 16.90522
+    max_test_mae_com_mm: 27.77722
+    mean_test_mae_com_vel_mm_s: 25.49483
+    max_test_mae_com_vel_mm_s: 51.35176
   held_out:
     split: test
     data: datasets/v4-heldout
     categories:
       0:
-        n: 1066
-        base_rate: 0.576923
-        accuracy: 0.967167
-        balanced_accuracy: 0.964449
-        roc_auc: 0.996438
-        mae_com_mm: 16.268748
-        mae_com_vel_mm_s: 41.080537
+        n: 3556
+        base_rate: 0.552587
+        accuracy: 0.949663
+        balanced_accuracy: 0.944583
+        roc_auc: 0.997438
+        mae_com_mm: 10.462767
+        mae_com_vel_mm_s: 24.142664
       1:
-        n: 378
-        base_rate: 0.600529
-        accuracy: 0.875661
-        balanced_accuracy: 0.862109
-        roc_auc: 0.947924
-        mae_com_mm: 17.723457
-        mae_com_vel_mm_s: 39.392024
+        n: 1175
+        base_rate: 0.706383
+        accuracy: 0.941277
+        balanced_accuracy: 0.906775
+        roc_auc: 0.991008
+        mae_com_mm: 10.991374
+        mae_com_vel_mm_s: 16.272077
       2:
-        n: 548
-        base_rate: 0.866788
-        accuracy: 0.934307
-        balanced_accuracy: 0.886748
-        roc_auc: 0.942985
-        mae_com_mm: 23.409025
-        mae_com_vel_mm_s: 35.324163
+        n: 1571
+        base_rate: 0.897518
+        accuracy: 0.960535
+        balanced_accuracy: 0.9395
+        roc_auc: 0.990899
+        mae_com_mm: 19.473818
+        mae_com_vel_mm_s: 45.564936
       3:
-        n: 548
-        base_rate: 0.881387
-        accuracy: 0.841241
-        balanced_accuracy: 0.909938
-        roc_auc: 0.992228
-        mae_com_mm: 23.844402
-        mae_com_vel_mm_s: 46.695168
+        n: 1574
+        base_rate: 0.884371
+        accuracy: 0.97014
+        balanced_accuracy: 0.937745
+        roc_auc: 0.992252
+        mae_com_mm: 16.110843
+        mae_com_vel_mm_s: 30.419456
       4:
-        n: 178
-        base_rate: 0.977528
-        accuracy: 0.977528
-        balanced_accuracy: 0.5
-        roc_auc: 0.975575
-        mae_com_mm: 32.848108
-        mae_com_vel_mm_s: 45.13101
+        n: 671
+        base_rate: 0.925484
+        accuracy: 0.874814
+        balanced_accuracy: 0.895588
+        roc_auc: 0.972625
+        mae_com_mm: 18.990099
+        mae_com_vel_mm_s: 21.066142
       5:
-        n: 107
-        base_rate: 1.0
-        accuracy: 1.0
-        balanced_accuracy: null
-        roc_auc: null
-        mae_com_mm: 22.952669
-        mae_com_vel_mm_s: 18.315692
+        n: 396
+        base_rate: 0.987374
+        accuracy: 0.972222
+        balanced_accuracy: 0.492327
+        roc_auc: 0.493095
+        mae_com_mm: 24.92227
+        mae_com_vel_mm_s: 29.966771
       6:
-        n: 102
-        base_rate: 0.77451
-        accuracy: 0.862745
-        balanced_accuracy: 0.911392
-        roc_auc: 0.963676
-        mae_com_mm: 14.611276
-        mae_com_vel_mm_s: 13.456389
+        n: 426
+        base_rate: 0.880282
+        accuracy: 0.960094
+        balanced_accuracy: 0.901098
+        roc_auc: 0.953516
+        mae_com_mm: 11.000796
+        mae_com_vel_mm_s: 10.297811
       7:
-        n: 350
-        base_rate: 1.0
-        accuracy: 1.0
-        balanced_accuracy: null
-        roc_auc: null
-        mae_com_mm: 18.242118
-        mae_com_vel_mm_s: 11.75504
+        n: 927
+        base_rate: 0.996764
+        accuracy: 0.996764
+        balanced_accuracy: 0.5
+        roc_auc: 0.794012
+        mae_com_mm: 13.751832
+        mae_com_vel_mm_s: 11.427441
       8:
-        n: 92
-        base_rate: 1.0
-        accuracy: 1.0
-        balanced_accuracy: null
-        roc_auc: null
-        mae_com_mm: 26.871263
-        mae_com_vel_mm_s: 40.478838
+        n: 476
+        base_rate: 0.991597
+        accuracy: 0.991597
+        balanced_accuracy: 0.5
+        roc_auc: 0.016949
+        mae_com_mm: 15.571208
+        mae_com_vel_mm_s: 14.439221
       9:
-        n: 144
+        n: 476
         base_rate: 1.0
         accuracy: 1.0
         balanced_accuracy: null
         roc_auc: null
-        mae_com_mm: 37.158002
-        mae_com_vel_mm_s: 37.01981
+        mae_com_mm: 27.777222
+        mae_com_vel_mm_s: 51.351755
   validation:
     split: val
     data: datasets/v4-heldout
     categories:
       0:
-        n: 1176
-        base_rate: 0.630102
-        accuracy: 0.97449
-        balanced_accuracy: 0.969789
-        roc_auc: 0.997782
-        mae_com_mm: 17.306581
-        mae_com_vel_mm_s: 40.659984
+        n: 3991
+        base_rate: 0.56452
+        accuracy: 0.972438
+        balanced_accuracy: 0.969933
+        roc_auc: 0.997651
+        mae_com_mm: 10.795675
+        mae_com_vel_mm_s: 29.129463
       1:
-        n: 410
-        base_rate: 0.807317
-        accuracy: 0.970732
-        balanced_accuracy: 0.967417
-        roc_auc: 0.993843
-        mae_com_mm: 11.929396
-        mae_com_vel_mm_s: 6.886438
+        n: 1245
+        base_rate: 0.783133
+        accuracy: 0.971888
+        balanced_accuracy: 0.964644
+        roc_auc: 0.996137
+        mae_com_mm: 10.670396
+        mae_com_vel_mm_s: 9.049592
       2:
-        n: 615
-        base_rate: 0.920325
-        accuracy: 0.985366
-        balanced_accuracy: 0.973408
-        roc_auc: 0.992464
-        mae_com_mm: 19.572005
-        mae_com_vel_mm_s: 26.52557
+        n: 1963
+        base_rate: 0.900662
+        accuracy: 0.977585
+        balanced_accuracy: 0.967025
+        roc_auc: 0.989514
+        mae_com_mm: 17.125868
+        mae_com_vel_mm_s: 25.465397
       3:
-        n: 715
-        base_rate: 0.923077
-        accuracy: 0.830769
-        balanced_accuracy: 0.891667
-        roc_auc: 0.985868
-        mae_com_mm: 20.707761
-        mae_com_vel_mm_s: 41.329273
+        n: 1994
+        base_rate: 0.888164
+        accuracy: 0.980943
+        balanced_accuracy: 0.967714
+        roc_auc: 0.992741
+        mae_com_mm: 16.23458
+        mae_com_vel_mm_s: 26.167604
       4:
-        n: 246
-        base_rate: 0.96748
-        accuracy: 0.99187
-        balanced_accuracy: 0.935399
-        roc_auc: 0.995798
-        mae_com_mm: 17.206414
-        mae_com_vel_mm_s: 14.65248
+        n: 721
+        base_rate: 0.957004
+        accuracy: 0.877947
+        balanced_accuracy: 0.920827
+        roc_auc: 0.986396
+        mae_com_mm: 14.448381
+        mae_com_vel_mm_s: 9.484278
       5:
-        n: 249
-        base_rate: 0.963855
-        accuracy: 0.963855
-        balanced_accuracy: 0.5
-        roc_auc: 0.635648
-        mae_com_mm: 32.830656
-        mae_com_vel_mm_s: 29.765497
+        n: 729
+        base_rate: 0.987654
+        accuracy: 0.99177
+        balanced_accuracy: 0.776389
+        roc_auc: 0.998302
+        mae_com_mm: 21.21504
+        mae_com_vel_mm_s: 14.20031
       6:
-        n: 295
-        base_rate: 0.891525
-        accuracy: 0.786441
-        balanced_accuracy: 0.866504
-        roc_auc: 0.94962
-        mae_com_mm: 20.833843
-        mae_com_vel_mm_s: 14.399228
+        n: 749
+        base_rate: 0.946595
+        accuracy: 0.978638
+        balanced_accuracy: 0.965127
+        roc_auc: 0.994076
+        mae_com_mm: 12.573104
+        mae_com_vel_mm_s: 8.966153
       7:
-        n: 661
-        base_rate: 0.98941
-        accuracy: 0.98941
+        n: 1941
+        base_rate: 0.996394
+        accuracy: 0.996394
         balanced_accuracy: 0.5
-        roc_auc: 0.082132
-        mae_com_mm: 25.648993
-        mae_com_vel_mm_s: 43.083875
+        roc_auc: 0.566406
+        mae_com_mm: 16.661839
+        mae_com_vel_mm_s: 20.868159
       8:
-        n: 279
-        base_rate: 0.992832
-        accuracy: 0.992832
+        n: 859
+        base_rate: 0.996508
+        accuracy: 0.996508
         balanced_accuracy: 0.5
-        roc_auc: 1.0
-        mae_com_mm: 22.998703
-        mae_com_vel_mm_s: 38.939809
+        roc_auc: 0.676791
+        mae_com_mm: 15.804822
+        mae_com_vel_mm_s: 15.87819
       9:
-        n: 320
+        n: 736
         base_rate: 1.0
         accuracy: 1.0
         balanced_accuracy: null
         roc_auc: null
-        mae_com_mm: 25.178415
-        mae_com_vel_mm_s: 24.862744
+        mae_com_mm: 18.709824
+        mae_com_vel_mm_s: 16.076026
   inference_us_per_sample:
-    batch1: 356.287
-    batch64: 42.336
+    batch1: 786.736
+    batch64: 50.912
   files:
   - name: bundle.json
-    sha256: 51d17489bcb59fe246f9b32bf573b33cb54415bd6e5ce1b6192545a623063c7b
+    sha256: c642670eb9801111070118c31c46d867d76d576d1c0f0c5924882beb5f61ca7d
   - name: cat0_classifier.npz
-    sha256: 89f9ca0ba7db40b65be5269efb3834d09fe035864691639b214b04f1dc3176ae
+    sha256: 9967a280b4a8e57770d711c5408fb258b0199e2f2f353c2ec8f37b7a0bbb0135
   - name: cat0_regressor.npz
-    sha256: 1a93fb1af4ae49a4e16e9737d53d03f348165f2b3be39e2e9970e931574c9a89
+    sha256: a32829b4d363de4eaf92310ef066009e2e1d3b7b11d5ea1c02838d1614d4004d
   - name: cat1_classifier.npz
-    sha256: 79970893f2cbc5a05342688d59e6762b7f6097790a9e7ba5977016d8d39f06a1
+    sha256: 610f781ddafdec84a53202ff2214916b11a2ddb2d2f7095c4b45a630d9dd9338
   - name: cat1_regressor.npz
-    sha256: e0d0aa445746c40306cc887084927385230a60fbc469f7d9286ac03f47291c2b
+    sha256: bc15c1613b9b988a613d0b0c2f2e7ebac0690e25fbcaa4edbc77affaa674693c
   - name: cat2_classifier.npz
-    sha256: 45a4491109c098e78bb2eb012c617f21f095c9e92d767e3910850dc13a005c39
+    sha256: 5cda2fd1c6dbf874e4d386a31253042ca46a2a8b4abeed2796a5b9546bb7f57b
   - name: cat2_regressor.npz
-    sha256: 8eeedb49de298d6cb77937b50b099ee6acce724e0abdac1c303f02953d7aed5b
+    sha256: 4988ab9680cccad28ca48ba6ebedd1f5465661e37c7f2b3d9d175265c2e2dcc2
   - name: cat3_classifier.npz
-    sha256: a2e8aa26286055fb3e7ba09bb312cc2794542497dc680a90c251af66396fdb48
+    sha256: 3de16af4cc22a0c7194471063c00d9a7d417b57a624df5e66eff852a197ad12f
   - name: cat3_regressor.npz
-    sha256: 35b910d8dcfe07e05b90e203fa86550935639b1d61940b4f0e9be196282f23dd
+    sha256: 8bffca560850851977256dbb7938ba52e2f512dbe1b9920a5f5e410263f33797
   - name: cat4_classifier.npz
-    sha256: bc051d3cd2200dfb9c3c404c9a68565ede98df25c59aff966139172853934fe0
+    sha256: 231f79a19a1c95e11133d91243437f465e3c0824872f1f1fc1134875e0680a08
   - name: cat4_regressor.npz
-    sha256: 546647f6b212eb3f9a279279e01a32fa123b6d6eb21a82cbf64853854ce8ad30
+    sha256: a747f2e44f787535f873855b9f971bf7d442b9b9c74cedca4719002f4c216984
   - name: cat5_classifier.npz
-    sha256: fb554673221a6010aa811b8ec55de2dd05deb1ff0ca6fd8b455d047633d60876
+    sha256: 83b8eff136b39703435e4600ad64e2af95fd6ac5d3d7c1ff574e9dacfdddb3bb
   - name: cat5_regressor.npz
-    sha256: 7f7bccc84e922ce9c1c27c1b3b17c86015dea5ec68f8088bcc8c6ebf6a1b8c38
+    sha256: 18cdddac8dc7a90ca9d522f2812cdf787e9df5e333931b113343b21d3b5bc178
   - name: cat6_classifier.npz
-    sha256: e95146ba8a8503602fa6892c6be08a82f00d664cef7ca4a90412919394a2e092
+    sha256: 12f959caa0df4e26c260cdcf47deb17c704af7491f145b3c923d0c4f90680ca8
   - name: cat6_regressor.npz
-    sha256: e7abae7ac4d50e9de63e5de01627aacff0e8fefab9cf36d8ed216f02dc7f2766
+    sha256: a9a5332fe2fbeb43e62b960e23c1d540d52c44e58cc8381d1ee5eb140b4d79c2
   - name: cat7_classifier.npz
-    sha256: 976354454970fbca84800a32593961527ccf59be0068dd8bf592db463ea25f1d
+    sha256: d3b0f08a7442b9424a665f85572961a3c20b97fa369123706be478a5f32029f7
   - name: cat7_regressor.npz
-    sha256: 89d48929c49f5e5f8bce40d303e802162d03c807ae08058c1276a32b265ece6c
+    sha256: afbde780096ad1e7f663eadd32d9d53955e481f59e6a2275dd5f1121b81ee5cd
   - name: cat8_classifier.npz
-    sha256: bbee34d5d99749e14e401f849539f4f113ee7a97ad5a78a3a9da872c59c6a2b6
+    sha256: 2d521ea73a4dbfa5ba24086f68c3f3ffa15aca6fd4a686af5b4e29f9cee8264e
   - name: cat8_regressor.npz
-    sha256: 4cc78ffaf4c0d72446aca81f574cdeba5c16f435862370ef9b5ef498cea54502
+    sha256: 1d2d0058629ab010597653bae83288c8e071cc0cae8b2630f7d801f078711a12
   - name: cat9_classifier.npz
-    sha256: ab509024a1536acbd84a20a9b304b54f594bc4def27f7ac7d0b1a591e679dd85
+    sha256: b5c09bbffa5d2dc2df52b5956367db49e793943327a09652bf11ae73b1ee85fb
   - name: cat9_regressor.npz
-    sha256: 2f3061a8eb25e0f857d463baae6bbda1371f38a2331365d1f672f86cf5051302
+    sha256: 8e88aba345a07eac0b21289783c39855702336dc8b03b6ccef354470026f22c9
 - name: cdyn-mlp3x256
   version: 4
   description: The paper's architecture (3 x 256 ReLU MLP per network; dropout 0.1 and weight decay 0.05

@@ -239,12 +239,20 @@ def test_the_datagen_stages_resume_their_versions(stage, version):
 
 def test_the_default_generator_extends_v4():
     """`python datagen/run.py category=7 n=100000` on a fresh clone goes on with v4: the
-    defaults differ from v4's bound config only in keys that bind no version (the momentum
-    certificate, which v4 predates); a solver change would."""
+    defaults are v4's bound config; the momentum certificate binds no version (a build without
+    it, or one from before the key, goes on too); a solver change would."""
+    import copy
+
     bound, current = _bound_and_current("v4", ["category=7"])
     assert flatten(current)["optimizer.momentum_certificate"] == "fallback"
-    assert "optimizer.momentum_certificate" not in flatten(bound)
     assert config_differences(bound, current) == {}
+    for older in ("off", None):  # built with it off, or before the key existed
+        other = copy.deepcopy(bound)
+        if older is None:
+            other["optimizer"].pop("momentum_certificate", None)
+        else:
+            other["optimizer"]["momentum_certificate"] = older
+        assert config_differences(other, current) == {}, older
     _, routed = _bound_and_current("v4", ["category=7", "optimizer.ipopt_from_speed=0.2"])
     assert config_differences(bound, routed) == {"optimizer.ipopt_from_speed": (None, 0.2)}
 
