@@ -21,7 +21,7 @@ from planner.robot import EFFECTORS, Robot
 
 from .config import OptimizerConfig
 from .problem import NE, NU, NX, Layout
-from .schedule import Schedule, shoulder_offset_world
+from .schedule import Schedule, reach_ball
 
 #: Mirror-ascent steps on the multipliers per knot (the dual is concave in at most 4 weights).
 CERTIFICATE_STEPS = 60
@@ -60,10 +60,9 @@ def _knot_sets(sched: Schedule, robot: Robot, tol: float):
             continue
         h = float(sched.heading[k])
         names = tuple(e for e in EFFECTORS if e in contacts)
-        centres = np.array(
-            [contacts[e].position - shoulder_offset_world(robot, e, h) for e in names]
-        )
-        radii = np.array([robot.reach(e)[1] + tol for e in names])
+        balls = [reach_ball(robot, e, contacts[e], h) for e in names]
+        centres = np.array([c for c, _ in balls])
+        radii = np.array([r + tol for _, r in balls])
         b = sched.box_center[k]
         box = (b, h) if np.all(np.isfinite(b)) else None
         key = (names, centres.round(9).tobytes(), None if box is None else (b.tobytes(), h))

@@ -31,7 +31,7 @@ from scipy.sparse import coo_matrix, csc_matrix
 
 from planner.robot import EFFECTORS, Robot
 
-from .schedule import Schedule, shoulder_offset_world
+from .schedule import Schedule, reach_ball
 
 #: Unit directions of the polytope circumscribing each reach ball: the 26 of a cube's faces,
 #: edges and corners. A ball of radius R about c becomes the planes d . (r - c) <= R.
@@ -191,9 +191,8 @@ def _knot_rows(sched: Schedule, robot: Robot, rows: _Rows, box_lo, box_hi, slack
         cols = [6 * k, 6 * k + 1, 6 * k + 2]
         h = float(sched.heading[k])
         for e, c in sched.knot_contacts[k].items():
-            centre = c.position - shoulder_offset_world(robot, e, h)
-            radius = robot.reach(e)[1] + slack
-            rows.add(cols, DIRECTIONS, -np.inf, radius + DIRECTIONS @ centre)
+            centre, radius = reach_ball(robot, e, c, h)
+            rows.add(cols, DIRECTIONS, -np.inf, radius + slack + DIRECTIONS @ centre)
         b = np.asarray(sched.box_center[k], dtype=float)
         if np.all(np.isfinite(b)):  # lo - slack <= Rz(h)^T (r - b) <= hi + slack
             ch, sh = np.cos(h), np.sin(h)

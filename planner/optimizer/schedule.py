@@ -189,3 +189,13 @@ def shoulder_offset_world(robot: Robot, effector: str, heading: float) -> np.nda
     o = robot.shoulder_in_feet_frame(effector) - np.array([0.0, 0.0, robot.com_height])
     c, s = np.cos(heading), np.sin(heading)
     return np.array([c * o[0] - s * o[1], s * o[0] + c * o[1], o[2]])
+
+
+def reach_ball(
+    robot: Robot, effector: str, contact: Contact, heading: float
+) -> tuple[np.ndarray, float]:
+    """The ball the CoM must stay in while ``effector`` holds ``contact``: its centre [m], the
+    contact minus the shoulder offset at ``heading`` [rad] (none for feet), and its radius [m],
+    the effector's upper reach. The reach and momentum certificates bound the CoM by it."""
+    centre = contact.position - shoulder_offset_world(robot, effector, heading)
+    return centre, robot.reach(effector)[1]
