@@ -23,7 +23,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import tempfile
 import time
 from pathlib import Path
 
@@ -36,26 +35,19 @@ from hydra.utils import instantiate
 from models.data import TransitionDataModule, load_category, split_by_scene
 from models.metrics import regressor_metrics
 from models.nets import MLPSpec
-from models.training import export_network, fit_network
-from planner.bundle import Network
+from models.training import fit_exported
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
 def fit_mae(data, split, cfg, spec: MLPSpec) -> dict:
     """Train the regressor on ``split`` and return its test metrics (exported numpy network)."""
-    import lightning as L
-
-    L.seed_everything(int(cfg.seed), workers=True, verbose=False)
     dm = TransitionDataModule(
         data, split, "regressor", spec.encoding, cfg.train.angle_margin, cfg.train.batch_size
     )
-    with tempfile.TemporaryDirectory() as tmp:
-        module, _, epochs = fit_network(spec, dm, "regressor", cfg, False, Path(tmp))
-        entry = export_network(module, dm, "regressor", data.category, Path(tmp))
-        net = Network("regressor", entry, dict(np.load(Path(tmp) / entry["file"])))
-        rows = dm.rows(2)
-        m = regressor_metrics(data.y[rows], net(data.x[rows]))
+    net, epochs = fit_exported(spec, dm, "regressor", cfg, int(cfg.seed))
+    rows = dm.rows(2)
+    m = regressor_metrics(data.y[rows], net(data.x[rows]))
     return {
         "train_rows": len(dm.rows(0)),
         "train_scenes": len(np.unique(data.scene[dm.rows(0)])),

@@ -89,6 +89,18 @@ def export_network(module, dm: TransitionDataModule, task: str, category: int, o
     }
 
 
+def fit_exported(spec: MLPSpec, dm: TransitionDataModule, task: str, cfg: DictConfig, seed: int):
+    """(the exported numpy network, epochs trained) of ``task`` fitted with ``seed``, without
+    MLflow or checkpoints kept: for benchmarks that compare recipes and data sizes."""
+    import lightning as L
+
+    L.seed_everything(int(seed), workers=True, verbose=False)
+    with tempfile.TemporaryDirectory() as tmp:
+        module, _, epochs = fit_network(spec, dm, task, cfg, False, Path(tmp))
+        entry = export_network(module, dm, task, dm.data.category, Path(tmp))
+        return Network(task, entry, dict(np.load(Path(tmp) / entry["file"]))), epochs
+
+
 TASKS = ("classifier", "regressor")
 #: the figure each task's evaluation writes (logged with the run)
 FIGURES = {"classifier": "confusion_matrix.png", "regressor": "objective_pred_vs_actual.png"}

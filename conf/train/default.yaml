@@ -4,8 +4,10 @@ weight_decay: 5.0e-2
 # halve the learning rate after this many epochs without validation improvement
 lr_patience: 5
 batch_size: 128
-# regressor loss on standardised targets: huber (delta in standard deviations) | l1 | mse
-loss: huber
+# regressor loss on standardised targets: huber (delta in standard deviations) | l1 | mse;
+# l1 (the MAE the floors are stated in) scored 17-32 % lower CoM and velocity errors than huber
+# with delta 1 on dataset v4's validation scenes (benchmarks/regression_recipes.py, zoo version 3)
+loss: l1
 huber_delta: 1.0
 # weight of the objective output in the regressor loss (the 6 CoM outputs weigh 1 each); 0.5
 # scored better than 1.0 on dataset v3's validation scenes
