@@ -90,6 +90,21 @@ def score_recipe(cfg, seeds: int) -> dict:
     return out
 
 
+def parse_recipes(specs: list[str]) -> list[tuple[str, list[str]]]:
+    """``name:override override ...`` -> (name, overrides); a spec without a name and colon,
+    or a name given twice, is an error that names it (a silent default run would be mislabelled).
+    """
+    out: list[tuple[str, list[str]]] = []
+    for spec in specs:
+        name, colon, ov = spec.partition(":")
+        if not colon or not name.strip():
+            raise SystemExit(f"--recipe {spec!r}: expected 'name:override override ...'")
+        if name in (n for n, _ in out):
+            raise SystemExit(f"--recipe {spec!r}: recipe name {name!r} given twice")
+        out.append((name, shlex.split(ov)))
+    return out
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--data", default=str(ROOT / "datasets" / "v4"))
@@ -101,25 +116,20 @@ def main() -> None:
     import torch
 
     torch.set_num_threads(1)
-    recipes = [r.partition(":") for r in (args.recipe or ["base:"])]
+    recipes = parse_recipes(args.recipe or ["base:"])
     out: dict = {"data": str(args.data), "seeds": args.seeds, "overrides": args.overrides}
     t0 = time.perf_counter()
     for k in (int(c) for c in args.categories.split(",") if c):
         out[k] = {}
-        for name, _, ov in recipes:
+        for name, ov in recipes:
             with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
                 cfg = compose(
                     "train",
-                    overrides=[
-                        f"data={args.data}",
-                        f"category={k}",
-                        *args.overrides,
-                        *shlex.split(ov),
-                    ],
+                    overrides=[f"data={args.data}", f"category={k}", *args.overrides, *ov],
                 )
             t = time.perf_counter()
             r = score_recipe(cfg, args.seeds)
-            r["overrides"], r["wall_s"] = shlex.split(ov), time.perf_counter() - t
+            r["overrides"], r["wall_s"] = ov, time.perf_counter() - t
             out[k][name] = r
             v, te = r["val"], r["test"]
             print(

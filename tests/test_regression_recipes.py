@@ -8,6 +8,7 @@ from __future__ import annotations
 import importlib.util
 
 import numpy as np
+import pytest
 from hydra import compose, initialize_config_dir
 
 from models.metrics import regressor_metrics
@@ -61,3 +62,16 @@ def test_a_recipe_override_reaches_the_training():
     l1 = rr.score_recipe(_cfg("train.loss=l1"), 1)
     mse = rr.score_recipe(_cfg("train.loss=mse"), 1)
     assert l1["val"]["single_com_mm"] != mse["val"]["single_com_mm"]
+
+
+def test_recipe_specs_parse_and_bad_ones_are_named():
+    assert rr.parse_recipes(["base:", "l1:train.loss=l1 train.lr=3e-4"]) == [
+        ("base", []),
+        ("l1", ["train.loss=l1", "train.lr=3e-4"]),
+    ]
+    for bad, why in (("l1", "expected 'name:"), (":train.loss=l1", "expected 'name:")):
+        with pytest.raises(SystemExit, match=why) as err:
+            rr.parse_recipes([bad])
+        assert repr(bad) in str(err.value)
+    with pytest.raises(SystemExit, match="given twice"):
+        rr.parse_recipes(["a:", "a:train.loss=l1"])
