@@ -45,27 +45,34 @@ def _mae(y: np.ndarray, pred: np.ndarray) -> tuple[float, float]:
     return m["mae_com_mm"], m["mae_com_vel_mm_s"]
 
 
-def _spearman(a: np.ndarray, b: np.ndarray) -> float:
-    ra, rb = np.argsort(np.argsort(a)), np.argsort(np.argsort(b))
-    return float(np.corrcoef(ra, rb)[0, 1]) if len(a) > 2 else float("nan")
-
-
-def fit_seed(cfg, seed: int):
-    """The exported regressor of ``cfg.category`` trained with ``seed``, and its data module."""
+def prepare(cfg):
+    """(architecture, the category's rows, the regressor's data module) of ``cfg``: the zoo's
+    split, loaded once and shared by every seed of a recipe."""
     spec = instantiate(cfg.arch)
     data, split = load_split(cfg)
     dm = TransitionDataModule(
         data, split, "regressor", spec.encoding, cfg.train.angle_margin, cfg.train.batch_size
     )
+    return spec, data, dm
+
+
+def fit_seed(cfg, seed: int, prepared=None):
+    """The exported regressor of ``cfg.category`` trained with ``seed``, its rows and data
+    module (``prepared``: :func:`prepare`'s result, else loaded here)."""
+    spec, data, dm = prepared or prepare(cfg)
     net, epochs = fit_exported(spec, dm, "regressor", cfg, seed)
     return net, data, dm, epochs
 
 
 def score_recipe(cfg, seeds: int) -> dict:
     """Single-seed and ensemble MAEs of one recipe on the validation and test rows."""
+    from scipy.stats import spearmanr
+
+    prepared = prepare(cfg)
+    _, data, dm = prepared
     preds, epochs = {1: [], 2: []}, []
     for s in range(seeds):
-        net, data, dm, ep = fit_seed(cfg, int(cfg.seed) + s)
+        net, _, _, ep = fit_seed(cfg, int(cfg.seed) + s, prepared)
         epochs.append(ep)
         for part in (1, 2):
             preds[part].append(net(data.x[dm.rows(part)]))
@@ -75,17 +82,19 @@ def score_recipe(cfg, seeds: int) -> dict:
         singles = [_mae(y, p) for p in preds[part]]
         stack = np.stack(preds[part])
         ens = stack.mean(axis=0)
+        ens_com, ens_vel = _mae(y, ens)
         spread = np.linalg.norm(stack[:, :, 1:4].std(axis=0), axis=1)
         err = np.linalg.norm(ens[:, 1:4] - y[:, 1:4], axis=1)
+        rho = float(spearmanr(spread, err).statistic) if seeds > 1 and len(y) > 2 else np.nan
         out[name] = {
             "rows": len(y),
             "single_com_mm": [s[0] for s in singles],
             "single_vel_mm_s": [s[1] for s in singles],
             "mean_single_com_mm": float(np.mean([s[0] for s in singles])),
             "mean_single_vel_mm_s": float(np.mean([s[1] for s in singles])),
-            "ensemble_com_mm": _mae(y, ens)[0],
-            "ensemble_vel_mm_s": _mae(y, ens)[1],
-            "spread_error_spearman": _spearman(spread, err) if seeds > 1 else float("nan"),
+            "ensemble_com_mm": ens_com,
+            "ensemble_vel_mm_s": ens_vel,
+            "spread_error_spearman": rho,
         }
     return out
 
