@@ -5,10 +5,15 @@
 # before a run; a version is bound to its generator config).
 vars:
   - n: 20000
-    # dataset v4's n (rows per category, own plus the other runs' steering rows): the committed
-    # build (datasets/v4/manifest.json) has 6,000 (128,125 rows, 29 min on 2 cores); the paper's size is 100,000 (about 2.1 M rows,
-    # 16 CPU hours at this build's 36.3 rows/s/core): set n_v4: 100000 and `dvc repro datagen_v4`
-    n_v4: 6000
+    # dataset v4's n (rows per category, own plus the other runs' steering rows). The committed
+    # build (datasets/v4/manifest.json) was built at n_v4_first = 6,000 (128,125 rows, 29 min on
+    # 2 cores) and grown in place to n_v4 = 12,000 (261,339 rows, 28 min more). A run cuts its
+    # last unit at exactly n rows, so a grown build is not a fresh n = 12,000 build: the stage
+    # replays both steps, and a rebuild gives the committed shards. The paper's size is 100,000
+    # (about 2.2 M rows, 16 CPU hours at 36-40 rows/s/core): set n_v4: 100000 (it grows this
+    # build) and `dvc repro datagen_v4`
+    n_v4_first: 6000
+    n_v4: 12000
     shard_size: 5000
     seed: 0
     workers: 2
@@ -92,7 +97,9 @@ stages:
   # tilted_random_v4.yaml, conf/datagen/v4.yaml), labelled by the fast solve path (the default).
   datagen_v4:
     cmd: >-
-      python datagen/run.py category=all n=${n_v4} version=v4 seed=${seed}
+      python datagen/run.py category=all n=${n_v4_first} version=v4 seed=${seed}
+      shard_size=${shard_size} workers=${workers} progress=false
+      && python datagen/run.py category=all n=${n_v4} version=v4 seed=${seed}
       shard_size=${shard_size} workers=${workers} progress=false
     # labelled with the momentum certificate (fast.yaml's default): it writes the same rows and
     # labels as without it (datagen.shards.NON_BINDING) but its own status and iterations

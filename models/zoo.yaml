@@ -17,703 +17,703 @@ base_url: null
 default: cdyn-v4-resmlp
 models:
 - name: cdyn-v4-resmlp
-  version: 3
+  version: 4
   description: 'Residual MLP (256-wide stem, 4 pre-LayerNorm residual blocks) per network, trained on
-    dataset v4 (n = 6,000, at least 6,000 rows per category; the recipe of conf/train/default.yaml, L1
-    regressor loss since version 3); the default model: the best on v4 validation scenes (models/leaderboard.py)'
+    dataset v4 (n = 12,000, at least 12,000 rows per category; the recipe of conf/train/default.yaml,
+    L1 regressor loss since version 3); the default model: the best on v4 validation scenes (models/leaderboard.py)'
   dataset_version: v4
   bundled: models/zoo/cdyn-v4-resmlp
   metrics:
-    mean_test_accuracy: 0.97608
-    min_test_accuracy: 0.95353
-    mean_test_balanced_accuracy: 0.77264
-    min_test_balanced_accuracy: 0.5
-    mean_test_roc_auc: 0.94718
-    min_test_roc_auc: 0.73862
-    mean_test_mae_objective: 879.20968
-    max_test_mae_objective: 2547.23478
-    mean_test_mae_com_mm: 12.48324
-    max_test_mae_com_mm: 21.57653
-    mean_test_mae_com_vel_mm_s: 22.44065
-    max_test_mae_com_vel_mm_s: 48.44461
+    mean_test_accuracy: 0.97858
+    min_test_accuracy: 0.95956
+    mean_test_balanced_accuracy: 0.80253
+    min_test_balanced_accuracy: 0.49886
+    mean_test_roc_auc: 0.92127
+    min_test_roc_auc: 0.70585
+    mean_test_mae_objective: 979.55348
+    max_test_mae_objective: 2405.75244
+    mean_test_mae_com_mm: 10.43324
+    max_test_mae_com_mm: 16.99442
+    mean_test_mae_com_vel_mm_s: 19.13319
+    max_test_mae_com_vel_mm_s: 35.90231
   held_out:
     split: test
     data: datasets/v4-heldout
     categories:
       0:
-        n: 3556
-        base_rate: 0.552587
-        accuracy: 0.956693
-        balanced_accuracy: 0.952141
-        roc_auc: 0.998214
-        mae_com_mm: 6.373687
-        mae_com_vel_mm_s: 16.620532
+        n: 7493
+        base_rate: 0.543974
+        accuracy: 0.968904
+        balanced_accuracy: 0.966592
+        roc_auc: 0.998269
+        mae_com_mm: 4.953201
+        mae_com_vel_mm_s: 13.980479
       1:
-        n: 1175
-        base_rate: 0.706383
-        accuracy: 0.961702
-        balanced_accuracy: 0.93817
-        roc_auc: 0.985364
-        mae_com_mm: 6.632409
-        mae_com_vel_mm_s: 14.834581
+        n: 2201
+        base_rate: 0.715129
+        accuracy: 0.963653
+        balanced_accuracy: 0.955875
+        roc_auc: 0.993549
+        mae_com_mm: 7.981483
+        mae_com_vel_mm_s: 15.008895
       2:
-        n: 1571
-        base_rate: 0.897518
-        accuracy: 0.947167
-        balanced_accuracy: 0.934805
-        roc_auc: 0.984503
-        mae_com_mm: 14.769561
-        mae_com_vel_mm_s: 42.22096
+        n: 3237
+        base_rate: 0.856966
+        accuracy: 0.95953
+        balanced_accuracy: 0.924207
+        roc_auc: 0.989305
+        mae_com_mm: 11.017305
+        mae_com_vel_mm_s: 35.902309
       3:
-        n: 1574
-        base_rate: 0.884371
-        accuracy: 0.959975
-        balanced_accuracy: 0.936774
-        roc_auc: 0.981302
-        mae_com_mm: 11.647195
-        mae_com_vel_mm_s: 27.153358
+        n: 3620
+        base_rate: 0.837845
+        accuracy: 0.976243
+        balanced_accuracy: 0.971397
+        roc_auc: 0.997166
+        mae_com_mm: 10.864535
+        mae_com_vel_mm_s: 28.379602
       4:
-        n: 671
-        base_rate: 0.925484
-        accuracy: 0.928465
-        balanced_accuracy: 0.924573
-        roc_auc: 0.984219
-        mae_com_mm: 14.256939
-        mae_com_vel_mm_s: 16.931555
+        n: 1132
+        base_rate: 0.930212
+        accuracy: 0.968198
+        balanced_accuracy: 0.918509
+        roc_auc: 0.975441
+        mae_com_mm: 11.126068
+        mae_com_vel_mm_s: 14.209357
       5:
-        n: 396
-        base_rate: 0.987374
-        accuracy: 0.987374
-        balanced_accuracy: 0.5
-        roc_auc: 0.738619
-        mae_com_mm: 21.576525
-        mae_com_vel_mm_s: 26.114299
+        n: 1020
+        base_rate: 0.976471
+        accuracy: 0.979412
+        balanced_accuracy: 0.664157
+        roc_auc: 0.820783
+        mae_com_mm: 14.963037
+        mae_com_vel_mm_s: 22.351847
       6:
-        n: 426
-        base_rate: 0.880282
-        accuracy: 0.960094
-        balanced_accuracy: 0.909569
-        roc_auc: 0.984157
-        mae_com_mm: 8.101694
-        mae_com_vel_mm_s: 9.690485
+        n: 861
+        base_rate: 0.893148
+        accuracy: 0.944251
+        balanced_accuracy: 0.920945
+        roc_auc: 0.988353
+        mae_com_mm: 8.491237
+        mae_com_vel_mm_s: 11.304013
       7:
-        n: 927
-        base_rate: 0.996764
-        accuracy: 0.996764
-        balanced_accuracy: 0.5
-        roc_auc: 0.99062
-        mae_com_mm: 9.202592
-        mae_com_vel_mm_s: 9.854311
+        n: 1760
+        base_rate: 0.993182
+        accuracy: 0.990909
+        balanced_accuracy: 0.498856
+        roc_auc: 0.82275
+        mae_com_mm: 8.496361
+        mae_com_vel_mm_s: 10.498106
       8:
-        n: 476
-        base_rate: 0.991597
-        accuracy: 0.991597
+        n: 948
+        base_rate: 0.991561
+        accuracy: 0.991561
         balanced_accuracy: 0.5
-        roc_auc: 0.877648
-        mae_com_mm: 11.975971
-        mae_com_vel_mm_s: 12.541795
+        roc_auc: 0.705851
+        mae_com_mm: 9.4448
+        mae_com_vel_mm_s: 9.789602
       9:
-        n: 476
+        n: 1212
         base_rate: 1.0
         accuracy: 1.0
         balanced_accuracy: null
         roc_auc: null
-        mae_com_mm: 20.29586
-        mae_com_vel_mm_s: 48.444608
+        mae_com_mm: 16.994416
+        mae_com_vel_mm_s: 29.907689
   validation:
     split: val
     data: datasets/v4-heldout
     categories:
       0:
-        n: 3991
-        base_rate: 0.56452
-        accuracy: 0.972438
-        balanced_accuracy: 0.969933
-        roc_auc: 0.997715
-        mae_com_mm: 6.959179
-        mae_com_vel_mm_s: 21.825019
+        n: 7323
+        base_rate: 0.55906
+        accuracy: 0.973508
+        balanced_accuracy: 0.971039
+        roc_auc: 0.998524
+        mae_com_mm: 5.309628
+        mae_com_vel_mm_s: 16.640032
       1:
-        n: 1245
-        base_rate: 0.783133
-        accuracy: 0.981526
-        balanced_accuracy: 0.970798
-        roc_auc: 0.997504
-        mae_com_mm: 6.276691
-        mae_com_vel_mm_s: 7.940073
+        n: 2289
+        base_rate: 0.776322
+        accuracy: 0.975972
+        balanced_accuracy: 0.967145
+        roc_auc: 0.996207
+        mae_com_mm: 5.703043
+        mae_com_vel_mm_s: 6.405507
       2:
-        n: 1963
-        base_rate: 0.900662
-        accuracy: 0.952114
-        balanced_accuracy: 0.952885
-        roc_auc: 0.992221
-        mae_com_mm: 11.712988
-        mae_com_vel_mm_s: 20.541783
+        n: 3757
+        base_rate: 0.873037
+        accuracy: 0.978973
+        balanced_accuracy: 0.967354
+        roc_auc: 0.99643
+        mae_com_mm: 10.085794
+        mae_com_vel_mm_s: 19.928213
       3:
-        n: 1994
-        base_rate: 0.888164
-        accuracy: 0.961384
-        balanced_accuracy: 0.956703
-        roc_auc: 0.99169
-        mae_com_mm: 10.744629
-        mae_com_vel_mm_s: 21.151197
+        n: 3626
+        base_rate: 0.871484
+        accuracy: 0.983177
+        balanced_accuracy: 0.969309
+        roc_auc: 0.995801
+        mae_com_mm: 10.078862
+        mae_com_vel_mm_s: 19.360353
       4:
-        n: 721
-        base_rate: 0.957004
-        accuracy: 0.958391
-        balanced_accuracy: 0.962856
-        roc_auc: 0.990884
-        mae_com_mm: 9.821028
-        mae_com_vel_mm_s: 7.123787
+        n: 1308
+        base_rate: 0.964067
+        accuracy: 0.974006
+        balanced_accuracy: 0.966035
+        roc_auc: 0.995259
+        mae_com_mm: 9.428439
+        mae_com_vel_mm_s: 9.873157
       5:
-        n: 729
-        base_rate: 0.987654
-        accuracy: 0.987654
-        balanced_accuracy: 0.5
-        roc_auc: 0.998611
-        mae_com_mm: 15.318074
-        mae_com_vel_mm_s: 13.151786
-      6:
-        n: 749
-        base_rate: 0.946595
-        accuracy: 0.982644
-        balanced_accuracy: 0.967243
-        roc_auc: 0.993054
-        mae_com_mm: 8.570856
-        mae_com_vel_mm_s: 7.427126
-      7:
-        n: 1941
-        base_rate: 0.996394
-        accuracy: 0.996394
-        balanced_accuracy: 0.5
-        roc_auc: 0.975329
-        mae_com_mm: 11.952678
-        mae_com_vel_mm_s: 19.039133
-      8:
-        n: 859
-        base_rate: 0.996508
-        accuracy: 0.996508
-        balanced_accuracy: 0.5
-        roc_auc: 0.884346
-        mae_com_mm: 10.927764
-        mae_com_vel_mm_s: 11.824512
-      9:
-        n: 736
-        base_rate: 1.0
+        n: 1017
+        base_rate: 0.99115
         accuracy: 1.0
-        balanced_accuracy: null
-        roc_auc: null
-        mae_com_mm: 13.148827
-        mae_com_vel_mm_s: 13.119437
+        balanced_accuracy: 1.0
+        roc_auc: 1.0
+        mae_com_mm: 12.280619
+        mae_com_vel_mm_s: 11.913545
+      6:
+        n: 1149
+        base_rate: 0.94604
+        accuracy: 0.951262
+        balanced_accuracy: 0.951427
+        roc_auc: 0.97758
+        mae_com_mm: 6.881424
+        mae_com_vel_mm_s: 7.201061
+      7:
+        n: 2881
+        base_rate: 0.995835
+        accuracy: 0.995488
+        balanced_accuracy: 0.499826
+        roc_auc: 0.950128
+        mae_com_mm: 10.614312
+        mae_com_vel_mm_s: 18.710479
+      8:
+        n: 1277
+        base_rate: 0.997651
+        accuracy: 0.997651
+        balanced_accuracy: 0.5
+        roc_auc: 0.85505
+        mae_com_mm: 8.807965
+        mae_com_vel_mm_s: 8.975476
+      9:
+        n: 1328
+        base_rate: 0.996988
+        accuracy: 0.996988
+        balanced_accuracy: 0.5
+        roc_auc: 0.185801
+        mae_com_mm: 12.107495
+        mae_com_vel_mm_s: 10.318663
   inference_us_per_sample:
-    batch1: 473.997
-    batch64: 62.863
+    batch1: 539.097
+    batch64: 50.043
   files:
   - name: bundle.json
-    sha256: 759e6e40327c7bcdf65deeee7d800c0161781e9e15a0922846dd17b4babef963
+    sha256: 9dd7e44c04fe3fbcebea87cd84ec1a905704dd7f9dcc217e624bde5ec7145dd9
   - name: cat0_classifier.npz
-    sha256: e2b350543fbc99a9e1738f54772f438f53ee2154c1cc6a419e95962a10640ce6
+    sha256: 1e1cd17315fe3cf1cca13594e91f8f5885064cd0e5242499665cde53fa42e4b4
   - name: cat0_regressor.npz
-    sha256: 64e0ce44557c7cf86ee8aee6e31a0c100a5b8a93cfcf09a172be06c00b082f50
+    sha256: 351935ef6b53e52eaf5bb94c682f518d1af72ed586a97af2a24f49400849ba36
   - name: cat1_classifier.npz
-    sha256: f2cbeaac9159f6bd077f8590f492daac78d484896d2376d521bc80909c6a6a38
+    sha256: 7109719c84308fb603c212b5df9da6ecc86ed2c92ce97d892d9985c6affe27ff
   - name: cat1_regressor.npz
-    sha256: 1e94855129a5aa2d0a89337f50bbcf20c331b32104d411de0db88d75367c0afd
+    sha256: 885058ffc8e995c2bf78e39500adc720e20a51a507a1bf33b7a38357f7f25918
   - name: cat2_classifier.npz
-    sha256: 89320fed1b3746efd0a5722d5bc99949ecb11eacec8480200bd314007eb5a0a1
+    sha256: 954520456d5a9060a2df2774211519b594b5a5a9b9e0bc6b8ae5079861b34848
   - name: cat2_regressor.npz
-    sha256: 202bf3e13e6843788f5504b8ddf2b813e624067b286bd987aa01b8c09c7b7d21
+    sha256: 6518b1e91b73e63f54e38dab0764009697f53efbcd2c18f823e6eefafb5e716e
   - name: cat3_classifier.npz
-    sha256: 29a8d882e6e2df818f343410ff75fd9a014da9bafba26975c8c7adf585f16657
+    sha256: efc68b527bf56e62c76bbfda0046ee58abe3dfaf534f2271629ee7c935dadfbc
   - name: cat3_regressor.npz
-    sha256: 47ea6f8b3815ccc03dc5a8e67fb6cc765d10c9873251601ad55b76daa5e115d0
+    sha256: 75cae08ee3c9c060abd821e414e8e0d373944d38485097957d42db928903605f
   - name: cat4_classifier.npz
-    sha256: aa556c2c64a65ecd19e5e3abc94345fbf6fa3014d91e34260e7af94cca2ffa44
+    sha256: 1c2675cb8edc769dbacc4d6320cde98ba3adeceaa74ffc7b882d96a8cccebfba
   - name: cat4_regressor.npz
-    sha256: df65e0292656cd00eaba8270f1f9e508d44e64d421988e2c9c06f2be1d84c29f
+    sha256: 1c968710967bdae93883175f83c97877d562325e0de4126ce3e2d496c605c9d6
   - name: cat5_classifier.npz
-    sha256: 6fa10b7216b01d3a27a627c225e890c25719cbea969fbeca7b2106a581e9ec51
+    sha256: c016c20536fc1888c29848970d9d6d1d29a77831a7fc6c9b859c1a4c4fe74ce8
   - name: cat5_regressor.npz
-    sha256: 96f6bdf06c6e25eb87342e7002adcd2b1a9f8c43beb35ddd4db21d3204a6931d
+    sha256: 83acb089a1b02989fb9f19fac8a3c3609e2eec92d3f6aa0dfb351b77195a1fb3
   - name: cat6_classifier.npz
-    sha256: b67f7e064bcb71b0afcfca4a358f2f6219113b0b9519c14787cf010834060f95
+    sha256: 6dcd484939832e427d8d5132b0d55813486899c30191ba46105c8aeccd3a8170
   - name: cat6_regressor.npz
-    sha256: 83c9fd2a423ad9edf83809092b27ef9e0f08c3a8a03b2116c0071f67b85e3644
+    sha256: 4c5a2ba30e399c8dd82ff00ceeae38d65f2316bb898f5197e395aba570f053f8
   - name: cat7_classifier.npz
-    sha256: 97cc22475cc17c300dd8536afdf9335f8be9303b8c352c441a2b3fa43d55fc70
+    sha256: bc807bef6e555d00dca8607a9cbffe647b929fa0235e8170c259b8717a5a69f6
   - name: cat7_regressor.npz
-    sha256: e7326691f62baf700e77e47c41ed0ba1973eb23c84d1ccb4d138172340876534
+    sha256: 7ec8305ef18feb0ca7478fe24cc56841aebefa14d919f4f04981a53d89e42c4b
   - name: cat8_classifier.npz
-    sha256: 446b0c85e5b88a82751371c98bbc8f6e723347e777f60f5e8cbee941e088d8c1
+    sha256: b471c99ed97661f14400f80a1574cd23b0d5f8ea4a78041f7742547387289bf8
   - name: cat8_regressor.npz
-    sha256: 98c1a12e4f674b1c9ac55dacacbff4796858c5f8c84e83124bea526f5b4de185
+    sha256: 7bec3ce3445383e85d8f46a9c76af77a41aab6398736124f98789e585b39ff26
   - name: cat9_classifier.npz
-    sha256: 744dade3cc101cdaef40b5673f8c6083e01dd892a9ae36ed3bf5ab101c49e282
+    sha256: 8495ed4e61f73f379a35a8e2a0cb7093348d327e3a172713147599ccdc77881e
   - name: cat9_regressor.npz
-    sha256: 3f434e402622ec5768d7ab210957baed62b9227c83f5e028c13111e88337e322
+    sha256: bfccd8baa74d53b5db627e571765fa7f48529aaf60d13e8a04b4072fabe641c5
 - name: cdyn-v4-mlp3x256
-  version: 3
-  description: The paper's architecture (3 x 256 ReLU MLP per network) trained on dataset v4 (n = 6,000)
+  version: 4
+  description: The paper's architecture (3 x 256 ReLU MLP per network) trained on dataset v4 (n = 12,000)
     with the same recipe
   dataset_version: v4
   metrics:
-    mean_test_accuracy: 0.97197
-    min_test_accuracy: 0.94043
-    mean_test_balanced_accuracy: 0.77065
-    min_test_balanced_accuracy: 0.47826
-    mean_test_roc_auc: 0.71763
-    min_test_roc_auc: 0.009
-    mean_test_mae_objective: 1287.58127
-    max_test_mae_objective: 3281.58557
-    mean_test_mae_com_mm: 14.38249
-    max_test_mae_com_mm: 22.65194
-    mean_test_mae_com_vel_mm_s: 23.88136
-    max_test_mae_com_vel_mm_s: 47.11716
+    mean_test_accuracy: 0.97702
+    min_test_accuracy: 0.95984
+    mean_test_balanced_accuracy: 0.79103
+    min_test_balanced_accuracy: 0.5
+    mean_test_roc_auc: 0.82884
+    min_test_roc_auc: 0.25543
+    mean_test_mae_objective: 1123.77389
+    max_test_mae_objective: 2052.61667
+    mean_test_mae_com_mm: 12.81129
+    max_test_mae_com_mm: 17.44531
+    mean_test_mae_com_vel_mm_s: 21.01348
+    max_test_mae_com_vel_mm_s: 40.39775
   held_out:
     split: test
     data: datasets/v4-heldout
     categories:
       0:
-        n: 3556
-        base_rate: 0.552587
-        accuracy: 0.955849
-        balanced_accuracy: 0.951198
-        roc_auc: 0.998399
-        mae_com_mm: 9.892796
-        mae_com_vel_mm_s: 22.943734
+        n: 7493
+        base_rate: 0.543974
+        accuracy: 0.965568
+        balanced_accuracy: 0.962697
+        roc_auc: 0.998481
+        mae_com_mm: 8.450841
+        mae_com_vel_mm_s: 19.926614
       1:
-        n: 1175
-        base_rate: 0.706383
-        accuracy: 0.954894
-        balanced_accuracy: 0.929116
-        roc_auc: 0.991273
-        mae_com_mm: 8.130285
-        mae_com_vel_mm_s: 15.118643
+        n: 2201
+        base_rate: 0.715129
+        accuracy: 0.970014
+        balanced_accuracy: 0.956484
+        roc_auc: 0.994382
+        mae_com_mm: 9.019988
+        mae_com_vel_mm_s: 15.073497
       2:
-        n: 1571
-        base_rate: 0.897518
-        accuracy: 0.958625
-        balanced_accuracy: 0.91918
-        roc_auc: 0.991185
-        mae_com_mm: 17.01387
-        mae_com_vel_mm_s: 42.692325
+        n: 3237
+        base_rate: 0.856966
+        accuracy: 0.95953
+        balanced_accuracy: 0.918809
+        roc_auc: 0.991033
+        mae_com_mm: 15.078714
+        mae_com_vel_mm_s: 40.397754
       3:
-        n: 1574
-        base_rate: 0.884371
-        accuracy: 0.968869
-        balanced_accuracy: 0.946579
-        roc_auc: 0.991131
-        mae_com_mm: 13.780032
-        mae_com_vel_mm_s: 27.761052
+        n: 3620
+        base_rate: 0.837845
+        accuracy: 0.96326
+        balanced_accuracy: 0.953345
+        roc_auc: 0.994756
+        mae_com_mm: 14.264799
+        mae_com_vel_mm_s: 32.11393
       4:
-        n: 671
-        base_rate: 0.925484
-        accuracy: 0.90611
-        balanced_accuracy: 0.903301
-        roc_auc: 0.970177
-        mae_com_mm: 16.543157
-        mae_com_vel_mm_s: 20.737659
+        n: 1132
+        base_rate: 0.930212
+        accuracy: 0.963781
+        balanced_accuracy: 0.91028
+        roc_auc: 0.97389
+        mae_com_mm: 13.911107
+        mae_com_vel_mm_s: 15.691962
       5:
-        n: 396
-        base_rate: 0.987374
-        accuracy: 0.944444
-        balanced_accuracy: 0.478261
-        roc_auc: 0.500767
-        mae_com_mm: 22.651936
-        mae_com_vel_mm_s: 29.325172
+        n: 1020
+        base_rate: 0.976471
+        accuracy: 0.979412
+        balanced_accuracy: 0.623494
+        roc_auc: 0.807354
+        mae_com_mm: 16.938889
+        mae_com_vel_mm_s: 22.289565
       6:
-        n: 426
-        base_rate: 0.880282
-        accuracy: 0.957746
-        balanced_accuracy: 0.908235
-        roc_auc: 0.967791
-        mae_com_mm: 10.044191
-        mae_com_vel_mm_s: 9.841922
+        n: 861
+        base_rate: 0.893148
+        accuracy: 0.888502
+        balanced_accuracy: 0.889735
+        roc_auc: 0.967462
+        mae_com_mm: 10.367596
+        mae_com_vel_mm_s: 12.476819
       7:
-        n: 927
-        base_rate: 0.996764
-        accuracy: 0.996764
+        n: 1760
+        base_rate: 0.993182
+        accuracy: 0.993182
         balanced_accuracy: 0.5
-        roc_auc: 0.038961
-        mae_com_mm: 10.932356
-        mae_com_vel_mm_s: 9.495808
+        roc_auc: 0.255435
+        mae_com_mm: 10.70034
+        mae_com_vel_mm_s: 11.090312
       8:
-        n: 476
-        base_rate: 0.991597
-        accuracy: 0.991597
+        n: 948
+        base_rate: 0.991561
+        accuracy: 0.991561
         balanced_accuracy: 0.5
-        roc_auc: 0.009004
-        mae_com_mm: 14.020669
-        mae_com_vel_mm_s: 13.780134
+        roc_auc: 0.476729
+        mae_com_mm: 11.935276
+        mae_com_vel_mm_s: 10.761733
       9:
-        n: 476
+        n: 1212
         base_rate: 1.0
         accuracy: 1.0
         balanced_accuracy: null
         roc_auc: null
-        mae_com_mm: 20.815642
-        mae_com_vel_mm_s: 47.117156
+        mae_com_mm: 17.445305
+        mae_com_vel_mm_s: 30.312583
   validation:
     split: val
     data: datasets/v4-heldout
     categories:
       0:
-        n: 3991
-        base_rate: 0.56452
-        accuracy: 0.974442
-        balanced_accuracy: 0.971708
-        roc_auc: 0.998331
-        mae_com_mm: 10.360299
-        mae_com_vel_mm_s: 27.686798
+        n: 7323
+        base_rate: 0.55906
+        accuracy: 0.974054
+        balanced_accuracy: 0.971528
+        roc_auc: 0.998695
+        mae_com_mm: 8.727588
+        mae_com_vel_mm_s: 23.472113
       1:
-        n: 1245
-        base_rate: 0.783133
-        accuracy: 0.972691
-        balanced_accuracy: 0.965157
-        roc_auc: 0.994651
-        mae_com_mm: 7.999337
-        mae_com_vel_mm_s: 7.907435
+        n: 2289
+        base_rate: 0.776322
+        accuracy: 0.974225
+        balanced_accuracy: 0.966019
+        roc_auc: 0.994699
+        mae_com_mm: 6.759024
+        mae_com_vel_mm_s: 6.984628
       2:
-        n: 1963
-        base_rate: 0.900662
-        accuracy: 0.978604
-        balanced_accuracy: 0.96759
-        roc_auc: 0.994141
-        mae_com_mm: 14.4392
-        mae_com_vel_mm_s: 22.451658
+        n: 3757
+        base_rate: 0.873037
+        accuracy: 0.981102
+        balanced_accuracy: 0.968574
+        roc_auc: 0.995493
+        mae_com_mm: 13.173368
+        mae_com_vel_mm_s: 22.237924
       3:
-        n: 1994
-        base_rate: 0.888164
-        accuracy: 0.978435
-        balanced_accuracy: 0.966302
-        roc_auc: 0.993065
-        mae_com_mm: 13.498249
-        mae_com_vel_mm_s: 21.940173
+        n: 3626
+        base_rate: 0.871484
+        accuracy: 0.977661
+        balanced_accuracy: 0.966145
+        roc_auc: 0.995714
+        mae_com_mm: 12.662564
+        mae_com_vel_mm_s: 21.755643
       4:
-        n: 721
-        base_rate: 0.957004
-        accuracy: 0.909847
-        balanced_accuracy: 0.937494
-        roc_auc: 0.98892
-        mae_com_mm: 11.266207
-        mae_com_vel_mm_s: 7.245178
+        n: 1308
+        base_rate: 0.964067
+        accuracy: 0.979358
+        balanced_accuracy: 0.968811
+        roc_auc: 0.985084
+        mae_com_mm: 11.731394
+        mae_com_vel_mm_s: 11.107934
       5:
-        n: 729
-        base_rate: 0.987654
-        accuracy: 0.990398
-        balanced_accuracy: 0.885417
-        roc_auc: 0.996914
-        mae_com_mm: 17.05617
-        mae_com_vel_mm_s: 13.269377
-      6:
-        n: 749
-        base_rate: 0.946595
-        accuracy: 0.982644
-        balanced_accuracy: 0.967243
-        roc_auc: 0.996721
-        mae_com_mm: 10.948771
-        mae_com_vel_mm_s: 6.841607
-      7:
-        n: 1941
-        base_rate: 0.996394
-        accuracy: 0.996394
-        balanced_accuracy: 0.5
-        roc_auc: 0.56057
-        mae_com_mm: 13.922008
-        mae_com_vel_mm_s: 17.985492
-      8:
-        n: 859
-        base_rate: 0.996508
-        accuracy: 0.996508
-        balanced_accuracy: 0.5
-        roc_auc: 0.669003
-        mae_com_mm: 12.735725
-        mae_com_vel_mm_s: 11.735003
-      9:
-        n: 736
-        base_rate: 1.0
+        n: 1017
+        base_rate: 0.99115
         accuracy: 1.0
-        balanced_accuracy: null
-        roc_auc: null
-        mae_com_mm: 14.464135
-        mae_com_vel_mm_s: 11.978744
+        balanced_accuracy: 1.0
+        roc_auc: 1.0
+        mae_com_mm: 14.002836
+        mae_com_vel_mm_s: 12.963208
+      6:
+        n: 1149
+        base_rate: 0.94604
+        accuracy: 0.906005
+        balanced_accuracy: 0.927508
+        roc_auc: 0.972594
+        mae_com_mm: 9.125781
+        mae_com_vel_mm_s: 6.464351
+      7:
+        n: 2881
+        base_rate: 0.995835
+        accuracy: 0.995835
+        balanced_accuracy: 0.5
+        roc_auc: 0.396247
+        mae_com_mm: 12.614583
+        mae_com_vel_mm_s: 18.488862
+      8:
+        n: 1277
+        base_rate: 0.997651
+        accuracy: 0.997651
+        balanced_accuracy: 0.5
+        roc_auc: 0.761381
+        mae_com_mm: 10.517387
+        mae_com_vel_mm_s: 9.199109
+      9:
+        n: 1328
+        base_rate: 0.996988
+        accuracy: 0.996988
+        balanced_accuracy: 0.5
+        roc_auc: 0.129532
+        mae_com_mm: 14.023289
+        mae_com_vel_mm_s: 9.447402
   inference_us_per_sample:
-    batch1: 64.759
-    batch64: 11.809
+    batch1: 218.612
+    batch64: 17.009
   files:
   - name: bundle.json
-    sha256: 872ee7d69dd97a356bcbc7427d001ab88d7fd22ef15dcc8cfd4d01a093e7eb07
+    sha256: 01c684c6a2f87103904c2089bf4bf590424c451035e1eefc16a45139c1491b2f
   - name: cat0_classifier.npz
-    sha256: 9598f5adaa8b7611e7052e586cc15116ac45d19d72a677f8d5346f3e721c99f8
+    sha256: 02b2c089370a40e7be869f79878719c948966e48d9c037f11dea20a5321efa4d
   - name: cat0_regressor.npz
-    sha256: 0af2de02c6593439204d90104f7b5582319a7c1a3783f8e0b6d51f550cdbfe0e
+    sha256: bf9f5e332241b3de2d0799e2393565f2a560ad76374f57bd8a9ef907915ff2fd
   - name: cat1_classifier.npz
-    sha256: 7f99b23dd01adb0896d7ae0637660992fe9bac58c042fc80f97f039c060a5912
+    sha256: 2228d3dcaf4630e7d04d27d31eef7bf7fa4e9966b4d1a44980ee978248604c11
   - name: cat1_regressor.npz
-    sha256: 0b3320d10d744086f85e1c97713bc28adab1c83e44da42161bbf5ff66f9ca4cf
+    sha256: d635585774158288a1b74414295861b2538b1e20f8157d9c6ae1814823e5b4e8
   - name: cat2_classifier.npz
-    sha256: 057bd8f2f3597fc9c885f279bfa3963d564b69cdb7359c97be67e24970c51f8a
+    sha256: 34c343c718d9a8886568aa277eb4e7908bf59dc049521160638359b84058dca1
   - name: cat2_regressor.npz
-    sha256: 5ffebfb594f7b42c7e1c4061cd0038a6dccd18a02395fc9f01221c7301ceb1a7
+    sha256: d7624b46e49f1bea89d22ccbc0f5a27842c2d656f3e064391abb88037adaeb47
   - name: cat3_classifier.npz
-    sha256: e96c146baaa1de78a0c87b5867897f2c9e0d862afbc428aab336e3c5aef4ef5b
+    sha256: 9f39ab87632a2e83912533298e23263fa6c150b5222e9ed6063ad2073312412e
   - name: cat3_regressor.npz
-    sha256: 32f2030ff55be780e59ce4ac83c0a97e14a6af14966a32d82b828e1ba83f9ddf
+    sha256: 9b37c0728e6ae378c6664c414ddbf1dfd5764ab112bff5d65fa75887d175ae4e
   - name: cat4_classifier.npz
-    sha256: 68f480e729f70212770ebd88bc12ce41fe345f45c089acafd94c80ed3268b80c
+    sha256: c457972d6ec8721b27ba0cabd91d32edd66d70af939f73d01c8079b87bdf6658
   - name: cat4_regressor.npz
-    sha256: 25ed82d1cd6a80a61897a1acc2e0796a5c21660c12e7ae1612fb500fe2f75e40
+    sha256: f4c255f30b64d758668d9814b5b13f4dc454db12759bfca032666d08791f9c1e
   - name: cat5_classifier.npz
-    sha256: 1d6c6572805c35cf29f28d7a0143af2df3c353025f03d8a0393157bce605e418
+    sha256: 2a0bca2de55d95449d0e6de2ec0ed2f05af2b5dc7e014a7cdc318aaf86a627a6
   - name: cat5_regressor.npz
-    sha256: 19ffc8e5b3737ec7b9a7194a8a871f9f75f1896119739c7269e3aa7b253e0c2a
+    sha256: 653f310b4eb693953ae6b4abbf4f41cfd256cdfea26ae722480c00617bf3a0f1
   - name: cat6_classifier.npz
-    sha256: d55d8d44baf7779ae32ad936ae83f037cc20949b63716c66ca26f9e062213e60
+    sha256: 8707d3d3fa9807e02e8648183d4d9e01fde1c29e630628539ccc2053f8badda9
   - name: cat6_regressor.npz
-    sha256: da70e8c4943e1437521f8acc52f8516030d8630c5f2e1d082f18aace3564c45d
+    sha256: 98aefc442983dfb7e66d9691cd101072b388211230c364f9354e8e8dda8595f0
   - name: cat7_classifier.npz
-    sha256: b6d58d92e0433a001e46a3548b5e092c7bd6d6c2767c387da9d9b3cf239365ac
+    sha256: f4a823768102d214fb4cb90ad19c5784f526a648e68804e34423868b9c18dca0
   - name: cat7_regressor.npz
-    sha256: 7b65f69c4f30a0c27cbc23b33eb7261fc6006c5934afca42bde89b37e1f1110b
+    sha256: 9f54a8714d0f0666930126f8861c011f7828a118731de251c9c5a54cababec6b
   - name: cat8_classifier.npz
-    sha256: 688842bdd27205f72d4e415cf57305c607cebd570851e52f476db82f57555fd1
+    sha256: 4eeec5a7822a5a06bcc9397ded94ec256fe068536d2156ed162ff0b0c2411a04
   - name: cat8_regressor.npz
-    sha256: 1f59d27ac5fee9853d822352de063c6cd0fe74d9f8a6f15ea3b2fc4052a9a038
+    sha256: a351c8d18e0a12d3d85358447fd3fc6446643382b7925ec39b9185c671519577
   - name: cat9_classifier.npz
-    sha256: 745e89960b192394635a26054bb656467e4a861258f309d425424698638a6582
+    sha256: 357e75fa654297b7633e53d52b404e93806d61ddc90a61a846fc0e84a4e35e5d
   - name: cat9_regressor.npz
-    sha256: 769b20e70e7f920bf40d3146537598111628f4f7ba297aab8da698b6daf75be2
+    sha256: 6882ab598ecf4861827c2243a19ab5e356dfe27bf8e1b27a70363b33b2911e5e
 - name: cdyn-v4-mlp4x512
-  version: 3
-  description: 4 x 512 ReLU MLP per network (wider and deeper) trained on dataset v4 (n = 6,000) with
+  version: 4
+  description: 4 x 512 ReLU MLP per network (wider and deeper) trained on dataset v4 (n = 12,000) with
     the same recipe
   dataset_version: v4
   metrics:
-    mean_test_accuracy: 0.97482
-    min_test_accuracy: 0.94638
-    mean_test_balanced_accuracy: 0.77055
-    min_test_balanced_accuracy: 0.49233
-    mean_test_roc_auc: 0.8002
-    min_test_roc_auc: 0.01695
-    mean_test_mae_objective: 1139.36759
-    max_test_mae_objective: 3218.27549
-    mean_test_mae_com_mm: 14.5463
-    max_test_mae_com_mm: 22.64503
-    mean_test_mae_com_vel_mm_s: 24.06387
-    max_test_mae_com_vel_mm_s: 49.87829
+    mean_test_accuracy: 0.97331
+    min_test_accuracy: 0.94366
+    mean_test_balanced_accuracy: 0.79363
+    min_test_balanced_accuracy: 0.5
+    mean_test_roc_auc: 0.87244
+    min_test_roc_auc: 0.50053
+    mean_test_mae_objective: 1047.28881
+    max_test_mae_objective: 2240.01095
+    mean_test_mae_com_mm: 12.5155
+    max_test_mae_com_mm: 17.95228
+    mean_test_mae_com_vel_mm_s: 20.74825
+    max_test_mae_com_vel_mm_s: 39.51303
   held_out:
     split: test
     data: datasets/v4-heldout
     categories:
       0:
-        n: 3556
-        base_rate: 0.552587
-        accuracy: 0.949663
-        balanced_accuracy: 0.944583
-        roc_auc: 0.997438
-        mae_com_mm: 9.452165
-        mae_com_vel_mm_s: 22.636257
+        n: 7493
+        base_rate: 0.543974
+        accuracy: 0.965701
+        balanced_accuracy: 0.963056
+        roc_auc: 0.998371
+        mae_com_mm: 7.079541
+        mae_com_vel_mm_s: 17.606542
       1:
-        n: 1175
-        base_rate: 0.706383
-        accuracy: 0.941277
-        balanced_accuracy: 0.906775
-        roc_auc: 0.991008
-        mae_com_mm: 8.028648
-        mae_com_vel_mm_s: 14.907184
+        n: 2201
+        base_rate: 0.715129
+        accuracy: 0.946388
+        balanced_accuracy: 0.943324
+        roc_auc: 0.990021
+        mae_com_mm: 8.776556
+        mae_com_vel_mm_s: 14.808431
       2:
-        n: 1571
-        base_rate: 0.897518
-        accuracy: 0.960535
-        balanced_accuracy: 0.9395
-        roc_auc: 0.990899
-        mae_com_mm: 17.622754
-        mae_com_vel_mm_s: 45.126221
+        n: 3237
+        base_rate: 0.856966
+        accuracy: 0.951807
+        balanced_accuracy: 0.913403
+        roc_auc: 0.985096
+        mae_com_mm: 14.143746
+        mae_com_vel_mm_s: 39.51303
       3:
-        n: 1574
-        base_rate: 0.884371
-        accuracy: 0.97014
-        balanced_accuracy: 0.937745
-        roc_auc: 0.992252
-        mae_com_mm: 14.015181
-        mae_com_vel_mm_s: 28.120979
+        n: 3620
+        base_rate: 0.837845
+        accuracy: 0.966575
+        balanced_accuracy: 0.953262
+        roc_auc: 0.994768
+        mae_com_mm: 13.467953
+        mae_com_vel_mm_s: 31.739606
       4:
-        n: 671
-        base_rate: 0.925484
-        accuracy: 0.874814
-        balanced_accuracy: 0.895588
-        roc_auc: 0.972625
-        mae_com_mm: 16.364824
-        mae_com_vel_mm_s: 19.834397
+        n: 1132
+        base_rate: 0.930212
+        accuracy: 0.967314
+        balanced_accuracy: 0.900471
+        roc_auc: 0.966257
+        mae_com_mm: 13.491145
+        mae_com_vel_mm_s: 15.693278
       5:
-        n: 396
-        base_rate: 0.987374
-        accuracy: 0.972222
-        balanced_accuracy: 0.492327
-        roc_auc: 0.493095
-        mae_com_mm: 22.645034
-        mae_com_vel_mm_s: 28.291075
+        n: 1020
+        base_rate: 0.976471
+        accuracy: 0.978431
+        balanced_accuracy: 0.663655
+        roc_auc: 0.759538
+        mae_com_mm: 17.62034
+        mae_com_vel_mm_s: 22.062707
       6:
-        n: 426
-        base_rate: 0.880282
-        accuracy: 0.960094
-        balanced_accuracy: 0.901098
-        roc_auc: 0.953516
-        mae_com_mm: 9.975191
-        mae_com_vel_mm_s: 9.484288
+        n: 861
+        base_rate: 0.893148
+        accuracy: 0.932636
+        balanced_accuracy: 0.914443
+        roc_auc: 0.97149
+        mae_com_mm: 10.418209
+        mae_com_vel_mm_s: 12.977065
       7:
-        n: 927
-        base_rate: 0.996764
-        accuracy: 0.996764
+        n: 1760
+        base_rate: 0.993182
+        accuracy: 0.993182
         balanced_accuracy: 0.5
-        roc_auc: 0.794012
-        mae_com_mm: 11.251137
-        mae_com_vel_mm_s: 9.46192
+        roc_auc: 0.685927
+        mae_com_mm: 10.448135
+        mae_com_vel_mm_s: 10.771642
       8:
-        n: 476
-        base_rate: 0.991597
-        accuracy: 0.991597
+        n: 948
+        base_rate: 0.991561
+        accuracy: 0.991561
         balanced_accuracy: 0.5
-        roc_auc: 0.016949
-        mae_com_mm: 14.343474
-        mae_com_vel_mm_s: 12.898118
+        roc_auc: 0.500532
+        mae_com_mm: 11.75712
+        mae_com_vel_mm_s: 11.552458
       9:
-        n: 476
+        n: 1212
         base_rate: 1.0
         accuracy: 1.0
         balanced_accuracy: null
         roc_auc: null
-        mae_com_mm: 21.764541
-        mae_com_vel_mm_s: 49.878294
+        mae_com_mm: 17.952284
+        mae_com_vel_mm_s: 30.757726
   validation:
     split: val
     data: datasets/v4-heldout
     categories:
       0:
-        n: 3991
-        base_rate: 0.56452
-        accuracy: 0.972438
-        balanced_accuracy: 0.969933
-        roc_auc: 0.997651
-        mae_com_mm: 9.478822
-        mae_com_vel_mm_s: 27.352785
+        n: 7323
+        base_rate: 0.55906
+        accuracy: 0.973098
+        balanced_accuracy: 0.970673
+        roc_auc: 0.998596
+        mae_com_mm: 7.333844
+        mae_com_vel_mm_s: 20.713927
       1:
-        n: 1245
-        base_rate: 0.783133
-        accuracy: 0.971888
-        balanced_accuracy: 0.964644
-        roc_auc: 0.996137
-        mae_com_mm: 7.987646
-        mae_com_vel_mm_s: 8.297566
+        n: 2289
+        base_rate: 0.776322
+        accuracy: 0.958497
+        balanced_accuracy: 0.95589
+        roc_auc: 0.990498
+        mae_com_mm: 6.84957
+        mae_com_vel_mm_s: 7.426779
       2:
-        n: 1963
-        base_rate: 0.900662
-        accuracy: 0.977585
-        balanced_accuracy: 0.967025
-        roc_auc: 0.989514
-        mae_com_mm: 14.842314
-        mae_com_vel_mm_s: 22.585094
+        n: 3757
+        base_rate: 0.873037
+        accuracy: 0.980836
+        balanced_accuracy: 0.968421
+        roc_auc: 0.994275
+        mae_com_mm: 12.795555
+        mae_com_vel_mm_s: 21.961777
       3:
-        n: 1994
-        base_rate: 0.888164
-        accuracy: 0.980943
-        balanced_accuracy: 0.967714
-        roc_auc: 0.992741
-        mae_com_mm: 13.508573
-        mae_com_vel_mm_s: 23.392827
+        n: 3626
+        base_rate: 0.871484
+        accuracy: 0.982625
+        balanced_accuracy: 0.968993
+        roc_auc: 0.997219
+        mae_com_mm: 12.45182
+        mae_com_vel_mm_s: 21.875927
       4:
-        n: 721
-        base_rate: 0.957004
-        accuracy: 0.877947
-        balanced_accuracy: 0.920827
-        roc_auc: 0.986396
-        mae_com_mm: 11.632754
-        mae_com_vel_mm_s: 8.005654
+        n: 1308
+        base_rate: 0.964067
+        accuracy: 0.980887
+        balanced_accuracy: 0.969604
+        roc_auc: 0.992981
+        mae_com_mm: 11.546529
+        mae_com_vel_mm_s: 10.819603
       5:
-        n: 729
-        base_rate: 0.987654
-        accuracy: 0.99177
-        balanced_accuracy: 0.776389
-        roc_auc: 0.998302
-        mae_com_mm: 16.859759
-        mae_com_vel_mm_s: 12.476057
-      6:
-        n: 749
-        base_rate: 0.946595
-        accuracy: 0.978638
-        balanced_accuracy: 0.965127
-        roc_auc: 0.994076
-        mae_com_mm: 10.777646
-        mae_com_vel_mm_s: 7.104786
-      7:
-        n: 1941
-        base_rate: 0.996394
-        accuracy: 0.996394
-        balanced_accuracy: 0.5
-        roc_auc: 0.566406
-        mae_com_mm: 14.200668
-        mae_com_vel_mm_s: 18.917783
-      8:
-        n: 859
-        base_rate: 0.996508
-        accuracy: 0.996508
-        balanced_accuracy: 0.5
-        roc_auc: 0.676791
-        mae_com_mm: 13.480897
-        mae_com_vel_mm_s: 11.837384
-      9:
-        n: 736
-        base_rate: 1.0
+        n: 1017
+        base_rate: 0.99115
         accuracy: 1.0
-        balanced_accuracy: null
-        roc_auc: null
-        mae_com_mm: 15.942842
-        mae_com_vel_mm_s: 12.163569
+        balanced_accuracy: 1.0
+        roc_auc: 1.0
+        mae_com_mm: 15.30134
+        mae_com_vel_mm_s: 12.724326
+      6:
+        n: 1149
+        base_rate: 0.94604
+        accuracy: 0.960836
+        balanced_accuracy: 0.956487
+        roc_auc: 0.976051
+        mae_com_mm: 9.204585
+        mae_com_vel_mm_s: 6.732055
+      7:
+        n: 2881
+        base_rate: 0.995835
+        accuracy: 0.995835
+        balanced_accuracy: 0.5
+        roc_auc: 0.389944
+        mae_com_mm: 12.434386
+        mae_com_vel_mm_s: 19.204791
+      8:
+        n: 1277
+        base_rate: 0.997651
+        accuracy: 0.997651
+        balanced_accuracy: 0.5
+        roc_auc: 0.601256
+        mae_com_mm: 10.619758
+        mae_com_vel_mm_s: 9.56179
+      9:
+        n: 1328
+        base_rate: 0.996988
+        accuracy: 0.996988
+        balanced_accuracy: 0.5
+        roc_auc: 0.147281
+        mae_com_mm: 13.626844
+        mae_com_vel_mm_s: 9.506876
   inference_us_per_sample:
-    batch1: 356.067
-    batch64: 50.97
+    batch1: 428.735
+    batch64: 58.28
   files:
   - name: bundle.json
-    sha256: 8b7763f76c429254e8275672170324e9c6f20e53b9dd71578de7e19166d6d28d
+    sha256: 503d0e52e8b3230d95ea7c2168aa7d47ef17fb547ae0aaa9567c54e28464db6d
   - name: cat0_classifier.npz
-    sha256: 9967a280b4a8e57770d711c5408fb258b0199e2f2f353c2ec8f37b7a0bbb0135
+    sha256: 49d0c3454e3c416665e06124629e59ab71360b9f46b883a13e8a148f41d19cad
   - name: cat0_regressor.npz
-    sha256: d30f432f4e4f05cff33bff3fa516d4101845ef14c268b2fc0922fcafe7629055
+    sha256: ae3f574d0e66c48f4b0c7c1fe87ff1dd9d90efcf9df27f979fe348d508adb776
   - name: cat1_classifier.npz
-    sha256: 610f781ddafdec84a53202ff2214916b11a2ddb2d2f7095c4b45a630d9dd9338
+    sha256: aefea6a7e661a4fd250913c5ed4dfb0302bed1e480312cbd07e9cad5b6b1c2df
   - name: cat1_regressor.npz
-    sha256: 5171d8a8ea47adefc261454923ad8fd4a3736849719ca220179f500fff489ffd
+    sha256: 31f3954fa1870eee9154ed83ad3e4746441aeed68c6f2d0b276a844e4b4627e6
   - name: cat2_classifier.npz
-    sha256: 5cda2fd1c6dbf874e4d386a31253042ca46a2a8b4abeed2796a5b9546bb7f57b
+    sha256: 9c907c1d53c662e3faf20856149fb363cd4d85ac21bebc43472346309d00b55f
   - name: cat2_regressor.npz
-    sha256: ab048ceb11eb42936cd348bf9555ce672b17d4b77ace7c06bf5f6810e9fa4c35
+    sha256: 9e60a69ecd183ed44f88267b47c1dbf8b49d3307706227ad4a3d5ee33fe073ed
   - name: cat3_classifier.npz
-    sha256: 3de16af4cc22a0c7194471063c00d9a7d417b57a624df5e66eff852a197ad12f
+    sha256: 7d524149570a57cf21c128251ed67bcac9e8930854a90601be29c47f07b13a0a
   - name: cat3_regressor.npz
-    sha256: a70e2e086194371109a8e9de529eebbb226fd8bd5b1c30ca73c0b540d92eadf6
+    sha256: c7bbd9beccec0192d1a894a18bedeeee699b5c6f56c3e38f42a74ddd734d487d
   - name: cat4_classifier.npz
-    sha256: 231f79a19a1c95e11133d91243437f465e3c0824872f1f1fc1134875e0680a08
+    sha256: 0885c94473b12e4b1a3c287b23b976f07e690a45376caeb38542038e36eb7e94
   - name: cat4_regressor.npz
-    sha256: dcbd3354c0887c864fbc7213076353ca149a64b4ef1ebfd2c5ede90a5c2e734e
+    sha256: db7437163039170405855ad9aaea4ea3f8e785eceba367d5bc342fbf67c16348
   - name: cat5_classifier.npz
-    sha256: 83b8eff136b39703435e4600ad64e2af95fd6ac5d3d7c1ff574e9dacfdddb3bb
+    sha256: df887a5f0dd14e1680383c682bdbdc9140380cd6cf4743af9e4bc2c4a5a521bd
   - name: cat5_regressor.npz
-    sha256: 07b2c9330eb24152ab7f3740af0315eba7c76d72b3254424ba14b021f935c071
+    sha256: fe940b568053424e3bc86f5b55c52e24b0a2a6d5efc08f59ae5d66e2caeb30f9
   - name: cat6_classifier.npz
-    sha256: 12f959caa0df4e26c260cdcf47deb17c704af7491f145b3c923d0c4f90680ca8
+    sha256: 27c28fa0523d390e543aa4453a65e4c9021260dcc80558aac30e53cf5e2d1959
   - name: cat6_regressor.npz
-    sha256: 921b55e3727dfd79649dad771d475bbbe5cbc81056f88bd347a77f674b4c6a7e
+    sha256: 6a710e4cdc55785bc35b8ee915e23d44b2020dc738b36099bcf99e8ef7d66dc2
   - name: cat7_classifier.npz
-    sha256: d3b0f08a7442b9424a665f85572961a3c20b97fa369123706be478a5f32029f7
+    sha256: bbf5ce7774fe6c809e128fff6fff0890f593fbff710df599088b47ff794d7a15
   - name: cat7_regressor.npz
-    sha256: 763784795ed8836da429ac7a81535f848a950679356f83104df0df16427726a4
+    sha256: 375b2d83e6d95562db8874e1a37f6e28c78081f01f08e469fc6011f04e0f1942
   - name: cat8_classifier.npz
-    sha256: 2d521ea73a4dbfa5ba24086f68c3f3ffa15aca6fd4a686af5b4e29f9cee8264e
+    sha256: 7e83e48504345156195d0723cbf701c1a564343a4b476602f1924c5960192b3d
   - name: cat8_regressor.npz
-    sha256: 39366da4c3569795cbc2d086f5aca8fb12ec7ad6b7350ddee06309034c6d2459
+    sha256: 30ca8070b77dd8f43959081ed62a4b1eaed70adfe9c245f682ceb10260aa3f36
   - name: cat9_classifier.npz
-    sha256: b5c09bbffa5d2dc2df52b5956367db49e793943327a09652bf11ae73b1ee85fb
+    sha256: 459818fa3645ce1dcd23f45629020fd8c33145264c8688cee5730d09dabae678
   - name: cat9_regressor.npz
-    sha256: 8f245c378ecd4fb3b91dd985b2ae3c4c04483ad70a6aa47b920df53819b44954
+    sha256: 8490d9c7de5f56836b91f7d425d66a73712facfed10fcd5c39c7b351bceb103d
 - name: cdyn-mlp3x256
   version: 4
   description: The paper's architecture (3 x 256 ReLU MLP per network; dropout 0.1 and weight decay 0.05

@@ -226,15 +226,22 @@ def _bound_and_current(version: str, overrides: list[str]) -> tuple[dict, dict]:
 @pytest.mark.parametrize("stage,version", [("datagen_v3", "v3"), ("datagen_v4", "v4")])
 def test_the_datagen_stages_resume_their_versions(stage, version):
     """`make data` (dvc repro datagen_v3 / datagen_v4) goes on with the published version: the
-    generator config of the stage's command is the one the version is bound to."""
+    generator config of every run of the stage's command (v4: built, then grown in place) is
+    the one the version is bound to."""
     import yaml
 
     spec = yaml.safe_load((ROOT / "dvc.yaml").read_text())
     cmd = spec["stages"][stage]["cmd"]
     for key, value in spec["vars"][0].items():
         cmd = cmd.replace("${" + key + "}", str(value))
-    bound, current = _bound_and_current(version, cmd.split("datagen/run.py", 1)[1].split())
-    assert config_differences(bound, current) == {}
+    runs = [part.split("datagen/run.py", 1)[1].split() for part in cmd.split("&&")]
+    for overrides in runs:
+        bound, current = _bound_and_current(version, overrides)
+        assert config_differences(bound, current) == {}, overrides
+    if stage == "datagen_v4":  # the last run's n is the version's n
+        manifest = json.loads((ROOT / "datasets" / version / "manifest.json").read_text())
+        n = int(next(o for o in runs[-1] if o.startswith("n=")).split("=")[1])
+        assert min(c["rows"] for c in manifest["categories"].values()) == n
 
 
 def test_the_default_generator_extends_v4():
