@@ -32,19 +32,17 @@ import numpy as np
 from hydra import compose, initialize_config_dir
 from hydra.utils import instantiate
 
-from models.data import TransitionDataModule, load_category, split_by_scene
+from models.data import load_category, split_by_scene
 from models.metrics import regressor_metrics
 from models.nets import MLPSpec
-from models.training import fit_exported
+from models.training import data_module, fit_exported
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
 def fit_mae(data, split, cfg, spec: MLPSpec) -> dict:
     """Train the regressor on ``split`` and return its test metrics (exported numpy network)."""
-    dm = TransitionDataModule(
-        data, split, "regressor", spec.encoding, cfg.train.angle_margin, cfg.train.batch_size
-    )
+    dm = data_module(data, split, "regressor", spec, cfg)
     net, epochs = fit_exported(spec, dm, "regressor", cfg, int(cfg.seed))
     rows = dm.rows(2)
     m = regressor_metrics(data.y[rows], net(data.x[rows]))

@@ -32,9 +32,8 @@ import numpy as np
 from hydra import compose, initialize_config_dir
 from hydra.utils import instantiate
 
-from models.data import TransitionDataModule
 from models.metrics import regressor_metrics
-from models.training import fit_exported, load_split
+from models.training import data_module, fit_exported, load_split
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -50,10 +49,7 @@ def prepare(cfg):
     split, loaded once and shared by every seed of a recipe."""
     spec = instantiate(cfg.arch)
     data, split = load_split(cfg)
-    dm = TransitionDataModule(
-        data, split, "regressor", spec.encoding, cfg.train.angle_margin, cfg.train.batch_size
-    )
-    return spec, data, dm
+    return spec, data, data_module(data, split, "regressor", spec, cfg)
 
 
 def fit_seed(cfg, seed: int, prepared=None):
@@ -70,15 +66,16 @@ def score_recipe(cfg, seeds: int) -> dict:
 
     prepared = prepare(cfg)
     _, data, dm = prepared
+    rows = {part: dm.rows(part) for part in (1, 2)}
     preds, epochs = {1: [], 2: []}, []
     for s in range(seeds):
         net, _, _, ep = fit_seed(cfg, int(cfg.seed) + s, prepared)
         epochs.append(ep)
         for part in (1, 2):
-            preds[part].append(net(data.x[dm.rows(part)]))
+            preds[part].append(net(data.x[rows[part]]))
     out: dict = {"epochs": epochs, "train_rows": len(dm.rows(0))}
     for part, name in ((1, "val"), (2, "test")):
-        y = data.y[dm.rows(part)]
+        y = data.y[rows[part]]
         singles = [_mae(y, p) for p in preds[part]]
         stack = np.stack(preds[part])
         ens = stack.mean(axis=0)

@@ -89,6 +89,15 @@ def export_network(module, dm: TransitionDataModule, task: str, category: int, o
     }
 
 
+def data_module(
+    data: CategoryData, split: tuple, task: str, spec: MLPSpec, cfg: DictConfig
+) -> TransitionDataModule:
+    """The data module of ``task`` on ``split``, as training builds it from ``cfg.train``."""
+    return TransitionDataModule(
+        data, split, task, spec.encoding, cfg.train.angle_margin, cfg.train.batch_size
+    )
+
+
 def fit_exported(spec: MLPSpec, dm: TransitionDataModule, task: str, cfg: DictConfig, seed: int):
     """(the exported numpy network, epochs trained) of ``task`` fitted with ``seed``, without
     MLflow or checkpoints kept: for benchmarks that compare recipes and data sizes."""
@@ -270,9 +279,7 @@ def train_category(cfg: DictConfig) -> dict:
         part.mkdir()
         entry, metrics = {}, {}
         for task in TASKS:
-            dm = TransitionDataModule(
-                data, split, task, spec.encoding, cfg.train.angle_margin, cfg.train.batch_size
-            )
+            dm = data_module(data, split, task, spec, cfg)
             module, ckpt, epochs = _fit_or_reuse(state, task, spec, dm, cfg, logger)
             entry[task] = export_network(module, dm, task, data.category, part)
             mlflow.log_artifact(str(ckpt), artifact_path=f"checkpoints/{task}")
