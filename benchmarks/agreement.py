@@ -40,9 +40,10 @@ def summarize(results: list) -> dict:
     }
 
 
-def load_optimizer(robot: Robot, name: str) -> CentroidalOptimizer:
-    """The optimizer of ``conf/optimizer/<name>.yaml`` (its keys over ipopt.yaml's defaults)."""
-    return CentroidalOptimizer(robot, **defaults(f"optimizer/{name}.yaml"))
+def load_optimizer(robot: Robot, name: str, **overrides) -> CentroidalOptimizer:
+    """The optimizer of ``conf/optimizer/<name>.yaml`` (its keys over ipopt.yaml's defaults),
+    with ``overrides`` over both."""
+    return CentroidalOptimizer(robot, **{**defaults(f"optimizer/{name}.yaml"), **overrides})
 
 
 def solve_interleaved(opts: dict[str, CentroidalOptimizer], problems: dict[str, list]) -> dict:

@@ -122,6 +122,13 @@ def parse_args() -> argparse.Namespace:
     ap.add_argument("--optimizer", default="fast", help="conf/optimizer file of the fast path")
     ap.add_argument("--no-variants", action="store_true")
     ap.add_argument(
+        "--jit",
+        default="on",
+        choices=("on", "off"),
+        help="also solve every instance with the fast path compiled (optimizer.jit=true, the "
+        "default cache; the first run on a machine compiles each NLP for 8-20 s, not timed)",
+    )
+    ap.add_argument(
         "--source",
         default="auto",
         choices=("auto", "dataset", "synthetic"),
@@ -156,6 +163,43 @@ def per_structure_figures(results: dict, opts: dict) -> tuple[dict, dict]:
             "  " + _line("all", totals[name], f"  ({o.build_count} builds, {o.build_time_s:.2f} s)")
         )
     return totals, per_structure
+
+
+def jit_figures(results: dict, opts: dict) -> dict:
+    """The compiled fast path against the fast path on the same instances (interleaved): its
+    times, its gate against the reference and the share of solves identical to the fast path's
+    (verdict, and the primal solution bit for bit)."""
+    fast = [r for res in results["fast"].values() for r in res]
+    jit = [r for res in results["fast_jit"].values() for r in res]
+    same = [
+        a.feasible == b.feasible
+        and a.solver == b.solver
+        and (a.raw is None) == (b.raw is None)
+        and (a.raw is None or np.array_equal(a.raw["x"], b.raw["x"]))
+        for a, b in zip(fast, jit, strict=True)
+    ]
+    s, f = summarize(jit), summarize(fast)
+    g = gate(results["reference"], results["fast_jit"])
+    cache = opts["fast_jit"].compiled
+    print(
+        f"compiled fast path: median {s['median_ms']:.2f} ms "
+        f"(x{s['median_ms'] / f['median_ms']:.3f} the fast path), p90 {s['p90_ms']:.2f} ms "
+        f"(x{s['p90_ms'] / f['p90_ms']:.3f}); identical "
+        f"to the fast path on {sum(same)} of {len(same)}; vs reference: feasibility "
+        f"{g.feasibility_agreement:.4f}, labels {g.label_agreement:.4f}; builds {cache.stats} "
+        f"({opts['fast_jit'].build_time_s:.1f} s) in {cache.directory}"
+    )
+    return {
+        "jit_median_ms": round(s["median_ms"], 2),
+        "jit_p90_ms": round(s["p90_ms"], 2),
+        "jit_speedup": round(f["median_ms"] / s["median_ms"], 3),
+        "jit_p90_speedup": round(f["p90_ms"] / s["p90_ms"], 3),
+        "jit_identical": round(float(np.mean(same)), 4),
+        "jit_feasibility_agreement": round(g.feasibility_agreement, 4),
+        "jit_label_agreement": round(g.label_agreement, 4),
+        "jit_builds": dict(cache.stats),
+        "jit_build_total_s": round(opts["fast_jit"].build_time_s, 2),
+    }
 
 
 def infeasible_figures(opt: CentroidalOptimizer, rng: np.random.Generator, n: int) -> dict:
@@ -210,6 +254,8 @@ def main() -> None:
         "ipopt": load_optimizer(robot, "ipopt"),
         "reference": load_optimizer(robot, "ipopt_reference"),
     }
+    if args.jit == "on":
+        opts["fast_jit"] = load_optimizer(robot, args.optimizer, jit=True)
     opt = opts["fast"]
     t0 = time.perf_counter()
     opt.built(10, [(True, True, False, False)] * 5 + [(True, False, False, False)] * 5)
@@ -219,6 +265,7 @@ def main() -> None:
     totals, per_structure = per_structure_figures(results, opts)
     g = gate(results["reference"], results["fast"])
     print_gate(args.optimizer, g)
+    jit = jit_figures(results, opts) if "fast_jit" in opts else {}
     real_inf = real_infeasible_figures(results["reference"], results["fast"])
     momentum = momentum_figures(opt, problems, results["reference"])
     infeasible = infeasible_figures(opt, rng, max(4, args.n // 10))
@@ -269,6 +316,7 @@ def main() -> None:
                 },
                 "variant_mean_ratios": {k: round(v, 3) for k, v in ratios.get("mean", {}).items()},
                 "variant_p90_ratios": {k: round(v, 3) for k, v in ratios.get("p90", {}).items()},
+                **jit,
                 "per_structure": per_structure,
                 "confirmation_25_s": confirmation_benchmark(repeat=1)["confirmation_25_s"],
             }

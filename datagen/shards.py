@@ -61,9 +61,10 @@ def flatten(d: Mapping, prefix: str = "") -> dict[str, object]:
 #: Generator-config keys that do not bind a version: they change how a verdict is reached, not
 #: which rows are written nor any feature or label (x, feasible, objective, com, com_vel). The
 #: momentum certificate proves infeasible what the Ipopt fallback would find infeasible; v4
-#: rebuilt with it gave the same 42,855 rows and labels bit for bit (docs/optimizer.md). Each
-#: shard still records the value it was written with.
-NON_BINDING = ("optimizer.momentum_certificate",)
+#: rebuilt with it gave the same 42,855 rows and labels bit for bit (docs/optimizer.md). The
+#: compiled solvers (``optimizer.jit``) solve bit for bit as the uncompiled ones
+#: (tests/test_compiled.py). Each shard still records the value it was written with.
+NON_BINDING = ("optimizer.momentum_certificate", "optimizer.jit")
 
 
 def config_differences(old: Mapping, new: Mapping) -> dict[str, tuple[object, object]]:

@@ -246,8 +246,9 @@ def test_the_datagen_stages_resume_their_versions(stage, version):
 
 def test_the_default_generator_extends_v4():
     """`python datagen/run.py category=7 n=100000` on a fresh clone goes on with v4: the
-    defaults are v4's bound config; the momentum certificate binds no version (a build without
-    it, or one from before the key, goes on too); a solver change would."""
+    defaults are v4's bound config; the momentum certificate and compiling the solvers bind no
+    version (a build without them, or one from before their keys, goes on too); a solver
+    change would."""
     import copy
 
     bound, current = _bound_and_current("v4", ["category=7"])
@@ -260,6 +261,10 @@ def test_the_default_generator_extends_v4():
         else:
             other["optimizer"]["momentum_certificate"] = older
         assert config_differences(other, current) == {}, older
+    # compiled solvers solve bit for bit as v4's uncompiled ones (tests/test_compiled.py)
+    _, compiled = _bound_and_current("v4", ["category=7", "optimizer.jit=true"])
+    assert flatten(compiled)["optimizer.jit"] is True
+    assert config_differences(bound, compiled) == {}
     _, routed = _bound_and_current("v4", ["category=7", "optimizer.ipopt_from_speed=0.2"])
     assert config_differences(bound, routed) == {"optimizer.ipopt_from_speed": (None, 0.2)}
 

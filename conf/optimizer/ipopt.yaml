@@ -49,3 +49,8 @@ ipopt:
   fixed_variable_treatment: make_parameter
   print_level: 0
   sb: "yes"
+# compile the per-structure NLPs' functions with the system C compiler (gcc, or $CC) and keep the
+# compiled solvers on disk: false | true ($DYNCONTACT_JIT_CACHE, else ~/.cache/dyncontact/
+# casadi-jit) | a directory. Same answers bit for bit; each NLP compiles once per machine
+# (8-20 s), later processes load it in about 30 ms (planner/optimizer/compiled.py)
+jit: false

@@ -123,6 +123,12 @@ class OptimizerConfig:
             certificate) declares a transition infeasible. fatrop's iterate at its cap is no
             verdict: stalled feasible transitions and infeasible ones both violate the limits
             by 1e-3 to 1e-1 there (docs/optimizer.md).
+        jit: compile the per-structure NLPs' functions with the system C compiler and keep
+            the compiled solvers on disk (planner.optimizer.compiled): False (off), True (the
+            default cache directory, ``$DYNCONTACT_JIT_CACHE`` or ``~/.cache/dyncontact``) or a
+            directory. The same answers bit for bit; the first build of each NLP on a machine
+            compiles for 8-20 s, every later process loads it in about 30 ms. Where there is no
+            compiler the solvers are built uncompiled, with a warning.
     """
 
     dt: float
@@ -144,6 +150,7 @@ class OptimizerConfig:
     momentum_certificate: str = "off"
     ipopt_from_speed: float | None = None
     fallback: str = "none"
+    jit: bool | str = False
 
     def __post_init__(self) -> None:
         w = self.weights
@@ -194,6 +201,12 @@ class OptimizerConfig:
                 )
             object.__setattr__(self, "ipopt_from_speed", v)
         object.__setattr__(self, "reach_certificate", bool(self.reach_certificate))
+        if self.jit is None:
+            object.__setattr__(self, "jit", False)
+        if not isinstance(self.jit, (bool, str)) or self.jit == "":
+            raise ConfigError(
+                f"optimizer.jit must be false, true or a cache directory, got {self.jit!r}"
+            )
         ipopt = {**defaults(_CONF)["ipopt"], **_plain(dict(self.ipopt or {}))}
         object.__setattr__(self, "ipopt", ipopt)
         object.__setattr__(self, "solver_options", _plain(dict(self.solver_options or {})))

@@ -14,6 +14,7 @@ from planner.robot import EFFECTORS, Robot
 
 from .buckets import MappedSequences
 from .check import check_trajectory
+from .compiled import compile_cache
 from .config import INTEGRATION, OptimizerConfig
 from .fast import fatrop_options, reach_certificate, solver_options
 from .momentum import MomentumCertifier
@@ -68,6 +69,8 @@ class CentroidalOptimizer:
         self._nlps: dict[tuple, dict] = {}  # symbolic NLPs kept for the fallback solver
         self._fallbacks: dict[tuple, ca.Function] = {}
         self.momentum = MomentumCertifier()  # the LPs of config.momentum_certificate
+        # compiled per-structure solvers, kept on disk (config.jit; planner/optimizer/compiled.py)
+        self.compiled = compile_cache(self.config.jit)
 
     # ----------------------------------------------------------------------------- building
     def _solver_options(self, solver: str | None = None) -> tuple[str, dict[str, Any]]:
@@ -101,12 +104,18 @@ class CentroidalOptimizer:
             nlp, lay = build_nlp(n_intervals, self.robot, self.config, key_masks)
             if plugin == "fatrop":
                 opts = fatrop_options(opts, lay)
-            solver = ca.nlpsol("centroidal", plugin, nlp, opts)
+            solver = self._nlpsol("centroidal", plugin, nlp, opts)
             self.builds[key] = Built(solver, lay, time.perf_counter() - t0, key, plugin)
             self.build_count += 1
             if self.config.fallback != "none" and plugin != "ipopt":
                 self._nlps[key] = nlp
         return self.builds[key]
+
+    def _nlpsol(self, name: str, plugin: str, nlp: dict, opts: dict[str, Any]) -> ca.Function:
+        """A per-structure solver: compiled (``config.jit``) or built from its expressions."""
+        if self.compiled is None:
+            return ca.nlpsol(name, plugin, nlp, opts)
+        return self.compiled.nlpsol(name, plugin, nlp, opts)
 
     def maps_sequence(self, sched: Schedule) -> bool:
         """Whether a schedule is solved in a mapped bucket build (whole sequences of shared
@@ -139,7 +148,7 @@ class CentroidalOptimizer:
         if key not in self._fallbacks:
             t0 = time.perf_counter()
             opts = self._solver_options("ipopt")[1]
-            self._fallbacks[key] = ca.nlpsol("centroidal_ipopt", "ipopt", self._nlps[key], opts)
+            self._fallbacks[key] = self._nlpsol("centroidal_ipopt", "ipopt", self._nlps[key], opts)
             self.builds[key].build_s += time.perf_counter() - t0
         return self._fallbacks[key]
 
