@@ -123,10 +123,11 @@ def parse_args() -> argparse.Namespace:
     ap.add_argument("--no-variants", action="store_true")
     ap.add_argument(
         "--jit",
-        default="on",
+        default="off",
         choices=("on", "off"),
-        help="also solve every instance with the fast path compiled (optimizer.jit=true, the "
-        "default cache; the first run on a machine compiles each NLP for 8-20 s, not timed)",
+        help="on: also solve every instance with the fast path compiled (optimizer.jit=true, the "
+        "default cache; the first run on a machine compiles each NLP it meets for 8-20 s, "
+        "untimed: about 10 minutes for the 400 real transitions)",
     )
     ap.add_argument(
         "--source",

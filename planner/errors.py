@@ -44,3 +44,8 @@ class UnknownChoiceError(DyncontactError, KeyError):
 
 class ConfigError(DyncontactError, ValueError):
     """A configuration value is out of its valid range."""
+
+
+class CompileWarning(UserWarning):
+    """A solver could not be compiled, or a compiled one not loaded (planner.optimizer.compiled):
+    it was built uncompiled (the same answers, slower) or compiled again."""

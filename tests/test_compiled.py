@@ -13,9 +13,9 @@ import numpy as np
 import pytest
 
 from planner.conf import defaults
-from planner.errors import ConfigError
+from planner.errors import CompileWarning, ConfigError
 from planner.optimizer import CentroidalOptimizer
-from planner.optimizer.compiled import CompileCache, CompileWarning
+from planner.optimizer.compiled import CompileCache
 from planner.robot import Robot
 from tests.problems import flat_stance, nominal_com, step, wall_palm
 
@@ -78,12 +78,13 @@ def test_a_new_optimizer_loads_the_cache_and_compiles_nothing(compiled, robot):
     assert len(list(cache.glob("*.so"))) == len(entries)  # one linked library per entry
     again = _optimizer(robot, str(cache))
     res2 = _solves(again, problems)
-    assert again.compiled.stats == {"compiled": 0, "loaded": len(first.builds), "uncompiled": 0}
+    n_solvers = len(again.builds) + len(again._fallbacks)
+    assert again.compiled.stats == {"compiled": 0, "loaded": n_solvers, "uncompiled": 0}
     assert all(_same(a, b) for a, b in zip(res, res2, strict=True))
     assert sorted(p.name for p in cache.glob("*.casadi")) == entries  # nothing rewritten
 
 
-def test_the_key_covers_the_options_and_the_formulation(compiled, robot):
+def test_the_key_covers_the_options_and_the_formulation(compiled, robot, tmp_path):
     first = compiled[-1]
     key = next(iter(first.builds))
     nlp = first._nlps[key]
@@ -95,7 +96,7 @@ def test_the_key_covers_the_options_and_the_formulation(compiled, robot):
     other = CompileCache(cache.directory, flags=("-O1", "-ffp-contract=off"))
     assert base != other.key("centroidal", "fatrop", nlp, {"fatrop": {"tol": 1e-6}})
     # another formulation (weights enter the expressions) is another key
-    heavier = _optimizer(robot, str(cache.directory), weights={"cop": 2.0})
+    heavier = _optimizer(robot, str(tmp_path), weights={"cop": 2.0})
     heavier.built(key[0], key[1], key[2])
     hkey = next(iter(heavier.builds))
     assert heavier.compiled.stats["compiled"] == 1
@@ -131,25 +132,32 @@ def test_without_a_compiler_the_solvers_are_built_uncompiled(
 
 def test_compiling_leaves_no_files_behind(robot, tmp_path, monkeypatch):
     """Nothing in the working directory (CasADi 3.8 writes the generated source there) and only
-    the entry and its library in the cache."""
+    the entries in the cache."""
     work = tmp_path / "work"
     work.mkdir()
     monkeypatch.chdir(work)
     cache = tmp_path / "cache"
     st = flat_stance()
     opt = _optimizer(robot, str(cache))
-    assert opt.solve_transition(st, step(st, "right_foot", 0.1), nominal_com(st, robot), [0, 0, 0])
+    res = opt.solve_transition(st, step(st, "right_foot", 0.1), nominal_com(st, robot), [0, 0, 0])
+    assert res.feasible and opt.compiled.stats["compiled"] >= 1
     assert os.listdir(work) == []
     n = len(list(cache.glob("*.casadi")))
     assert n >= 1
-    assert sorted(p.suffix for p in cache.iterdir()) == sorted([".casadi", ".so"] * n)
+    # each entry: the solver, the library it links and the (empty) lock file of its compilers
+    assert sorted(p.suffix for p in cache.iterdir()) == sorted([".casadi", ".so", ".lock"] * n)
 
 
-def test_jit_setting_is_validated(robot):
+def test_jit_setting_is_validated(robot, tmp_path, monkeypatch):
     for bad in (3, "", [1]):
         with pytest.raises(ConfigError, match=r"optimizer\.jit must be false, true or a cache"):
             CentroidalOptimizer(robot, jit=bad)
     assert CentroidalOptimizer(robot).compiled is None  # off by default (ipopt.yaml)
+    # a quoted override or an interpolated variable is a boolean, not a folder named "false"
+    for word, on in (("false", False), ("Off", False), ("0", False), ("true", True), ("yes", True)):
+        assert (CentroidalOptimizer(robot, jit=word).compiled is not None) is on, word
+    monkeypatch.setenv("HOME", str(tmp_path))
+    assert CentroidalOptimizer(robot, jit="~/jit").compiled.directory == tmp_path / "jit"
 
 
 def test_an_unwritable_cache_builds_uncompiled(compiled, robot, tmp_path):
@@ -163,3 +171,18 @@ def test_an_unwritable_cache_builds_uncompiled(compiled, robot, tmp_path):
         res = _solves(opt, problems)
     assert opt.compiled.stats["uncompiled"] >= 1 and opt.compiled.stats["compiled"] == 0
     assert all(_same(a, b) for a, b in zip(res, plain, strict=True))
+
+
+def test_the_compiled_ipopt_fallback_gives_the_uncompiled_verdict(robot, tmp_path):
+    """A transition no solver can make (a 1.2 m step, the certificates off so that the solvers
+    decide): fatrop fails, the compiled Ipopt fallback declares it infeasible, and both compiled
+    solves are bit for bit the uncompiled ones."""
+    over = {"reach_certificate": False, "momentum_certificate": "off"}
+    st = flat_stance()
+    prob = (st, step(st, "left_foot", 1.2), nominal_com(st, robot), np.zeros(3))
+    plain = _optimizer(robot, False, **over).solve_transition(*prob)
+    opt = _optimizer(robot, str(tmp_path), **over)
+    res = opt.solve_transition(*prob)
+    assert res.solver == plain.solver == "ipopt_fallback" and not res.feasible
+    assert opt.compiled.stats["compiled"] == 2  # fatrop's solver and the fallback's
+    assert _same(res, plain) and res.iterations == plain.iterations

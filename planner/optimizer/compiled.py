@@ -3,26 +3,30 @@
 CasADi evaluates an SX function in its virtual machine; compiled, the same expression graph runs
 as straight-line C. The NLP functions (objective, constraints, their Jacobian and the Lagrangian
 Hessian) are about a quarter of a fatrop transition solve, and compiling them at ``-O2`` cuts
-that part by more than half, but the compilation takes 8-20 s per NLP (docs/optimizer.md). So a
+that part by about half, but the compilation takes 8-20 s per NLP (docs/optimizer.md). So a
 compiled solver is serialized with a link to its library (``jit_serialize: link``) and loaded
-by every later process in about 30 ms, faster than building the solver from its expressions.
-A cache entry is ``<key>.casadi`` (the serialized solver) and the library it links,
-``nlp_<key>_<pid>_<tag>.so``, about 0.5 MB per NLP.
+by every later process in about 30 ms, as fast as building it from its expressions.
 
-The cache key is a hash of everything the solver is made of: the CasADi version, the plugin, its
+A cache entry is ``<key>.casadi`` (the serialized solver, about 3 MB), the library it links by
+its absolute path, ``nlp_<key>_<pid>_<tag>.so`` (about 0.5 MB; a moved cache compiles again),
+and ``<key>.lock`` (empty), which makes processes that meet the same NLP at once take turns.
+The key is a hash of everything the solver is made of: the CasADi version, the plugin, its
 options, the compiler, its flags and the serialized NLP expressions. A change to the formulation
 or the options gives a new key, so a stale entry is never loaded.
 
 Answers are unchanged: without floating-point contraction (``-ffp-contract=off``, the default
 flags) the compiled code performs the virtual machine's operations in the same order, and the
-solves are bit for bit the same (tests/test_compiled.py).
+solves are bit for bit the same (tests/test_compiled.py). That needs a compiler whose defaults
+keep IEEE semantics, as gcc's and clang's do (not one that defaults to fast math).
 """
 
 from __future__ import annotations
 
+import fcntl
 import hashlib
 import json
 import os
+import shlex
 import shutil
 import subprocess
 import tempfile
@@ -36,14 +40,14 @@ from typing import Any
 
 import casadi as ca
 
+from planner.errors import CompileWarning
+
+__all__ = ["CACHE_ENV", "DEFAULT_FLAGS", "CompileCache", "CompileWarning", "compile_cache"]
+
 #: ``-O2`` without fused multiply-adds: the compiled code rounds as CasADi's virtual machine does.
 DEFAULT_FLAGS = ("-O2", "-ffp-contract=off")
 #: Where compiled solvers are kept unless ``DYNCONTACT_JIT_CACHE`` or a directory is given.
 CACHE_ENV = "DYNCONTACT_JIT_CACHE"
-
-
-class CompileWarning(UserWarning):
-    """A solver could not be compiled (or a cache entry not read) and was built uncompiled."""
 
 
 def default_directory() -> Path:
@@ -58,15 +62,27 @@ def default_directory() -> Path:
 
 @lru_cache(maxsize=8)
 def compiler_version(compiler: str) -> str | None:
-    """The first line of ``compiler --version``, or None where there is no such compiler."""
-    path = shutil.which(compiler)
-    if path is None:
-        return None
+    """The first line of ``compiler --version`` (``compiler`` may carry arguments, e.g.
+    ``ccache gcc``), or None where there is no such compiler."""
     try:
-        out = subprocess.run([path, "--version"], capture_output=True, text=True, timeout=30)
-    except (OSError, subprocess.SubprocessError):
+        argv = shlex.split(compiler)
+        path = shutil.which(argv[0]) if argv else None
+        if path is None:
+            return None
+        out = subprocess.run(
+            [path, *argv[1:], "--version"], capture_output=True, text=True, timeout=30
+        )
+    except (OSError, ValueError, subprocess.SubprocessError):  # ValueError: bad quoting, decoding
         return None
     return (out.stdout.splitlines() or [""])[0].strip() if out.returncode == 0 else None
+
+
+def _plain_json(value: Any) -> Any:
+    """json.dumps' fallback for the cache key: a CasADi Function by its serialization; any
+    other object that JSON cannot write is refused (its repr may name a memory address)."""
+    if isinstance(value, ca.Function):
+        return value.serialize()
+    raise TypeError(f"option value {value!r} has no stable form for a cache key")
 
 
 @dataclass
@@ -93,12 +109,22 @@ class CompileCache:
         self._warned = False
 
     def key(self, name: str, plugin: str, nlp: dict, opts: dict[str, Any]) -> str:
-        """The hex digest naming a solver's cache entry (see the module docstring)."""
+        """The hex digest naming a solver's cache entry (see the module docstring).
+
+        Args:
+            name: the nlpsol's name.
+            plugin: its plugin ("fatrop", "ipopt").
+            nlp: the symbolic NLP (``x``, ``p``, ``f``, ``g``).
+            opts: its nlpsol options.
+
+        Raises:
+            TypeError: an option value with no stable form (see ``_plain_json``).
+        """
         fn = ca.Function("nlp", [nlp["x"], nlp["p"]], [nlp["f"], nlp["g"]])
         h = hashlib.sha256()
         head = [ca.__version__, name, plugin, self.compiler, compiler_version(self.compiler)]
         for part in (*head, list(self.flags), opts):
-            h.update(json.dumps(part, sort_keys=True, default=str).encode())
+            h.update(json.dumps(part, sort_keys=True, default=_plain_json).encode())
         h.update(fn.serialize().encode())
         return h.hexdigest()
 
@@ -108,23 +134,44 @@ class CompileCache:
 
     def nlpsol(self, name: str, plugin: str, nlp: dict, opts: dict[str, Any]) -> ca.Function:
         """``ca.nlpsol(name, plugin, nlp, opts)`` with its functions compiled: loaded from the
-        cache, else compiled and stored. Where there is no compiler, or compiling fails, the
-        solver is built uncompiled with a ``CompileWarning`` (once per cache)."""
+        cache, else compiled and stored. Processes that meet the same NLP at once take turns
+        (a lock file per entry), so it is compiled once. Where there is no compiler, the cache
+        cannot be used, or compiling fails, the solver is built uncompiled with a
+        ``CompileWarning`` (once per cache); nothing here raises.
+
+        Args:
+            name: the nlpsol's name.
+            plugin: its plugin ("fatrop", "ipopt").
+            nlp: the symbolic NLP (``x``, ``p``, ``f``, ``g``).
+            opts: its nlpsol options (without jit options).
+        """
         if compiler_version(self.compiler) is None:
             return self._uncompiled(name, plugin, nlp, opts, f"no C compiler {self.compiler!r}")
-        key = self.key(name, plugin, nlp, opts)
-        path = self.path(key)
-        if path.exists():
-            try:
-                solver = ca.Function.load(str(path))
-                self.stats["loaded"] += 1
-                return solver
-            except RuntimeError as exc:  # a truncated or foreign file: compile it again
-                self._warn(f"cache entry {path} unreadable ({exc}); compiling it again")
         try:
-            return self._compile(name, plugin, nlp, opts, path)
-        except (OSError, RuntimeError) as exc:  # no writable cache directory, a compiler error
+            path = self.path(self.key(name, plugin, nlp, opts))
+            self.directory.mkdir(parents=True, exist_ok=True)
+            with open(path.with_suffix(".lock"), "a") as lock:
+                fcntl.flock(lock, fcntl.LOCK_EX)  # released when the file closes
+                solver = self._load(path)
+                if solver is None:
+                    solver = self._compile(name, plugin, nlp, opts, path)
+            return solver
+        except (OSError, RuntimeError, TypeError) as exc:  # no cache, a compiler error
             return self._uncompiled(name, plugin, nlp, opts, f"compiling failed: {exc}")
+
+    def _load(self, path: Path) -> ca.Function | None:
+        """The cached solver at ``path``, or None where there is none or it cannot be loaded (a
+        truncated entry, or a library that is not where the entry links it: a cache is tied to
+        its directory, and a moved one compiles again)."""
+        if not path.exists():
+            return None
+        try:
+            solver = ca.Function.load(str(path))
+        except RuntimeError as exc:
+            self._warn(f"cache entry {path} not loaded ({exc}); compiling it again")
+            return None
+        self.stats["loaded"] += 1
+        return solver
 
     def _compile(
         self, name: str, plugin: str, nlp: dict, opts: dict[str, Any], path: Path
@@ -134,7 +181,6 @@ class CompileCache:
         The stored solver links its library (``jit_serialize: link``), which stays in the
         directory under a name of its own: a process compiling the same NLP at the same time
         writes another library, and ``path`` is replaced atomically by one of the two."""
-        self.directory.mkdir(parents=True, exist_ok=True)
         stem = f"nlp_{path.stem}_{os.getpid()}_{uuid.uuid4().hex[:8]}"  # a C identifier
         jit = {
             "jit": True,
@@ -182,7 +228,10 @@ class CompileCache:
                 Path(tmp).unlink(missing_ok=True)
             self._warn(f"could not store {path} ({exc}); this process keeps its compiled solver")
 
-    def _uncompiled(self, name, plugin, nlp, opts, why: str) -> ca.Function:
+    def _uncompiled(
+        self, name: str, plugin: str, nlp: dict, opts: dict[str, Any], why: str
+    ) -> ca.Function:
+        """The solver built from its expressions, after a ``CompileWarning`` saying ``why``."""
         self._warn(f"{why}; building {name!r} uncompiled (same answers, slower)")
         self.stats["uncompiled"] += 1
         return ca.nlpsol(name, plugin, nlp, opts)
@@ -193,10 +242,16 @@ class CompileCache:
             self._warned = True
 
 
-def compile_cache(spec: bool | str | os.PathLike | None, flags: Sequence[str] | None = None):
-    """The ``CompileCache`` of an optimizer's ``jit`` setting: False / None gives None (no
-    compilation), True the default directory, a path that directory."""
+def compile_cache(
+    spec: bool | str | os.PathLike | None, flags: Sequence[str] | None = None
+) -> CompileCache | None:
+    """The ``CompileCache`` of an optimizer's ``jit`` setting (see OptimizerConfig.jit).
+
+    Args:
+        spec: False or None (no compilation), True (the default directory) or a directory.
+        flags: compiler flags (default ``DEFAULT_FLAGS``).
+    """
     if spec is None or spec is False:
         return None
-    directory = None if spec is True else Path(spec)
+    directory = None if spec is True else Path(spec).expanduser().resolve()
     return CompileCache(directory=directory, flags=tuple(flags) if flags else DEFAULT_FLAGS)

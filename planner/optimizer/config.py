@@ -203,6 +203,9 @@ class OptimizerConfig:
         object.__setattr__(self, "reach_certificate", bool(self.reach_certificate))
         if self.jit is None:
             object.__setattr__(self, "jit", False)
+        if isinstance(self.jit, str) and self.jit.strip().lower() in _BOOLEAN_WORDS:
+            # a quoted override or an interpolated environment variable, not a directory
+            object.__setattr__(self, "jit", _BOOLEAN_WORDS[self.jit.strip().lower()])
         if not isinstance(self.jit, (bool, str)) or self.jit == "":
             raise ConfigError(
                 f"optimizer.jit must be false, true or a cache directory, got {self.jit!r}"
@@ -255,6 +258,13 @@ class OptimizerConfig:
         d["ipopt"] = self.ipopt_options
         d["integration"] = INTEGRATION
         return d
+
+
+#: strings that ``jit`` reads as booleans rather than as a cache directory
+_BOOLEAN_WORDS = {
+    **dict.fromkeys(("true", "yes", "on", "1"), True),
+    **dict.fromkeys(("false", "no", "off", "0", "none", "null"), False),
+}
 
 
 def _plain(d: dict[str, Any]) -> dict[str, Any]:
