@@ -125,10 +125,11 @@ class OptimizerConfig:
             by 1e-3 to 1e-1 there (docs/optimizer.md).
         jit: compile the per-structure NLPs' functions with the system C compiler and keep
             the compiled solvers on disk (planner.optimizer.compiled): False (off), True (the
-            default cache directory, ``$DYNCONTACT_JIT_CACHE`` or ``~/.cache/dyncontact``) or a
-            directory. The same answers bit for bit; the first build of each NLP on a machine
-            compiles for 8-20 s, every later process loads it in about 30 ms. Where there is no
-            compiler the solvers are built uncompiled, with a warning.
+            default cache directory, ``$DYNCONTACT_JIT_CACHE`` or
+            ``~/.cache/dyncontact/casadi-jit``) or a directory; the strings true / false / on /
+            off / yes / no / 1 / 0 are booleans. The same answers bit for bit; the first build
+            of each NLP on a machine compiles for 8-20 s, every later process loads it in about
+            30 ms. Where there is no compiler the solvers are built uncompiled, with a warning.
     """
 
     dt: float
