@@ -59,3 +59,52 @@ def scored_entry(bundle_dir: str | Path, data_dir: str | Path) -> dict:
         out[key] = {"split": split, "data": str(data_dir), "categories": scores}
     out["inference_us_per_sample"] = inference_us_per_sample(bundle)
     return out
+
+
+#: keys of an index entry that publishing does not produce and ``write_entry`` keeps
+KEPT_KEYS = ("bundled",)
+
+
+def write_entry(index_path: str | Path, entry: dict) -> str:
+    """Put ``entry`` into the zoo index at ``index_path`` in place of the entry of its name
+    (keeping that entry's ``KEPT_KEYS``, e.g. where a bundled model lives), or after the last
+    entry; the rest of the file (comments, other entries) is kept as written. Returns
+    "replaced" or "added".
+
+    Raises:
+        ZooIndexError: the index has no ``models:`` list to write into.
+    """
+    import re
+
+    import yaml
+
+    from models.hub import ZooIndexError
+
+    path = Path(index_path)
+    text = path.read_text()
+    if not re.search(r"^models:\s*$", text, flags=re.M):
+        raise ZooIndexError(f"{path}: no top-level 'models:' list to write {entry['name']!r} into")
+    old = next(
+        (m for m in (yaml.safe_load(text) or {}).get("models", []) if m["name"] == entry["name"]),
+        None,
+    )
+    if old is not None:
+        kept = {k: old[k] for k in KEPT_KEYS if k in old}
+        head = ("name", "version", "description", "dataset_version")
+        entry = {
+            **{k: entry[k] for k in head if k in entry},
+            **kept,
+            **{k: v for k, v in entry.items() if k not in head},
+        }
+    block = yaml.safe_dump([entry], sort_keys=False, width=100)
+    span = re.search(
+        rf"^- name: {re.escape(entry['name'])}\n.*?(?=^- name: |^\S|\Z)", text, flags=re.S | re.M
+    )
+    if span is not None:
+        text = text[: span.start()] + block + text[span.end() :]
+    else:
+        text = text.rstrip("\n") + "\n" + block
+    tmp = path.with_name(path.name + ".part")
+    tmp.write_text(text)
+    tmp.replace(path)  # a reader sees the old index or the new one
+    return "replaced" if span is not None else "added"

@@ -4,6 +4,7 @@
     python models/zoo.py rank
     python models/zoo.py download NAME [--base-url URL] [--tracking-uri URI]
     python models/zoo.py publish BUNDLE_DIR NAME --version N [--description TEXT] [--data DIR]
+        [--write]
 
 ``list`` prints the leaderboard (held-out scores per model, inference time per sample, the
 default marked ``*``) and each entry. ``rank`` orders the entries by their *validation* scores
@@ -13,7 +14,8 @@ sha256 and registers it in the MLflow registry under NAME (alias champion). Plan
 model needs no download: ``planner/run.py planner=learned model=NAME`` finds a zoo name by itself
 (:mod:`models.resolve`). ``publish`` prints the zoo.yaml entry of a bundle folder: file list and
 checksums and, with ``--data``, its per-category held-out and validation scores on that dataset
-and its inference time.
+and its inference time; with ``--write`` it puts the entry into the index in place of the one of
+its name (keeping where a bundled model lives) instead of printing it.
 """
 
 from __future__ import annotations
@@ -81,6 +83,12 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--version", type=int, default=1)
     p.add_argument("--description", default="")
     p.add_argument("--data", default=None, help="dataset folder: add held-out/validation scores")
+    p.add_argument(
+        "--write",
+        action="store_true",
+        help="put the entry into the index (--index) in place of the one of its name, keeping "
+        "its bundled folder, instead of printing it",
+    )
     return ap
 
 
@@ -100,12 +108,15 @@ def main(argv: list[str] | None = None) -> int:
         else:
             import yaml
 
-            from models.publishing import index_entry
+            from models.publishing import index_entry, write_entry
 
             entry = index_entry(
                 args.bundle_dir, args.name, args.version, args.description, data_dir=args.data
             )
-            print(yaml.safe_dump([entry], sort_keys=False))
+            if args.write:
+                print(f"{write_entry(args.index, entry)} {args.name} in {args.index}")
+            else:
+                print(yaml.safe_dump([entry], sort_keys=False))
     except DyncontactError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

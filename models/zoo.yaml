@@ -8,6 +8,7 @@
 # Regenerate an entry with: python models/zoo.py publish models/zoo/NAME NAME --version N
 #   --data datasets/vN (adds held_out and validation: per-category scores on the bundle's test
 #   and validation scenes, and inference_us_per_sample: {batch1, batch64} measured on publishing)
+#   and --write to put it here in place of the entry of its name (its `bundled` folder kept)
 # `python models/zoo.py list` prints the leaderboard; `python models/zoo.py rank` ranks the
 # entries on their validation scores (models/leaderboard.py states the rule).
 base_url: null

@@ -17,7 +17,15 @@ import pytest
 import yaml
 from hydra import compose, initialize_config_dir
 
-from models.hub import INDEX, REPO, ZooChecksumError, download_and_register, fetch, load_index
+from models.hub import (
+    INDEX,
+    REPO,
+    ZooChecksumError,
+    ZooIndexError,
+    download_and_register,
+    fetch,
+    load_index,
+)
 from tests.conftest import CONF
 
 NAME = "cdyn-mlp3x256"
@@ -250,3 +258,47 @@ def test_default_scores_reproduce_from_the_committed_heldout_rows():
                 else:
                     want = pytest.approx(value, rel=1e-5, abs=1e-6)
                     assert again[k][key] == want, (split, k, key)
+
+
+def test_publish_write_replaces_the_entry_of_its_name_and_keeps_the_rest(tmp_path):
+    """`zoo.py publish ... --write` (models.publishing.write_entry): the entry of that name is
+    replaced, its bundled folder kept, every other line of the index kept as written; an entry
+    of a new name is added; the result is an index the zoo reads."""
+    import yaml
+
+    from models.publishing import write_entry
+
+    index = tmp_path / "zoo.yaml"
+    original = (REPO / "models" / "zoo.yaml").read_text()
+    index.write_text(original)
+    models = yaml.safe_load(original)["models"]
+    name = models[0]["name"]
+    new = {k: v for k, v in models[0].items() if k != "bundled"}  # what publishing produces
+    new["version"] = 99
+    assert write_entry(index, new) == "replaced"
+    after = yaml.safe_load(index.read_text())
+    assert [m["name"] for m in after["models"]] == [m["name"] for m in models]
+    assert after["models"][0]["version"] == 99
+    assert after["models"][0].get("bundled") == models[0].get("bundled")
+    assert (
+        after["models"][1:] == models[1:]
+        and after["default"] == yaml.safe_load(original)["default"]
+    )
+    # the header comments and the other entries' text are untouched
+    second = f"- name: {models[1]['name']}\n"
+    assert index.read_text().split(second, 1)[1] == original.split(second, 1)[1]
+    assert index.read_text().split("models:\n", 1)[0] == original.split("models:\n", 1)[0]
+    from models.hub import zoo_default
+
+    assert load_index(index)[0][name].version == 99 and zoo_default(index) == after["default"]
+
+    extra = {**new, "name": "cdyn-test-extra", "version": 1}
+    extra.pop("bundled", None)
+    assert write_entry(index, extra) == "added"
+    assert [m["name"] for m in yaml.safe_load(index.read_text())["models"]][-1] == extra["name"]
+    assert "cdyn-test-extra" in load_index(index)[0]
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("base_url: null\n")
+    with pytest.raises(ZooIndexError, match=r"bad\.yaml: no top-level 'models:' list"):
+        write_entry(bad, extra)
+    assert bad.read_text() == "base_url: null\n"  # nothing written
