@@ -67,9 +67,9 @@ KEPT_KEYS = ("bundled",)
 
 def write_entry(index_path: str | Path, entry: dict) -> str:
     """Put ``entry`` into the zoo index at ``index_path`` in place of the entry of its name
-    (keeping that entry's ``KEPT_KEYS``, e.g. where a bundled model lives), or after the last
-    entry; the rest of the file (comments, other entries) is kept as written. Returns
-    "replaced" or "added".
+    (keeping that entry's ``KEPT_KEYS``, e.g. where a bundled model lives, and its description
+    where ``entry`` has none), or after the last entry; the rest of the file (comments, other
+    entries) is kept as written. Returns "replaced" or "added".
 
     Raises:
         ZooIndexError: the index has no ``models:`` list to write into.
@@ -90,10 +90,12 @@ def write_entry(index_path: str | Path, entry: dict) -> str:
     )
     if old is not None:
         kept = {k: old[k] for k in KEPT_KEYS if k in old}
+        if not entry.get("description") and old.get("description"):
+            kept["description"] = old["description"]  # no --description: the published one
         head = ("name", "version", "description", "dataset_version")
         entry = {
-            **{k: entry[k] for k in head if k in entry},
-            **kept,
+            **{k: kept.get(k, entry[k]) for k in head if k in entry},
+            **{k: v for k, v in kept.items() if k not in head},
             **{k: v for k, v in entry.items() if k not in head},
         }
     block = yaml.safe_dump([entry], sort_keys=False, width=100)

@@ -87,7 +87,7 @@ def _parser() -> argparse.ArgumentParser:
         "--write",
         action="store_true",
         help="put the entry into the index (--index) in place of the one of its name, keeping "
-        "its bundled folder, instead of printing it",
+        "its bundled folder (and its description, without --description), instead of printing it",
     )
     return ap
 

@@ -275,10 +275,12 @@ def test_publish_write_replaces_the_entry_of_its_name_and_keeps_the_rest(tmp_pat
     name = models[0]["name"]
     new = {k: v for k, v in models[0].items() if k != "bundled"}  # what publishing produces
     new["version"] = 99
+    new["description"] = ""  # `publish --write` without --description keeps the published one
     assert write_entry(index, new) == "replaced"
     after = yaml.safe_load(index.read_text())
     assert [m["name"] for m in after["models"]] == [m["name"] for m in models]
     assert after["models"][0]["version"] == 99
+    assert after["models"][0]["description"] == models[0]["description"]
     assert after["models"][0].get("bundled") == models[0].get("bundled")
     assert (
         after["models"][1:] == models[1:]
