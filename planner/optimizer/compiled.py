@@ -32,7 +32,6 @@ import subprocess
 import tempfile
 import uuid
 import warnings
-from collections.abc import Sequence
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
@@ -242,16 +241,12 @@ class CompileCache:
             self._warned = True
 
 
-def compile_cache(
-    spec: bool | str | os.PathLike | None, flags: Sequence[str] | None = None
-) -> CompileCache | None:
+def compile_cache(spec: bool | str | os.PathLike | None) -> CompileCache | None:
     """The ``CompileCache`` of an optimizer's ``jit`` setting (see OptimizerConfig.jit).
 
     Args:
         spec: False or None (no compilation), True (the default directory) or a directory.
-        flags: compiler flags (default ``DEFAULT_FLAGS``).
     """
     if spec is None or spec is False:
         return None
-    directory = None if spec is True else Path(spec).expanduser().resolve()
-    return CompileCache(directory=directory, flags=tuple(flags) if flags else DEFAULT_FLAGS)
+    return CompileCache(directory=None if spec is True else Path(spec).expanduser().resolve())
