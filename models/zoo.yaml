@@ -18,703 +18,703 @@ base_url: null
 default: cdyn-v4-resmlp
 models:
 - name: cdyn-v4-resmlp
-  version: 4
+  version: 5
   description: 'Residual MLP (256-wide stem, 4 pre-LayerNorm residual blocks) per network, trained on
-    dataset v4 (n = 12,000, at least 12,000 rows per category; the recipe of conf/train/default.yaml,
+    dataset v4 (n = 24,000, at least 24,000 rows per category; the recipe of conf/train/default.yaml,
     L1 regressor loss since version 3); the default model: the best on v4 validation scenes (models/leaderboard.py)'
   dataset_version: v4
   bundled: models/zoo/cdyn-v4-resmlp
   metrics:
-    mean_test_accuracy: 0.97858
-    min_test_accuracy: 0.95956
-    mean_test_balanced_accuracy: 0.80253
-    min_test_balanced_accuracy: 0.49886
-    mean_test_roc_auc: 0.92127
-    min_test_roc_auc: 0.70585
-    mean_test_mae_objective: 979.55348
-    max_test_mae_objective: 2405.75244
-    mean_test_mae_com_mm: 10.43324
-    max_test_mae_com_mm: 16.99442
-    mean_test_mae_com_vel_mm_s: 19.13319
-    max_test_mae_com_vel_mm_s: 35.90231
+    mean_test_accuracy: 0.98322
+    min_test_accuracy: 0.97032
+    mean_test_balanced_accuracy: 0.82191
+    min_test_balanced_accuracy: 0.49978
+    mean_test_roc_auc: 0.9547
+    min_test_roc_auc: 0.69426
+    mean_test_mae_objective: 794.29661
+    max_test_mae_objective: 1861.84558
+    mean_test_mae_com_mm: 8.57718
+    max_test_mae_com_mm: 12.85086
+    mean_test_mae_com_vel_mm_s: 16.45812
+    max_test_mae_com_vel_mm_s: 28.44656
   held_out:
     split: test
     data: datasets/v4-heldout
     categories:
       0:
-        n: 7493
-        base_rate: 0.543974
-        accuracy: 0.968904
-        balanced_accuracy: 0.966592
-        roc_auc: 0.998269
-        mae_com_mm: 4.953201
-        mae_com_vel_mm_s: 13.980479
+        n: 15390
+        base_rate: 0.55575
+        accuracy: 0.959324
+        balanced_accuracy: 0.954337
+        roc_auc: 0.999439
+        mae_com_mm: 4.299428
+        mae_com_vel_mm_s: 12.360185
       1:
-        n: 2201
-        base_rate: 0.715129
-        accuracy: 0.963653
-        balanced_accuracy: 0.955875
-        roc_auc: 0.993549
-        mae_com_mm: 7.981483
-        mae_com_vel_mm_s: 15.008895
+        n: 4009
+        base_rate: 0.721876
+        accuracy: 0.959591
+        balanced_accuracy: 0.933419
+        roc_auc: 0.996181
+        mae_com_mm: 6.260212
+        mae_com_vel_mm_s: 11.850977
       2:
-        n: 3237
-        base_rate: 0.856966
-        accuracy: 0.95953
-        balanced_accuracy: 0.924207
-        roc_auc: 0.989305
-        mae_com_mm: 11.017305
-        mae_com_vel_mm_s: 35.902309
+        n: 6695
+        base_rate: 0.87991
+        accuracy: 0.971322
+        balanced_accuracy: 0.92141
+        roc_auc: 0.993875
+        mae_com_mm: 8.860539
+        mae_com_vel_mm_s: 28.44656
       3:
-        n: 3620
-        base_rate: 0.837845
-        accuracy: 0.976243
-        balanced_accuracy: 0.971397
-        roc_auc: 0.997166
-        mae_com_mm: 10.864535
-        mae_com_vel_mm_s: 28.379602
+        n: 6749
+        base_rate: 0.860424
+        accuracy: 0.970514
+        balanced_accuracy: 0.946846
+        roc_auc: 0.994974
+        mae_com_mm: 9.621067
+        mae_com_vel_mm_s: 25.543792
       4:
-        n: 1132
-        base_rate: 0.930212
-        accuracy: 0.968198
-        balanced_accuracy: 0.918509
-        roc_auc: 0.975441
-        mae_com_mm: 11.126068
-        mae_com_vel_mm_s: 14.209357
+        n: 2040
+        base_rate: 0.94951
+        accuracy: 0.965686
+        balanced_accuracy: 0.908391
+        roc_auc: 0.973751
+        mae_com_mm: 10.219328
+        mae_com_vel_mm_s: 13.383991
       5:
-        n: 1020
-        base_rate: 0.976471
-        accuracy: 0.979412
-        balanced_accuracy: 0.664157
-        roc_auc: 0.820783
-        mae_com_mm: 14.963037
-        mae_com_vel_mm_s: 22.351847
+        n: 2233
+        base_rate: 0.989252
+        accuracy: 0.982087
+        balanced_accuracy: 0.558199
+        roc_auc: 0.950788
+        mae_com_mm: 11.609823
+        mae_com_vel_mm_s: 15.999249
       6:
-        n: 861
-        base_rate: 0.893148
-        accuracy: 0.944251
-        balanced_accuracy: 0.920945
-        roc_auc: 0.988353
-        mae_com_mm: 8.491237
-        mae_com_vel_mm_s: 11.304013
+        n: 2082
+        base_rate: 0.89049
+        accuracy: 0.946206
+        balanced_accuracy: 0.954409
+        roc_auc: 0.990866
+        mae_com_mm: 6.506772
+        mae_com_vel_mm_s: 9.126558
       7:
-        n: 1760
-        base_rate: 0.993182
-        accuracy: 0.990909
-        balanced_accuracy: 0.498856
-        roc_auc: 0.82275
-        mae_com_mm: 8.496361
-        mae_com_vel_mm_s: 10.498106
+        n: 4701
+        base_rate: 0.996384
+        accuracy: 0.996809
+        balanced_accuracy: 0.734654
+        roc_auc: 0.998129
+        mae_com_mm: 7.12265
+        mae_com_vel_mm_s: 9.987555
       8:
-        n: 948
-        base_rate: 0.991561
-        accuracy: 0.991561
-        balanced_accuracy: 0.5
-        roc_auc: 0.705851
-        mae_com_mm: 9.4448
-        mae_com_vel_mm_s: 9.789602
+        n: 2259
+        base_rate: 0.994245
+        accuracy: 0.993803
+        balanced_accuracy: 0.499777
+        roc_auc: 0.69426
+        mae_com_mm: 8.421157
+        mae_com_vel_mm_s: 10.488213
       9:
-        n: 1212
+        n: 2320
         base_rate: 1.0
         accuracy: 1.0
         balanced_accuracy: null
         roc_auc: null
-        mae_com_mm: 16.994416
-        mae_com_vel_mm_s: 29.907689
+        mae_com_mm: 12.850857
+        mae_com_vel_mm_s: 27.394133
   validation:
     split: val
     data: datasets/v4-heldout
     categories:
       0:
-        n: 7323
-        base_rate: 0.55906
-        accuracy: 0.973508
-        balanced_accuracy: 0.971039
-        roc_auc: 0.998524
-        mae_com_mm: 5.309628
-        mae_com_vel_mm_s: 16.640032
+        n: 16008
+        base_rate: 0.539105
+        accuracy: 0.976137
+        balanced_accuracy: 0.97425
+        roc_auc: 0.999519
+        mae_com_mm: 4.036716
+        mae_com_vel_mm_s: 13.193972
       1:
-        n: 2289
-        base_rate: 0.776322
-        accuracy: 0.975972
-        balanced_accuracy: 0.967145
-        roc_auc: 0.996207
-        mae_com_mm: 5.703043
-        mae_com_vel_mm_s: 6.405507
+        n: 4407
+        base_rate: 0.778761
+        accuracy: 0.984343
+        balanced_accuracy: 0.972325
+        roc_auc: 0.997608
+        mae_com_mm: 4.634788
+        mae_com_vel_mm_s: 7.18068
       2:
-        n: 3757
-        base_rate: 0.873037
-        accuracy: 0.978973
-        balanced_accuracy: 0.967354
-        roc_auc: 0.99643
-        mae_com_mm: 10.085794
-        mae_com_vel_mm_s: 19.928213
+        n: 7875
+        base_rate: 0.872889
+        accuracy: 0.985397
+        balanced_accuracy: 0.970297
+        roc_auc: 0.998302
+        mae_com_mm: 8.105208
+        mae_com_vel_mm_s: 19.362668
       3:
-        n: 3626
-        base_rate: 0.871484
-        accuracy: 0.983177
-        balanced_accuracy: 0.969309
-        roc_auc: 0.995801
-        mae_com_mm: 10.078862
-        mae_com_vel_mm_s: 19.360353
+        n: 7723
+        base_rate: 0.873106
+        accuracy: 0.983038
+        balanced_accuracy: 0.96892
+        roc_auc: 0.997631
+        mae_com_mm: 7.912498
+        mae_com_vel_mm_s: 20.789683
       4:
-        n: 1308
-        base_rate: 0.964067
-        accuracy: 0.974006
-        balanced_accuracy: 0.966035
-        roc_auc: 0.995259
-        mae_com_mm: 9.428439
-        mae_com_vel_mm_s: 9.873157
+        n: 2474
+        base_rate: 0.962813
+        accuracy: 0.974131
+        balanced_accuracy: 0.965666
+        roc_auc: 0.996391
+        mae_com_mm: 7.827474
+        mae_com_vel_mm_s: 9.486973
       5:
-        n: 1017
-        base_rate: 0.99115
-        accuracy: 1.0
-        balanced_accuracy: 1.0
-        roc_auc: 1.0
-        mae_com_mm: 12.280619
-        mae_com_vel_mm_s: 11.913545
+        n: 2119
+        base_rate: 0.992449
+        accuracy: 0.996225
+        balanced_accuracy: 0.781012
+        roc_auc: 0.986686
+        mae_com_mm: 11.511179
+        mae_com_vel_mm_s: 14.81821
       6:
-        n: 1149
-        base_rate: 0.94604
-        accuracy: 0.951262
-        balanced_accuracy: 0.951427
-        roc_auc: 0.97758
-        mae_com_mm: 6.881424
-        mae_com_vel_mm_s: 7.201061
+        n: 2379
+        base_rate: 0.923497
+        accuracy: 0.950399
+        balanced_accuracy: 0.950468
+        roc_auc: 0.984499
+        mae_com_mm: 6.248912
+        mae_com_vel_mm_s: 5.986883
       7:
-        n: 2881
-        base_rate: 0.995835
-        accuracy: 0.995488
-        balanced_accuracy: 0.499826
-        roc_auc: 0.950128
-        mae_com_mm: 10.614312
-        mae_com_vel_mm_s: 18.710479
+        n: 5250
+        base_rate: 0.997143
+        accuracy: 0.996571
+        balanced_accuracy: 0.532951
+        roc_auc: 0.964928
+        mae_com_mm: 8.931653
+        mae_com_vel_mm_s: 15.5386
       8:
-        n: 1277
-        base_rate: 0.997651
-        accuracy: 0.997651
-        balanced_accuracy: 0.5
-        roc_auc: 0.85505
-        mae_com_mm: 8.807965
-        mae_com_vel_mm_s: 8.975476
+        n: 2539
+        base_rate: 0.997243
+        accuracy: 0.997637
+        balanced_accuracy: 0.64266
+        roc_auc: 0.953114
+        mae_com_mm: 8.362414
+        mae_com_vel_mm_s: 9.933334
       9:
-        n: 1328
-        base_rate: 0.996988
-        accuracy: 0.996988
+        n: 2761
+        base_rate: 0.995292
+        accuracy: 0.995292
         balanced_accuracy: 0.5
-        roc_auc: 0.185801
-        mae_com_mm: 12.107495
-        mae_com_vel_mm_s: 10.318663
+        roc_auc: 0.55271
+        mae_com_mm: 11.898211
+        mae_com_vel_mm_s: 15.152018
   inference_us_per_sample:
-    batch1: 539.097
-    batch64: 50.043
+    batch1: 404.33
+    batch64: 50.919
   files:
   - name: bundle.json
-    sha256: 9dd7e44c04fe3fbcebea87cd84ec1a905704dd7f9dcc217e624bde5ec7145dd9
+    sha256: c8433437864aa1d61fbd581c4a0c32b205c6d7adb58ed437af6048f02162b3ee
   - name: cat0_classifier.npz
-    sha256: 1e1cd17315fe3cf1cca13594e91f8f5885064cd0e5242499665cde53fa42e4b4
+    sha256: ca655fb88c9bee7966effaceee1127e41b24af1df91b92caa66755fa2130cd4f
   - name: cat0_regressor.npz
-    sha256: 351935ef6b53e52eaf5bb94c682f518d1af72ed586a97af2a24f49400849ba36
+    sha256: 652b2610661bdf22f6580d367f6f052e8004dc99142c2ffd11cccf5436612bbe
   - name: cat1_classifier.npz
-    sha256: 7109719c84308fb603c212b5df9da6ecc86ed2c92ce97d892d9985c6affe27ff
+    sha256: 938788715c24f0a9d07e30a515778f91efacfb4a07cbccf1cb9817f6c7362b96
   - name: cat1_regressor.npz
-    sha256: 885058ffc8e995c2bf78e39500adc720e20a51a507a1bf33b7a38357f7f25918
+    sha256: a9467c8a884d944d91265012de1abbba7d2e82c514ecb6f7169fcb0940c20f79
   - name: cat2_classifier.npz
-    sha256: 954520456d5a9060a2df2774211519b594b5a5a9b9e0bc6b8ae5079861b34848
+    sha256: de13b723a7a8b8e96f4f0e250d6b64bca195ebc45b8bb217b71b44e2ff2fec60
   - name: cat2_regressor.npz
-    sha256: 6518b1e91b73e63f54e38dab0764009697f53efbcd2c18f823e6eefafb5e716e
+    sha256: 29509b990c5cbc7ad482b0078c5f93655949253d269d316757ffd437e9027d25
   - name: cat3_classifier.npz
-    sha256: efc68b527bf56e62c76bbfda0046ee58abe3dfaf534f2271629ee7c935dadfbc
+    sha256: a3fe394d632be9d0cf93c38a2809328004e14c96269bba562590bbe89a582c30
   - name: cat3_regressor.npz
-    sha256: 75cae08ee3c9c060abd821e414e8e0d373944d38485097957d42db928903605f
+    sha256: 10db3c9849ab6f539fc9aee27a904c60ce0086bc5f45f298d9ada773c333bc86
   - name: cat4_classifier.npz
-    sha256: 1c2675cb8edc769dbacc4d6320cde98ba3adeceaa74ffc7b882d96a8cccebfba
+    sha256: a58030e677fda91c12825f86d15b2ff79627607ed02887013fa1e6274595d3d1
   - name: cat4_regressor.npz
-    sha256: 1c968710967bdae93883175f83c97877d562325e0de4126ce3e2d496c605c9d6
+    sha256: 6435a055deaeb4d9a738461542568625449851f4da64832437d44b474e1e54ed
   - name: cat5_classifier.npz
-    sha256: c016c20536fc1888c29848970d9d6d1d29a77831a7fc6c9b859c1a4c4fe74ce8
+    sha256: 62f087665c9cc03d780955bdc4f20763a9de64ea8872ea8ca45c39f6273a302d
   - name: cat5_regressor.npz
-    sha256: 83acb089a1b02989fb9f19fac8a3c3609e2eec92d3f6aa0dfb351b77195a1fb3
+    sha256: fdacefc7b3da83734d34762835b7f1bb7a9dbdbf1d5e7c14e19b9231e7e4f23b
   - name: cat6_classifier.npz
-    sha256: 6dcd484939832e427d8d5132b0d55813486899c30191ba46105c8aeccd3a8170
+    sha256: b91eb6e8435cf38680ea59d90e1d70e637cd83a8e437ced6a860eda66ea1495e
   - name: cat6_regressor.npz
-    sha256: 4c5a2ba30e399c8dd82ff00ceeae38d65f2316bb898f5197e395aba570f053f8
+    sha256: 2d3aa2e3ba8628d76d1c403f65ade06977583b167dea614eb3761bcc91c0126e
   - name: cat7_classifier.npz
-    sha256: bc807bef6e555d00dca8607a9cbffe647b929fa0235e8170c259b8717a5a69f6
+    sha256: 84c0bed4d29a03280692f35dfbf5044eeb9b995ae81a0f4d508acc68230040c5
   - name: cat7_regressor.npz
-    sha256: 7ec8305ef18feb0ca7478fe24cc56841aebefa14d919f4f04981a53d89e42c4b
+    sha256: 5eedeb84d4711561a84e4290b1d3b0e13f52e455afde93902fc270f9edf1eae3
   - name: cat8_classifier.npz
-    sha256: b471c99ed97661f14400f80a1574cd23b0d5f8ea4a78041f7742547387289bf8
+    sha256: 2d554b00d74f1bb8e986515cf86c0e8fdc0af0c187b1055fba57ac7236a0f4b9
   - name: cat8_regressor.npz
-    sha256: 7bec3ce3445383e85d8f46a9c76af77a41aab6398736124f98789e585b39ff26
+    sha256: 7858873995608a91a374e2c8a1ccc0077a67d4d495fa314995c1379d6ffc851e
   - name: cat9_classifier.npz
-    sha256: 8495ed4e61f73f379a35a8e2a0cb7093348d327e3a172713147599ccdc77881e
+    sha256: 87c5d8be60e5a3eccf6dc083bf7a0e9b5a70c8bfa73bf349fbb2ac5c86642dce
   - name: cat9_regressor.npz
-    sha256: bfccd8baa74d53b5db627e571765fa7f48529aaf60d13e8a04b4072fabe641c5
+    sha256: 33e29dad3077b83f7527a963d0d53c0bbaa628b62a42d0758f9a42762a6e41f3
 - name: cdyn-v4-mlp3x256
-  version: 4
-  description: The paper's architecture (3 x 256 ReLU MLP per network) trained on dataset v4 (n = 12,000)
+  version: 5
+  description: The paper's architecture (3 x 256 ReLU MLP per network) trained on dataset v4 (n = 24,000)
     with the same recipe
   dataset_version: v4
   metrics:
-    mean_test_accuracy: 0.97702
-    min_test_accuracy: 0.95984
-    mean_test_balanced_accuracy: 0.79103
+    mean_test_accuracy: 0.98352
+    min_test_accuracy: 0.96558
+    mean_test_balanced_accuracy: 0.85163
     min_test_balanced_accuracy: 0.5
-    mean_test_roc_auc: 0.82884
-    min_test_roc_auc: 0.25543
-    mean_test_mae_objective: 1123.77389
-    max_test_mae_objective: 2052.61667
-    mean_test_mae_com_mm: 12.81129
-    max_test_mae_com_mm: 17.44531
-    mean_test_mae_com_vel_mm_s: 21.01348
-    max_test_mae_com_vel_mm_s: 40.39775
+    mean_test_roc_auc: 0.95469
+    min_test_roc_auc: 0.71056
+    mean_test_mae_objective: 899.62643
+    max_test_mae_objective: 1739.27604
+    mean_test_mae_com_mm: 10.99225
+    max_test_mae_com_mm: 15.32399
+    mean_test_mae_com_vel_mm_s: 17.81529
+    max_test_mae_com_vel_mm_s: 29.41377
   held_out:
     split: test
     data: datasets/v4-heldout
     categories:
       0:
-        n: 7493
-        base_rate: 0.543974
-        accuracy: 0.965568
-        balanced_accuracy: 0.962697
-        roc_auc: 0.998481
-        mae_com_mm: 8.450841
-        mae_com_vel_mm_s: 19.926614
+        n: 15390
+        base_rate: 0.55575
+        accuracy: 0.959064
+        balanced_accuracy: 0.954221
+        roc_auc: 0.999154
+        mae_com_mm: 6.979355
+        mae_com_vel_mm_s: 17.303787
       1:
-        n: 2201
-        base_rate: 0.715129
-        accuracy: 0.970014
-        balanced_accuracy: 0.956484
-        roc_auc: 0.994382
-        mae_com_mm: 9.019988
-        mae_com_vel_mm_s: 15.073497
+        n: 4009
+        base_rate: 0.721876
+        accuracy: 0.965827
+        balanced_accuracy: 0.948213
+        roc_auc: 0.995855
+        mae_com_mm: 7.936191
+        mae_com_vel_mm_s: 11.897755
       2:
-        n: 3237
-        base_rate: 0.856966
-        accuracy: 0.95953
-        balanced_accuracy: 0.918809
-        roc_auc: 0.991033
-        mae_com_mm: 15.078714
-        mae_com_vel_mm_s: 40.397754
+        n: 6695
+        base_rate: 0.87991
+        accuracy: 0.96699
+        balanced_accuracy: 0.92056
+        roc_auc: 0.992681
+        mae_com_mm: 11.852472
+        mae_com_vel_mm_s: 29.41377
       3:
-        n: 3620
-        base_rate: 0.837845
-        accuracy: 0.96326
-        balanced_accuracy: 0.953345
-        roc_auc: 0.994756
-        mae_com_mm: 14.264799
-        mae_com_vel_mm_s: 32.11393
+        n: 6749
+        base_rate: 0.860424
+        accuracy: 0.9757
+        balanced_accuracy: 0.958753
+        roc_auc: 0.996392
+        mae_com_mm: 12.257921
+        mae_com_vel_mm_s: 27.678046
       4:
-        n: 1132
-        base_rate: 0.930212
-        accuracy: 0.963781
-        balanced_accuracy: 0.91028
-        roc_auc: 0.97389
-        mae_com_mm: 13.911107
-        mae_com_vel_mm_s: 15.691962
+        n: 2040
+        base_rate: 0.94951
+        accuracy: 0.975
+        balanced_accuracy: 0.940873
+        roc_auc: 0.984562
+        mae_com_mm: 12.78769
+        mae_com_vel_mm_s: 14.955299
       5:
-        n: 1020
-        base_rate: 0.976471
-        accuracy: 0.979412
-        balanced_accuracy: 0.623494
-        roc_auc: 0.807354
-        mae_com_mm: 16.938889
-        mae_com_vel_mm_s: 22.289565
+        n: 2233
+        base_rate: 0.989252
+        accuracy: 0.982983
+        balanced_accuracy: 0.702901
+        roc_auc: 0.917534
+        mae_com_mm: 15.323988
+        mae_com_vel_mm_s: 17.480617
       6:
-        n: 861
-        base_rate: 0.893148
-        accuracy: 0.888502
-        balanced_accuracy: 0.889735
-        roc_auc: 0.967462
-        mae_com_mm: 10.367596
-        mae_com_vel_mm_s: 12.476819
+        n: 2082
+        base_rate: 0.89049
+        accuracy: 0.945725
+        balanced_accuracy: 0.965679
+        roc_auc: 0.996205
+        mae_com_mm: 7.956107
+        mae_com_vel_mm_s: 9.202071
       7:
-        n: 1760
-        base_rate: 0.993182
-        accuracy: 0.993182
-        balanced_accuracy: 0.5
-        roc_auc: 0.255435
-        mae_com_mm: 10.70034
-        mae_com_vel_mm_s: 11.090312
+        n: 4701
+        base_rate: 0.996384
+        accuracy: 0.998086
+        balanced_accuracy: 0.852514
+        roc_auc: 0.999259
+        mae_com_mm: 9.140671
+        mae_com_vel_mm_s: 10.782631
       8:
-        n: 948
-        base_rate: 0.991561
-        accuracy: 0.991561
+        n: 2259
+        base_rate: 0.994245
+        accuracy: 0.994245
         balanced_accuracy: 0.5
-        roc_auc: 0.476729
-        mae_com_mm: 11.935276
-        mae_com_vel_mm_s: 10.761733
+        roc_auc: 0.710562
+        mae_com_mm: 10.542395
+        mae_com_vel_mm_s: 11.120794
       9:
-        n: 1212
+        n: 2320
         base_rate: 1.0
         accuracy: 1.0
         balanced_accuracy: null
         roc_auc: null
-        mae_com_mm: 17.445305
-        mae_com_vel_mm_s: 30.312583
+        mae_com_mm: 15.145696
+        mae_com_vel_mm_s: 28.318097
   validation:
     split: val
     data: datasets/v4-heldout
     categories:
       0:
-        n: 7323
-        base_rate: 0.55906
-        accuracy: 0.974054
-        balanced_accuracy: 0.971528
-        roc_auc: 0.998695
-        mae_com_mm: 8.727588
-        mae_com_vel_mm_s: 23.472113
+        n: 16008
+        base_rate: 0.539105
+        accuracy: 0.976074
+        balanced_accuracy: 0.974192
+        roc_auc: 0.999496
+        mae_com_mm: 6.694178
+        mae_com_vel_mm_s: 18.740383
       1:
-        n: 2289
-        base_rate: 0.776322
-        accuracy: 0.974225
-        balanced_accuracy: 0.966019
-        roc_auc: 0.994699
-        mae_com_mm: 6.759024
-        mae_com_vel_mm_s: 6.984628
+        n: 4407
+        base_rate: 0.778761
+        accuracy: 0.982528
+        balanced_accuracy: 0.97116
+        roc_auc: 0.996748
+        mae_com_mm: 6.032334
+        mae_com_vel_mm_s: 6.950943
       2:
-        n: 3757
-        base_rate: 0.873037
-        accuracy: 0.981102
-        balanced_accuracy: 0.968574
-        roc_auc: 0.995493
-        mae_com_mm: 13.173368
-        mae_com_vel_mm_s: 22.237924
+        n: 7875
+        base_rate: 0.872889
+        accuracy: 0.981841
+        balanced_accuracy: 0.96826
+        roc_auc: 0.996897
+        mae_com_mm: 10.767856
+        mae_com_vel_mm_s: 21.10023
       3:
-        n: 3626
-        base_rate: 0.871484
-        accuracy: 0.977661
-        balanced_accuracy: 0.966145
-        roc_auc: 0.995714
-        mae_com_mm: 12.662564
-        mae_com_vel_mm_s: 21.755643
+        n: 7723
+        base_rate: 0.873106
+        accuracy: 0.98498
+        balanced_accuracy: 0.970032
+        roc_auc: 0.997465
+        mae_com_mm: 10.444115
+        mae_com_vel_mm_s: 22.402668
       4:
-        n: 1308
-        base_rate: 0.964067
-        accuracy: 0.979358
-        balanced_accuracy: 0.968811
-        roc_auc: 0.985084
-        mae_com_mm: 11.731394
-        mae_com_vel_mm_s: 11.107934
+        n: 2474
+        base_rate: 0.962813
+        accuracy: 0.975344
+        balanced_accuracy: 0.966296
+        roc_auc: 0.990878
+        mae_com_mm: 10.506355
+        mae_com_vel_mm_s: 10.491482
       5:
-        n: 1017
-        base_rate: 0.99115
-        accuracy: 1.0
-        balanced_accuracy: 1.0
-        roc_auc: 1.0
-        mae_com_mm: 14.002836
-        mae_com_vel_mm_s: 12.963208
+        n: 2119
+        base_rate: 0.992449
+        accuracy: 0.996697
+        balanced_accuracy: 0.78125
+        roc_auc: 0.974828
+        mae_com_mm: 13.693496
+        mae_com_vel_mm_s: 14.847031
       6:
-        n: 1149
-        base_rate: 0.94604
-        accuracy: 0.906005
-        balanced_accuracy: 0.927508
-        roc_auc: 0.972594
-        mae_com_mm: 9.125781
-        mae_com_vel_mm_s: 6.464351
+        n: 2379
+        base_rate: 0.923497
+        accuracy: 0.960908
+        balanced_accuracy: 0.956158
+        roc_auc: 0.97924
+        mae_com_mm: 8.022602
+        mae_com_vel_mm_s: 5.734273
       7:
-        n: 2881
-        base_rate: 0.995835
-        accuracy: 0.995835
-        balanced_accuracy: 0.5
-        roc_auc: 0.396247
-        mae_com_mm: 12.614583
-        mae_com_vel_mm_s: 18.488862
+        n: 5250
+        base_rate: 0.997143
+        accuracy: 0.99619
+        balanced_accuracy: 0.599236
+        roc_auc: 0.847221
+        mae_com_mm: 11.180294
+        mae_com_vel_mm_s: 16.011515
       8:
-        n: 1277
-        base_rate: 0.997651
-        accuracy: 0.997651
+        n: 2539
+        base_rate: 0.997243
+        accuracy: 0.997243
         balanced_accuracy: 0.5
-        roc_auc: 0.761381
-        mae_com_mm: 10.517387
-        mae_com_vel_mm_s: 9.199109
+        roc_auc: 0.871304
+        mae_com_mm: 10.447587
+        mae_com_vel_mm_s: 9.906008
       9:
-        n: 1328
-        base_rate: 0.996988
-        accuracy: 0.996988
+        n: 2761
+        base_rate: 0.995292
+        accuracy: 0.995292
         balanced_accuracy: 0.5
-        roc_auc: 0.129532
-        mae_com_mm: 14.023289
-        mae_com_vel_mm_s: 9.447402
+        roc_auc: 0.041401
+        mae_com_mm: 14.589213
+        mae_com_vel_mm_s: 16.511616
   inference_us_per_sample:
-    batch1: 218.612
-    batch64: 17.009
+    batch1: 64.716
+    batch64: 8.255
   files:
   - name: bundle.json
-    sha256: 01c684c6a2f87103904c2089bf4bf590424c451035e1eefc16a45139c1491b2f
+    sha256: 9966cbabd937af00216c3cf6c6782a5595b48d9d2f9b2c2922028ddb35d97110
   - name: cat0_classifier.npz
-    sha256: 02b2c089370a40e7be869f79878719c948966e48d9c037f11dea20a5321efa4d
+    sha256: 9ee556c0aebba8c78df1ad47a489ddfdfa92f9a498e75afab09413f61b0a87de
   - name: cat0_regressor.npz
-    sha256: bf9f5e332241b3de2d0799e2393565f2a560ad76374f57bd8a9ef907915ff2fd
+    sha256: dd94e9a70d842529cec764935985d0b17ee4b81769d6358e904329ea8d8931f8
   - name: cat1_classifier.npz
-    sha256: 2228d3dcaf4630e7d04d27d31eef7bf7fa4e9966b4d1a44980ee978248604c11
+    sha256: f4af07a88a13979b530bec96bdcb990afd91ca11ee1de9d6b671434cc0836a01
   - name: cat1_regressor.npz
-    sha256: d635585774158288a1b74414295861b2538b1e20f8157d9c6ae1814823e5b4e8
+    sha256: 7222099306c2cb69cde78c5d6c5a5cd6e391dba79bcd2f79b88fbcf2669d4487
   - name: cat2_classifier.npz
-    sha256: 34c343c718d9a8886568aa277eb4e7908bf59dc049521160638359b84058dca1
+    sha256: 3b54e4da8a7d655d97398c3fbc466be7375dd14eee0ef6fc5f00f8c540d6a821
   - name: cat2_regressor.npz
-    sha256: d7624b46e49f1bea89d22ccbc0f5a27842c2d656f3e064391abb88037adaeb47
+    sha256: 6c69994caf25dfc10e4b78b2d4fa31bf9cce20f001b8a71379cb420f65dad5d2
   - name: cat3_classifier.npz
-    sha256: 9f39ab87632a2e83912533298e23263fa6c150b5222e9ed6063ad2073312412e
+    sha256: aef23326f0af65573e3beeb7acc2f595280878cf82ef644bc681adccb60018dc
   - name: cat3_regressor.npz
-    sha256: 9b37c0728e6ae378c6664c414ddbf1dfd5764ab112bff5d65fa75887d175ae4e
+    sha256: 2cba04f6b901ddf460962da8d721353b173a20e1b030121de8af78c63168b653
   - name: cat4_classifier.npz
-    sha256: c457972d6ec8721b27ba0cabd91d32edd66d70af939f73d01c8079b87bdf6658
+    sha256: 52cf9a83c546c00568ea28580581c312df68f2c886637d79253161de1b3fdcd6
   - name: cat4_regressor.npz
-    sha256: f4c255f30b64d758668d9814b5b13f4dc454db12759bfca032666d08791f9c1e
+    sha256: efda4bf3559771903b22ad3ebfda8f2cc53e2701ad6d9841aaa01478a22f4126
   - name: cat5_classifier.npz
-    sha256: 2a0bca2de55d95449d0e6de2ec0ed2f05af2b5dc7e014a7cdc318aaf86a627a6
+    sha256: a607ca635808244c54b66858b7c77bdd41aa5902f20d6c86ff4a2270224273de
   - name: cat5_regressor.npz
-    sha256: 653f310b4eb693953ae6b4abbf4f41cfd256cdfea26ae722480c00617bf3a0f1
+    sha256: f1f2fb72d3626d6203c276b9417aaf949a19a4a060c33fc4331aa90c5ef0ebea
   - name: cat6_classifier.npz
-    sha256: 8707d3d3fa9807e02e8648183d4d9e01fde1c29e630628539ccc2053f8badda9
+    sha256: 450f43c39d37dbb1477897207c2ad021d790c157a681f269d9361db7700ee747
   - name: cat6_regressor.npz
-    sha256: 98aefc442983dfb7e66d9691cd101072b388211230c364f9354e8e8dda8595f0
+    sha256: c58f80b72a2aa262df10e31930ee1e6a7a1898bbdd20812a959bb7458c6e0ac7
   - name: cat7_classifier.npz
-    sha256: f4a823768102d214fb4cb90ad19c5784f526a648e68804e34423868b9c18dca0
+    sha256: 6507c0b3edd7289d146b1cc11f4ded6f896e1fed58948fedea957f0f4cb9c929
   - name: cat7_regressor.npz
-    sha256: 9f54a8714d0f0666930126f8861c011f7828a118731de251c9c5a54cababec6b
+    sha256: a76a86bcf97d08e82e46ced428326eff01072a77bf739cf0b7c3c5863f01384d
   - name: cat8_classifier.npz
-    sha256: 4eeec5a7822a5a06bcc9397ded94ec256fe068536d2156ed162ff0b0c2411a04
+    sha256: e5510e382a476a75a85668a8d69cdf8c10a0d87064726e1f23a9333cc21f0aec
   - name: cat8_regressor.npz
-    sha256: a351c8d18e0a12d3d85358447fd3fc6446643382b7925ec39b9185c671519577
+    sha256: ea6313897552dfb959b284643703ee5c10dbd968c5c03fed7fd8da197002fd15
   - name: cat9_classifier.npz
-    sha256: 357e75fa654297b7633e53d52b404e93806d61ddc90a61a846fc0e84a4e35e5d
+    sha256: 7bcb83527c2a6badfd3201cd3e889a32d2f48e671b32c6c0918819ed5efdd6cf
   - name: cat9_regressor.npz
-    sha256: 6882ab598ecf4861827c2243a19ab5e356dfe27bf8e1b27a70363b33b2911e5e
+    sha256: 18d6fe13eec9ad196ca7c922f06ba4137be12c8ca9a5f8051c2c88d09f9f1ec4
 - name: cdyn-v4-mlp4x512
-  version: 4
-  description: 4 x 512 ReLU MLP per network (wider and deeper) trained on dataset v4 (n = 12,000) with
+  version: 5
+  description: 4 x 512 ReLU MLP per network (wider and deeper) trained on dataset v4 (n = 24,000) with
     the same recipe
   dataset_version: v4
   metrics:
-    mean_test_accuracy: 0.97331
-    min_test_accuracy: 0.94366
-    mean_test_balanced_accuracy: 0.79363
-    min_test_balanced_accuracy: 0.5
-    mean_test_roc_auc: 0.87244
-    min_test_roc_auc: 0.50053
-    mean_test_mae_objective: 1047.28881
-    max_test_mae_objective: 2240.01095
-    mean_test_mae_com_mm: 12.5155
-    max_test_mae_com_mm: 17.95228
-    mean_test_mae_com_vel_mm_s: 20.74825
-    max_test_mae_com_vel_mm_s: 39.51303
+    mean_test_accuracy: 0.98349
+    min_test_accuracy: 0.96558
+    mean_test_balanced_accuracy: 0.82251
+    min_test_balanced_accuracy: 0.49774
+    mean_test_roc_auc: 0.94207
+    min_test_roc_auc: 0.71512
+    mean_test_mae_objective: 852.67803
+    max_test_mae_objective: 1608.49955
+    mean_test_mae_com_mm: 10.837
+    max_test_mae_com_mm: 15.55962
+    mean_test_mae_com_vel_mm_s: 17.81561
+    max_test_mae_com_vel_mm_s: 30.35053
   held_out:
     split: test
     data: datasets/v4-heldout
     categories:
       0:
-        n: 7493
-        base_rate: 0.543974
-        accuracy: 0.965701
-        balanced_accuracy: 0.963056
-        roc_auc: 0.998371
-        mae_com_mm: 7.079541
-        mae_com_vel_mm_s: 17.606542
+        n: 15390
+        base_rate: 0.55575
+        accuracy: 0.954711
+        balanced_accuracy: 0.949247
+        roc_auc: 0.998953
+        mae_com_mm: 6.262593
+        mae_com_vel_mm_s: 16.025937
       1:
-        n: 2201
-        base_rate: 0.715129
-        accuracy: 0.946388
-        balanced_accuracy: 0.943324
-        roc_auc: 0.990021
-        mae_com_mm: 8.776556
-        mae_com_vel_mm_s: 14.808431
+        n: 4009
+        base_rate: 0.721876
+        accuracy: 0.960838
+        balanced_accuracy: 0.939796
+        roc_auc: 0.994847
+        mae_com_mm: 7.815679
+        mae_com_vel_mm_s: 12.061205
       2:
-        n: 3237
-        base_rate: 0.856966
-        accuracy: 0.951807
-        balanced_accuracy: 0.913403
-        roc_auc: 0.985096
-        mae_com_mm: 14.143746
-        mae_com_vel_mm_s: 39.51303
+        n: 6695
+        base_rate: 0.87991
+        accuracy: 0.971322
+        balanced_accuracy: 0.923021
+        roc_auc: 0.994316
+        mae_com_mm: 11.446664
+        mae_com_vel_mm_s: 30.350525
       3:
-        n: 3620
-        base_rate: 0.837845
-        accuracy: 0.966575
-        balanced_accuracy: 0.953262
-        roc_auc: 0.994768
-        mae_com_mm: 13.467953
-        mae_com_vel_mm_s: 31.739606
+        n: 6749
+        base_rate: 0.860424
+        accuracy: 0.972144
+        balanced_accuracy: 0.961579
+        roc_auc: 0.995719
+        mae_com_mm: 11.631404
+        mae_com_vel_mm_s: 27.392345
       4:
-        n: 1132
-        base_rate: 0.930212
-        accuracy: 0.967314
-        balanced_accuracy: 0.900471
-        roc_auc: 0.966257
-        mae_com_mm: 13.491145
-        mae_com_vel_mm_s: 15.693278
+        n: 2040
+        base_rate: 0.94951
+        accuracy: 0.961765
+        balanced_accuracy: 0.943096
+        roc_auc: 0.981515
+        mae_com_mm: 12.27032
+        mae_com_vel_mm_s: 14.322522
       5:
-        n: 1020
-        base_rate: 0.976471
-        accuracy: 0.978431
-        balanced_accuracy: 0.663655
-        roc_auc: 0.759538
-        mae_com_mm: 17.62034
-        mae_com_vel_mm_s: 22.062707
+        n: 2233
+        base_rate: 0.989252
+        accuracy: 0.984774
+        balanced_accuracy: 0.497737
+        roc_auc: 0.804172
+        mae_com_mm: 15.559618
+        mae_com_vel_mm_s: 17.971501
       6:
-        n: 861
-        base_rate: 0.893148
-        accuracy: 0.932636
-        balanced_accuracy: 0.914443
-        roc_auc: 0.97149
-        mae_com_mm: 10.418209
-        mae_com_vel_mm_s: 12.977065
+        n: 2082
+        base_rate: 0.89049
+        accuracy: 0.955812
+        balanced_accuracy: 0.961726
+        roc_auc: 0.995515
+        mae_com_mm: 7.907455
+        mae_com_vel_mm_s: 9.245452
       7:
-        n: 1760
-        base_rate: 0.993182
-        accuracy: 0.993182
-        balanced_accuracy: 0.5
-        roc_auc: 0.685927
-        mae_com_mm: 10.448135
-        mae_com_vel_mm_s: 10.771642
+        n: 4701
+        base_rate: 0.996384
+        accuracy: 0.99766
+        balanced_accuracy: 0.793691
+        roc_auc: 0.99848
+        mae_com_mm: 9.106435
+        mae_com_vel_mm_s: 10.731313
       8:
-        n: 948
-        base_rate: 0.991561
-        accuracy: 0.991561
+        n: 2259
+        base_rate: 0.994245
+        accuracy: 0.994245
         balanced_accuracy: 0.5
-        roc_auc: 0.500532
-        mae_com_mm: 11.75712
-        mae_com_vel_mm_s: 11.552458
+        roc_auc: 0.715117
+        mae_com_mm: 10.859017
+        mae_com_vel_mm_s: 11.469836
       9:
-        n: 1212
+        n: 2320
         base_rate: 1.0
         accuracy: 1.0
         balanced_accuracy: null
         roc_auc: null
-        mae_com_mm: 17.952284
-        mae_com_vel_mm_s: 30.757726
+        mae_com_mm: 15.510784
+        mae_com_vel_mm_s: 28.585462
   validation:
     split: val
     data: datasets/v4-heldout
     categories:
       0:
-        n: 7323
-        base_rate: 0.55906
-        accuracy: 0.973098
-        balanced_accuracy: 0.970673
-        roc_auc: 0.998596
-        mae_com_mm: 7.333844
-        mae_com_vel_mm_s: 20.713927
+        n: 16008
+        base_rate: 0.539105
+        accuracy: 0.976262
+        balanced_accuracy: 0.974366
+        roc_auc: 0.999432
+        mae_com_mm: 6.013639
+        mae_com_vel_mm_s: 17.127945
       1:
-        n: 2289
-        base_rate: 0.776322
-        accuracy: 0.958497
-        balanced_accuracy: 0.95589
-        roc_auc: 0.990498
-        mae_com_mm: 6.84957
-        mae_com_vel_mm_s: 7.426779
+        n: 4407
+        base_rate: 0.778761
+        accuracy: 0.981393
+        balanced_accuracy: 0.970431
+        roc_auc: 0.996863
+        mae_com_mm: 5.954899
+        mae_com_vel_mm_s: 6.857663
       2:
-        n: 3757
-        base_rate: 0.873037
-        accuracy: 0.980836
-        balanced_accuracy: 0.968421
-        roc_auc: 0.994275
-        mae_com_mm: 12.795555
-        mae_com_vel_mm_s: 21.961777
+        n: 7875
+        base_rate: 0.872889
+        accuracy: 0.981714
+        balanced_accuracy: 0.968188
+        roc_auc: 0.997526
+        mae_com_mm: 10.288924
+        mae_com_vel_mm_s: 20.757239
       3:
-        n: 3626
-        base_rate: 0.871484
-        accuracy: 0.982625
-        balanced_accuracy: 0.968993
-        roc_auc: 0.997219
-        mae_com_mm: 12.45182
-        mae_com_vel_mm_s: 21.875927
+        n: 7723
+        base_rate: 0.873106
+        accuracy: 0.982779
+        balanced_accuracy: 0.968771
+        roc_auc: 0.996399
+        mae_com_mm: 9.953863
+        mae_com_vel_mm_s: 22.052175
       4:
-        n: 1308
-        base_rate: 0.964067
-        accuracy: 0.980887
-        balanced_accuracy: 0.969604
-        roc_auc: 0.992981
-        mae_com_mm: 11.546529
-        mae_com_vel_mm_s: 10.819603
+        n: 2474
+        base_rate: 0.962813
+        accuracy: 0.969281
+        balanced_accuracy: 0.963148
+        roc_auc: 0.986748
+        mae_com_mm: 10.020816
+        mae_com_vel_mm_s: 9.988875
       5:
-        n: 1017
-        base_rate: 0.99115
-        accuracy: 1.0
-        balanced_accuracy: 1.0
-        roc_auc: 1.0
-        mae_com_mm: 15.30134
-        mae_com_vel_mm_s: 12.724326
+        n: 2119
+        base_rate: 0.992449
+        accuracy: 0.996697
+        balanced_accuracy: 0.78125
+        roc_auc: 0.985556
+        mae_com_mm: 14.352484
+        mae_com_vel_mm_s: 14.554859
       6:
-        n: 1149
-        base_rate: 0.94604
-        accuracy: 0.960836
-        balanced_accuracy: 0.956487
-        roc_auc: 0.976051
-        mae_com_mm: 9.204585
-        mae_com_vel_mm_s: 6.732055
+        n: 2379
+        base_rate: 0.923497
+        accuracy: 0.970156
+        balanced_accuracy: 0.961165
+        roc_auc: 0.985035
+        mae_com_mm: 8.26547
+        mae_com_vel_mm_s: 5.987945
       7:
-        n: 2881
-        base_rate: 0.995835
-        accuracy: 0.995835
-        balanced_accuracy: 0.5
-        roc_auc: 0.389944
-        mae_com_mm: 12.434386
-        mae_com_vel_mm_s: 19.204791
+        n: 5250
+        base_rate: 0.997143
+        accuracy: 0.99581
+        balanced_accuracy: 0.599045
+        roc_auc: 0.890035
+        mae_com_mm: 10.956563
+        mae_com_vel_mm_s: 16.120623
       8:
-        n: 1277
-        base_rate: 0.997651
-        accuracy: 0.997651
-        balanced_accuracy: 0.5
-        roc_auc: 0.601256
-        mae_com_mm: 10.619758
-        mae_com_vel_mm_s: 9.56179
+        n: 2539
+        base_rate: 0.997243
+        accuracy: 0.996849
+        balanced_accuracy: 0.499803
+        roc_auc: 0.861318
+        mae_com_mm: 10.953248
+        mae_com_vel_mm_s: 10.403096
       9:
-        n: 1328
-        base_rate: 0.996988
-        accuracy: 0.996988
+        n: 2761
+        base_rate: 0.995292
+        accuracy: 0.995292
         balanced_accuracy: 0.5
-        roc_auc: 0.147281
-        mae_com_mm: 13.626844
-        mae_com_vel_mm_s: 9.506876
+        roc_auc: 0.049015
+        mae_com_mm: 14.37871
+        mae_com_vel_mm_s: 16.685087
   inference_us_per_sample:
-    batch1: 428.735
-    batch64: 58.28
+    batch1: 371.644
+    batch64: 41.065
   files:
   - name: bundle.json
-    sha256: 503d0e52e8b3230d95ea7c2168aa7d47ef17fb547ae0aaa9567c54e28464db6d
+    sha256: f5d382926bfe2b01f62358e3a2cf6d9545282e3cae6ed491ad40129af14986a8
   - name: cat0_classifier.npz
-    sha256: 49d0c3454e3c416665e06124629e59ab71360b9f46b883a13e8a148f41d19cad
+    sha256: 5dcdfd01c9ae056f73baf6aa760acc3656df8c3e47d8af3ea0bba16d56118a43
   - name: cat0_regressor.npz
-    sha256: ae3f574d0e66c48f4b0c7c1fe87ff1dd9d90efcf9df27f979fe348d508adb776
+    sha256: 4811632b3bcbf429c47da8d0c89129fa2ea8cb25cc5dbae4efefe608556eed99
   - name: cat1_classifier.npz
-    sha256: aefea6a7e661a4fd250913c5ed4dfb0302bed1e480312cbd07e9cad5b6b1c2df
+    sha256: e40f4e30dc8f8e0503493e3e50d890225ab33f6baa533d399564040c91d7b435
   - name: cat1_regressor.npz
-    sha256: 31f3954fa1870eee9154ed83ad3e4746441aeed68c6f2d0b276a844e4b4627e6
+    sha256: 7671d3dc68068aaf953af05062d1264a4586f1d4111208ad3cb71918ba19d499
   - name: cat2_classifier.npz
-    sha256: 9c907c1d53c662e3faf20856149fb363cd4d85ac21bebc43472346309d00b55f
+    sha256: b6d1a8bf7306212048a6ad059fd3a6d0e7346e4ab25d02311962cbec1c18d3e5
   - name: cat2_regressor.npz
-    sha256: 9e60a69ecd183ed44f88267b47c1dbf8b49d3307706227ad4a3d5ee33fe073ed
+    sha256: fe249bcad8c67cdddc94a37deec2f1affa450ed8c8574db3a42e77276fc8ba4a
   - name: cat3_classifier.npz
-    sha256: 7d524149570a57cf21c128251ed67bcac9e8930854a90601be29c47f07b13a0a
+    sha256: b0c642fcda2e722f810cfde3cbb978d702eee24ac8083be4a40a9d5c03713ea7
   - name: cat3_regressor.npz
-    sha256: c7bbd9beccec0192d1a894a18bedeeee699b5c6f56c3e38f42a74ddd734d487d
+    sha256: e56c3b5a879bef83e9b3decc28dcbafdc991373413585602656a40ac9425984b
   - name: cat4_classifier.npz
-    sha256: 0885c94473b12e4b1a3c287b23b976f07e690a45376caeb38542038e36eb7e94
+    sha256: df3d6599262b86111bce276eb25745575c89aafe0b4ed3e76b8c0bd71139e80a
   - name: cat4_regressor.npz
-    sha256: db7437163039170405855ad9aaea4ea3f8e785eceba367d5bc342fbf67c16348
+    sha256: dec95b8c27faefaf49adfc877be0457968114313c000dacda359dbd2a2143a69
   - name: cat5_classifier.npz
-    sha256: df887a5f0dd14e1680383c682bdbdc9140380cd6cf4743af9e4bc2c4a5a521bd
+    sha256: 6469a4b6fca3b72b32e6d97d6f795ba95950555fc694da09e554a6032c897da5
   - name: cat5_regressor.npz
-    sha256: fe940b568053424e3bc86f5b55c52e24b0a2a6d5efc08f59ae5d66e2caeb30f9
+    sha256: b0931c9e46c285e9029f90a8dc6d8ad4b1f35352d6e2faeb9aa5f237b7f64c2e
   - name: cat6_classifier.npz
-    sha256: 27c28fa0523d390e543aa4453a65e4c9021260dcc80558aac30e53cf5e2d1959
+    sha256: a7e3e1777e88b37d7d697cdcacce29c660e78b2aaae210ce46fcc32e602e3a27
   - name: cat6_regressor.npz
-    sha256: 6a710e4cdc55785bc35b8ee915e23d44b2020dc738b36099bcf99e8ef7d66dc2
+    sha256: d23bb1410dfb0857449a389b95d741d9ff4ce3b4cd45d602584fcdc858539b3c
   - name: cat7_classifier.npz
-    sha256: bbf5ce7774fe6c809e128fff6fff0890f593fbff710df599088b47ff794d7a15
+    sha256: 05d1db477f60c7c3d76379509446dde9da07a79002cab48361b6484c5eb67fe3
   - name: cat7_regressor.npz
-    sha256: 375b2d83e6d95562db8874e1a37f6e28c78081f01f08e469fc6011f04e0f1942
+    sha256: 385d1dddecc5fad5af06c6401cb1ad3f83ab5248328ca092d26a9b3156c1d6cd
   - name: cat8_classifier.npz
-    sha256: 7e83e48504345156195d0723cbf701c1a564343a4b476602f1924c5960192b3d
+    sha256: 52823de3659d061ff56df8b34f63bc81b581cbf40ffc0d93864313da2375d495
   - name: cat8_regressor.npz
-    sha256: 30ca8070b77dd8f43959081ed62a4b1eaed70adfe9c245f682ceb10260aa3f36
+    sha256: 49d0b014e35a060cb79cb67662444754d128eda9fed4fb221ee77d67c1854c2e
   - name: cat9_classifier.npz
-    sha256: 459818fa3645ce1dcd23f45629020fd8c33145264c8688cee5730d09dabae678
+    sha256: 357a2e372101cb849eda4168b444212d6ab4ade56bc6d5d0b074075b29b80ce6
   - name: cat9_regressor.npz
-    sha256: 8490d9c7de5f56836b91f7d425d66a73712facfed10fcd5c39c7b351bceb103d
+    sha256: df06590e9a940c741e2ca80e25375d5e5e33e35a099e2e8e91de71374dd25e64
 - name: cdyn-mlp3x256
   version: 4
   description: The paper's architecture (3 x 256 ReLU MLP per network; dropout 0.1 and weight decay 0.05
