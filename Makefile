@@ -49,7 +49,7 @@ mlflow-ui: setup
 	$(BIN)/mlflow ui --backend-store-uri sqlite:///mlflow.db \
 		--default-artifact-root ./mlartifacts --host 127.0.0.1 --port 5000
 
-# Dataset v4 (n = 12,000 rows per category at least, dvc.yaml's n_v4; the paper's 100,000 is 16 CPU hours): pulled from the DVC remote you configure, or rebuilt
+# Dataset v4 (n = 24,000 rows per category at least, dvc.yaml's n_v4; the paper's 100,000 is 16 CPU hours): pulled from the DVC remote you configure, or rebuilt
 # (resumable) without one, then checked against the committed manifest (datasets/README.md).
 data: setup
 	$(PYTHON) datagen/fetch.py

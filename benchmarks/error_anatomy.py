@@ -10,7 +10,10 @@ absolute error [mm/s], whose row mean is the Fig. 9 MAE) is broken down three wa
 - **by scene:** the median scene's MAE, and the share of the total error carried by the worst
   10 % of the rows and by the two worst scenes. A held-out MAE measured on a few dozen scenes can
   be carried by a handful of them; the 90 % scene-bootstrap interval says how far it can move.
-- **by final CoM speed** [m/s]: the optimizer's label.
+- **by final CoM speed** [m/s]: the optimizer's label; and the rows that end moving (at
+  ``MOVING`` m/s or more) as one group: their share of the rows and of the error, their MAE,
+  the median relative error |v_pred - v| / |v| and the median cosine between v_pred and v
+  (the direction right, the size wrong, or both).
 - **the objective's ranking:** Spearman's rank correlation and the median absolute error of the
   predicted objective (what the planner's edge cost needs), beside its MAE.
 - **by forced acceleration** [m/s^2] of the stance held during the whole transition (the initial
@@ -44,6 +47,7 @@ ROOT = Path(__file__).resolve().parents[1]
 G = 9.81  # [m/s^2]
 SPEED_BANDS = (0.0, 0.1, 0.3, 0.6, 1.0, np.inf)  # final CoM speed [m/s]
 ACCEL_BANDS = (0.0, 1e-6, 0.5, 1.5, np.inf)  # forced acceleration [m/s^2]
+MOVING = 0.1  # final CoM speed [m/s] from which a row ends moving
 
 
 def forced_acceleration(rotations: list[np.ndarray], mu: float) -> float:
@@ -93,6 +97,27 @@ def _bands(values, errors, edges) -> list[dict]:
                 }
             )
     return out
+
+
+def moving_rows(vel_true: np.ndarray, vel_pred: np.ndarray, err: np.ndarray) -> dict | None:
+    """The rows ending at MOVING m/s or more (velocities (N, 3) [m/s], err the per-row errors
+    [mm/s]): their share of rows and of the error, MAE [mm/s], median relative error and median
+    cosine of the predicted to the true velocity; None without such rows."""
+    speed = np.linalg.norm(vel_true, axis=1)
+    m = speed >= MOVING
+    if not m.any():
+        return None
+    pred = np.linalg.norm(vel_pred[m], axis=1)
+    cos = (vel_true[m] * vel_pred[m]).sum(1) / speed[m] / np.maximum(pred, 1e-12)
+    return {
+        "rows": float(m.mean()),
+        "share": float(err[m].sum() / err.sum()),
+        "mae": float(err[m].mean()),
+        "median_relative_error": float(
+            np.median(np.linalg.norm(vel_pred[m] - vel_true[m], axis=1) / speed[m])
+        ),
+        "median_cosine": float(np.median(cos)),
+    }
 
 
 def anatomy(bundle, data_dir: Path, category: int, mu: float) -> dict:
@@ -147,6 +172,7 @@ def anatomy(bundle, data_dir: Path, category: int, mu: float) -> dict:
         "objective_mae": float(np.mean(np.abs(obj - obj_true))),
         "objective_mean": float(np.mean(obj_true)),
         "by_final_speed": _bands(speed, err, SPEED_BANDS),
+        "moving": moving_rows(d.y[te, 4:7], vel, err),
         "by_forced_accel": _bands(acc, err, ACCEL_BANDS),
     }
 
@@ -192,6 +218,12 @@ def main() -> None:
                 for b in bands
             )
             print(f"    {name} [{unit}]: {cells}")
+        if (mv := a["moving"]) is not None:
+            print(
+                f"    ending at >= {MOVING:g} m/s: {mv['rows']:.0%} rows, MAE {mv['mae']:.1f}, "
+                f"{mv['share']:.0%} of error; median relative error "
+                f"{mv['median_relative_error']:.2f}, median cosine {mv['median_cosine']:.3f}"
+            )
     print(json.dumps({"model": args.model, "data": str(data), "categories": out}))
 
 

@@ -35,7 +35,15 @@ def project_copy(tmp_path) -> Path:
             shutil.copy(src, dst / name)
     spec = yaml.safe_load((dst / "dvc.yaml").read_text())
     spec["vars"][0].update(
-        {"n": 2, "n_v4_first": 2, "n_v4_second": 2, "n_v4": 2, "shard_size": 2, "seed": 0, "workers": 1}
+        {
+            "n": 2,
+            "n_v4_first": 2,
+            "n_v4_second": 2,
+            "n_v4": 2,
+            "shard_size": 2,
+            "seed": 0,
+            "workers": 1,
+        }
     )
     (dst / "dvc.yaml").write_text(yaml.safe_dump(spec, sort_keys=False))
     (dst / "conf" / "datagen" / "default.yaml").write_text(

@@ -1,0 +1,62 @@
+"""benchmarks/error_anatomy.py: the forced-acceleration LP and the moving rows' summary,
+checked against what they must be by construction."""
+
+from __future__ import annotations
+
+import importlib.util
+
+import numpy as np
+import pytest
+
+from planner.geometry import rpy_to_matrix
+from tests.conftest import ROOT
+
+# a script, not a package module: loaded from its file
+_spec = importlib.util.spec_from_file_location(
+    "error_anatomy", ROOT / "benchmarks" / "error_anatomy.py"
+)
+ea = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(ea)
+
+
+def test_forced_acceleration_matches_the_slope_in_closed_form():
+    """Flat feet hold the robot at rest; so does a slope inside the inner pyramid
+    (tan(pitch) <= mu / sqrt(2) along the pyramid's axis). Past it, the force nearest to
+    vertical lies on the pyramid's edge at pitch - atan(mu / sqrt(2)) from it, and the smallest
+    L1 acceleration is g tan(pitch - atan(mu / sqrt(2))) (horizontal only, the vertical part
+    cancelled by the force's size). Two slopes facing each other cancel sideways: zero."""
+    mu = 0.5
+    phi = np.arctan(mu / np.sqrt(2.0))
+    flat = [rpy_to_matrix(np.zeros(3)), rpy_to_matrix(np.zeros(3))]
+    assert ea.forced_acceleration(flat, mu) == pytest.approx(0.0, abs=1e-9)
+    slope = lambda t: [rpy_to_matrix(np.array([0.0, t, 0.0]))]  # noqa: E731
+    assert ea.forced_acceleration(slope(0.9 * phi), mu) == pytest.approx(0.0, abs=1e-9)
+    for t in (0.4, 0.6, 0.8, -0.6):
+        want = ea.G * np.tan(abs(t) - phi)
+        assert ea.forced_acceleration(slope(t), mu) == pytest.approx(want, rel=1e-6), t
+    facing = slope(0.8) + slope(-0.8)
+    assert ea.forced_acceleration(facing, mu) == pytest.approx(0.0, abs=1e-9)
+
+
+def test_moving_rows_summary_by_construction():
+    """Rows ending below MOVING m/s are left out; a prediction at half the true velocity has
+    relative error 0.5 and cosine 1, one at right angles cosine 0."""
+    rng = np.random.default_rng(0)
+    still = rng.normal(scale=0.01, size=(6, 3))
+    still *= (0.5 * ea.MOVING / np.linalg.norm(still, axis=1))[:, None]
+    moving = rng.normal(size=(4, 3))
+    moving *= (1.0 / np.linalg.norm(moving, axis=1))[:, None]  # 1 m/s each
+    true = np.vstack([still, moving])
+    pred = np.vstack([still, 0.5 * moving])
+    err = 1e3 * np.abs(true - pred).mean(axis=1)
+    out = ea.moving_rows(true, pred, err)
+    assert out["rows"] == pytest.approx(0.4)
+    assert out["share"] == pytest.approx(1.0)  # the still rows are predicted exactly
+    assert out["mae"] == pytest.approx(err[6:].mean())
+    assert out["median_relative_error"] == pytest.approx(0.5)
+    assert out["median_cosine"] == pytest.approx(1.0)
+
+    side = np.cross(moving, [0.0, 0.0, 1.0])
+    out = ea.moving_rows(moving, side, 1e3 * np.abs(moving - side).mean(axis=1))
+    assert out["median_cosine"] == pytest.approx(0.0, abs=1e-12)
+    assert ea.moving_rows(still, still, np.zeros(len(still))) is None
