@@ -13,17 +13,14 @@ from planner.contact import Stance
 from planner.robot import EFFECTORS, Robot
 
 from .buckets import MappedSequences
-from .check import check_trajectory
 from .compiled import compile_cache
-from .config import INTEGRATION, OptimizerConfig
+from .config import OptimizerConfig
 from .fast import fatrop_options, reach_certificate, solver_options
 from .momentum import MomentumCertifier
+from .outcome import certified, checked_solve
 from .problem import Built, Masks, assemble, build_nlp, masks_key
 from .result import SequenceResult, TransitionResult
 from .schedule import Move, Schedule, build_schedule, transition_schedule
-from .trajectory import make_trajectory
-
-SUCCESS = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
 
 
 class CentroidalOptimizer:
@@ -271,7 +268,7 @@ class CentroidalOptimizer:
                 sched, self.robot, cfg.final_com_lo, cfg.final_com_hi, cfg.feasibility_tol
             )
             if cert is not None:
-                return self._certified("reach_certificate", cert.message(), t0)
+                return certified("reach_certificate", cert.message(), t0)
         check_s = time.perf_counter() - t0  # solve times exclude the build and assemble
         fast = False
         if self.maps_sequence(sched):
@@ -290,7 +287,7 @@ class CentroidalOptimizer:
             t1 = time.perf_counter()
             mcert = self.momentum(sched, self.robot, com_w, vel_w, cfg)
             if mcert is not None:
-                out = self._certified("momentum_certificate", mcert.message(), t1)
+                out = certified("momentum_certificate", mcert.message(), t1)
                 out.solve_time_s += check_s
                 return out
             check_s += time.perf_counter() - t1
@@ -309,6 +306,11 @@ class CentroidalOptimizer:
         res.solve_time_s += check_s
         res.warm = warm
         return res
+
+    def _run(
+        self, solver: ca.Function, built: Built, sched: Schedule, args: dict, name: str
+    ) -> TransitionResult:
+        return checked_solve(solver, built, sched, args, name, self.robot, self.config)
 
     def _after_fast_failure(
         self,
@@ -329,7 +331,7 @@ class CentroidalOptimizer:
         if self.config.momentum_certificate == "fallback":
             mcert = self.momentum(sched, self.robot, com_w, vel_w, self.config)
             if mcert is not None:
-                out = self._certified("momentum_certificate", mcert.message(), t1)
+                out = certified("momentum_certificate", mcert.message(), t1)
                 out.solve_time_s += first.solve_time_s
                 out.iterations = first.iterations
                 return out
@@ -338,55 +340,3 @@ class CentroidalOptimizer:
         res.solve_time_s += first.solve_time_s + lp_s
         res.iterations += first.iterations
         return res
-
-    @staticmethod
-    def _certified(name: str, message: str, t0: float) -> TransitionResult:
-        """An infeasible result proved by certificate ``name`` (no solve), timed from t0."""
-        res = TransitionResult.failed(name, message)
-        res.solve_time_s, res.solver = time.perf_counter() - t0, name
-        return res
-
-    def _run(
-        self, solver: ca.Function, built: Built, sched: Schedule, args: dict, name: str
-    ) -> TransitionResult:
-        """One nlpsol call on assembled arguments, checked by recomputation."""
-        t0 = time.perf_counter()
-        sol = solver(**args)
-        solve_s = time.perf_counter() - t0
-        stats = solver.stats()
-        status = str(stats.get("return_status", "unknown"))
-        success = bool(stats.get("success", False)) or status in SUCCESS
-        x = np.asarray(sol["x"]).ravel()
-        traj = make_trajectory(built.layout, sched, self.robot, self.config, x)
-        report = check_trajectory(traj, self.robot)
-        viol = report.max_violation
-        feasible = success and viol <= self.config.feasibility_tol
-        if feasible:
-            message = ""
-        elif not success:
-            message = f"solver: {status}"
-        else:
-            name_, val = report.worst()
-            message = f"solver converged but {name_} violated by {val:.3g}"
-        objective = float(sol["f"])
-        return TransitionResult(
-            feasible=feasible,
-            objective=objective if np.isfinite(objective) else float("inf"),
-            com=traj.com[-1].copy(),
-            com_vel=traj.lin_mom[-1] / self.robot.mass,
-            status=status,
-            message=message,
-            iterations=int(stats.get("iter_count", -1)),
-            solve_time_s=solve_s,
-            trajectory=traj,
-            max_violation=viol,
-            violations=report.violations,
-            integration=INTEGRATION,
-            solver=name,
-            raw={
-                "key": built.key,
-                "x": x,
-                "lam_x": np.asarray(sol["lam_x"]).ravel(),
-                "lam_g": np.asarray(sol["lam_g"]).ravel(),
-            },
-        )
