@@ -202,6 +202,7 @@ stages:
       - models/plots.py
       - models/tracking.py
       - models/bundling.py
+      - models/provenance.py
       - models/registry.py
       - models/register.py
       - planner/bundle.py

@@ -22,6 +22,7 @@ from models.data import (
 from models.metrics import classifier_metrics, regressor_metrics
 from models.nets import MLPSpec, export_ops
 from models.plots import confusion_png, objective_png
+from models.provenance import data_provenance
 from models.tracking import flatten, setup
 from planner.bundle import Network
 
@@ -158,11 +159,15 @@ def _scenes(data: CategoryData, rows: np.ndarray) -> list[int]:
     return sorted(int(v) for v in np.unique(data.scene[rows]))
 
 
-def part_meta(cfg: DictConfig, data: CategoryData, split: tuple, entry: dict) -> dict:
-    """The ``category.json`` of a bundle part: the networks, features and the scenes split."""
+def part_meta(
+    cfg: DictConfig, data: CategoryData, split: tuple, entry: dict, provenance: dict
+) -> dict:
+    """The ``category.json`` of a bundle part: the networks, features, the scenes split and the
+    build trained on (:func:`models.provenance.data_provenance`)."""
     return {
         "category": data.category,
         "dataset_version": data.version,
+        "data": provenance,
         "feature_names": data.feature_names,
         "split": {
             "fractions": list(cfg.train.split),
@@ -178,12 +183,16 @@ def part_meta(cfg: DictConfig, data: CategoryData, split: tuple, entry: dict) ->
     }
 
 
-def log_inputs(cfg: DictConfig, spec: MLPSpec, data: CategoryData, split: tuple) -> None:
-    """Tags and parameters of the active run: what was trained on what."""
+def log_inputs(
+    cfg: DictConfig, spec: MLPSpec, data: CategoryData, split: tuple, provenance: dict
+) -> None:
+    """Tags and parameters of the active run: what was trained on what (the build's hashes as
+    ``data.*`` tags)."""
     import mlflow
 
     tags = {"category": str(data.category), "model": spec.name, "dataset": str(cfg.data)}
     mlflow.set_tags({**tags, "dataset_version": data.version, "kind": "category"})
+    mlflow.set_tags({f"data.{k}": str(v) for k, v in provenance.items()})
     mlflow.log_params(flatten(OmegaConf.to_container(cfg, resolve=True)))
     mlflow.log_params(
         {
@@ -262,6 +271,7 @@ def train_category(cfg: DictConfig) -> dict:
 
     spec = instantiate(cfg.arch)
     data, split = load_split(cfg)
+    provenance = data_provenance(cfg.data, data.category)  # the build just loaded
     torch.set_num_threads(int(cfg.train.threads))
     L.seed_everything(int(cfg.seed), workers=True, verbose=False)
     exp_id = setup(cfg.mlflow.tracking_uri, cfg.mlflow.experiment, cfg.mlflow.artifact_root)
@@ -271,7 +281,7 @@ def train_category(cfg: DictConfig) -> dict:
     with active as run, tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         if not resumed:
-            log_inputs(cfg, spec, data, split)
+            log_inputs(cfg, spec, data, split, provenance)
             state.run_id = run.info.run_id
             state.save()
         logger = _RunLogger(tracking_uri=mlflow.get_tracking_uri(), run_id=run.info.run_id)
@@ -286,7 +296,7 @@ def train_category(cfg: DictConfig) -> dict:
             m = evaluate_network(task, entry[task], part, data, dm.rows(2), tmp / FIGURES[task])
             m[f"{task}_epochs"] = epochs
             metrics.update({f"test_{kk}": float(v) for kk, v in m.items()})
-        meta = part_meta(cfg, data, split, entry)
+        meta = part_meta(cfg, data, split, entry, provenance)
         (part / "category.json").write_text(json.dumps(meta, indent=1))
         log_outputs(cfg, tmp, part, metrics)
     state.finish()

@@ -281,6 +281,15 @@ def test_train_register_resolve_report(tiny_data, tmp_path, monkeypatch):
     assert paths["cdyn-test"].is_relative_to(tmp_path / "cache" / "registry")
     bundle = load_bundle(paths["cdyn-test"])
     assert bundle.categories == (0, 4) and bundle.meta["objective_units"] == "si"
+    # the build trained on, recorded per category and once for the bundle (models/provenance.py)
+    from models.provenance import data_provenance
+
+    build = bundle.meta["dataset_build"]
+    assert build["manifest_sha256"] == data_provenance(tiny_data, 0)["manifest_sha256"]
+    assert build["unrecorded"] == [] and build["manifest_sha256"] is not None
+    for k in (0, 4):
+        assert bundle.meta["categories"][str(k)]["data"] == data_provenance(tiny_data, k)
+    assert run.data.tags["data.manifest_sha256"] == build["manifest_sha256"]
     # a registered name comes before the zoo's entry of that name
     register_bundle(paths["cdyn-test"], "cdyn-mlp3x256", tracking_uri=uri)
     assert load_bundle(resolve_model("cdyn-mlp3x256", uri)).categories == (0, 4)
@@ -342,6 +351,32 @@ def test_train_register_resolve_report(tiny_data, tmp_path, monkeypatch):
     paired = text.split("Paired differences")[1].splitlines()
     diff_row = next(ln for ln in paired if ln.startswith("| 0 | models:/cdyn-test/1 |"))
     assert "+0.0 (+0.0 to +0.0)" in diff_row  # itself: zero, interval zero
+    check_one_build_per_bundle(tmp_path, tiny_data, runs, client)
+
+
+def check_one_build_per_bundle(tmp_path, tiny_data, runs, client) -> None:
+    """A category retrained on a grown build of the same dataset cannot be bundled with one
+    trained on the old build: registration refuses, names both builds' categories, and
+    registers nothing."""
+    import json
+    import shutil
+
+    from models.register import register
+    from models.training import train_category
+
+    grown = tmp_path / "grown" / "v3"
+    shutil.copytree(tiny_data, grown)
+    manifest = json.loads((grown / "manifest.json").read_text())
+    manifest["rows"] += 1  # another build: the same rows suffice to train on
+    (grown / "manifest.json").write_text(json.dumps(manifest))
+    overrides = ("category=0", f"data={grown}", "max_epochs=1", "train.batch_size=64")
+    new0 = train_category(mlflow_cfg(tmp_path, "train", *overrides))["run_id"]
+    before = len(client.search_model_versions("name='cdyn-test'"))
+    cfg = mlflow_cfg(tmp_path, "register", "name=cdyn-test", f"data={tiny_data}")
+    cfg.runs = {0: new0, 4: runs[4]}
+    with pytest.raises(DyncontactError, match=r"different builds .*categories 0: .*categories 4:"):
+        register(cfg)
+    assert len(client.search_model_versions("name='cdyn-test'")) == before
 
 
 def check_thresholds(bundle, data_dir) -> None:
