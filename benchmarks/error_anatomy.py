@@ -100,18 +100,29 @@ def _bands(values, errors, edges) -> list[dict]:
 
 
 def moving_rows(vel_true: np.ndarray, vel_pred: np.ndarray, err: np.ndarray) -> dict | None:
-    """The rows ending at MOVING m/s or more (velocities (N, 3) [m/s], err the per-row errors
-    [mm/s]): their share of rows and of the error, MAE [mm/s], median relative error and median
-    cosine of the predicted to the true velocity; None without such rows."""
+    """The rows that end moving, at MOVING m/s or more, as one group.
+
+    Args:
+        vel_true: the labels' final CoM velocities (N, 3) [m/s].
+        vel_pred: the predicted ones (N, 3) [m/s].
+        err: the per-row errors (N,) [mm/s] (mean over axes of the absolute error).
+
+    Returns:
+        {"rows", "share", "mae", "median_relative_error", "median_cosine"}: their share of the
+        rows and of the error (NaN if the error is zero everywhere), their MAE [mm/s], and the
+        medians of |v_pred - v| / |v| and of the cosine between v_pred and v; None without such
+        rows.
+    """
     speed = np.linalg.norm(vel_true, axis=1)
     m = speed >= MOVING
     if not m.any():
         return None
     pred = np.linalg.norm(vel_pred[m], axis=1)
     cos = (vel_true[m] * vel_pred[m]).sum(1) / speed[m] / np.maximum(pred, 1e-12)
+    total = err.sum()
     return {
         "rows": float(m.mean()),
-        "share": float(err[m].sum() / err.sum()),
+        "share": float(err[m].sum() / total) if total > 0 else float("nan"),
         "mae": float(err[m].mean()),
         "median_relative_error": float(
             np.median(np.linalg.norm(vel_pred[m] - vel_true[m], axis=1) / speed[m])

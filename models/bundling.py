@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import json
 import shutil
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -57,56 +56,53 @@ def summarize(metrics: dict[str, dict[str, float]]) -> dict[str, float]:
 def build_bundle(client, runs: dict[int, str], name: str, out: Path, description: str = "") -> Path:
     """Download each run's ``bundle_part`` and write one bundle folder with ``bundle.json``.
 
-    The parts are assembled in a folder beside ``out`` and moved into place at the end, so a
-    failure (a download, or runs trained on different builds of the dataset:
-    :func:`models.provenance.common_build`) leaves an existing ``out`` as it was.
+    Raises:
+        MixedBuildsError: the runs trained on different builds of the data
+            (:func:`models.provenance.common_build`).
     """
     import mlflow
 
     out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    work = Path(tempfile.mkdtemp(prefix=f".{out.name}.", dir=out.parent))
-    try:
-        new = work / "bundle"
-        new.mkdir()
-        cats, metrics, versions = {}, {}, set()
-        for k, run_id in sorted(runs.items()):
-            part = Path(
-                mlflow.artifacts.download_artifacts(
-                    run_id=run_id, artifact_path="bundle_part", dst_path=str(work / str(k))
-                )
+    if out.exists():
+        shutil.rmtree(out)
+    out.mkdir(parents=True)
+    cats, metrics, versions = {}, {}, set()
+    tmp = out / ".download"
+    for k, run_id in sorted(runs.items()):
+        part = Path(
+            mlflow.artifacts.download_artifacts(
+                run_id=run_id, artifact_path="bundle_part", dst_path=str(tmp / str(k))
             )
-            entry = json.loads((part / "category.json").read_text())
-            for kind in ("classifier", "regressor"):
-                shutil.copy(part / entry[kind]["file"], new / entry[kind]["file"])
-            versions.add(entry["dataset_version"])
-            keys = ("classifier", "regressor", "feature_names", "split", "dataset_version")
-            cats[str(k)] = {key: entry[key] for key in keys}
-            cats[str(k)]["data"] = entry.get("data")  # None: a run from before the record
-            run = client.get_run(run_id)
-            cats[str(k)]["run_id"] = run_id
-            metrics[str(k)] = {
-                m: run.data.metrics[m] for m in sorted(run.data.metrics) if m.startswith("test_")
-            }
-        meta = {
-            "schema": BUNDLE_SCHEMA,
-            "name": name,
-            "description": description,
-            "dataset_version": ",".join(sorted(versions)),
-            # one build for every category, or no bundle (models/provenance.py)
-            "dataset_build": common_build({int(k): c["data"] for k, c in cats.items()}),
-            # checked by planner.bundle.ModelBundle against the optimizer's when the bundle loads
-            "objective_units": OBJECTIVE_UNITS,
-            "categories": cats,
-            "metrics": summarize(metrics),
-            "category_metrics": metrics,
+        )
+        entry = json.loads((part / "category.json").read_text())
+        for kind in ("classifier", "regressor"):
+            shutil.copy(part / entry[kind]["file"], out / entry[kind]["file"])
+        versions.add(entry["dataset_version"])
+        cats[str(k)] = {
+            key: entry[key]
+            for key in ("classifier", "regressor", "feature_names", "split", "dataset_version")
         }
-        (new / BUNDLE_FILE).write_text(json.dumps(meta, indent=1))
-        if out.exists():
-            shutil.rmtree(out)
-        new.rename(out)
-    finally:
-        shutil.rmtree(work, ignore_errors=True)
+        cats[str(k)]["build"] = entry.get("build")  # None: a run from before the record
+        run = client.get_run(run_id)
+        cats[str(k)]["run_id"] = run_id
+        metrics[str(k)] = {
+            m: run.data.metrics[m] for m in sorted(run.data.metrics) if m.startswith("test_")
+        }
+    shutil.rmtree(tmp)
+    meta = {
+        "schema": BUNDLE_SCHEMA,
+        "name": name,
+        "description": description,
+        "dataset_version": ",".join(sorted(versions)),
+        # one build for every category, or no bundle (models/provenance.py)
+        "dataset_build": common_build({int(k): c["build"] for k, c in cats.items()}),
+        # checked by planner.bundle.ModelBundle against the optimizer's when the bundle loads
+        "objective_units": OBJECTIVE_UNITS,
+        "categories": cats,
+        "metrics": summarize(metrics),
+        "category_metrics": metrics,
+    }
+    (out / BUNDLE_FILE).write_text(json.dumps(meta, indent=1))
     return out
 
 

@@ -2,9 +2,10 @@
 checked to be one build for every category when a bundle is assembled.
 
 A dataset version names a generator (``v4``), not a build: v4 was built at n = 6,000 and grown
-to 12,000 and 24,000 in place, and each zoo version is trained on one of those. The manifest
-(``datasets/<version>/manifest.json``) lists every shard with its sha256, so its hash names the
-build, and the hash of one category's entry names the rows that category trained on.
+to 12,000, 24,000 and 48,000 in place, and each zoo version is trained on one of those. The
+manifest (``datasets/<version>/manifest.json``) lists every shard with its sha256, so its hash
+names the build, and the hash of one category's entry names the rows that category trained on.
+Both are hashes of canonical JSON, so re-indenting a manifest changes neither.
 """
 
 from __future__ import annotations
@@ -16,6 +17,18 @@ from pathlib import Path
 from planner.errors import DyncontactError
 
 MANIFEST = "manifest.json"
+FIELDS = ("manifest_sha256", "category_sha256", "manifest_rows", "category_rows")
+
+
+class MixedBuildsError(DyncontactError):
+    """The category runs of one bundle were trained on different builds of the data (or some
+    recorded none), or its thresholds would be chosen on another build."""
+
+
+def _canonical_sha256(obj) -> str:
+    return hashlib.sha256(
+        json.dumps(obj, sort_keys=True, separators=(",", ":")).encode()
+    ).hexdigest()
 
 
 def data_provenance(data_dir: str | Path, category: int) -> dict:
@@ -23,24 +36,30 @@ def data_provenance(data_dir: str | Path, category: int) -> dict:
 
     Returns:
         {"manifest_sha256", "category_sha256", "manifest_rows", "category_rows"}: the sha256 of
-        the manifest file, of its entry for ``category`` (canonical JSON), and their row counts;
-        every value None where the folder has no manifest (or it lists no such category).
+        the manifest and of its entry for ``category`` (canonical JSON), and their row counts.
+        All four are None where the folder has no manifest; the two ``category_*`` ones are
+        None where the manifest lists no such category.
+
+    Raises:
+        DyncontactError: the manifest is not a JSON object with a ``categories`` object (the
+            message names the file).
     """
     path = Path(data_dir) / MANIFEST
-    out = dict.fromkeys(("manifest_sha256", "category_sha256", "manifest_rows", "category_rows"))
+    out = dict.fromkeys(FIELDS)
     if not path.is_file():
         return out
-    raw = path.read_bytes()
     try:
-        manifest = json.loads(raw)
+        manifest = json.loads(path.read_bytes())
     except json.JSONDecodeError as exc:
         raise DyncontactError(f"{path}: not a JSON manifest ({exc})") from exc
-    out["manifest_sha256"] = hashlib.sha256(raw).hexdigest()
+    cats = manifest.get("categories") if isinstance(manifest, dict) else None
+    if not isinstance(cats, dict):
+        raise DyncontactError(f"{path}: a manifest is a JSON object with a 'categories' object")
+    out["manifest_sha256"] = _canonical_sha256(manifest)
     out["manifest_rows"] = manifest.get("rows")
-    entry = manifest.get("categories", {}).get(str(category))
-    if entry is not None:
-        canonical = json.dumps(entry, sort_keys=True, separators=(",", ":")).encode()
-        out["category_sha256"] = hashlib.sha256(canonical).hexdigest()
+    entry = cats.get(str(category))
+    if isinstance(entry, dict):
+        out["category_sha256"] = _canonical_sha256(entry)
         out["category_rows"] = entry.get("rows")
     return out
 
@@ -53,12 +72,13 @@ def common_build(records: dict[int, dict | None]) -> dict:
             the record existed}.
 
     Returns:
-        {"manifest_sha256", "manifest_rows", "unrecorded"}: the shared manifest hash (None if no
-        category recorded one) and the categories without a record.
+        {"manifest_sha256", "manifest_rows", "unrecorded"}: the shared manifest hash and rows,
+        and the categories without a record (all of them for runs from before the record,
+        whose bundle then says nothing about its build).
 
     Raises:
-        DyncontactError: two categories were trained on different builds; the message lists
-            the categories of each build and the fix.
+        MixedBuildsError: two categories were trained on different builds, or some categories
+            recorded a build and others none; the message lists the categories of each.
     """
     builds: dict[str, list[int]] = {}
     rows: dict[str, int | None] = {}
@@ -70,14 +90,17 @@ def common_build(records: dict[int, dict | None]) -> dict:
             continue
         builds.setdefault(sha, []).append(k)
         rows[sha] = rec.get("manifest_rows")
-    if len(builds) > 1:
-        listed = "; ".join(
-            f"categories {', '.join(map(str, ks))}: manifest {sha[:12]} ({rows[sha]} rows)"
+    if len(builds) > 1 or (builds and unrecorded):
+        listed = [
+            f"categories {', '.join(map(str, ks))}: manifest {sha[:12]} "
+            f"({'rows unknown' if rows[sha] is None else f'{rows[sha]} rows'})"
             for sha, ks in builds.items()
-        )
-        raise DyncontactError(
-            f"the category runs were trained on different builds of the dataset ({listed}); "
-            "retrain the categories of the older build on the current one "
+        ]
+        if unrecorded:
+            listed.append(f"categories {', '.join(map(str, unrecorded))}: no build recorded")
+        raise MixedBuildsError(
+            f"the category runs were trained on different builds of the data ({'; '.join(listed)})"
+            "; retrain the categories so that every one trains on the same build "
             "(python models/train.py category=K arch=... data=...), then register again"
         )
     sha = next(iter(builds), None)
@@ -86,3 +109,30 @@ def common_build(records: dict[int, dict | None]) -> dict:
         "manifest_rows": rows.get(sha) if sha else None,
         "unrecorded": unrecorded,
     }
+
+
+def check_same_build(build: dict, data_dir: str | Path, what: str) -> None:
+    """Raise MixedBuildsError if ``data_dir`` holds another build than ``build`` (a
+    ``common_build`` result); a bundle without a recorded build, or data without a manifest,
+    passes. ``what`` says what the data is for (in the message)."""
+    want = build.get("manifest_sha256")
+    have = data_provenance(data_dir, 0)["manifest_sha256"]
+    if want is not None and have is not None and have != want:
+        raise MixedBuildsError(
+            f"{data_dir}: manifest {have[:12]}, but the runs trained on manifest {want[:12]}; "
+            f"{what} must use the build the networks trained on (point data= at it)"
+        )
+
+
+def check_resumed_build(run_id: str, provenance: dict, data, folder: str | Path) -> None:
+    """Raise MixedBuildsError if the run being resumed started on another build of ``data``
+    (its ``data.manifest_sha256`` tag) than the one loaded now."""
+    from mlflow import MlflowClient
+
+    then = MlflowClient().get_run(run_id).data.tags.get("data.manifest_sha256")
+    now = provenance.get("manifest_sha256")
+    if then is not None and now is not None and then != now:
+        raise MixedBuildsError(
+            f"run {run_id} started on manifest {then[:12]} of {data}, which now holds manifest "
+            f"{now[:12]}: the data changed under a killed run; remove {folder} to train afresh"
+        )

@@ -14,12 +14,14 @@ from planner.cli import call_or_exit
 
 def register(cfg: DictConfig) -> dict:
     """Build the bundle from runs and register it; returns name, version, runs and metrics."""
+    import json
     import shutil
 
     import mlflow
     from mlflow import MlflowClient
 
     from models.bundling import build_bundle, calibrate_thresholds, latest_runs
+    from models.provenance import check_same_build
     from models.registry import register_bundle
     from models.tracking import setup
 
@@ -36,6 +38,9 @@ def register(cfg: DictConfig) -> dict:
     with tempfile.TemporaryDirectory() as tmp:
         bundle = build_bundle(client, runs, cfg.name, Path(tmp) / cfg.name, cfg.description)
         rate = cfg.threshold.max_infeasible_passed
+        if rate is not None:  # the validation scenes of the build the runs trained on
+            build = json.loads((bundle / "bundle.json").read_text())["dataset_build"]
+            check_same_build(build, cfg.data, "choosing the thresholds")
         thresholds = calibrate_thresholds(bundle, cfg.data, rate) if rate is not None else {}
         meta = (bundle / "bundle.json").read_text()
         tags = {"dataset": cfg.data, "architecture": cfg.arch.name}
@@ -44,8 +49,6 @@ def register(cfg: DictConfig) -> dict:
         )
         if cfg.out:
             shutil.copytree(bundle, cfg.out, dirs_exist_ok=True)
-    import json
-
     metrics = json.loads(meta)["metrics"]
     for k, v in metrics.items():
         client.set_model_version_tag(cfg.name, mv.version, k, f"{v:.6g}")

@@ -22,7 +22,7 @@ from models.data import (
 from models.metrics import classifier_metrics, regressor_metrics
 from models.nets import MLPSpec, export_ops
 from models.plots import confusion_png, objective_png
-from models.provenance import data_provenance
+from models.provenance import check_resumed_build, data_provenance
 from models.tracking import flatten, setup
 from planner.bundle import Network
 
@@ -167,7 +167,7 @@ def part_meta(
     return {
         "category": data.category,
         "dataset_version": data.version,
-        "data": provenance,
+        "build": provenance,
         "feature_names": data.feature_names,
         "split": {
             "fractions": list(cfg.train.split),
@@ -192,7 +192,7 @@ def log_inputs(
 
     tags = {"category": str(data.category), "model": spec.name, "dataset": str(cfg.data)}
     mlflow.set_tags({**tags, "dataset_version": data.version, "kind": "category"})
-    mlflow.set_tags({f"data.{k}": str(v) for k, v in provenance.items()})
+    mlflow.set_tags({f"data.{k}": str(v) for k, v in provenance.items() if v is not None})
     mlflow.log_params(flatten(OmegaConf.to_container(cfg, resolve=True)))
     mlflow.log_params(
         {
@@ -284,6 +284,8 @@ def train_category(cfg: DictConfig) -> dict:
             log_inputs(cfg, spec, data, split, provenance)
             state.run_id = run.info.run_id
             state.save()
+        else:  # a killed run continues only on the build it started on
+            check_resumed_build(run.info.run_id, provenance, cfg.data, state.folder)
         logger = _RunLogger(tracking_uri=mlflow.get_tracking_uri(), run_id=run.info.run_id)
         part = tmp / "bundle_part"
         part.mkdir()

@@ -60,3 +60,6 @@ def test_moving_rows_summary_by_construction():
     out = ea.moving_rows(moving, side, 1e3 * np.abs(moving - side).mean(axis=1))
     assert out["median_cosine"] == pytest.approx(0.0, abs=1e-12)
     assert ea.moving_rows(still, still, np.zeros(len(still))) is None
+    exact = ea.moving_rows(moving, moving, np.zeros(len(moving)))  # no error at all
+    assert np.isnan(exact["share"]) and exact["mae"] == 0.0
+    assert exact["median_relative_error"] == 0.0

@@ -288,7 +288,7 @@ def test_train_register_resolve_report(tiny_data, tmp_path, monkeypatch):
     assert build["manifest_sha256"] == data_provenance(tiny_data, 0)["manifest_sha256"]
     assert build["unrecorded"] == [] and build["manifest_sha256"] is not None
     for k in (0, 4):
-        assert bundle.meta["categories"][str(k)]["data"] == data_provenance(tiny_data, k)
+        assert bundle.meta["categories"][str(k)]["build"] == data_provenance(tiny_data, k)
     assert run.data.tags["data.manifest_sha256"] == build["manifest_sha256"]
     # a registered name comes before the zoo's entry of that name
     register_bundle(paths["cdyn-test"], "cdyn-mlp3x256", tracking_uri=uri)
@@ -361,6 +361,7 @@ def check_one_build_per_bundle(tmp_path, tiny_data, runs, client) -> None:
     import json
     import shutil
 
+    from models.provenance import MixedBuildsError
     from models.register import register
     from models.training import train_category
 
@@ -374,7 +375,7 @@ def check_one_build_per_bundle(tmp_path, tiny_data, runs, client) -> None:
     before = len(client.search_model_versions("name='cdyn-test'"))
     cfg = mlflow_cfg(tmp_path, "register", "name=cdyn-test", f"data={tiny_data}")
     cfg.runs = {0: new0, 4: runs[4]}
-    with pytest.raises(DyncontactError, match=r"different builds .*categories 0: .*categories 4:"):
+    with pytest.raises(MixedBuildsError, match=r"different builds .*categories 0: .*categories 4:"):
         register(cfg)
     assert len(client.search_model_versions("name='cdyn-test'")) == before
 

@@ -310,6 +310,7 @@ class CentroidalOptimizer:
     def _run(
         self, solver: ca.Function, built: Built, sched: Schedule, args: dict, name: str
     ) -> TransitionResult:
+        """:func:`checked_solve` with this optimizer's robot and config."""
         return checked_solve(solver, built, sched, args, name, self.robot, self.config)
 
     def _after_fast_failure(
