@@ -127,9 +127,11 @@ def check_same_build(build: dict, data_dir: str | Path, what: str) -> None:
 def check_resumed_build(run_id: str, provenance: dict, data, folder: str | Path) -> None:
     """Raise MixedBuildsError if the run being resumed started on another build of ``data``
     (its ``data.manifest_sha256`` tag) than the one loaded now."""
+    import mlflow
     from mlflow import MlflowClient
 
-    then = MlflowClient().get_run(run_id).data.tags.get("data.manifest_sha256")
+    client = MlflowClient(tracking_uri=mlflow.get_tracking_uri())  # the active run's store
+    then = client.get_run(run_id).data.tags.get("data.manifest_sha256")
     now = provenance.get("manifest_sha256")
     if then is not None and now is not None and then != now:
         raise MixedBuildsError(

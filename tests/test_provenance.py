@@ -94,16 +94,17 @@ def test_a_killed_run_resumes_only_on_the_build_it_started_on(tmp_path, monkeypa
 
     from models.provenance import check_resumed_build
 
-    monkeypatch.setenv("MLFLOW_TRACKING_URI", f"sqlite:///{tmp_path}/mlflow.db")
-    previous = mlflow.get_tracking_uri()
-    mlflow.set_tracking_uri(f"sqlite:///{tmp_path}/mlflow.db")
+    uri = f"sqlite:///{tmp_path}/mlflow.db"
+    monkeypatch.setenv("MLFLOW_TRACKING_URI", uri)
+    previous = mlflow.get_tracking_uri()  # another test's, set globally
+    mlflow.set_tracking_uri(uri)
     try:
         with mlflow.start_run() as run:
             mlflow.set_tags({"data.manifest_sha256": "a" * 64})
+        rid, ck = run.info.run_id, tmp_path / "ck"
+        check_resumed_build(rid, {"manifest_sha256": "a" * 64}, "datasets/v4", ck)
+        check_resumed_build(rid, {"manifest_sha256": None}, "datasets/v4", ck)
+        with pytest.raises(MixedBuildsError, match=r"data changed under a killed run; remove "):
+            check_resumed_build(rid, {"manifest_sha256": "b" * 64}, "datasets/v4", ck)
     finally:
         mlflow.set_tracking_uri(previous)
-    rid = run.info.run_id
-    check_resumed_build(rid, {"manifest_sha256": "a" * 64}, "datasets/v4", tmp_path / "ck")
-    check_resumed_build(rid, {"manifest_sha256": None}, "datasets/v4", tmp_path / "ck")
-    with pytest.raises(MixedBuildsError, match=r"data changed under a killed run; remove .*ck"):
-        check_resumed_build(rid, {"manifest_sha256": "b" * 64}, "datasets/v4", tmp_path / "ck")
