@@ -65,7 +65,7 @@ def compare(cfg: DictConfig, bundles: dict, tables: dict, others: list) -> dict:
     from models.comparison import compare_markdown
     from models.leaderboard import rank, table_scores
     from models.plots import reliability_png
-    from models.reporting import CI_LEVEL, calibration_curves, evaluate
+    from models.reporting import CI_LEVEL, calibration_curves, evaluate, output
 
     out = Path(str(cfg.out))
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -80,7 +80,7 @@ def compare(cfg: DictConfig, bundles: dict, tables: dict, others: list) -> dict:
         }
         reference, note = rank(val)[0], "the best on validation scenes"
     for ref, rows in tables.items():
-        png = out.with_name(f"{out.name}.{re.sub(r'[^A-Za-z0-9_.-]+', '_', ref)}.calibration.png")
+        png = output(out, f".{re.sub(r'[^A-Za-z0-9_.-]+', '_', ref)}.calibration.png")
         files.append(str(reliability_png(calibration_curves(rows), png, f"calibration: {ref}")))
     title = f"### {', '.join(refs)} on {cfg.data} ({cfg.split} split)"
     title += f"; reference {reference}: {note}"
@@ -88,7 +88,7 @@ def compare(cfg: DictConfig, bundles: dict, tables: dict, others: list) -> dict:
         tables, reference, int(cfg.bootstrap.draws), int(cfg.bootstrap.seed), CI_LEVEL
     )
     text = title + "\n\n" + body
-    md = out.with_suffix(".compare.md")
+    md = output(out, ".compare.md")
     md.write_text(text + "\n")
     return {"text": text, "files": [str(md), *files], "rows": tables, "reference": reference}
 

@@ -256,14 +256,22 @@ def calibration_curves(rows: list[dict], bins: int = 10) -> dict[int, dict]:
     }
 
 
+def output(out_stem: str | Path, ending: str) -> Path:
+    """``<out_stem><ending>``: the ending appended to the whole stem, so that a stem with a dot
+    (``reports/zoo.v5``) keeps it (``Path.with_suffix`` would replace ``.v5``); a stem that
+    already ends in ``.md`` or ``.csv`` loses that first."""
+    out = Path(out_stem)
+    name = out.name[: -len(out.suffix)] if out.suffix in (".md", ".csv") else out.name
+    return out.with_name(name + ending)
+
+
 def write(rows: list[dict], out_stem: str | Path, title: str) -> tuple[Path, Path, Path]:
     """``<out>.md``, ``<out>.csv`` and the reliability plot ``<out>.calibration.png``."""
     from models.plots import reliability_png
 
-    out = Path(out_stem)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    md, cs = out.with_suffix(".md"), out.with_suffix(".csv")
-    png = out.with_suffix(".calibration.png")
+    Path(out_stem).parent.mkdir(parents=True, exist_ok=True)
+    md, cs = output(out_stem, ".md"), output(out_stem, ".csv")
+    png = output(out_stem, ".calibration.png")
     md.write_text(markdown(rows, title))
     with open(cs, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=COLUMNS, extrasaction="ignore")

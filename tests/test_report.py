@@ -283,6 +283,17 @@ def test_report_prints_base_rates_scores_and_calibration(calibrated, tmp_path):
     assert header[2:6] == ["feasible_fraction", "accuracy", "paper_accuracy", "balanced_accuracy"]
 
 
+def test_output_names_keep_a_dotted_stem_and_touch_no_other_report(tmp_path):
+    """`out=reports/zoo.v5` writes zoo.v5.md, zoo.v5.compare.md, ...; it once wrote zoo.md and
+    zoo.compare.md, over another report (Path.with_suffix replaced `.v5`)."""
+    from models.reporting import output
+
+    assert output(tmp_path / "zoo.v5", ".compare.md") == tmp_path / "zoo.v5.compare.md"
+    assert output(tmp_path / "zoo.v5", ".md") == tmp_path / "zoo.v5.md"
+    assert output(tmp_path / "r", ".calibration.png") == tmp_path / "r.calibration.png"
+    assert output(tmp_path / "f9.md", ".csv") == tmp_path / "f9.csv"  # a stem given as the .md
+
+
 def test_compare_pairs_against_the_best_on_validation(calibrated, tmp_path):
     from models.report import report
 
@@ -302,6 +313,12 @@ def test_compare_pairs_against_the_best_on_validation(calibrated, tmp_path):
     cells = [c.strip() for c in row0.strip("|").split("|")]
     assert cells[3] == "+0.000" and cells[4] == cells[5] == "+0.0 (+0.0 to +0.0)"
     assert len(list(tmp_path.glob("r.*.calibration.png"))) == 2
+    # a dotted stem: its own files, and the report of the plain stem left as it was
+    before = (tmp_path / "r.compare.md").read_text()
+    report(report_cfg(tmp_path, *ov, f"out={tmp_path}/r.v2"))
+    assert (tmp_path / "r.v2.compare.md").is_file()
+    assert len(list(tmp_path.glob("r.v2.*.calibration.png"))) == 2
+    assert (tmp_path / "r.compare.md").read_text() == before
 
 
 def test_zoo_publish_list_and_rank(calibrated, tmp_path):
