@@ -58,8 +58,9 @@ data: setup
 data-v3: setup
 	$(BIN)/dvc repro datagen_v3
 
-# The zoo on v4 (make data first): three architectures, same recipe, each registered as
-# cdyn-v4-<arch> with its bundle in models/zoo/ (dvc.yaml's train stage).
+# The zoo on v4 (make data first): four architectures (resmlp_physics among them), same
+# recipe, each registered as cdyn-v4-<arch> with its bundle in models/zoo/ (dvc.yaml's train
+# stage).
 train: setup
 	$(BIN)/dvc repro train
 

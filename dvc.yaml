@@ -174,14 +174,16 @@ stages:
   # `python models/zoo.py publish models/zoo/NAME NAME --version N --data datasets/v4-heldout`.
   train:
     cmd: >-
-      python models/train.py -m category=0,1,2,3,4,5,6,7,8,9 arch=mlp3x256,resmlp,mlp4x512
-      data=datasets/${zoo_version} train.threads=1
+      python models/train.py -m category=0,1,2,3,4,5,6,7,8,9
+      arch=mlp3x256,resmlp,mlp4x512,resmlp_physics data=datasets/${zoo_version} train.threads=1
       && python models/register.py name=cdyn-v4-resmlp arch=resmlp data=datasets/${zoo_version}
       out=models/zoo/cdyn-v4-resmlp
       && python models/register.py name=cdyn-v4-mlp3x256 arch=mlp3x256
       data=datasets/${zoo_version} out=models/zoo/cdyn-v4-mlp3x256
       && python models/register.py name=cdyn-v4-mlp4x512 arch=mlp4x512
       data=datasets/${zoo_version} out=models/zoo/cdyn-v4-mlp4x512
+      && python models/register.py name=cdyn-v4-resmlp-physics arch=resmlp_physics
+      data=datasets/${zoo_version} out=models/zoo/cdyn-v4-resmlp-physics
     deps:
       - datasets/${zoo_version}/category=0
       - datasets/${zoo_version}/category=1
@@ -207,12 +209,15 @@ stages:
       - models/register.py
       - planner/bundle.py
       - planner/network.py
+      - planner/forced.py
+      - planner/transitions/categories.py
       - datagen/split.py
     params:
       - conf/train/default.yaml:
       - conf/arch/mlp3x256.yaml:
       - conf/arch/resmlp.yaml:
       - conf/arch/mlp4x512.yaml:
+      - conf/arch/resmlp_physics.yaml:
       - conf/register.yaml:
           - threshold
     outs:
@@ -220,6 +225,7 @@ stages:
           cache: false
       - models/zoo/cdyn-v4-mlp3x256
       - models/zoo/cdyn-v4-mlp4x512
+      - models/zoo/cdyn-v4-resmlp-physics
 
   # The Fig. 9 table of the default bundle on v4's held-out (test) scenes, from the committed
   # held-out rows, so it reproduces on a fresh clone.
@@ -238,6 +244,7 @@ stages:
       - models/data.py
       - planner/bundle.py
       - planner/network.py
+      - planner/forced.py
     params:
       - conf/report.yaml:
     outs:

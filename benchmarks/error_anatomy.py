@@ -17,10 +17,11 @@ absolute error [mm/s], whose row mean is the Fig. 9 MAE) is broken down three wa
 - **the objective's ranking:** Spearman's rank correlation and the median absolute error of the
   predicted objective (what the planner's edge cost needs), beside its MAE.
 - **by forced acceleration** [m/s^2] of the stance held during the whole transition (the initial
-  contacts without the one that moves or breaks): the smallest CoM acceleration (L1 norm) any
+  contacts without the one that moves or breaks): the size of the smallest CoM acceleration any
   set of contact forces inside the optimizer's friction pyramids (|f_t| <= mu / sqrt(2) f_n per
-  axis) can produce, by one LP. Zero means the stance can hold the robot at rest; above zero,
-  the feet stand on surfaces too steep for their friction and every trajectory must accelerate.
+  axis) can produce (:func:`planner.forced.forced_acceleration`, the physics inputs of
+  ``resmlp_physics``). Zero means the stance can hold the robot at rest; above zero, the feet
+  stand on surfaces too steep for their friction and every trajectory must accelerate.
 
 The last line is one JSON object.
 """
@@ -36,50 +37,18 @@ from pathlib import Path
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import numpy as np
-from scipy.optimize import linprog
 
 from models.metrics import row_abs_error
 from models.resolve import resolve_model
 from planner.bundle import load_bundle
+from planner.forced import forced_acceleration
 from planner.geometry import rpy_to_matrix
+from planner.transitions.categories import CATEGORIES
 
 ROOT = Path(__file__).resolve().parents[1]
-G = 9.81  # [m/s^2]
 SPEED_BANDS = (0.0, 0.1, 0.3, 0.6, 1.0, np.inf)  # final CoM speed [m/s]
 ACCEL_BANDS = (0.0, 1e-6, 0.5, 1.5, np.inf)  # forced acceleration [m/s^2]
 MOVING = 0.1  # final CoM speed [m/s] from which a row ends moving
-
-
-def forced_acceleration(rotations: list[np.ndarray], mu: float) -> float:
-    """Smallest L1 norm |a|_1 [m/s^2] of a CoM acceleration a with sum_i f_i = m (a - g), each
-    f_i in contact i's friction pyramid.
-
-    Args:
-        rotations: world-from-contact rotation of each contact (z: the surface normal).
-        mu: friction coefficient; the pyramid is the optimizer's inner one, mu / sqrt(2) per axis.
-    """
-    c = mu / np.sqrt(2.0)
-    # the square pyramid |f_x|, |f_y| <= c f_n is spanned by its four corner rays
-    edges = np.array([[c, c, 1], [c, -c, 1], [-c, c, 1], [-c, -c, 1]]).T  # contact frame
-    gen = np.hstack([r @ edges for r in rotations])  # forces in body weights
-    n = gen.shape[1]
-    # gen lam - a_plus + a_minus = e_z (a in units of g), minimise |a|_1
-    a_eq = np.hstack([gen, -np.eye(3), np.eye(3)])
-    res = linprog(np.r_[np.zeros(n), np.ones(6)], A_eq=a_eq, b_eq=[0.0, 0.0, 1.0], method="highs")
-    if res.status != 0:
-        raise RuntimeError(f"forced-acceleration LP failed: {res.message}")
-    return G * float(res.fun)
-
-
-def held_contacts(feature_names: list[str]) -> list[str]:
-    """The contacts kept through the transition: the initial ones without the moving one (its
-    new pose is ``new_<effector>``) or, in the break categories 4 and 8, the left palm (the
-    broken one after mirroring, see planner.transitions.categories)."""
-    effs = list(dict.fromkeys(n.split(".")[0] for n in feature_names if not n.startswith("com")))
-    new = [e[4:] for e in effs if e.startswith("new_")]
-    initial = [e for e in effs if not e.startswith("new_")]
-    gone = set(new) if new else {"left_palm"}
-    return [e for e in initial if e not in gone]
 
 
 def _bands(values, errors, edges) -> list[dict]:
@@ -151,15 +120,17 @@ def anatomy(bundle, data_dir: Path, category: int, mu: float) -> dict:
     )
     worst_rows = np.sort(err)[::-1][: max(1, len(err) // 10)]
     col = {n: i for i, n in enumerate(d.feature_names)}
-    held = held_contacts(d.feature_names)
+    held = list(CATEGORIES[category].held)
     acc = np.array(
         [
-            forced_acceleration(
-                [
-                    rpy_to_matrix(d.x[i, [col[f"{e}.{a}"] for a in ("roll", "pitch", "yaw")]])
-                    for e in held
-                ],
-                mu,
+            np.linalg.norm(
+                forced_acceleration(
+                    [
+                        rpy_to_matrix(d.x[i, [col[f"{e}.{a}"] for a in ("roll", "pitch", "yaw")]])
+                        for e in held
+                    ],
+                    mu,
+                )
             )
             for i in te
         ]

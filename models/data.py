@@ -22,6 +22,8 @@ from datagen.split import scene_parts
 from datagen.verify import verify_category
 from planner.bundle import encode_inputs, log_objective, objective_median
 from planner.errors import DyncontactError
+from planner.forced import physics_spec
+from planner.transitions.categories import CATEGORIES
 
 TARGETS = ("objective", "com.x", "com.y", "com.z", "com_vel.x", "com_vel.y", "com_vel.z")
 
@@ -188,6 +190,8 @@ class TransitionDataModule(L.LightningDataModule):
         encoding: ``raw``, ``sincos`` or ``rotation`` inputs (the architecture's).
         angle_margin: duplication band [rad] (raw only); batch_size: minibatch size (both
             ``train.*`` of conf/train/default.yaml).
+        physics: append the physics features (planner.forced) of the category's held and
+            final stance to the inputs (the architecture's ``physics``).
     """
 
     def __init__(
@@ -198,12 +202,16 @@ class TransitionDataModule(L.LightningDataModule):
         encoding: str,
         angle_margin: float,
         batch_size: int,
+        physics: bool = False,
     ):
         super().__init__()
         self.data, self.split, self.task = data, split, task
         self.batch_size = int(batch_size)
         angle_margin = float(angle_margin)
         self.input_spec = {"encoding": encoding, "angle_idx": data.angle_idx.tolist()}
+        if physics:
+            cat = CATEGORIES[data.category]
+            self.input_spec["physics"] = physics_spec(data.feature_names, cat.held, cat.final)
         tr = split[0] if task == "classifier" else split[0][data.feasible[split[0]]]
         x_tr = data.x[tr]
         src = np.arange(len(tr))

@@ -24,6 +24,8 @@ class MLPSpec:
             ``rotation`` (each contact orientation as its frame's x axis and normal).
         dropout: dropout probability after each hidden ReLU while training (plain MLP only; an
             identity at inference, so the exported bundle is unchanged).
+        physics: append the forced CoM accelerations of the held and the final stance to the
+            inputs (planner.forced, computed from the features' contact orientations).
     """
 
     name: str
@@ -32,6 +34,7 @@ class MLPSpec:
     blocks: int = 0
     encoding: str = "raw"
     dropout: float = 0.0
+    physics: bool = False
 
     def __post_init__(self) -> None:
         if self.encoding not in ENCODINGS:

@@ -95,7 +95,13 @@ def data_module(
 ) -> TransitionDataModule:
     """The data module of ``task`` on ``split``, as training builds it from ``cfg.train``."""
     return TransitionDataModule(
-        data, split, task, spec.encoding, cfg.train.angle_margin, cfg.train.batch_size
+        data,
+        split,
+        task,
+        spec.encoding,
+        cfg.train.angle_margin,
+        cfg.train.batch_size,
+        physics=spec.physics,
     )
 
 

@@ -777,3 +777,237 @@ models:
   - name: cat9_regressor.npz
     sha256: 8ec476fa480aab13ed591f0ec1143ac90626b79ad50ba6a1ff36fd4d0ef1c2f8
   bundled: models/zoo/cdyn-mlp3x256
+- name: cdyn-v4-resmlp-physics
+  version: 1
+  description: 'resmlp (256-wide stem, 4 pre-LayerNorm residual blocks) with physics inputs: the forced
+    CoM accelerations of the held and of the final stance (planner.forced: the smallest acceleration the
+    contacts'' friction pyramids allow, zero where the stance can stand still) appended to the raw features;
+    trained on dataset v4 (n = 24,000) with zoo version 5''s recipe (conf/train/default.yaml)'
+  dataset_version: v4
+  metrics:
+    mean_test_accuracy: 0.9864
+    min_test_accuracy: 0.96594
+    mean_test_balanced_accuracy: 0.855
+    min_test_balanced_accuracy: 0.5
+    mean_test_roc_auc: 0.9367
+    min_test_roc_auc: 0.5313
+    mean_test_mae_objective: 777.0561
+    max_test_mae_objective: 1636.18462
+    mean_test_mae_com_mm: 8.37999
+    max_test_mae_com_mm: 12.41637
+    mean_test_mae_com_vel_mm_s: 15.31319
+    max_test_mae_com_vel_mm_s: 28.51395
+  held_out:
+    split: test
+    data: datasets/v4-heldout
+    categories:
+      0:
+        n: 15390
+        base_rate: 0.55575
+        accuracy: 0.961079
+        balanced_accuracy: 0.956297
+        roc_auc: 0.999434
+        mae_com_mm: 4.328955
+        mae_com_vel_mm_s: 11.90427
+      1:
+        n: 4009
+        base_rate: 0.721876
+        accuracy: 0.974807
+        balanced_accuracy: 0.957465
+        roc_auc: 0.99806
+        mae_com_mm: 6.242833
+        mae_com_vel_mm_s: 11.714164
+      2:
+        n: 6695
+        base_rate: 0.87991
+        accuracy: 0.96475
+        balanced_accuracy: 0.908009
+        roc_auc: 0.992717
+        mae_com_mm: 8.620279
+        mae_com_vel_mm_s: 28.513951
+      3:
+        n: 6749
+        base_rate: 0.860424
+        accuracy: 0.981479
+        balanced_accuracy: 0.96478
+        roc_auc: 0.997356
+        mae_com_mm: 9.619501
+        mae_com_vel_mm_s: 24.527426
+      4:
+        n: 2040
+        base_rate: 0.94951
+        accuracy: 0.968137
+        balanced_accuracy: 0.941855
+        roc_auc: 0.978147
+        mae_com_mm: 9.792753
+        mae_com_vel_mm_s: 12.044306
+      5:
+        n: 2233
+        base_rate: 0.989252
+        accuracy: 0.990148
+        balanced_accuracy: 0.582881
+        roc_auc: 0.937076
+        mae_com_mm: 11.019645
+        mae_com_vel_mm_s: 13.877708
+      6:
+        n: 2082
+        base_rate: 0.89049
+        accuracy: 0.954371
+        balanced_accuracy: 0.958993
+        roc_auc: 0.996291
+        mae_com_mm: 6.541572
+        mae_com_vel_mm_s: 9.227283
+      7:
+        n: 4701
+        base_rate: 0.996384
+        accuracy: 0.999362
+        balanced_accuracy: 0.94107
+        roc_auc: 0.999887
+        mae_com_mm: 7.349907
+        mae_com_vel_mm_s: 9.8557
+      8:
+        n: 2259
+        base_rate: 0.994245
+        accuracy: 0.994245
+        balanced_accuracy: 0.5
+        roc_auc: 0.531304
+        mae_com_mm: 7.868044
+        mae_com_vel_mm_s: 8.977598
+      9:
+        n: 2320
+        base_rate: 1.0
+        accuracy: 1.0
+        balanced_accuracy: null
+        roc_auc: null
+        mae_com_mm: 12.416369
+        mae_com_vel_mm_s: 22.489477
+  validation:
+    split: val
+    data: datasets/v4-heldout
+    categories:
+      0:
+        n: 16008
+        base_rate: 0.539105
+        accuracy: 0.976574
+        balanced_accuracy: 0.974655
+        roc_auc: 0.999592
+        mae_com_mm: 3.949237
+        mae_com_vel_mm_s: 12.762123
+      1:
+        n: 4407
+        base_rate: 0.778761
+        accuracy: 0.986839
+        balanced_accuracy: 0.973928
+        roc_auc: 0.998845
+        mae_com_mm: 4.593225
+        mae_com_vel_mm_s: 6.446296
+      2:
+        n: 7875
+        base_rate: 0.872889
+        accuracy: 0.983111
+        balanced_accuracy: 0.968988
+        roc_auc: 0.998293
+        mae_com_mm: 7.890818
+        mae_com_vel_mm_s: 19.237399
+      3:
+        n: 7723
+        base_rate: 0.873106
+        accuracy: 0.983944
+        balanced_accuracy: 0.969439
+        roc_auc: 0.998249
+        mae_com_mm: 7.965015
+        mae_com_vel_mm_s: 19.258644
+      4:
+        n: 2474
+        base_rate: 0.962813
+        accuracy: 0.974535
+        balanced_accuracy: 0.965876
+        roc_auc: 0.996181
+        mae_com_mm: 7.797904
+        mae_com_vel_mm_s: 8.523247
+      5:
+        n: 2119
+        base_rate: 0.992449
+        accuracy: 0.996697
+        balanced_accuracy: 0.78125
+        roc_auc: 0.962791
+        mae_com_mm: 10.325321
+        mae_com_vel_mm_s: 12.841725
+      6:
+        n: 2379
+        base_rate: 0.923497
+        accuracy: 0.985288
+        balanced_accuracy: 0.969358
+        roc_auc: 0.987758
+        mae_com_mm: 6.189398
+        mae_com_vel_mm_s: 6.109719
+      7:
+        n: 5250
+        base_rate: 0.997143
+        accuracy: 0.996381
+        balanced_accuracy: 0.566094
+        roc_auc: 0.994371
+        mae_com_mm: 8.834641
+        mae_com_vel_mm_s: 14.822418
+      8:
+        n: 2539
+        base_rate: 0.997243
+        accuracy: 0.997637
+        balanced_accuracy: 0.571429
+        roc_auc: 0.955992
+        mae_com_mm: 7.927346
+        mae_com_vel_mm_s: 8.108329
+      9:
+        n: 2761
+        base_rate: 0.995292
+        accuracy: 0.995292
+        balanced_accuracy: 0.5
+        roc_auc: 0.511645
+        mae_com_mm: 11.127092
+        mae_com_vel_mm_s: 13.392571
+  inference_us_per_sample:
+    batch1: 636.532
+    batch64: 77.887
+  files:
+  - name: bundle.json
+    sha256: faa905dab583d322e0b5b87693efc2a4baabe6076865e2f9920ae11dd4c7f33e
+  - name: cat0_classifier.npz
+    sha256: 38af180f851c8c36da3cd769d5dde8198e5452ea44857b4361aff2a905684e92
+  - name: cat0_regressor.npz
+    sha256: 636c0e9d753d35cc34ac874ad48891e78c4fa8159f7dc4e0d59485523f747a9e
+  - name: cat1_classifier.npz
+    sha256: 3f669917b3df84b6775603bd97e9131308544ae6849dba2bb84441e5fb0a945d
+  - name: cat1_regressor.npz
+    sha256: 218e65212938315866f5a5fb7ee6e90fc02bcb887fa5051fcc4f659e42feb38c
+  - name: cat2_classifier.npz
+    sha256: 6c0e089d91070c44d878f7c76192e0783367347e6d4dfaea9255942df81cb132
+  - name: cat2_regressor.npz
+    sha256: ab26beb63ec27f34e77bffd4e20aa2f167281d3da68bf91c2acd4239390e678f
+  - name: cat3_classifier.npz
+    sha256: 492a9767d0bb8235784f5d837e382a2f070a4f0f92ac2eeef48b7dd9d0fe370d
+  - name: cat3_regressor.npz
+    sha256: a3af2a5b14c4797cdd530a0f2360d69cf69d790dce18b50ec4eeac8ad59f8902
+  - name: cat4_classifier.npz
+    sha256: be5f667f0b1cb7d7ff4732f726c1cc0a2107f5ed515156675cdeceaf075d928d
+  - name: cat4_regressor.npz
+    sha256: 2913956aff6afc6d1e95edabeb0f2b068c13c99267144fa48d3445c16193ff43
+  - name: cat5_classifier.npz
+    sha256: 4cfe783c98e0abc0d4fa069e00f12bb48c3b51a736e9f24b5a66044c5104fec6
+  - name: cat5_regressor.npz
+    sha256: de613dfcd1241c7e8d4f1bd59325039682f02454ebeec5b814b5895e606c0ddc
+  - name: cat6_classifier.npz
+    sha256: 0e594f68f9712cc128498aaae76721c2a0ff87cd6e6c111c3e83113d56ffdb50
+  - name: cat6_regressor.npz
+    sha256: 7f39568052a298bbe774c1dcf54f10272c71a2f71f17dc3bbc7fedce40eb611a
+  - name: cat7_classifier.npz
+    sha256: 9839f3789fce74e5b0350cf52d0ad73c0acb672be9f3ff958726295043e5c942
+  - name: cat7_regressor.npz
+    sha256: 4b09d7e05767c098aa066c149c90f35618a88811f7bfeb99a31e4a6200ff9cb5
+  - name: cat8_classifier.npz
+    sha256: d97ae0d7a37a02c05fc74f43def85e1ac3b5ada87562c66fc6fe6333e6a7a02f
+  - name: cat8_regressor.npz
+    sha256: 038cdaa7bca4d30bcad791fc2b8dab5eacff41ecd61676a6e9536263ed395c17
+  - name: cat9_classifier.npz
+    sha256: 911bbfdbb0dcb2d1ff3e8ab5197b37db0b5b5ca451756a67e2f35203a31d47d5
+  - name: cat9_regressor.npz
+    sha256: 25a8702f7d18d0046c556db173d38a7429eb3691112ad161e33b5cdc28975753

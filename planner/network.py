@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from planner.errors import DyncontactError, UnknownChoiceError
+from planner.forced import physics_features
 from planner.geometry import rpy_to_matrix
 
 
@@ -31,14 +32,24 @@ ENCODINGS = ("raw", "sincos", "rotation")
 
 
 def encode_inputs(x: np.ndarray, spec: Mapping) -> np.ndarray:
-    """Apply the input encoding of ``spec`` to the angle columns ``angle_idx``.
+    """Apply the input encoding of ``spec`` to the angle columns ``angle_idx``, then append
+    the physics features if ``spec`` has ``physics``.
 
     ``raw`` keeps the angles; ``sincos`` replaces each by its sine and cosine; ``rotation``
     replaces each (roll, pitch, yaw) triple by the contact frame's x axis and normal (the first
     and third columns of R = Rz Ry Rx, 6 values): continuous, and the normal that sets the
     friction cone is an input instead of a trigonometric function the network must learn.
+    ``physics`` (:func:`planner.forced.physics_spec`) appends the forced CoM accelerations
+    [m/s^2] of the held and the final stance (:func:`planner.forced.physics_features`).
     """
     x = np.asarray(x, dtype=np.float64)
+    enc = _encode_angles(x, spec)
+    if spec.get("physics") is None:
+        return enc
+    return np.concatenate([enc, physics_features(x, spec["physics"])], axis=1)
+
+
+def _encode_angles(x: np.ndarray, spec: Mapping) -> np.ndarray:
     enc = spec.get("encoding", "raw")
     if enc == "raw":
         return x

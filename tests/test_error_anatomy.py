@@ -1,5 +1,5 @@
-"""benchmarks/error_anatomy.py: the forced-acceleration LP and the moving rows' summary,
-checked against what they must be by construction."""
+"""benchmarks/error_anatomy.py: the moving rows' summary, checked against what it must be by
+construction (its forced acceleration is planner.forced's, tests/test_forced.py)."""
 
 from __future__ import annotations
 
@@ -8,7 +8,6 @@ import importlib.util
 import numpy as np
 import pytest
 
-from planner.geometry import rpy_to_matrix
 from tests.conftest import ROOT
 
 # a script, not a package module: loaded from its file
@@ -17,25 +16,6 @@ _spec = importlib.util.spec_from_file_location(
 )
 ea = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(ea)
-
-
-def test_forced_acceleration_matches_the_slope_in_closed_form():
-    """Flat feet hold the robot at rest; so does a slope inside the inner pyramid
-    (tan(pitch) <= mu / sqrt(2) along the pyramid's axis). Past it, the force nearest to
-    vertical lies on the pyramid's edge at pitch - atan(mu / sqrt(2)) from it, and the smallest
-    L1 acceleration is g tan(pitch - atan(mu / sqrt(2))) (horizontal only, the vertical part
-    cancelled by the force's size). Two slopes facing each other cancel sideways: zero."""
-    mu = 0.5
-    phi = np.arctan(mu / np.sqrt(2.0))
-    flat = [rpy_to_matrix(np.zeros(3)), rpy_to_matrix(np.zeros(3))]
-    assert ea.forced_acceleration(flat, mu) == pytest.approx(0.0, abs=1e-9)
-    slope = lambda t: [rpy_to_matrix(np.array([0.0, t, 0.0]))]  # noqa: E731
-    assert ea.forced_acceleration(slope(0.9 * phi), mu) == pytest.approx(0.0, abs=1e-9)
-    for t in (0.4, 0.6, 0.8, -0.6):
-        want = ea.G * np.tan(abs(t) - phi)
-        assert ea.forced_acceleration(slope(t), mu) == pytest.approx(want, rel=1e-6), t
-    facing = slope(0.8) + slope(-0.8)
-    assert ea.forced_acceleration(facing, mu) == pytest.approx(0.0, abs=1e-9)
 
 
 def test_moving_rows_summary_by_construction():

@@ -31,6 +31,8 @@ from models.nets import MLPSpec, export_ops
 from planner.bundle import Network, encode_inputs
 from planner.conf import defaults
 from planner.errors import ConfigError, DyncontactError
+from planner.forced import physics_spec
+from planner.transitions.categories import CATEGORIES
 from tests.conftest import CONF, ROOT
 
 ARCHS = sorted(p.stem for p in (CONF / "arch").glob("*.yaml"))
@@ -67,7 +69,12 @@ def test_numpy_forward_matches_torch(arch):
     x = rng.normal(size=(64, 30))
     angle_idx = [3, 4, 5, 9, 10, 11]
     inp = {"encoding": spec.encoding, "angle_idx": angle_idx}
+    if spec.physics:  # category 2's features: 30 values, its held and final stances
+        cat = CATEGORIES[2]
+        inp["physics"] = physics_spec(cat.feature_names(), cat.held, cat.final)
     enc = encode_inputs(x, inp)
+    plain = encode_inputs(x, {k: v for k, v in inp.items() if k != "physics"})
+    assert enc.shape[1] == plain.shape[1] + 6 * spec.physics
     inp["mean"], inp["std"] = enc.mean(0).tolist(), enc.std(0).tolist()
     for kind, n_out in (("classifier", 1), ("regressor", 7)):
         net = spec.build(enc.shape[1], n_out).eval()

@@ -92,6 +92,18 @@ class Category:
         """Walls a scene needs for this category (one per palm in contact at either end)."""
         return max(self.palms_before, self.palms_after)
 
+    @property
+    def held(self) -> tuple[str, ...]:
+        """Feature poses of the contacts kept through the transition: the initial ones
+        without the one that moves or breaks (the stance of the swing phase)."""
+        return tuple(e for e in self.contacts if e != self.moved)
+
+    @property
+    def final(self) -> tuple[str, ...]:
+        """Feature poses of the contacts after the transition: the held ones and, if the
+        transition makes one, the new contact (``new_<effector>``)."""
+        return self.held + ((f"new_{self.moved}",) if self.new else ())
+
     def feature_names(self) -> list[str]:
         """Names of the entries of the feature vector (canonical mean-feet frame)."""
         names = [f"{e}.{p}" for e in self.contacts for p in _POSE]
