@@ -75,6 +75,18 @@ def test_physics_features_read_the_category_stances_from_the_features():
     assert spec["held"] == [[names.index(f"right_foot.{a}") for a in ("roll", "pitch", "yaw")]]
 
 
+def test_no_stance_does_worse_than_free_fall():
+    """Zero force is always allowed, so |a| <= g; random stances of the ten categories (angles
+    across the wrap) give finite vectors no longer than that."""
+    rng = np.random.default_rng(1)
+    for cat in CATEGORIES:
+        names = cat.feature_names()
+        x = rng.uniform(-3.5, 3.5, size=(300, len(names)))
+        f = physics_features(x, physics_spec(names, cat.held, cat.final))
+        assert np.isfinite(f).all()
+        assert np.linalg.norm(f.reshape(-1, 3), axis=1).max() <= G * (1 + 1e-12)
+
+
 def test_category_stances():
     for cat in CATEGORIES:
         assert cat.moved not in cat.held
