@@ -1,11 +1,12 @@
 """Where a model's held-out regression error sits: scenes, speeds, unbalanceable stances.
 
     python benchmarks/error_anatomy.py [--model default] [--data DIR]
-        [--categories 0,1,...] [--mu 0.5]
+        [--categories 0,1,...] [--mu 0.5] [--split test|val|train]
 
 For each category, on the model's own held-out scenes (the split stored in the bundle; ``--data``
-defaults to the bundle's dataset version), the per-row velocity error (mean over axes of the
-absolute error [mm/s], whose row mean is the Fig. 9 MAE) is broken down three ways:
+defaults to the bundle's dataset version; ``--split train`` scores its training scenes instead,
+which needs the training rows: the generalisation gap), the per-row velocity error (mean over
+axes of the absolute error [mm/s], whose row mean is the Fig. 9 MAE) is broken down three ways:
 
 - **by scene:** the median scene's MAE, and the share of the total error carried by the worst
   10 % of the rows and by the two worst scenes. A held-out MAE measured on a few dozen scenes can
@@ -100,13 +101,17 @@ def moving_rows(vel_true: np.ndarray, vel_pred: np.ndarray, err: np.ndarray) -> 
     }
 
 
-def anatomy(bundle, data_dir: Path, category: int, mu: float) -> dict:
+#: the bundle's scene lists ``--split`` reads (train: how well the network fits its own rows)
+SPLITS = {"test": "test_scenes", "val": "val_scenes", "train": "train_scenes"}
+
+
+def anatomy(bundle, data_dir: Path, category: int, mu: float, split: str = "test") -> dict:
     from models.bootstrap import scene_bootstrap
     from models.data import load_category
 
     d = load_category(data_dir, category)
-    test_scenes = bundle.meta["categories"][str(category)]["split"]["test_scenes"]
-    te = np.flatnonzero(np.isin(d.scene, test_scenes) & d.feasible)
+    chosen = bundle.meta["categories"][str(category)]["split"][SPLITS[split]]
+    te = np.flatnonzero(np.isin(d.scene, chosen) & d.feasible)
     _, obj, _, vel = bundle.predict(category, d.x[te])
     obj_true = d.y[te, 0]
     from scipy.stats import spearmanr
@@ -169,14 +174,20 @@ def main() -> None:
     ap.add_argument("--data", help="dataset folder (default: the bundle's dataset version)")
     ap.add_argument("--categories", default="", help="comma-separated (default: all)")
     ap.add_argument("--mu", type=float, default=0.5, help="friction coefficient of the scenes")
+    ap.add_argument(
+        "--split",
+        choices=sorted(SPLITS),
+        default="test",
+        help="the bundle's scenes to score (train needs the training rows, not the held-out ones)",
+    )
     args = ap.parse_args()
     bundle = load_bundle(resolve_model(args.model))
     data = Path(args.data) if args.data else ROOT / "datasets" / bundle.meta["dataset_version"]
     cats = [int(c) for c in args.categories.split(",") if c] or list(bundle.categories)
     out = {}
-    print(f"{args.model} on {data}'s held-out scenes: velocity error [mm/s]")
+    print(f"{args.model} on {data}'s {args.split} scenes: velocity error [mm/s]")
     for k in cats:
-        a = out[k] = anatomy(bundle, data, k, args.mu)
+        a = out[k] = anatomy(bundle, data, k, args.mu, args.split)
         print(
             f"cat {k}: MAE {a['mae_vel_mm_s']:.1f} (90 % {a['mae_vel_ci90'][0]:.1f}-"
             f"{a['mae_vel_ci90'][1]:.1f}, {a['scenes']} scenes); median row "
@@ -206,7 +217,9 @@ def main() -> None:
                 f"{mv['share']:.0%} of error; median relative error "
                 f"{mv['median_relative_error']:.2f}, median cosine {mv['median_cosine']:.3f}"
             )
-    print(json.dumps({"model": args.model, "data": str(data), "categories": out}))
+    print(
+        json.dumps({"model": args.model, "data": str(data), "split": args.split, "categories": out})
+    )
 
 
 if __name__ == "__main__":
