@@ -44,9 +44,26 @@ def encode_inputs(x: np.ndarray, spec: Mapping) -> np.ndarray:
     """
     x = np.asarray(x, dtype=np.float64)
     enc = _encode_angles(x, spec)
-    if spec.get("physics") is None:
+    phys = spec.get("physics")
+    if phys is None:
         return enc
-    return np.concatenate([enc, physics_features(x, spec["physics"])], axis=1)
+    _check_physics(phys, x.shape[1])
+    return np.concatenate([enc, physics_features(x, phys)], axis=1)
+
+
+def _check_physics(phys, dim: int) -> None:
+    """A bundle's ``input.physics`` must name (roll, pitch, yaw) triples of its features."""
+    if not isinstance(phys, Mapping) or not {"mu", "held", "final"} <= set(phys):
+        raise BundleError(f"input.physics must have keys mu, held, final; got {phys!r}")
+    for key in ("held", "final"):
+        cols = np.asarray(phys[key], dtype=int)
+        if cols.size and (
+            cols.ndim != 2 or cols.shape[1] != 3 or cols.min() < 0 or cols.max() >= dim
+        ):
+            raise BundleError(
+                f"input.physics.{key} must list (roll, pitch, yaw) column triples in [0, {dim}); "
+                f"got {phys[key]!r}"
+            )
 
 
 def _encode_angles(x: np.ndarray, spec: Mapping) -> np.ndarray:

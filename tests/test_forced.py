@@ -87,6 +87,19 @@ def test_no_stance_does_worse_than_free_fall():
         assert np.linalg.norm(f.reshape(-1, 3), axis=1).max() <= G * (1 + 1e-12)
 
 
+def test_a_bad_physics_spec_is_refused_naming_the_field():
+    from planner.network import BundleError, encode_inputs
+
+    cat = CATEGORIES[0]
+    spec = physics_spec(cat.feature_names(), cat.held, cat.final)
+    x = np.zeros((2, len(cat.feature_names())))
+    assert encode_inputs(x, {"physics": spec}).shape == (2, x.shape[1] + 6)
+    with pytest.raises(BundleError, match=r"input\.physics\.final .*\[0, 24\).*99"):
+        encode_inputs(x, {"physics": {**spec, "final": [[3, 4, 99]]}})
+    with pytest.raises(BundleError, match="keys mu, held, final"):
+        encode_inputs(x, {"physics": {"held": spec["held"]}})
+
+
 def test_category_stances():
     for cat in CATEGORIES:
         assert cat.moved not in cat.held
