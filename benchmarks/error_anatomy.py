@@ -1,11 +1,12 @@
 """Where a model's held-out regression error sits: scenes, speeds, unbalanceable stances.
 
     python benchmarks/error_anatomy.py [--model default] [--data DIR]
-        [--categories 0,1,...] [--mu 0.5]
+        [--categories 0,1,...] [--mu 0.5] [--split test|val|train]
 
 For each category, on the model's own held-out scenes (the split stored in the bundle; ``--data``
-defaults to the bundle's dataset version), the per-row velocity error (mean over axes of the
-absolute error [mm/s], whose row mean is the Fig. 9 MAE) is broken down three ways:
+defaults to the bundle's dataset version; ``--split train`` scores its training scenes instead,
+which needs the training rows: the generalisation gap), the per-row velocity error (mean over
+axes of the absolute error [mm/s], whose row mean is the Fig. 9 MAE) is broken down three ways:
 
 - **by scene:** the median scene's MAE, and the share of the total error carried by the worst
   10 % of the rows and by the two worst scenes. A held-out MAE measured on a few dozen scenes can
@@ -17,10 +18,11 @@ absolute error [mm/s], whose row mean is the Fig. 9 MAE) is broken down three wa
 - **the objective's ranking:** Spearman's rank correlation and the median absolute error of the
   predicted objective (what the planner's edge cost needs), beside its MAE.
 - **by forced acceleration** [m/s^2] of the stance held during the whole transition (the initial
-  contacts without the one that moves or breaks): the smallest CoM acceleration (L1 norm) any
+  contacts without the one that moves or breaks): the size of the smallest CoM acceleration any
   set of contact forces inside the optimizer's friction pyramids (|f_t| <= mu / sqrt(2) f_n per
-  axis) can produce, by one LP. Zero means the stance can hold the robot at rest; above zero,
-  the feet stand on surfaces too steep for their friction and every trajectory must accelerate.
+  axis) can produce (:func:`planner.forced.forced_acceleration`, the physics inputs of
+  ``resmlp_physics``). Zero means the stance can hold the robot at rest; above zero, the feet
+  stand on surfaces too steep for their friction and every trajectory must accelerate.
 
 The last line is one JSON object.
 """
@@ -36,50 +38,18 @@ from pathlib import Path
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import numpy as np
-from scipy.optimize import linprog
 
 from models.metrics import row_abs_error
 from models.resolve import resolve_model
 from planner.bundle import load_bundle
+from planner.forced import forced_acceleration
 from planner.geometry import rpy_to_matrix
+from planner.transitions.categories import CATEGORIES
 
 ROOT = Path(__file__).resolve().parents[1]
-G = 9.81  # [m/s^2]
 SPEED_BANDS = (0.0, 0.1, 0.3, 0.6, 1.0, np.inf)  # final CoM speed [m/s]
 ACCEL_BANDS = (0.0, 1e-6, 0.5, 1.5, np.inf)  # forced acceleration [m/s^2]
 MOVING = 0.1  # final CoM speed [m/s] from which a row ends moving
-
-
-def forced_acceleration(rotations: list[np.ndarray], mu: float) -> float:
-    """Smallest L1 norm |a|_1 [m/s^2] of a CoM acceleration a with sum_i f_i = m (a - g), each
-    f_i in contact i's friction pyramid.
-
-    Args:
-        rotations: world-from-contact rotation of each contact (z: the surface normal).
-        mu: friction coefficient; the pyramid is the optimizer's inner one, mu / sqrt(2) per axis.
-    """
-    c = mu / np.sqrt(2.0)
-    # the square pyramid |f_x|, |f_y| <= c f_n is spanned by its four corner rays
-    edges = np.array([[c, c, 1], [c, -c, 1], [-c, c, 1], [-c, -c, 1]]).T  # contact frame
-    gen = np.hstack([r @ edges for r in rotations])  # forces in body weights
-    n = gen.shape[1]
-    # gen lam - a_plus + a_minus = e_z (a in units of g), minimise |a|_1
-    a_eq = np.hstack([gen, -np.eye(3), np.eye(3)])
-    res = linprog(np.r_[np.zeros(n), np.ones(6)], A_eq=a_eq, b_eq=[0.0, 0.0, 1.0], method="highs")
-    if res.status != 0:
-        raise RuntimeError(f"forced-acceleration LP failed: {res.message}")
-    return G * float(res.fun)
-
-
-def held_contacts(feature_names: list[str]) -> list[str]:
-    """The contacts kept through the transition: the initial ones without the moving one (its
-    new pose is ``new_<effector>``) or, in the break categories 4 and 8, the left palm (the
-    broken one after mirroring, see planner.transitions.categories)."""
-    effs = list(dict.fromkeys(n.split(".")[0] for n in feature_names if not n.startswith("com")))
-    new = [e[4:] for e in effs if e.startswith("new_")]
-    initial = [e for e in effs if not e.startswith("new_")]
-    gone = set(new) if new else {"left_palm"}
-    return [e for e in initial if e not in gone]
 
 
 def _bands(values, errors, edges) -> list[dict]:
@@ -100,18 +70,29 @@ def _bands(values, errors, edges) -> list[dict]:
 
 
 def moving_rows(vel_true: np.ndarray, vel_pred: np.ndarray, err: np.ndarray) -> dict | None:
-    """The rows ending at MOVING m/s or more (velocities (N, 3) [m/s], err the per-row errors
-    [mm/s]): their share of rows and of the error, MAE [mm/s], median relative error and median
-    cosine of the predicted to the true velocity; None without such rows."""
+    """The rows that end moving, at MOVING m/s or more, as one group.
+
+    Args:
+        vel_true: the labels' final CoM velocities (N, 3) [m/s].
+        vel_pred: the predicted ones (N, 3) [m/s].
+        err: the per-row errors (N,) [mm/s] (mean over axes of the absolute error).
+
+    Returns:
+        {"rows", "share", "mae", "median_relative_error", "median_cosine"}: their share of the
+        rows and of the error (NaN if the error is zero everywhere), their MAE [mm/s], and the
+        medians of |v_pred - v| / |v| and of the cosine between v_pred and v; None without such
+        rows.
+    """
     speed = np.linalg.norm(vel_true, axis=1)
     m = speed >= MOVING
     if not m.any():
         return None
     pred = np.linalg.norm(vel_pred[m], axis=1)
     cos = (vel_true[m] * vel_pred[m]).sum(1) / speed[m] / np.maximum(pred, 1e-12)
+    total = err.sum()
     return {
         "rows": float(m.mean()),
-        "share": float(err[m].sum() / err.sum()),
+        "share": float(err[m].sum() / total) if total > 0 else float("nan"),
         "mae": float(err[m].mean()),
         "median_relative_error": float(
             np.median(np.linalg.norm(vel_pred[m] - vel_true[m], axis=1) / speed[m])
@@ -120,13 +101,17 @@ def moving_rows(vel_true: np.ndarray, vel_pred: np.ndarray, err: np.ndarray) -> 
     }
 
 
-def anatomy(bundle, data_dir: Path, category: int, mu: float) -> dict:
+#: the bundle's scene lists ``--split`` reads (train: how well the network fits its own rows)
+SPLITS = {"test": "test_scenes", "val": "val_scenes", "train": "train_scenes"}
+
+
+def anatomy(bundle, data_dir: Path, category: int, mu: float, split: str = "test") -> dict:
     from models.bootstrap import scene_bootstrap
     from models.data import load_category
 
     d = load_category(data_dir, category)
-    test_scenes = bundle.meta["categories"][str(category)]["split"]["test_scenes"]
-    te = np.flatnonzero(np.isin(d.scene, test_scenes) & d.feasible)
+    chosen = bundle.meta["categories"][str(category)]["split"][SPLITS[split]]
+    te = np.flatnonzero(np.isin(d.scene, chosen) & d.feasible)
     _, obj, _, vel = bundle.predict(category, d.x[te])
     obj_true = d.y[te, 0]
     from scipy.stats import spearmanr
@@ -140,15 +125,17 @@ def anatomy(bundle, data_dir: Path, category: int, mu: float) -> dict:
     )
     worst_rows = np.sort(err)[::-1][: max(1, len(err) // 10)]
     col = {n: i for i, n in enumerate(d.feature_names)}
-    held = held_contacts(d.feature_names)
+    held = list(CATEGORIES[category].held)
     acc = np.array(
         [
-            forced_acceleration(
-                [
-                    rpy_to_matrix(d.x[i, [col[f"{e}.{a}"] for a in ("roll", "pitch", "yaw")]])
-                    for e in held
-                ],
-                mu,
+            np.linalg.norm(
+                forced_acceleration(
+                    [
+                        rpy_to_matrix(d.x[i, [col[f"{e}.{a}"] for a in ("roll", "pitch", "yaw")]])
+                        for e in held
+                    ],
+                    mu,
+                )
             )
             for i in te
         ]
@@ -187,14 +174,20 @@ def main() -> None:
     ap.add_argument("--data", help="dataset folder (default: the bundle's dataset version)")
     ap.add_argument("--categories", default="", help="comma-separated (default: all)")
     ap.add_argument("--mu", type=float, default=0.5, help="friction coefficient of the scenes")
+    ap.add_argument(
+        "--split",
+        choices=sorted(SPLITS),
+        default="test",
+        help="the bundle's scenes to score (train needs the training rows, not the held-out ones)",
+    )
     args = ap.parse_args()
     bundle = load_bundle(resolve_model(args.model))
     data = Path(args.data) if args.data else ROOT / "datasets" / bundle.meta["dataset_version"]
     cats = [int(c) for c in args.categories.split(",") if c] or list(bundle.categories)
     out = {}
-    print(f"{args.model} on {data}'s held-out scenes: velocity error [mm/s]")
+    print(f"{args.model} on {data}'s {args.split} scenes: velocity error [mm/s]")
     for k in cats:
-        a = out[k] = anatomy(bundle, data, k, args.mu)
+        a = out[k] = anatomy(bundle, data, k, args.mu, args.split)
         print(
             f"cat {k}: MAE {a['mae_vel_mm_s']:.1f} (90 % {a['mae_vel_ci90'][0]:.1f}-"
             f"{a['mae_vel_ci90'][1]:.1f}, {a['scenes']} scenes); median row "
@@ -224,7 +217,9 @@ def main() -> None:
                 f"{mv['share']:.0%} of error; median relative error "
                 f"{mv['median_relative_error']:.2f}, median cosine {mv['median_cosine']:.3f}"
             )
-    print(json.dumps({"model": args.model, "data": str(data), "categories": out}))
+    print(
+        json.dumps({"model": args.model, "data": str(data), "split": args.split, "categories": out})
+    )
 
 
 if __name__ == "__main__":

@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
+from models.provenance import common_build
 from planner.bundle import BUNDLE_FILE, BUNDLE_SCHEMA, DEFAULT_THRESHOLD
 from planner.errors import ConfigError, DyncontactError
 from planner.optimizer import OBJECTIVE_UNITS
@@ -53,7 +54,12 @@ def summarize(metrics: dict[str, dict[str, float]]) -> dict[str, float]:
 
 
 def build_bundle(client, runs: dict[int, str], name: str, out: Path, description: str = "") -> Path:
-    """Download each run's ``bundle_part`` and write one bundle folder with ``bundle.json``."""
+    """Download each run's ``bundle_part`` and write one bundle folder with ``bundle.json``.
+
+    Raises:
+        MixedBuildsError: the runs trained on different builds of the data
+            (:func:`models.provenance.common_build`).
+    """
     import mlflow
 
     out = Path(out)
@@ -76,6 +82,7 @@ def build_bundle(client, runs: dict[int, str], name: str, out: Path, description
             key: entry[key]
             for key in ("classifier", "regressor", "feature_names", "split", "dataset_version")
         }
+        cats[str(k)]["build"] = entry.get("build")  # None: a run from before the record
         run = client.get_run(run_id)
         cats[str(k)]["run_id"] = run_id
         metrics[str(k)] = {
@@ -87,6 +94,8 @@ def build_bundle(client, runs: dict[int, str], name: str, out: Path, description
         "name": name,
         "description": description,
         "dataset_version": ",".join(sorted(versions)),
+        # one build for every category, or no bundle (models/provenance.py)
+        "dataset_build": common_build({int(k): c["build"] for k, c in cats.items()}),
         # checked by planner.bundle.ModelBundle against the optimizer's when the bundle loads
         "objective_units": OBJECTIVE_UNITS,
         "categories": cats,

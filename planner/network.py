@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from planner.errors import DyncontactError, UnknownChoiceError
+from planner.forced import physics_features
 from planner.geometry import rpy_to_matrix
 
 
@@ -31,14 +32,41 @@ ENCODINGS = ("raw", "sincos", "rotation")
 
 
 def encode_inputs(x: np.ndarray, spec: Mapping) -> np.ndarray:
-    """Apply the input encoding of ``spec`` to the angle columns ``angle_idx``.
+    """Apply the input encoding of ``spec`` to the angle columns ``angle_idx``, then append
+    the physics features if ``spec`` has ``physics``.
 
     ``raw`` keeps the angles; ``sincos`` replaces each by its sine and cosine; ``rotation``
     replaces each (roll, pitch, yaw) triple by the contact frame's x axis and normal (the first
     and third columns of R = Rz Ry Rx, 6 values): continuous, and the normal that sets the
     friction cone is an input instead of a trigonometric function the network must learn.
+    ``physics`` (:func:`planner.forced.physics_spec`) appends the forced CoM accelerations
+    [m/s^2] of the held and the final stance (:func:`planner.forced.physics_features`).
     """
     x = np.asarray(x, dtype=np.float64)
+    enc = _encode_angles(x, spec)
+    phys = spec.get("physics")
+    if phys is None:
+        return enc
+    _check_physics(phys, x.shape[1])
+    return np.concatenate([enc, physics_features(x, phys)], axis=1)
+
+
+def _check_physics(phys, dim: int) -> None:
+    """A bundle's ``input.physics`` must name (roll, pitch, yaw) triples of its features."""
+    if not isinstance(phys, Mapping) or not {"mu", "held", "final"} <= set(phys):
+        raise BundleError(f"input.physics must have keys mu, held, final; got {phys!r}")
+    for key in ("held", "final"):
+        cols = np.asarray(phys[key], dtype=int)
+        if cols.size and (
+            cols.ndim != 2 or cols.shape[1] != 3 or cols.min() < 0 or cols.max() >= dim
+        ):
+            raise BundleError(
+                f"input.physics.{key} must list (roll, pitch, yaw) column triples in [0, {dim}); "
+                f"got {phys[key]!r}"
+            )
+
+
+def _encode_angles(x: np.ndarray, spec: Mapping) -> np.ndarray:
     enc = spec.get("encoding", "raw")
     if enc == "raw":
         return x

@@ -31,6 +31,8 @@ from models.nets import MLPSpec, export_ops
 from planner.bundle import Network, encode_inputs
 from planner.conf import defaults
 from planner.errors import ConfigError, DyncontactError
+from planner.forced import physics_spec
+from planner.transitions.categories import CATEGORIES
 from tests.conftest import CONF, ROOT
 
 ARCHS = sorted(p.stem for p in (CONF / "arch").glob("*.yaml"))
@@ -67,7 +69,12 @@ def test_numpy_forward_matches_torch(arch):
     x = rng.normal(size=(64, 30))
     angle_idx = [3, 4, 5, 9, 10, 11]
     inp = {"encoding": spec.encoding, "angle_idx": angle_idx}
+    if spec.physics:  # category 2's features: 30 values, its held and final stances
+        cat = CATEGORIES[2]
+        inp["physics"] = physics_spec(cat.feature_names(), cat.held, cat.final)
     enc = encode_inputs(x, inp)
+    plain = encode_inputs(x, {k: v for k, v in inp.items() if k != "physics"})
+    assert enc.shape[1] == plain.shape[1] + 6 * spec.physics
     inp["mean"], inp["std"] = enc.mean(0).tolist(), enc.std(0).tolist()
     for kind, n_out in (("classifier", 1), ("regressor", 7)):
         net = spec.build(enc.shape[1], n_out).eval()
@@ -281,6 +288,15 @@ def test_train_register_resolve_report(tiny_data, tmp_path, monkeypatch):
     assert paths["cdyn-test"].is_relative_to(tmp_path / "cache" / "registry")
     bundle = load_bundle(paths["cdyn-test"])
     assert bundle.categories == (0, 4) and bundle.meta["objective_units"] == "si"
+    # the build trained on, recorded per category and once for the bundle (models/provenance.py)
+    from models.provenance import data_provenance
+
+    build = bundle.meta["dataset_build"]
+    assert build["manifest_sha256"] == data_provenance(tiny_data, 0)["manifest_sha256"]
+    assert build["unrecorded"] == [] and build["manifest_sha256"] is not None
+    for k in (0, 4):
+        assert bundle.meta["categories"][str(k)]["build"] == data_provenance(tiny_data, k)
+    assert run.data.tags["data.manifest_sha256"] == build["manifest_sha256"]
     # a registered name comes before the zoo's entry of that name
     register_bundle(paths["cdyn-test"], "cdyn-mlp3x256", tracking_uri=uri)
     assert load_bundle(resolve_model("cdyn-mlp3x256", uri)).categories == (0, 4)
@@ -342,6 +358,33 @@ def test_train_register_resolve_report(tiny_data, tmp_path, monkeypatch):
     paired = text.split("Paired differences")[1].splitlines()
     diff_row = next(ln for ln in paired if ln.startswith("| 0 | models:/cdyn-test/1 |"))
     assert "+0.0 (+0.0 to +0.0)" in diff_row  # itself: zero, interval zero
+    check_one_build_per_bundle(tmp_path, tiny_data, runs, client)
+
+
+def check_one_build_per_bundle(tmp_path, tiny_data, runs, client) -> None:
+    """A category retrained on a grown build of the same dataset cannot be bundled with one
+    trained on the old build: registration refuses, names both builds' categories, and
+    registers nothing."""
+    import json
+    import shutil
+
+    from models.provenance import MixedBuildsError
+    from models.register import register
+    from models.training import train_category
+
+    grown = tmp_path / "grown" / "v3"
+    shutil.copytree(tiny_data, grown)
+    manifest = json.loads((grown / "manifest.json").read_text())
+    manifest["rows"] += 1  # another build: the same rows suffice to train on
+    (grown / "manifest.json").write_text(json.dumps(manifest))
+    overrides = ("category=0", f"data={grown}", "max_epochs=1", "train.batch_size=64")
+    new0 = train_category(mlflow_cfg(tmp_path, "train", *overrides))["run_id"]
+    before = len(client.search_model_versions("name='cdyn-test'"))
+    cfg = mlflow_cfg(tmp_path, "register", "name=cdyn-test", f"data={tiny_data}")
+    cfg.runs = {0: new0, 4: runs[4]}
+    with pytest.raises(MixedBuildsError, match=r"different builds .*categories 0: .*categories 4:"):
+        register(cfg)
+    assert len(client.search_model_versions("name='cdyn-test'")) == before
 
 
 def check_thresholds(bundle, data_dir) -> None:
