@@ -39,6 +39,7 @@ def project_copy(tmp_path) -> Path:
             "n": 2,
             "n_v4_first": 2,
             "n_v4_second": 2,
+            "n_v4_third": 2,
             "n_v4": 2,
             "shard_size": 2,
             "seed": 0,
