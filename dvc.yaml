@@ -8,7 +8,7 @@ vars:
     # dataset v4's n (rows per category, own plus the other runs' steering rows). The committed
     # build (datasets/v4/manifest.json) was built at n_v4_first = 6,000 (128,125 rows, 29 min on
     # 2 cores) and grown in place to n_v4_second = 12,000 (261,339 rows, 28 min more), n_v4_third
-    # = 24,000 (527,453 rows, 60 min more) and n_v4 = 48,000 (1,036,912 rows, about 4 h more in
+    # = 24,000 (527,453 rows, 60 min more) and n_v4 = 48,000 (1,036,912 rows, about 3 h more in
     # several interrupted, resumed runs). A run cuts its last unit at exactly n rows, so a grown
     # build is not a fresh n = 48,000 build: the stage replays the four steps, and a rebuild
     # gives the committed shards. The paper's size is 100,000 (about 2.2 M rows, 16 CPU hours at
