@@ -20,7 +20,7 @@ axes of the absolute error [mm/s], whose row mean is the Fig. 9 MAE) is broken d
 - **by forced acceleration** [m/s^2] of the stance held during the whole transition (the initial
   contacts without the one that moves or breaks): the size of the smallest CoM acceleration any
   set of contact forces inside the optimizer's friction pyramids (|f_t| <= mu / sqrt(2) f_n per
-  axis) can produce (:func:`planner.forced.forced_acceleration`, the physics inputs of
+  axis) can produce (:func:`planner.forced.physics_features`, the physics inputs of
   ``resmlp_physics``). Zero means the stance can hold the robot at rest; above zero, the feet
   stand on surfaces too steep for their friction and every trajectory must accelerate.
 
@@ -39,17 +39,15 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import numpy as np
 
-from models.metrics import row_abs_error
+from models.metrics import MOVING, row_abs_error
 from models.resolve import resolve_model
 from planner.bundle import load_bundle
-from planner.forced import forced_acceleration
-from planner.geometry import rpy_to_matrix
+from planner.forced import physics_features, physics_spec
 from planner.transitions.categories import CATEGORIES
 
 ROOT = Path(__file__).resolve().parents[1]
 SPEED_BANDS = (0.0, 0.1, 0.3, 0.6, 1.0, np.inf)  # final CoM speed [m/s]
 ACCEL_BANDS = (0.0, 1e-6, 0.5, 1.5, np.inf)  # forced acceleration [m/s^2]
-MOVING = 0.1  # final CoM speed [m/s] from which a row ends moving
 
 
 def _bands(values, errors, edges) -> list[dict]:
@@ -124,22 +122,9 @@ def anatomy(bundle, data_dir: Path, category: int, mu: float, split: str = "test
         reverse=True,
     )
     worst_rows = np.sort(err)[::-1][: max(1, len(err) // 10)]
-    col = {n: i for i, n in enumerate(d.feature_names)}
     held = list(CATEGORIES[category].held)
-    acc = np.array(
-        [
-            np.linalg.norm(
-                forced_acceleration(
-                    [
-                        rpy_to_matrix(d.x[i, [col[f"{e}.{a}"] for a in ("roll", "pitch", "yaw")]])
-                        for e in held
-                    ],
-                    mu,
-                )
-            )
-            for i in te
-        ]
-    )
+    spec = {**physics_spec(d.feature_names, held, ()), "mu": mu}  # the held stance only
+    acc = np.linalg.norm(physics_features(d.x[te], spec)[:, :3], axis=1)
     speed = np.linalg.norm(d.y[te, 4:7], axis=1)
     lo, hi = scene_bootstrap(err, scenes)
     return {

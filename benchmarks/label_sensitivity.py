@@ -35,6 +35,7 @@ import numpy as np
 import pyarrow.parquet as pq
 
 from datagen.rows import row_problem
+from models.metrics import MOVING
 from models.resolve import resolve_model
 from planner.bundle import load_bundle
 from planner.contact import Contact, Stance
@@ -42,7 +43,6 @@ from planner.optimizer import CentroidalOptimizer
 from planner.robot import Robot
 
 ROOT = Path(__file__).resolve().parents[1]
-MOVING = 0.1  # final CoM speed [m/s] from which a row ends moving (as error_anatomy.py)
 KINDS = ("new", "held", "com0", "vel0")
 
 
@@ -92,10 +92,17 @@ def _stats(v: list[float]) -> dict:
     }
 
 
-def sensitivity(rows: list[dict], delta: float, dvel: float, seed: int = 0) -> dict:
+def sensitivity(
+    rows: list[dict],
+    delta: float,
+    dvel: float,
+    seed: int = 0,
+    opt: CentroidalOptimizer | None = None,
+) -> dict:
     """Per ``KINDS`` entry, the change of the final velocity [mm/s] under its perturbation, and
-    ``repro``: the unperturbed re-solve against the stored label [mm/s]."""
-    opt = CentroidalOptimizer(Robot())
+    ``repro``: the unperturbed re-solve against the stored label [mm/s]. ``opt``: the default
+    optimizer if None (pass one to reuse its builds across calls)."""
+    opt = opt or CentroidalOptimizer(Robot())
     rng = np.random.default_rng(seed)
     changes: dict[str, list[float]] = {k: [] for k in ("repro", *KINDS)}
     for row in rows:
@@ -124,6 +131,7 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=0)
     args = ap.parse_args()
     bundle = load_bundle(resolve_model(args.model))
+    opt = CentroidalOptimizer(Robot())
     out = {}
     for k in [int(c) for c in args.categories.split(",") if c]:
         val = set(bundle.meta["categories"][str(k)]["split"]["val_scenes"])
@@ -135,7 +143,9 @@ def main() -> None:
         for group, idx in (("moving", speed >= MOVING), ("rest", speed < MOVING)):
             pool = np.flatnonzero(idx)
             pick = rng.choice(pool, size=min(args.rows, len(pool)), replace=False)
-            res = out[k][group] = sensitivity([rows[i] for i in pick], args.delta, args.dvel)
+            res = out[k][group] = sensitivity(
+                [rows[i] for i in pick], args.delta, args.dvel, opt=opt
+            )
             cells = "; ".join(
                 f"{kind} {s['median']:.1f} / {s['p90']:.1f} / {s['mean']:.1f}"
                 + (f" ({s['failed']:.0%} failed)" if s["failed"] else "")

@@ -13,6 +13,10 @@ import math
 
 import numpy as np
 
+#: the final CoM speed [m/s] from which a row ends moving (the error analyses' minority regime:
+#: benchmarks/error_anatomy.py, benchmarks/label_sensitivity.py)
+MOVING = 0.1
+
 #: why a metric that needs both classes is n/a (see :func:`missing_class`)
 NO_INFEASIBLE = "no infeasible rows"
 NO_FEASIBLE = "no feasible rows"

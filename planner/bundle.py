@@ -22,6 +22,7 @@ from planner.network import (
     ENCODINGS,
     BundleError,
     Network,
+    check_physics,
     encode_inputs,
     log_objective,
     objective_from_log,
@@ -80,6 +81,10 @@ class ModelBundle:
                         f"{meta_path}: category {cat} has no {kind} entry with file, input "
                         "and layers"
                     )
+                try:
+                    check_physics(spec["input"].get("physics"), len(_feature_names(int(cat))))
+                except BundleError as exc:
+                    raise BundleError(f"{meta_path}: category {cat} {kind}: {exc}") from None
                 f = _weight_file(self.path, spec["file"], f"category {cat} {kind}")
                 self.nets[(int(cat), kind)] = Network(kind, spec, _load_weights(f))
 

@@ -46,8 +46,13 @@ def forced_acceleration(rotations: Sequence[np.ndarray], mu: float) -> np.ndarra
     along -z. Zero when the stance can hold the robot at rest; -g without contacts."""
     if len(rotations) == 0:
         return -G * _EZ
-    rays = pyramid_rays(mu)
-    return _nearest(np.hstack([np.asarray(r) @ rays for r in rotations]))
+    return _nearest(_generators(np.asarray(rotations)[None], pyramid_rays(mu))[0])
+
+
+def _generators(rots: np.ndarray, rays: np.ndarray) -> np.ndarray:
+    """(N, 3, 4 K): the world-frame corner rays of K contacts' pyramids, contact by contact,
+    from their rotations ``rots`` (N, K, 3, 3) and the contact-frame ``rays`` (3, 4)."""
+    return np.einsum("nkij,jr->nikr", rots, rays).reshape(len(rots), 3, -1)
 
 
 def _nearest(gen: np.ndarray) -> np.ndarray:
@@ -82,7 +87,7 @@ def physics_features(x: np.ndarray, spec: Mapping) -> np.ndarray:
             continue
         angles = np.ascontiguousarray(x[:, cols.ravel()])
         rots = rpy_to_matrix(angles.reshape(len(x), -1, 3))  # (N, contacts, 3, 3)
-        gens = np.einsum("nkij,jr->nikr", rots, rays).reshape(len(x), 3, -1)
+        gens = _generators(rots, rays)
         # the children of one expansion share their held stance: one solve per distinct one
         seen: dict[bytes, np.ndarray] = {}
         for i, key in enumerate(map(bytes, angles)):

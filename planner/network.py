@@ -47,12 +47,15 @@ def encode_inputs(x: np.ndarray, spec: Mapping) -> np.ndarray:
     phys = spec.get("physics")
     if phys is None:
         return enc
-    _check_physics(phys, x.shape[1])
     return np.concatenate([enc, physics_features(x, phys)], axis=1)
 
 
-def _check_physics(phys, dim: int) -> None:
-    """A bundle's ``input.physics`` must name (roll, pitch, yaw) triples of its features."""
+def check_physics(phys, dim: int) -> None:
+    """Raise :class:`BundleError` unless ``phys`` (an input spec's ``physics``; None: absent)
+    names (roll, pitch, yaw) column triples of a ``dim``-feature vector. Checked once, when a
+    bundle loads (:class:`planner.bundle.ModelBundle`), not on every query."""
+    if phys is None:
+        return
     if not isinstance(phys, Mapping) or not {"mu", "held", "final"} <= set(phys):
         raise BundleError(f"input.physics must have keys mu, held, final; got {phys!r}")
     for key in ("held", "final"):

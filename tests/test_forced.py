@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from planner.bundle import ModelBundle
 from planner.forced import (
     G,
     forced_acceleration,
@@ -87,17 +88,50 @@ def test_no_stance_does_worse_than_free_fall():
         assert np.linalg.norm(f.reshape(-1, 3), axis=1).max() <= G * (1 + 1e-12)
 
 
-def test_a_bad_physics_spec_is_refused_naming_the_field():
+def _bundle(folder, physics) -> None:
+    """A one-category bundle (category 0, 24 features) whose networks take the physics inputs."""
+    import json
+
+    from models.nets import MLPSpec, export_ops
+
+    ops, arrays = export_ops(MLPSpec(name="tiny", hidden=[8]).build(30, 1))
+    np.savez(folder / "c.npz", **arrays)
+    net = {
+        "input": {"mean": [0.0] * 30, "std": [1.0] * 30, "physics": physics},
+        "layers": ops,
+        "output": {"offset": [0.0] * 7, "scale": [1.0] * 7},
+    }
+    meta = {
+        "schema": "dyncontact.bundle/1",
+        "name": "tiny",
+        "objective_units": "si",
+        "categories": {
+            "0": {"classifier": {**net, "file": "c.npz"}, "regressor": {**net, "file": "c.npz"}}
+        },
+    }
+    (folder / "bundle.json").write_text(json.dumps(meta))
+
+
+def test_a_bad_physics_spec_is_refused_naming_the_file_and_field(tmp_path):
+    """Checked when the bundle loads (not on every query): the message names the file, the
+    category, the field and the value."""
     from planner.network import BundleError, encode_inputs
 
     cat = CATEGORIES[0]
     spec = physics_spec(cat.feature_names(), cat.held, cat.final)
     x = np.zeros((2, len(cat.feature_names())))
     assert encode_inputs(x, {"physics": spec}).shape == (2, x.shape[1] + 6)
-    with pytest.raises(BundleError, match=r"input\.physics\.final .*\[0, 24\).*99"):
-        encode_inputs(x, {"physics": {**spec, "final": [[3, 4, 99]]}})
+    _bundle(tmp_path, spec)
+    assert ModelBundle(tmp_path).net(0, "classifier").forward(x).shape == (2, 1)
+    _bundle(tmp_path, {**spec, "final": [[3, 4, 99]]})
+    with pytest.raises(
+        BundleError,
+        match=r"bundle\.json: category 0 classifier: input\.physics\.final .*\[0, 24\).*99",
+    ):
+        ModelBundle(tmp_path)
+    _bundle(tmp_path, {"held": spec["held"]})
     with pytest.raises(BundleError, match="keys mu, held, final"):
-        encode_inputs(x, {"physics": {"held": spec["held"]}})
+        ModelBundle(tmp_path)
 
 
 def test_category_stances():
