@@ -16,6 +16,7 @@ from planner.forced import (
 )
 from planner.geometry import rpy_to_matrix
 from planner.transitions.categories import CATEGORIES
+from tests.problems import write_bundle_json
 
 MU = 0.5
 PHI = np.arctan(MU / np.sqrt(2.0))  # the inner pyramid's half-angle along its axes
@@ -90,26 +91,11 @@ def test_no_stance_does_worse_than_free_fall():
 
 def _bundle(folder, physics) -> None:
     """A one-category bundle (category 0, 24 features) whose networks take the physics inputs."""
-    import json
-
     from models.nets import MLPSpec, export_ops
 
     ops, arrays = export_ops(MLPSpec(name="tiny", hidden=[8]).build(30, 1))
     np.savez(folder / "c.npz", **arrays)
-    net = {
-        "input": {"mean": [0.0] * 30, "std": [1.0] * 30, "physics": physics},
-        "layers": ops,
-        "output": {"offset": [0.0] * 7, "scale": [1.0] * 7},
-    }
-    meta = {
-        "schema": "dyncontact.bundle/1",
-        "name": "tiny",
-        "objective_units": "si",
-        "categories": {
-            "0": {"classifier": {**net, "file": "c.npz"}, "regressor": {**net, "file": "c.npz"}}
-        },
-    }
-    (folder / "bundle.json").write_text(json.dumps(meta))
+    write_bundle_json(folder, ops, 30, "tiny", ("c.npz", "c.npz"), physics=physics)
 
 
 def test_a_bad_physics_spec_is_refused_naming_the_file_and_field(tmp_path):

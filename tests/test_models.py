@@ -34,6 +34,7 @@ from planner.errors import ConfigError, DyncontactError
 from planner.forced import physics_spec
 from planner.transitions.categories import CATEGORIES
 from tests.conftest import CONF, ROOT
+from tests.problems import write_bundle_json
 
 ARCHS = sorted(p.stem for p in (CONF / "arch").glob("*.yaml"))
 #: TransitionNet's arguments as conf/train/default.yaml sets them
@@ -475,20 +476,7 @@ def test_bundle_loading_never_unpickles(tmp_path):
     arrays["evil"] = np.array([object()], dtype=object)  # would need pickle to load
     np.savez(tmp_path / "c.npz", **arrays)
     np.savez(tmp_path / "r.npz", **arrays)
-    net = {
-        "input": {"mean": [0.0] * 24, "std": [1.0] * 24},
-        "layers": ops,
-        "output": {"offset": [0.0] * 7, "scale": [1.0] * 7},
-    }
-    meta = {
-        "schema": "dyncontact.bundle/1",
-        "name": "evil",
-        "objective_units": "si",
-        "categories": {
-            "0": {"classifier": {**net, "file": "c.npz"}, "regressor": {**net, "file": "r.npz"}}
-        },
-    }
-    (tmp_path / "bundle.json").write_text(json.dumps(meta))
+    write_bundle_json(tmp_path, ops, 24, "evil", ("c.npz", "r.npz"))
     with pytest.raises(BundleError, match=r"c\.npz: refused as a weight file .*allow_pickle"):
         ModelBundle(tmp_path)
 
