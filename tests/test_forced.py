@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from planner.bundle import ModelBundle
 from planner.forced import (
     G,
     forced_acceleration,
@@ -15,6 +16,7 @@ from planner.forced import (
 )
 from planner.geometry import rpy_to_matrix
 from planner.transitions.categories import CATEGORIES
+from tests.problems import write_bundle_json
 
 MU = 0.5
 PHI = np.arctan(MU / np.sqrt(2.0))  # the inner pyramid's half-angle along its axes
@@ -87,17 +89,35 @@ def test_no_stance_does_worse_than_free_fall():
         assert np.linalg.norm(f.reshape(-1, 3), axis=1).max() <= G * (1 + 1e-12)
 
 
-def test_a_bad_physics_spec_is_refused_naming_the_field():
+def _bundle(folder, physics) -> None:
+    """A one-category bundle (category 0, 24 features) whose networks take the physics inputs."""
+    from models.nets import MLPSpec, export_ops
+
+    ops, arrays = export_ops(MLPSpec(name="tiny", hidden=[8]).build(30, 1))
+    np.savez(folder / "c.npz", **arrays)
+    write_bundle_json(folder, ops, 30, "tiny", ("c.npz", "c.npz"), physics=physics)
+
+
+def test_a_bad_physics_spec_is_refused_naming_the_file_and_field(tmp_path):
+    """Checked when the bundle loads (not on every query): the message names the file, the
+    category, the field and the value."""
     from planner.network import BundleError, encode_inputs
 
     cat = CATEGORIES[0]
     spec = physics_spec(cat.feature_names(), cat.held, cat.final)
     x = np.zeros((2, len(cat.feature_names())))
     assert encode_inputs(x, {"physics": spec}).shape == (2, x.shape[1] + 6)
-    with pytest.raises(BundleError, match=r"input\.physics\.final .*\[0, 24\).*99"):
-        encode_inputs(x, {"physics": {**spec, "final": [[3, 4, 99]]}})
+    _bundle(tmp_path, spec)
+    assert ModelBundle(tmp_path).net(0, "classifier").forward(x).shape == (2, 1)
+    _bundle(tmp_path, {**spec, "final": [[3, 4, 99]]})
+    with pytest.raises(
+        BundleError,
+        match=r"bundle\.json: category 0 classifier: input\.physics\.final .*\[0, 24\).*99",
+    ):
+        ModelBundle(tmp_path)
+    _bundle(tmp_path, {"held": spec["held"]})
     with pytest.raises(BundleError, match="keys mu, held, final"):
-        encode_inputs(x, {"physics": {"held": spec["held"]}})
+        ModelBundle(tmp_path)
 
 
 def test_category_stances():
