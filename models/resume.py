@@ -6,8 +6,15 @@ thread and checkpoint settings). It holds ``state.json`` (the MLflow run's id an
 already fitted) and Lightning's checkpoints, ``<task>/last.ckpt`` after every epoch and
 ``<task>/best.ckpt``. A run killed mid-fit and started again with the same configuration
 continues the same MLflow run from the last checkpoint and tags it ``resumed=true``,
-``resumed_from=<checkpoint>``, ``resumed_epoch=<epoch>``. The folder is deleted when training
-ends. Checkpoints are read with ``weights_only=True`` (no code in them is run).
+``resumed_from=<checkpoint>``, ``resumed_epoch=<epoch>``; a run killed by SIGTERM (which MLflow
+marks FAILED) continues the same way as one killed by SIGKILL (left RUNNING). The folder is
+deleted when training ends. Checkpoints are read with ``weights_only=True`` (no code in them is
+run).
+
+A configuration that already finished is not trained again: every run is tagged with its
+``config_key``, and a re-run (a sweep started again after a kill, ``dvc repro train``) whose key
+has a FINISHED run on the same build of the data (its ``data.manifest_sha256`` tag) reports that
+run and returns (``train.retrain=true`` trains it again).
 """
 
 from __future__ import annotations
@@ -24,7 +31,15 @@ from planner.atomic import write_text
 
 STATE_FILE = "state.json"
 #: config entries that change where or how verbosely training runs, not what it trains
-NOT_IN_KEY = ("mlflow", "train.progress", "train.threads", "train.checkpoint_root")
+NOT_IN_KEY = (
+    "mlflow",
+    "train.progress",
+    "train.threads",
+    "train.checkpoint_root",
+    "train.retrain",
+)
+#: MLflow statuses of a run that a kill interrupted (SIGKILL leaves RUNNING, SIGTERM FAILED)
+INTERRUPTED = ("RUNNING", "FAILED", "KILLED")
 
 
 def config_key(cfg: DictConfig) -> str:
@@ -91,6 +106,70 @@ class TrainingState:
     def finish(self) -> None:
         """Training ended: the checkpoints now live in the MLflow run; drop the folder."""
         shutil.rmtree(self.folder, ignore_errors=True)
+
+    def reset(self) -> None:
+        """Forget a run that is gone (deleted, finished, another store): its checkpoints too."""
+        self.run_id = None
+        self.done.clear()
+        shutil.rmtree(self.folder, ignore_errors=True)
+
+
+def start_run(state: TrainingState, exp_id: str, run_name: str):
+    """(the active MLflow run of ``state``, resumed): the run a kill interrupted, continued,
+    else a new one."""
+    import mlflow
+    from mlflow import MlflowClient
+
+    if state.run_id is not None:
+        try:
+            status = MlflowClient().get_run(state.run_id).info.status
+        except Exception:  # deleted, or another store: start over
+            status = None
+        if status in INTERRUPTED:
+            return mlflow.start_run(run_id=state.run_id), True
+        state.reset()
+    return mlflow.start_run(experiment_id=exp_id, run_name=run_name), False
+
+
+def already_trained(cfg: DictConfig, exp_id: str, key: str, name: str) -> dict | None:
+    """``train_category``'s result for a configuration that finished on the build ``cfg.data``
+    holds now (reported, not trained again), or None: train it (also with ``train.retrain``)."""
+    from models.provenance import data_provenance
+
+    if cfg.train.get("retrain", False):
+        return None
+    sha = data_provenance(cfg.data, int(cfg.category))["manifest_sha256"]
+    done = finished_run(exp_id, key, sha)
+    if done is None:
+        return None
+    print(
+        f"category {cfg.category} ({name}): already trained on this build of {cfg.data} in run "
+        f"{done.info.run_id}; train.retrain=true trains it again"
+    )
+    return {
+        "run_id": done.info.run_id,
+        "metrics": {k: v for k, v in done.data.metrics.items() if k.startswith("test_")},
+        "category": int(cfg.category),
+        "resumed": False,
+        "skipped": True,
+    }
+
+
+def finished_run(exp_id: str, key: str, manifest_sha256: str | None):
+    """The newest FINISHED run of configuration ``key`` on the build whose manifest hashes to
+    ``manifest_sha256``, or None (always None for data without a manifest)."""
+    from mlflow import MlflowClient
+
+    if manifest_sha256 is None:
+        return None
+    runs = MlflowClient().search_runs(
+        [exp_id],
+        f"tags.config_key = '{key}' and attributes.status = 'FINISHED' and "
+        f"tags.`data.manifest_sha256` = '{manifest_sha256}'",
+        order_by=["attributes.start_time DESC"],
+        max_results=1,
+    )
+    return runs[0] if runs else None
 
 
 def resume_tags(state: TrainingState, task: str, last: tuple[Path, int]) -> dict[str, str]:

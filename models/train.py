@@ -2,7 +2,11 @@
 
 from __future__ import annotations
 
+import signal
+from collections import defaultdict
+
 import hydra
+from lightning.pytorch.utilities.exceptions import SIGTERMException
 from omegaconf import DictConfig
 
 from models.training import train_category
@@ -11,8 +15,12 @@ from planner.cli import call_or_exit
 
 @hydra.main(version_base="1.3", config_path="../conf", config_name="train")
 def main(cfg: DictConfig) -> None:
-    res = call_or_exit(train_category, cfg)
-    m = res["metrics"]
+    try:
+        res = call_or_exit(train_category, cfg)
+    except SIGTERMException as exc:  # a SystemExit with no code: the process would exit 0
+        print("stopped by SIGTERM: the same command continues from the last checkpoint")
+        raise SystemExit(128 + signal.SIGTERM) from exc
+    m = defaultdict(lambda: float("nan"), res["metrics"])  # MLflow keeps no NaN metric
     print(f"category {res['category']} ({cfg.arch.name}): run {res['run_id']}")
     print(
         f"  classifier accuracy {m['test_accuracy']:.1%}  ROC-AUC {m['test_roc_auc']:.3f}  "

@@ -243,47 +243,36 @@ def _fit_or_reuse(state, task, spec, dm, cfg, logger):
     return module, ckpt, epochs
 
 
-def _start_run(state, exp_id: str, run_name: str):
-    """The MLflow run of ``state``: the one a killed run left unfinished, else a new one."""
-    import mlflow
-    from mlflow import MlflowClient
-
-    if state.run_id is not None:
-        try:
-            status = MlflowClient().get_run(state.run_id).info.status
-        except Exception:  # deleted, or another store: start over
-            status = None
-        if status == "RUNNING":
-            return mlflow.start_run(run_id=state.run_id), True
-        state.done.clear()
-    return mlflow.start_run(experiment_id=exp_id, run_name=run_name), False
-
-
 def train_category(cfg: DictConfig) -> dict:
     """Train both networks of ``cfg.category`` on ``cfg.data``; log everything to MLflow.
 
     Resumable (:mod:`models.resume`): a run killed mid-fit and started again with the same
-    config continues its MLflow run from the last Lightning checkpoint.
+    config continues its MLflow run from the last Lightning checkpoint; a config that already
+    finished on this build is reported, not trained again (unless ``train.retrain``).
 
     Returns:
-        {"run_id", "metrics", "category", "resumed"}; the run holds the exported
+        {"run_id", "metrics", "category", "resumed", "skipped"}; the run holds the exported
         ``bundle_part``.
     """
     import lightning as L
     import mlflow
     import torch
 
-    from models.resume import TrainingState
+    from models.resume import TrainingState, already_trained, config_key, start_run
 
     spec = instantiate(cfg.arch)
+    exp_id = setup(cfg.mlflow.tracking_uri, cfg.mlflow.experiment, cfg.mlflow.artifact_root)
+    key = config_key(cfg)
+    done = already_trained(cfg, exp_id, key, spec.name)
+    if done is not None:
+        return done
     data, split = load_split(cfg)
     provenance = data_provenance(cfg.data, data.category)  # the build just loaded
     torch.set_num_threads(int(cfg.train.threads))
     L.seed_everything(int(cfg.seed), workers=True, verbose=False)
-    exp_id = setup(cfg.mlflow.tracking_uri, cfg.mlflow.experiment, cfg.mlflow.artifact_root)
     run_name = f"{spec.name}-cat{data.category}"
     state = TrainingState.open(cfg, run_name)
-    active, resumed = _start_run(state, exp_id, run_name)
+    active, resumed = start_run(state, exp_id, run_name)
     with active as run, tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         if not resumed:
@@ -292,6 +281,7 @@ def train_category(cfg: DictConfig) -> dict:
             state.save()
         else:  # a killed run continues only on the build it started on
             check_resumed_build(run.info.run_id, provenance, cfg.data, state.folder)
+        mlflow.set_tag("config_key", key)
         logger = _RunLogger(tracking_uri=mlflow.get_tracking_uri(), run_id=run.info.run_id)
         part = tmp / "bundle_part"
         part.mkdir()
@@ -313,4 +303,5 @@ def train_category(cfg: DictConfig) -> dict:
         "metrics": metrics,
         "category": data.category,
         "resumed": resumed,
+        "skipped": False,
     }

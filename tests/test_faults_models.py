@@ -34,7 +34,11 @@ def subprocess_env() -> dict[str, str]:
     return env
 
 
-def test_train_killed_mid_fit_resumes_the_same_run(tmp_path):
+@pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGTERM], ids=["SIGKILL", "SIGTERM"])
+def test_train_killed_mid_fit_resumes_the_same_run(tmp_path, sig):
+    """SIGKILL leaves the MLflow run RUNNING, SIGTERM has it marked FAILED: both continue in the
+    same run. Started once more, the finished configuration is reported, not trained again
+    (after SIGKILL); ``train.retrain=true`` trains it again in a new run (after SIGTERM)."""
     import torch
     from mlflow import MlflowClient
 
@@ -65,19 +69,23 @@ def test_train_killed_mid_fit_resumes_the_same_run(tmp_path):
         time.sleep(0.05)
     assert last is not None, proc.communicate()[0].decode()[-2000:]
     time.sleep(0.3)  # kill during a later epoch, not right at the first checkpoint
-    proc.send_signal(signal.SIGKILL)
-    proc.wait(timeout=30)
-    assert proc.returncode == -signal.SIGKILL
+    proc.send_signal(sig)
+    out = proc.communicate(timeout=60)[0].decode()
+    # SIGTERM: Lightning stops the fit; train.py exits 143 (128 + 15), not 0 (dvc, sweeps)
+    assert proc.returncode == (-signal.SIGKILL if sig == signal.SIGKILL else 143), out[-2000:]
     state = json.loads((last.parents[1] / "state.json").read_text())
     done_at_kill = torch.load(last, map_location="cpu", weights_only=True)["epoch"] + 1
     assert "classifier" not in state["done"] and done_at_kill < epochs  # killed mid-fit
+    client = MlflowClient(tracking_uri=uri)
+    exp_id = client.get_experiment_by_name("dyncontact").experiment_id
+    killed = client.get_run(state["run_id"]).info.status
+    assert killed == ("RUNNING" if sig == signal.SIGKILL else "FAILED")
     res = subprocess.run(
         cmd, cwd=tmp_path, env=subprocess_env(), capture_output=True, text=True, timeout=240
     )
     assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-3000:]
     assert "resuming the classifier" in res.stdout
-    client = MlflowClient(tracking_uri=uri)
-    runs = client.search_runs([client.get_experiment_by_name("dyncontact").experiment_id])
+    runs = client.search_runs([exp_id])
     assert len(runs) == 1  # the same run, continued
     run = runs[0]
     tags, metrics = run.data.tags, run.data.metrics
@@ -90,12 +98,30 @@ def test_train_killed_mid_fit_resumes_the_same_run(tmp_path):
     steps = sorted({m.step for m in client.get_metric_history(run.info.run_id, "clf_val_loss")})
     assert len(steps) >= epochs  # every epoch logged into the one run
     assert not (tmp_path / "ck" / last.parts[-3]).exists()  # training ended: folder removed
+    again = cmd if sig == signal.SIGKILL else [*cmd, "train.retrain=true"]
+    res = subprocess.run(
+        again, cwd=tmp_path, env=subprocess_env(), capture_output=True, text=True, timeout=240
+    )
+    assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-3000:]
+    runs = client.search_runs([exp_id], order_by=["attributes.start_time DESC"])
+    if sig == signal.SIGKILL:
+        assert f"already trained on this build of {TINY} in run {run.info.run_id}" in res.stdout
+        assert [r.info.run_id for r in runs] == [run.info.run_id]  # nothing trained again
+        assert "test_mae_com_mm" in metrics and f"{metrics['test_mae_com_mm']:.1f} mm" in res.stdout
+    else:
+        assert len(runs) == 2 and runs[0].info.status == "FINISHED"
+        assert runs[0].data.tags["config_key"] == tags["config_key"]
     print(
-        f"\ntrain.py SIGKILLed during the classifier's fit after {done_at_kill} of {epochs} "
-        f"epochs; the re-run continued run {run.info.run_id} (still one run) from "
-        f"{tags['resumed_from']} at epoch {resumed_at}, finished both networks ({epochs} epochs "
-        f"each), tagged resumed=true resumed_from=<ckpt> resumed_epoch={resumed_at}, and removed "
-        "its checkpoint folder"
+        f"\ntrain.py killed ({sig.name}) during the classifier's fit after {done_at_kill} of "
+        f"{epochs} epochs (MLflow status {killed}); the re-run continued run {run.info.run_id} "
+        f"(still one run) from {tags['resumed_from']} at epoch {resumed_at}, finished both "
+        f"networks ({epochs} epochs each), tagged resumed=true resumed_epoch={resumed_at}, and "
+        "removed its checkpoint folder; "
+        + (
+            "a third start reported the finished run and trained nothing"
+            if sig == signal.SIGKILL
+            else "train.retrain=true trained it again in a second run"
+        )
     )
 
 

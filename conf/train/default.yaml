@@ -32,3 +32,5 @@ progress: false
 # resumable training (models/resume.py): one folder per configuration with its last
 # checkpoints, found again when a killed run is started again; deleted when training ends
 checkpoint_root: checkpoints
+# train a configuration again although it already finished on this build of the data
+retrain: false
