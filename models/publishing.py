@@ -48,15 +48,24 @@ def index_entry(
 def scored_entry(bundle_dir: str | Path, data_dir: str | Path) -> dict:
     """``held_out``, ``validation`` and ``inference_us_per_sample`` of a zoo entry."""
     from models.leaderboard import table_scores
+    from models.provenance import data_provenance
     from models.reporting import evaluate
     from models.timing import inference_us_per_sample
     from planner.bundle import load_bundle
 
     bundle = load_bundle(bundle_dir)
+    # which rows scored it: `zoo.py rank` compares only entries scored on the same ones
+    rows = data_provenance(data_dir, 0)
     out = {}
     for key, split in (("held_out", "test"), ("validation", "val")):
         scores = table_scores(evaluate(bundle, data_dir, split))
-        out[key] = {"split": split, "data": str(data_dir), "categories": scores}
+        out[key] = {
+            "split": split,
+            "data": str(data_dir),
+            "manifest_sha256": rows["manifest_sha256"],
+            "manifest_rows": rows["manifest_rows"],
+            "categories": scores,
+        }
     out["inference_us_per_sample"] = inference_us_per_sample(bundle)
     return out
 

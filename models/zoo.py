@@ -38,6 +38,12 @@ def list_text(index) -> str:
         "Held-out (test) scenes of each entry's dataset; * the default (chosen on validation "
         "scenes: `python models/zoo.py rank`); '-' not published for that entry."
     )
+    rows = comparable_rows(entries, default)
+    other = [e.name for e in entries.values() if e.held_out and e.validation.get(ROWS) != rows]
+    if other:
+        lines.append(
+            f"Not comparable with the rest (scored on other held-out rows): {', '.join(other)}."
+        )
     for e in entries.values():
         size = f"{len(e.files)} files"
         where = "bundled in the repository" if e.bundled else (base or "no base URL")
@@ -47,20 +53,46 @@ def list_text(index) -> str:
     return "\n".join(lines)
 
 
+#: the key of a zoo entry's ``validation`` that names the rows it was scored on
+ROWS = "manifest_sha256"
+
+
+def comparable_rows(entries, default: str | None) -> str | None:
+    """The held-out rows (manifest sha256) the ranking compares on: those most entries were
+    scored on, the default's where that ties (None: entries published without the record)."""
+    counts: dict = {}
+    for e in entries.values():
+        if e.validation.get("categories"):
+            key = e.validation.get(ROWS)
+            counts[key] = counts.get(key, 0) + 1
+    if not counts:
+        return None
+    mine = entries[default].validation.get(ROWS) if default in entries else None
+    return max(counts, key=lambda k: (counts[k], k == mine))
+
+
 def rank_text(index) -> str:
     """The entries best first on their validation scores, and which one the rule picks."""
     from models.leaderboard import rank, rank_key
 
     entries, _ = load_index(index)
+    default = zoo_default(index)
     scored = {n: e.validation.get("categories", {}) for n, e in entries.items()}
     unscored = [n for n, s in scored.items() if not s]
-    order = rank({n: s for n, s in scored.items() if s})
+    rows = comparable_rows(entries, default)
+    other = [n for n, s in scored.items() if s and entries[n].validation.get(ROWS) != rows]
+    order = rank({n: s for n, s in scored.items() if s and n not in other})
     lines = ["rule: min-over-categories balanced accuracy, then ROC-AUC, then max CoM MAE"]
     for i, n in enumerate(order, 1):
         bal, auc, com = rank_key(scored[n])
         lines.append(f"{i}. {n}: min bal. acc. {bal:.3f}, min ROC-AUC {auc:.3f}, CoM {-com:.1f} mm")
+    lines += [
+        f"-  {n}: not ranked, scored on other rows (manifest "
+        f"{str(entries[n].validation.get(ROWS))[:12]}, the others {str(rows)[:12]}): publish it "
+        "again with --data on the same held-out rows"
+        for n in other
+    ]
     lines += [f"-  {n}: no validation scores published" for n in unscored]
-    default = zoo_default(index)
     best = order[0] if order else None
     lines.append(f"best on validation: {best or 'none (no entry has validation scores)'}")
     lines.append(f"index default: {default}" + ("" if best in (None, default) else " (differs)"))

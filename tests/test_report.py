@@ -323,6 +323,7 @@ def test_compare_pairs_against_the_best_on_validation(calibrated, tmp_path):
 
 def test_zoo_publish_list_and_rank(calibrated, tmp_path):
     from models.leaderboard import rank
+    from models.provenance import data_provenance
     from models.publishing import index_entry
 
     folder, _ = calibrated
@@ -330,6 +331,10 @@ def test_zoo_publish_list_and_rank(calibrated, tmp_path):
     assert sorted(entry["held_out"]["categories"]) == [0]  # the bundle's test scenes here
     assert sorted(entry["validation"]["categories"]) == [0, 2, 3, 4]
     assert set(entry["inference_us_per_sample"]) == {"batch1", "batch64"}
+    manifest = json.loads((DATA / "manifest.json").read_bytes())
+    for part in ("held_out", "validation"):  # the rows that scored it, recorded
+        assert entry[part]["manifest_rows"] == manifest["rows"]
+        assert entry[part]["manifest_sha256"] == data_provenance(DATA, 0)["manifest_sha256"]
     assert all(v > 0 for v in entry["inference_us_per_sample"].values())
     index = yaml.safe_load((ROOT / "models" / "zoo.yaml").read_text())
     index["models"] = [e for e in index["models"] if e["name"] == "cdyn-mlp3x256"]

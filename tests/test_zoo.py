@@ -304,3 +304,26 @@ def test_publish_write_replaces_the_entry_of_its_name_and_keeps_the_rest(tmp_pat
     with pytest.raises(ZooIndexError, match=r"bad\.yaml: no top-level 'models:' list"):
         write_entry(bad, extra)
     assert bad.read_text() == "base_url: null\n"  # nothing written
+
+
+def test_rank_compares_only_entries_scored_on_the_same_rows(tmp_path):
+    """An entry scored on other held-out rows (another manifest) is listed, not ranked, even
+    where its scores would put it first; the rows most entries share decide."""
+    from models.zoo import list_text, rank_text
+
+    index = yaml.safe_load((REPO / "models" / "zoo.yaml").read_text())
+    scored = [e for e in index["models"] if e.get("validation")]
+    assert len(scored) >= 3
+    rows = {e["validation"].get("manifest_sha256") for e in scored}
+    assert len(rows) == 1  # the committed zoo is comparable
+    odd = scored[-1]
+    for part in ("validation", "held_out"):
+        odd[part]["manifest_sha256"] = "f" * 64
+        for c in odd[part]["categories"].values():  # perfect, on other rows
+            c.update(balanced_accuracy=1.0, roc_auc=1.0, mae_com_mm=0.1)
+    (tmp_path / "zoo.yaml").write_text(yaml.safe_dump(index))
+    text = rank_text(tmp_path / "zoo.yaml")
+    assert f"-  {odd['name']}: not ranked, scored on other rows (manifest ffffffffffff" in text
+    assert f"best on validation: {odd['name']}" not in text
+    assert f"1. {odd['name']}" not in text
+    assert f"(scored on other held-out rows): {odd['name']}." in list_text(tmp_path / "zoo.yaml")
