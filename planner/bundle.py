@@ -66,27 +66,46 @@ class ModelBundle:
 
     Implements the planner's model-bundle interface used by the learned oracle:
     ``predict(category, X) -> (probability, objective, com, com_vel)``.
+
+    A category entry holds one ``classifier`` and one ``regressor``, or, in an ensemble,
+    ``members``: a list of such pairs (models/ensemble.py) whose predictions ``predict``
+    averages and whose spread ``spread`` reports.
     """
 
     def __init__(self, path: str | Path):
         self.path = Path(path)
         meta_path = self.path / BUNDLE_FILE
         self.meta = _read_meta(meta_path)
-        self.nets: dict[tuple[int, str], Network] = {}
+        #: (category, kind) -> the networks of that task, one per ensemble member
+        self.ensembles: dict[tuple[int, str], tuple[Network, ...]] = {}
         for cat, entry in self.meta["categories"].items():
+            members = entry.get("members", [entry]) if isinstance(entry, Mapping) else [entry]
+            if not isinstance(members, list) or not members:
+                raise BundleError(
+                    f"{meta_path}: category {cat} members must be a non-empty list of "
+                    "classifier and regressor entries"
+                )
             for kind in ("classifier", "regressor"):
-                spec = entry.get(kind) if isinstance(entry, Mapping) else None
-                if not isinstance(spec, Mapping) or not {"file", "input", "layers"} <= set(spec):
-                    raise BundleError(
-                        f"{meta_path}: category {cat} has no {kind} entry with file, input "
-                        "and layers"
-                    )
-                try:
-                    check_physics(spec["input"].get("physics"), len(_feature_names(int(cat))))
-                except BundleError as exc:
-                    raise BundleError(f"{meta_path}: category {cat} {kind}: {exc}") from None
-                f = _weight_file(self.path, spec["file"], f"category {cat} {kind}")
-                self.nets[(int(cat), kind)] = Network(kind, spec, _load_weights(f))
+                self.ensembles[(int(cat), kind)] = tuple(
+                    self._network(meta_path, cat, kind, m, i if len(members) > 1 else None)
+                    for i, m in enumerate(members)
+                )
+        #: (category, kind) -> its (first member's) network
+        self.nets = {key: nets[0] for key, nets in self.ensembles.items()}
+
+    def _network(self, meta_path: Path, cat: str, kind: str, entry, member: int | None):
+        where = f"category {cat}" + ("" if member is None else f" member {member}")
+        spec = entry.get(kind) if isinstance(entry, Mapping) else None
+        if not isinstance(spec, Mapping) or not {"file", "input", "layers"} <= set(spec):
+            raise BundleError(
+                f"{meta_path}: {where} has no {kind} entry with file, input and layers"
+            )
+        try:
+            check_physics(spec["input"].get("physics"), len(_feature_names(int(cat))))
+        except BundleError as exc:
+            raise BundleError(f"{meta_path}: {where} {kind}: {exc}") from None
+        f = _weight_file(self.path, spec["file"], f"{where} {kind}")
+        return Network(kind, spec, _load_weights(f))
 
     @property
     def name(self) -> str:
@@ -97,11 +116,16 @@ class ModelBundle:
         return tuple(sorted({c for c, _ in self.nets}))
 
     def net(self, category: int, kind: str) -> Network:
-        if (category, kind) not in self.nets:
+        """The network of a task (an ensemble's first member's)."""
+        return self.members(category, kind)[0]
+
+    def members(self, category: int, kind: str) -> tuple[Network, ...]:
+        """The networks of a task, one per ensemble member (one for a plain bundle)."""
+        if (category, kind) not in self.ensembles:
             raise UnknownChoiceError(
                 f"{kind} category in bundle {self.name}", category, self.categories
             )
-        return self.nets[(category, kind)]
+        return self.ensembles[(category, kind)]
 
     def threshold(self, category: int) -> float:
         """The category's feasibility threshold: the probability at or above which the planner
@@ -117,11 +141,25 @@ class ModelBundle:
     def predict(self, category: int, X: np.ndarray):
         """(feasibility probability (K,), objective (K,), com (K, 3), com_vel (K, 3)),
         all in the canonical frame of the category's features ``X`` (K, dim)."""
+        p, y = self._outputs(category, X)
+        p, y = p.mean(axis=0), y.mean(axis=0)
+        return p, y[:, 0], y[:, 1:4], y[:, 4:7]
+
+    def spread(self, category: int, X: np.ndarray):
+        """The ensemble's uncertainty: the standard deviation over its members of each output
+        of :meth:`predict` (probability (K,), objective (K,), com (K, 3) [m], com_vel (K, 3)
+        [m/s]); zero for a bundle of one network per task."""
+        p, y = self._outputs(category, X)
+        p, y = p.std(axis=0), y.std(axis=0)
+        return p, y[:, 0], y[:, 1:4], y[:, 4:7]
+
+    def _outputs(self, category: int, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Every member's (probability (M, K), regressor outputs (M, K, 7))."""
         X = np.atleast_2d(np.asarray(X, dtype=np.float64))
         check_finite(category, X, self.name)  # NaN in, NaN out: the search would follow it
-        p = self.net(category, "classifier")(X)
-        y = self.net(category, "regressor")(X)
-        return p, y[:, 0], y[:, 1:4], y[:, 4:7]
+        p = np.stack([net(X) for net in self.members(category, "classifier")])
+        y = np.stack([net(X) for net in self.members(category, "regressor")])
+        return p, y
 
 
 def _read_meta(meta_path: Path) -> dict:

@@ -69,9 +69,12 @@ def _check_bundle(bundle) -> None:
                 f"{where}: category {k}: feature {i} is {a!r}, the planner's is {b!r} "
                 f"({len(diff)} of {len(want)} names differ)"
             )
-        if hasattr(bundle, "net"):
+        nets = getattr(bundle, "members", None) or getattr(bundle, "net", None)
+        if nets is not None:
             for kind in ("classifier", "regressor"):
-                _check_input_size(bundle.net(k, kind), k, kind, where)
+                found = nets(k, kind)
+                for net in found if isinstance(found, tuple) else (found,):
+                    _check_input_size(net, k, kind, where)
 
 
 def _check_input_size(net, k: int, kind: str, where: str) -> None:
