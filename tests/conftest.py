@@ -29,3 +29,12 @@ def generate_config(out_dir, *overrides: str):
 
     with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
         return compose("generate", overrides=[f"out_dir={out_dir}", *DATAGEN_SMALL, *overrides])
+
+
+def subprocess_env() -> dict[str, str]:
+    """The environment of a child process: this checkout's code first."""
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join([str(ROOT), env.get("PYTHONPATH", "")]).rstrip(os.pathsep)
+    env.setdefault("OMP_NUM_THREADS", "1")
+    env.pop("MLFLOW_TRACKING_URI", None)
+    return env

@@ -15,7 +15,7 @@ from models.data import load_category
 from models.ensembling import EnsembleError, build_ensemble, make_ensemble
 from planner.bundle import load_bundle
 from planner.oracles.learned import LearnedOracle
-from tests.conftest import ROOT
+from tests.conftest import ROOT, subprocess_env
 
 DEFAULT = ROOT / "models" / "zoo" / "cdyn-v4-resmlp"
 HELDOUT = ROOT / "datasets" / "v4-heldout"
@@ -106,8 +106,6 @@ def test_the_entry_point_writes_and_registers_the_ensemble(members, tmp_path):
     import sys
 
     from mlflow import MlflowClient
-
-    from tests.test_faults_models import subprocess_env
 
     a, b = members
     uri = f"sqlite:///{tmp_path}/mlflow.db"

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import ast
 import json
-import os
 import pickle
 import shutil
 import signal
@@ -19,19 +18,10 @@ import pytest
 
 from planner.bundle import BundleError, QueryError, load_bundle
 from planner.oracles.learned import LearnedOracle
-from tests.conftest import ROOT
+from tests.conftest import ROOT, subprocess_env
 
 ZOO = ROOT / "models" / "zoo" / "cdyn-mlp3x256"
 TINY = ROOT / "tests" / "data" / "v3"
-
-
-def subprocess_env() -> dict[str, str]:
-    """The environment of a child process: this checkout's code first."""
-    env = dict(os.environ)
-    env["PYTHONPATH"] = os.pathsep.join([str(ROOT), env.get("PYTHONPATH", "")]).rstrip(os.pathsep)
-    env.setdefault("OMP_NUM_THREADS", "1")
-    env.pop("MLFLOW_TRACKING_URI", None)
-    return env
 
 
 @pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGTERM], ids=["SIGKILL", "SIGTERM"])
