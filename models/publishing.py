@@ -58,7 +58,8 @@ def scored_entry(bundle_dir: str | Path, data_dir: str | Path) -> dict:
     rows = data_provenance(data_dir, 0)
     out = {}
     for key, split in (("held_out", "test"), ("validation", "val")):
-        scores = table_scores(evaluate(bundle, data_dir, split))
+        # every row of the data's scenes of that side: comparable across builds' bundles
+        scores = table_scores(evaluate(bundle, data_dir, split, by_hash=True))
         out[key] = {
             "split": split,
             "data": str(data_dir),

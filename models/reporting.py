@@ -15,8 +15,9 @@ from pathlib import Path
 
 import numpy as np
 
+from datagen.split import PARTS, scene_parts
 from models.bootstrap import scene_bootstrap
-from models.data import CategoryData, NoShardsError, load_category
+from models.data import SHUFFLED_SPLIT_VERSIONS, CategoryData, NoShardsError, load_category
 from models.metrics import (
     classifier_metrics,
     missing_class,
@@ -25,7 +26,7 @@ from models.metrics import (
     row_abs_error,
 )
 from planner.bundle import ModelBundle
-from planner.errors import UnknownChoiceError
+from planner.errors import DyncontactError, UnknownChoiceError
 
 #: Fig. 9 of the paper: accuracy [%], mean actual objective, MAE objective, CoM [mm], vel [mm/s]
 PAPER = {
@@ -96,6 +97,29 @@ def split_rows(scene: np.ndarray, split: str, own: dict, others: Sequence[dict] 
     return np.arange(len(scene))
 
 
+def _hashed(bundle: ModelBundle, k: int) -> bool:
+    version = bundle.meta["categories"][str(k)].get("dataset_version")
+    return version is not None and version not in SHUFFLED_SPLIT_VERSIONS
+
+
+def hash_split_rows(scene: np.ndarray, split: str, own: dict, what: str) -> np.ndarray:
+    """Indices of the rows whose scene the scene hash (datagen.split.scene_parts, with the
+    bundle's stored fractions and seed) puts on ``split``'s side.
+
+    Raises:
+        DyncontactError: one of those scenes is a training scene of the bundle (``what``).
+    """
+    parts = scene_parts(scene, tuple(own["fractions"]), int(own["seed"]))
+    idx = np.flatnonzero(parts == PARTS.index(split))
+    trained = np.intersect1d(scene[idx], np.asarray(own["train_scenes"]))
+    if len(trained):
+        raise DyncontactError(
+            f"{what}: {len(trained)} of the data's {split} scenes by the scene hash are training "
+            f"scenes of the bundle (first: {trained[0]}): not a split of the dataset it trained on"
+        )
+    return idx
+
+
 def category_row(
     bundle: ModelBundle, data: CategoryData, idx: np.ndarray, threshold: float | None = None
 ) -> dict:
@@ -151,6 +175,7 @@ def evaluate(
     split: str = "test",
     unseen_by: Sequence[ModelBundle] = (),
     threshold: float | None = None,
+    by_hash: bool = False,
 ) -> list[dict]:
     """Per-category metrics of ``bundle`` on ``data_dir`` (categories without shards there are
     left out).
@@ -162,6 +187,11 @@ def evaluate(
         unseen_by: with ``unseen``, also leave out the training scenes of these bundles, so that
             models trained on different data are scored on the same rows (``compare``).
         threshold: the feasibility threshold of the classifier scores; None: the bundle's.
+        by_hash: with ``test`` / ``val`` on a dataset split by scene hash (v4 on): every row of
+            the data's test / validation scenes by that hash, not only the scenes the bundle
+            stored (a bundle trained on a smaller build of the dataset stored fewer). So bundles
+            trained on different builds are scored on the same rows; a scene the bundle trained
+            on is an error.
     """
     if split not in SPLITS:
         raise UnknownChoiceError("split", split, SPLITS)
@@ -173,7 +203,10 @@ def evaluate(
             continue
         own = bundle.meta["categories"][str(k)]["split"]
         others = [o.meta["categories"][str(k)]["split"] for o in unseen_by if k in o.categories]
-        idx = split_rows(data.scene, split, own, others)
+        if by_hash and split in ("test", "val") and _hashed(bundle, k):
+            idx = hash_split_rows(data.scene, split, own, f"{bundle.name} category {k}")
+        else:
+            idx = split_rows(data.scene, split, own, others)
         if len(idx):
             rows.append(category_row(bundle, data, idx, threshold))
     return rows

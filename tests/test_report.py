@@ -366,3 +366,29 @@ def test_zoo_publish_list_and_rank(calibrated, tmp_path):
     undefined = {0: {"balanced_accuracy": None, "roc_auc": None, "mae_com_mm": 1.0}}
     # balanced accuracy rounded to 0.001 ties, so ROC-AUC decides; undefined ranks last
     assert rank({"u": undefined, "w": worse_auc, "b": better}) == ["b", "w", "u"]
+
+
+def test_scoring_by_scene_hash_takes_every_held_out_scene_of_the_data():
+    """On the build a bundle trained on, the scene hash gives exactly its stored validation and
+    test scenes; a bundle of a smaller build (fewer stored scenes) is scored on all of the
+    data's, so the zoo's entries are scored on the same rows; a trained-on scene is refused."""
+    from models.data import load_category
+    from models.reporting import hash_split_rows, split_rows
+    from planner.errors import DyncontactError
+
+    heldout = ROOT / "datasets" / "v4-heldout"
+    own = json.loads((ROOT / "models" / "zoo" / "cdyn-v4-resmlp" / "bundle.json").read_text())
+    own = own["categories"]["9"]["split"]
+    scene = load_category(heldout, 9).scene
+    for split in ("test", "val"):
+        by_hash = hash_split_rows(scene, split, own, "cat 9")
+        assert len(by_hash) > 100
+        np.testing.assert_array_equal(by_hash, split_rows(scene, split, own))
+    fewer = {**own, "test_scenes": own["test_scenes"][: len(own["test_scenes"]) // 2]}
+    assert len(split_rows(scene, "test", fewer)) < len(hash_split_rows(scene, "test", fewer, ""))
+    np.testing.assert_array_equal(
+        hash_split_rows(scene, "test", fewer, ""), hash_split_rows(scene, "test", own, "")
+    )
+    leaked = {**own, "train_scenes": [*own["train_scenes"], int(scene[by_hash[0]])]}
+    with pytest.raises(DyncontactError, match=r"cat 9: 1 of the data's val scenes .* training"):
+        hash_split_rows(scene, "val", leaked, "cat 9")
