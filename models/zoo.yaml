@@ -18,239 +18,243 @@ base_url: null
 default: cdyn-v4-resmlp
 models:
 - name: cdyn-v4-resmlp
-  version: 5
+  version: 6
   description: 'Residual MLP (256-wide stem, 4 pre-LayerNorm residual blocks) per network, trained on
     dataset v4 (n = 24,000, at least 24,000 rows per category; the recipe of conf/train/default.yaml,
     L1 regressor loss since version 3); the default model: the best on v4 validation scenes (models/leaderboard.py)'
   dataset_version: v4
   bundled: models/zoo/cdyn-v4-resmlp
   metrics:
-    mean_test_accuracy: 0.98322
-    min_test_accuracy: 0.97032
-    mean_test_balanced_accuracy: 0.82191
-    min_test_balanced_accuracy: 0.49978
-    mean_test_roc_auc: 0.9547
-    min_test_roc_auc: 0.69426
-    mean_test_mae_objective: 794.29661
-    max_test_mae_objective: 1861.84558
-    mean_test_mae_com_mm: 8.57718
-    max_test_mae_com_mm: 12.85086
-    mean_test_mae_com_vel_mm_s: 16.45812
-    max_test_mae_com_vel_mm_s: 28.44656
+    mean_test_accuracy: 0.98765
+    min_test_accuracy: 0.97427
+    mean_test_balanced_accuracy: 0.87461
+    min_test_balanced_accuracy: 0.53218
+    mean_test_roc_auc: 0.98401
+    min_test_roc_auc: 0.89778
+    mean_test_mae_objective: 696.97897
+    max_test_mae_objective: 1235.3557
+    mean_test_mae_com_mm: 6.91071
+    max_test_mae_com_mm: 9.15956
+    mean_test_mae_com_vel_mm_s: 13.14192
+    max_test_mae_com_vel_mm_s: 24.2281
   held_out:
     split: test
     data: datasets/v4-heldout
+    manifest_sha256: 615747610033de1e6fed6f1f7058923e98866b263c618fca7d033239e8faa508
+    manifest_rows: 201324
     categories:
       0:
-        n: 15390
-        base_rate: 0.55575
-        accuracy: 0.959324
-        balanced_accuracy: 0.954337
-        roc_auc: 0.999439
-        mae_com_mm: 4.299428
-        mae_com_vel_mm_s: 12.360185
+        n: 30684
+        base_rate: 0.546148
+        accuracy: 0.971418
+        balanced_accuracy: 0.968579
+        roc_auc: 0.999741
+        mae_com_mm: 3.291664
+        mae_com_vel_mm_s: 10.124947
       1:
-        n: 4009
-        base_rate: 0.721876
-        accuracy: 0.959591
-        balanced_accuracy: 0.933419
-        roc_auc: 0.996181
-        mae_com_mm: 6.260212
-        mae_com_vel_mm_s: 11.850977
+        n: 8032
+        base_rate: 0.723481
+        accuracy: 0.971863
+        balanced_accuracy: 0.953016
+        roc_auc: 0.998079
+        mae_com_mm: 4.801928
+        mae_com_vel_mm_s: 8.456174
       2:
-        n: 6695
-        base_rate: 0.87991
-        accuracy: 0.971322
-        balanced_accuracy: 0.92141
-        roc_auc: 0.993875
-        mae_com_mm: 8.860539
-        mae_com_vel_mm_s: 28.44656
+        n: 12901
+        base_rate: 0.866444
+        accuracy: 0.974266
+        balanced_accuracy: 0.952503
+        roc_auc: 0.994986
+        mae_com_mm: 7.939796
+        mae_com_vel_mm_s: 24.228103
       3:
-        n: 6749
-        base_rate: 0.860424
-        accuracy: 0.970514
-        balanced_accuracy: 0.946846
-        roc_auc: 0.994974
-        mae_com_mm: 9.621067
-        mae_com_vel_mm_s: 25.543792
+        n: 13684
+        base_rate: 0.861444
+        accuracy: 0.976103
+        balanced_accuracy: 0.963558
+        roc_auc: 0.996544
+        mae_com_mm: 8.219776
+        mae_com_vel_mm_s: 21.72415
       4:
-        n: 2040
-        base_rate: 0.94951
-        accuracy: 0.965686
-        balanced_accuracy: 0.908391
-        roc_auc: 0.973751
-        mae_com_mm: 10.219328
-        mae_com_vel_mm_s: 13.383991
+        n: 4151
+        base_rate: 0.948205
+        accuracy: 0.968441
+        balanced_accuracy: 0.963572
+        roc_auc: 0.991886
+        mae_com_mm: 7.894208
+        mae_com_vel_mm_s: 9.959043
       5:
-        n: 2233
-        base_rate: 0.989252
-        accuracy: 0.982087
-        balanced_accuracy: 0.558199
-        roc_auc: 0.950788
-        mae_com_mm: 11.609823
-        mae_com_vel_mm_s: 15.999249
+        n: 4591
+        base_rate: 0.992594
+        accuracy: 0.771727
+        balanced_accuracy: 0.885012
+        roc_auc: 0.98573
+        mae_com_mm: 9.159562
+        mae_com_vel_mm_s: 14.060989
       6:
-        n: 2082
-        base_rate: 0.89049
-        accuracy: 0.946206
-        balanced_accuracy: 0.954409
-        roc_auc: 0.990866
-        mae_com_mm: 6.506772
-        mae_com_vel_mm_s: 9.126558
+        n: 4387
+        base_rate: 0.900388
+        accuracy: 0.955095
+        balanced_accuracy: 0.962852
+        roc_auc: 0.994273
+        mae_com_mm: 5.901302
+        mae_com_vel_mm_s: 8.484357
       7:
-        n: 4701
-        base_rate: 0.996384
-        accuracy: 0.996809
-        balanced_accuracy: 0.734654
-        roc_auc: 0.998129
-        mae_com_mm: 7.12265
-        mae_com_vel_mm_s: 9.987555
+        n: 9813
+        base_rate: 0.99786
+        accuracy: 0.968613
+        balanced_accuracy: 0.984273
+        roc_auc: 0.997087
+        mae_com_mm: 6.704432
+        mae_com_vel_mm_s: 10.595142
       8:
-        n: 2259
-        base_rate: 0.994245
-        accuracy: 0.993803
-        balanced_accuracy: 0.499777
-        roc_auc: 0.69426
-        mae_com_mm: 8.421157
-        mae_com_vel_mm_s: 10.488213
+        n: 4799
+        base_rate: 0.996874
+        accuracy: 0.994791
+        balanced_accuracy: 0.532184
+        roc_auc: 0.897784
+        mae_com_mm: 6.995405
+        mae_com_vel_mm_s: 8.837117
       9:
-        n: 2320
+        n: 4169
         base_rate: 1.0
-        accuracy: 1.0
+        accuracy: 0.07172
         balanced_accuracy: null
         roc_auc: null
-        mae_com_mm: 12.850857
-        mae_com_vel_mm_s: 27.394133
+        mae_com_mm: 8.199024
+        mae_com_vel_mm_s: 14.949214
   validation:
     split: val
     data: datasets/v4-heldout
+    manifest_sha256: 615747610033de1e6fed6f1f7058923e98866b263c618fca7d033239e8faa508
+    manifest_rows: 201324
     categories:
       0:
-        n: 16008
-        base_rate: 0.539105
-        accuracy: 0.976137
-        balanced_accuracy: 0.97425
-        roc_auc: 0.999519
-        mae_com_mm: 4.036716
-        mae_com_vel_mm_s: 13.193972
+        n: 30647
+        base_rate: 0.561393
+        accuracy: 0.977779
+        balanced_accuracy: 0.974742
+        roc_auc: 0.999769
+        mae_com_mm: 3.647626
+        mae_com_vel_mm_s: 11.548591
       1:
-        n: 4407
-        base_rate: 0.778761
-        accuracy: 0.984343
-        balanced_accuracy: 0.972325
-        roc_auc: 0.997608
-        mae_com_mm: 4.634788
-        mae_com_vel_mm_s: 7.18068
+        n: 8960
+        base_rate: 0.74029
+        accuracy: 0.983147
+        balanced_accuracy: 0.972437
+        roc_auc: 0.998512
+        mae_com_mm: 4.431005
+        mae_com_vel_mm_s: 6.176045
       2:
-        n: 7875
-        base_rate: 0.872889
-        accuracy: 0.985397
-        balanced_accuracy: 0.970297
-        roc_auc: 0.998302
-        mae_com_mm: 8.105208
-        mae_com_vel_mm_s: 19.362668
+        n: 15052
+        base_rate: 0.878754
+        accuracy: 0.984188
+        balanced_accuracy: 0.969512
+        roc_auc: 0.997945
+        mae_com_mm: 7.042641
+        mae_com_vel_mm_s: 16.329644
       3:
-        n: 7723
-        base_rate: 0.873106
-        accuracy: 0.983038
-        balanced_accuracy: 0.96892
-        roc_auc: 0.997631
-        mae_com_mm: 7.912498
-        mae_com_vel_mm_s: 20.789683
+        n: 14921
+        base_rate: 0.873467
+        accuracy: 0.985122
+        balanced_accuracy: 0.970195
+        roc_auc: 0.998063
+        mae_com_mm: 7.019424
+        mae_com_vel_mm_s: 17.921578
       4:
-        n: 2474
-        base_rate: 0.962813
-        accuracy: 0.974131
-        balanced_accuracy: 0.965666
-        roc_auc: 0.996391
-        mae_com_mm: 7.827474
-        mae_com_vel_mm_s: 9.486973
+        n: 4933
+        base_rate: 0.961078
+        accuracy: 0.962497
+        balanced_accuracy: 0.958001
+        roc_auc: 0.992131
+        mae_com_mm: 7.881223
+        mae_com_vel_mm_s: 11.353077
       5:
-        n: 2119
-        base_rate: 0.992449
-        accuracy: 0.996225
-        balanced_accuracy: 0.781012
-        roc_auc: 0.986686
-        mae_com_mm: 11.511179
-        mae_com_vel_mm_s: 14.81821
+        n: 4204
+        base_rate: 0.969791
+        accuracy: 0.784967
+        balanced_accuracy: 0.866248
+        roc_auc: 0.963094
+        mae_com_mm: 8.003674
+        mae_com_vel_mm_s: 11.009933
       6:
-        n: 2379
-        base_rate: 0.923497
-        accuracy: 0.950399
-        balanced_accuracy: 0.950468
-        roc_auc: 0.984499
-        mae_com_mm: 6.248912
-        mae_com_vel_mm_s: 5.986883
+        n: 4739
+        base_rate: 0.924246
+        accuracy: 0.944292
+        balanced_accuracy: 0.948127
+        roc_auc: 0.989122
+        mae_com_mm: 5.743542
+        mae_com_vel_mm_s: 8.073197
       7:
-        n: 5250
-        base_rate: 0.997143
-        accuracy: 0.996571
-        balanced_accuracy: 0.532951
-        roc_auc: 0.964928
-        mae_com_mm: 8.931653
-        mae_com_vel_mm_s: 15.5386
+        n: 10220
+        base_rate: 0.994521
+        accuracy: 0.964481
+        balanced_accuracy: 0.964384
+        roc_auc: 0.992159
+        mae_com_mm: 7.772504
+        mae_com_vel_mm_s: 12.965653
       8:
-        n: 2539
-        base_rate: 0.997243
-        accuracy: 0.997637
-        balanced_accuracy: 0.64266
-        roc_auc: 0.953114
-        mae_com_mm: 8.362414
-        mae_com_vel_mm_s: 9.933334
+        n: 5099
+        base_rate: 0.99745
+        accuracy: 0.997647
+        balanced_accuracy: 0.615188
+        roc_auc: 0.899876
+        mae_com_mm: 7.484768
+        mae_com_vel_mm_s: 8.379733
       9:
-        n: 2761
-        base_rate: 0.995292
-        accuracy: 0.995292
-        balanced_accuracy: 0.5
-        roc_auc: 0.55271
-        mae_com_mm: 11.898211
-        mae_com_vel_mm_s: 15.152018
+        n: 5338
+        base_rate: 0.991383
+        accuracy: 0.066504
+        balanced_accuracy: 0.507645
+        roc_auc: 0.286211
+        mae_com_mm: 9.711482
+        mae_com_vel_mm_s: 17.997459
   inference_us_per_sample:
-    batch1: 404.33
-    batch64: 50.919
+    batch1: 486.17
+    batch64: 48.811
   files:
   - name: bundle.json
-    sha256: c8433437864aa1d61fbd581c4a0c32b205c6d7adb58ed437af6048f02162b3ee
+    sha256: 16f7ed131df9052d43e72ac8d7b8ddd72c2e4541873dc0522003c20c36cb56d2
   - name: cat0_classifier.npz
-    sha256: ca655fb88c9bee7966effaceee1127e41b24af1df91b92caa66755fa2130cd4f
+    sha256: 8678d8eab5ddd2faaee44f5a4f27d5774d34e35d48440e41bcebdc4045af6a24
   - name: cat0_regressor.npz
-    sha256: 652b2610661bdf22f6580d367f6f052e8004dc99142c2ffd11cccf5436612bbe
+    sha256: edf49a9a909c41560ef14603b998bc621993d6e9c42827e774278992a9eb327b
   - name: cat1_classifier.npz
-    sha256: 938788715c24f0a9d07e30a515778f91efacfb4a07cbccf1cb9817f6c7362b96
+    sha256: df380089eb4a59dd2e5feeba64f89c9c4e86ffefc00e0de7ed88e7b1d0e81265
   - name: cat1_regressor.npz
-    sha256: a9467c8a884d944d91265012de1abbba7d2e82c514ecb6f7169fcb0940c20f79
+    sha256: 796fa3832ff1472c0d29a1d484a3aeb90749c27fb2d9dc0df037906194ab7b5d
   - name: cat2_classifier.npz
-    sha256: de13b723a7a8b8e96f4f0e250d6b64bca195ebc45b8bb217b71b44e2ff2fec60
+    sha256: 1d8ca5759404d2f72980829f96a1efea4efac41c244a8f368c51e61c6ef8c0c1
   - name: cat2_regressor.npz
-    sha256: 29509b990c5cbc7ad482b0078c5f93655949253d269d316757ffd437e9027d25
+    sha256: 033e1d7757b7240560b59db2f58daf1fbe22dafd5b6dded4ab7fa77cf26d8b19
   - name: cat3_classifier.npz
-    sha256: a3fe394d632be9d0cf93c38a2809328004e14c96269bba562590bbe89a582c30
+    sha256: c2568c7b582094127bb4fdb449c7697c868f25ad5394a04da29ffa42bab39b59
   - name: cat3_regressor.npz
-    sha256: 10db3c9849ab6f539fc9aee27a904c60ce0086bc5f45f298d9ada773c333bc86
+    sha256: cc447ea1d817a4783cfca78b8e48c11f5a0b4a5729cb54fae75b2f188039d1bc
   - name: cat4_classifier.npz
-    sha256: a58030e677fda91c12825f86d15b2ff79627607ed02887013fa1e6274595d3d1
+    sha256: 1021de3bec69e4588b58850a9ea95af227d466375b01b16ae9751034247d23cb
   - name: cat4_regressor.npz
-    sha256: 6435a055deaeb4d9a738461542568625449851f4da64832437d44b474e1e54ed
+    sha256: 0a6d79c2284e0c661c50d93133422f90ab1df3b4d5b68a9032549c520003865c
   - name: cat5_classifier.npz
-    sha256: 62f087665c9cc03d780955bdc4f20763a9de64ea8872ea8ca45c39f6273a302d
+    sha256: dbdd4b0e5085d621be0e5771b9edf25a85a4d3a533bc0c757355ebc6f7fe8d63
   - name: cat5_regressor.npz
-    sha256: fdacefc7b3da83734d34762835b7f1bb7a9dbdbf1d5e7c14e19b9231e7e4f23b
+    sha256: 7242944bbd6a5f774f7ef7546aa9ad6ba436a1bd28f065641b70717491530213
   - name: cat6_classifier.npz
-    sha256: b91eb6e8435cf38680ea59d90e1d70e637cd83a8e437ced6a860eda66ea1495e
+    sha256: 15ab0f28a628d14d2a1ba847a4187ed6e5edf2dc87f12935d0cfae524a2d16d8
   - name: cat6_regressor.npz
-    sha256: 2d3aa2e3ba8628d76d1c403f65ade06977583b167dea614eb3761bcc91c0126e
+    sha256: 9f3c952f1bac602a6b0be042153c5884a3d3fd248708816e2b324384119ff6c1
   - name: cat7_classifier.npz
-    sha256: 84c0bed4d29a03280692f35dfbf5044eeb9b995ae81a0f4d508acc68230040c5
+    sha256: 6554e3b46afa63475620e7c8c64ce7e44943b4aded3b6f4ada7b64a6b461c9b0
   - name: cat7_regressor.npz
-    sha256: 5eedeb84d4711561a84e4290b1d3b0e13f52e455afde93902fc270f9edf1eae3
+    sha256: 1d41c73e38ccb53328c9c1ff0421e96849c204e93909300c740480e7615cd26a
   - name: cat8_classifier.npz
-    sha256: 2d554b00d74f1bb8e986515cf86c0e8fdc0af0c187b1055fba57ac7236a0f4b9
+    sha256: b17984598097e11106b206d28459088d417de98312955161fa694320e895d21c
   - name: cat8_regressor.npz
-    sha256: 7858873995608a91a374e2c8a1ccc0077a67d4d495fa314995c1379d6ffc851e
+    sha256: 1d88a0df9bf7527b999879618e39772d72472ac26d7be9ede7adb38fcea45484
   - name: cat9_classifier.npz
-    sha256: 87c5d8be60e5a3eccf6dc083bf7a0e9b5a70c8bfa73bf349fbb2ac5c86642dce
+    sha256: 0bc934ec241e5dec4309e2068c5f54dfb3155d43ea10c3d28422b7f2e046d666
   - name: cat9_regressor.npz
-    sha256: 33e29dad3077b83f7527a963d0d53c0bbaa628b62a42d0758f9a42762a6e41f3
+    sha256: 1422ed662c0a1a8715acd862c7a2ab708979219e8b86b99b0aae5a6a05abf8d4
 - name: cdyn-v4-mlp3x256
   version: 5
   description: The paper's architecture (3 x 256 ReLU MLP per network) trained on dataset v4 (n = 24,000)
@@ -272,174 +276,178 @@ models:
   held_out:
     split: test
     data: datasets/v4-heldout
+    manifest_sha256: 615747610033de1e6fed6f1f7058923e98866b263c618fca7d033239e8faa508
+    manifest_rows: 201324
     categories:
       0:
-        n: 15390
-        base_rate: 0.55575
-        accuracy: 0.959064
-        balanced_accuracy: 0.954221
-        roc_auc: 0.999154
-        mae_com_mm: 6.979355
-        mae_com_vel_mm_s: 17.303787
+        n: 30684
+        base_rate: 0.546148
+        accuracy: 0.96213
+        balanced_accuracy: 0.958486
+        roc_auc: 0.999147
+        mae_com_mm: 6.663923
+        mae_com_vel_mm_s: 17.326553
       1:
-        n: 4009
-        base_rate: 0.721876
-        accuracy: 0.965827
-        balanced_accuracy: 0.948213
-        roc_auc: 0.995855
-        mae_com_mm: 7.936191
-        mae_com_vel_mm_s: 11.897755
+        n: 8032
+        base_rate: 0.723481
+        accuracy: 0.968376
+        balanced_accuracy: 0.952415
+        roc_auc: 0.996074
+        mae_com_mm: 6.945732
+        mae_com_vel_mm_s: 9.47378
       2:
-        n: 6695
-        base_rate: 0.87991
-        accuracy: 0.96699
-        balanced_accuracy: 0.92056
-        roc_auc: 0.992681
-        mae_com_mm: 11.852472
-        mae_com_vel_mm_s: 29.41377
+        n: 12901
+        base_rate: 0.866444
+        accuracy: 0.971088
+        balanced_accuracy: 0.941342
+        roc_auc: 0.993748
+        mae_com_mm: 12.179788
+        mae_com_vel_mm_s: 29.190535
       3:
-        n: 6749
-        base_rate: 0.860424
-        accuracy: 0.9757
-        balanced_accuracy: 0.958753
-        roc_auc: 0.996392
-        mae_com_mm: 12.257921
-        mae_com_vel_mm_s: 27.678046
+        n: 13684
+        base_rate: 0.861444
+        accuracy: 0.975153
+        balanced_accuracy: 0.958802
+        roc_auc: 0.996165
+        mae_com_mm: 12.087763
+        mae_com_vel_mm_s: 27.281228
       4:
-        n: 2040
-        base_rate: 0.94951
-        accuracy: 0.975
-        balanced_accuracy: 0.940873
-        roc_auc: 0.984562
-        mae_com_mm: 12.78769
-        mae_com_vel_mm_s: 14.955299
+        n: 4151
+        base_rate: 0.948205
+        accuracy: 0.9788
+        balanced_accuracy: 0.958041
+        roc_auc: 0.988023
+        mae_com_mm: 12.182294
+        mae_com_vel_mm_s: 13.136396
       5:
-        n: 2233
-        base_rate: 0.989252
-        accuracy: 0.982983
-        balanced_accuracy: 0.702901
-        roc_auc: 0.917534
-        mae_com_mm: 15.323988
-        mae_com_vel_mm_s: 17.480617
+        n: 4591
+        base_rate: 0.992594
+        accuracy: 0.985188
+        balanced_accuracy: 0.744404
+        roc_auc: 0.942855
+        mae_com_mm: 14.03341
+        mae_com_vel_mm_s: 16.006574
       6:
-        n: 2082
-        base_rate: 0.89049
-        accuracy: 0.945725
-        balanced_accuracy: 0.965679
-        roc_auc: 0.996205
-        mae_com_mm: 7.956107
-        mae_com_vel_mm_s: 9.202071
+        n: 4387
+        base_rate: 0.900388
+        accuracy: 0.948256
+        balanced_accuracy: 0.954985
+        roc_auc: 0.989642
+        mae_com_mm: 8.104703
+        mae_com_vel_mm_s: 9.304948
       7:
-        n: 4701
-        base_rate: 0.996384
-        accuracy: 0.998086
-        balanced_accuracy: 0.852514
-        roc_auc: 0.999259
-        mae_com_mm: 9.140671
-        mae_com_vel_mm_s: 10.782631
+        n: 9813
+        base_rate: 0.99786
+        accuracy: 0.998471
+        balanced_accuracy: 0.785408
+        roc_auc: 0.983626
+        mae_com_mm: 9.420012
+        mae_com_vel_mm_s: 12.645185
       8:
-        n: 2259
-        base_rate: 0.994245
-        accuracy: 0.994245
+        n: 4799
+        base_rate: 0.996874
+        accuracy: 0.996874
         balanced_accuracy: 0.5
-        roc_auc: 0.710562
-        mae_com_mm: 10.542395
-        mae_com_vel_mm_s: 11.120794
+        roc_auc: 0.620109
+        mae_com_mm: 10.491128
+        mae_com_vel_mm_s: 10.682873
       9:
-        n: 2320
+        n: 4169
         base_rate: 1.0
         accuracy: 1.0
         balanced_accuracy: null
         roc_auc: null
-        mae_com_mm: 15.145696
-        mae_com_vel_mm_s: 28.318097
+        mae_com_mm: 13.789354
+        mae_com_vel_mm_s: 19.488027
   validation:
     split: val
     data: datasets/v4-heldout
+    manifest_sha256: 615747610033de1e6fed6f1f7058923e98866b263c618fca7d033239e8faa508
+    manifest_rows: 201324
     categories:
       0:
-        n: 16008
-        base_rate: 0.539105
-        accuracy: 0.976074
-        balanced_accuracy: 0.974192
-        roc_auc: 0.999496
-        mae_com_mm: 6.694178
-        mae_com_vel_mm_s: 18.740383
+        n: 30647
+        base_rate: 0.561393
+        accuracy: 0.969132
+        balanced_accuracy: 0.965097
+        roc_auc: 0.99922
+        mae_com_mm: 6.89393
+        mae_com_vel_mm_s: 18.873757
       1:
-        n: 4407
-        base_rate: 0.778761
-        accuracy: 0.982528
-        balanced_accuracy: 0.97116
-        roc_auc: 0.996748
-        mae_com_mm: 6.032334
-        mae_com_vel_mm_s: 6.950943
+        n: 8960
+        base_rate: 0.74029
+        accuracy: 0.976451
+        balanced_accuracy: 0.961916
+        roc_auc: 0.996583
+        mae_com_mm: 6.439795
+        mae_com_vel_mm_s: 7.39701
       2:
-        n: 7875
-        base_rate: 0.872889
-        accuracy: 0.981841
-        balanced_accuracy: 0.96826
-        roc_auc: 0.996897
-        mae_com_mm: 10.767856
-        mae_com_vel_mm_s: 21.10023
+        n: 15052
+        base_rate: 0.878754
+        accuracy: 0.98173
+        balanced_accuracy: 0.962209
+        roc_auc: 0.996719
+        mae_com_mm: 11.212294
+        mae_com_vel_mm_s: 21.316512
       3:
-        n: 7723
-        base_rate: 0.873106
-        accuracy: 0.98498
-        balanced_accuracy: 0.970032
-        roc_auc: 0.997465
-        mae_com_mm: 10.444115
-        mae_com_vel_mm_s: 22.402668
+        n: 14921
+        base_rate: 0.873467
+        accuracy: 0.983513
+        balanced_accuracy: 0.960669
+        roc_auc: 0.996948
+        mae_com_mm: 10.678208
+        mae_com_vel_mm_s: 22.929311
       4:
-        n: 2474
-        base_rate: 0.962813
-        accuracy: 0.975344
-        balanced_accuracy: 0.966296
-        roc_auc: 0.990878
-        mae_com_mm: 10.506355
-        mae_com_vel_mm_s: 10.491482
+        n: 4933
+        base_rate: 0.961078
+        accuracy: 0.969795
+        balanced_accuracy: 0.939309
+        roc_auc: 0.988105
+        mae_com_mm: 12.220697
+        mae_com_vel_mm_s: 14.866069
       5:
-        n: 2119
-        base_rate: 0.992449
-        accuracy: 0.996697
-        balanced_accuracy: 0.78125
-        roc_auc: 0.974828
-        mae_com_mm: 13.693496
-        mae_com_vel_mm_s: 14.847031
+        n: 4204
+        base_rate: 0.969791
+        accuracy: 0.978116
+        balanced_accuracy: 0.698825
+        roc_auc: 0.933757
+        mae_com_mm: 12.480663
+        mae_com_vel_mm_s: 12.634809
       6:
-        n: 2379
-        base_rate: 0.923497
-        accuracy: 0.960908
-        balanced_accuracy: 0.956158
-        roc_auc: 0.97924
-        mae_com_mm: 8.022602
-        mae_com_vel_mm_s: 5.734273
+        n: 4739
+        base_rate: 0.924246
+        accuracy: 0.94176
+        balanced_accuracy: 0.935249
+        roc_auc: 0.979539
+        mae_com_mm: 8.032869
+        mae_com_vel_mm_s: 8.381586
       7:
-        n: 5250
-        base_rate: 0.997143
-        accuracy: 0.99619
-        balanced_accuracy: 0.599236
-        roc_auc: 0.847221
-        mae_com_mm: 11.180294
-        mae_com_vel_mm_s: 16.011515
+        n: 10220
+        base_rate: 0.994521
+        accuracy: 0.995303
+        balanced_accuracy: 0.660222
+        roc_auc: 0.868359
+        mae_com_mm: 11.17972
+        mae_com_vel_mm_s: 15.045485
       8:
-        n: 2539
-        base_rate: 0.997243
-        accuracy: 0.997243
+        n: 5099
+        base_rate: 0.99745
+        accuracy: 0.99745
         balanced_accuracy: 0.5
-        roc_auc: 0.871304
-        mae_com_mm: 10.447587
-        mae_com_vel_mm_s: 9.906008
+        roc_auc: 0.851296
+        mae_com_mm: 10.637654
+        mae_com_vel_mm_s: 9.982397
       9:
-        n: 2761
-        base_rate: 0.995292
-        accuracy: 0.995292
+        n: 5338
+        base_rate: 0.991383
+        accuracy: 0.991383
         balanced_accuracy: 0.5
-        roc_auc: 0.041401
-        mae_com_mm: 14.589213
-        mae_com_vel_mm_s: 16.511616
+        roc_auc: 0.047081
+        mae_com_mm: 14.885827
+        mae_com_vel_mm_s: 22.884351
   inference_us_per_sample:
-    batch1: 64.716
-    batch64: 8.255
+    batch1: 164.006
+    batch64: 10.657
   files:
   - name: bundle.json
     sha256: 9966cbabd937af00216c3cf6c6782a5595b48d9d2f9b2c2922028ddb35d97110
@@ -504,174 +512,178 @@ models:
   held_out:
     split: test
     data: datasets/v4-heldout
+    manifest_sha256: 615747610033de1e6fed6f1f7058923e98866b263c618fca7d033239e8faa508
+    manifest_rows: 201324
     categories:
       0:
-        n: 15390
-        base_rate: 0.55575
-        accuracy: 0.954711
-        balanced_accuracy: 0.949247
-        roc_auc: 0.998953
-        mae_com_mm: 6.262593
-        mae_com_vel_mm_s: 16.025937
+        n: 30684
+        base_rate: 0.546148
+        accuracy: 0.960012
+        balanced_accuracy: 0.95614
+        roc_auc: 0.999038
+        mae_com_mm: 5.927608
+        mae_com_vel_mm_s: 15.872253
       1:
-        n: 4009
-        base_rate: 0.721876
-        accuracy: 0.960838
-        balanced_accuracy: 0.939796
-        roc_auc: 0.994847
-        mae_com_mm: 7.815679
-        mae_com_vel_mm_s: 12.061205
+        n: 8032
+        base_rate: 0.723481
+        accuracy: 0.963645
+        balanced_accuracy: 0.944695
+        roc_auc: 0.995147
+        mae_com_mm: 7.010976
+        mae_com_vel_mm_s: 9.546982
       2:
-        n: 6695
-        base_rate: 0.87991
-        accuracy: 0.971322
-        balanced_accuracy: 0.923021
-        roc_auc: 0.994316
-        mae_com_mm: 11.446664
-        mae_com_vel_mm_s: 30.350525
+        n: 12901
+        base_rate: 0.866444
+        accuracy: 0.974886
+        balanced_accuracy: 0.942797
+        roc_auc: 0.995636
+        mae_com_mm: 11.822207
+        mae_com_vel_mm_s: 30.017381
       3:
-        n: 6749
-        base_rate: 0.860424
-        accuracy: 0.972144
-        balanced_accuracy: 0.961579
-        roc_auc: 0.995719
-        mae_com_mm: 11.631404
-        mae_com_vel_mm_s: 27.392345
+        n: 13684
+        base_rate: 0.861444
+        accuracy: 0.971573
+        balanced_accuracy: 0.956502
+        roc_auc: 0.995679
+        mae_com_mm: 11.501655
+        mae_com_vel_mm_s: 26.590968
       4:
-        n: 2040
-        base_rate: 0.94951
-        accuracy: 0.961765
-        balanced_accuracy: 0.943096
-        roc_auc: 0.981515
-        mae_com_mm: 12.27032
-        mae_com_vel_mm_s: 14.322522
+        n: 4151
+        base_rate: 0.948205
+        accuracy: 0.96796
+        balanced_accuracy: 0.958921
+        roc_auc: 0.984363
+        mae_com_mm: 11.610983
+        mae_com_vel_mm_s: 12.598463
       5:
-        n: 2233
-        base_rate: 0.989252
-        accuracy: 0.984774
-        balanced_accuracy: 0.497737
-        roc_auc: 0.804172
-        mae_com_mm: 15.559618
-        mae_com_vel_mm_s: 17.971501
+        n: 4591
+        base_rate: 0.992594
+        accuracy: 0.988891
+        balanced_accuracy: 0.541923
+        roc_auc: 0.855929
+        mae_com_mm: 14.155883
+        mae_com_vel_mm_s: 16.363017
       6:
-        n: 2082
-        base_rate: 0.89049
-        accuracy: 0.955812
-        balanced_accuracy: 0.961726
-        roc_auc: 0.995515
-        mae_com_mm: 7.907455
-        mae_com_vel_mm_s: 9.245452
+        n: 4387
+        base_rate: 0.900388
+        accuracy: 0.95897
+        balanced_accuracy: 0.94974
+        roc_auc: 0.989488
+        mae_com_mm: 8.104113
+        mae_com_vel_mm_s: 9.080064
       7:
-        n: 4701
-        base_rate: 0.996384
-        accuracy: 0.99766
-        balanced_accuracy: 0.793691
-        roc_auc: 0.99848
-        mae_com_mm: 9.106435
-        mae_com_vel_mm_s: 10.731313
+        n: 9813
+        base_rate: 0.99786
+        accuracy: 0.99786
+        balanced_accuracy: 0.737585
+        roc_auc: 0.962885
+        mae_com_mm: 9.456545
+        mae_com_vel_mm_s: 12.508158
       8:
-        n: 2259
-        base_rate: 0.994245
-        accuracy: 0.994245
+        n: 4799
+        base_rate: 0.996874
+        accuracy: 0.996874
         balanced_accuracy: 0.5
-        roc_auc: 0.715117
-        mae_com_mm: 10.859017
-        mae_com_vel_mm_s: 11.469836
+        roc_auc: 0.629536
+        mae_com_mm: 10.714697
+        mae_com_vel_mm_s: 10.824722
       9:
-        n: 2320
+        n: 4169
         base_rate: 1.0
         accuracy: 1.0
         balanced_accuracy: null
         roc_auc: null
-        mae_com_mm: 15.510784
-        mae_com_vel_mm_s: 28.585462
+        mae_com_mm: 13.864626
+        mae_com_vel_mm_s: 20.085272
   validation:
     split: val
     data: datasets/v4-heldout
+    manifest_sha256: 615747610033de1e6fed6f1f7058923e98866b263c618fca7d033239e8faa508
+    manifest_rows: 201324
     categories:
       0:
-        n: 16008
-        base_rate: 0.539105
-        accuracy: 0.976262
-        balanced_accuracy: 0.974366
-        roc_auc: 0.999432
-        mae_com_mm: 6.013639
-        mae_com_vel_mm_s: 17.127945
+        n: 30647
+        base_rate: 0.561393
+        accuracy: 0.971123
+        balanced_accuracy: 0.967333
+        roc_auc: 0.999258
+        mae_com_mm: 6.253474
+        mae_com_vel_mm_s: 17.408655
       1:
-        n: 4407
-        base_rate: 0.778761
-        accuracy: 0.981393
-        balanced_accuracy: 0.970431
-        roc_auc: 0.996863
-        mae_com_mm: 5.954899
-        mae_com_vel_mm_s: 6.857663
+        n: 8960
+        base_rate: 0.74029
+        accuracy: 0.977232
+        balanced_accuracy: 0.963839
+        roc_auc: 0.996081
+        mae_com_mm: 6.429889
+        mae_com_vel_mm_s: 7.188072
       2:
-        n: 7875
-        base_rate: 0.872889
-        accuracy: 0.981714
-        balanced_accuracy: 0.968188
-        roc_auc: 0.997526
-        mae_com_mm: 10.288924
-        mae_com_vel_mm_s: 20.757239
+        n: 15052
+        base_rate: 0.878754
+        accuracy: 0.98359
+        balanced_accuracy: 0.960669
+        roc_auc: 0.997393
+        mae_com_mm: 10.86525
+        mae_com_vel_mm_s: 21.307647
       3:
-        n: 7723
-        base_rate: 0.873106
-        accuracy: 0.982779
-        balanced_accuracy: 0.968771
-        roc_auc: 0.996399
-        mae_com_mm: 9.953863
-        mae_com_vel_mm_s: 22.052175
+        n: 14921
+        base_rate: 0.873467
+        accuracy: 0.982843
+        balanced_accuracy: 0.964815
+        roc_auc: 0.99594
+        mae_com_mm: 10.109319
+        mae_com_vel_mm_s: 22.653204
       4:
-        n: 2474
-        base_rate: 0.962813
-        accuracy: 0.969281
-        balanced_accuracy: 0.963148
-        roc_auc: 0.986748
-        mae_com_mm: 10.020816
-        mae_com_vel_mm_s: 9.988875
+        n: 4933
+        base_rate: 0.961078
+        accuracy: 0.961484
+        balanced_accuracy: 0.939983
+        roc_auc: 0.983242
+        mae_com_mm: 11.673527
+        mae_com_vel_mm_s: 14.302358
       5:
-        n: 2119
-        base_rate: 0.992449
-        accuracy: 0.996697
-        balanced_accuracy: 0.78125
-        roc_auc: 0.985556
-        mae_com_mm: 14.352484
-        mae_com_vel_mm_s: 14.554859
+        n: 4204
+        base_rate: 0.969791
+        accuracy: 0.976927
+        balanced_accuracy: 0.61811
+        roc_auc: 0.889181
+        mae_com_mm: 13.239852
+        mae_com_vel_mm_s: 12.881995
       6:
-        n: 2379
-        base_rate: 0.923497
-        accuracy: 0.970156
-        balanced_accuracy: 0.961165
-        roc_auc: 0.985035
-        mae_com_mm: 8.26547
-        mae_com_vel_mm_s: 5.987945
+        n: 4739
+        base_rate: 0.924246
+        accuracy: 0.955054
+        balanced_accuracy: 0.936048
+        roc_auc: 0.983019
+        mae_com_mm: 8.351688
+        mae_com_vel_mm_s: 8.278157
       7:
-        n: 5250
-        base_rate: 0.997143
-        accuracy: 0.99581
-        balanced_accuracy: 0.599045
-        roc_auc: 0.890035
-        mae_com_mm: 10.956563
-        mae_com_vel_mm_s: 16.120623
+        n: 10220
+        base_rate: 0.994521
+        accuracy: 0.994423
+        balanced_accuracy: 0.588745
+        roc_auc: 0.876592
+        mae_com_mm: 11.045514
+        mae_com_vel_mm_s: 15.263773
       8:
-        n: 2539
-        base_rate: 0.997243
-        accuracy: 0.996849
-        balanced_accuracy: 0.499803
-        roc_auc: 0.861318
-        mae_com_mm: 10.953248
-        mae_com_vel_mm_s: 10.403096
+        n: 5099
+        base_rate: 0.99745
+        accuracy: 0.997254
+        balanced_accuracy: 0.499902
+        roc_auc: 0.837503
+        mae_com_mm: 11.137955
+        mae_com_vel_mm_s: 10.555197
       9:
-        n: 2761
-        base_rate: 0.995292
-        accuracy: 0.995292
+        n: 5338
+        base_rate: 0.991383
+        accuracy: 0.991383
         balanced_accuracy: 0.5
-        roc_auc: 0.049015
-        mae_com_mm: 14.37871
-        mae_com_vel_mm_s: 16.685087
+        roc_auc: 0.046025
+        mae_com_mm: 14.834122
+        mae_com_vel_mm_s: 22.636169
   inference_us_per_sample:
-    batch1: 371.644
-    batch64: 41.065
+    batch1: 439.713
+    batch64: 56.888
   files:
   - name: bundle.json
     sha256: f5d382926bfe2b01f62358e3a2cf6d9545282e3cae6ed491ad40129af14986a8
@@ -800,174 +812,178 @@ models:
   held_out:
     split: test
     data: datasets/v4-heldout
+    manifest_sha256: 615747610033de1e6fed6f1f7058923e98866b263c618fca7d033239e8faa508
+    manifest_rows: 201324
     categories:
       0:
-        n: 15390
-        base_rate: 0.55575
-        accuracy: 0.961079
-        balanced_accuracy: 0.956297
-        roc_auc: 0.999434
-        mae_com_mm: 4.328955
-        mae_com_vel_mm_s: 11.90427
+        n: 30684
+        base_rate: 0.546148
+        accuracy: 0.965063
+        balanced_accuracy: 0.961608
+        roc_auc: 0.999415
+        mae_com_mm: 4.01093
+        mae_com_vel_mm_s: 11.660528
       1:
-        n: 4009
-        base_rate: 0.721876
-        accuracy: 0.974807
-        balanced_accuracy: 0.957465
-        roc_auc: 0.99806
-        mae_com_mm: 6.242833
-        mae_com_vel_mm_s: 11.714164
+        n: 8032
+        base_rate: 0.723481
+        accuracy: 0.974353
+        balanced_accuracy: 0.956962
+        roc_auc: 0.998178
+        mae_com_mm: 5.467487
+        mae_com_vel_mm_s: 9.385107
       2:
-        n: 6695
-        base_rate: 0.87991
-        accuracy: 0.96475
-        balanced_accuracy: 0.908009
-        roc_auc: 0.992717
-        mae_com_mm: 8.620279
-        mae_com_vel_mm_s: 28.513951
+        n: 12901
+        base_rate: 0.866444
+        accuracy: 0.971243
+        balanced_accuracy: 0.933576
+        roc_auc: 0.995111
+        mae_com_mm: 9.10547
+        mae_com_vel_mm_s: 27.945455
       3:
-        n: 6749
-        base_rate: 0.860424
-        accuracy: 0.981479
-        balanced_accuracy: 0.96478
-        roc_auc: 0.997356
-        mae_com_mm: 9.619501
-        mae_com_vel_mm_s: 24.527426
+        n: 13684
+        base_rate: 0.861444
+        accuracy: 0.979538
+        balanced_accuracy: 0.965109
+        roc_auc: 0.997329
+        mae_com_mm: 9.501648
+        mae_com_vel_mm_s: 24.356434
       4:
-        n: 2040
-        base_rate: 0.94951
-        accuracy: 0.968137
-        balanced_accuracy: 0.941855
-        roc_auc: 0.978147
-        mae_com_mm: 9.792753
-        mae_com_vel_mm_s: 12.044306
+        n: 4151
+        base_rate: 0.948205
+        accuracy: 0.970609
+        balanced_accuracy: 0.949325
+        roc_auc: 0.983449
+        mae_com_mm: 8.925838
+        mae_com_vel_mm_s: 10.304374
       5:
-        n: 2233
-        base_rate: 0.989252
-        accuracy: 0.990148
-        balanced_accuracy: 0.582881
-        roc_auc: 0.937076
-        mae_com_mm: 11.019645
-        mae_com_vel_mm_s: 13.877708
+        n: 4591
+        base_rate: 0.992594
+        accuracy: 0.994119
+        balanced_accuracy: 0.632133
+        roc_auc: 0.963069
+        mae_com_mm: 10.077239
+        mae_com_vel_mm_s: 12.447253
       6:
-        n: 2082
-        base_rate: 0.89049
-        accuracy: 0.954371
-        balanced_accuracy: 0.958993
-        roc_auc: 0.996291
-        mae_com_mm: 6.541572
-        mae_com_vel_mm_s: 9.227283
+        n: 4387
+        base_rate: 0.900388
+        accuracy: 0.960565
+        balanced_accuracy: 0.959785
+        roc_auc: 0.995498
+        mae_com_mm: 6.535536
+        mae_com_vel_mm_s: 9.199004
       7:
-        n: 4701
-        base_rate: 0.996384
-        accuracy: 0.999362
-        balanced_accuracy: 0.94107
-        roc_auc: 0.999887
-        mae_com_mm: 7.349907
-        mae_com_vel_mm_s: 9.8557
+        n: 9813
+        base_rate: 0.99786
+        accuracy: 0.999287
+        balanced_accuracy: 0.88085
+        roc_auc: 0.998877
+        mae_com_mm: 7.621652
+        mae_com_vel_mm_s: 11.983333
       8:
-        n: 2259
-        base_rate: 0.994245
-        accuracy: 0.994245
+        n: 4799
+        base_rate: 0.996874
+        accuracy: 0.996874
         balanced_accuracy: 0.5
-        roc_auc: 0.531304
-        mae_com_mm: 7.868044
-        mae_com_vel_mm_s: 8.977598
+        roc_auc: 0.591304
+        mae_com_mm: 7.833354
+        mae_com_vel_mm_s: 8.725766
       9:
-        n: 2320
+        n: 4169
         base_rate: 1.0
         accuracy: 1.0
         balanced_accuracy: null
         roc_auc: null
-        mae_com_mm: 12.416369
-        mae_com_vel_mm_s: 22.489477
+        mae_com_mm: 10.412012
+        mae_com_vel_mm_s: 14.461728
   validation:
     split: val
     data: datasets/v4-heldout
+    manifest_sha256: 615747610033de1e6fed6f1f7058923e98866b263c618fca7d033239e8faa508
+    manifest_rows: 201324
     categories:
       0:
-        n: 16008
-        base_rate: 0.539105
-        accuracy: 0.976574
-        balanced_accuracy: 0.974655
-        roc_auc: 0.999592
-        mae_com_mm: 3.949237
-        mae_com_vel_mm_s: 12.762123
+        n: 30647
+        base_rate: 0.561393
+        accuracy: 0.973081
+        balanced_accuracy: 0.969443
+        roc_auc: 0.999501
+        mae_com_mm: 4.169214
+        mae_com_vel_mm_s: 13.186025
       1:
-        n: 4407
-        base_rate: 0.778761
-        accuracy: 0.986839
-        balanced_accuracy: 0.973928
-        roc_auc: 0.998845
-        mae_com_mm: 4.593225
-        mae_com_vel_mm_s: 6.446296
+        n: 8960
+        base_rate: 0.74029
+        accuracy: 0.98471
+        balanced_accuracy: 0.973353
+        roc_auc: 0.998906
+        mae_com_mm: 4.887878
+        mae_com_vel_mm_s: 6.927933
       2:
-        n: 7875
-        base_rate: 0.872889
-        accuracy: 0.983111
-        balanced_accuracy: 0.968988
-        roc_auc: 0.998293
-        mae_com_mm: 7.890818
-        mae_com_vel_mm_s: 19.237399
+        n: 15052
+        base_rate: 0.878754
+        accuracy: 0.981929
+        balanced_accuracy: 0.958307
+        roc_auc: 0.997868
+        mae_com_mm: 8.131257
+        mae_com_vel_mm_s: 19.317966
       3:
-        n: 7723
-        base_rate: 0.873106
-        accuracy: 0.983944
-        balanced_accuracy: 0.969439
-        roc_auc: 0.998249
-        mae_com_mm: 7.965015
-        mae_com_vel_mm_s: 19.258644
+        n: 14921
+        base_rate: 0.873467
+        accuracy: 0.985189
+        balanced_accuracy: 0.969101
+        roc_auc: 0.998145
+        mae_com_mm: 8.250211
+        mae_com_vel_mm_s: 20.326858
       4:
-        n: 2474
-        base_rate: 0.962813
-        accuracy: 0.974535
-        balanced_accuracy: 0.965876
-        roc_auc: 0.996181
-        mae_com_mm: 7.797904
-        mae_com_vel_mm_s: 8.523247
+        n: 4933
+        base_rate: 0.961078
+        accuracy: 0.969998
+        balanced_accuracy: 0.94941
+        roc_auc: 0.991376
+        mae_com_mm: 9.184519
+        mae_com_vel_mm_s: 12.030397
       5:
-        n: 2119
-        base_rate: 0.992449
-        accuracy: 0.996697
-        balanced_accuracy: 0.78125
-        roc_auc: 0.962791
-        mae_com_mm: 10.325321
-        mae_com_vel_mm_s: 12.841725
+        n: 4204
+        base_rate: 0.969791
+        accuracy: 0.992626
+        balanced_accuracy: 0.877953
+        roc_auc: 0.98762
+        mae_com_mm: 9.3844
+        mae_com_vel_mm_s: 11.575454
       6:
-        n: 2379
-        base_rate: 0.923497
-        accuracy: 0.985288
-        balanced_accuracy: 0.969358
-        roc_auc: 0.987758
-        mae_com_mm: 6.189398
-        mae_com_vel_mm_s: 6.109719
+        n: 4739
+        base_rate: 0.924246
+        accuracy: 0.969403
+        balanced_accuracy: 0.965547
+        roc_auc: 0.991606
+        mae_com_mm: 6.385822
+        mae_com_vel_mm_s: 8.289561
       7:
-        n: 5250
-        base_rate: 0.997143
-        accuracy: 0.996381
-        balanced_accuracy: 0.566094
-        roc_auc: 0.994371
-        mae_com_mm: 8.834641
-        mae_com_vel_mm_s: 14.822418
+        n: 10220
+        base_rate: 0.994521
+        accuracy: 0.995401
+        balanced_accuracy: 0.642513
+        roc_auc: 0.938159
+        mae_com_mm: 9.021579
+        mae_com_vel_mm_s: 13.561374
       8:
-        n: 2539
-        base_rate: 0.997243
-        accuracy: 0.997637
-        balanced_accuracy: 0.571429
-        roc_auc: 0.955992
-        mae_com_mm: 7.927346
-        mae_com_vel_mm_s: 8.108329
+        n: 5099
+        base_rate: 0.99745
+        accuracy: 0.997647
+        balanced_accuracy: 0.538462
+        roc_auc: 0.79889
+        mae_com_mm: 8.252188
+        mae_com_vel_mm_s: 8.478141
       9:
-        n: 2761
-        base_rate: 0.995292
-        accuracy: 0.995292
+        n: 5338
+        base_rate: 0.991383
+        accuracy: 0.991383
         balanced_accuracy: 0.5
-        roc_auc: 0.511645
-        mae_com_mm: 11.127092
-        mae_com_vel_mm_s: 13.392571
+        roc_auc: 0.788881
+        mae_com_mm: 10.964607
+        mae_com_vel_mm_s: 17.654531
   inference_us_per_sample:
-    batch1: 636.532
-    batch64: 77.887
+    batch1: 1220.023
+    batch64: 131.26
   files:
   - name: bundle.json
     sha256: faa905dab583d322e0b5b87693efc2a4baabe6076865e2f9920ae11dd4c7f33e
