@@ -236,6 +236,11 @@ def test_index_default_is_the_best_on_validation_and_shipped():
     assert {e.validation["split"] for e in entries.values() if e.validation} == {"val"}
     assert {e.held_out["split"] for e in entries.values() if e.held_out} == {"test"}
     assert len({e.validation["data"] for e in entries.values() if e.validation}) == 1
+    # every ranked entry was scored on the committed held-out rows (their manifest's sha256)
+    from models.provenance import data_provenance
+
+    rows = data_provenance(REPO / "datasets" / "v4-heldout", 0)["manifest_sha256"]
+    assert {entries[n].validation.get("manifest_sha256") for n in scored} == {rows}
 
 
 def test_default_scores_reproduce_from_the_committed_heldout_rows():
