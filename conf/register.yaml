@@ -18,6 +18,9 @@ description: "${arch.name} trained on ${data}"
 # transitions as feasible (null: store none, the planner then uses 0.5)
 threshold:
   max_infeasible_passed: 0.05
+  # optional guard: keep 0.5 where the threshold meeting that rate would pass fewer than this
+  # share of the feasible validation transitions (null: no guard; see models/metrics.py)
+  min_feasible_passed: null
 # also keep the bundle folder here (the zoo's bundled entry lives in models/zoo/)
 out: null
 mlflow:

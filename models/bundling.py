@@ -107,7 +107,10 @@ def build_bundle(client, runs: dict[int, str], name: str, out: Path, description
 
 
 def calibrate_thresholds(
-    bundle_dir: str | Path, data_dir: str | Path, max_infeasible_passed: float
+    bundle_dir: str | Path,
+    data_dir: str | Path,
+    max_infeasible_passed: float,
+    min_feasible_passed: float | None = None,
 ) -> dict[str, dict]:
     """Choose each category's feasibility threshold on its validation scenes and store it in
     the bundle's ``bundle.json`` (``categories.<k>.threshold``).
@@ -115,7 +118,9 @@ def calibrate_thresholds(
     The threshold is the lowest whose rate of validation infeasible rows passed as feasible is
     at most ``max_infeasible_passed`` (:func:`models.metrics.choose_threshold`); the test scenes
     are never looked at. A category without infeasible validation rows (or without data in
-    ``data_dir``) keeps ``DEFAULT_THRESHOLD`` and its entry says why.
+    ``data_dir``) keeps ``DEFAULT_THRESHOLD`` and its entry says why; so does one whose
+    threshold would pass fewer than ``min_feasible_passed`` of its feasible validation rows
+    (the guard of :func:`models.metrics.choose_threshold`; None: no guard).
 
     Returns:
         {category: the stored threshold entry}.
@@ -143,7 +148,7 @@ def calibrate_thresholds(
         split = meta["categories"][str(k)]["split"]
         val = np.flatnonzero(np.isin(data.scene, split["val_scenes"]))
         p = bundle.predict(k, data.x[val])[0]
-        chosen = choose_threshold(data.feasible[val], p, float(rate))
+        chosen = choose_threshold(data.feasible[val], p, float(rate), min_feasible_passed)
         entry = _threshold_entry({**chosen, "data": str(data_dir)})
         # the bundle's test metrics are at 0.5, as trained; these are at the planner's threshold
         # (chosen above on validation rows only, then scored on the test scenes)

@@ -102,7 +102,12 @@ def reliability(y: np.ndarray, p: np.ndarray, bins: int = 10) -> dict[str, np.nd
     return {"edges": np.linspace(0.0, 1.0, bins + 1), "mean_p": mean_p, "frac": frac, "n": count}
 
 
-def choose_threshold(y: np.ndarray, p: np.ndarray, max_infeasible_passed: float) -> dict:
+def choose_threshold(
+    y: np.ndarray,
+    p: np.ndarray,
+    max_infeasible_passed: float,
+    min_feasible_passed: float | None = None,
+) -> dict:
     """The lowest feasibility threshold whose false-feasible rate on (y, p) is within a rate.
 
     The false-feasible rate of a threshold t is the fraction of infeasible rows with
@@ -120,6 +125,10 @@ def choose_threshold(y: np.ndarray, p: np.ndarray, max_infeasible_passed: float)
         y: labels (True: feasible), p: feasibility probabilities, both (N,); the validation
             rows, never the test ones.
         max_infeasible_passed: the stated rate of infeasible rows passed as feasible, in [0, 1].
+        min_feasible_passed: optional guard, in [0, 1]: where the threshold that meets the rate
+            passes a smaller share of the feasible rows (a classifier that cannot separate the
+            classes at that rate), no threshold is chosen (None, with the reason, and the
+            candidate's ``candidate`` and passed shares).
 
     Returns:
         {"threshold", "max_infeasible_passed", "n_rows", "n_infeasible", "infeasible_passed",
@@ -152,11 +161,23 @@ def choose_threshold(y: np.ndarray, p: np.ndarray, max_infeasible_passed: float)
         t = 0.5 * (binding + above.min()) if len(above) else min(1.0, np.nextafter(binding, 2))
     passed = float(np.mean(p[~y] >= t))
     over = passed > rate + 1e-12  # infeasible rows at p = 1 pass any threshold
+    feasible = float(np.mean(p[y] >= t)) if y.any() else None
+    if min_feasible_passed is not None and feasible is not None and feasible < min_feasible_passed:
+        return {
+            **out,
+            "threshold": None,
+            "candidate": float(t),
+            "infeasible_passed": passed,
+            "feasible_passed": feasible,
+            "reason": f"the threshold {t:.4g} that passes {passed:.1%} of the infeasible rows "
+            f"passes only {feasible:.1%} of the feasible ones (min_feasible_passed "
+            f"{min_feasible_passed:g}): the classifier does not separate them at this rate",
+        }
     return {
         **out,
         "threshold": float(t),
         "infeasible_passed": passed,
-        "feasible_passed": float(np.mean(p[y] >= t)) if y.any() else None,
+        "feasible_passed": feasible,
         "reason": (
             f"infeasible rows at p = 1 pass every threshold: {passed:.3f} passed > {rate:g}"
             if over

@@ -41,7 +41,8 @@ def register(cfg: DictConfig) -> dict:
         if rate is not None:  # the validation scenes of the build the runs trained on
             build = json.loads((bundle / "bundle.json").read_text())["dataset_build"]
             check_same_build(build, cfg.data, "choosing the thresholds")
-        thresholds = calibrate_thresholds(bundle, cfg.data, rate) if rate is not None else {}
+        guard = cfg.threshold.get("min_feasible_passed")
+        thresholds = calibrate_thresholds(bundle, cfg.data, rate, guard) if rate is not None else {}
         meta = (bundle / "bundle.json").read_text()
         tags = {"dataset": cfg.data, "architecture": cfg.arch.name}
         mv = register_bundle(

@@ -80,6 +80,13 @@ def test_thresholds_are_chosen_on_the_averaged_probability(members, tmp_path):
             assert ens.threshold(int(k)) == entry["value"]
             checked += 1
     assert checked >= 4
+    # with the guard, a category whose threshold would pass < 99 % of feasible rows keeps 0.5
+    guarded = calibrate_thresholds(res["bundle"], HELDOUT, 0.05, min_feasible_passed=0.99)
+    kept = [k for k, e in guarded.items() if chosen[k]["chosen"] and not e["chosen"]]
+    assert kept and all(chosen[k]["feasible_passed"] < 0.99 for k in kept)
+    assert all("does not separate them" in guarded[k]["reason"] for k in kept)
+    assert all(guarded[k]["value"] == 0.5 for k in kept)
+    assert all(e["feasible_passed"] >= 0.99 for e in guarded.values() if e["chosen"])
 
 
 def test_members_that_differ_are_refused_naming_the_file_and_field(members, tmp_path):

@@ -116,6 +116,14 @@ def test_threshold_by_hand_and_on_ties():
     top = choose_threshold(np.array([0, 0, 1, 1], bool), np.array([1.0, 0.2, 1.0, 0.6]), 0.0)
     assert top["threshold"] == 1.0 and top["infeasible_passed"] == 0.5
     assert "pass every threshold" in top["reason"]
+    # the guard: 0.75 passes half the feasible rows; asking for 60 % keeps no threshold
+    guarded = choose_threshold(y, p, 0.2, min_feasible_passed=0.6)
+    assert guarded["threshold"] is None and guarded["candidate"] == pytest.approx(0.75)
+    assert (
+        guarded["feasible_passed"] == 0.5
+        and "passes only 50.0% of the feasible" in (guarded["reason"])
+    )
+    assert choose_threshold(y, p, 0.2, min_feasible_passed=0.5)["threshold"] == pytest.approx(0.75)
 
 
 def test_threshold_is_the_lowest_within_the_rate():
