@@ -102,6 +102,19 @@ def reliability(y: np.ndarray, p: np.ndarray, bins: int = 10) -> dict[str, np.nd
     return {"edges": np.linspace(0.0, 1.0, bins + 1), "mean_p": mean_p, "frac": frac, "n": count}
 
 
+def _refused(t: float, passed: float, feasible: float, least: float) -> dict:
+    """The guard's verdict on a candidate threshold ``t`` (see :func:`choose_threshold`)."""
+    return {
+        "threshold": None,
+        "candidate": t,
+        "infeasible_passed": passed,
+        "feasible_passed": feasible,
+        "reason": f"the threshold {t:.4g} that passes {passed:.1%} of the infeasible rows passes "
+        f"only {feasible:.1%} of the feasible ones (min_feasible_passed {least:g}): the "
+        "classifier does not separate them at this rate",
+    }
+
+
 def choose_threshold(
     y: np.ndarray,
     p: np.ndarray,
@@ -163,16 +176,7 @@ def choose_threshold(
     over = passed > rate + 1e-12  # infeasible rows at p = 1 pass any threshold
     feasible = float(np.mean(p[y] >= t)) if y.any() else None
     if min_feasible_passed is not None and feasible is not None and feasible < min_feasible_passed:
-        return {
-            **out,
-            "threshold": None,
-            "candidate": float(t),
-            "infeasible_passed": passed,
-            "feasible_passed": feasible,
-            "reason": f"the threshold {t:.4g} that passes {passed:.1%} of the infeasible rows "
-            f"passes only {feasible:.1%} of the feasible ones (min_feasible_passed "
-            f"{min_feasible_passed:g}): the classifier does not separate them at this rate",
-        }
+        return {**out, **_refused(float(t), passed, feasible, min_feasible_passed)}
     return {
         **out,
         "threshold": float(t),
