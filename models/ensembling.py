@@ -14,20 +14,10 @@ import json
 import shutil
 from pathlib import Path
 
-from models.bundling import calibrate_thresholds, summarize
+from models.bundling import HEADLINE, calibrate_thresholds, summarize
 from planner.bundle import BUNDLE_FILE, BUNDLE_SCHEMA, load_bundle
 from planner.errors import DyncontactError
 from planner.optimizer import OBJECTIVE_UNITS
-
-#: the per-category scores of models.reporting.evaluate kept as the bundle's test metrics
-TEST_METRICS = (
-    "accuracy",
-    "balanced_accuracy",
-    "roc_auc",
-    "mae_objective",
-    "mae_com_mm",
-    "mae_com_vel_mm_s",
-)
 
 
 class EnsembleError(DyncontactError):
@@ -140,7 +130,9 @@ def make_ensemble(
         check_same_build(build, data, "choosing the thresholds")
         thresholds = calibrate_thresholds(folder, data, max_infeasible_passed)
     rows = evaluate(load_bundle(folder), data, "test")
-    per_cat = {str(r["category"]): {f"test_{q}": float(r[q]) for q in TEST_METRICS} for r in rows}
+    per_cat = {
+        str(r["category"]): {m: float(r[m.removeprefix("test_")]) for m in HEADLINE} for r in rows
+    }
     meta = json.loads(meta_path.read_text())
     meta["metrics"] = summarize(per_cat)
     meta["category_metrics"] = per_cat

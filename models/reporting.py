@@ -15,9 +15,15 @@ from pathlib import Path
 
 import numpy as np
 
-from datagen.split import PARTS, scene_parts
+from datagen.split import PARTS
 from models.bootstrap import scene_bootstrap
-from models.data import SHUFFLED_SPLIT_VERSIONS, CategoryData, NoShardsError, load_category
+from models.data import (
+    SHUFFLED_SPLIT_VERSIONS,
+    CategoryData,
+    NoShardsError,
+    load_category,
+    split_by_scene,
+)
 from models.metrics import (
     classifier_metrics,
     missing_class,
@@ -97,20 +103,17 @@ def split_rows(scene: np.ndarray, split: str, own: dict, others: Sequence[dict] 
     return np.arange(len(scene))
 
 
-def _hashed(bundle: ModelBundle, k: int) -> bool:
-    version = bundle.meta["categories"][str(k)].get("dataset_version")
-    return version is not None and version not in SHUFFLED_SPLIT_VERSIONS
-
-
-def hash_split_rows(scene: np.ndarray, split: str, own: dict, what: str) -> np.ndarray:
-    """Indices of the rows whose scene the scene hash (datagen.split.scene_parts, with the
-    bundle's stored fractions and seed) puts on ``split``'s side.
+def hash_split_rows(
+    scene: np.ndarray, split: str, own: dict, what: str, version: str = "v4"
+) -> np.ndarray:
+    """Indices of the rows whose scene the scene hash (:func:`models.data.split_by_scene`, with
+    the bundle's stored fractions and seed) puts on ``split``'s side.
 
     Raises:
         DyncontactError: one of those scenes is a training scene of the bundle (``what``).
     """
-    parts = scene_parts(scene, tuple(own["fractions"]), int(own["seed"]))
-    idx = np.flatnonzero(parts == PARTS.index(split))
+    parts = split_by_scene(scene, tuple(own["fractions"]), int(own["seed"]), version)
+    idx = parts[PARTS.index(split)]
     trained = np.intersect1d(scene[idx], np.asarray(own["train_scenes"]))
     if len(trained):
         raise DyncontactError(
@@ -203,8 +206,9 @@ def evaluate(
             continue
         own = bundle.meta["categories"][str(k)]["split"]
         others = [o.meta["categories"][str(k)]["split"] for o in unseen_by if k in o.categories]
-        if by_hash and split in ("test", "val") and _hashed(bundle, k):
-            idx = hash_split_rows(data.scene, split, own, f"{bundle.name} category {k}")
+        version = bundle.meta["categories"][str(k)].get("dataset_version")
+        if by_hash and split in ("test", "val") and version not in (None, *SHUFFLED_SPLIT_VERSIONS):
+            idx = hash_split_rows(data.scene, split, own, f"{bundle.name} category {k}", version)
         else:
             idx = split_rows(data.scene, split, own, others)
         if len(idx):

@@ -90,8 +90,6 @@ class ModelBundle:
                     self._network(meta_path, cat, kind, m, i if len(members) > 1 else None)
                     for i, m in enumerate(members)
                 )
-        #: (category, kind) -> its (first member's) network
-        self.nets = {key: nets[0] for key, nets in self.ensembles.items()}
 
     def _network(self, meta_path: Path, cat: str, kind: str, entry, member: int | None):
         where = f"category {cat}" + ("" if member is None else f" member {member}")
@@ -113,7 +111,7 @@ class ModelBundle:
 
     @property
     def categories(self) -> tuple[int, ...]:
-        return tuple(sorted({c for c, _ in self.nets}))
+        return tuple(sorted({c for c, _ in self.ensembles}))
 
     def net(self, category: int, kind: str) -> Network:
         """The network of a task (an ensemble's first member's)."""
