@@ -4,6 +4,7 @@ category's feasibility threshold on its validation scenes."""
 from __future__ import annotations
 
 import json
+import math
 import shutil
 from pathlib import Path
 
@@ -39,10 +40,14 @@ def latest_runs(client, experiment: str, model: str, dataset: str | None) -> dic
 
 
 def summarize(metrics: dict[str, dict[str, float]]) -> dict[str, float]:
-    """Mean and worst over categories of each headline test metric."""
+    """Mean and worst over categories of each headline test metric.
+
+    A category where a metric is undefined (NaN: balanced accuracy and ROC-AUC of a test split
+    holding one class) is left out of that metric's mean and worst, as a run that logged none.
+    """
     summary = {}
     for m in HEADLINE:
-        vals = [v[m] for v in metrics.values() if m in v]
+        vals = [v[m] for v in metrics.values() if m in v and math.isfinite(v[m])]
         if vals:
             # scores: the worst is the min; errors: the max
             worst_is_min = m in ("test_accuracy", "test_balanced_accuracy", "test_roc_auc")

@@ -20,8 +20,8 @@ models:
 - name: cdyn-v4-resmlp
   version: 6
   description: 'Residual MLP (256-wide stem, 4 pre-LayerNorm residual blocks) per network, trained on
-    dataset v4 (n = 24,000, at least 24,000 rows per category; the recipe of conf/train/default.yaml,
-    L1 regressor loss since version 3); the default model: the best on v4 validation scenes (models/leaderboard.py)'
+    dataset v4 (n = 48,000 since version 6: 1,036,912 rows, at least 48,000 per category; the recipe of
+    conf/train/default.yaml, L1 regressor loss since version 3); the default model: the best on v4 validation scenes (models/leaderboard.py)'
   dataset_version: v4
   bundled: models/zoo/cdyn-v4-resmlp
   metrics:
@@ -790,25 +790,25 @@ models:
     sha256: 8ec476fa480aab13ed591f0ec1143ac90626b79ad50ba6a1ff36fd4d0ef1c2f8
   bundled: models/zoo/cdyn-mlp3x256
 - name: cdyn-v4-resmlp-physics
-  version: 1
+  version: 2
   description: 'resmlp (256-wide stem, 4 pre-LayerNorm residual blocks) with physics inputs: the forced
     CoM accelerations of the held and of the final stance (planner.forced: the smallest acceleration the
     contacts'' friction pyramids allow, zero where the stance can stand still) appended to the raw features;
-    trained on dataset v4 (n = 24,000) with zoo version 5''s recipe (conf/train/default.yaml)'
+    trained on dataset v4 (n = 48,000 since version 2: 1,036,912 rows) with zoo version 5''s recipe (conf/train/default.yaml)'
   dataset_version: v4
   metrics:
-    mean_test_accuracy: 0.9864
-    min_test_accuracy: 0.96594
-    mean_test_balanced_accuracy: 0.855
+    mean_test_accuracy: 0.99022
+    min_test_accuracy: 0.98093
+    mean_test_balanced_accuracy: 0.88465
     min_test_balanced_accuracy: 0.5
-    mean_test_roc_auc: 0.9367
-    min_test_roc_auc: 0.5313
-    mean_test_mae_objective: 777.0561
-    max_test_mae_objective: 1636.18462
-    mean_test_mae_com_mm: 8.37999
-    max_test_mae_com_mm: 12.41637
-    mean_test_mae_com_vel_mm_s: 15.31319
-    max_test_mae_com_vel_mm_s: 28.51395
+    mean_test_roc_auc: 0.97834
+    min_test_roc_auc: 0.88951
+    mean_test_mae_objective: 698.55202
+    max_test_mae_objective: 1205.72821
+    mean_test_mae_com_mm: 6.81569
+    max_test_mae_com_mm: 8.6611
+    mean_test_mae_com_vel_mm_s: 12.48872
+    max_test_mae_com_vel_mm_s: 24.10685
   held_out:
     split: test
     data: datasets/v4-heldout
@@ -818,83 +818,83 @@ models:
       0:
         n: 30684
         base_rate: 0.546148
-        accuracy: 0.965063
-        balanced_accuracy: 0.961608
-        roc_auc: 0.999415
-        mae_com_mm: 4.01093
-        mae_com_vel_mm_s: 11.660528
+        accuracy: 0.971679
+        balanced_accuracy: 0.968824
+        roc_auc: 0.999764
+        mae_com_mm: 3.174059
+        mae_com_vel_mm_s: 9.651009
       1:
         n: 8032
         base_rate: 0.723481
-        accuracy: 0.974353
-        balanced_accuracy: 0.956962
-        roc_auc: 0.998178
-        mae_com_mm: 5.467487
-        mae_com_vel_mm_s: 9.385107
+        accuracy: 0.973855
+        balanced_accuracy: 0.95328
+        roc_auc: 0.998803
+        mae_com_mm: 4.685835
+        mae_com_vel_mm_s: 8.493324
       2:
         n: 12901
         base_rate: 0.866444
-        accuracy: 0.971243
-        balanced_accuracy: 0.933576
-        roc_auc: 0.995111
-        mae_com_mm: 9.10547
-        mae_com_vel_mm_s: 27.945455
+        accuracy: 0.980932
+        balanced_accuracy: 0.960523
+        roc_auc: 0.997035
+        mae_com_mm: 7.840973
+        mae_com_vel_mm_s: 24.106847
       3:
         n: 13684
         base_rate: 0.861444
-        accuracy: 0.979538
-        balanced_accuracy: 0.965109
-        roc_auc: 0.997329
-        mae_com_mm: 9.501648
-        mae_com_vel_mm_s: 24.356434
+        accuracy: 0.983484
+        balanced_accuracy: 0.972932
+        roc_auc: 0.998047
+        mae_com_mm: 8.145532
+        mae_com_vel_mm_s: 21.428172
       4:
         n: 4151
         base_rate: 0.948205
-        accuracy: 0.970609
-        balanced_accuracy: 0.949325
-        roc_auc: 0.983449
-        mae_com_mm: 8.925838
-        mae_com_vel_mm_s: 10.304374
+        accuracy: 0.96266
+        balanced_accuracy: 0.94953
+        roc_auc: 0.989195
+        mae_com_mm: 7.720105
+        mae_com_vel_mm_s: 9.128906
       5:
         n: 4591
         base_rate: 0.992594
-        accuracy: 0.994119
-        balanced_accuracy: 0.632133
-        roc_auc: 0.963069
-        mae_com_mm: 10.077239
-        mae_com_vel_mm_s: 12.447253
+        accuracy: 0.875626
+        balanced_accuracy: 0.864368
+        roc_auc: 0.937297
+        mae_com_mm: 8.661098
+        mae_com_vel_mm_s: 11.059955
       6:
         n: 4387
         base_rate: 0.900388
-        accuracy: 0.960565
-        balanced_accuracy: 0.959785
-        roc_auc: 0.995498
-        mae_com_mm: 6.535536
-        mae_com_vel_mm_s: 9.199004
+        accuracy: 0.973102
+        balanced_accuracy: 0.962676
+        roc_auc: 0.996252
+        mae_com_mm: 5.995184
+        mae_com_vel_mm_s: 8.421206
       7:
         n: 9813
         base_rate: 0.99786
-        accuracy: 0.999287
-        balanced_accuracy: 0.88085
-        roc_auc: 0.998877
-        mae_com_mm: 7.621652
-        mae_com_vel_mm_s: 11.983333
+        accuracy: 0.985631
+        balanced_accuracy: 0.9928
+        roc_auc: 0.999154
+        mae_com_mm: 6.473296
+        mae_com_vel_mm_s: 10.370073
       8:
         n: 4799
         base_rate: 0.996874
         accuracy: 0.996874
         balanced_accuracy: 0.5
-        roc_auc: 0.591304
-        mae_com_mm: 7.833354
-        mae_com_vel_mm_s: 8.725766
+        roc_auc: 0.889507
+        mae_com_mm: 6.859247
+        mae_com_vel_mm_s: 8.035243
       9:
         n: 4169
         base_rate: 1.0
-        accuracy: 1.0
+        accuracy: 0.344927
         balanced_accuracy: null
         roc_auc: null
-        mae_com_mm: 10.412012
-        mae_com_vel_mm_s: 14.461728
+        mae_com_mm: 8.601621
+        mae_com_vel_mm_s: 14.192436
   validation:
     split: val
     data: datasets/v4-heldout
@@ -904,126 +904,404 @@ models:
       0:
         n: 30647
         base_rate: 0.561393
-        accuracy: 0.973081
-        balanced_accuracy: 0.969443
-        roc_auc: 0.999501
-        mae_com_mm: 4.169214
-        mae_com_vel_mm_s: 13.186025
+        accuracy: 0.97804
+        balanced_accuracy: 0.974975
+        roc_auc: 0.999811
+        mae_com_mm: 3.449828
+        mae_com_vel_mm_s: 11.08966
       1:
         n: 8960
         base_rate: 0.74029
-        accuracy: 0.98471
-        balanced_accuracy: 0.973353
-        roc_auc: 0.998906
-        mae_com_mm: 4.887878
-        mae_com_vel_mm_s: 6.927933
+        accuracy: 0.986719
+        balanced_accuracy: 0.974849
+        roc_auc: 0.998499
+        mae_com_mm: 4.21777
+        mae_com_vel_mm_s: 6.209117
       2:
         n: 15052
         base_rate: 0.878754
-        accuracy: 0.981929
-        balanced_accuracy: 0.958307
-        roc_auc: 0.997868
-        mae_com_mm: 8.131257
-        mae_com_vel_mm_s: 19.317966
+        accuracy: 0.986978
+        balanced_accuracy: 0.971099
+        roc_auc: 0.998519
+        mae_com_mm: 7.020539
+        mae_com_vel_mm_s: 16.626159
       3:
         n: 14921
         base_rate: 0.873467
-        accuracy: 0.985189
-        balanced_accuracy: 0.969101
-        roc_auc: 0.998145
-        mae_com_mm: 8.250211
-        mae_com_vel_mm_s: 20.326858
+        accuracy: 0.98425
+        balanced_accuracy: 0.969697
+        roc_auc: 0.998395
+        mae_com_mm: 6.966385
+        mae_com_vel_mm_s: 17.720908
       4:
         n: 4933
         base_rate: 0.961078
-        accuracy: 0.969998
-        balanced_accuracy: 0.94941
-        roc_auc: 0.991376
-        mae_com_mm: 9.184519
-        mae_com_vel_mm_s: 12.030397
+        accuracy: 0.960876
+        balanced_accuracy: 0.957157
+        roc_auc: 0.99352
+        mae_com_mm: 7.871727
+        mae_com_vel_mm_s: 10.465172
       5:
         n: 4204
         base_rate: 0.969791
-        accuracy: 0.992626
-        balanced_accuracy: 0.877953
-        roc_auc: 0.98762
-        mae_com_mm: 9.3844
-        mae_com_vel_mm_s: 11.575454
+        accuracy: 0.837774
+        balanced_accuracy: 0.893474
+        roc_auc: 0.978097
+        mae_com_mm: 7.606435
+        mae_com_vel_mm_s: 10.025841
       6:
         n: 4739
         base_rate: 0.924246
-        accuracy: 0.969403
-        balanced_accuracy: 0.965547
-        roc_auc: 0.991606
-        mae_com_mm: 6.385822
-        mae_com_vel_mm_s: 8.289561
+        accuracy: 0.976366
+        balanced_accuracy: 0.965478
+        roc_auc: 0.985789
+        mae_com_mm: 5.984126
+        mae_com_vel_mm_s: 7.955949
       7:
         n: 10220
         base_rate: 0.994521
-        accuracy: 0.995401
-        balanced_accuracy: 0.642513
-        roc_auc: 0.938159
-        mae_com_mm: 9.021579
-        mae_com_vel_mm_s: 13.561374
+        accuracy: 0.985323
+        balanced_accuracy: 0.974862
+        roc_auc: 0.994527
+        mae_com_mm: 7.562734
+        mae_com_vel_mm_s: 12.009651
       8:
         n: 5099
         base_rate: 0.99745
-        accuracy: 0.997647
-        balanced_accuracy: 0.538462
-        roc_auc: 0.79889
-        mae_com_mm: 8.252188
-        mae_com_vel_mm_s: 8.478141
+        accuracy: 0.99745
+        balanced_accuracy: 0.5
+        roc_auc: 0.886566
+        mae_com_mm: 7.321713
+        mae_com_vel_mm_s: 7.972696
       9:
         n: 5338
         base_rate: 0.991383
-        accuracy: 0.991383
-        balanced_accuracy: 0.5
-        roc_auc: 0.788881
-        mae_com_mm: 10.964607
-        mae_com_vel_mm_s: 17.654531
+        accuracy: 0.278381
+        balanced_accuracy: 0.614504
+        roc_auc: 0.737454
+        mae_com_mm: 9.248253
+        mae_com_vel_mm_s: 15.72296
   inference_us_per_sample:
-    batch1: 1220.023
-    batch64: 131.26
+    batch1: 806.156
+    batch64: 87.364
   files:
   - name: bundle.json
-    sha256: faa905dab583d322e0b5b87693efc2a4baabe6076865e2f9920ae11dd4c7f33e
+    sha256: be65e2a760ff491d6e1036a8ec87a7fb28d828038344b305207df38ce872fe59
   - name: cat0_classifier.npz
-    sha256: 38af180f851c8c36da3cd769d5dde8198e5452ea44857b4361aff2a905684e92
+    sha256: 6d40c61236ed13846cad4749fd047f02884c9f30da80c66ea3ca71d799f4a2c8
   - name: cat0_regressor.npz
-    sha256: 636c0e9d753d35cc34ac874ad48891e78c4fa8159f7dc4e0d59485523f747a9e
+    sha256: 78217442ad1f93417e8e81ff9ffafacdb740c13f903734ae23e2451303511d33
   - name: cat1_classifier.npz
-    sha256: 3f669917b3df84b6775603bd97e9131308544ae6849dba2bb84441e5fb0a945d
+    sha256: d81bfb4013e8449d488649596f5e7168ad7c2901d72fb309a1be96f0fa00a6f3
   - name: cat1_regressor.npz
-    sha256: 218e65212938315866f5a5fb7ee6e90fc02bcb887fa5051fcc4f659e42feb38c
+    sha256: 1bca06923f0a3ed6c00babbccff7dafd1787ba2bf59a21ceada85965f67a6a6c
   - name: cat2_classifier.npz
-    sha256: 6c0e089d91070c44d878f7c76192e0783367347e6d4dfaea9255942df81cb132
+    sha256: 4ac5cbd7d25dad37affdd4d42ea7d0c3d5c0e84f02e03780c46693bbd72c74d7
   - name: cat2_regressor.npz
-    sha256: ab26beb63ec27f34e77bffd4e20aa2f167281d3da68bf91c2acd4239390e678f
+    sha256: 3f39dd44e94443315ff5a352ad7575ea8f02928a8d9602f1df3c3bc8d8bdb7d3
   - name: cat3_classifier.npz
-    sha256: 492a9767d0bb8235784f5d837e382a2f070a4f0f92ac2eeef48b7dd9d0fe370d
+    sha256: 58cb152414f720f714ee34a7ac674199e3195aa6769759db1eec52ac1934ab14
   - name: cat3_regressor.npz
-    sha256: a3af2a5b14c4797cdd530a0f2360d69cf69d790dce18b50ec4eeac8ad59f8902
+    sha256: 92882f1badc1a31aab17c14642280933123c7891b91216345ca80eeb0079590c
   - name: cat4_classifier.npz
-    sha256: be5f667f0b1cb7d7ff4732f726c1cc0a2107f5ed515156675cdeceaf075d928d
+    sha256: 36d9dceb2d0477cebf0dbba65e638a680ef6c944298315d2c5b4d39862cc78f5
   - name: cat4_regressor.npz
-    sha256: 2913956aff6afc6d1e95edabeb0f2b068c13c99267144fa48d3445c16193ff43
+    sha256: 9b2c7122d2899a5225ef295d6ee1794ca29ef1a2dc5a7bf7f8b8de2144f21ba5
   - name: cat5_classifier.npz
-    sha256: 4cfe783c98e0abc0d4fa069e00f12bb48c3b51a736e9f24b5a66044c5104fec6
+    sha256: ad52d1672021bc0f9863aa1b4f36d4e03353f07cc417dcf66c31d1923d011c1a
   - name: cat5_regressor.npz
-    sha256: de613dfcd1241c7e8d4f1bd59325039682f02454ebeec5b814b5895e606c0ddc
+    sha256: 1835101fca100bcb3bab6d826e94faf4cc5459408b878fed9b0ad99ec8a6011f
   - name: cat6_classifier.npz
-    sha256: 0e594f68f9712cc128498aaae76721c2a0ff87cd6e6c111c3e83113d56ffdb50
+    sha256: 04fe79030161382a886a7cd6be5a139d274061a422dd3847b2aae207366b9a78
   - name: cat6_regressor.npz
-    sha256: 7f39568052a298bbe774c1dcf54f10272c71a2f71f17dc3bbc7fedce40eb611a
+    sha256: b0e6f35a4b0918c6b08b1a714c632e590e9ce5b4dc60e7acb5badde78bc149b4
   - name: cat7_classifier.npz
-    sha256: 9839f3789fce74e5b0350cf52d0ad73c0acb672be9f3ff958726295043e5c942
+    sha256: 51d191bafb886b3d35b1d0f51652ff357f2ab2ee336ac1b07f3a52558bae1d86
   - name: cat7_regressor.npz
-    sha256: 4b09d7e05767c098aa066c149c90f35618a88811f7bfeb99a31e4a6200ff9cb5
+    sha256: 4ada0280d5b57e3c5bd0b343eb1f0674d37db9dd0320acd499f656c7d78ef66f
   - name: cat8_classifier.npz
-    sha256: d97ae0d7a37a02c05fc74f43def85e1ac3b5ada87562c66fc6fe6333e6a7a02f
+    sha256: 9f713ef61caad3457381c88fac6232a062314bd6cb7fb5de7a19d953ad30cc28
   - name: cat8_regressor.npz
-    sha256: 038cdaa7bca4d30bcad791fc2b8dab5eacff41ecd61676a6e9536263ed395c17
+    sha256: 71f021a43d93df933578236d4d27af8bd038b223e04badfc414ff8821e2ab8b2
   - name: cat9_classifier.npz
-    sha256: 911bbfdbb0dcb2d1ff3e8ab5197b37db0b5b5ca451756a67e2f35203a31d47d5
+    sha256: bfe80e0b7d87f72f7db1601d537ce018ef37bed2ad404a00ebacb189cf8145a1
   - name: cat9_regressor.npz
-    sha256: 25a8702f7d18d0046c556db173d38a7429eb3691112ad161e33b5cdc28975753
+    sha256: ebc0bdad82610da8a0c4fad1f63653edbc09612866febbc9f833d30f12e49284
+- name: cdyn-v4-ensemble
+  version: 1
+  description: 'Ensemble of cdyn-v4-resmlp version 6 and cdyn-v4-resmlp-physics version 2 (both trained
+    on dataset v4 at n = 48,000): each category''s classifier probability and regressor outputs the members''
+    mean, its thresholds chosen on the averaged probability (validation scenes), the members'' spread
+    reported as its uncertainty (ModelBundle.spread)'
+  dataset_version: v4
+  metrics:
+    mean_test_accuracy: 0.8783
+    min_test_accuracy: 0.11082
+    mean_test_balanced_accuracy: 0.91012
+    min_test_balanced_accuracy: 0.5
+    mean_test_roc_auc: 0.98717
+    min_test_roc_auc: 0.91678
+    mean_test_mae_objective: 646.96724
+    max_test_mae_objective: 1111.01027
+    mean_test_mae_com_mm: 6.38256
+    max_test_mae_com_mm: 8.27701
+    mean_test_mae_com_vel_mm_s: 12.06607
+    max_test_mae_com_vel_mm_s: 22.68954
+  held_out:
+    split: test
+    data: datasets/v4-heldout
+    manifest_sha256: 615747610033de1e6fed6f1f7058923e98866b263c618fca7d033239e8faa508
+    manifest_rows: 201324
+    categories:
+      0:
+        n: 30684
+        base_rate: 0.546148
+        accuracy: 0.971907
+        balanced_accuracy: 0.969087
+        roc_auc: 0.999812
+        mae_com_mm: 2.937907
+        mae_com_vel_mm_s: 9.091587
+      1:
+        n: 8032
+        base_rate: 0.723481
+        accuracy: 0.972734
+        balanced_accuracy: 0.951532
+        roc_auc: 0.999254
+        mae_com_mm: 4.483157
+        mae_com_vel_mm_s: 8.245569
+      2:
+        n: 12901
+        base_rate: 0.866444
+        accuracy: 0.979924
+        balanced_accuracy: 0.957732
+        roc_auc: 0.997378
+        mae_com_mm: 7.280692
+        mae_com_vel_mm_s: 22.68954
+      3:
+        n: 13684
+        base_rate: 0.861444
+        accuracy: 0.983119
+        balanced_accuracy: 0.969621
+        roc_auc: 0.998118
+        mae_com_mm: 7.663525
+        mae_com_vel_mm_s: 20.320061
+      4:
+        n: 4151
+        base_rate: 0.948205
+        accuracy: 0.976873
+        balanced_accuracy: 0.963621
+        roc_auc: 0.992552
+        mae_com_mm: 7.217702
+        mae_com_vel_mm_s: 8.891044
+      5:
+        n: 4591
+        base_rate: 0.992594
+        accuracy: 0.821607
+        balanced_accuracy: 0.910138
+        roc_auc: 0.983942
+        mae_com_mm: 8.277009
+        mae_com_vel_mm_s: 11.821946
+      6:
+        n: 4387
+        base_rate: 0.900388
+        accuracy: 0.982904
+        balanced_accuracy: 0.97626
+        roc_auc: 0.997775
+        mae_com_mm: 5.633112
+        mae_com_vel_mm_s: 8.200565
+      7:
+        n: 9813
+        base_rate: 0.99786
+        accuracy: 0.986243
+        balanced_accuracy: 0.993107
+        roc_auc: 0.998935
+        mae_com_mm: 6.114718
+        mae_com_vel_mm_s: 9.94104
+      8:
+        n: 4799
+        base_rate: 0.996874
+        accuracy: 0.996874
+        balanced_accuracy: 0.5
+        roc_auc: 0.916778
+        mae_com_mm: 6.407134
+        mae_com_vel_mm_s: 7.837611
+      9:
+        n: 4169
+        base_rate: 1.0
+        accuracy: 0.110818
+        balanced_accuracy: null
+        roc_auc: null
+        mae_com_mm: 7.810688
+        mae_com_vel_mm_s: 13.621737
+  validation:
+    split: val
+    data: datasets/v4-heldout
+    manifest_sha256: 615747610033de1e6fed6f1f7058923e98866b263c618fca7d033239e8faa508
+    manifest_rows: 201324
+    categories:
+      0:
+        n: 30647
+        base_rate: 0.561393
+        accuracy: 0.97791
+        balanced_accuracy: 0.974858
+        roc_auc: 0.999857
+        mae_com_mm: 3.238284
+        mae_com_vel_mm_s: 10.388706
+      1:
+        n: 8960
+        base_rate: 0.74029
+        accuracy: 0.986384
+        balanced_accuracy: 0.974623
+        roc_auc: 0.999447
+        mae_com_mm: 4.046875
+        mae_com_vel_mm_s: 5.966335
+      2:
+        n: 15052
+        base_rate: 0.878754
+        accuracy: 0.987909
+        balanced_accuracy: 0.971629
+        roc_auc: 0.998888
+        mae_com_mm: 6.410254
+        mae_com_vel_mm_s: 15.298903
+      3:
+        n: 14921
+        base_rate: 0.873467
+        accuracy: 0.986797
+        balanced_accuracy: 0.971154
+        roc_auc: 0.998755
+        mae_com_mm: 6.519215
+        mae_com_vel_mm_s: 16.54581
+      4:
+        n: 4933
+        base_rate: 0.961078
+        accuracy: 0.97466
+        balanced_accuracy: 0.964329
+        roc_auc: 0.995071
+        mae_com_mm: 7.299507
+        mae_com_vel_mm_s: 10.26702
+      5:
+        n: 4204
+        base_rate: 0.969791
+        accuracy: 0.800428
+        balanced_accuracy: 0.87422
+        roc_auc: 0.975901
+        mae_com_mm: 7.2999
+        mae_com_vel_mm_s: 9.871956
+      6:
+        n: 4739
+        base_rate: 0.924246
+        accuracy: 0.979743
+        balanced_accuracy: 0.967305
+        roc_auc: 0.99386
+        mae_com_mm: 5.46803
+        mae_com_vel_mm_s: 7.685306
+      7:
+        n: 10220
+        base_rate: 0.994521
+        accuracy: 0.98728
+        balanced_accuracy: 0.975846
+        roc_auc: 0.995725
+        mae_com_mm: 7.160669
+        mae_com_vel_mm_s: 11.749701
+      8:
+        n: 5099
+        base_rate: 0.99745
+        accuracy: 0.99745
+        balanced_accuracy: 0.5
+        roc_auc: 0.915847
+        mae_com_mm: 6.865355
+        mae_com_vel_mm_s: 7.630619
+      9:
+        n: 5338
+        base_rate: 0.991383
+        accuracy: 0.095916
+        balanced_accuracy: 0.522479
+        roc_auc: 0.580043
+        mae_com_mm: 8.813727
+        mae_com_vel_mm_s: 16.074743
+  inference_us_per_sample:
+    batch1: 1069.38
+    batch64: 144.102
+  files:
+  - name: bundle.json
+    sha256: 924d760356f3339affb23eb07c74d9c81bb291b4d0c7fd2cfebdf7e6acd23032
+  - name: m0_cat0_classifier.npz
+    sha256: 8678d8eab5ddd2faaee44f5a4f27d5774d34e35d48440e41bcebdc4045af6a24
+  - name: m0_cat0_regressor.npz
+    sha256: edf49a9a909c41560ef14603b998bc621993d6e9c42827e774278992a9eb327b
+  - name: m0_cat1_classifier.npz
+    sha256: df380089eb4a59dd2e5feeba64f89c9c4e86ffefc00e0de7ed88e7b1d0e81265
+  - name: m0_cat1_regressor.npz
+    sha256: 796fa3832ff1472c0d29a1d484a3aeb90749c27fb2d9dc0df037906194ab7b5d
+  - name: m0_cat2_classifier.npz
+    sha256: 1d8ca5759404d2f72980829f96a1efea4efac41c244a8f368c51e61c6ef8c0c1
+  - name: m0_cat2_regressor.npz
+    sha256: 033e1d7757b7240560b59db2f58daf1fbe22dafd5b6dded4ab7fa77cf26d8b19
+  - name: m0_cat3_classifier.npz
+    sha256: c2568c7b582094127bb4fdb449c7697c868f25ad5394a04da29ffa42bab39b59
+  - name: m0_cat3_regressor.npz
+    sha256: cc447ea1d817a4783cfca78b8e48c11f5a0b4a5729cb54fae75b2f188039d1bc
+  - name: m0_cat4_classifier.npz
+    sha256: 1021de3bec69e4588b58850a9ea95af227d466375b01b16ae9751034247d23cb
+  - name: m0_cat4_regressor.npz
+    sha256: 0a6d79c2284e0c661c50d93133422f90ab1df3b4d5b68a9032549c520003865c
+  - name: m0_cat5_classifier.npz
+    sha256: dbdd4b0e5085d621be0e5771b9edf25a85a4d3a533bc0c757355ebc6f7fe8d63
+  - name: m0_cat5_regressor.npz
+    sha256: 7242944bbd6a5f774f7ef7546aa9ad6ba436a1bd28f065641b70717491530213
+  - name: m0_cat6_classifier.npz
+    sha256: 15ab0f28a628d14d2a1ba847a4187ed6e5edf2dc87f12935d0cfae524a2d16d8
+  - name: m0_cat6_regressor.npz
+    sha256: 9f3c952f1bac602a6b0be042153c5884a3d3fd248708816e2b324384119ff6c1
+  - name: m0_cat7_classifier.npz
+    sha256: 6554e3b46afa63475620e7c8c64ce7e44943b4aded3b6f4ada7b64a6b461c9b0
+  - name: m0_cat7_regressor.npz
+    sha256: 1d41c73e38ccb53328c9c1ff0421e96849c204e93909300c740480e7615cd26a
+  - name: m0_cat8_classifier.npz
+    sha256: b17984598097e11106b206d28459088d417de98312955161fa694320e895d21c
+  - name: m0_cat8_regressor.npz
+    sha256: 1d88a0df9bf7527b999879618e39772d72472ac26d7be9ede7adb38fcea45484
+  - name: m0_cat9_classifier.npz
+    sha256: 0bc934ec241e5dec4309e2068c5f54dfb3155d43ea10c3d28422b7f2e046d666
+  - name: m0_cat9_regressor.npz
+    sha256: 1422ed662c0a1a8715acd862c7a2ab708979219e8b86b99b0aae5a6a05abf8d4
+  - name: m1_cat0_classifier.npz
+    sha256: 6d40c61236ed13846cad4749fd047f02884c9f30da80c66ea3ca71d799f4a2c8
+  - name: m1_cat0_regressor.npz
+    sha256: 78217442ad1f93417e8e81ff9ffafacdb740c13f903734ae23e2451303511d33
+  - name: m1_cat1_classifier.npz
+    sha256: d81bfb4013e8449d488649596f5e7168ad7c2901d72fb309a1be96f0fa00a6f3
+  - name: m1_cat1_regressor.npz
+    sha256: 1bca06923f0a3ed6c00babbccff7dafd1787ba2bf59a21ceada85965f67a6a6c
+  - name: m1_cat2_classifier.npz
+    sha256: 4ac5cbd7d25dad37affdd4d42ea7d0c3d5c0e84f02e03780c46693bbd72c74d7
+  - name: m1_cat2_regressor.npz
+    sha256: 3f39dd44e94443315ff5a352ad7575ea8f02928a8d9602f1df3c3bc8d8bdb7d3
+  - name: m1_cat3_classifier.npz
+    sha256: 58cb152414f720f714ee34a7ac674199e3195aa6769759db1eec52ac1934ab14
+  - name: m1_cat3_regressor.npz
+    sha256: 92882f1badc1a31aab17c14642280933123c7891b91216345ca80eeb0079590c
+  - name: m1_cat4_classifier.npz
+    sha256: 36d9dceb2d0477cebf0dbba65e638a680ef6c944298315d2c5b4d39862cc78f5
+  - name: m1_cat4_regressor.npz
+    sha256: 9b2c7122d2899a5225ef295d6ee1794ca29ef1a2dc5a7bf7f8b8de2144f21ba5
+  - name: m1_cat5_classifier.npz
+    sha256: ad52d1672021bc0f9863aa1b4f36d4e03353f07cc417dcf66c31d1923d011c1a
+  - name: m1_cat5_regressor.npz
+    sha256: 1835101fca100bcb3bab6d826e94faf4cc5459408b878fed9b0ad99ec8a6011f
+  - name: m1_cat6_classifier.npz
+    sha256: 04fe79030161382a886a7cd6be5a139d274061a422dd3847b2aae207366b9a78
+  - name: m1_cat6_regressor.npz
+    sha256: b0e6f35a4b0918c6b08b1a714c632e590e9ce5b4dc60e7acb5badde78bc149b4
+  - name: m1_cat7_classifier.npz
+    sha256: 51d191bafb886b3d35b1d0f51652ff357f2ab2ee336ac1b07f3a52558bae1d86
+  - name: m1_cat7_regressor.npz
+    sha256: 4ada0280d5b57e3c5bd0b343eb1f0674d37db9dd0320acd499f656c7d78ef66f
+  - name: m1_cat8_classifier.npz
+    sha256: 9f713ef61caad3457381c88fac6232a062314bd6cb7fb5de7a19d953ad30cc28
+  - name: m1_cat8_regressor.npz
+    sha256: 71f021a43d93df933578236d4d27af8bd038b223e04badfc414ff8821e2ab8b2
+  - name: m1_cat9_classifier.npz
+    sha256: bfe80e0b7d87f72f7db1601d537ce018ef37bed2ad404a00ebacb189cf8145a1
+  - name: m1_cat9_regressor.npz
+    sha256: ebc0bdad82610da8a0c4fad1f63653edbc09612866febbc9f833d30f12e49284

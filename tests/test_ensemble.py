@@ -140,3 +140,20 @@ def test_the_entry_point_writes_and_registers_the_ensemble(members, tmp_path):
     mv = MlflowClient(tracking_uri=uri).get_model_version_by_alias("cdyn-test-ensemble", "champion")
     assert int(mv.version) == 1
     assert len(load_bundle(tmp_path / "ens").members(0, "classifier")) == 2
+
+
+def test_an_undefined_category_metric_is_left_out_of_the_summary():
+    # category 9's test split can hold no infeasible row: its balanced accuracy and ROC-AUC are
+    # NaN, and min() over a list holding NaN depends on the list's order
+    from models.bundling import summarize
+
+    per_cat = {
+        "0": {"test_balanced_accuracy": 0.9, "test_mae_com_mm": 4.0},
+        "9": {"test_balanced_accuracy": float("nan"), "test_mae_com_mm": 8.0},
+        "1": {"test_balanced_accuracy": 0.7, "test_mae_com_mm": 5.0},
+    }
+    s = summarize(per_cat)
+    assert s["mean_test_balanced_accuracy"] == pytest.approx(0.8)
+    assert s["min_test_balanced_accuracy"] == 0.7
+    assert s["max_test_mae_com_mm"] == 8.0 and s["mean_test_mae_com_mm"] == pytest.approx(17 / 3)
+    assert summarize({"9": {"test_roc_auc": float("nan")}}) == {}
