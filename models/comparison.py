@@ -70,11 +70,11 @@ def _cell(v: float, fmt: str) -> str:
 
 def _model_cells(r: dict | None) -> str:
     if r is None:
-        return "- | - | - | - | -"
+        return "- | - | - | - | - | -"
     return (
         f"{r['feasible_fraction']:.1%} | {r['accuracy']:.1%} | "
         f"{_cell(r['balanced_accuracy'], '.3f')} | {_cell(r['roc_auc'], '.3f')} | "
-        f"{_cell(r['mae_com_mm'], '.1f')}"
+        f"{_cell(r['mae_com_mm'], '.1f')} | {_cell(r.get('mae_com_vel_mm_s', np.nan), '.1f')}"
     )
 
 
@@ -107,9 +107,9 @@ def compare_markdown(
     others = [n for n in names if n != ref_name]
     cats = sorted({r["category"] for t in tables.values() for r in t})
     row = {n: {r["category"]: r for r in tables[n]} for n in names}
-    cols = "base rate | accuracy | bal. acc. | ROC-AUC | CoM MAE mm"
+    cols = "base rate | accuracy | bal. acc. | ROC-AUC | CoM MAE mm | vel MAE mm/s"
     lines = [f"#### Scores (reference: {ref_name})", "", "| cat | model | " + cols + " |"]
-    lines.append("|" + "---|" * 7)
+    lines.append("|" + "---|" * 8)
     for k in cats:
         lines += [f"| {k} | {n} | {_model_cells(row[n].get(k))} |" for n in names]
     if others:

@@ -313,7 +313,12 @@ def test_compare_pairs_against_the_best_on_validation(calibrated, tmp_path):
     assert out["reference"] == str(folder)
     text = out["text"]
     assert f"reference {out['reference']}: the best on validation scenes" in text
-    paired = text.split("Paired differences")[1]
+    scores, paired = text.split("Paired differences")
+    # both MAEs beside the scores, the same for the same networks
+    rows0 = [ln for ln in scores.splitlines() if ln.startswith("| 0 |")]
+    assert "| CoM MAE mm | vel MAE mm/s |" in scores and len(rows0) == 2
+    vel = {float(ln.strip("|").split("|")[-1]) for ln in rows0}
+    assert len(vel) == 1 and 0.0 < vel.pop() < 1e3
     # the same networks: ROC-AUC and MAEs differ by exactly 0; only the threshold moved
     row0 = next(ln for ln in paired.splitlines() if ln.startswith("| 0 |"))
     # (category 0's few infeasible rows sit in few scenes: under 90 % of the scene draws hold
