@@ -188,6 +188,9 @@ stages:
       data=datasets/${zoo_version} out=models/zoo/cdyn-v4-mlp4x512
       && python models/register.py name=cdyn-v4-resmlp-physics arch=resmlp_physics
       data=datasets/${zoo_version} out=models/zoo/cdyn-v4-resmlp-physics
+      && python models/ensemble.py name=cdyn-v4-ensemble
+      members=[models/zoo/cdyn-v4-resmlp,models/zoo/cdyn-v4-resmlp-physics]
+      data=datasets/${zoo_version} out=models/zoo/cdyn-v4-ensemble
     deps:
       - datasets/${zoo_version}/category=0
       - datasets/${zoo_version}/category=1
@@ -211,6 +214,8 @@ stages:
       - models/provenance.py
       - models/registry.py
       - models/register.py
+      - models/ensembling.py
+      - models/ensemble.py
       - planner/bundle.py
       - planner/network.py
       - planner/forced.py
@@ -224,12 +229,15 @@ stages:
       - conf/arch/resmlp_physics.yaml:
       - conf/register.yaml:
           - threshold
+      - conf/ensemble.yaml:
+          - threshold
     outs:
       - models/zoo/cdyn-v4-resmlp:
           cache: false
       - models/zoo/cdyn-v4-mlp3x256
       - models/zoo/cdyn-v4-mlp4x512
       - models/zoo/cdyn-v4-resmlp-physics
+      - models/zoo/cdyn-v4-ensemble
 
   # The Fig. 9 table of the default bundle on v4's held-out (test) scenes, from the committed
   # held-out rows, so it reproduces on a fresh clone.

@@ -256,23 +256,23 @@ models:
   - name: cat9_regressor.npz
     sha256: 1422ed662c0a1a8715acd862c7a2ab708979219e8b86b99b0aae5a6a05abf8d4
 - name: cdyn-v4-mlp3x256
-  version: 5
-  description: The paper's architecture (3 x 256 ReLU MLP per network) trained on dataset v4 (n = 24,000)
-    with the same recipe
+  version: 6
+  description: 'The paper''s architecture (3 x 256 ReLU MLP per network) trained on dataset v4 (n = 48,000
+    since version 6: 1,036,912 rows) with the same recipe'
   dataset_version: v4
   metrics:
-    mean_test_accuracy: 0.98352
-    min_test_accuracy: 0.96558
-    mean_test_balanced_accuracy: 0.85163
-    min_test_balanced_accuracy: 0.5
-    mean_test_roc_auc: 0.95469
-    min_test_roc_auc: 0.71056
-    mean_test_mae_objective: 899.62643
-    max_test_mae_objective: 1739.27604
-    mean_test_mae_com_mm: 10.99225
-    max_test_mae_com_mm: 15.32399
-    mean_test_mae_com_vel_mm_s: 17.81529
-    max_test_mae_com_vel_mm_s: 29.41377
+    mean_test_accuracy: 0.98728
+    min_test_accuracy: 0.97473
+    mean_test_balanced_accuracy: 0.87959
+    min_test_balanced_accuracy: 0.49948
+    mean_test_roc_auc: 0.97474
+    min_test_roc_auc: 0.85524
+    mean_test_mae_objective: 742.42232
+    max_test_mae_objective: 1347.65858
+    mean_test_mae_com_mm: 9.10081
+    max_test_mae_com_mm: 11.61911
+    mean_test_mae_com_vel_mm_s: 14.55273
+    max_test_mae_com_vel_mm_s: 26.71081
   held_out:
     split: test
     data: datasets/v4-heldout
@@ -282,83 +282,83 @@ models:
       0:
         n: 30684
         base_rate: 0.546148
-        accuracy: 0.96213
-        balanced_accuracy: 0.958486
-        roc_auc: 0.999147
-        mae_com_mm: 6.663923
-        mae_com_vel_mm_s: 17.326553
+        accuracy: 0.968062
+        balanced_accuracy: 0.964954
+        roc_auc: 0.999562
+        mae_com_mm: 5.649707
+        mae_com_vel_mm_s: 15.391265
       1:
         n: 8032
         base_rate: 0.723481
-        accuracy: 0.968376
-        balanced_accuracy: 0.952415
-        roc_auc: 0.996074
-        mae_com_mm: 6.945732
-        mae_com_vel_mm_s: 9.47378
+        accuracy: 0.978586
+        balanced_accuracy: 0.967537
+        roc_auc: 0.99835
+        mae_com_mm: 6.225769
+        mae_com_vel_mm_s: 8.878023
       2:
         n: 12901
         base_rate: 0.866444
-        accuracy: 0.971088
-        balanced_accuracy: 0.941342
-        roc_auc: 0.993748
-        mae_com_mm: 12.179788
-        mae_com_vel_mm_s: 29.190535
+        accuracy: 0.974033
+        balanced_accuracy: 0.956787
+        roc_auc: 0.995589
+        mae_com_mm: 10.882614
+        mae_com_vel_mm_s: 26.710807
       3:
         n: 13684
         base_rate: 0.861444
-        accuracy: 0.975153
-        balanced_accuracy: 0.958802
-        roc_auc: 0.996165
-        mae_com_mm: 12.087763
-        mae_com_vel_mm_s: 27.281228
+        accuracy: 0.978004
+        balanced_accuracy: 0.96621
+        roc_auc: 0.996732
+        mae_com_mm: 10.573467
+        mae_com_vel_mm_s: 24.016027
       4:
         n: 4151
         base_rate: 0.948205
-        accuracy: 0.9788
-        balanced_accuracy: 0.958041
-        roc_auc: 0.988023
-        mae_com_mm: 12.182294
-        mae_com_vel_mm_s: 13.136396
+        accuracy: 0.974464
+        balanced_accuracy: 0.968946
+        roc_auc: 0.993065
+        mae_com_mm: 10.493913
+        mae_com_vel_mm_s: 10.835322
       5:
         n: 4591
         base_rate: 0.992594
-        accuracy: 0.985188
-        balanced_accuracy: 0.744404
-        roc_auc: 0.942855
-        mae_com_mm: 14.03341
-        mae_com_vel_mm_s: 16.006574
+        accuracy: 0.841211
+        balanced_accuracy: 0.847032
+        roc_auc: 0.944591
+        mae_com_mm: 11.619111
+        mae_com_vel_mm_s: 13.456775
       6:
         n: 4387
         base_rate: 0.900388
-        accuracy: 0.948256
-        balanced_accuracy: 0.954985
-        roc_auc: 0.989642
-        mae_com_mm: 8.104703
-        mae_com_vel_mm_s: 9.304948
+        accuracy: 0.942786
+        balanced_accuracy: 0.956017
+        roc_auc: 0.99328
+        mae_com_mm: 7.228144
+        mae_com_vel_mm_s: 9.015565
       7:
         n: 9813
         base_rate: 0.99786
-        accuracy: 0.998471
-        balanced_accuracy: 0.785408
-        roc_auc: 0.983626
-        mae_com_mm: 9.420012
-        mae_com_vel_mm_s: 12.645185
+        accuracy: 0.97218
+        balanced_accuracy: 0.98606
+        roc_auc: 0.996255
+        mae_com_mm: 8.208938
+        mae_com_vel_mm_s: 10.895248
       8:
         n: 4799
         base_rate: 0.996874
-        accuracy: 0.996874
-        balanced_accuracy: 0.5
-        roc_auc: 0.620109
-        mae_com_mm: 10.491128
-        mae_com_vel_mm_s: 10.682873
+        accuracy: 0.995832
+        balanced_accuracy: 0.499477
+        roc_auc: 0.85524
+        mae_com_mm: 9.198388
+        mae_com_vel_mm_s: 9.655392
       9:
         n: 4169
         base_rate: 1.0
-        accuracy: 1.0
+        accuracy: 0.0
         balanced_accuracy: null
         roc_auc: null
-        mae_com_mm: 13.789354
-        mae_com_vel_mm_s: 19.488027
+        mae_com_mm: 10.928038
+        mae_com_vel_mm_s: 16.672833
   validation:
     split: val
     data: datasets/v4-heldout
@@ -368,129 +368,129 @@ models:
       0:
         n: 30647
         base_rate: 0.561393
-        accuracy: 0.969132
-        balanced_accuracy: 0.965097
-        roc_auc: 0.99922
-        mae_com_mm: 6.89393
-        mae_com_vel_mm_s: 18.873757
+        accuracy: 0.977192
+        balanced_accuracy: 0.974219
+        roc_auc: 0.999623
+        mae_com_mm: 5.937891
+        mae_com_vel_mm_s: 16.848569
       1:
         n: 8960
         base_rate: 0.74029
-        accuracy: 0.976451
-        balanced_accuracy: 0.961916
-        roc_auc: 0.996583
-        mae_com_mm: 6.439795
-        mae_com_vel_mm_s: 7.39701
+        accuracy: 0.981808
+        balanced_accuracy: 0.971532
+        roc_auc: 0.998305
+        mae_com_mm: 5.772557
+        mae_com_vel_mm_s: 6.656825
       2:
         n: 15052
         base_rate: 0.878754
-        accuracy: 0.98173
-        balanced_accuracy: 0.962209
-        roc_auc: 0.996719
-        mae_com_mm: 11.212294
-        mae_com_vel_mm_s: 21.316512
+        accuracy: 0.982859
+        balanced_accuracy: 0.968756
+        roc_auc: 0.997493
+        mae_com_mm: 9.935939
+        mae_com_vel_mm_s: 18.740635
       3:
         n: 14921
         base_rate: 0.873467
-        accuracy: 0.983513
-        balanced_accuracy: 0.960669
-        roc_auc: 0.996948
-        mae_com_mm: 10.678208
-        mae_com_vel_mm_s: 22.929311
+        accuracy: 0.985055
+        balanced_accuracy: 0.970157
+        roc_auc: 0.997998
+        mae_com_mm: 9.113582
+        mae_com_vel_mm_s: 19.912359
       4:
         n: 4933
         base_rate: 0.961078
-        accuracy: 0.969795
-        balanced_accuracy: 0.939309
-        roc_auc: 0.988105
-        mae_com_mm: 12.220697
-        mae_com_vel_mm_s: 14.866069
+        accuracy: 0.96716
+        balanced_accuracy: 0.960427
+        roc_auc: 0.991428
+        mae_com_mm: 10.474148
+        mae_com_vel_mm_s: 12.385246
       5:
         n: 4204
         base_rate: 0.969791
-        accuracy: 0.978116
-        balanced_accuracy: 0.698825
-        roc_auc: 0.933757
-        mae_com_mm: 12.480663
-        mae_com_vel_mm_s: 12.634809
+        accuracy: 0.874405
+        balanced_accuracy: 0.91236
+        roc_auc: 0.969607
+        mae_com_mm: 10.46349
+        mae_com_vel_mm_s: 11.692881
       6:
         n: 4739
         base_rate: 0.924246
-        accuracy: 0.94176
-        balanced_accuracy: 0.935249
-        roc_auc: 0.979539
-        mae_com_mm: 8.032869
-        mae_com_vel_mm_s: 8.381586
+        accuracy: 0.941338
+        balanced_accuracy: 0.946529
+        roc_auc: 0.986886
+        mae_com_mm: 7.098414
+        mae_com_vel_mm_s: 8.020775
       7:
         n: 10220
         base_rate: 0.994521
-        accuracy: 0.995303
-        balanced_accuracy: 0.660222
-        roc_auc: 0.868359
-        mae_com_mm: 11.17972
-        mae_com_vel_mm_s: 15.045485
+        accuracy: 0.970646
+        balanced_accuracy: 0.967483
+        roc_auc: 0.993644
+        mae_com_mm: 9.650758
+        mae_com_vel_mm_s: 13.83395
       8:
         n: 5099
         base_rate: 0.99745
-        accuracy: 0.99745
-        balanced_accuracy: 0.5
-        roc_auc: 0.851296
-        mae_com_mm: 10.637654
-        mae_com_vel_mm_s: 9.982397
+        accuracy: 0.997254
+        balanced_accuracy: 0.499902
+        roc_auc: 0.908799
+        mae_com_mm: 9.407928
+        mae_com_vel_mm_s: 9.057254
       9:
         n: 5338
         base_rate: 0.991383
-        accuracy: 0.991383
-        balanced_accuracy: 0.5
-        roc_auc: 0.047081
-        mae_com_mm: 14.885827
-        mae_com_vel_mm_s: 22.884351
+        accuracy: 0.010491
+        balanced_accuracy: 0.479395
+        roc_auc: 0.156528
+        mae_com_mm: 12.444776
+        mae_com_vel_mm_s: 19.406371
   inference_us_per_sample:
-    batch1: 164.006
-    batch64: 10.657
+    batch1: 105.422
+    batch64: 12.956
   files:
   - name: bundle.json
-    sha256: 9966cbabd937af00216c3cf6c6782a5595b48d9d2f9b2c2922028ddb35d97110
+    sha256: 2ac77a4d9c887ac30d305c10ec6b598f55f03e9def73f9516cdfc09aba1dd6ad
   - name: cat0_classifier.npz
-    sha256: 9ee556c0aebba8c78df1ad47a489ddfdfa92f9a498e75afab09413f61b0a87de
+    sha256: 8f5c6843a22a2397eb7fdda79aa6fb171a57f6fbc91c03ff86604994a74c4f76
   - name: cat0_regressor.npz
-    sha256: dd94e9a70d842529cec764935985d0b17ee4b81769d6358e904329ea8d8931f8
+    sha256: 3df4118086f69e78dadd4325638c5a3cb7336019c858256afb3b8483029a69b1
   - name: cat1_classifier.npz
-    sha256: f4af07a88a13979b530bec96bdcb990afd91ca11ee1de9d6b671434cc0836a01
+    sha256: 024ed46aa9efd2fda1b9876542c616db899fca3f70fd81966d7571dddc0db0e2
   - name: cat1_regressor.npz
-    sha256: 7222099306c2cb69cde78c5d6c5a5cd6e391dba79bcd2f79b88fbcf2669d4487
+    sha256: 9743db81d0cdd531ed25d4c81ff4198ae869adb8ea8c0e89346a3b28ad37754c
   - name: cat2_classifier.npz
-    sha256: 3b54e4da8a7d655d97398c3fbc466be7375dd14eee0ef6fc5f00f8c540d6a821
+    sha256: ba85e701440670a99acebb84e1fd38d6083f57e785bdf64ad820ea794f6237c6
   - name: cat2_regressor.npz
-    sha256: 6c69994caf25dfc10e4b78b2d4fa31bf9cce20f001b8a71379cb420f65dad5d2
+    sha256: 73c8c5473b59445f9241799d66176377c3316c199e4bc30b57da9480d6ed1130
   - name: cat3_classifier.npz
-    sha256: aef23326f0af65573e3beeb7acc2f595280878cf82ef644bc681adccb60018dc
+    sha256: a9ed49c322430aeb6f11ce0a4db578c79f097030ecc1906f175da14fd1404e27
   - name: cat3_regressor.npz
-    sha256: 2cba04f6b901ddf460962da8d721353b173a20e1b030121de8af78c63168b653
+    sha256: 58c8044a216a651f2ffb878de71276010e32276e21ac7cd20939361b0bc46a19
   - name: cat4_classifier.npz
-    sha256: 52cf9a83c546c00568ea28580581c312df68f2c886637d79253161de1b3fdcd6
+    sha256: c1bd5956e9cf95d32af07141472dcd223af9c56d5e2594f5fba51c2855a3f301
   - name: cat4_regressor.npz
-    sha256: efda4bf3559771903b22ad3ebfda8f2cc53e2701ad6d9841aaa01478a22f4126
+    sha256: 0ca868c3fe893d86171e42262e3da279541cdd6338094e5ac1168d406892dc98
   - name: cat5_classifier.npz
-    sha256: a607ca635808244c54b66858b7c77bdd41aa5902f20d6c86ff4a2270224273de
+    sha256: 05216dac09e1965bf134a0eb30e86f4c7b5c26c4cb8748b7cfe3dccf781de4eb
   - name: cat5_regressor.npz
-    sha256: f1f2fb72d3626d6203c276b9417aaf949a19a4a060c33fc4331aa90c5ef0ebea
+    sha256: 0c9d1ea67a5f737be7ec6c529ac87ee186d3143db8a98d2bdaa9b00c3d29c442
   - name: cat6_classifier.npz
-    sha256: 450f43c39d37dbb1477897207c2ad021d790c157a681f269d9361db7700ee747
+    sha256: 17367dd30176b7463966c00e3bfeb30f8f66394c6b4664d325bc6bd82177fe3f
   - name: cat6_regressor.npz
-    sha256: c58f80b72a2aa262df10e31930ee1e6a7a1898bbdd20812a959bb7458c6e0ac7
+    sha256: 8821e1691e6677c04055790d9ce0fc8125dbcf1ea554216f50d49e57bbcc4784
   - name: cat7_classifier.npz
-    sha256: 6507c0b3edd7289d146b1cc11f4ded6f896e1fed58948fedea957f0f4cb9c929
+    sha256: 540e7a9a30e31ae045663ff22d31f385120e68e526f9ac29418db7f462ae66da
   - name: cat7_regressor.npz
-    sha256: a76a86bcf97d08e82e46ced428326eff01072a77bf739cf0b7c3c5863f01384d
+    sha256: c02aed09430b7151d84181e437879d7313db0662cb562583c25a6c88facab636
   - name: cat8_classifier.npz
-    sha256: e5510e382a476a75a85668a8d69cdf8c10a0d87064726e1f23a9333cc21f0aec
+    sha256: b5a0f1304cb047f86eb2b94833779b028c70e9213bd14e53c2d17381d4a17d4c
   - name: cat8_regressor.npz
-    sha256: ea6313897552dfb959b284643703ee5c10dbd968c5c03fed7fd8da197002fd15
+    sha256: 35ced3301b88c2b6cc9e72fb59b18514f9422d2e432ff7d170fdec5f7e5f1a82
   - name: cat9_classifier.npz
-    sha256: 7bcb83527c2a6badfd3201cd3e889a32d2f48e671b32c6c0918819ed5efdd6cf
+    sha256: 63596cc276abb945502c1d773ca4c554879add3c196b9bf12e18182ea80bf935
   - name: cat9_regressor.npz
-    sha256: 18d6fe13eec9ad196ca7c922f06ba4137be12c8ca9a5f8051c2c88d09f9f1ec4
+    sha256: 2b81bf1ce613bba79174108dd61378e89309db1a7907c540b04672128d3c32f5
 - name: cdyn-v4-mlp4x512
   version: 5
   description: 4 x 512 ReLU MLP per network (wider and deeper) trained on dataset v4 (n = 24,000) with
