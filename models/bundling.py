@@ -125,7 +125,9 @@ def calibrate_thresholds(
     are never looked at. A category without infeasible validation rows (or without data in
     ``data_dir``) keeps ``DEFAULT_THRESHOLD`` and its entry says why; so does one whose
     threshold would pass fewer than ``min_feasible_passed`` of its feasible validation rows
-    (the guard of :func:`models.metrics.choose_threshold`; None: no guard).
+    (the guard of :func:`models.metrics.choose_threshold`; None: no guard). The bundle's
+    summary ``metrics`` are then recomputed with accuracy and balanced accuracy at the stored
+    thresholds (:func:`_at_thresholds`); ``category_metrics`` keep the runs' own, at 0.5.
 
     Returns:
         {category: the stored threshold entry}.
@@ -155,7 +157,7 @@ def calibrate_thresholds(
         p = bundle.predict(k, data.x[val])[0]
         chosen = choose_threshold(data.feasible[val], p, float(rate), min_feasible_passed)
         entry = _threshold_entry({**chosen, "data": str(data_dir)})
-        # the bundle's test metrics are at 0.5, as trained; these are at the planner's threshold
+        # the runs' test metrics are at 0.5, as trained; these are at the planner's threshold
         # (chosen above on validation rows only, then scored on the test scenes)
         test = np.flatnonzero(np.isin(data.scene, split.get("test_scenes", [])))
         if len(test):
@@ -167,8 +169,26 @@ def calibrate_thresholds(
         out[str(k)] = entry
     for k, entry in out.items():
         meta["categories"][k]["threshold"] = entry
+    if meta.get("category_metrics"):
+        meta["metrics"] = summarize(_at_thresholds(meta["category_metrics"], out))
     meta_path.write_text(json.dumps(meta, indent=1))
     return out
+
+
+def _at_thresholds(category_metrics: dict, entries: dict) -> dict:
+    """The runs' test metrics (``category_metrics``, at 0.5 as trained) with accuracy and
+    balanced accuracy at each category's stored threshold (``test_at_threshold``), so that the
+    bundle's summary ``metrics`` are the planner's, as an ensemble's are; ROC-AUC and the MAEs
+    do not depend on the threshold. An undefined score (null) becomes NaN, which
+    :func:`summarize` leaves out."""
+    per_cat = {}
+    for k, m in category_metrics.items():
+        at = (entries.get(k) or {}).get("test_at_threshold") or {}
+        per_cat[k] = dict(m)
+        for key in ("accuracy", "balanced_accuracy"):
+            if key in at:
+                per_cat[k][f"test_{key}"] = math.nan if at[key] is None else float(at[key])
+    return per_cat
 
 
 #: the test scores stored beside a chosen threshold (``test_at_threshold``)

@@ -21,13 +21,14 @@ models:
   version: 6
   description: 'Residual MLP (256-wide stem, 4 pre-LayerNorm residual blocks) per network, trained on
     dataset v4 (n = 48,000 since version 6: 1,036,912 rows, at least 48,000 per category; the recipe of
-    conf/train/default.yaml, L1 regressor loss since version 3); the default model: the best on v4 validation scenes (models/leaderboard.py)'
+    conf/train/default.yaml, L1 regressor loss since version 3); the default model: the best on v4 validation
+    scenes (models/leaderboard.py)'
   dataset_version: v4
   bundled: models/zoo/cdyn-v4-resmlp
   metrics:
-    mean_test_accuracy: 0.98765
-    min_test_accuracy: 0.97427
-    mean_test_balanced_accuracy: 0.87461
+    mean_test_accuracy: 0.8624
+    min_test_accuracy: 0.07172
+    mean_test_balanced_accuracy: 0.90728
     min_test_balanced_accuracy: 0.53218
     mean_test_roc_auc: 0.98401
     min_test_roc_auc: 0.89778
@@ -210,11 +211,11 @@ models:
         mae_com_mm: 9.711482
         mae_com_vel_mm_s: 17.997459
   inference_us_per_sample:
-    batch1: 486.17
-    batch64: 48.811
+    batch1: 524.322
+    batch64: 72.966
   files:
   - name: bundle.json
-    sha256: 16f7ed131df9052d43e72ac8d7b8ddd72c2e4541873dc0522003c20c36cb56d2
+    sha256: d75fc597642cc23e1c6e3a67085fe85e12fe09d47eb726e0de43a068bffcd90d
   - name: cat0_classifier.npz
     sha256: 8678d8eab5ddd2faaee44f5a4f27d5774d34e35d48440e41bcebdc4045af6a24
   - name: cat0_regressor.npz
@@ -261,9 +262,9 @@ models:
     since version 6: 1,036,912 rows) with the same recipe'
   dataset_version: v4
   metrics:
-    mean_test_accuracy: 0.98728
-    min_test_accuracy: 0.97473
-    mean_test_balanced_accuracy: 0.87959
+    mean_test_accuracy: 0.86252
+    min_test_accuracy: 0.0
+    mean_test_balanced_accuracy: 0.90145
     min_test_balanced_accuracy: 0.49948
     mean_test_roc_auc: 0.97474
     min_test_roc_auc: 0.85524
@@ -446,11 +447,11 @@ models:
         mae_com_mm: 12.444776
         mae_com_vel_mm_s: 19.406371
   inference_us_per_sample:
-    batch1: 105.422
-    batch64: 12.956
+    batch1: 78.0
+    batch64: 13.073
   files:
   - name: bundle.json
-    sha256: 2ac77a4d9c887ac30d305c10ec6b598f55f03e9def73f9516cdfc09aba1dd6ad
+    sha256: 0b140ba7901f494ceaf4448ca7282baab5fcf182126ab1f7f482c63a1003c361
   - name: cat0_classifier.npz
     sha256: 8f5c6843a22a2397eb7fdda79aa6fb171a57f6fbc91c03ff86604994a74c4f76
   - name: cat0_regressor.npz
@@ -497,9 +498,9 @@ models:
     the same recipe
   dataset_version: v4
   metrics:
-    mean_test_accuracy: 0.98349
-    min_test_accuracy: 0.96558
-    mean_test_balanced_accuracy: 0.82251
+    mean_test_accuracy: 0.97533
+    min_test_accuracy: 0.95471
+    mean_test_balanced_accuracy: 0.82999
     min_test_balanced_accuracy: 0.49774
     mean_test_roc_auc: 0.94207
     min_test_roc_auc: 0.71512
@@ -682,11 +683,11 @@ models:
         mae_com_mm: 14.834122
         mae_com_vel_mm_s: 22.636169
   inference_us_per_sample:
-    batch1: 439.713
-    batch64: 56.888
+    batch1: 392.82
+    batch64: 60.089
   files:
   - name: bundle.json
-    sha256: f5d382926bfe2b01f62358e3a2cf6d9545282e3cae6ed491ad40129af14986a8
+    sha256: 6f4e8b4967bc06098a21951c4a1d805a69236c74c9e178e0954142a8fffe86ae
   - name: cat0_classifier.npz
     sha256: 5dcdfd01c9ae056f73baf6aa760acc3656df8c3e47d8af3ea0bba16d56118a43
   - name: cat0_regressor.npz
@@ -797,9 +798,9 @@ models:
     trained on dataset v4 (n = 48,000 since version 2: 1,036,912 rows) with zoo version 5''s recipe (conf/train/default.yaml)'
   dataset_version: v4
   metrics:
-    mean_test_accuracy: 0.99022
-    min_test_accuracy: 0.98093
-    mean_test_balanced_accuracy: 0.88465
+    mean_test_accuracy: 0.90488
+    min_test_accuracy: 0.34493
+    mean_test_balanced_accuracy: 0.90277
     min_test_balanced_accuracy: 0.5
     mean_test_roc_auc: 0.97834
     min_test_roc_auc: 0.88951
@@ -982,11 +983,11 @@ models:
         mae_com_mm: 9.248253
         mae_com_vel_mm_s: 15.72296
   inference_us_per_sample:
-    batch1: 806.156
-    batch64: 87.364
+    batch1: 1081.777
+    batch64: 170.562
   files:
   - name: bundle.json
-    sha256: be65e2a760ff491d6e1036a8ec87a7fb28d828038344b305207df38ce872fe59
+    sha256: de1fa3560993b9085b096965ea7c96f7fba149ab486ba03a5ef546325126aa86
   - name: cat0_classifier.npz
     sha256: 6d40c61236ed13846cad4749fd047f02884c9f30da80c66ea3ca71d799f4a2c8
   - name: cat0_regressor.npz

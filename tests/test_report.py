@@ -178,6 +178,15 @@ def test_calibrated_bundle_stores_thresholds_old_ones_default(calibrated):
         assert new.threshold(k) == th["value"]
         if k in (1, 5, 6, 7, 8, 9):  # no rows of these categories in the fixture
             assert th["value"] == 0.5 and not th["chosen"] and "no shards" in th["reason"]
+    # the summary metrics are the planner's: accuracy and balanced accuracy at these thresholds
+    # (the categories without test rows keep the runs' own, at 0.5 as trained)
+    full = json.loads((folder / "bundle.json").read_text())
+    acc = [
+        (meta[k]["threshold"].get("test_at_threshold") or {}).get("accuracy", m["test_accuracy"])
+        for k, m in full["category_metrics"].items()
+    ]
+    assert full["metrics"]["min_test_accuracy"] == pytest.approx(min(acc))
+    assert full["metrics"]["mean_test_accuracy"] == pytest.approx(np.mean(acc))
     # the fixture's categories hold infeasible validation rows: thresholds chosen on them
     # (where at least 1 / RATE of them resolve the rate; fewer are refused, and said)
     resolved = [k for k in ("0", "2", "3", "4") if meta[k]["threshold"]["n_infeasible"] * RATE >= 1]
