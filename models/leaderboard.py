@@ -36,6 +36,7 @@ HEADLINE_FALLBACK = {
     "mean_roc_auc": "mean_test_roc_auc",
     "min_roc_auc": "min_test_roc_auc",
     "max_mae_com_mm": "max_test_mae_com_mm",
+    "max_mae_com_vel_mm_s": "max_test_mae_com_vel_mm_s",
 }
 
 
@@ -44,9 +45,11 @@ def _finite(values) -> list[float]:
 
 
 def summary(per_category: Mapping) -> dict[str, float | None]:
-    """Mean and worst over categories ({category: {score: value}}) of the ranked scores."""
+    """Mean and worst over categories ({category: {score: value}}) of the ranked scores and of
+    the velocity error (shown, not ranked on)."""
     out: dict[str, float | None] = {}
-    for q, worst in (("balanced_accuracy", min), ("roc_auc", min), ("mae_com_mm", max)):
+    scores = (("balanced_accuracy", min), ("roc_auc", min), ("mae_com_mm", max))
+    for q, worst in (*scores, ("mae_com_vel_mm_s", max)):
         vals = _finite(c.get(q) for c in per_category.values())
         out[f"mean_{q}"] = sum(vals) / len(vals) if vals else None
         out[f"{worst.__name__}_{q}"] = worst(vals) if vals else None
@@ -90,15 +93,15 @@ def _fmt(v, spec: str) -> str:
 
 
 def leaderboard(entries: Mapping, default: str | None) -> str:
-    """One row per zoo entry: mean/min balanced accuracy and ROC-AUC and max CoM MAE on its
-    held-out scenes, inference time per sample; ``*`` marks the default. Entries without the
-    per-category figures fall back to their headline metrics where those hold the figure, else
-    print ``-``."""
+    """One row per zoo entry: mean/min balanced accuracy and ROC-AUC and max CoM and velocity
+    MAE on its held-out scenes, inference time per sample; ``*`` marks the default. Entries
+    without the per-category figures fall back to their headline metrics where those hold the
+    figure, else print ``-``."""
     head = (
         "| | model | dataset | bal. acc. mean | bal. acc. min | ROC-AUC mean | ROC-AUC min | "
-        "CoM MAE max mm | us/sample b1 | us/sample b64 |"
+        "CoM MAE max mm | vel MAE max mm/s | us/sample b1 | us/sample b64 |"
     )
-    lines = [head, "|" + "---|" * 10]
+    lines = [head, "|" + "---|" * 11]
     for e in entries.values():
         per_category = e.held_out.get("categories", {})
         s = summary(per_category)
@@ -111,6 +114,7 @@ def leaderboard(entries: Mapping, default: str | None) -> str:
             f"{e.dataset_version} | {_fmt(s['mean_balanced_accuracy'], '.3f')} | "
             f"{_fmt(s['min_balanced_accuracy'], '.3f')} | {_fmt(s['mean_roc_auc'], '.3f')} | "
             f"{_fmt(s['min_roc_auc'], '.3f')} | {_fmt(s['max_mae_com_mm'], '.1f')} | "
-            f"{_fmt(t.get('batch1'), '.1f')} | {_fmt(t.get('batch64'), '.2f')} |"
+            f"{_fmt(s['max_mae_com_vel_mm_s'], '.1f')} | {_fmt(t.get('batch1'), '.1f')} | "
+            f"{_fmt(t.get('batch64'), '.2f')} |"
         )
     return "\n".join(lines)

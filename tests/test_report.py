@@ -371,13 +371,13 @@ def test_zoo_publish_list_and_rank(calibrated, tmp_path):
     board = [ln for ln in res.stdout.splitlines() if ln.startswith("| ")]
     held = entry["held_out"]["categories"][0]
     # the published entry: its headline metrics where they hold the figure, else "-"
-    assert board[1] == "|  | cdyn-mlp3x256 v4 | v3 | - | - | 0.786 | 0.152 | 9.9 | - | - |"
+    assert board[1] == "|  | cdyn-mlp3x256 v4 | v3 | - | - | 0.786 | 0.152 | 9.9 | 8.7 | - | - |"
     # the new one: its held-out scenes here are category 0's, all feasible: scores n/a ("-")
     assert held["roc_auc"] is None and held["balanced_accuracy"] is None
     t = entry["inference_us_per_sample"]
     assert board[2] == (
         f"| * | cdyn-cal v1 | v3 | - | - | - | - | {held['mae_com_mm']:.1f} | "
-        f"{t['batch1']:.1f} | {t['batch64']:.2f} |"
+        f"{held['mae_com_vel_mm_s']:.1f} | {t['batch1']:.1f} | {t['batch64']:.2f} |"
     )
     res = subprocess.run([*run, "rank"], cwd=ROOT, capture_output=True, text=True, timeout=60)
     assert res.returncode == 0, res.stderr
