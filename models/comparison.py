@@ -74,7 +74,7 @@ def _model_cells(r: dict | None) -> str:
     return (
         f"{r['feasible_fraction']:.1%} | {r['accuracy']:.1%} | "
         f"{_cell(r['balanced_accuracy'], '.3f')} | {_cell(r['roc_auc'], '.3f')} | "
-        f"{_cell(r['mae_com_mm'], '.1f')} | {_cell(r.get('mae_com_vel_mm_s', np.nan), '.1f')}"
+        f"{_cell(r['mae_com_mm'], '.1f')} | {_cell(r['mae_com_vel_mm_s'], '.1f')}"
     )
 
 

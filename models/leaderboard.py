@@ -48,8 +48,13 @@ def summary(per_category: Mapping) -> dict[str, float | None]:
     """Mean and worst over categories ({category: {score: value}}) of the ranked scores and of
     the velocity error (shown, not ranked on)."""
     out: dict[str, float | None] = {}
-    scores = (("balanced_accuracy", min), ("roc_auc", min), ("mae_com_mm", max))
-    for q, worst in (*scores, ("mae_com_vel_mm_s", max)):
+    worst_of = (
+        ("balanced_accuracy", min),
+        ("roc_auc", min),
+        ("mae_com_mm", max),
+        ("mae_com_vel_mm_s", max),
+    )
+    for q, worst in worst_of:
         vals = _finite(c.get(q) for c in per_category.values())
         out[f"mean_{q}"] = sum(vals) / len(vals) if vals else None
         out[f"{worst.__name__}_{q}"] = worst(vals) if vals else None
