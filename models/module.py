@@ -19,6 +19,7 @@ MODULE_KEYS = (
     "huber_delta",
     "input_noise",
     "objective_weight",
+    "fused_adam",
 )
 
 
@@ -43,6 +44,10 @@ class TransitionNet(L.LightningModule):
             each training batch (0: none); a smoothness prior across scenes.
         objective_weight: weight of the objective output in the regressor's loss (> 0; the
             CoM outputs weigh 1 each).
+        fused_adam: AdamW's fused implementation (one kernel for all parameters) instead of
+            its per-tensor loop: the same update rule, rounded differently, so a run's
+            trajectory differs from the loop's as a run with another seed's would. False for
+            checkpoints that predate the option (they were trained with the loop).
     """
 
     def __init__(
@@ -58,6 +63,7 @@ class TransitionNet(L.LightningModule):
         huber_delta: float,
         input_noise: float,
         objective_weight: float,
+        fused_adam: bool = False,
     ):
         super().__init__()
         if loss not in REGRESSION_LOSSES:
@@ -116,7 +122,10 @@ class TransitionNet(L.LightningModule):
 
     def configure_optimizers(self):
         opt = torch.optim.AdamW(
-            self.parameters(), lr=self.hparams.lr, weight_decay=self.hparams.weight_decay
+            self.parameters(),
+            lr=self.hparams.lr,
+            weight_decay=self.hparams.weight_decay,
+            fused=bool(self.hparams.get("fused_adam", False)) or None,
         )
         sched = torch.optim.lr_scheduler.ReduceLROnPlateau(
             opt, factor=0.5, patience=self.hparams.lr_patience
