@@ -85,6 +85,7 @@ class TransitionNet(L.LightningModule):
         w[0] = float(objective_weight)
         self.register_buffer("output_weight", w / w.sum(), persistent=False)
         self.prefix = "clf" if task == "classifier" else "reg"
+        self.on_train_epoch_start()
 
     def criterion(self, out: torch.Tensor, y: torch.Tensor) -> torch.Tensor:
         """The training loss of a batch: BCE, or the weighted mean of the element losses."""
@@ -98,27 +99,36 @@ class TransitionNet(L.LightningModule):
             out = torch.cat([torch.relu(out[:, :1]), out[:, 1:]], dim=1)
         return out
 
-    def _step(self, batch, stage: str) -> torch.Tensor:
+    def training_step(self, batch, batch_idx):
+        x, y = batch
+        if self.hparams.input_noise > 0:
+            x = x + self.hparams.input_noise * torch.randn_like(x)
+        loss = self.criterion(self(x), y)
+        # the epoch's mean training loss, summed here and logged once per epoch: Lightning's
+        # per-step log bookkeeping cost about a tenth of a training step
+        self._train_loss += loss.detach() * len(x)
+        self._train_rows += len(x)
+        return loss
+
+    def on_train_epoch_start(self) -> None:
+        self._train_loss, self._train_rows = torch.zeros(()), 0
+
+    def on_train_epoch_end(self) -> None:
+        mean = self._train_loss / max(self._train_rows, 1)
+        self.log(f"{self.prefix}_train_loss", mean, on_step=False, on_epoch=True)
+
+    def validation_step(self, batch, batch_idx):
         x, y = batch
         loss = self.criterion(self(x), y)
         self.log(
-            f"{self.prefix}_{stage}_loss",
+            f"{self.prefix}_val_loss",
             loss,
             on_step=False,
             on_epoch=True,
-            prog_bar=stage == "val",
+            prog_bar=True,
             batch_size=len(x),
         )
         return loss
-
-    def training_step(self, batch, batch_idx):
-        if self.hparams.input_noise > 0:
-            x, y = batch
-            batch = (x + self.hparams.input_noise * torch.randn_like(x), y)
-        return self._step(batch, "train")
-
-    def validation_step(self, batch, batch_idx):
-        self._step(batch, "val")
 
     def configure_optimizers(self):
         opt = torch.optim.AdamW(

@@ -530,7 +530,15 @@ def test_regressor_loss_choices_and_input_noise():
     clean = float(net.criterion(net(x), y).detach())
     noisy = float(net.training_step((x, y), 0).detach())
     assert noisy != pytest.approx(clean)
-    assert float(net._step((x, y), "val").detach()) == pytest.approx(clean)
+    assert float(net.validation_step((x, y), 0).detach()) == pytest.approx(clean)
+    # the epoch's training loss is the row-weighted mean of its steps' losses
+    net = TransitionNet(spec, 5, "regressor", **MODULE_ARGS)
+    logged = {}
+    net.log = lambda name, value, **k: logged.update({name: float(value)})
+    net.on_train_epoch_start()
+    steps = [float(net.training_step((x[:a], y[:a]), 0).detach()) for a in (32, 8)]
+    net.on_train_epoch_end()
+    assert logged["reg_train_loss"] == pytest.approx((32 * steps[0] + 8 * steps[1]) / 40)
     # the objective weight re-weighs output 0 against the six CoM outputs
     torch.manual_seed(0)
     light = TransitionNet(spec, 5, "regressor", **{**MODULE_ARGS, "objective_weight": 0.25})
