@@ -224,6 +224,17 @@ def test_scene_split_and_datamodule(tiny_data):
     assert xb.shape[1] == 24 and yb.shape[1] == 7
     assert np.all(data.feasible[dm.rows(2)])  # the regressor sees feasible rows only
     assert dm.output_spec["offset"][0] == 0.0  # objective scaled, not centred
+    # batches fetched whole are the row-by-row fetch's, in the same order
+    loader = dm.train_dataloader()
+    rowwise = torch.utils.data.DataLoader(
+        torch.utils.data.TensorDataset(*loader.dataset.tensors),
+        batch_size=64,
+        shuffle=True,
+        generator=torch.Generator().manual_seed(0),
+    )
+    pairs = list(zip(loader, rowwise, strict=True))
+    assert len(pairs) > 1
+    assert all(torch.equal(a, b) for p, q in pairs for a, b in zip(p, q, strict=True))
 
 
 def train_and_register(tmp_path, tiny_data) -> dict[int, str]:
