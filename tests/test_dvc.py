@@ -126,6 +126,25 @@ def test_label_stages_depend_on_the_label_code_only():
             assert not covered(other, deps), (name, other)
 
 
+def test_a_fresh_clone_hashes_the_held_out_rows_as_committed():
+    """The writers' lock files are git-ignored, so a clone has none: DVC must leave them out of
+    a folder's hash, or a fresh clone reports its committed held-out rows modified (it did,
+    326 files recorded against the 325 that git holds)."""
+    lock = yaml.safe_load((ROOT / "dvc.lock").read_text())
+    out = lock["stages"]["heldout_v4"]["outs"][0]
+    assert out["path"] == "datasets/v4-heldout"
+    tracked = subprocess.run(
+        ["git", "ls-files", "datasets/v4-heldout"], cwd=ROOT, capture_output=True, text=True
+    ).stdout.split()
+    if not tracked:
+        pytest.skip("not a git checkout")
+    assert out["nfiles"] == len(tracked)
+    names = ["datasets/v4-heldout/.lock", "datasets/v4-heldout/.writer-category=0.lock"]
+    dvc = Path(sys.executable).parent / "dvc"
+    res = subprocess.run([dvc, "check-ignore", *names], cwd=ROOT, capture_output=True, text=True)
+    assert res.returncode == 0 and res.stdout.split() == names, res.stdout + res.stderr
+
+
 def test_dvc_repro_push_pull(project_copy, tmp_path):
     env = dvc_env(project_copy)
     dvc = DVC
