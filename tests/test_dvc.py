@@ -140,8 +140,7 @@ def test_a_fresh_clone_hashes_the_held_out_rows_as_committed():
         pytest.skip("not a git checkout")
     assert out["nfiles"] == len(tracked)
     names = ["datasets/v4-heldout/.lock", "datasets/v4-heldout/.writer-category=0.lock"]
-    dvc = Path(sys.executable).parent / "dvc"
-    res = subprocess.run([dvc, "check-ignore", *names], cwd=ROOT, capture_output=True, text=True)
+    res = subprocess.run([DVC, "check-ignore", *names], cwd=ROOT, capture_output=True, text=True)
     assert res.returncode == 0 and res.stdout.split() == names, res.stdout + res.stderr
 
 
