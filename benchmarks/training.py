@@ -1,13 +1,17 @@
 """Training step time of the zoo's architectures: AdamW's per-tensor loop against its fused form.
 
     python benchmarks/training.py [--archs mlp3x256,resmlp,mlp4x512] [--steps 300] [--repeats 3]
+        [--data datasets/v4-heldout] [--category 0]
 
 For each architecture (conf/arch/<name>.yaml) and task it builds the training module
-(models.module.TransitionNet, conf/train/default.yaml's settings, batch ``train.batch_size``)
-twice, with ``fused_adam`` false and true, and runs ``--steps`` optimizer steps of each on the
-same random batches, the two alternating ``--repeats`` times in this process, so that both see
-the same load. A step is the forward pass, the loss, the backward pass and the optimizer step,
-one torch thread; Lightning's own per-step work and data loading are not in it. It prints the
+(models.module.TransitionNet, conf/train/default.yaml's settings) twice, with ``fused_adam``
+false and true, and runs ``--steps`` optimizer steps of each on the same batches: the first
+training batches of ``--category``'s rows in ``--data`` (the committed held-out rows by
+default, all of them standing in for training rows), encoded for the architecture by the data
+module training builds (models.training.data_module). The two
+alternate ``--repeats`` times in this process, so that both see the same load. A step is the
+forward pass, the loss, the backward pass and the optimizer step, one torch thread;
+Lightning's own per-step work and data loading are not in it. It prints the
 median and p90 time per step and per optimizer step [ms] and the ratio loop / fused, and ends
 with one JSON line.
 """
@@ -20,14 +24,18 @@ import os
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
+import itertools
 import time
 
 import numpy as np
 import torch
+from omegaconf import OmegaConf
 
+from models.data import load_category
 from models.module import MODULE_KEYS, TransitionNet
+from models.nets import MLPSpec
+from models.training import data_module
 from planner.conf import defaults
-from planner.transitions import FEATURE_DIMS
 
 TASKS = ("classifier", "regressor")
 
@@ -53,15 +61,12 @@ def step_times(arch: str, task: str, fused: bool, batches, seed: int = 0) -> tup
     return step, opt_step
 
 
-def make_batches(n_in: int, task: str, steps: int, batch: int, seed: int = 1) -> list:
-    g = torch.Generator().manual_seed(seed)
-    n_out = 1 if task == "classifier" else 7
-    out = []
-    for _ in range(steps):
-        x = torch.randn(batch, n_in, generator=g)
-        y = torch.randn(batch, n_out, generator=g)
-        out.append((x, (y > 0).float() if task == "classifier" else y))
-    return out
+def real_batches(cfg, data, split, arch: str, task: str, steps: int) -> list:
+    """The first ``steps`` training batches of ``task`` (cycled where the split holds fewer),
+    encoded for ``arch`` by the data module training builds."""
+    spec = MLPSpec(**{k: v for k, v in defaults(f"arch/{arch}.yaml").items() if k != "_target_"})
+    dm = data_module(data, split, task, spec, cfg)
+    return list(itertools.islice(itertools.cycle(dm.train_dataloader()), steps))
 
 
 def main() -> None:
@@ -69,17 +74,29 @@ def main() -> None:
     ap.add_argument("--archs", default="mlp3x256,resmlp,mlp4x512")
     ap.add_argument("--steps", type=int, default=300)
     ap.add_argument("--repeats", type=int, default=3)
-    ap.add_argument("--category", type=int, default=8, help="input size: its feature count")
+    ap.add_argument("--data", default="datasets/v4-heldout", help="a version folder")
+    ap.add_argument("--category", type=int, default=0, help="whose training batches")
     args = ap.parse_args()
     torch.set_num_threads(1)
-    batch = int(defaults("train/default.yaml")["batch_size"])
-    summary = {"steps": args.steps, "repeats": args.repeats, "batch_size": batch, "archs": {}}
+    train = defaults("train/default.yaml")
+    cfg = OmegaConf.create({"train": train})
+    data = load_category(args.data, args.category)
+    rows = np.arange(len(data.scene))
+    split = (rows, rows, rows)  # every row a training row: a timing, not a fit
+    batch = int(train["batch_size"])
+    summary = {
+        "steps": args.steps,
+        "repeats": args.repeats,
+        "batch_size": batch,
+        "data": args.data,
+        "category": args.category,
+        "archs": {},
+    }
     for arch in args.archs.split(","):
-        physics = bool(defaults(f"arch/{arch}.yaml").get("physics", False))
-        n_in = FEATURE_DIMS[args.category] + (6 if physics else 0)
         row = {}
         for task in TASKS:
-            batches = make_batches(n_in, task, args.steps, batch)
+            batches = real_batches(cfg, data, split, arch, task, args.steps)
+            n_in = batches[0][0].shape[1]
             t = {False: ([], []), True: ([], [])}
             for _ in range(args.repeats):
                 for fused in (False, True):

@@ -135,7 +135,7 @@ class TransitionNet(L.LightningModule):
             self.parameters(),
             lr=self.hparams.lr,
             weight_decay=self.hparams.weight_decay,
-            fused=bool(self.hparams.get("fused_adam", False)) or None,
+            fused=self.hparams.fused_adam or None,  # None: torch's default, the loop on CPU
         )
         sched = torch.optim.lr_scheduler.ReduceLROnPlateau(
             opt, factor=0.5, patience=self.hparams.lr_patience
