@@ -37,6 +37,7 @@ stages:
     # the search, the oracles or the docs, whose changes leave a dataset as it is
     deps: &label_code
       - datagen/__init__.py
+      - datagen/blas.py
       - datagen/build.py
       - datagen/collect.py
       - datagen/errors.py

@@ -17,6 +17,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from datagen.blas import PINNED_CORETYPE
+from datagen.roundoff import RTOL, roundoff_problems
 from datagen.verify import verify_version
 
 STAGE = "datagen_v4"
@@ -97,23 +99,73 @@ def fetch(root: Path, stage: str = STAGE, version_dir: Path = VERSION_DIR) -> in
     return check(root / version_dir, committed, "sha256" if names else "labels_sha256")
 
 
-def check(version_dir: Path, committed: dict | None, key: str = "sha256") -> int:
+def check(
+    version_dir: Path, committed: dict | None, key: str = "sha256", heldout_dir: Path | None = None
+) -> int:
     """Shards of ``version_dir`` against the committed manifest (by ``key``, see
-    :func:`manifest_differences`) and against their own (every file); exit status."""
+    :func:`manifest_differences`) and against their own (every file); exit status.
+
+    A rebuild computed with other BLAS kernels than the pinned ones (datagen.blas) cannot match
+    the committed ``labels_sha256``; it passes when every shard's rows and feasible count are
+    the committed ones and the committed held-out rows (``heldout_dir``, default
+    ``<version>-heldout`` beside it) agree within round-off (:mod:`datagen.roundoff`), and says so.
+    """
     problems = [f"{f}: {why}" for f, why in verify_version(version_dir)]
     if committed is None:
         print(f"{version_dir}: no committed manifest.json; checked against the rebuilt one only")
     else:
         current = json.loads((version_dir / "manifest.json").read_text())
-        problems += manifest_differences(committed, current, key)
+        diffs = manifest_differences(committed, current, key)
+        if diffs and not problems and key == "labels_sha256" and not pinned(current):
+            heldout_dir = heldout_dir or version_dir.with_name(f"{version_dir.name}-heldout")
+            near, compared = roundoff_problems(version_dir, committed, heldout_dir)
+            if not near:
+                print(
+                    f"{version_dir}: {len(diffs)} shard(s) with other labels_sha256, as rows of "
+                    f"other BLAS kernels have; every shard's rows and feasible count as "
+                    f"committed, and the {compared} committed held-out rows within round-off "
+                    f"(rtol {RTOL:g}): the same build, not bit for bit"
+                )
+                return 0
+            diffs += near
+        problems += diffs
     for p in problems:
         print(f"BAD {version_dir}/{p}", file=sys.stderr)
     if problems:
+        if key == "labels_sha256" and committed is not None:
+            print(kernel_hint(version_dir), file=sys.stderr)
         print(f"{version_dir}: {len(problems)} problem(s); see datasets/README.md", file=sys.stderr)
         return 1
     rows = json.loads((version_dir / "manifest.json").read_text())["rows"]
     print(f"{version_dir}: {rows} rows, every shard as in the committed manifest ({key}, rows)")
     return 0
+
+
+def pinned(manifest: dict) -> bool:
+    """Whether every shard of a manifest says it was computed with the pinned kernels."""
+    return all(
+        s.get("blas_kernel") == PINNED_CORETYPE
+        for c in manifest.get("categories", {}).values()
+        for s in c["shards"]
+    )
+
+
+def kernel_hint(version_dir: Path) -> str:
+    """Which BLAS kernels the rebuilt shards were computed with, against the pinned ones."""
+    manifest = json.loads((version_dir / "manifest.json").read_text())
+    kernels = sorted(
+        {
+            str(s.get("blas_kernel", "not recorded"))
+            for c in manifest.get("categories", {}).values()
+            for s in c["shards"]
+        }
+    )
+    return (
+        f"rebuilt with BLAS kernels {', '.join(kernels)}; v4 was labelled with "
+        f"{PINNED_CORETYPE} (datagen.blas): rows computed with other kernels (a CPU without "
+        "AVX-512, or DYNCONTACT_KEEP_BLAS=1) differ in their last bits, and their "
+        "labels_sha256 cannot match"
+    )
 
 
 def main(argv: list[str] | None = None) -> int:

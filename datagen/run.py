@@ -8,6 +8,7 @@ from __future__ import annotations
 import hydra
 from omegaconf import DictConfig, OmegaConf
 
+from datagen import blas
 from datagen.build import BuildSummary, build_all
 from datagen.errors import RunConfigError
 from datagen.executor import EXECUTORS
@@ -81,6 +82,8 @@ def run(cfg: DictConfig) -> GenerateSummary | BuildSummary:
 def main(cfg: DictConfig) -> None:
     summary = call_or_exit(run, cfg)
     print("\n".join(summary.lines()))
+    # rows computed with other BLAS kernels differ in their last bits (datagen.blas)
+    print(f"BLAS kernels: {blas.kernel()}")
 
 
 if __name__ == "__main__":

@@ -57,13 +57,15 @@ def shard_metadata(
     units: tuple[int, int],
     source: int | None = None,
     faults: Sequence[Mapping] = (),
+    blas_kernel: str | None = None,
 ) -> dict[bytes, bytes]:
     """Parquet key-value metadata: every shard says what it is and how it was made.
 
     ``source`` is the category whose run (and work units ``units``) produced the rows: the
     shard's own category, or another one whose steering solves landed here (keep_steering).
     ``faults`` are the units' faults (:class:`datagen.faults.UnitFault` as JSON), written only
-    when there are some.
+    when there are some. ``blas_kernel`` is the BLAS kernels the rows were computed with
+    (:func:`datagen.blas.kernel`): rows of other kernels differ in their last bits.
     """
     meta = {
         "dyncontact.schema": SHARD_SCHEMA,
@@ -76,6 +78,8 @@ def shard_metadata(
     }
     if faults:
         meta["dyncontact.faults"] = json.dumps(list(faults), sort_keys=True)
+    if blas_kernel:
+        meta["dyncontact.blas_kernel"] = blas_kernel
     return {k.encode(): v.encode() for k, v in meta.items()}
 
 
@@ -121,6 +125,8 @@ def read_metadata(schema: pa.Schema) -> dict:
         "faults": json.loads(raw.get("dyncontact.faults", "[]")),
         # v4 on; v3's shards predate it
         "labels_sha256": raw.get(LABELS_KEY.decode()),
+        # session 19 on; older shards do not say
+        "blas_kernel": raw.get("dyncontact.blas_kernel"),
     }
 
 

@@ -21,6 +21,7 @@ from pathlib import Path
 
 import pyarrow.parquet as pq
 
+from datagen import blas
 from datagen.errors import ConfigMismatchError, DatasetError
 from datagen.lock import writer_lock
 from datagen.schema import (
@@ -45,6 +46,7 @@ class ShardInfo:
     source: int  # the category whose run wrote it (itself, or a run keeping steering rows)
     faults: tuple = ()  # its units' faults (datagen.faults.UnitFault as JSON)
     labels_sha256: str | None = None  # datagen.schema.labels_sha256 (v4 on)
+    blas_kernel: str | None = None  # the BLAS kernels of its rows (datagen.blas.kernel)
 
 
 def flatten(d: Mapping, prefix: str = "") -> dict[str, object]:
@@ -132,6 +134,7 @@ class DatasetVersion:
                     meta["source"],
                     tuple(meta["faults"]),
                     meta["labels_sha256"],
+                    meta["blas_kernel"],
                 )
             )
         return out
@@ -189,6 +192,7 @@ class DatasetVersion:
             units=units,
             source=source,
             faults=faults,
+            blas_kernel=blas.kernel(),
         )
         table = with_labels_sha256(rows_to_table(rows, input_size, meta))
         with self.lock():
@@ -245,6 +249,7 @@ class DatasetVersion:
                         "sha256": sha256(s.path),
                         **({"labels_sha256": s.labels_sha256} if s.labels_sha256 else {}),
                         **({"faults": list(s.faults)} if s.faults else {}),
+                        **({"blas_kernel": s.blas_kernel} if s.blas_kernel else {}),
                     }
                     for s in shards
                 ],
