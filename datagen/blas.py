@@ -5,7 +5,8 @@ on an Intel Xeon with AVX-512), and the kernels sum in different orders. The row
 are computed through such products (the NLP's parameters, the features, the states a walk carries
 on), so the same command on two CPUs gives rows that differ in their last bits (measured on dataset
 v4's category 9, 192 committed held-out rows rebuilt on an AMD EPYC: 12.5 % of the rows had a
-feature differing by at most 1.1e-16, and 20-24 % a label differing by at most 8.5e-14 relative),
+feature differing by at most 1.1e-16, and 20-24 % a label: the objective by at most 1.1e-14
+relative, CoM and velocity by 6e-16),
 and the manifest's ``labels_sha256`` of every shard differs. Pinned to ``SkylakeX``, the
 kernels dataset v4 was labelled with, the same rebuild gave all 192 rows bit for bit.
 

@@ -7,7 +7,7 @@ shard's rows and feasible count (the manifest) and, where the values themselves 
 the held-out rows (``datasets/<version>-heldout``, the validation and test scenes), column by
 column: integers, strings and verdicts equal, floating-point values within :data:`RTOL` /
 :data:`ATOL`. Measured between the SkylakeX and Haswell kernels on 192 held-out rows: 1.1e-16 in
-the features, 8.5e-14 relative in the labels (datasets/README.md).
+the features, 1.1e-14 relative in the objective, 6e-16 in CoM and velocity (datasets/README.md).
 """
 
 from __future__ import annotations
