@@ -11,10 +11,14 @@ and the manifest's ``labels_sha256`` of every shard differs. Pinned to ``Skylake
 kernels dataset v4 was labelled with, the same rebuild gave all 192 rows bit for bit.
 
 :func:`pin` sets ``OPENBLAS_CORETYPE`` before numpy loads, where the CPU can run AVX-512
-kernels; the generator's worker processes follow the process that started them. :func:`kernel` says
-which kernels this process runs; every shard records it (``dyncontact.blas_kernel``).
+kernels; the generator's worker processes follow the process that started them. Every work unit
+reports the kernels of the process it ran in (``UnitResult.blas_kernel``: on a Ray cluster that
+may be another machine, which decides for itself), and every shard records those of its units
+(``dyncontact.blas_kernel``, the manifest's ``blas_kernel``). :func:`kernel` says
+which kernels this process runs.
 
-This module imports nothing that loads numpy: ``datagen/run.py`` calls :func:`pin` first.
+Importing the ``datagen`` package calls :func:`pin` (datagen/__init__.py), so this module
+imports nothing that loads numpy.
 """
 
 from __future__ import annotations

@@ -151,6 +151,7 @@ class _ShardCutter:
         self.buffer: list[dict] = []
         self.side: dict[int, list[dict]] = {}  # steering rows of other categories
         self.faults: list[dict] = []  # of the units since first_unit
+        self.kernels: set[str] = set()  # BLAS kernels of those units (datagen.blas)
         self.empty = self.crashed = 0  # consecutive units without a row, that crashed
         self.feasible_seen = self.side_seen = 0
 
@@ -162,6 +163,7 @@ class _ShardCutter:
         s.units += 1
         s.faults += res.faults
         self.faults += [f.to_json() for f in res.faults]
+        self.kernels.add(res.blas_kernel)
         self._check_progress(res)
         take = res.rows[: self.n - s.rows_total - len(self.buffer)]
         self.buffer.extend(take)
@@ -197,6 +199,7 @@ class _ShardCutter:
         (``drop_unfinished_side_shards``) and redoes those units."""
         s, category = self.summary, self.summary.category
         units = (self.first_unit, last_unit + 1)
+        kernels = ",".join(sorted(self.kernels)) or None
         for j in sorted(self.side):
             self.store.write_shard(
                 j,
@@ -206,6 +209,7 @@ class _ShardCutter:
                 config=self.bound,
                 units=units,
                 source=category,
+                blas_kernel=kernels,
             )
             s.side_rows[j] = s.side_rows.get(j, 0) + len(self.side[j])
         path = self.store.write_shard(
@@ -216,12 +220,14 @@ class _ShardCutter:
             config=self.bound,
             units=units,
             faults=self.faults,
+            blas_kernel=kernels,
         )
         s.shards_new.append(str(path))
         s.rows_total += len(self.buffer)
         s.rows_new += len(self.buffer)
         s.feasible_new += sum(r["feasible"] for r in self.buffer)
         self.buffer, self.side, self.faults, self.first_unit = [], {}, [], last_unit + 1
+        self.kernels = set()
 
 
 def _show_progress(bar, taken: int, cutter: _ShardCutter, done: int) -> None:

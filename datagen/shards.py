@@ -172,8 +172,12 @@ class DatasetVersion:
         units: tuple[int, int],
         source: int | None = None,
         faults: Sequence[Mapping] = (),
+        blas_kernel: str | None = None,
     ) -> Path:
         """Atomically write the next shard of ``category`` and refresh the manifest.
+
+        ``blas_kernel``: the BLAS kernels its rows were computed with (the work units' own,
+        which may run elsewhere); this process's (:func:`datagen.blas.kernel`) if not given.
 
         The shard number is chosen under the version lock, so runs of other categories that add
         their steering rows here (``source``) never race the category's own run for a name.
@@ -192,7 +196,7 @@ class DatasetVersion:
             units=units,
             source=source,
             faults=faults,
-            blas_kernel=blas.kernel(),
+            blas_kernel=blas_kernel or blas.kernel(),
         )
         table = with_labels_sha256(rows_to_table(rows, input_size, meta))
         with self.lock():

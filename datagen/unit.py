@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from datagen import blas
 from datagen.faults import UnitFault
 
 
@@ -29,3 +30,5 @@ class UnitResult:
     scenes: int = 1  # scenes drawn (steer_patience redraws)
     side_rows: dict[int, list[dict]] = field(default_factory=dict)  # keep_steering rows
     faults: list[UnitFault] = field(default_factory=list)  # solve faults, or the unit's crash
+    # the BLAS kernels of the process that computed the rows (datagen.blas), set where it runs
+    blas_kernel: str = field(default_factory=lambda: blas.kernel())
