@@ -31,6 +31,8 @@ from pathlib import Path
 #: the OpenBLAS core type dataset v4 was labelled with (numpy's OpenBLAS on an AVX-512 Xeon)
 PINNED_CORETYPE = "SkylakeX"
 ENV = "OPENBLAS_CORETYPE"
+#: the CPU flags SkylakeX kernels need (a Xeon Phi has avx512f without the rest)
+AVX512_FLAGS = ("avx512f", "avx512bw", "avx512dq", "avx512vl")
 #: set to 1 to keep the environment's OPENBLAS_CORETYPE (rows then may differ in their last bits)
 KEEP = "DYNCONTACT_KEEP_BLAS"
 #: set by the process that decided, so that the processes it starts follow its kernels
@@ -38,12 +40,16 @@ DECIDED = "DYNCONTACT_BLAS_DECIDED"
 
 
 def cpu_has_avx512(cpuinfo: Path = Path("/proc/cpuinfo")) -> bool:
-    """Whether the CPU reports AVX-512 (``avx512f``); False where there is no /proc/cpuinfo."""
+    """Whether the CPU has the AVX-512 subsets OpenBLAS's SkylakeX kernels use
+    (:data:`AVX512_FLAGS`); False where there is no /proc/cpuinfo."""
     try:
         text = cpuinfo.read_text()
     except OSError:
         return False
-    return any(line.startswith("flags") and "avx512f" in line.split() for line in text.splitlines())
+    for line in text.splitlines():
+        if line.startswith("flags"):
+            return set(AVX512_FLAGS) <= set(line.split())
+    return False
 
 
 def pin(environ: dict | None = None, cpuinfo: Path = Path("/proc/cpuinfo")) -> str | None:

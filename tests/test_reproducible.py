@@ -43,7 +43,7 @@ def _python(code: str, **env: str) -> str:
 
 def test_pin_needs_avx512_and_an_unloaded_numpy(tmp_path):
     avx, plain = tmp_path / "avx", tmp_path / "plain"
-    avx.write_text("processor : 0\nflags : fpu sse2 avx2 avx512f avx512bw\n")
+    avx.write_text("processor : 0\nflags : fpu sse2 avx2 avx512f avx512dq avx512bw avx512vl\n")
     plain.write_text("processor : 0\nflags : fpu sse2 avx2\n")
     assert cpu_has_avx512(avx) and not cpu_has_avx512(plain)
     assert not cpu_has_avx512(tmp_path / "missing")
@@ -170,11 +170,18 @@ def test_a_mismatched_rebuild_names_its_kernels(tmp_path):
     assert "Haswell, not recorded" in hint and PINNED_CORETYPE in hint
 
 
-@pytest.mark.parametrize("flag", ["avx512f", "avx2"])
-def test_cpu_flags_are_read_as_words(tmp_path, flag):
+@pytest.mark.parametrize(
+    ("flags", "has"),
+    [
+        ("avx512f avx512bw avx512dq avx512vl", True),
+        ("avx512f avx512cd avx512er avx512pf", False),  # a Xeon Phi: no SkylakeX kernels
+        ("avx512f_x avx512bw_x avx512dq_x avx512vl_x avx2", False),  # words, not prefixes
+    ],
+)
+def test_cpu_flags_are_read_as_words(tmp_path, flags, has):
     info = tmp_path / "cpuinfo"
-    info.write_text(f"flags\t\t: fpu {flag}_extra {flag}\n")
-    assert cpu_has_avx512(info) == (flag == "avx512f")
+    info.write_text(f"processor\t: 0\nflags\t\t: fpu {flags}\n")
+    assert cpu_has_avx512(info) == has
 
 
 def _perturb(shard, column: str, row: int, factor: float | None = None) -> None:
