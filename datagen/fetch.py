@@ -5,7 +5,9 @@ shards; without one, or when the pull fails, says so in one line and rebuilds th
 ``dvc repro datagen_v4`` (which resumes a partial build). Then checks the shards against the
 manifest committed in git as it was before the run (sha256 and rows of every shard, no shard
 missing or extra) and reads each one (datagen.verify.verify_version). Exit status 0 only when
-both hold; DVC's own output is kept out of sight unless a step fails.
+both hold; DVC's own output is kept out of sight unless a step fails. A rebuild shows DVC's
+output and prints a progress line a minute (``--every``): rows on disk against the committed
+build's, the rate, the time left at that rate.
 """
 
 from __future__ import annotations
@@ -15,7 +17,10 @@ import json
 import shutil
 import subprocess
 import sys
+import time
 from pathlib import Path
+
+import pyarrow.parquet as pq
 
 from datagen.blas import PINNED_CORETYPE
 from datagen.roundoff import RTOL, roundoff_problems
@@ -73,8 +78,11 @@ def manifest_differences(committed: dict, current: dict, key: str = "sha256") ->
     return out
 
 
-def fetch(root: Path, stage: str = STAGE, version_dir: Path = VERSION_DIR) -> int:
-    """Pull or rebuild ``stage``, then check ``version_dir`` (relative to ``root``); exit status."""
+def fetch(
+    root: Path, stage: str = STAGE, version_dir: Path = VERSION_DIR, every_s: float = 60.0
+) -> int:
+    """Pull or rebuild ``stage``, then check ``version_dir`` (relative to ``root``); exit status.
+    A rebuild prints its progress every ``every_s`` seconds (:func:`rebuild`)."""
     manifest = root / version_dir / "manifest.json"
     committed = json.loads(manifest.read_text()) if manifest.exists() else None
     names = remotes(root)
@@ -92,11 +100,52 @@ def fetch(root: Path, stage: str = STAGE, version_dir: Path = VERSION_DIR) -> in
     else:
         print(NO_REMOTE, flush=True)
     if not names:
-        built = dvc("repro", stage, cwd=root, quiet=False)
-        if built.returncode != 0:
-            print(f"error: dvc repro {stage} failed (exit {built.returncode})", file=sys.stderr)
-            return built.returncode
+        code = rebuild(root, stage, root / version_dir, committed, every_s)
+        if code != 0:
+            print(f"error: dvc repro {stage} failed (exit {code})", file=sys.stderr)
+            return code
     return check(root / version_dir, committed, "sha256" if names else "labels_sha256")
+
+
+def rows_on_disk(version_dir: Path) -> int:
+    """Rows of the complete shards in ``version_dir`` (their Parquet footers; a shard being
+    written is a temporary file until it is complete)."""
+    rows = 0
+    for path in version_dir.glob("category=*/part-*.parquet"):
+        try:
+            rows += pq.ParquetFile(path).metadata.num_rows
+        except Exception:  # replaced or removed while read: counted at the next look
+            continue
+    return rows
+
+
+def progress_line(rows: int, total: int | None, elapsed_s: float, new_rows: int) -> str:
+    """One line of a rebuild's progress: rows so far against the committed build's, the rate of
+    this run [rows/s] and the time left at that rate."""
+    rate = new_rows / max(elapsed_s, 1e-9)
+    line = f"rebuilding: {rows:,} rows"
+    if total:
+        line += f" of the committed {total:,} ({rows / total:.0%})"
+    line += f", {elapsed_s / 60:.0f} min, {rate:.1f} rows/s"
+    if total and rate > 0 and rows < total:
+        line += f", about {(total - rows) / rate / 60:.0f} min left at this rate"
+    return line
+
+
+def rebuild(
+    root: Path, stage: str, version_dir: Path, committed: dict | None, every_s: float
+) -> int:
+    """``dvc repro stage`` (DVC's output shown), with a :func:`progress_line` every ``every_s``
+    seconds: the stage's own runs print nothing until they end (``progress=false``)."""
+    proc = subprocess.Popen([dvc_executable(), "repro", stage], cwd=root)
+    t0, start = time.monotonic(), rows_on_disk(version_dir)
+    total = committed.get("rows") if committed else None
+    while True:
+        try:
+            return proc.wait(timeout=every_s)
+        except subprocess.TimeoutExpired:
+            rows = rows_on_disk(version_dir)
+            print(progress_line(rows, total, time.monotonic() - t0, rows - start), flush=True)
 
 
 def check(
@@ -171,8 +220,11 @@ def kernel_hint(version_dir: Path) -> str:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--root", default=".", help="the project checkout (where dvc.yaml is)")
+    ap.add_argument(
+        "--every", type=float, default=60.0, help="seconds between a rebuild's progress lines"
+    )
     args = ap.parse_args(argv)
-    return fetch(Path(args.root).resolve())
+    return fetch(Path(args.root).resolve(), every_s=args.every)
 
 
 if __name__ == "__main__":

@@ -187,7 +187,7 @@ def test_make_data_rebuilds_without_a_remote_and_pulls_with_one(project_copy, tm
 
     p, env = project_copy, dvc_env(project_copy)
     init_dvc(p, env)
-    fetch = [sys.executable, "datagen/fetch.py"]
+    fetch = [sys.executable, "datagen/fetch.py", "--every", "0.2"]
 
     def make_data(code: int = 0):
         res = subprocess.run(fetch, cwd=p, env=env, capture_output=True, text=True, timeout=600)
@@ -197,6 +197,7 @@ def test_make_data_rebuilds_without_a_remote_and_pulls_with_one(project_copy, tm
 
     first = make_data()
     assert first.stdout.splitlines()[0] == NO_REMOTE
+    assert "rebuilding: " in first.stdout  # progress lines while dvc repro runs
     v4 = p / "datasets" / "v4"
     assert (v4 / "category=9").is_dir() and (v4 / "manifest.json").exists()
     parts = [v4 / f"category={k}" for k in range(10)]
@@ -216,3 +217,14 @@ def test_make_data_rebuilds_without_a_remote_and_pulls_with_one(project_copy, tm
     (v4 / "manifest.json").write_text(json.dumps(manifest))
     bad = make_data(code=1)
     assert f"BAD {v4}/{shard['file']}" in bad.stderr
+
+
+def test_a_rebuilds_progress_line_says_how_far_and_how_long():
+    from datagen.fetch import progress_line
+
+    line = progress_line(25_000, 100_000, 600.0, 20_000)
+    assert line == (
+        "rebuilding: 25,000 rows of the committed 100,000 (25%), 10 min, 33.3 rows/s, "
+        "about 38 min left at this rate"
+    )
+    assert progress_line(10, None, 1.0, 0) == "rebuilding: 10 rows, 0 min, 0.0 rows/s"
