@@ -62,11 +62,12 @@ def test_importing_datagen_pins_the_kernels_before_numpy_loads():
     pinned = _python(code, **{ENV: "Haswell", KEEP: "0"}).split()
     kept = _python(code, **{ENV: "Haswell", KEEP: "1"}).split()
     followed = _python(code, **{ENV: "Haswell", DECIDED: "1"}).split()
-    assert kept == ["Haswell", "Haswell"] and followed == kept
+    assert kept[0] == "Haswell" and followed == kept  # the environment's choice stays
     if cpu_has_avx512():
         assert pinned == [PINNED_CORETYPE, PINNED_CORETYPE]
+        assert kept[1] == "Haswell"  # an x86-64 OpenBLAS runs the kernels it is told to
     else:
-        assert pinned == ["Haswell", "Haswell"]
+        assert pinned == kept
 
 
 def _rows(table: pa.Table, scenes: set[int]) -> dict[str, list]:
