@@ -24,7 +24,7 @@ import pyarrow.parquet as pq
 
 from datagen.blas import PINNED_CORETYPE
 from datagen.roundoff import RTOL, roundoff_problems
-from datagen.verify import verify_version
+from datagen.verify import listed_shards, verify_version
 
 STAGE = "datagen_v4"
 VERSION_DIR = Path("datasets/v4")
@@ -182,7 +182,7 @@ def check(
         print(f"BAD {version_dir}/{p}", file=sys.stderr)
     if problems:
         if key == "labels_sha256" and committed is not None:
-            print(kernel_hint(version_dir), file=sys.stderr)
+            print(kernel_hint(current), file=sys.stderr)
         print(f"{version_dir}: {len(problems)} problem(s); see datasets/README.md", file=sys.stderr)
         return 1
     rows = json.loads((version_dir / "manifest.json").read_text())["rows"]
@@ -192,22 +192,14 @@ def check(
 
 def pinned(manifest: dict) -> bool:
     """Whether every shard of a manifest says it was computed with the pinned kernels."""
-    return all(
-        s.get("blas_kernel") == PINNED_CORETYPE
-        for c in manifest.get("categories", {}).values()
-        for s in c["shards"]
-    )
+    return all(e.get("blas_kernel") == PINNED_CORETYPE for _, e in listed_shards(manifest).values())
 
 
-def kernel_hint(version_dir: Path) -> str:
-    """Which BLAS kernels the rebuilt shards were computed with, against the pinned ones."""
-    manifest = json.loads((version_dir / "manifest.json").read_text())
+def kernel_hint(manifest: dict) -> str:
+    """Which BLAS kernels a rebuild's shards (its ``manifest``) were computed with, against the
+    pinned ones."""
     kernels = sorted(
-        {
-            str(s.get("blas_kernel", "not recorded"))
-            for c in manifest.get("categories", {}).values()
-            for s in c["shards"]
-        }
+        {str(e.get("blas_kernel", "not recorded")) for _, e in listed_shards(manifest).values()}
     )
     return (
         f"rebuilt with BLAS kernels {', '.join(kernels)}; v4 was labelled with "

@@ -20,6 +20,7 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 
 from datagen.split import heldout_mask
+from datagen.verify import listed_shards
 
 #: tolerances of the floating-point columns, far above round-off and far below a label's meaning
 RTOL, ATOL = 1e-9, 1e-12
@@ -29,11 +30,7 @@ FREE = ("solve_ms", "iterations", "status")
 
 def shard_counts(manifest: dict) -> dict[str, tuple[int, int]]:
     """``{file: (rows, feasible)}`` of every shard a manifest lists."""
-    return {
-        s["file"]: (s["rows"], s["feasible"])
-        for c in manifest.get("categories", {}).values()
-        for s in c["shards"]
-    }
+    return {f: (e["rows"], e["feasible"]) for f, (_, e) in listed_shards(manifest).items()}
 
 
 def _floats(col: pa.ChunkedArray) -> np.ndarray | None:

@@ -164,10 +164,9 @@ def test_the_pin_is_what_repeats_the_rows():
         assert (u is None) == (v is None) and (u is None or abs(u - v) <= 1e-9 * abs(v))
 
 
-def test_a_mismatched_rebuild_names_its_kernels(tmp_path):
-    manifest = {"categories": {"0": {"shards": [{"blas_kernel": "Haswell"}, {}]}}}
-    (tmp_path / "manifest.json").write_text(json.dumps(manifest))
-    hint = kernel_hint(tmp_path)
+def test_a_mismatched_rebuild_names_its_kernels():
+    shards = [{"file": "a", "blas_kernel": "Haswell"}, {"file": "b"}]
+    hint = kernel_hint({"categories": {"0": {"shards": shards}}})
     assert "Haswell, not recorded" in hint and PINNED_CORETYPE in hint
 
 
