@@ -10,7 +10,9 @@ pays (stage functions, composition, nlpsol set-up, plugin loading), and is timed
 ``wall_s`` = ``build_s`` + ``solve_s`` + assembly and the physics check; ``cpu_s`` is the same
 span's process CPU time (less sensitive to other jobs on a shared machine). The default (mapped)
 path is interleaved with the per-pattern build (``sequences.patterns``, with and without
-Ipopt's iterative refinement); ``--baseline`` also times the per-length SX build
+Ipopt's iterative refinement) and with glibc's allocator left as it is (``mapped_mmap``:
+``DYNCONTACT_KEEP_MALLOC=1``, what confirmations ran before planner.optimizer.heap; each
+confirmation reports its minor page faults); ``--baseline`` also times the per-length SX build
 (``sequences.bucket = 0``). The
 plans, ``benchmarks/data/confirmation_plans.json``, are the first 25 contacts of plans of the
 learned planner (cdyn-mlp3x256, ``time_limit=10``) on rubble_corridor seeds 0, 3, 6 and 11 (the
@@ -24,6 +26,7 @@ import argparse
 import json
 import multiprocessing as mp
 import os
+import resource
 import sys
 import time
 from pathlib import Path
@@ -76,6 +79,7 @@ def plan_stances(plan: dict) -> list:
 #: variants: (sequences.patterns, sequences.bucket, sequences.ipopt); None leaves the default
 VARIANTS = {
     "mapped": (None, None, None),  # the default path
+    "mapped_mmap": (None, None, None),  # the same, glibc's allocator left as is (heap.py)
     "patterns": (True, None, None),
     "patterns_norefine": (True, None, {"min_refinement_steps": 0}),
     "sx_per_length": (False, 0, None),
@@ -88,6 +92,9 @@ def confirm(plan: dict, variant: str = "patterns") -> dict:
     from planner.optimizer import CentroidalOptimizer
     from planner.robot import Robot
 
+    if variant == "mapped_mmap":  # a fresh process: decided at its first confirmation
+        os.environ["DYNCONTACT_KEEP_MALLOC"] = "1"
+    f0 = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
     t0, c0 = time.perf_counter(), time.process_time()
     opt = CentroidalOptimizer(Robot())
     patterns, bucket, ipopt = VARIANTS[variant]
@@ -100,6 +107,7 @@ def confirm(plan: dict, variant: str = "patterns") -> dict:
     res = opt.solve_sequence(plan_stances(plan), plan["com"], np.zeros(3))
     wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     return {
+        "minor_faults": resource.getrusage(resource.RUSAGE_SELF).ru_minflt - f0,
         "wall_s": wall,
         "cpu_s": cpu,
         "build_s": opt.build_time_s,
@@ -128,7 +136,8 @@ def confirmation_benchmark(
     median / p90 over all confirmations. Returns the summary (``confirmation_25_s`` is the median
     wall time, build included)."""
     plans = json.loads(Path(path).read_text())["plans"]
-    variants = ["mapped", "patterns", "patterns_norefine"] + (["sx_per_length"] * baseline)
+    variants = ["mapped", "mapped_mmap", "patterns", "patterns_norefine"]
+    variants += ["sx_per_length"] * baseline
     rows: dict[str, list[dict]] = {k: [] for k in variants}
     ctx = mp.get_context("spawn")  # a new interpreter: nothing built or loaded before
     for _ in range(repeat):
@@ -143,6 +152,7 @@ def confirmation_benchmark(
         out[name] = {"wall_median_s": round(med, 3), "wall_p90_s": round(p90, 3)}
         for key in ("build_s", "solve_s", "cpu_s"):
             out[name][key.replace("_s", "_median_s")] = round(_stats(rs, key)[0], 3)
+        out[name]["minor_faults_median"] = int(_stats(rs, "minor_faults")[0])
         out[name]["feasible"] = float(np.mean([r["feasible"] for r in rs]))
         if verbose:
             _print_rows(name, rs, len(plans))
@@ -150,6 +160,12 @@ def confirmation_benchmark(
     for name in variants:
         if name != "mapped":
             out[name].update(_agreement(rows[name], ref))
+            # paired (same plan, same round): the default's wall time over the variant's
+            pairs = zip(rows["mapped"], rows[name], strict=True)
+            ratios = [a["wall_s"] / b["wall_s"] for a, b in pairs]
+            out[name]["mapped_over_variant_wall_median"] = round(float(np.median(ratios)), 3)
+            if verbose:
+                print(f"mapped / {name} wall, paired: median x{np.median(ratios):.3f}")
     out["confirmation_25_s"] = out["mapped"]["wall_median_s"]
     return out
 
@@ -167,16 +183,20 @@ def _agreement(rows: list[dict], ref: dict[int, dict]) -> dict:
 
 
 def _print_rows(name: str, rows: list[dict], n_plans: int) -> None:
-    print(f"{name}: plan intervals  build_s  solve_s  wall_s   cpu_s  iter  feasible  objective")
+    print(
+        f"{name}: plan intervals  build_s  solve_s  wall_s   cpu_s  iter   faults  feasible"
+        "  objective"
+    )
     for i in range(n_plans):
         rs = [r for r in rows if r["plan"] == i]
-        b, s, w, c = (
-            np.median([r[k] for r in rs]) for k in ("build_s", "solve_s", "wall_s", "cpu_s")
+        b, s, w, c, f = (
+            np.median([r[k] for r in rs])
+            for k in ("build_s", "solve_s", "wall_s", "cpu_s", "minor_faults")
         )
         r0 = rs[0]
         print(
             f"  {i:4d} {r0['intervals']:9d} {b:8.3f} {s:8.3f} {w:7.3f} {c:7.3f}"
-            f" {r0['iterations']:5d}  {r0['feasible']!s:8}  {r0['objective']:.9g}"
+            f" {r0['iterations']:5d} {f:8.0f}  {r0['feasible']!s:8}  {r0['objective']:.9g}"
         )
 
 

@@ -16,6 +16,7 @@ from .buckets import MappedSequences
 from .compiled import compile_cache
 from .config import OptimizerConfig
 from .fast import fatrop_options, reach_certificate, solver_options
+from .heap import keep_freed_memory
 from .momentum import MomentumCertifier
 from .outcome import certified, checked_solve
 from .problem import Built, Masks, assemble, build_nlp, masks_key
@@ -221,6 +222,7 @@ class CentroidalOptimizer:
         CoM velocity is zero. The CoM box binds at the end of every transition
         (``box_every_transition``) and at the last knot.
         """
+        keep_freed_memory()  # ~10 % of a confirmation was page faults (planner.optimizer.heap)
         try:
             sched = build_schedule(list(stances), self.robot, self.config, settle=True)
         except Exception as exc:

@@ -1,0 +1,54 @@
+"""Keep freed memory in the process heap while whole sequences are solved.
+
+A whole-sequence confirmation (235 intervals: a KKT system of about 19,000 rows) allocates and
+frees its factorisation's workspace at every Ipopt iteration, about 6 MB. glibc serves blocks of
+that size with ``mmap`` and returns them with ``munmap`` on free, so every iteration touches fresh
+pages: about 51,000 page faults per confirmation, 0.17 s of kernel time out of 1.7 s (measured
+with ``/usr/bin/time`` on benchmarks/confirmation.py's plan 0; docs/optimizer.md). Raising glibc's
+mmap and trim thresholds keeps those blocks in the heap, so the second iteration reuses the first
+one's pages. Arithmetic is untouched: the solves return the same iterates bit for bit.
+
+Transitions (a few hundred rows) allocate below glibc's thresholds already, so data generation
+gains nothing and never calls this. ``DYNCONTACT_KEEP_MALLOC=1`` leaves the allocator as it is.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import ctypes.util
+import os
+
+#: glibc's mallopt parameters (malloc.h)
+M_TRIM_THRESHOLD, M_MMAP_THRESHOLD = -1, -3
+#: blocks below this size [bytes] come from the heap, not from mmap (glibc: 128 KiB, rising to at
+#: most 32 MiB as blocks are freed)
+MMAP_THRESHOLD = 64 << 20
+#: free memory [bytes] at the heap's top that is kept rather than returned to the system
+TRIM_THRESHOLD = 128 << 20
+
+_done: bool | None = None
+
+
+def keep_freed_memory() -> bool:
+    """Raise glibc's mmap and trim thresholds once per process (later calls do nothing).
+
+    Returns:
+        True where the thresholds are set (glibc), False where the allocator was left as it is
+        (another C library, or ``DYNCONTACT_KEEP_MALLOC=1``).
+    """
+    global _done
+    if _done is None:
+        _done = False
+        if os.environ.get("DYNCONTACT_KEEP_MALLOC", "") not in ("", "0"):
+            return False
+        name = ctypes.util.find_library("c")
+        try:
+            libc = ctypes.CDLL(name) if name else None
+            mallopt = getattr(libc, "mallopt", None)
+        except OSError:
+            mallopt = None
+        if mallopt is not None:
+            ok_mmap = mallopt(M_MMAP_THRESHOLD, MMAP_THRESHOLD) == 1
+            ok_trim = mallopt(M_TRIM_THRESHOLD, TRIM_THRESHOLD) == 1
+            _done = ok_mmap and ok_trim
+    return _done
