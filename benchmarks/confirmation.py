@@ -8,11 +8,14 @@ scene's start CoM at rest (``ContactPlanner.optimize``). Each confirmation here 
 process with a new optimizer, so that it pays everything the first confirmation after start-up
 pays (stage functions, composition, nlpsol set-up, plugin loading), and is timed from the call:
 ``wall_s`` = ``build_s`` + ``solve_s`` + assembly and the physics check; ``cpu_s`` is the same
-span's process CPU time (less sensitive to other jobs on a shared machine). The default (mapped)
-path is interleaved with the per-pattern build (``sequences.patterns``, with and without
-Ipopt's iterative refinement) and with glibc's allocator left as it is (``mapped_mmap``:
-``DYNCONTACT_KEEP_MALLOC=1``, what confirmations ran before planner.optimizer.heap; each
-confirmation reports its minor page faults); ``--baseline`` also times the per-length SX build
+span's process CPU time (less sensitive to other jobs on a shared machine). The default path
+(per contact pattern, Ipopt refining a linear solve only where its residual asks) is
+interleaved with the shared mapped build that was the default before session 20 (``mapped``:
+one build per length, Ipopt's refinement), the same with glibc's allocator left as it is
+(``mapped_mmap``: ``DYNCONTACT_KEEP_MALLOC=1``, the path before planner.optimizer.heap) and the
+per-pattern build with Ipopt's refinement (``patterns_refine``); each confirmation reports its
+minor page faults, and each variant its paired wall time over the default's (same plan, same
+round). ``--baseline`` also times the per-length SX build
 (``sequences.bucket = 0``). The
 plans, ``benchmarks/data/confirmation_plans.json``, are the first 25 contacts of plans of the
 learned planner (cdyn-mlp3x256, ``time_limit=10``) on rubble_corridor seeds 0, 3, 6 and 11 (the
@@ -78,11 +81,11 @@ def plan_stances(plan: dict) -> list:
 
 #: variants: (sequences.patterns, sequences.bucket, sequences.ipopt); None leaves the default
 VARIANTS = {
-    "mapped": (None, None, None),  # the default path
-    "mapped_mmap": (None, None, None),  # the same, glibc's allocator left as is (heap.py)
-    "patterns": (True, None, None),
-    "patterns_norefine": (True, None, {"min_refinement_steps": 0}),
-    "sx_per_length": (False, 0, None),
+    "default": (None, None, None),  # per pattern, refinement only where needed (session 20)
+    "mapped": (False, None, {}),  # one shared build per length, Ipopt's refinement (before)
+    "mapped_mmap": (False, None, {}),  # the same, glibc's allocator left as is (heap.py)
+    "patterns_refine": (True, None, {}),  # per pattern, Ipopt's refinement
+    "sx_per_length": (False, 0, {}),
 }
 
 
@@ -136,7 +139,7 @@ def confirmation_benchmark(
     median / p90 over all confirmations. Returns the summary (``confirmation_25_s`` is the median
     wall time, build included)."""
     plans = json.loads(Path(path).read_text())["plans"]
-    variants = ["mapped", "mapped_mmap", "patterns", "patterns_norefine"]
+    variants = ["default", "mapped", "mapped_mmap", "patterns_refine"]
     variants += ["sx_per_length"] * baseline
     rows: dict[str, list[dict]] = {k: [] for k in variants}
     ctx = mp.get_context("spawn")  # a new interpreter: nothing built or loaded before
@@ -156,17 +159,17 @@ def confirmation_benchmark(
         out[name]["feasible"] = float(np.mean([r["feasible"] for r in rs]))
         if verbose:
             _print_rows(name, rs, len(plans))
-    ref = {r["plan"]: r for r in rows["mapped"]}  # the default confirmation
+    ref = {r["plan"]: r for r in rows["default"]}  # the default confirmation
     for name in variants:
-        if name != "mapped":
+        if name != "default":
             out[name].update(_agreement(rows[name], ref))
-            # paired (same plan, same round): the default's wall time over the variant's
-            pairs = zip(rows["mapped"], rows[name], strict=True)
+            # paired (same plan, same round): the variant's wall time over the default's
+            pairs = zip(rows[name], rows["default"], strict=True)
             ratios = [a["wall_s"] / b["wall_s"] for a, b in pairs]
-            out[name]["mapped_over_variant_wall_median"] = round(float(np.median(ratios)), 3)
+            out[name]["wall_over_default_median"] = round(float(np.median(ratios)), 3)
             if verbose:
-                print(f"mapped / {name} wall, paired: median x{np.median(ratios):.3f}")
-    out["confirmation_25_s"] = out["mapped"]["wall_median_s"]
+                print(f"{name} / default wall, paired: median x{np.median(ratios):.3f}")
+    out["confirmation_25_s"] = out["default"]["wall_median_s"]
     return out
 
 

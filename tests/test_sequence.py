@@ -198,3 +198,27 @@ def test_pattern_builds_reuse_stage_functions_and_never_rebuild(robot):
     assert len(opt.sequences._stages) == cached  # a flat walk: the same patterns
     again = opt.solve_sequence(stances, com + 0.01, ZERO)
     assert again.feasible and opt.build_count == 2
+
+
+def test_pattern_builds_are_the_default_and_the_latest_few_are_kept(robot, monkeypatch):
+    """Sequences build per pattern by default; only the latest ``PATTERN_BUILDS`` pattern
+    sequences stay cached (each confirmed plan has its own), and the build time of those
+    dropped still counts in ``build_time_s``."""
+    import planner.optimizer.solver as solver_module
+
+    monkeypatch.setattr(solver_module, "PATTERN_BUILDS", 2)
+    opt = CentroidalOptimizer(robot)
+    assert opt.sequences.patterns and opt.sequences.ipopt == {"min_refinement_steps": 0}
+    stances = walk(4)
+    com = nominal_com(stances[0], robot)
+    spent = []
+    for n in (2, 3, 4):  # three pattern sequences
+        assert opt.solve_sequence(stances[:n], com, ZERO).feasible
+        spent.append(opt.build_time_s)
+    assert opt.build_count == 3 and len(opt.builds) == 2
+    assert [k[0] for k in opt.builds] == ["sequence_patterns"] * 2
+    assert spent[0] < spent[1] < spent[2]  # nothing lost with the evicted build
+    assert opt.solve_sequence(stances[:4], com + 0.01, ZERO).feasible
+    assert opt.build_count == 3  # the latest is still cached
+    assert opt.solve_sequence(stances[:2], com, ZERO).feasible
+    assert opt.build_count == 4  # the first was evicted: built again

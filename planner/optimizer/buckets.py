@@ -21,7 +21,18 @@ from planner.robot import Robot
 
 from .config import OptimizerConfig
 from .patterns import compose_patterns, pattern_layout
-from .problem import NE, NG_FRICTION, NP_CONTACT, NU, NX, Built, Layout, Masks, assemble
+from .problem import (
+    NE,
+    NG_FRICTION,
+    NP_CONTACT,
+    NU,
+    NX,
+    Built,
+    Layout,
+    Masks,
+    _stage_functions,
+    assemble,
+)
 from .schedule import Schedule
 from .sequence import ALL, NG_KNOT, StageFunctions, compose, shared_layout, stage_functions
 
@@ -30,11 +41,15 @@ from .sequence import ALL, NG_KNOT, StageFunctions, compose, shared_layout, stag
 #: iterates and cost 13 % per iteration for 15 padded intervals, a build ~0.1 s (cached per length)
 BUCKET_INTERVALS = 1
 
-#: Ipopt options of whole sequences over the optimizer's (none: the same solves as transitions'
-#: Ipopt). ``min_refinement_steps: 0`` gave the same iterates and optima (objectives within
-#: 2e-15) and 0-10 % less time per iteration in one process, nothing measurable in fresh
-#: processes on the shared machine (docs/optimizer.md#whole-sequence-confirmation)
-SEQUENCE_IPOPT: dict[str, Any] = {}
+#: Ipopt options of whole sequences over the optimizer's. ``min_refinement_steps: 0`` refines
+#: a linear solve only where its residual asks for it (Ipopt's ``residual_ratio_max``), not at
+#: least once: the same iterates and optima (objectives within 2e-15) at 0-20 % less time per
+#: iteration (docs/optimizer.md#whole-sequence-confirmation)
+SEQUENCE_IPOPT: dict[str, Any] = {"min_refinement_steps": 0}
+
+#: per-pattern builds kept (the most recent): each plan the planner confirms has its own
+#: pattern sequence, so an unbounded cache would grow with every plan of a long run
+PATTERN_BUILDS = 16
 
 
 def truncated(lay: Layout, n: int) -> Layout:
@@ -89,12 +104,12 @@ class MappedSequences:
     """Mapped whole-sequence solvers: one per horizon bucket (the default) or, with
     ``patterns = True``, one per contact-pattern sequence; built on first use.
 
-    With ``patterns`` each interval carries only its active effectors
+    With ``patterns`` (the default) each interval carries only its active effectors
     (:mod:`planner.optimizer.patterns`): about 17 % less time per Ipopt iteration at the same
-    optimum (objectives within 4e-8), for a build per sequence (0.07 s, and 0.14-0.2 s for the
-    first one, which builds the stage functions of each pattern) instead of one per length
-    (0.05 s). A first confirmation after start-up gains nothing: the build eats the saving
-    (docs/optimizer.md#whole-sequence-confirmation), hence off by default.
+    optimum (objectives within 4e-8), for a build per sequence (0.05 s, and 0.1 s for the first
+    one, which builds the stage functions of each pattern) instead of one per length (0.04 s).
+    ``patterns = False`` gives the shared mapped build, one per horizon bucket
+    (docs/optimizer.md#whole-sequence-confirmation).
 
     Args:
         robot: robot model.
@@ -112,11 +127,12 @@ class MappedSequences:
         bucket: int = BUCKET_INTERVALS,
     ) -> None:
         self.robot, self.config, self.bucket = robot, config, int(bucket)
-        self.patterns = False
+        self.patterns = True
         #: Ipopt options of sequence builds, over the optimizer's (``SEQUENCE_IPOPT``)
         self.ipopt: dict[str, Any] = dict(SEQUENCE_IPOPT)
         self._options = solver_options
         self._stages: dict[tuple, StageFunctions] = {}
+        self._base: dict[str, ca.Function] | None = None  # shared by every pattern's stages
 
     def stages(self, mask: tuple[bool, ...] = ALL, variant: int | None = None) -> StageFunctions:
         """The stage functions of an interval with active effectors ``mask`` (cached): both
@@ -124,7 +140,9 @@ class MappedSequences:
         key = (mask, variant)
         if key not in self._stages:
             which = (0, 1) if variant is None else (variant,)
-            self._stages[key] = stage_functions(self.robot, self.config, mask, which)
+            if self._base is None:
+                self._base = _stage_functions(self.robot, self.config)
+            self._stages[key] = stage_functions(self.robot, self.config, mask, which, self._base)
         return self._stages[key]
 
     def horizon(self, n: int) -> int:

@@ -73,13 +73,18 @@ class StageFunctions:
 
 
 def _stage_expressions(
-    robot: Robot, config: OptimizerConfig, mask: tuple[bool, ...] = ALL
+    robot: Robot,
+    config: OptimizerConfig,
+    mask: tuple[bool, ...] = ALL,
+    base: dict[str, ca.Function] | None = None,
 ) -> tuple[list, list, ca.SX, ca.Function]:
     """Symbols [z, xn, p, on], rows [gap, wrench, friction, knot], the weighted cost and the
     knot function (reach, box) of an interval whose active effectors are ``mask`` (EFFECTORS
     order): z holds only their u, and only their friction rows exist (the per-structure
-    build's interval); p holds every effector's contact parameters, as in the shared NLP."""
-    fns = _stage_functions(robot, config)
+    build's interval); p holds every effector's contact parameters, as in the shared NLP.
+    ``base``: the knot, contact and dynamics functions of ``robot`` and ``config`` when the
+    caller has them (``problem._stage_functions``), else built here."""
+    fns = base if base is not None else _stage_functions(robot, config)
     active = [j for j in range(NE) if mask[j]]
     nz = NX + NU * len(active) + 6
     z, xn = ca.SX.sym("z", nz), ca.SX.sym("xn", NX)
@@ -109,12 +114,14 @@ def stage_functions(
     config: OptimizerConfig,
     mask: tuple[bool, ...] = ALL,
     variants: tuple[int, ...] = (0, 1),
+    base: dict[str, ca.Function] | None = None,
 ) -> StageFunctions:
     """Build the stage functions and their derivatives (SX, once per optimizer and contact
     pattern ``mask``; ~6 ms per variant). ``variants`` (0: first interval, 1: the others)
     names those built; the others are None (a sequence has one first interval, so the
-    per-pattern builds need variant 0 of one pattern only)."""
-    (z, xn, p, on), rows, cost, knot = _stage_expressions(robot, config, mask)
+    per-pattern builds need variant 0 of one pattern only). ``base`` as in
+    :func:`_stage_expressions` (the same for every pattern: built once per optimizer)."""
+    (z, xn, p, on), rows, cost, knot = _stage_expressions(robot, config, mask, base)
     sigma = ca.SX.sym("sigma")
     value, jac, grad, hess = [None, None], [None, None], [None, None], [None, None]
     for i in variants:

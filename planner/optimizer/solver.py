@@ -12,7 +12,7 @@ import numpy as np
 from planner.contact import Stance
 from planner.robot import EFFECTORS, Robot
 
-from .buckets import MappedSequences
+from .buckets import PATTERN_BUILDS, MappedSequences
 from .compiled import compile_cache
 from .config import OptimizerConfig
 from .fast import fatrop_options, reach_certificate, solver_options
@@ -35,8 +35,9 @@ class CentroidalOptimizer:
         res = opt.solve_transition(stance, ("left_foot", new_contact), com, com_vel)
 
     The NLP is built once per horizon length and contact structure (``config.structure``: by
-    default per structure for transitions, one shared build per length for sequences), cached in
-    ``self.builds``; ``build_count`` counts builds, and solving more instances never rebuilds.
+    default per structure for transitions; for sequences one mapped build per sequence of contact
+    patterns, the latest ``PATTERN_BUILDS`` kept), cached in ``self.builds``; ``build_count``
+    counts builds, and solving more instances never rebuilds a cached one.
 
     Args:
         robot: robot model.
@@ -59,6 +60,7 @@ class CentroidalOptimizer:
         self.robot = robot
         self.config = config.with_overrides(**overrides) if overrides else config
         self.builds: dict[tuple, Built] = {}
+        self._evicted_build_s = 0.0  # build time [s] of pattern builds no longer cached
         self.build_count = 0
         # whole sequences: one mapped build per horizon bucket (planner/optimizer/buckets.py)
         self.sequences = MappedSequences(
@@ -138,6 +140,10 @@ class CentroidalOptimizer:
         if key not in self.builds:
             self.builds[key] = make()
             self.build_count += 1
+            if key[0] == "sequence_patterns":
+                kept = [k for k in self.builds if k[0] == "sequence_patterns"]
+                for old in kept[: max(0, len(kept) - PATTERN_BUILDS)]:  # oldest first
+                    self._evicted_build_s += self.builds.pop(old).build_s
         return self.builds[key]
 
     def fallback_solver(self, key: tuple) -> ca.Function:
@@ -152,8 +158,8 @@ class CentroidalOptimizer:
 
     @property
     def build_time_s(self) -> float:
-        """Total NLP build time so far [s]."""
-        return sum(b.build_s for b in self.builds.values())
+        """Total NLP build time so far [s], evicted pattern builds included."""
+        return self._evicted_build_s + sum(b.build_s for b in self.builds.values())
 
     # ------------------------------------------------------------------------------ solving
     def solve_transition(
