@@ -18,10 +18,12 @@ after trial 10 (after trial 1 with fewer than 10 trials): what a leak would show
 (heuristic grids, the optimizer's compiled problems) are warm. The exit status is 1 when the
 peak passes its bound, or the growth passes ``--max-growth-mb`` plus ``--mb-per-build`` for
 each NLP built after trial 10, or the growth in trials that built none passes
-``--max-growth-mb``, or when a trial raised. The optimizer builds one NLP per sequence length
-and keeps it (``CentroidalOptimizer.builds``, about 50 MiB each for long sequences), so a new
-length costs memory once: ``rss_growth_no_build_mb`` sums the RSS changes of the trials after
-trial 10 that built no new NLP, the part of the growth a leak would have to explain. The last
+``--max-growth-mb``, or when a trial raised. The optimizer builds one NLP per sequence of
+contact patterns and keeps the latest four (``CentroidalOptimizer.builds``, about 14 MiB each;
+with ``sequences.patterns = False`` one per length, about 50 MiB each, all kept), so a build
+costs memory until it is dropped: ``rss_growth_no_build_mb`` sums the RSS changes of the
+trials after trial 10 that built no new NLP, the part of the growth a leak would have to
+explain. The last
 line is JSON with ``trials``, ``successes``, ``peak_rss_mb`` and ``rss_growth_mb``, among others.
 """
 

@@ -49,7 +49,7 @@ SEQUENCE_IPOPT: dict[str, Any] = {"min_refinement_steps": 0}
 
 #: per-pattern builds kept (the most recent): each plan the planner confirms has its own
 #: pattern sequence, so an unbounded cache would grow with every plan of a long run
-PATTERN_BUILDS = 16
+PATTERN_BUILDS = 4
 
 
 def truncated(lay: Layout, n: int) -> Layout:
