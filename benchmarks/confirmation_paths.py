@@ -1,0 +1,122 @@
+"""The whole-sequence default against the shared mapped build, on learned-planner solutions.
+
+    OMP_NUM_THREADS=1 python benchmarks/confirmation_paths.py [--seeds 15] [--latest 3]
+
+For scene seeds 0..N-1 of rubble_field and rubble_corridor, ANA* with the learned oracle (the
+bundled default model; paper60 steps, 300 expansions or 10 s, as benchmarks/soak.py) finds
+contact sequences; the latest ``--latest`` solutions of each are confirmed from the scene's start
+at rest by two optimizers in one process, interleaved: the default (per contact pattern, Ipopt
+refining a linear solve only where its residual asks: ``sequences.patterns``,
+``SEQUENCE_IPOPT``) and the shared mapped build that was the default before session 20
+(``sequences.patterns = False``, ``sequences.ipopt = {}``). Both use ``conf/optimizer/
+ipopt.yaml``'s Ipopt (50 iterations at most). Times are wall, build included: the shared path
+builds once per sequence length and keeps it, the default once per pattern sequence (the latest
+four kept), so neither is a first call after start-up (benchmarks/confirmation.py measures that).
+Prints each sequence, the verdicts' agreement, the objectives' largest difference on sequences
+both confirm, and the median / p90 of the per-sequence wall ratio; ends with one JSON line.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import time
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+import numpy as np
+
+from models.resolve import resolve_model
+from planner.bundle import load_bundle
+from planner.contact_planner import ContactPlanner, PlannerParams
+from planner.optimizer import CentroidalOptimizer
+from planner.oracles import make_oracle
+from planner.robot import Robot
+from planner.scenes import make_scene
+from planner.transitions import TransitionModel
+
+ROBOT = Robot()
+SCENES = ("rubble_field", "rubble_corridor")
+
+
+def optimizers() -> dict[str, CentroidalOptimizer]:
+    """{"default": the current default, "mapped": the shared mapped build of before}."""
+    old = CentroidalOptimizer(ROBOT)
+    old.sequences.patterns, old.sequences.ipopt = False, {}
+    return {"default": CentroidalOptimizer(ROBOT), "mapped": old}
+
+
+def confirm_both(stances: list, com: np.ndarray, opts: dict) -> dict:
+    """Each optimizer's (feasible, objective, wall [s], iterations) on one sequence."""
+    out = {}
+    for name, opt in opts.items():
+        t0 = time.perf_counter()
+        r = opt.solve_sequence(stances, com, np.zeros(3))
+        out[name] = (bool(r.feasible), float(r.objective), time.perf_counter() - t0, r.iterations)
+    return out
+
+
+def run(seeds: int, latest: int) -> dict:
+    """Plan, confirm both ways, print per sequence; the summary."""
+    bundle = load_bundle(resolve_model("default"))
+    params = PlannerParams(time_limit=10.0, max_expansions=300, max_sequences=latest)
+    opts = optimizers()
+    rows = []
+    for scene in SCENES:
+        for seed in range(seeds):
+            env = make_scene(scene, seed=seed)
+            tm = TransitionModel.from_config(env, ROBOT, "paper60")
+            oracle = make_oracle("learned", robot=ROBOT, optimizer=opts["default"], bundle=bundle)
+            cp = ContactPlanner(env, ROBOT, tm, oracle, params, opts["default"], seed=seed)
+            for sol in cp.search().solutions[-latest:]:
+                stances = [s.stance for s in sol.state.path()]
+                out = confirm_both(stances, cp.start_com, opts)
+                rows.append(out)
+                cells = "  ".join(
+                    f"{k}: {'ok ' if v[0] else 'NO '} {v[2]:.3f} s {v[3]:3d} it {v[1]:.9g}"
+                    for k, v in out.items()
+                )
+                print(f"{scene:16s} seed {seed:3d} stances {len(stances):3d}  {cells}", flush=True)
+    return summarize(rows)
+
+
+def summarize(rows: list[dict]) -> dict:
+    """Agreement and the wall-time ratio default / mapped over the sequences."""
+    both = [r for r in rows if r["default"][0] and r["mapped"][0]]
+    rel = [abs(r["default"][1] - r["mapped"][1]) / abs(r["mapped"][1]) for r in both]
+    ratio = np.array([r["default"][2] / r["mapped"][2] for r in rows]) if rows else np.zeros(1)
+    return {
+        "sequences": len(rows),
+        "same_verdict": sum(r["default"][0] == r["mapped"][0] for r in rows),
+        "feasible_default": sum(r["default"][0] for r in rows),
+        "feasible_mapped": sum(r["mapped"][0] for r in rows),
+        "max_rel_objective_diff": max(rel, default=0.0),
+        "within_1e-6": sum(x <= 1e-6 for x in rel),
+        "wall_default_over_mapped_median": round(float(np.median(ratio)), 3),
+        "wall_default_over_mapped_p90": round(float(np.percentile(ratio, 90)), 3),
+        "wall_default_s": round(sum(r["default"][2] for r in rows), 2),
+        "wall_mapped_s": round(sum(r["mapped"][2] for r in rows), 2),
+        "iterations_default": sum(r["default"][3] for r in rows),
+        "iterations_mapped": sum(r["mapped"][3] for r in rows),
+    }
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--seeds", type=int, default=15, help="scene seeds per scene")
+    ap.add_argument("--latest", type=int, default=3, help="latest solutions confirmed per seed")
+    args = ap.parse_args()
+    out = run(args.seeds, args.latest)
+    print(
+        f"{out['sequences']} sequences: same verdict on {out['same_verdict']}, feasible "
+        f"{out['feasible_default']} (default) / {out['feasible_mapped']} (mapped); objectives "
+        f"within 1e-6 on {out['within_1e-6']}, at most {out['max_rel_objective_diff']:.1e} "
+        f"apart; wall default / mapped median x{out['wall_default_over_mapped_median']}, p90 "
+        f"x{out['wall_default_over_mapped_p90']}"
+    )
+    print(json.dumps(out))
+
+
+if __name__ == "__main__":
+    main()
