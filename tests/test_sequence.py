@@ -2,15 +2,13 @@
 
 from __future__ import annotations
 
-import itertools
-
 import casadi as ca
 import numpy as np
 import pytest
 
 from planner.optimizer import CentroidalOptimizer, OptimizerConfig
 from planner.optimizer.buckets import MappedSequences, pad_arguments, truncated
-from planner.optimizer.patterns import compose_patterns, pattern_layout, runs
+from planner.optimizer.patterns import compose_patterns, groups, pattern_layout
 from planner.optimizer.problem import assemble, build_nlp
 from planner.optimizer.schedule import build_schedule
 from planner.optimizer.sequence import compose, shared_layout, stage_functions
@@ -90,18 +88,22 @@ def test_mapped_derivatives_equal_the_direct_builds(robot):
 
 
 def test_pattern_nlp_is_the_per_structure_build(robot):
-    """Per-pattern composition: build_nlp(n, masks)'s layout and functions, runs covering the
-    horizon once, and only the first interval's pattern built in the first-interval variant."""
+    """Per-pattern composition: build_nlp(n, masks)'s layout and functions, groups covering the
+    horizon once (one pattern each, interval 0 alone), and only the first interval's pattern
+    built in the first-interval variant."""
     cfg = OptimizerConfig()
     stances = walk(2, palm=True)
     sched = build_schedule(stances, robot, cfg, settle=True)
     masks = sched.masks()
     sx, lay = build_nlp(sched.n_intervals, robot, cfg, masks)
     assert pattern_layout(masks) == lay
-    r = runs(masks)
-    assert r[0] == (0, 1) and r[-1][1] == len(masks)
-    assert all(a == b0 for (_, a), (b0, _) in itertools.pairwise(r))
-    assert all(len({masks[k] for k in range(a, b)}) == 1 for a, b in r)
+    gr = groups(masks)
+    assert gr[0] == (0, [0]) and all(v == 1 for v, _ in gr[1:])
+    assert sorted(k for _, ks in gr for k in ks) == list(range(len(masks)))
+    assert all(len({masks[k] for k in ks}) == 1 for _, ks in gr)
+    assert len({masks[ks[0]] for _, ks in gr[1:]}) == len(gr) - 1  # one group per pattern
+    # patterns recur apart, so the stage-order index vectors are exercised below
+    assert any(ks != list(range(ks[0], ks[-1] + 1)) for _, ks in gr)
     seq = MappedSequences(robot, cfg, lambda: ("ipopt", {}))
     _, fns = compose_patterns(masks, seq.stages)
     args = assemble(lay, sched, robot, cfg, nominal_com(stances[0], robot), ZERO)

@@ -5,9 +5,10 @@ every interval; the inactive ones are fixed at zero and their six friction rows 
 Ipopt removes the fixed variables but keeps the unbounded rows (each with a free slack) in its
 KKT system, so a 25-contact plan factorizes about 7,300 inequality rows where 4,500 are live.
 Here interval k carries only its active effectors, like ``build_nlp(n, masks)`` (the
-per-structure build), and the NLP is composed from runs of equal patterns, each run one
-``Function.map`` of that pattern's SX stage function. Stage functions are cached per pattern;
-the composition (MX, ~10 ms) is per sequence.
+per-structure build), and the NLP is composed of one ``Function.map`` of each pattern's SX
+stage function over all the intervals with that pattern (:func:`groups`), whose outputs index
+vectors put back into stage order. Stage functions are cached per pattern; the composition
+(MX) is per sequence.
 
 Variables, parameters and rows are ``build_nlp(n, robot, config, masks)``'s, with its
 :class:`Layout` (:func:`pattern_layout`), plus the n switches ``on`` (all 1) appended to p so
@@ -66,17 +67,6 @@ def pattern_layout(masks: Masks) -> Layout:
     return lay
 
 
-def runs(masks: Masks) -> list[tuple[int, int]]:
-    """[a, b) interval ranges solved by one stage function each: interval 0 alone (it has no
-    knot rows), then maximal runs of equal patterns."""
-    out, a = [(0, 1)], 1
-    for k in range(2, len(masks) + 1):
-        if k == len(masks) or masks[k] != masks[a]:
-            out.append((a, k))
-            a = k
-    return out
-
-
 def _jacobian_pattern(masks: Masks, stages: Stages) -> tuple[ca.Sparsity, list[int]]:
     """Sparsity of dg/dw and the permutation from stage-ordered to CCS-ordered nonzeros."""
     n = len(masks)
@@ -98,23 +88,55 @@ def _jacobian_pattern(masks: Masks, stages: Stages) -> tuple[ca.Sparsity, list[i
     return sp, perm.tolist()
 
 
-def _run_views(w, p, lam, masks: Masks, a: int, b: int) -> tuple[list, ca.MX]:
-    """[z, xn, p, on] of intervals [a, b) (columns) and their multipliers."""
+def groups(masks: Masks) -> list[tuple[int, list[int]]]:
+    """(variant, intervals) solved by one mapped stage function each: interval 0 alone (variant
+    0: it has no knot rows), then the other intervals grouped by pattern (variant 1), in the
+    order of each pattern's first interval."""
+    by: dict[tuple[bool, ...], list[int]] = {}
+    for k in range(1, len(masks)):
+        by.setdefault(masks[k], []).append(k)
+    return [(0, [0])] + [(1, ks) for ks in by.values()]
+
+
+def _ranges(starts: np.ndarray, ks: list[int], size: int) -> list[int]:
+    """Indices ``starts[k] .. starts[k] + size`` for every k of ``ks``, in that order."""
+    return (np.asarray(starts)[ks][:, None] + np.arange(size)).ravel().tolist()
+
+
+def _group_views(w, p, lam, masks: Masks, ks: list[int]) -> tuple[list, ca.MX]:
+    """[z, xn, p, on] of intervals ``ks`` (one column each) and their multipliers."""
     n, (off, roff) = len(masks), _sizes(masks)
-    nz, L = int(off[a + 1] - off[a]), b - a
-    z = ca.reshape(w[int(off[a]) : int(off[b])], nz, L)
-    xn = ca.reshape(w[[int(off[k + 1]) + i for k in range(a, b) for i in range(NX)]], NX, L)
-    pv = ca.reshape(p[NPS * a : NPS * b], NPS, L)
-    on = p[NPS * n + NP_KNOT + a : NPS * n + NP_KNOT + b].T
-    lam_r = ca.reshape(lam[int(roff[a]) : int(roff[b])], int(roff[a + 1] - roff[a]), L)
+    k0, L = ks[0], len(ks)
+    nz, rows = int(off[k0 + 1] - off[k0]), int(roff[k0 + 1] - roff[k0])
+    z = ca.reshape(w[_ranges(off, ks, nz)], nz, L)
+    xn = ca.reshape(w[_ranges(off[1:], ks, NX)], NX, L)
+    pv = ca.reshape(p[_ranges(NPS * np.arange(n), ks, NPS)], NPS, L)
+    on = ca.reshape(p[[NPS * n + NP_KNOT + k for k in ks]], 1, L)
+    lam_r = ca.reshape(lam[_ranges(roff, ks, rows)], rows, L)
     return [z, xn, pv, on], lam_r
+
+
+def _stage_order(blocks: list[tuple[list[int], np.ndarray, int]], total: int) -> list[int]:
+    """Positions in the concatenated group outputs of every stage-ordered entry.
+
+    ``blocks``: per group (its intervals, each interval's first stage-ordered entry, entries per
+    interval), in concatenation order; a group's output holds interval after interval.
+    """
+    pos, at = np.empty(total, dtype=np.int64), 0
+    for ks, first, size in blocks:
+        for i, k in enumerate(ks):
+            pos[first[k] : first[k] + size] = at + i * size + np.arange(size)
+        at += len(ks) * size
+    return pos.tolist()
 
 
 def compose_patterns(
     masks: Masks, stages: Stages
 ) -> tuple[dict[str, ca.MX], dict[str, ca.Function]]:
     """The NLP {x, p, f, g} of a sequence with patterns ``masks`` and its derivative functions
-    (nlpsol options), as MX graphs of per-pattern mapped stage functions."""
+    (nlpsol options), as MX graphs of one mapped stage function per pattern (:func:`groups`):
+    a group's outputs are put back into stage order by index vectors, so the graph holds a
+    few maps however often the patterns alternate."""
     n = len(masks)
     if n < 2:
         raise ValueError(f"a mapped sequence NLP needs >= 2 intervals, got {n}")
@@ -122,42 +144,66 @@ def compose_patterns(
     w = ca.MX.sym("x", int(off[n]) + NX)
     p = ca.MX.sym("p", NPS * n + NP_KNOT + n)
     lam, sigma = ca.MX.sym("lam_g", int(roff[n]) + NG_KNOT), ca.MX.sym("lam_f")
-    f, g, grad, jnz, hnz, hsp = 0, [], [], [], [], []
-    for a, b in runs(masks):
-        i = min(a, 1)
-        st = stages(masks[a], i)
-        args, lam_r = _run_views(w, p, lam, masks, a, b)
-        call = (lambda fn: fn) if b - a == 1 else (lambda fn: fn.map(b - a))  # noqa: B023
+    f, g, grad, jnz, hnz = 0, [], [], [], []
+    nnz_j, nnz_h, blocks = np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64), []
+    for i, ks in groups(masks):
+        st = stages(masks[ks[0]], i)
+        args, lam_r = _group_views(w, p, lam, masks, ks)
+        call = (lambda fn: fn) if len(ks) == 1 else (lambda fn: fn.map(len(ks)))  # noqa: B023
         gi, ci = call(st.value[i])(*args)
         f += ca.sum2(ci)
         g.append(ca.vec(gi))
         grad.append(ca.vec(call(st.grad[i])(*args)))
         jnz.append(call(st.jac[i])(*args).nz[:])
         hnz.append(call(st.hess[i])(args[0], args[2], args[3], sigma, lam_r).nz[:])
-        hsp += [st.hess[i].sparsity_out(0)] * (b - a)
+        nnz_j[ks], nnz_h[ks] = st.jac[i].nnz_out(0), st.hess[i].nnz_out(0)
+        blocks.append((ks, st.hess[i].sparsity_out(0)))
+    first_j = np.concatenate([[0], np.cumsum(nnz_j)])
+    first_h = np.concatenate([[0], np.cumsum(nnz_h)])
+    sizes = [(ks, int(nnz_j[ks[0]]), int(nnz_h[ks[0]])) for ks, _ in blocks]
+    row_pos = _stage_order(
+        [(ks, roff, int(roff[ks[0] + 1] - roff[ks[0]])) for ks, _ in blocks], int(roff[n])
+    )
+    var_pos = _stage_order(
+        [(ks, off, int(off[ks[0] + 1] - off[ks[0]])) for ks, _ in blocks], int(off[n])
+    )
+    j_pos = _stage_order([(ks, first_j, nj) for ks, nj, _ in sizes], int(first_j[n]))
+    h_pos = _stage_order([(ks, first_h, nh) for ks, _, nh in sizes], int(first_h[n]))
+    hsp = [None] * n
+    for ks, sp in blocks:
+        for k in ks:
+            hsp[k] = sp
     st = stages(masks[-1], 1)
     last = [w[int(off[n]) :], p[NPS * n : NPS * n + NP_KNOT]]
-    g.append(st.knot(*last))
-    grad.append(ca.DM.zeros(NX))
-    jnz.append(st.knot_jac(*last).nz[:])
-    hnz.append(st.knot_hess(*last, lam[int(roff[n]) :]).nz[:])
+    g_all = ca.vertcat(ca.vertcat(*g)[row_pos], st.knot(*last))
+    jac_sp, perm = _jacobian_pattern(masks, stages)
+    stage_j = np.asarray(j_pos)
+    knot_j = st.knot_jac(*last).nz[:]
+    j_all = ca.vertcat(ca.vertcat(*jnz), knot_j)
+    nj = int(first_j[n])
+    perm = np.asarray(perm)
+    j_index = np.where(perm < nj, stage_j[np.minimum(perm, nj - 1)], perm).tolist()
     hsp.append(st.knot_hess.sparsity_out(0))
-    g_all, jac_sp, perm = ca.vertcat(*g), *_jacobian_pattern(masks, stages)
+    h_all = ca.vertcat(ca.vertcat(*hnz)[h_pos], st.knot_hess(*last, lam[int(roff[n]) :]).nz[:])
     fns = {
         "grad_f": ca.Function(
-            "nlp_grad_f", [w, p], [f, ca.vertcat(*grad)], ["x", "p"], ["f", "grad_f_x"]
+            "nlp_grad_f",
+            [w, p],
+            [f, ca.vertcat(ca.vertcat(*grad)[var_pos], ca.DM.zeros(NX))],
+            ["x", "p"],
+            ["f", "grad_f_x"],
         ),
         "jac_g": ca.Function(
             "nlp_jac_g",
             [w, p],
-            [g_all, ca.MX(jac_sp, ca.vertcat(*jnz)[perm])],
+            [g_all, ca.MX(jac_sp, j_all[j_index])],
             ["x", "p"],
             ["g", "jac_g_x"],
         ),
         "hess_lag": ca.Function(
             "nlp_hess_l",
             [w, p, sigma, lam],
-            [ca.MX(ca.diagcat(*hsp), ca.vertcat(*hnz))],
+            [ca.MX(ca.diagcat(*hsp), h_all)],
             ["x", "p", "lam_f", "lam_g"],
             ["hess_gamma_x_x"],
         ),
