@@ -202,15 +202,14 @@ def test_pattern_builds_reuse_stage_functions_and_never_rebuild(robot):
     assert again.feasible and opt.build_count == 2
 
 
-def test_pattern_builds_are_the_default_and_the_latest_few_are_kept(robot, monkeypatch):
-    """Sequences build per pattern by default; only the latest ``PATTERN_BUILDS`` pattern
-    sequences stay cached (each confirmed plan has its own), and the build time of those
-    dropped still counts in ``build_time_s``."""
-    import planner.optimizer.solver as solver_module
-
-    monkeypatch.setattr(solver_module, "PATTERN_BUILDS", 2)
+def test_pattern_builds_are_the_default_and_the_latest_few_are_kept(robot):
+    """Sequences build per pattern by default; only the latest ``sequences.pattern_builds``
+    pattern sequences stay cached (each confirmed plan has its own), and the build time of
+    those dropped still counts in ``build_time_s``."""
     opt = CentroidalOptimizer(robot)
     assert opt.sequences.patterns and opt.sequences.ipopt == {"min_refinement_steps": 0}
+    assert opt.sequences.pattern_builds == 4
+    opt.sequences.pattern_builds = 2
     stances = walk(4)
     com = nominal_com(stances[0], robot)
     spent = []

@@ -128,6 +128,8 @@ class MappedSequences:
     ) -> None:
         self.robot, self.config, self.bucket = robot, config, int(bucket)
         self.patterns = True
+        #: per-pattern builds the optimizer keeps, the most recent (``PATTERN_BUILDS``)
+        self.pattern_builds = PATTERN_BUILDS
         #: Ipopt options of sequence builds, over the optimizer's (``SEQUENCE_IPOPT``)
         self.ipopt: dict[str, Any] = dict(SEQUENCE_IPOPT)
         self._options = solver_options

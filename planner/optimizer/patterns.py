@@ -177,12 +177,11 @@ def compose_patterns(
     last = [w[int(off[n]) :], p[NPS * n : NPS * n + NP_KNOT]]
     g_all = ca.vertcat(ca.vertcat(*g)[row_pos], st.knot(*last))
     jac_sp, perm = _jacobian_pattern(masks, stages)
-    stage_j = np.asarray(j_pos)
-    knot_j = st.knot_jac(*last).nz[:]
-    j_all = ca.vertcat(ca.vertcat(*jnz), knot_j)
-    nj = int(first_j[n])
-    perm = np.asarray(perm)
-    j_index = np.where(perm < nj, stage_j[np.minimum(perm, nj - 1)], perm).tolist()
+    # perm indexes the stage-ordered nonzeros, the last knot's after the intervals': the
+    # intervals' are looked up in the grouped outputs, the knot's follow them unchanged
+    nj, perm = int(first_j[n]), np.asarray(perm)
+    j_index = np.where(perm < nj, np.asarray(j_pos)[np.minimum(perm, nj - 1)], perm).tolist()
+    j_all = ca.vertcat(ca.vertcat(*jnz), st.knot_jac(*last).nz[:])
     hsp.append(st.knot_hess.sparsity_out(0))
     h_all = ca.vertcat(ca.vertcat(*hnz)[h_pos], st.knot_hess(*last, lam[int(roff[n]) :]).nz[:])
     fns = {

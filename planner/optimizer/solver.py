@@ -12,7 +12,7 @@ import numpy as np
 from planner.contact import Stance
 from planner.robot import EFFECTORS, Robot
 
-from .buckets import PATTERN_BUILDS, MappedSequences
+from .buckets import MappedSequences
 from .compiled import compile_cache
 from .config import OptimizerConfig
 from .fast import fatrop_options, reach_certificate, solver_options
@@ -35,9 +35,9 @@ class CentroidalOptimizer:
         res = opt.solve_transition(stance, ("left_foot", new_contact), com, com_vel)
 
     The NLP is built once per horizon length and contact structure (``config.structure``: by
-    default per structure for transitions; for sequences one mapped build per sequence of contact
-    patterns, the latest ``PATTERN_BUILDS`` kept), cached in ``self.builds``; ``build_count``
-    counts builds, and solving more instances never rebuilds a cached one.
+    default per structure for transitions; for sequences one mapped build per sequence of
+    contact patterns, the latest ``sequences.pattern_builds`` kept), cached in ``self.builds``;
+    ``build_count`` counts builds, and solving more instances never rebuilds a cached one.
 
     Args:
         robot: robot model.
@@ -142,7 +142,8 @@ class CentroidalOptimizer:
             self.build_count += 1
             if key[0] == "sequence_patterns":
                 kept = [k for k in self.builds if k[0] == "sequence_patterns"]
-                for old in kept[: max(0, len(kept) - PATTERN_BUILDS)]:  # oldest first
+                drop = max(0, len(kept) - self.sequences.pattern_builds)
+                for old in kept[:drop]:  # oldest first
                     self._evicted_build_s += self.builds.pop(old).build_s
         return self.builds[key]
 
