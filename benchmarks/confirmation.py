@@ -79,13 +79,15 @@ def plan_stances(plan: dict) -> list:
     ]
 
 
+#: sequences' Ipopt options before session 20: ipopt.yaml's (its cap of 50 iterations)
+BEFORE = {"max_iter": 50}
 #: variants: (sequences.patterns, sequences.bucket, sequences.ipopt); None leaves the default
 VARIANTS = {
     "default": (None, None, None),  # per pattern, refinement only where needed (session 20)
-    "mapped": (False, None, {}),  # one shared build per length, Ipopt's refinement (before)
-    "mapped_mmap": (False, None, {}),  # the same, glibc's allocator left as is (heap.py)
+    "mapped": (False, None, BEFORE),  # one shared build per length, Ipopt's refinement (before)
+    "mapped_mmap": (False, None, BEFORE),  # the same, glibc's allocator left as is (heap.py)
     "patterns_refine": (True, None, {}),  # per pattern, Ipopt's refinement
-    "sx_per_length": (False, 0, {}),
+    "sx_per_length": (False, 0, BEFORE),
 }
 
 

@@ -7,9 +7,9 @@ bundled default model; paper60 steps, 300 expansions or 10 s, as benchmarks/soak
 contact sequences; the latest ``--latest`` solutions of each are confirmed from the scene's start
 at rest by two optimizers in one process, interleaved: the default (per contact pattern, Ipopt
 refining a linear solve only where its residual asks: ``sequences.patterns``,
-``SEQUENCE_IPOPT``) and the shared mapped build that was the default before session 20
-(``sequences.patterns = False``, ``sequences.ipopt = {}``). Both use ``conf/optimizer/
-ipopt.yaml``'s Ipopt (50 iterations at most). Times are wall, build included: the shared path
+``SEQUENCE_IPOPT``, at least ``SEQUENCE_MIN_ITER`` = 100 iterations) and the shared mapped
+build that was the default before session 20 (``sequences.patterns = False``, ipopt.yaml's
+Ipopt with its 50 iterations at most). Times are wall, build included: the shared path
 builds once per sequence length and keeps it, the default once per pattern sequence (the latest
 four kept), so neither is a first call after start-up (benchmarks/confirmation.py measures that).
 Prints each sequence, the verdicts' agreement, the objectives' largest difference on sequences
@@ -43,7 +43,8 @@ SCENES = ("rubble_field", "rubble_corridor")
 def optimizers() -> dict[str, CentroidalOptimizer]:
     """{"default": the current default, "mapped": the shared mapped build of before}."""
     old = CentroidalOptimizer(ROBOT)
-    old.sequences.patterns, old.sequences.ipopt = False, {}
+    # the shared build with ipopt.yaml's options, its 50-iteration cap included
+    old.sequences.patterns, old.sequences.ipopt = False, {"max_iter": 50}
     return {"default": CentroidalOptimizer(ROBOT), "mapped": old}
 
 

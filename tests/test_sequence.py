@@ -223,3 +223,18 @@ def test_pattern_builds_are_the_default_and_the_latest_few_are_kept(robot):
     assert opt.build_count == 3  # the latest is still cached
     assert opt.solve_sequence(stances[:2], com, ZERO).feasible
     assert opt.build_count == 4  # the first was evicted: built again
+
+
+def test_sequences_run_to_at_least_100_iterations_unless_told():
+    """ipopt.yaml caps transitions at 50 Ipopt iterations, which feasible 25-contact sequences
+    reach; sequences get SEQUENCE_MIN_ITER, a larger cap of the optimizer stays, and
+    ``sequences.ipopt`` sets its own."""
+    opt = CentroidalOptimizer(Robot())
+    assert opt.config.ipopt_options["max_iter"] == 50
+    assert opt.sequences.options()["ipopt"]["max_iter"] == 100
+    reference = CentroidalOptimizer(
+        Robot(), ipopt={**opt.config.ipopt_options, "max_iter": 300}
+    )
+    assert reference.sequences.options()["ipopt"]["max_iter"] == 300
+    opt.sequences.ipopt = {"max_iter": 20}
+    assert opt.sequences.options()["ipopt"]["max_iter"] == 20

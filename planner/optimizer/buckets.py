@@ -47,6 +47,11 @@ BUCKET_INTERVALS = 1
 #: iteration (docs/optimizer.md#whole-sequence-confirmation)
 SEQUENCE_IPOPT: dict[str, Any] = {"min_refinement_steps": 0}
 
+#: Ipopt's iteration cap of whole sequences at least: 25-contact plans need up to 48 iterations
+#: (benchmarks/confirmation_paths.py), so ipopt.yaml's 50 for transitions rejected feasible ones
+#: (fast.yaml's Ipopt runs to 100 already; a larger cap of the optimizer's stays)
+SEQUENCE_MIN_ITER = 100
+
 #: per-pattern builds kept (the most recent): each plan the planner confirms has its own
 #: pattern sequence, so an unbounded cache would grow with every plan of a long run
 PATTERN_BUILDS = 4
@@ -153,9 +158,13 @@ class MappedSequences:
 
     def options(self) -> dict[str, Any]:
         """nlpsol options of sequence builds: the optimizer's Ipopt ones, ``self.ipopt`` over
-        its ``ipopt`` options."""
+        its ``ipopt`` options, and at least ``SEQUENCE_MIN_ITER`` iterations unless
+        ``self.ipopt`` sets ``max_iter``."""
         opts = dict(self._options()[1])
-        opts["ipopt"] = {**opts.get("ipopt", {}), **self.ipopt}
+        ipopt = {**opts.get("ipopt", {}), **self.ipopt}
+        if "max_iter" not in self.ipopt:
+            ipopt["max_iter"] = max(int(ipopt.get("max_iter", 3000)), SEQUENCE_MIN_ITER)
+        opts["ipopt"] = ipopt
         return opts
 
     def build(self, n_bucket: int) -> Built:
