@@ -232,9 +232,7 @@ def test_sequences_run_to_at_least_100_iterations_unless_told():
     opt = CentroidalOptimizer(Robot())
     assert opt.config.ipopt_options["max_iter"] == 50
     assert opt.sequences.options()["ipopt"]["max_iter"] == 100
-    reference = CentroidalOptimizer(
-        Robot(), ipopt={**opt.config.ipopt_options, "max_iter": 300}
-    )
+    reference = CentroidalOptimizer(Robot(), ipopt={**opt.config.ipopt_options, "max_iter": 300})
     assert reference.sequences.options()["ipopt"]["max_iter"] == 300
     opt.sequences.ipopt = {"max_iter": 20}
     assert opt.sequences.options()["ipopt"]["max_iter"] == 20
