@@ -94,7 +94,9 @@ class OptimizerConfig:
             bounds), "per_structure" (one NLP per contact pattern, inactive contacts omitted) or
             "auto": per structure up to ``per_structure_max_intervals`` intervals (transitions:
             few patterns, measured 24 % faster solves), shared beyond (sequences: one build per
-            length instead of one per sequence).
+            length instead of one per sequence). Whole sequences solved by Ipopt take the
+            mapped builds of ``CentroidalOptimizer.sequences`` instead (per contact pattern by
+            default, docs/optimizer.md#whole-sequence-confirmation).
         per_structure_max_intervals: horizon threshold of "auto" [intervals].
         solver: "ipopt" or "fatrop" (CasADi nlpsol plugin name).
         ipopt: Ipopt options (without the "ipopt." prefix), merged over the defaults
