@@ -1,6 +1,7 @@
 """Whole-sequence confirmation of learned plans, build included, in a fresh process per solve.
 
     OMP_NUM_THREADS=1 python benchmarks/confirmation.py [--repeat 3] [--baseline]
+    OMP_NUM_THREADS=1 python benchmarks/confirmation.py --screen '{"default": {}, "v": {...}}'
     python benchmarks/confirmation.py --make outputs/corridor*.json   # refresh the plan set
 
 A learned plan is confirmed by ``CentroidalOptimizer.solve_sequence`` on its stances, from the
@@ -21,6 +22,10 @@ plans, ``benchmarks/data/confirmation_plans.json``, are the first 25 contacts of
 learned planner (cdyn-mlp3x256, ``time_limit=10``) on rubble_corridor seeds 0, 3, 6 and 11 (the
 seeds up to 11 whose plans had at least 25 contacts and whose 25-contact prefix is feasible;
 seed 0 is ``make demo``'s plan). Ends with one JSON line.
+
+``--screen JSON`` screens Ipopt options for sequences instead (docs/optimizer.md, *Toward
+0.5 s*): every variant solves the plans and their first 6, 10, 14 and 18 stances in one process,
+and what it prints is iteration counts, verdicts and objectives, which load does not move.
 """
 
 from __future__ import annotations
@@ -205,6 +210,48 @@ def _print_rows(name: str, rows: list[dict], n_plans: int) -> None:
         )
 
 
+def screen_options(path: str | Path, variants: dict[str, dict], prefixes=(6, 10, 14, 18)) -> dict:
+    """Ipopt options for sequences screened by iteration count (which a machine's load does not
+    move): each variant (``sequences.ipopt`` over the default's) solves every plan and its first
+    ``prefixes`` stances in one process, warm; the first variant is the reference. Prints and
+    returns per variant the iterations, how many were not feasible, the largest objective
+    difference to the reference on problems both solve, and the total solve time [s]."""
+    from planner.optimizer import CentroidalOptimizer
+    from planner.robot import Robot
+
+    plans = json.loads(Path(path).read_text())["plans"]
+    problems = [
+        (plan_stances(p)[:k], p["com"]) for p in plans for k in (*prefixes, len(p["stances"]))
+    ]
+    out: dict = {}
+    for name, opts in variants.items():
+        opt = CentroidalOptimizer(Robot())
+        opt.sequences.ipopt = {**opt.sequences.ipopt, **opts}
+        rs = [opt.solve_sequence(st, com, np.zeros(3)) for st, com in problems]
+        ref = out[next(iter(out))]["results"] if out else rs
+        rel = [
+            abs(a.objective - b.objective) / abs(b.objective)
+            for a, b in zip(rs, ref, strict=True)
+            if a.feasible and b.feasible
+        ]
+        out[name] = {
+            "iterations": [r.iterations for r in rs],
+            "total": sum(r.iterations for r in rs),
+            "not_feasible": sum(not r.feasible for r in rs),
+            "max_rel_objective_diff": max(rel, default=0.0),
+            "solve_s": round(sum(r.solve_time_s for r in rs), 2),
+            "results": rs,
+        }
+        o = out[name]
+        print(
+            f"{name:24s} iterations {o['total']:4d} {o['iterations']}  not feasible "
+            f"{o['not_feasible']}  objective within {o['max_rel_objective_diff']:.1e}  "
+            f"solves {o['solve_s']:.2f} s",
+            flush=True,
+        )
+    return {k: {q: v for q, v in o.items() if q != "results"} for k, o in out.items()}
+
+
 def make_plans(files: list[str], out: Path = PLANS, contacts: int = 25) -> None:
     """Write the compact plan set from plan files of ``planner/run.py``."""
     plans = [compact_plan(json.loads(Path(f).read_text()), contacts) for f in files]
@@ -219,9 +266,18 @@ def main() -> None:
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--baseline", action="store_true", help="also time the per-length SX build")
     ap.add_argument("--make", nargs="+", metavar="PLAN_JSON", help="write the plan set")
+    ap.add_argument(
+        "--screen",
+        metavar="JSON",
+        help="screen sequences' Ipopt options by iterations instead, e.g. '{\"default\": {}, "
+        '"recalc_y": {"recalc_y": "yes"}}\' (the first variant is the reference)',
+    )
     args = ap.parse_args()
     if args.make:
         make_plans(args.make, Path(args.plans))
+        return
+    if args.screen:
+        print(json.dumps(screen_options(args.plans, json.loads(args.screen))))
         return
     print(json.dumps(confirmation_benchmark(args.plans, args.repeat, args.baseline)))
 
