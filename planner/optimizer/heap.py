@@ -15,7 +15,6 @@ gains nothing and never calls this. ``DYNCONTACT_KEEP_MALLOC=1`` leaves the allo
 from __future__ import annotations
 
 import ctypes
-import ctypes.util
 import os
 
 #: glibc's mallopt parameters (malloc.h)
@@ -41,11 +40,9 @@ def keep_freed_memory() -> bool:
         _done = False
         if os.environ.get("DYNCONTACT_KEEP_MALLOC", "") not in ("", "0"):
             return False
-        name = ctypes.util.find_library("c")
-        try:
-            libc = ctypes.CDLL(name) if name else None
-            mallopt = getattr(libc, "mallopt", None)
-        except OSError:
+        try:  # the process's own symbols: glibc's where it is the C library (no ldconfig call)
+            mallopt = getattr(ctypes.CDLL(None), "mallopt", None)
+        except (OSError, TypeError):
             mallopt = None
         if mallopt is not None:
             ok_mmap = mallopt(M_MMAP_THRESHOLD, MMAP_THRESHOLD) == 1
