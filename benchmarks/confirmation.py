@@ -10,8 +10,10 @@ process with a new optimizer, so that it pays everything the first confirmation 
 pays (stage functions, composition, nlpsol set-up, plugin loading), and is timed from the call:
 ``wall_s`` = ``build_s`` + ``solve_s`` + assembly and the physics check; ``cpu_s`` is the same
 span's process CPU time (less sensitive to other jobs on a shared machine). The default path
-(per contact pattern, Ipopt refining a linear solve only where its residual asks) is
-interleaved with the shared mapped build that was the default before session 20 (``mapped``:
+(per contact pattern, Ipopt refining a linear solve only where its residual asks, stopping at
+the agreement gate's accuracy: ``SEQUENCE_STOP``) is interleaved with the same solve run to
+Ipopt's tolerance (``converged``, the default of session 20), the shared mapped build that was
+the default before session 20 (``mapped``:
 one build per length, Ipopt's refinement), the same with glibc's allocator left as it is
 (``mapped_mmap``: ``DYNCONTACT_KEEP_MALLOC=1``, the path before planner.optimizer.heap) and the
 per-pattern build with Ipopt's refinement (``patterns_refine``); each confirmation reports its
@@ -88,7 +90,8 @@ def plan_stances(plan: dict) -> list:
 BEFORE = {"max_iter": 50}
 #: variants: (sequences.patterns, sequences.bucket, sequences.ipopt); None leaves the default
 VARIANTS = {
-    "default": (None, None, None),  # per pattern, refinement only where needed (session 20)
+    "default": (None, None, None),  # per pattern, no forced refinement, the acceptable stop
+    "converged": (None, None, {"min_refinement_steps": 0}),  # the default of session 20
     "mapped": (False, None, BEFORE),  # one shared build per length, Ipopt's refinement (before)
     "mapped_mmap": (False, None, BEFORE),  # the same, glibc's allocator left as is (heap.py)
     "patterns_refine": (True, None, {}),  # per pattern, Ipopt's refinement
@@ -146,7 +149,7 @@ def confirmation_benchmark(
     median / p90 over all confirmations. Returns the summary (``confirmation_25_s`` is the median
     wall time, build included)."""
     plans = json.loads(Path(path).read_text())["plans"]
-    variants = ["default", "mapped", "mapped_mmap", "patterns_refine"]
+    variants = ["default", "converged", "mapped", "mapped_mmap", "patterns_refine"]
     variants += ["sx_per_length"] * baseline
     rows: dict[str, list[dict]] = {k: [] for k in variants}
     ctx = mp.get_context("spawn")  # a new interpreter: nothing built or loaded before

@@ -7,22 +7,29 @@ import numpy as np
 
 from planner.geometry import rpy_to_matrix
 from planner.optimizer import INTEGRATION, OptimizerConfig, check_trajectory
+from planner.optimizer.buckets import SEQUENCE_STOP
 from planner.robot import EFFECTORS, Robot
 
 #: largest dynamics residual of a converged solve ([m], [m/s], [m^2/s])
 TOL_DYN = 1e-6
+#: largest violation of a whole sequence, which stops at Ipopt's acceptable level (unscaled
+#: violations up to 1e-5, ``SEQUENCE_STOP``; a margin of 2 for the checker's recomputation)
+TOL_SEQUENCE = 2 * SEQUENCE_STOP["acceptable_constr_viol_tol"]
 
 
-def assert_physical(res, robot: Robot, final_rest: bool = False) -> None:
-    """Recompute every constraint on the returned trajectory."""
+def assert_physical(
+    res, robot: Robot, final_rest: bool = False, tol_dyn: float = TOL_DYN, tol_path: float = 1e-5
+) -> None:
+    """Recompute every constraint on the returned trajectory: dynamics residuals below
+    ``tol_dyn``, path constraints (friction, CoP, torsion, reach, CoM box) below ``tol_path``."""
     traj = res.trajectory
     rep = check_trajectory(traj, robot)
     v = rep.violations
     for key in ("dynamics_com", "dynamics_lin", "dynamics_ang"):
-        assert v[key] < TOL_DYN, (key, v[key])
+        assert v[key] < tol_dyn, (key, v[key])
     for key in ("friction_cone", "friction_pyramid", "normal_force", "cop", "torsion"):
-        assert v[key] < 1e-5, (key, v[key])
-    assert v["reach"] < 1e-5 and v["com_box"] < 1e-5
+        assert v[key] < tol_path, (key, v[key])
+    assert v["reach"] < tol_path and v["com_box"] < tol_path
     assert traj.integration == INTEGRATION == res.integration
     # Direct spot checks, independent of the checker's code paths.
     act = traj.active

@@ -14,7 +14,7 @@ from planner.optimizer import (
     check_trajectory,
 )
 from planner.robot import Robot
-from tests.physics import assert_physical, objective_from_trajectory
+from tests.physics import TOL_SEQUENCE, assert_physical, objective_from_trajectory
 from tests.problems import (
     flat_stance,
     foot,
@@ -190,7 +190,7 @@ def test_sequence_walk_ends_at_rest(opt, robot):
         stances.append(stances[-1].with_contact(step(stances[-1], e, 0.3 if i else 0.15)[1]))
     res = opt.solve_sequence(stances, nominal_com(st, robot), [0.1, 0.0, 0.0])
     assert res.feasible, res.message
-    assert_physical(res, robot, final_rest=True)
+    assert_physical(res, robot, True, tol_dyn=TOL_SEQUENCE, tol_path=TOL_SEQUENCE)
     np.testing.assert_allclose(res.com_vel, 0.0, atol=1e-8)
     assert res.trajectory.n_intervals == 3 * 10 + 5
 

@@ -7,13 +7,19 @@ import numpy as np
 import pytest
 
 from planner.optimizer import CentroidalOptimizer, OptimizerConfig
-from planner.optimizer.buckets import MappedSequences, pad_arguments, truncated
+from planner.optimizer.buckets import (
+    SEQUENCE_IPOPT,
+    SEQUENCE_REFINE,
+    MappedSequences,
+    pad_arguments,
+    truncated,
+)
 from planner.optimizer.patterns import compose_patterns, groups, pattern_layout
 from planner.optimizer.problem import assemble, build_nlp
 from planner.optimizer.schedule import build_schedule
 from planner.optimizer.sequence import compose, shared_layout, stage_functions
 from planner.robot import Robot
-from tests.physics import assert_physical, objective_from_trajectory
+from tests.physics import TOL_SEQUENCE, assert_physical, objective_from_trajectory
 from tests.problems import flat_stance, nominal_com, slope_stance, step, wall_palm
 
 ZERO = np.zeros(3)
@@ -115,7 +121,8 @@ def test_pattern_nlp_is_the_per_structure_build(robot):
 @pytest.mark.parametrize("kind", ["walk", "palm_walk", "slope"])
 def test_same_optimum_as_the_direct_build(robot, kind, patterns):
     """The mapped NLP (shared or per pattern) is the direct one: same objective (rel 1e-6),
-    same trajectory, and the physics recomputed from the returned arrays holds."""
+    same trajectory, and the physics recomputed from the returned arrays holds (both solved to
+    Ipopt's tolerance: without the sequences' acceptable stop)."""
     if kind == "slope":
         st = slope_stance(np.deg2rad(10.0), mu=0.6)
         stances = [st, st.with_contact(step(st, "left_foot", 0.15)[1])]
@@ -124,7 +131,7 @@ def test_same_optimum_as_the_direct_build(robot, kind, patterns):
     com, vel = nominal_com(stances[0], robot), np.array([0.1, 0.0, 0.0])
     ref = direct(robot).solve_sequence(stances, com, vel)
     opt = CentroidalOptimizer(robot)
-    opt.sequences.patterns = patterns
+    opt.sequences.patterns, opt.sequences.ipopt = patterns, dict(SEQUENCE_REFINE)
     res = opt.solve_sequence(stances, com, vel)
     sched = build_schedule(stances, robot, opt.config, settle=True)
     key = ("sequence_patterns", sched.masks()) if patterns else ("sequence", len(sched.masks()))
@@ -142,6 +149,38 @@ def test_same_optimum_as_the_direct_build(robot, kind, patterns):
     assert res.transition_starts == ref.transition_starts
 
 
+def test_acceptable_stop_is_within_the_agreement_gate(robot):
+    """The sequences' acceptable stop (SEQUENCE_STOP) against the solve run to Ipopt's tolerance
+    on the same per-pattern build: the same verdicts, objectives within the gate's 1e-3 relative,
+    the CoM at every knot within 1 mm and its velocity within 1 mm/s, the physics recomputed
+    from the returned arrays, never more iterations, and fewer where the stop fires."""
+    st = slope_stance(np.deg2rad(10.0), mu=0.6)
+    problems = [
+        walk(3),
+        walk(3, palm=True),
+        [st, st.with_contact(step(st, "left_foot", 0.15)[1])],
+    ]
+    converged = CentroidalOptimizer(robot)
+    converged.sequences.ipopt = dict(SEQUENCE_REFINE)
+    opt = CentroidalOptimizer(robot)
+    fired = 0
+    for stances in problems:
+        com, vel = nominal_com(stances[0], robot), np.array([0.1, 0.0, 0.0])
+        ref = converged.solve_sequence(stances, com, vel)
+        res = opt.solve_sequence(stances, com, vel)
+        assert ref.feasible and res.feasible, (ref.message, res.message)
+        assert res.objective == pytest.approx(ref.objective, rel=1e-3)
+        np.testing.assert_allclose(res.trajectory.com, ref.trajectory.com, atol=1e-3)
+        vel_diff = (res.trajectory.lin_mom - ref.trajectory.lin_mom) / robot.mass
+        assert np.abs(vel_diff).max() <= 1e-3
+        assert_physical(res, robot, True, tol_dyn=TOL_SEQUENCE, tol_path=TOL_SEQUENCE)
+        assert res.iterations <= ref.iterations
+        if res.status == "Solved_To_Acceptable_Level":
+            fired += 1
+            assert res.iterations < ref.iterations
+    assert fired >= 1
+
+
 def test_shorter_sequence_in_a_bucket_and_two_lengths_share_one_build(robot):
     """Bucket of 40 intervals: sequences of 25 and 35 intervals both solve in the one build, the
     padding adds nothing to the objective (the direct build's optimum within solver
@@ -157,7 +196,7 @@ def test_shorter_sequence_in_a_bucket_and_two_lengths_share_one_build(robot):
         assert res.feasible, res.message
         assert res.trajectory.n_intervals == 10 * moves + 5 < 40
         assert res.objective == pytest.approx(want.objective, rel=1e-4)
-        assert_physical(res, robot, final_rest=True)
+        assert_physical(res, robot, True, tol_dyn=TOL_SEQUENCE, tol_path=TOL_SEQUENCE)
         assert res.objective == pytest.approx(
             objective_from_trajectory(res.trajectory, robot, opt.config), rel=1e-6
         )
@@ -207,7 +246,8 @@ def test_pattern_builds_are_the_default_and_the_latest_few_are_kept(robot):
     pattern sequences stay cached (each confirmed plan has its own), and the build time of
     those dropped still counts in ``build_time_s``."""
     opt = CentroidalOptimizer(robot)
-    assert opt.sequences.patterns and opt.sequences.ipopt == {"min_refinement_steps": 0}
+    assert opt.sequences.patterns and opt.sequences.ipopt == SEQUENCE_IPOPT
+    assert SEQUENCE_IPOPT["min_refinement_steps"] == 0
     assert opt.sequences.pattern_builds == 4
     opt.sequences.pattern_builds = 2
     stances = walk(4)

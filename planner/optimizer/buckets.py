@@ -41,11 +41,31 @@ from .sequence import ALL, NG_KNOT, StageFunctions, compose, shared_layout, stag
 #: iterates and cost 13 % per iteration for 15 padded intervals, a build ~0.1 s (cached per length)
 BUCKET_INTERVALS = 1
 
-#: Ipopt options of whole sequences over the optimizer's. ``min_refinement_steps: 0`` refines
+#: Linear solves of whole sequences: ``min_refinement_steps: 0`` refines
 #: a linear solve only where its residual asks for it (Ipopt's ``residual_ratio_max``), not at
 #: least once: the same iterates and optima (objectives within 2e-15) at 0-20 % less time per
 #: iteration (docs/optimizer.md#whole-sequence-confirmation)
-SEQUENCE_IPOPT: dict[str, Any] = {"min_refinement_steps": 0}
+SEQUENCE_REFINE: dict[str, Any] = {"min_refinement_steps": 0}
+
+#: Ipopt's "acceptable" stop of whole sequences, at the agreement gate's accuracy (1e-3 relative
+#: objective, 1 mm, 1 mm/s): an iterate whose objective changed by at most 1e-4 relative, with
+#: unscaled constraint violation <= 1e-5 and complementarity <= 1e-4, ends the solve
+#: (``Solved_To_Acceptable_Level``; the checker still recomputes every constraint). The scaled
+#: overall error is left out (``acceptable_tol`` 1e20): its dual part stays at 1e-2 to 1e-1 in the
+#: interior-point tail until the last full step, and that tail moves the objective by about 3e-4.
+#: On 84 learned-planner sequences: 13 % fewer iterations, the same 84 verdicts, objectives within
+#: 3.2e-5 relative and every knot's CoM within 0.71 mm of the converged solve's
+#: (docs/optimizer.md#whole-sequence-confirmation)
+SEQUENCE_STOP: dict[str, Any] = {
+    "acceptable_tol": 1e20,
+    "acceptable_iter": 1,
+    "acceptable_obj_change_tol": 1e-4,
+    "acceptable_constr_viol_tol": 1e-5,
+    "acceptable_compl_inf_tol": 1e-4,
+}
+
+#: Ipopt options of whole sequences over the optimizer's: the refinement rule and the stop above
+SEQUENCE_IPOPT: dict[str, Any] = {**SEQUENCE_REFINE, **SEQUENCE_STOP}
 
 #: Ipopt's iteration cap of whole sequences at least: 25-contact plans need up to 48 iterations
 #: (benchmarks/confirmation_paths.py), so ipopt.yaml's 50 for transitions rejected feasible ones
