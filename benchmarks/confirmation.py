@@ -1,7 +1,7 @@
 """Whole-sequence confirmation of learned plans, build included, in a fresh process per solve.
 
     OMP_NUM_THREADS=1 python benchmarks/confirmation.py [--repeat 3] [--baseline]
-    OMP_NUM_THREADS=1 python benchmarks/confirmation.py --screen '{"default": {}, "v": {...}}'
+    OMP_NUM_THREADS=1 python benchmarks/confirmation.py [--converged] --screen '{"default": {}, "v": {...}}'
     python benchmarks/confirmation.py --make outputs/corridor*.json   # refresh the plan set
 
 A learned plan is confirmed by ``CentroidalOptimizer.solve_sequence`` on its stances, from the
@@ -27,7 +27,8 @@ seed 0 is ``make demo``'s plan). Ends with one JSON line.
 
 ``--screen JSON`` screens Ipopt options for sequences instead (docs/optimizer.md, *Toward
 0.5 s*): every variant solves the plans and their first 6, 10, 14 and 18 stances in one process,
-and what it prints is iteration counts, verdicts and objectives, which load does not move.
+and what it prints is iteration counts, verdicts and objectives, which load does not move;
+``--converged`` puts the variants over the solve to Ipopt's tolerance (no acceptable stop).
 """
 
 from __future__ import annotations
@@ -213,13 +214,20 @@ def _print_rows(name: str, rows: list[dict], n_plans: int) -> None:
         )
 
 
-def screen_options(path: str | Path, variants: dict[str, dict], prefixes=(6, 10, 14, 18)) -> dict:
+def screen_options(
+    path: str | Path,
+    variants: dict[str, dict],
+    prefixes=(6, 10, 14, 18),
+    converged: bool = False,
+) -> dict:
     """Ipopt options for sequences screened by iteration count (which a machine's load does not
-    move): each variant (``sequences.ipopt`` over the default's) solves every plan and its first
+    move): each variant (``sequences.ipopt`` over the default's, or over ``SEQUENCE_REFINE``
+    alone, the solve to Ipopt's tolerance, if ``converged``) solves every plan and its first
     ``prefixes`` stances in one process, warm; the first variant is the reference. Prints and
     returns per variant the iterations, how many were not feasible, the largest objective
     difference to the reference on problems both solve, and the total solve time [s]."""
     from planner.optimizer import CentroidalOptimizer
+    from planner.optimizer.buckets import SEQUENCE_REFINE
     from planner.robot import Robot
 
     plans = json.loads(Path(path).read_text())["plans"]
@@ -229,7 +237,8 @@ def screen_options(path: str | Path, variants: dict[str, dict], prefixes=(6, 10,
     out: dict = {}
     for name, opts in variants.items():
         opt = CentroidalOptimizer(Robot())
-        opt.sequences.ipopt = {**opt.sequences.ipopt, **opts}
+        base = dict(SEQUENCE_REFINE) if converged else opt.sequences.ipopt
+        opt.sequences.ipopt = {**base, **opts}
         rs = [opt.solve_sequence(st, com, np.zeros(3)) for st, com in problems]
         ref = out[next(iter(out))]["results"] if out else rs
         rel = [
@@ -275,12 +284,18 @@ def main() -> None:
         help="screen sequences' Ipopt options by iterations instead, e.g. '{\"default\": {}, "
         '"recalc_y": {"recalc_y": "yes"}}\' (the first variant is the reference)',
     )
+    ap.add_argument(
+        "--converged",
+        action="store_true",
+        help="with --screen: variants over the solve to Ipopt's tolerance (no acceptable stop)",
+    )
     args = ap.parse_args()
     if args.make:
         make_plans(args.make, Path(args.plans))
         return
     if args.screen:
-        print(json.dumps(screen_options(args.plans, json.loads(args.screen))))
+        variants = json.loads(args.screen)
+        print(json.dumps(screen_options(args.plans, variants, converged=args.converged)))
         return
     print(json.dumps(confirmation_benchmark(args.plans, args.repeat, args.baseline)))
 
