@@ -1,7 +1,7 @@
 """Whole-sequence confirmation of learned plans, build included, in a fresh process per solve.
 
     OMP_NUM_THREADS=1 python benchmarks/confirmation.py [--repeat 3] [--baseline]
-    OMP_NUM_THREADS=1 python benchmarks/confirmation.py [--converged] --screen '{"default": {}, "v": {...}}'
+    OMP_NUM_THREADS=1 python benchmarks/confirmation.py [--converged] --screen '{"v": {...}}'
     python benchmarks/confirmation.py --make outputs/corridor*.json   # refresh the plan set
 
 A learned plan is confirmed by ``CentroidalOptimizer.solve_sequence`` on its stances, from the
