@@ -12,9 +12,11 @@ from planner.robot import EFFECTORS, Robot
 
 #: largest dynamics residual of a converged solve ([m], [m/s], [m^2/s])
 TOL_DYN = 1e-6
-#: largest violation of a whole sequence, which stops at Ipopt's acceptable level (unscaled
-#: violations up to 1e-5, ``SEQUENCE_STOP``; a margin of 2 for the checker's recomputation)
-TOL_SEQUENCE = 2 * SEQUENCE_STOP["acceptable_constr_viol_tol"]
+#: largest recomputed residual of a whole sequence, which stops at Ipopt's acceptable level
+#: (``SEQUENCE_STOP``: NLP rows violated by up to v = 1e-5). A dynamics residual adds a gap
+#: row's violation (state units) to the wrench-sum rows' (body weights, entering the state
+#: through dt |g| ~ 1.96): at most v (1 + dt |g|), about 3e-5
+TOL_SEQUENCE = SEQUENCE_STOP["acceptable_constr_viol_tol"] * (1.0 + OptimizerConfig().dt * 9.81)
 
 
 def assert_physical(

@@ -21,6 +21,7 @@ from planner.run import run
 from planner.scenes import make_scene
 from planner.transitions import TransitionModel
 from tests.conftest import CONF
+from tests.physics import TOL_SEQUENCE
 from tests.problems import flat_env
 
 ROBOT = Robot()
@@ -221,7 +222,8 @@ def _check_physics(data: dict, robot: Robot) -> None:
     res = dynamics_residuals(
         times, com, lin, ang, force, cop_w, tq_w, robot.mass, np.asarray(data["robot"]["gravity"])
     )
-    assert max(float(np.abs(r).max()) for r in res) < 1e-6
+    # whole sequences stop at Ipopt's acceptable level (SEQUENCE_STOP): residuals up to ~3e-5
+    assert max(float(np.abs(r).max()) for r in res) < TOL_SEQUENCE
     assert np.abs(lin[-1] / robot.mass).max() < 1e-6  # comes to rest
     assert env.goal.contains(
         np.mean(
