@@ -16,7 +16,9 @@ TOL_DYN = 1e-6
 #: (``SEQUENCE_STOP``: NLP rows violated by up to v = 1e-5). A dynamics residual adds a gap
 #: row's violation (state units) to the wrench-sum rows' (body weights, entering the state
 #: through dt |g| ~ 1.96): at most v (1 + dt |g|), about 3e-5
-TOL_SEQUENCE = SEQUENCE_STOP["acceptable_constr_viol_tol"] * (1.0 + OptimizerConfig().dt * 9.81)
+TOL_SEQUENCE = SEQUENCE_STOP["acceptable_constr_viol_tol"] * (
+    1.0 + OptimizerConfig().dt * float(np.linalg.norm(Robot().gravity))
+)
 
 
 def assert_physical(

@@ -55,7 +55,7 @@ SEQUENCE_REFINE: dict[str, Any] = {"min_refinement_steps": 0}
 #: interior-point tail until the last full step, and that tail moves the objective by about 3e-4.
 #: On 84 learned-planner sequences: 13 % fewer iterations, the same 84 verdicts, objectives within
 #: 3.2e-5 relative and every knot's CoM within 0.71 mm of the converged solve's
-#: (docs/optimizer.md#whole-sequence-confirmation)
+#: (docs/optimizer.md#session-21-the-acceptable-stop-and-what-else-was-measured)
 SEQUENCE_STOP: dict[str, Any] = {
     "acceptable_tol": 1e20,
     "acceptable_iter": 1,
