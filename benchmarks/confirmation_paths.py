@@ -31,6 +31,7 @@ import time
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import numpy as np
+from agreement import TOL_COM, TOL_OBJ, TOL_VEL
 
 from models.resolve import resolve_model
 from planner.bundle import load_bundle
@@ -97,13 +98,13 @@ def run(seeds: int, latest: int) -> dict:
 
 def gate(rows: list[dict], ref: str = "converged") -> dict:
     """The default against ``ref`` on the sequences both confirm: the share within the agreement
-    gate (objective 1e-3 relative, CoM at every knot 1 mm, velocity 1 mm/s) and the largest
-    differences."""
+    gate (benchmarks/agreement.py's tolerances: objective 1e-3 relative, CoM at every knot 1 mm,
+    velocity 1 mm/s) and the largest differences."""
     both = [r for r in rows if r["default"][0] and r[ref][0]]
     rel = np.array([abs(r["default"][1] - r[ref][1]) / abs(r[ref][1]) for r in both])
     com = np.array([np.abs(r["default"][4] - r[ref][4]).max() for r in both])
     vel = np.array([np.abs(r["default"][5] - r[ref][5]).max() for r in both])
-    ok = (rel <= 1e-3) & (com <= 1e-3) & (vel <= 1e-3)
+    ok = (rel <= TOL_OBJ) & (com <= TOL_COM) & (vel <= TOL_VEL)
     return {
         f"same_verdict_{ref}": sum(r["default"][0] == r[ref][0] for r in rows),
         f"feasible_{ref}": sum(r[ref][0] for r in rows),
