@@ -14,6 +14,10 @@ walks cost against v3's; ``no_momentum``: the fast path without its momentum cer
 ``--set`` overrides apply to the generator under test only. One-worker runs also report CPU
 time (time.process_time: the worker is this process), which a machine shared with other work
 inflates less than wall time.
+``--warmup N`` first runs N rows of each category with each one-worker generator in this
+process, untimed, so that (a) and its baseline are timed after their NLP builds, solver
+set-ups and first scenes: the steady state of a long build, which pays those once per worker
+process (benchmarks/README.md gives both).
 ``--one-worker`` runs (a) and its baseline only. Prints per-category rates, time per optimizer
 solve, the share of solves kept as rows and the feasible share, and ends with one JSON line.
 `rows_per_s_per_core` counts every labelled row a run writes (with keep_steering, its
@@ -157,6 +161,13 @@ def main() -> None:
         "e.g. optimizer.ipopt_from_speed=0.2; repeatable",
     )
     ap.add_argument(
+        "--warmup",
+        type=int,
+        default=0,
+        help="untimed rows of each category per one-worker generator first (0: none; the "
+        "timed runs then include the process's NLP builds)",
+    )
+    ap.add_argument(
         "--build-rows",
         type=int,
         default=0,
@@ -175,12 +186,15 @@ def main() -> None:
     for mode in modes:
         for k in cats:  # the baseline interleaved: both see the same load on a shared machine
             for executor, workers, opt in mode:
+                if args.warmup and executor == "local" and workers == 1:  # in this process
+                    with tempfile.TemporaryDirectory() as out:
+                        run_once(k, args.warmup, executor, workers, out, opt, tuple(args.set))
                 with tempfile.TemporaryDirectory() as out:
                     r = run_once(k, args.rows, executor, workers, out, opt, tuple(args.set))
                 results.append(r)
                 print(line(r), flush=True)
     build = time_build(args.build_rows) if args.build_rows else None
-    print(json.dumps(summarize(results, cats, args.rows, cores, build)))
+    print(json.dumps({**summarize(results, cats, args.rows, cores, build), "warmup": args.warmup}))
 
 
 def line(r: dict) -> str:

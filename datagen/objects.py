@@ -32,9 +32,18 @@ def robot_and_optimizer(cfg: dict):
 
 def build_scene(env_cfg: Mapping, seed: int) -> Environment:
     """``instantiate(env_cfg, seed=seed)`` without Hydra's per-call config handling (a unit draws
-    a scene for every redraw): the bound config is plain JSON, and with only scalar arguments the
-    target's call is the same; other configs still go through Hydra."""
+    a scene for every redraw): the bound config is plain JSON, and with arguments that are
+    scalars or lists of scalars (dataset v4's ``wall_distance``) the target's call is the same
+    (Hydra would pass a list as a ListConfig of the same values); other configs still go
+    through Hydra."""
     kwargs = {k: v for k, v in env_cfg.items() if k != "_target_"}
-    if "_target_" not in env_cfg or any(isinstance(v, (Mapping, list)) for v in kwargs.values()):
+    if "_target_" not in env_cfg or not all(map(_plain, kwargs.values())):
         return instantiate(env_cfg, seed=seed)
     return get_method(env_cfg["_target_"])(**{**kwargs, "seed": seed})
+
+
+def _plain(v) -> bool:
+    """A scalar, or a list of scalars: an argument Hydra passes through unchanged in value."""
+    if isinstance(v, (list, tuple)):
+        return all(isinstance(x, (bool, int, float, str)) or x is None for x in v)
+    return not isinstance(v, Mapping)

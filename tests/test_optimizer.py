@@ -403,14 +403,22 @@ def test_reach_certificate_rejects_only_the_unreachable(fast, reference, robot):
         assert not reference.solve_transition(st, move, com, ZERO).feasible
 
 
-def test_a_stalled_fast_solve_falls_back_to_ipopt(robot, step_result):
+def test_a_stalled_fast_solve_falls_back_to_ipopt(robot, step_result, monkeypatch):
+    import planner.optimizer.outcome as outcome
+
+    checked = []
+    check = outcome.check_trajectory
+    monkeypatch.setattr(outcome, "check_trajectory", lambda *a: checked.append(1) or check(*a))
     st = flat_stance()
     prob = (st, step(st, "left_foot", 0.3), nominal_com(st, robot), ZERO)
     capped = {"solver_options": {"fatrop": {"max_iter": 3}}}
     res = _from_conf(robot, "fast", **capped).solve_transition(*prob)
     assert res.feasible and res.solver == "ipopt_fallback" and res.iterations > 3
     assert res.objective == pytest.approx(step_result.objective, rel=1e-9)
+    assert len(checked) == 1  # Ipopt's solution; fatrop's stalled iterate is not read
     res = _from_conf(robot, "fast", **capped, fallback="none").solve_transition(*prob)
     assert not res.feasible and res.solver == "fatrop"
+    # without a fallback the failed iterate is the answer: rebuilt and checked as before
+    assert len(checked) == 2 and res.trajectory is not None and res.violations
     with pytest.raises(ConfigError, match="'none' or 'ipopt'"):
         CentroidalOptimizer(robot, fallback="snopt")

@@ -96,32 +96,37 @@ class MomentumLP:
 
 
 class _Rows:
-    """Sparse rows built from dense blocks on a few columns, with their lower and upper bounds."""
+    """Sparse rows built from dense blocks on a few columns, with their lower and upper bounds.
+
+    ``add`` records plain lists and the matrix is assembled once: a schedule's LP has about 50
+    blocks, and numpy's per-call cost on each took as long as HiGHS's solve of the LP."""
 
     def __init__(self) -> None:
-        self.i: list[np.ndarray] = []
-        self.j: list[np.ndarray] = []
+        self.cols: list[int] = []  # every entry's column, row by row
+        self.width: list[int] = []  # entries per row
         self.v: list[np.ndarray] = []
-        self.lo: list[np.ndarray] = []
-        self.hi: list[np.ndarray] = []
+        self.lo: list[float] = []
+        self.hi: list[float] = []
         self.n = 0
 
     def add(self, cols, block, lo, hi) -> None:
-        """Rows ``lo <= block @ x[cols] <= hi``; block is (m, len(cols))."""
+        """Rows ``lo <= block @ x[cols] <= hi``; block is (m, len(cols)), lo and hi scalars or
+        (m,)."""
         block = np.atleast_2d(np.asarray(block, dtype=float))
-        m = block.shape[0]
-        self.i.append(np.repeat(np.arange(self.n, self.n + m), block.shape[1]))
-        self.j.append(np.tile(np.asarray(cols, dtype=int), m))
+        m, w = block.shape
+        self.cols.extend(list(cols) * m)
+        self.width.extend([w] * m)
         self.v.append(block.ravel())
-        self.lo.append(np.broadcast_to(np.asarray(lo, dtype=float), (m,)))
-        self.hi.append(np.broadcast_to(np.asarray(hi, dtype=float), (m,)))
+        for out, b in ((self.lo, lo), (self.hi, hi)):
+            out.extend([float(b)] * m if isinstance(b, float) else np.asarray(b, float).tolist())
         self.n += m
 
     def matrix(self, n: int) -> tuple[csc_matrix, np.ndarray, np.ndarray]:
-        i, j, v = (np.concatenate(x) for x in (self.i, self.j, self.v))
-        a = coo_matrix((v, (i, j)), shape=(self.n, n)).tocsc()
+        i = np.repeat(np.arange(self.n), self.width)
+        j = np.array(self.cols, dtype=int)
+        a = coo_matrix((np.concatenate(self.v), (i, j)), shape=(self.n, n)).tocsc()
         a.sort_indices()
-        return a, np.concatenate(self.lo), np.concatenate(self.hi)
+        return a, np.array(self.lo, dtype=float), np.array(self.hi, dtype=float)
 
 
 def build_momentum_lp(

@@ -35,6 +35,7 @@ def checked_solve(
     name: str,
     robot: Robot,
     config: OptimizerConfig,
+    resolved_on_failure: bool = False,
 ) -> TransitionResult:
     """One nlpsol call on assembled arguments, its trajectory rebuilt and checked
     (:func:`check_trajectory`): feasible only if the solver succeeded and every constraint
@@ -47,6 +48,10 @@ def checked_solve(
         args: nlpsol arguments (x0, bounds, p, multipliers).
         name: the solver's name in the result (``fatrop``, ``ipopt``, ``ipopt_fallback``, ...).
         robot, config: what the trajectory is rebuilt and checked with.
+        resolved_on_failure: the caller solves again when the solver reports a failure (the
+            fast path's fallback), so the failed iterate is never read: it is then neither
+            rebuilt nor checked, and the result carries only the status, the iterations and
+            the solve time.
     """
     t0 = time.perf_counter()
     sol = solver(**args)
@@ -54,6 +59,12 @@ def checked_solve(
     stats = solver.stats()
     status = str(stats.get("return_status", "unknown"))
     success = bool(stats.get("success", False)) or status in SUCCESS
+    if resolved_on_failure and not success:
+        # about a third of a category 0 run's fatrop solves stall; their check was 4 % of a row
+        res = TransitionResult.failed(status, f"solver: {status}")
+        res.iterations = int(stats.get("iter_count", -1))
+        res.solve_time_s, res.solver = solve_s, name
+        return res
     x = np.asarray(sol["x"]).ravel()
     traj = make_trajectory(built.layout, sched, robot, config, x)
     report = check_trajectory(traj, robot)

@@ -309,7 +309,7 @@ class CentroidalOptimizer:
         if direct:
             res = self._run(self.fallback_solver(built.key), built, sched, args, "ipopt_direct")
         else:
-            res = self._run(built.solver, built, sched, args, built.plugin)
+            res = self._run(built.solver, built, sched, args, built.plugin, resolved=fast)
             if not res.feasible and fast:
                 res = self._after_fast_failure(res, built, sched, args, com_w, vel_w)
         res.solve_time_s += check_s
@@ -317,10 +317,17 @@ class CentroidalOptimizer:
         return res
 
     def _run(
-        self, solver: ca.Function, built: Built, sched: Schedule, args: dict, name: str
+        self,
+        solver: ca.Function,
+        built: Built,
+        sched: Schedule,
+        args: dict,
+        name: str,
+        resolved: bool = False,
     ) -> TransitionResult:
-        """:func:`checked_solve` with this optimizer's robot and config."""
-        return checked_solve(solver, built, sched, args, name, self.robot, self.config)
+        """:func:`checked_solve` with this optimizer's robot and config (``resolved``: a failure
+        is solved again, see its ``resolved_on_failure``)."""
+        return checked_solve(solver, built, sched, args, name, self.robot, self.config, resolved)
 
     def _after_fast_failure(
         self,
