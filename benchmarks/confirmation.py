@@ -89,10 +89,11 @@ def plan_stances(plan: dict) -> list:
 
 #: sequences' Ipopt options before session 20: ipopt.yaml's (its cap of 50 iterations)
 BEFORE = {"max_iter": 50}
-#: variants: (sequences.patterns, sequences.bucket, sequences.ipopt); None leaves the default
+#: variants: (sequences.patterns, sequences.bucket, sequences.ipopt); None leaves the default,
+#: "refine" is buckets.SEQUENCE_REFINE (imported with the planner, in the confirming process)
 VARIANTS = {
     "default": (None, None, None),  # per pattern, no forced refinement, the acceptable stop
-    "converged": (None, None, {"min_refinement_steps": 0}),  # the default of session 20
+    "converged": (None, None, "refine"),  # without the acceptable stop: session 20's default
     "mapped": (False, None, BEFORE),  # one shared build per length, Ipopt's refinement (before)
     "mapped_mmap": (False, None, BEFORE),  # the same, glibc's allocator left as is (heap.py)
     "patterns_refine": (True, None, {}),  # per pattern, Ipopt's refinement
@@ -104,6 +105,7 @@ def confirm(plan: dict, variant: str = "patterns") -> dict:
     """Confirm one plan with a new optimizer in a ``VARIANTS`` build; times [s] of the whole
     call and of its parts, and the result (objective, final CoM [m])."""
     from planner.optimizer import CentroidalOptimizer
+    from planner.optimizer.buckets import SEQUENCE_REFINE
     from planner.robot import Robot
 
     if variant == "mapped_mmap":  # a fresh process: decided at its first confirmation
@@ -112,6 +114,7 @@ def confirm(plan: dict, variant: str = "patterns") -> dict:
     t0, c0 = time.perf_counter(), time.process_time()
     opt = CentroidalOptimizer(Robot())
     patterns, bucket, ipopt = VARIANTS[variant]
+    ipopt = dict(SEQUENCE_REFINE) if ipopt == "refine" else ipopt
     if patterns is not None:
         opt.sequences.patterns = patterns
     if ipopt is not None:

@@ -16,7 +16,7 @@ from datagen.rows import row_problem
 from planner.contact import Contact
 from planner.errors import ConfigError
 from planner.optimizer import CentroidalOptimizer, OptimizerConfig, check_trajectory
-from planner.optimizer.momentum import MomentumCertifier, build_momentum_lp
+from planner.optimizer.momentum import MomentumCertifier, _Rows, build_momentum_lp
 from planner.optimizer.schedule import build_schedule, transition_schedule
 from planner.robot import EFFECTORS, Robot
 from tests.problems import flat_stance, nominal_com, slope_stance, step, wall_palm
@@ -168,3 +168,18 @@ def test_a_whole_sequence_is_a_point_of_its_lp(robot, config):
     y = x.copy()
     y[6 * sched.n_intervals + 3] += 0.1  # moving at the end: the rest bound binds
     assert lp.violation(y) > 0.05
+
+
+def test_rows_are_their_blocks_with_explicit_zeros():
+    """_Rows puts each block on its columns, row after row, with scalar or per-row bounds, and
+    keeps a block's zeros as entries: the sparsity pattern (a HiGHS solver's key) is the
+    blocks', whatever their values."""
+    rows = _Rows()
+    rows.add([0, 2], [[1.0, 2.0]], -1.0, 1.0)
+    rows.add([1, 2, 3], np.arange(6.0).reshape(2, 3), np.array([0.0, 1.0]), np.inf)
+    a, lo, hi = rows.matrix(4)
+    want = [[1.0, 0.0, 2.0, 0.0], [0.0, 0.0, 1.0, 2.0], [0.0, 3.0, 4.0, 5.0]]
+    np.testing.assert_array_equal(a.toarray(), want)
+    assert a.nnz == 8 and a.has_sorted_indices  # the zero at (1, 1) is an entry
+    np.testing.assert_array_equal(lo, [-1.0, 0.0, 1.0])
+    np.testing.assert_array_equal(hi, [1.0, np.inf, np.inf])

@@ -118,7 +118,8 @@ class _Rows:
         self.width.extend([w] * m)
         self.v.append(block.ravel())
         for out, b in ((self.lo, lo), (self.hi, hi)):
-            out.extend([float(b)] * m if isinstance(b, float) else np.asarray(b, float).tolist())
+            scalar = isinstance(b, (int, float))
+            out.extend([float(b)] * m if scalar else np.asarray(b, dtype=float).tolist())
         self.n += m
 
     def matrix(self, n: int) -> tuple[csc_matrix, np.ndarray, np.ndarray]:
