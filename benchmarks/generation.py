@@ -175,6 +175,8 @@ def main() -> None:
         "against ten separate single-category runs, one worker",
     )
     args = ap.parse_args()
+    if args.warmup < 0:
+        ap.error(f"--warmup: untimed rows per category must be >= 0, got {args.warmup}")
     os.environ["OMP_NUM_THREADS"] = "1"
     cores = os.cpu_count() or 1
     cats = [int(c) for c in args.categories.split(",")]
