@@ -1,7 +1,7 @@
 """Data generation throughput: labelled rows per second per core, local and on Ray.
 
     python benchmarks/generation.py [--rows 600] [--categories 0,4,7] [--no-ray] [--one-worker]
-        [--baseline ipopt] [--set optimizer.ipopt_from_speed=0.2]
+        [--baseline ipopt] [--set optimizer.ipopt_from_speed=0.2] [--warmup 50] [--build-rows N]
 
 Runs the real generator (datagen.generate, conf/generate.yaml's defaults) into a temporary
 folder for each category with (a) the local executor and one worker, (b) the local executor

@@ -34,10 +34,11 @@ def build_scene(env_cfg: Mapping, seed: int) -> Environment:
     """``instantiate(env_cfg, seed=seed)`` without Hydra's per-call config handling (a unit draws
     a scene for every redraw): the bound config is plain JSON, and with arguments that are
     scalars or lists of scalars (dataset v4's ``wall_distance``) the target's call is the same
-    (Hydra would pass a list as a ListConfig of the same values); other configs still go
-    through Hydra."""
+    (Hydra would pass a list as a ListConfig of the same values); other configs, and any with
+    Hydra's own keys (``_args_``, ``_partial_``, ...), still go through Hydra."""
     kwargs = {k: v for k, v in env_cfg.items() if k != "_target_"}
-    if "_target_" not in env_cfg or not all(map(_plain, kwargs.values())):
+    hydra_keys = any(k.startswith("_") for k in kwargs)  # _args_, _partial_, _convert_, ...
+    if "_target_" not in env_cfg or hydra_keys or not all(map(_plain, kwargs.values())):
         return instantiate(env_cfg, seed=seed)
     return get_method(env_cfg["_target_"])(**{**kwargs, "seed": seed})
 

@@ -31,4 +31,5 @@ def test_plain_configs_skip_hydra(tmp_path, monkeypatch):
     assert len(build_scene(env_cfg, 3).surfaces) > 0
     assert calls == []
     build_scene({**env_cfg, "extra": {"a": 1}}, 3)
-    assert len(calls) == 1
+    build_scene({**env_cfg, "_partial_": False}, 3)
+    assert len(calls) == 2

@@ -183,3 +183,7 @@ def test_rows_are_their_blocks_with_explicit_zeros():
     assert a.nnz == 8 and a.has_sorted_indices  # the zero at (1, 1) is an entry
     np.testing.assert_array_equal(lo, [-1.0, 0.0, 1.0])
     np.testing.assert_array_equal(hi, [1.0, np.inf, np.inf])
+    rows.add([0], [[1.0], [2.0]], np.float32(0.5), np.array([3.0]))  # numpy scalar, (1,)
+    _, lo, hi = rows.matrix(4)
+    np.testing.assert_array_equal(lo[3:], [0.5, 0.5])
+    np.testing.assert_array_equal(hi[3:], [3.0, 3.0])

@@ -118,8 +118,11 @@ class _Rows:
         self.width.extend([w] * m)
         self.v.append(block.ravel())
         for out, b in ((self.lo, lo), (self.hi, hi)):
-            scalar = isinstance(b, (int, float))
-            out.extend([float(b)] * m if scalar else np.asarray(b, dtype=float).tolist())
+            if isinstance(b, (int, float)) or np.ndim(b) == 0:
+                out.extend([float(b)] * m)
+            else:  # (m,) as built here; anything else broadcast as numpy would, or refused
+                arr = np.asarray(b, dtype=float)
+                out.extend((arr if arr.shape == (m,) else np.broadcast_to(arr, (m,))).tolist())
         self.n += m
 
     def matrix(self, n: int) -> tuple[csc_matrix, np.ndarray, np.ndarray]:
