@@ -118,11 +118,10 @@ class _Rows:
         self.width.extend([w] * m)
         self.v.append(block.ravel())
         for out, b in ((self.lo, lo), (self.hi, hi)):
-            if isinstance(b, (int, float)) or np.ndim(b) == 0:
+            if isinstance(b, float) or np.ndim(b) == 0:  # most bounds here: floats, np.ndim slower
                 out.extend([float(b)] * m)
-            else:  # (m,) as built here; anything else broadcast as numpy would, or refused
-                arr = np.asarray(b, dtype=float)
-                out.extend((arr if arr.shape == (m,) else np.broadcast_to(arr, (m,))).tolist())
+            else:
+                out.extend(np.broadcast_to(np.asarray(b, dtype=float), (m,)).tolist())
         self.n += m
 
     def matrix(self, n: int) -> tuple[csc_matrix, np.ndarray, np.ndarray]:

@@ -309,7 +309,9 @@ class CentroidalOptimizer:
         if direct:
             res = self._run(self.fallback_solver(built.key), built, sched, args, "ipopt_direct")
         else:
-            res = self._run(built.solver, built, sched, args, built.plugin, resolved=fast)
+            res = self._run(
+                built.solver, built, sched, args, built.plugin, resolved_on_failure=fast
+            )
             if not res.feasible and fast:
                 res = self._after_fast_failure(res, built, sched, args, com_w, vel_w)
         res.solve_time_s += check_s
@@ -323,11 +325,12 @@ class CentroidalOptimizer:
         sched: Schedule,
         args: dict,
         name: str,
-        resolved: bool = False,
+        resolved_on_failure: bool = False,
     ) -> TransitionResult:
-        """:func:`checked_solve` with this optimizer's robot and config (``resolved``: a failure
-        is solved again, see its ``resolved_on_failure``)."""
-        return checked_solve(solver, built, sched, args, name, self.robot, self.config, resolved)
+        """:func:`checked_solve` with this optimizer's robot and config."""
+        return checked_solve(
+            solver, built, sched, args, name, self.robot, self.config, resolved_on_failure
+        )
 
     def _after_fast_failure(
         self,
