@@ -3,6 +3,8 @@
 # (bundles trained on the same build with the same scene split); its spread is its uncertainty.
 defaults:
   - hydra: dyncontact
+  # the thresholds' rule, as models/register.py's (~threshold on the command line: none)
+  - threshold: default
   - _self_
 
 name: ???
@@ -12,8 +14,6 @@ out: ???
 # the build the members trained on: thresholds on its validation scenes, metrics on its test ones
 data: datasets/v4
 description: "ensemble of ${members}"
-threshold:
-  max_infeasible_passed: 0.05
 # register the bundle in MLflow (as models/register.py does)
 register: true
 alias: champion

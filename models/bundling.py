@@ -6,13 +6,15 @@ from __future__ import annotations
 import json
 import math
 import shutil
+from dataclasses import asdict
 from pathlib import Path
 
 import numpy as np
 
+from models.metrics import ThresholdRule
 from models.provenance import common_build
 from planner.bundle import BUNDLE_FILE, BUNDLE_SCHEMA, DEFAULT_THRESHOLD
-from planner.errors import ConfigError, DyncontactError
+from planner.errors import DyncontactError
 from planner.optimizer import OBJECTIVE_UNITS
 
 HEADLINE = (
@@ -112,36 +114,26 @@ def build_bundle(client, runs: dict[int, str], name: str, out: Path, description
 
 
 def calibrate_thresholds(
-    bundle_dir: str | Path,
-    data_dir: str | Path,
-    max_infeasible_passed: float,
-    min_feasible_passed: float | None = None,
+    bundle_dir: str | Path, data_dir: str | Path, rule: ThresholdRule | None = None
 ) -> dict[str, dict]:
     """Choose each category's feasibility threshold on its validation scenes and store it in
     the bundle's ``bundle.json`` (``categories.<k>.threshold``).
 
-    The threshold is the lowest whose rate of validation infeasible rows passed as feasible is
-    at most ``max_infeasible_passed`` (:func:`models.metrics.choose_threshold`); the test scenes
-    are never looked at. A category without infeasible validation rows (or without data in
-    ``data_dir``) keeps ``DEFAULT_THRESHOLD`` and its entry says why; so does one whose
-    threshold would pass fewer than ``min_feasible_passed`` of its feasible validation rows
-    (the guard of :func:`models.metrics.choose_threshold`; None: no guard). The bundle's
+    The threshold is the planner's operating point of :class:`models.metrics.ThresholdRule`
+    (:func:`models.metrics.choose_threshold`); the test scenes are never looked at to choose
+    it, and its test scores are stored beside it (``test_at_threshold``). A category without
+    data in ``data_dir`` keeps ``DEFAULT_THRESHOLD`` and its entry says why. The bundle's
     summary ``metrics`` are then recomputed with accuracy and balanced accuracy at the stored
     thresholds (:func:`_at_thresholds`); ``category_metrics`` keep the runs' own, at 0.5.
 
     Returns:
         {category: the stored threshold entry}.
-
-    Raises:
-        ConfigError: ``max_infeasible_passed`` is not a rate in [0, 1].
     """
     from models.data import NoShardsError, load_category
     from models.metrics import choose_threshold, classifier_metrics, finite_or_none
     from planner.bundle import load_bundle
 
-    rate = max_infeasible_passed
-    if isinstance(rate, bool) or not isinstance(rate, int | float) or not 0 <= rate <= 1:
-        raise ConfigError(f"threshold.max_infeasible_passed must be a rate in [0, 1], got {rate!r}")
+    rule = rule or ThresholdRule()
     bundle = load_bundle(bundle_dir)
     meta_path = Path(bundle_dir) / BUNDLE_FILE
     meta = json.loads(meta_path.read_text())
@@ -155,8 +147,8 @@ def calibrate_thresholds(
         split = meta["categories"][str(k)]["split"]
         val = np.flatnonzero(np.isin(data.scene, split["val_scenes"]))
         p = bundle.predict(k, data.x[val])[0]
-        chosen = choose_threshold(data.feasible[val], p, float(rate), min_feasible_passed)
-        entry = _threshold_entry({**chosen, "data": str(data_dir)})
+        chosen = choose_threshold(data.feasible[val], p, rule)
+        entry = _threshold_entry({**chosen, "rule": asdict(rule), "data": str(data_dir)})
         # the runs' test metrics are at 0.5, as trained; these are at the planner's threshold
         # (chosen above on validation rows only, then scored on the test scenes)
         test = np.flatnonzero(np.isin(data.scene, split.get("test_scenes", [])))
@@ -194,6 +186,7 @@ def _at_thresholds(category_metrics: dict, entries: dict) -> dict:
 #: the test scores stored beside a chosen threshold (``test_at_threshold``)
 TEST_AT_THRESHOLD = (
     "feasible_fraction",
+    "recall",
     "accuracy",
     "balanced_accuracy",
     "infeasible_recall",
@@ -207,13 +200,12 @@ TEST_AT_THRESHOLD = (
 
 def _threshold_entry(chosen: dict) -> dict:
     """The ``threshold`` record of bundle.json: the value the planner uses (the default where
-    none could be chosen), the rate, the split it was chosen on and what it achieved there."""
+    none could be chosen), whether the validation rows resolved it, the split it was chosen on
+    and what it achieved there."""
     value = chosen.get("threshold")
     return {
         "value": DEFAULT_THRESHOLD if value is None else value,
-        # not chosen: no infeasible validation row, or even the highest threshold passes more
-        # infeasible rows than the rate (rows at p = 1); ``reason`` says which
-        "chosen": value is not None and not chosen.get("reason"),
+        "chosen": bool(chosen.get("chosen")),
         "split": "val",
-        **{k: v for k, v in chosen.items() if k != "threshold"},
+        **{k: v for k, v in chosen.items() if k not in ("threshold", "chosen")},
     }

@@ -16,6 +16,7 @@ from planner.cli import call_or_exit
 def ensemble(cfg: DictConfig) -> dict:
     """Build (and register) the ensemble; returns its folder, thresholds, metrics, version."""
     from models.ensembling import make_ensemble
+    from models.metrics import ThresholdRule
     from models.registry import register_bundle
 
     res = make_ensemble(
@@ -23,7 +24,7 @@ def ensemble(cfg: DictConfig) -> dict:
         cfg.name,
         cfg.out,
         cfg.data,
-        cfg.threshold.max_infeasible_passed,
+        ThresholdRule.from_config(cfg.get("threshold")),
         cfg.description,
     )
     res["version"] = None

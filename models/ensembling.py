@@ -15,6 +15,7 @@ import shutil
 from pathlib import Path
 
 from models.bundling import HEADLINE, calibrate_thresholds, summarize
+from models.metrics import ThresholdRule
 from planner.bundle import BUNDLE_FILE, BUNDLE_SCHEMA, load_bundle
 from planner.errors import DyncontactError
 from planner.optimizer import OBJECTIVE_UNITS
@@ -110,7 +111,7 @@ def make_ensemble(
     name: str,
     out: str | Path,
     data: str | Path,
-    max_infeasible_passed: float | None = 0.05,
+    rule: ThresholdRule | None = None,
     description: str = "",
 ) -> dict:
     """Build the ensemble, choose its thresholds on the validation scenes of ``data`` (the
@@ -125,10 +126,10 @@ def make_ensemble(
     folder = build_ensemble(members, name, out, description)
     meta_path = folder / BUNDLE_FILE
     thresholds = {}
-    if max_infeasible_passed is not None:
+    if rule is not None:  # None: no thresholds (0.5 is used)
         build = json.loads(meta_path.read_text()).get("dataset_build") or {}
         check_same_build(build, data, "choosing the thresholds")
-        thresholds = calibrate_thresholds(folder, data, max_infeasible_passed)
+        thresholds = calibrate_thresholds(folder, data, rule)
     rows = evaluate(load_bundle(folder), data, "test")
     per_cat = {
         str(r["category"]): {m: float(r[m.removeprefix("test_")]) for m in HEADLINE} for r in rows

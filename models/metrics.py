@@ -10,8 +10,12 @@ costly error is an infeasible transition passed as feasible).
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass, fields
 
 import numpy as np
+
+from planner.conf import yaml_defaults
+from planner.errors import ConfigError
 
 #: the final CoM speed [m/s] from which a row ends moving (the error analyses' minority regime:
 #: benchmarks/error_anatomy.py, benchmarks/label_sensitivity.py)
@@ -102,91 +106,122 @@ def reliability(y: np.ndarray, p: np.ndarray, bins: int = 10) -> dict[str, np.nd
     return {"edges": np.linspace(0.0, 1.0, bins + 1), "mean_p": mean_p, "frac": frac, "n": count}
 
 
-def _refused(t: float, passed: float, feasible: float, least: float) -> dict:
-    """The guard's verdict on a candidate threshold ``t`` (see :func:`choose_threshold`)."""
-    return {
-        "threshold": None,
-        "candidate": t,
-        "infeasible_passed": passed,
-        "feasible_passed": feasible,
-        "reason": f"the threshold {t:.4g} that passes {passed:.1%} of the infeasible rows passes "
-        f"only {feasible:.1%} of the feasible ones (min_feasible_passed {least:g}): the "
-        "classifier does not separate them at this rate",
-    }
+@dataclass(frozen=True)
+@yaml_defaults("threshold/default.yaml")
+class ThresholdRule:
+    """How a category's feasibility threshold, the planner's operating point, is chosen on its
+    validation scenes.
+
+    A feasible transition the classifier rejects loses the planner a branch; an infeasible one
+    it passes costs a failed whole-sequence confirmation. The threshold minimises
+    ``(1 - feasible passed) + cost_ratio * infeasible passed`` over the validation rows (with
+    ``cost_ratio`` 1: the balanced-accuracy optimum), among the thresholds that pass at least
+    ``min_feasible_passed`` of the feasible rows, so that no category starves the search.
+
+    Attributes:
+        min_feasible_passed: least share of feasible validation rows passed, in [0, 1].
+        min_infeasible: fewest infeasible validation rows that resolve the trade-off; with
+            fewer, the category takes ``default`` (lowered where it passes too few feasible rows).
+        cost_ratio: cost of an infeasible row passed relative to a feasible one rejected, per rate.
+        default: the threshold of a category whose rows cannot resolve the trade-off.
+    """
+
+    # defaults: conf/threshold/default.yaml
+    min_feasible_passed: float
+    min_infeasible: int
+    cost_ratio: float
+    default: float
+
+    def __post_init__(self):
+        for key in ("min_feasible_passed", "default"):
+            v = getattr(self, key)
+            if isinstance(v, bool) or not isinstance(v, int | float) or not 0.0 <= v <= 1.0:
+                raise ConfigError(f"threshold.{key} must lie in [0, 1], got {v!r}")
+        if not self.cost_ratio > 0:
+            raise ConfigError(f"threshold.cost_ratio must be > 0, got {self.cost_ratio!r}")
+        if int(self.min_infeasible) != self.min_infeasible or self.min_infeasible < 1:
+            raise ValueError(
+                f"threshold.min_infeasible must be an integer >= 1, got {self.min_infeasible!r}"
+            )
+
+    @classmethod
+    def from_config(cls, node) -> ThresholdRule | None:
+        """The rule of a config's ``threshold`` node (a mapping; None or null: no thresholds).
+
+        Raises:
+            ConfigError: a key that is not a field (the message lists the valid ones) or a
+                value out of range.
+        """
+        if node is None:
+            return None
+        node = dict(node)
+        valid = [f.name for f in fields(cls)]
+        unknown = sorted(set(node) - set(valid))
+        if unknown:
+            raise ConfigError(f"threshold: unknown keys {unknown}; valid: {valid}")
+        return cls(**node)
 
 
-def choose_threshold(
-    y: np.ndarray,
-    p: np.ndarray,
-    max_infeasible_passed: float,
-    min_feasible_passed: float | None = None,
-) -> dict:
-    """The lowest feasibility threshold whose false-feasible rate on (y, p) is within a rate.
+def choose_threshold(y: np.ndarray, p: np.ndarray, rule: ThresholdRule | None = None) -> dict:
+    """The feasibility threshold of :class:`ThresholdRule` on validation rows (y, p).
 
-    The false-feasible rate of a threshold t is the fraction of infeasible rows with
-    ``p >= t``; it only falls as t rises, so the lowest admissible t lies just above the
-    probability of the infeasible row ranked ``floor(rate * n_infeasible) + 1``-th from the
-    top. Every t up to the next probability of any row has the same confusion on these rows;
-    the midpoint of the two is returned, so that the binding infeasible row is not on the edge.
-
-    A positive rate below ``1 / n_infeasible`` cannot be resolved on these rows: it lets no
-    infeasible row pass, so the threshold would be set by the single most confident infeasible
-    row (on 7 rows at 5 %, a threshold of 0.9999998 that passed no feasible row either). Such a
-    category gets no threshold (None, with the reason), as one without infeasible rows.
+    The confusion of a threshold t changes only at the rows' probabilities, so the candidates
+    are 0 and the midpoints between consecutive distinct probabilities (a row is never on the
+    edge). Ties in cost go to the lower threshold, which passes more feasible rows.
 
     Args:
         y: labels (True: feasible), p: feasibility probabilities, both (N,); the validation
             rows, never the test ones.
-        max_infeasible_passed: the stated rate of infeasible rows passed as feasible, in [0, 1].
-        min_feasible_passed: optional guard, in [0, 1]: where the threshold that meets the rate
-            passes a smaller share of the feasible rows (a classifier that cannot separate the
-            classes at that rate), no threshold is chosen (None, with the reason, and the
-            candidate's ``candidate`` and passed shares).
+        rule: the operating point's rule.
 
     Returns:
-        {"threshold", "max_infeasible_passed", "n_rows", "n_infeasible", "infeasible_passed",
-        "feasible_passed", "reason"}: with no infeasible row the threshold is None (the caller
-        keeps its default) and ``reason`` says why.
+        {"threshold", "chosen", "n_rows", "n_infeasible", "feasible_passed",
+        "infeasible_rejected", "infeasible_passed", "reason"}: ``chosen`` is False where the
+        rows cannot resolve the trade-off (``reason`` says why, ``threshold`` is the default).
     """
-    rate = float(max_infeasible_passed)
-    if not 0.0 <= rate <= 1.0:
-        raise ValueError(f"max_infeasible_passed must lie in [0, 1], got {rate!r}")
+    rule = rule or ThresholdRule()
     y, p = np.asarray(y, dtype=bool), np.asarray(p, dtype=float)
-    out = {"max_infeasible_passed": rate, "n_rows": len(y), "n_infeasible": int((~y).sum())}
-    q = np.sort(p[~y])[::-1]  # infeasible probabilities, highest first
+    out = {"n_rows": len(y), "n_infeasible": int((~y).sum())}
+    u = np.unique(p)
+    cand = np.concatenate([[0.0], 0.5 * (u[1:] + u[:-1])]) if len(u) else np.array([0.0])
+    # rows passed at each candidate: those with p >= the candidate
+    tpr = _passed(p[y], cand)
+    fpr = _passed(p[~y], cand)
+    ok = tpr >= rule.min_feasible_passed - 1e-12 if y.any() else np.ones(len(cand), bool)
+    if out["n_infeasible"] < rule.min_infeasible or not y.any():
+        t = float(rule.default)
+        if y.any() and _passed(p[y], np.array([t]))[0] < rule.min_feasible_passed - 1e-12:
+            t = float(cand[ok].max())  # the highest that still passes enough feasible rows
+        why = (
+            f"{out['n_infeasible']} infeasible validation rows cannot resolve the trade-off "
+            f"(it needs at least {rule.min_infeasible}): the default {rule.default:g}"
+            if y.any()
+            else "no feasible validation rows: the default"
+        )
+        return {**out, **_at(y, p, t), "chosen": False, "reason": why}
+    cost = (1.0 - tpr) + rule.cost_ratio * fpr
+    cost[~ok] = np.inf
+    t = float(cand[int(np.argmin(cost))])
+    return {**out, **_at(y, p, t), "chosen": True, "reason": None}
+
+
+def _passed(q: np.ndarray, cand: np.ndarray) -> np.ndarray:
+    """Share of the probabilities ``q`` at or above each candidate threshold (NaN: no rows)."""
     if len(q) == 0:
-        return {**out, "threshold": None, "reason": "no infeasible rows in the validation scenes"}
-    if 0.0 < rate and rate * len(q) < 1.0 - 1e-9:
-        need = int(np.ceil(1.0 / rate - 1e-9))
-        return {
-            **out,
-            "threshold": None,
-            "reason": f"{len(q)} infeasible validation rows cannot resolve a rate of {rate:g} "
-            f"(it needs at least {need})",
-        }
-    allowed = int(np.floor(rate * len(q) + 1e-9))
-    if allowed >= len(q):
-        t = 0.0
-    else:
-        binding = q[allowed]
-        above = p[p > binding]
-        # capped at 1: a bundle stores a probability (rows at p == 1 then pass, and are counted)
-        t = 0.5 * (binding + above.min()) if len(above) else min(1.0, np.nextafter(binding, 2))
-    passed = float(np.mean(p[~y] >= t))
-    over = passed > rate + 1e-12  # infeasible rows at p = 1 pass any threshold
-    feasible = float(np.mean(p[y] >= t)) if y.any() else None
-    if min_feasible_passed is not None and feasible is not None and feasible < min_feasible_passed:
-        return {**out, **_refused(float(t), passed, feasible, min_feasible_passed)}
+        return np.full(len(cand), np.nan)
+    q = np.sort(q)
+    return 1.0 - np.searchsorted(q, cand, side="left") / len(q)
+
+
+def _at(y: np.ndarray, p: np.ndarray, t: float) -> dict:
+    """Threshold ``t`` with the shares of feasible rows it passes and infeasible it rejects."""
+    fe = float(np.mean(p[y] >= t)) if y.any() else None
+    bad = (~y).any()
     return {
-        **out,
-        "threshold": float(t),
-        "infeasible_passed": passed,
-        "feasible_passed": feasible,
-        "reason": (
-            f"infeasible rows at p = 1 pass every threshold: {passed:.3f} passed > {rate:g}"
-            if over
-            else None
-        ),
+        "threshold": t,
+        "feasible_passed": fe,
+        "infeasible_passed": float(np.mean(p[~y] >= t)) if bad else None,
+        "infeasible_rejected": float(np.mean(p[~y] < t)) if bad else None,
     }
 
 

@@ -21,6 +21,7 @@ def register(cfg: DictConfig) -> dict:
     from mlflow import MlflowClient
 
     from models.bundling import build_bundle, calibrate_thresholds, latest_runs
+    from models.metrics import ThresholdRule
     from models.provenance import check_same_build
     from models.registry import register_bundle
     from models.tracking import setup
@@ -37,12 +38,12 @@ def register(cfg: DictConfig) -> dict:
         print(f"warning: no run for categories {missing}; the bundle leaves them out")
     with tempfile.TemporaryDirectory() as tmp:
         bundle = build_bundle(client, runs, cfg.name, Path(tmp) / cfg.name, cfg.description)
-        rate = cfg.threshold.max_infeasible_passed
-        if rate is not None:  # the validation scenes of the build the runs trained on
+        rule = ThresholdRule.from_config(cfg.get("threshold"))
+        thresholds = {}
+        if rule is not None:  # the validation scenes of the build the runs trained on
             build = json.loads((bundle / "bundle.json").read_text())["dataset_build"]
             check_same_build(build, cfg.data, "choosing the thresholds")
-        guard = cfg.threshold.get("min_feasible_passed")
-        thresholds = calibrate_thresholds(bundle, cfg.data, rate, guard) if rate is not None else {}
+            thresholds = calibrate_thresholds(bundle, cfg.data, rule)
         meta = (bundle / "bundle.json").read_text()
         tags = {"dataset": cfg.data, "architecture": cfg.arch.name}
         mv = register_bundle(
@@ -73,14 +74,19 @@ def main(cfg: DictConfig) -> None:
     for k, v in res["metrics"].items():
         print(f"  {k}: {v:.4g}")
     for k, t in res["thresholds"].items():
-        how = f"default kept: {t['reason']}"
-        if t["chosen"]:
-            feas = t["feasible_passed"]
-            how = (
-                f"{t['infeasible_passed']:.1%} of {t['n_infeasible']} infeasible and "
-                f"{'-' if feas is None else f'{feas:.1%}'} of the feasible validation rows pass"
-            )
-        print(f"  category {k} threshold {t['value']:.4f} ({how})")
+        print(f"  category {k} threshold {t['value']:.4f} ({threshold_text(t)})")
+
+
+def threshold_text(t: dict) -> str:
+    """What a stored threshold entry achieved on its validation rows, in words."""
+    if "feasible_passed" not in t:
+        return f"default kept: {t['reason']}"
+    pct = lambda v: "-" if v is None else f"{v:.1%}"  # noqa: E731
+    how = (
+        f"passes {pct(t['feasible_passed'])} of the feasible and rejects "
+        f"{pct(t['infeasible_rejected'])} of the {t['n_infeasible']} infeasible validation rows"
+    )
+    return how if t["chosen"] else f"{how}; {t['reason']}"
 
 
 if __name__ == "__main__":

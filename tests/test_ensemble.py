@@ -13,9 +13,11 @@ import pytest
 from models.bundling import calibrate_thresholds
 from models.data import load_category
 from models.ensembling import EnsembleError, build_ensemble, make_ensemble
+from models.metrics import ThresholdRule
 from planner.bundle import load_bundle
 from planner.oracles.learned import LearnedOracle
 from tests.conftest import ROOT, subprocess_env
+from tests.thresholds import check_threshold
 
 DEFAULT = ROOT / "models" / "zoo" / "cdyn-v4-resmlp"
 HELDOUT = ROOT / "datasets" / "v4-heldout"
@@ -66,27 +68,22 @@ def test_thresholds_are_chosen_on_the_averaged_probability(members, tmp_path):
     res = make_ensemble([a, b], "ens", tmp_path / "ens", HELDOUT, None)
     assert res["thresholds"] == {}
     assert set(res["metrics"]) >= {"mean_test_roc_auc", "max_test_mae_com_vel_mm_s"}
-    chosen = calibrate_thresholds(res["bundle"], HELDOUT, 0.05)
+    rule = ThresholdRule()
+    chosen = calibrate_thresholds(res["bundle"], HELDOUT, rule)
     ens = load_bundle(res["bundle"])
-    checked = 0
+    resolved = 0
     for k, entry in chosen.items():
         data = load_category(HELDOUT, int(k))
         val = np.isin(data.scene, ens.meta["categories"][k]["split"]["val_scenes"])
-        bad = val & ~data.feasible.astype(bool)
-        if entry["chosen"]:
-            p = ens.predict(int(k), data.x[bad])[0]
-            passed = float(np.mean(p >= entry["value"]))
-            assert passed <= 0.05 + 1e-12 and passed == pytest.approx(entry["infeasible_passed"])
-            assert ens.threshold(int(k)) == entry["value"]
-            checked += 1
-    assert checked >= 4
-    # with the guard, a category whose threshold would pass < 99 % of feasible rows keeps 0.5
-    guarded = calibrate_thresholds(res["bundle"], HELDOUT, 0.05, min_feasible_passed=0.99)
-    kept = [k for k, e in guarded.items() if chosen[k]["chosen"] and not e["chosen"]]
-    assert kept and all(chosen[k]["feasible_passed"] < 0.99 for k in kept)
-    assert all("does not separate them" in guarded[k]["reason"] for k in kept)
-    assert all(guarded[k]["value"] == 0.5 for k in kept)
-    assert all(e["feasible_passed"] >= 0.99 for e in guarded.values() if e["chosen"])
+        # on the members' averaged probability, recomputed by brute force
+        check_threshold(entry, data.feasible[val], ens.predict(int(k), data.x[val])[0], rule)
+        assert ens.threshold(int(k)) == entry["value"]
+        resolved += entry["chosen"]
+    assert resolved >= 4
+    # a dearer infeasible pass moves every resolved threshold up, never below the floor
+    dear = calibrate_thresholds(res["bundle"], HELDOUT, ThresholdRule(cost_ratio=5.0))
+    assert all(dear[k]["value"] >= chosen[k]["value"] for k in chosen if chosen[k]["chosen"])
+    assert any(dear[k]["value"] > chosen[k]["value"] for k in chosen if chosen[k]["chosen"])
 
 
 def test_members_that_differ_are_refused_naming_the_file_and_field(members, tmp_path):
@@ -124,7 +121,7 @@ def test_the_entry_point_writes_and_registers_the_ensemble(members, tmp_path):
             f"members=[{a},{b}]",
             f"out={tmp_path / 'ens'}",
             f"data={HELDOUT}",
-            "threshold.max_infeasible_passed=null",  # HELDOUT is not the members' build
+            "~threshold",  # HELDOUT is not the members' build
             f"mlflow.tracking_uri={uri}",
             f"mlflow.artifact_root={tmp_path}/mlartifacts",
         ],

@@ -3,6 +3,7 @@ registry round trip, the model resolver's registry step and the Fig. 9 report.""
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import subprocess
 import sys
@@ -20,6 +21,7 @@ from models.data import (
     split_by_scene,
 )
 from models.metrics import (
+    ThresholdRule,
     classifier_metrics,
     finite_or_none,
     regressor_metrics,
@@ -35,6 +37,7 @@ from planner.forced import physics_spec
 from planner.transitions.categories import CATEGORIES
 from tests.conftest import CONF, ROOT
 from tests.problems import write_bundle_json
+from tests.thresholds import check_threshold
 
 ARCHS = sorted(p.stem for p in (CONF / "arch").glob("*.yaml"))
 #: TransitionNet's arguments as conf/train/default.yaml sets them
@@ -400,26 +403,16 @@ def check_one_build_per_bundle(tmp_path, tiny_data, runs, client) -> None:
 
 
 def check_thresholds(bundle, data_dir) -> None:
-    """Registration chose each category's threshold on its validation scenes: recomputed here,
-    the stored rate of infeasible validation rows passed is the true one and within the stated
-    rate, and no lower threshold on these rows would be."""
+    """Registration chose each category's threshold on its validation scenes by the rule of
+    conf/threshold/default.yaml: recomputed here by brute force."""
+    rule = ThresholdRule()
     for k in bundle.categories:
         th = bundle.meta["categories"][str(k)]["threshold"]
-        assert th["split"] == "val" and th["max_infeasible_passed"] == 0.05
+        assert th["split"] == "val" and th["rule"] == dataclasses.asdict(rule)
         data = load_category(data_dir, k)
         val = np.isin(data.scene, bundle.meta["categories"][str(k)]["split"]["val_scenes"])
-        p = bundle.predict(k, data.x[val])[0]
-        infeasible = ~data.feasible[val]
-        assert th["n_infeasible"] == infeasible.sum() and th["n_rows"] == val.sum()
         assert bundle.threshold(k) == th["value"]
-        if not infeasible.any():  # nothing to choose on: the default, and why
-            assert not th["chosen"] and th["value"] == 0.5 and "no infeasible" in th["reason"]
-            continue
-        passed = p[infeasible] >= th["value"]
-        assert th["chosen"] and th["infeasible_passed"] == passed.mean() <= 0.05
-        lower = p[p < th["value"]]
-        if len(lower):  # the next probability down would pass too many infeasible rows
-            assert np.mean(p[infeasible] >= lower.max()) > 0.05
+        check_threshold(th, data.feasible[val], bundle.predict(k, data.x[val])[0], rule)
 
 
 def check_export_matches_checkpoints(bundle, run_id: str, data, tmp_path) -> None:

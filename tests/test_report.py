@@ -18,15 +18,24 @@ from hydra import compose, initialize_config_dir
 
 from models.bootstrap import paired_interval, weighted_balanced_accuracy, weighted_roc_auc
 from models.data import load_category
-from models.metrics import choose_threshold, classifier_metrics, missing_class, roc_auc
+from models.metrics import (
+    ThresholdRule,
+    choose_threshold,
+    classifier_metrics,
+    missing_class,
+    roc_auc,
+)
 from planner.bundle import BundleError, load_bundle
+from planner.errors import ConfigError
 from tests.conftest import CONF, ROOT
+from tests.thresholds import check_threshold
 
 BUNDLED = ROOT / "models" / "zoo" / "cdyn-mlp3x256"
 DATA = ROOT / "tests" / "data" / "v3"
 #: the fixture's rate of infeasible rows passed: its categories hold 3-16 infeasible rows, and a
 #: rate resolves only on at least 1 / rate of them
-RATE = 0.25
+#: a rule the fixture's few infeasible validation rows can resolve
+RULE = ThresholdRule(min_feasible_passed=0.5, min_infeasible=2)
 
 
 def test_classifier_scores_by_hand():
@@ -92,51 +101,42 @@ def test_paired_interval_resamples_scenes():
     assert paired_interval(a, b, scenes, draws=500, seed=1) == (diff, lo, hi)  # seeded
 
 
-def test_threshold_by_hand_and_on_ties():
+def test_threshold_by_hand_default_and_floor():
     y = np.array([0, 0, 0, 0, 0, 1, 1, 1, 1], dtype=bool)
     p = np.array([0.9, 0.7, 0.4, 0.3, 0.1, 0.95, 0.8, 0.6, 0.5])
-    # 20 % of 5 infeasible: one may pass; the 2nd highest (0.7) must not: midway to 0.8
-    t = choose_threshold(y, p, 0.2)
-    assert t["threshold"] == pytest.approx(0.75) and t["infeasible_passed"] == 0.2
-    assert t["feasible_passed"] == 0.5 and t["n_infeasible"] == 5 and t["reason"] is None
-    assert choose_threshold(y, p, 0.0)["threshold"] == pytest.approx(0.925)  # above 0.9
-    assert choose_threshold(y, p, 1.0)["threshold"] == 0.0  # all may pass
-    # tied infeasible rows pass or fail together: one allowed, two tied at the top, none pass
-    tied = choose_threshold(np.array([0, 0, 0, 1], bool), np.array([0.7, 0.7, 0.2, 0.9]), 0.34)
-    assert tied["threshold"] == pytest.approx(0.8) and tied["infeasible_passed"] == 0.0
-    # 2 infeasible rows cannot resolve 20 %: no threshold rather than one above the top row
-    few = choose_threshold(np.array([0, 0, 1, 1], bool), np.array([0.99, 0.2, 0.6, 0.9]), 0.2)
-    assert few["threshold"] is None and "needs at least 5" in few["reason"]
-    assert choose_threshold(y, p, 0.19)["threshold"] is None  # 5 rows: 19 % allows none
-    none = choose_threshold(np.ones(4, bool), np.array([0.2, 0.5, 0.7, 0.9]), 0.05)
-    assert none["threshold"] is None and "no infeasible rows" in none["reason"]
-    with pytest.raises(ValueError, match="max_infeasible_passed must lie in"):
-        choose_threshold(y, p, 1.5)
-    # infeasible rows at p = 1 pass even the highest threshold: the rate is not met, and said
-    top = choose_threshold(np.array([0, 0, 1, 1], bool), np.array([1.0, 0.2, 1.0, 0.6]), 0.0)
-    assert top["threshold"] == 1.0 and top["infeasible_passed"] == 0.5
-    assert "pass every threshold" in top["reason"]
-    # the guard: 0.75 passes half the feasible rows; asking for 60 % keeps no threshold
-    guarded = choose_threshold(y, p, 0.2, min_feasible_passed=0.6)
-    assert guarded["threshold"] is None and guarded["candidate"] == pytest.approx(0.75)
-    assert (
-        guarded["feasible_passed"] == 0.5
-        and "passes only 50.0% of the feasible" in (guarded["reason"])
-    )
-    assert choose_threshold(y, p, 0.2, min_feasible_passed=0.5)["threshold"] == pytest.approx(0.75)
+    # between 0.4 and 0.5: every feasible row passes, 2 of 5 infeasible; cost 0.4, the least
+    t = choose_threshold(y, p, ThresholdRule(min_feasible_passed=0.5, min_infeasible=1))
+    assert t["threshold"] == pytest.approx(0.45) and t["chosen"] and t["reason"] is None
+    assert t["feasible_passed"] == 1.0 and t["infeasible_rejected"] == pytest.approx(0.6)
+    # an infeasible pass costing 3x: 0.75 (cost 0.5 + 3 x 0.2) beats 0.45 (3 x 0.4) ...
+    t = choose_threshold(y, p, ThresholdRule(0.5, 1, 3.0, 0.5))
+    assert t["threshold"] == pytest.approx(0.75) and t["feasible_passed"] == 0.5
+    # ... unless the floor forbids it: at 75 % feasible passed, 0.45 again
+    t = choose_threshold(y, p, ThresholdRule(0.75, 1, 3.0, 0.5))
+    assert t["threshold"] == pytest.approx(0.45)
+    # 5 infeasible rows do not resolve the trade-off at min_infeasible 20: the default, said
+    t = choose_threshold(y, p, ThresholdRule(0.5, 20, 1.0, 0.5))
+    assert not t["chosen"] and t["threshold"] == 0.5 and "needs at least 20" in t["reason"]
+    # a default that passes too few feasible rows is lowered to the highest that passes enough
+    t = choose_threshold(y, p, ThresholdRule(0.9, 20, 1.0, 0.7))
+    assert t["threshold"] == pytest.approx(0.45) and t["feasible_passed"] == 1.0
+    none = choose_threshold(np.ones(4, bool), np.array([0.2, 0.5, 0.7, 0.9]))
+    assert not none["chosen"] and none["infeasible_rejected"] is None
+    with pytest.raises(ConfigError, match=r"min_feasible_passed must lie in \[0, 1\], got 1.5"):
+        ThresholdRule(min_feasible_passed=1.5)
+    with pytest.raises(ConfigError, match=r"unknown keys \['rate'\]; valid: \['min_feas"):
+        ThresholdRule.from_config({"rate": 0.05})
 
 
-def test_threshold_is_the_lowest_within_the_rate():
+def test_threshold_is_the_least_cost_one_above_the_floor():
     rng = np.random.default_rng(7)
-    for _ in range(20):
-        y = rng.random(200) < 0.8
-        p = np.round(rng.random(200) * (0.5 + 0.5 * y), 2)
-        rate = float(rng.choice([0.0, 0.05, 0.1, 0.3]))
-        t = choose_threshold(y, p, rate)["threshold"]
-        assert np.mean(p[~y] >= t) <= rate
-        lower = p[p < t]
-        if len(lower):  # the next row down would break the rate
-            assert np.mean(p[~y] >= lower.max()) > rate
+    for _ in range(30):
+        y = rng.random(300) < 0.8
+        p = np.round(rng.random(300) * (0.5 + 0.5 * y), 2)
+        rule = ThresholdRule(
+            float(rng.choice([0.5, 0.9, 0.97])), 20, float(rng.choice([0.3, 1, 3])), 0.5
+        )
+        check_threshold(choose_threshold(y, p, rule), y, p, rule)
 
 
 @pytest.fixture(scope="module")
@@ -156,7 +156,7 @@ def calibrated_once(tmp_path_factory):
         split["val_scenes"] = sorted(set(scenes.tolist()) - set(split["test_scenes"]))
         split["train_scenes"] = sorted(set(split["train_scenes"]) - set(split["val_scenes"]))
     (folder / "bundle.json").write_text(json.dumps(meta))
-    return folder, calibrate_thresholds(folder, DATA, RATE)
+    return folder, calibrate_thresholds(folder, DATA, RULE)
 
 
 @pytest.fixture
@@ -187,16 +187,13 @@ def test_calibrated_bundle_stores_thresholds_old_ones_default(calibrated):
     ]
     assert full["metrics"]["min_test_accuracy"] == pytest.approx(min(acc))
     assert full["metrics"]["mean_test_accuracy"] == pytest.approx(np.mean(acc))
-    # the fixture's categories hold infeasible validation rows: thresholds chosen on them
-    # (where at least 1 / RATE of them resolve the rate; fewer are refused, and said)
-    resolved = [k for k in ("0", "2", "3", "4") if meta[k]["threshold"]["n_infeasible"] * RATE >= 1]
-    assert resolved
+    # the fixture's categories hold infeasible validation rows: thresholds chosen on them,
+    # recomputed here by brute force
     for k in ("0", "2", "3", "4"):
         th = meta[k]["threshold"]
-        if k not in resolved:
-            assert not th["chosen"] and "cannot resolve" in th["reason"] and th["value"] == 0.5
-            continue
-        assert th["chosen"] and th["infeasible_passed"] <= RATE
+        data = load_category(DATA, int(k))
+        val = np.isin(data.scene, meta[k]["split"]["val_scenes"])
+        check_threshold(th, data.feasible[val], new.predict(int(k), data.x[val])[0], RULE)
         # scored on the test scenes at the chosen threshold: the counts are the test rows'
         test = th.get("test_at_threshold")
         data = load_category(DATA, int(k))
@@ -280,9 +277,10 @@ def test_report_prints_base_rates_scores_and_calibration(calibrated, tmp_path):
     stored = json.loads((folder / "bundle.json").read_text())["categories"]
     for k, r in rows.items():
         assert r["threshold"] == stored[str(k)]["threshold"]["value"]  # as bundle.json holds it
-        # on the scenes it was chosen on, a chosen threshold keeps its promise: <= RATE passed
-        if stored[str(k)]["threshold"]["chosen"]:
-            assert r["infeasible_recall"] >= 1 - RATE
+        # on the scenes it was chosen on, the stored shares are the report's
+        assert r["infeasible_recall"] == pytest.approx(
+            stored[str(k)]["threshold"]["infeasible_rejected"]
+        )
         # balanced accuracy recounted: the mean of the two classes' recalls at the threshold
         y, passed = r["_clf"]["y"], r["_clf"]["p"] >= r["threshold"]
         if y.all() or not y.any():
