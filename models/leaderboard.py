@@ -29,6 +29,10 @@ ENTRY_SCORES = (
     "roc_auc",
     "mae_com_mm",
     "mae_com_vel_mm_s",
+    "mae_objective",
+    "median_ae_objective",
+    "median_re_objective",
+    "spearman_objective",
 )
 
 #: the headline metric (zoo entries before issue 15) that stands in for a leaderboard figure
@@ -53,6 +57,8 @@ def summary(per_category: Mapping) -> dict[str, float | None]:
         ("roc_auc", min),
         ("mae_com_mm", max),
         ("mae_com_vel_mm_s", max),
+        ("spearman_objective", min),
+        ("median_re_objective", max),
     )
     for q, worst in worst_of:
         vals = _finite(c.get(q) for c in per_category.values())
@@ -98,15 +104,17 @@ def _fmt(v, spec: str) -> str:
 
 
 def leaderboard(entries: Mapping, default: str | None) -> str:
-    """One row per zoo entry: mean/min balanced accuracy and ROC-AUC and max CoM and velocity
-    MAE on its held-out scenes, inference time per sample; ``*`` marks the default. Entries
-    without the per-category figures fall back to their headline metrics where those hold the
-    figure, else print ``-``."""
+    """One row per zoo entry, on its held-out scenes: mean and worst-category balanced accuracy,
+    worst ROC-AUC, the objective's worst Spearman rank correlation and median relative error,
+    the worst CoM and velocity MAE, and the inference time per sample; ``*`` marks the default.
+    Entries without the per-category figures fall back to their headline metrics where those
+    hold the figure, else print ``-``."""
     head = (
-        "| | model | dataset | bal. acc. mean | bal. acc. min | ROC-AUC mean | ROC-AUC min | "
-        "CoM MAE max mm | vel MAE max mm/s | us/sample b1 | us/sample b64 |"
+        "| | model | dataset | bal. acc. mean | bal. acc. min | ROC-AUC min | obj. Spearman min | "
+        "obj. median rel. err. max | CoM MAE max mm | vel MAE max mm/s | us/sample b1 | "
+        "us/sample b64 |"
     )
-    lines = [head, "|" + "---|" * 11]
+    lines = [head, "|" + "---|" * 12]
     for e in entries.values():
         per_category = e.held_out.get("categories", {})
         s = summary(per_category)
@@ -117,8 +125,9 @@ def leaderboard(entries: Mapping, default: str | None) -> str:
         lines.append(
             f"| {'*' if e.name == default else ''} | {e.name} v{e.version} | "
             f"{e.dataset_version} | {_fmt(s['mean_balanced_accuracy'], '.3f')} | "
-            f"{_fmt(s['min_balanced_accuracy'], '.3f')} | {_fmt(s['mean_roc_auc'], '.3f')} | "
-            f"{_fmt(s['min_roc_auc'], '.3f')} | {_fmt(s['max_mae_com_mm'], '.1f')} | "
+            f"{_fmt(s['min_balanced_accuracy'], '.3f')} | {_fmt(s['min_roc_auc'], '.3f')} | "
+            f"{_fmt(s['min_spearman_objective'], '.3f')} | "
+            f"{_fmt(s['max_median_re_objective'], '.1%')} | {_fmt(s['max_mae_com_mm'], '.1f')} | "
             f"{_fmt(s['max_mae_com_vel_mm_s'], '.1f')} | {_fmt(t.get('batch1'), '.1f')} | "
             f"{_fmt(t.get('batch64'), '.2f')} |"
         )

@@ -226,15 +226,29 @@ def _at(y: np.ndarray, p: np.ndarray, t: float) -> dict:
 
 
 def regressor_metrics(y: np.ndarray, pred: np.ndarray) -> dict[str, float]:
-    """Fig. 9 regression columns: MAE of the objective, final CoM [mm], CoM velocity [mm/s].
+    """Fig. 9 regression columns: MAE of the objective, final CoM [mm], CoM velocity [mm/s],
+    and the objective's scores that its heavy tail does not dominate.
 
     ``mae_*`` are mean absolute errors over samples and axes (the literal MAE); ``dist_*`` are the
-    stricter mean Euclidean (3-D) errors, reported beside them.
+    stricter mean Euclidean (3-D) errors, reported beside them. The objective's distribution is
+    heavy-tailed (its mean is many times its median), so its MAE measures the tail; the median
+    absolute error, the median relative error (over rows with a non-zero objective) and
+    Spearman's rank correlation say how well the regressor prices and orders typical
+    transitions, which is what the planner's edge costs need.
     """
+    from scipy.stats import spearmanr
+
     e = pred - y
+    ae = np.abs(e[:, 0])
+    nz = y[:, 0] != 0
+    rho = spearmanr(pred[:, 0], y[:, 0]).statistic if len(y) > 2 else np.nan
     return {
         "mean_objective": float(np.mean(y[:, 0])),
-        "mae_objective": float(np.mean(np.abs(e[:, 0]))),
+        "median_objective": float(np.median(y[:, 0])),
+        "mae_objective": float(np.mean(ae)),
+        "median_ae_objective": float(np.median(ae)),
+        "median_re_objective": float(np.median(ae[nz] / np.abs(y[nz, 0]))) if nz.any() else np.nan,
+        "spearman_objective": float(rho),
         "mae_com_mm": float(np.mean(row_abs_error(y[:, 1:4], pred[:, 1:4]))),
         "mae_com_vel_mm_s": float(np.mean(row_abs_error(y[:, 4:7], pred[:, 4:7]))),
         "dist_com_mm": float(1e3 * np.mean(np.linalg.norm(e[:, 1:4], axis=1))),

@@ -6,8 +6,16 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import numpy as np
+
 from datagen.verify import sha256
 from planner.bundle import BUNDLE_FILE
+
+#: storage precisions of a published bundle's weights, most compact first
+DTYPES = ("float16", "float32")
+#: what float16 may change, on the held-out rows, before a category keeps float32: the share
+#: of verdicts that flip at its threshold, and the relative change of each regression MAE
+FLOAT16_TOLERANCE = {"verdict_flips": 1e-3, "mae_relative_change": 0.01}
 
 
 def index_entry(
@@ -43,6 +51,81 @@ def index_entry(
     if data_dir is not None:
         out.update(scored_entry(bundle_dir, data_dir))
     return {**out, "files": files}
+
+
+def compact(bundle_dir: str | Path, data_dir: str | Path, dtype: str = "float16") -> dict:
+    """Store a bundle's weights as ``dtype``, in place, where that measurably loses nothing.
+
+    Each category's networks are cast to ``dtype`` and scored against their current weights on
+    every row of ``data_dir`` (the held-out rows): verdicts at the category's threshold, the
+    objective's, final CoM's and velocity's MAE on the feasible rows. A category whose verdicts
+    flip or whose MAEs move beyond :data:`FLOAT16_TOLERANCE` keeps float32. ``bundle.json``
+    records, beside its other fields, ``storage``: the dtype and the agreement per category.
+
+    Returns:
+        The ``storage`` record.
+
+    Raises:
+        UnknownChoiceError: ``dtype`` is not one of :data:`DTYPES`.
+    """
+    from models.data import NoShardsError, load_category
+    from planner.bundle import load_bundle
+    from planner.errors import UnknownChoiceError
+
+    if dtype not in DTYPES:
+        raise UnknownChoiceError("weight dtype", dtype, DTYPES)
+    bundle_dir = Path(bundle_dir)
+    full, cast = load_bundle(bundle_dir), load_bundle(bundle_dir)
+    for nets in cast.ensembles.values():
+        for net in nets:
+            net.weights.update(
+                {k: w.astype(dtype).astype(np.float32) for k, w in net.weights.items()}
+            )
+    record = {"tolerance": FLOAT16_TOLERANCE, "data": str(data_dir), "categories": {}}
+    for k in full.categories:
+        try:
+            data = load_category(data_dir, k)
+        except NoShardsError:
+            agree = {"reason": f"no rows of category {k} in {data_dir}"}
+        else:
+            agree = _agreement(full, cast, k, data)
+        ok = "reason" not in agree and all(
+            agree[q] <= FLOAT16_TOLERANCE[q] for q in FLOAT16_TOLERANCE
+        )
+        stored = dtype if ok or dtype == "float32" else "float32"
+        record["categories"][str(k)] = {"dtype": stored, **agree}
+        for nets in full.ensembles[(k, "classifier")], full.ensembles[(k, "regressor")]:
+            for net in nets:
+                arrays = {n: w.astype(stored) for n, w in net.weights.items()}
+                np.savez(bundle_dir / net.spec["file"], **arrays)
+    meta_path = bundle_dir / BUNDLE_FILE
+    meta = json.loads(meta_path.read_text())
+    meta["storage"] = record
+    meta_path.write_text(json.dumps(meta, indent=1))
+    return record
+
+
+def _agreement(full, cast, k: int, data) -> dict:
+    """How far the cast bundle's answers on category ``k``'s rows are from the full one's."""
+    t = full.threshold(k)
+    (p, *reg), (p2, *reg2) = full.predict(k, data.x), cast.predict(k, data.x)
+    f = data.feasible
+    out = {"rows": len(f), "verdict_flips": float(np.mean((p >= t) != (p2 >= t)))}
+    out["max_abs_probability_change"] = float(np.max(np.abs(p - p2)))
+    change = 0.0
+    for name, a, b, y in zip(
+        ("objective", "com", "com_vel"),
+        reg,
+        reg2,
+        (data.y[:, :1], data.y[:, 1:4], data.y[:, 4:7]),
+        strict=True,
+    ):
+        a, b = np.reshape(a, (len(f), -1))[f], np.reshape(b, (len(f), -1))[f]
+        mae_a, mae_b = np.mean(np.abs(a - y[f])), np.mean(np.abs(b - y[f]))
+        out[f"mae_{name}"] = [float(mae_a), float(mae_b)]
+        change = max(change, abs(mae_b - mae_a) / max(mae_a, 1e-12))
+    out["mae_relative_change"] = float(change)
+    return out
 
 
 def scored_entry(bundle_dir: str | Path, data_dir: str | Path) -> dict:

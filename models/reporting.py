@@ -64,6 +64,10 @@ COLUMNS = (
     "paper_mean_objective",
     "mae_objective",
     "paper_mae_objective",
+    "median_objective",
+    "median_ae_objective",
+    "median_re_objective",
+    "spearman_objective",
     "mae_com_mm",
     "paper_mae_com_mm",
     "mae_com_vel_mm_s",
@@ -81,6 +85,13 @@ CLASSIFIER_SCORES = (
     "infeasible_precision",
     "infeasible_recall",
     "brier",
+)
+#: the objective's scores that its heavy tail does not dominate (models.metrics.regressor_metrics)
+OBJECTIVE_SCORES = (
+    "median_objective",
+    "median_ae_objective",
+    "median_re_objective",
+    "spearman_objective",
 )
 #: the rows a report scores (see :func:`evaluate`)
 SPLITS = ("test", "val", "unseen", "all")
@@ -157,6 +168,7 @@ def category_row(
         "paper_mean_objective": paper[1],
         "mae_objective": r.get("mae_objective", np.nan),
         "paper_mae_objective": paper[2],
+        **{q: r.get(q, np.nan) for q in OBJECTIVE_SCORES},
         "mae_com_mm": r.get("mae_com_mm", np.nan),
         "paper_mae_com_mm": paper[3],
         "mae_com_vel_mm_s": r.get("mae_com_vel_mm_s", np.nan),
@@ -268,6 +280,27 @@ def markdown(rows: list[dict], title: str) -> str:
         f"{CI_LEVEL:.0%} intervals resample the test scenes (rows of a scene stay together). "
         "An accuracy is only as good as its distance from the feasible base rate (a classifier "
         "that always says feasible scores the base rate); the paper's accuracy sits beside ours.",
+        "",
+        "#### Objective",
+        "",
+        "| cat | median objective | mean objective | MAE | median abs. error | "
+        "median rel. error | Spearman |",
+        "|" + "---|" * 7,
+        *(
+            f"| {r['category']} | {_num(r['median_objective'], '.2f')} | "
+            f"{_num(r['mean_objective'], '.1f')} | {_num(r['mae_objective'], '.1f')} | "
+            f"{_num(r['median_ae_objective'], '.3f')} | {_pct(r['median_re_objective'])} | "
+            f"{_num(r['spearman_objective'])} |"
+            for r in rows
+        ),
+        "",
+        "Which figures compare with the paper's: the final CoM and velocity MAE are the same "
+        "quantities in the same units, on other random scenes. The objective's MAE does not: "
+        "the objective is heavy-tailed (its mean is many times its median), so its MAE is set "
+        "by a few costly transitions and by how far the scenes reach toward infeasibility, "
+        "which differ from the paper's; the median absolute and relative errors and Spearman's "
+        "rank correlation say how well the regressor prices and orders typical transitions, "
+        "which is what the planner's edge costs use.",
         "",
         "#### Feasibility classifier",
         "",

@@ -4,7 +4,7 @@
     python models/zoo.py rank
     python models/zoo.py download NAME [--base-url URL] [--tracking-uri URI]
     python models/zoo.py publish BUNDLE_DIR NAME --version N [--description TEXT] [--data DIR]
-        [--write]
+        [--dtype float16|float32] [--write]
 
 ``list`` prints the leaderboard (held-out scores per model, inference time per sample, the
 default marked ``*``) and each entry. ``rank`` orders the entries by their *validation* scores
@@ -15,7 +15,9 @@ model needs no download: ``planner/run.py planner=learned model=NAME`` finds a z
 (:mod:`models.resolve`). ``publish`` prints the zoo.yaml entry of a bundle folder: file list and
 checksums and, with ``--data``, its per-category held-out and validation scores on that dataset
 and its inference time; with ``--write`` it puts the entry into the index in place of the one of
-its name (keeping where a bundled model lives) instead of printing it.
+its name (keeping where a bundled model lives) instead of printing it. With ``--data`` it first
+stores the weights compactly (``--dtype``, float16 by default) in place, category by category
+where that changes nothing measurable on those rows (:func:`models.publishing.compact`).
 """
 
 from __future__ import annotations
@@ -116,6 +118,12 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--description", default="")
     p.add_argument("--data", default=None, help="dataset folder: add held-out/validation scores")
     p.add_argument(
+        "--dtype",
+        default="float16",
+        help="with --data: store the weights in this precision where it loses nothing measurable "
+        "on the data's rows (float16, float32)",
+    )
+    p.add_argument(
         "--write",
         action="store_true",
         help="put the entry into the index (--index) in place of the one of its name, keeping "
@@ -140,8 +148,14 @@ def main(argv: list[str] | None = None) -> int:
         else:
             import yaml
 
-            from models.publishing import index_entry, write_entry
+            from models.publishing import compact, index_entry, write_entry
 
+            if args.data is not None:
+                for k, c in compact(args.bundle_dir, args.data, args.dtype)["categories"].items():
+                    flips = c.get("verdict_flips")
+                    print(
+                        f"category {k}: {c['dtype']} (verdicts flipped: {flips})", file=sys.stderr
+                    )
             entry = index_entry(
                 args.bundle_dir, args.name, args.version, args.description, data_dir=args.data
             )
