@@ -28,15 +28,40 @@ def _load(path: Path) -> dict:
     return data
 
 
-def defaults(group_file: str, *, drop: tuple[str, ...] = ("_target_", "_convert_")) -> dict:
-    """The keys of ``conf/<group_file>`` (e.g. ``"optimizer/ipopt.yaml"``), Hydra's own keys
-    (``_target_``, ``_convert_``, ``defaults``) dropped. Interpolations resolve as in a tree
-    that holds only this file (``${oc.select:time_limit,30}`` gives 30). A fresh copy per call.
-    """
+def _composed(group_file: str) -> dict:
+    """The keys of ``conf/<group_file>`` over those of the same-group options its ``defaults``
+    list names, merged as Hydra merges them (mappings key by key, ``_self_`` last unless
+    placed); entries of other groups are not followed."""
     import copy
 
     data = copy.deepcopy(_load(CONF_DIR / group_file))
-    for k in (*drop, "defaults"):
+    chain = data.pop("defaults", None) or []
+    out: dict = {}
+    for entry in chain if "_self_" in chain else [*chain, "_self_"]:
+        if entry == "_self_":
+            _merge(out, data)
+        elif isinstance(entry, str):
+            _merge(out, _composed(f"{Path(group_file).parent}/{entry}.yaml"))
+    return out
+
+
+def _merge(into: dict, over: dict) -> None:
+    for k, v in over.items():
+        if isinstance(v, dict) and isinstance(into.get(k), dict):
+            _merge(into[k], v)
+        else:
+            into[k] = v
+
+
+def defaults(group_file: str, *, drop: tuple[str, ...] = ("_target_", "_convert_")) -> dict:
+    """The keys of ``conf/<group_file>`` (e.g. ``"optimizer/fast.yaml"``) as Hydra composes
+    that option (over the options its ``defaults`` list names in its group), Hydra's own keys
+    (``_target_``, ``_convert_``, ``defaults``) dropped. Interpolations resolve as in a tree
+    that holds only this option (``${oc.select:time_limit,30}`` gives 30). A fresh copy per
+    call.
+    """
+    data = _composed(group_file)
+    for k in drop:
         data.pop(k, None)
     if "${" in repr(data):  # interpolations resolve as in a config without the rest of the tree
         from omegaconf import OmegaConf
