@@ -152,7 +152,7 @@ def test_jit_setting_is_validated(robot, tmp_path, monkeypatch):
     for bad in (3, "", [1]):
         with pytest.raises(ConfigError, match=r"optimizer\.jit must be false, true or a cache"):
             CentroidalOptimizer(robot, jit=bad)
-    assert CentroidalOptimizer(robot).compiled is None  # off by default (ipopt.yaml)
+    assert CentroidalOptimizer(robot).compiled is None  # off by default (fast.yaml)
     # a quoted override or an interpolated variable is a boolean, not a folder named "false"
     for word, on in (("false", False), ("Off", False), ("0", False), ("true", True), ("yes", True)):
         assert (CentroidalOptimizer(robot, jit=word).compiled is not None) is on, word

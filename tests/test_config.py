@@ -75,7 +75,7 @@ def test_entry_points_are_thin_hydra_wrappers(script: Path):
 @pytest.mark.parametrize(
     ("cls", "conf_file"),
     [
-        ("planner.optimizer:OptimizerConfig", "optimizer/ipopt.yaml"),
+        ("planner.optimizer:OptimizerConfig", "optimizer/fast.yaml"),
         ("planner.robot:Robot", "robot/humanoid.yaml"),
         ("planner.contact_planner:PlannerParams", "planner/search.yaml"),
         ("datagen.collect:SamplerConfig", "datagen/default.yaml"),

@@ -13,6 +13,7 @@ import pyarrow.parquet as pq
 import pytest
 
 from datagen.rows import row_problem
+from planner.conf import defaults
 from planner.contact import Contact
 from planner.errors import ConfigError
 from planner.optimizer import CentroidalOptimizer, OptimizerConfig, check_trajectory
@@ -93,7 +94,9 @@ def test_a_slope_without_friction_is_certified_and_the_reference_agrees(robot, c
     sched = transition_schedule(st, move, robot, config)
     cert = MomentumCertifier()(sched, robot, com, np.zeros(3), config)
     assert cert is not None and "momentum certificate" in cert.message()
-    reference = CentroidalOptimizer(robot, ipopt={"tol": 1e-8, "max_iter": 300})
+    ipopt = defaults("optimizer/ipopt.yaml")
+    tight = {**ipopt["ipopt"], "tol": 1e-8, "max_iter": 300}
+    reference = CentroidalOptimizer(robot, **{**ipopt, "ipopt": tight})
     assert not reference.solve_transition(st, move, com, np.zeros(3)).feasible
     # the same step on a 10 deg slope is feasible, and not certified
     st10 = slope_stance(np.deg2rad(10.0), mu=0.3)
@@ -106,10 +109,16 @@ def test_a_slope_without_friction_is_certified_and_the_reference_agrees(robot, c
 def test_where_the_fast_path_uses_it(robot):
     st = slope_stance(np.deg2rad(35.0), mu=0.3)
     move, com = step(st, "left_foot", 0.2), nominal_com(st, robot)
-    fast = dict(solver="fatrop", fallback="ipopt", solver_options={"structure_detection": "auto"})
-    after = CentroidalOptimizer(robot, momentum_certificate="fallback", **fast)
-    first = CentroidalOptimizer(robot, momentum_certificate="first", **fast)
-    off = CentroidalOptimizer(robot, momentum_certificate="off", **fast)
+    fast = {
+        **defaults("optimizer/ipopt.yaml"),
+        "solver": "fatrop",
+        "fallback": "ipopt",
+        "solver_options": {"structure_detection": "auto"},
+    }
+    after, first, off = (
+        CentroidalOptimizer(robot, **{**fast, "momentum_certificate": m})
+        for m in ("fallback", "first", "off")
+    )
     r_after, r_first, r_off = (
         o.solve_transition(st, move, com, np.zeros(3)) for o in (after, first, off)
     )

@@ -7,6 +7,7 @@ import dataclasses
 import numpy as np
 import pytest
 
+from planner.conf import defaults
 from planner.errors import ConfigError
 from planner.optimizer import (
     CentroidalOptimizer,
@@ -27,6 +28,8 @@ from tests.problems import (
 )
 
 ZERO = np.zeros(3)
+#: Ipopt alone (conf/optimizer/ipopt.yaml), not the default fast path
+IPOPT = defaults("optimizer/ipopt.yaml")
 
 
 @pytest.fixture(scope="module")
@@ -36,7 +39,7 @@ def robot() -> Robot:
 
 @pytest.fixture(scope="module")
 def opt(robot: Robot) -> CentroidalOptimizer:
-    return CentroidalOptimizer(robot)
+    return CentroidalOptimizer(robot, **IPOPT)
 
 
 @pytest.fixture(scope="module")
@@ -103,7 +106,7 @@ def test_known_infeasible(opt, robot, what, move):
 
 @pytest.mark.parametrize("structure", ["shared", "auto"])
 def test_palm_structures_and_build_cache(robot, structure):
-    opt = CentroidalOptimizer(robot, structure=structure)
+    opt = CentroidalOptimizer(robot, **{**IPOPT, "structure": structure})
     st = flat_stance()
     com = nominal_com(st, robot)
     palm = wall_palm("left_palm", st)
@@ -221,7 +224,7 @@ def test_config_overrides_and_mapping(robot):
 @pytest.mark.parametrize("override", [{"structure": "shared"}, {"solver": "fatrop"}])
 def test_variants_agree_with_default(step_result, robot, override):
     st = flat_stance()
-    o = CentroidalOptimizer(robot, **override)
+    o = CentroidalOptimizer(robot, **{**IPOPT, **override})
     res = o.solve_transition(st, step(st, "left_foot", 0.3), nominal_com(st, robot), ZERO)
     assert res.feasible, res.message
     assert res.objective == pytest.approx(step_result.objective, rel=1e-3)
@@ -252,7 +255,7 @@ def test_both_feet_on_a_30_degree_slope_needs_friction(opt, mu, feasible):
 def test_objective_recomputed_from_trajectory(robot):
     """The returned objective is the documented formula of the returned trajectory, for a step
     started in motion and a step with a palm on a wall."""
-    o = CentroidalOptimizer(robot)
+    o = CentroidalOptimizer(robot, **IPOPT)
     st = flat_stance()
     com = nominal_com(st, robot)
     palm = wall_palm("left_palm", st)
@@ -275,10 +278,8 @@ def test_retired_options_are_refused(robot):
             CentroidalOptimizer(robot, **retired)
 
 
-# ------------------------------------------------------------------- the fast path (issue 14)
+# ------------------------------------------------------------------------------ the fast path
 def _from_conf(robot: Robot, name: str, **over) -> CentroidalOptimizer:
-    from planner.conf import defaults
-
     return CentroidalOptimizer(robot, **{**defaults(f"optimizer/{name}.yaml"), **over})
 
 

@@ -1,7 +1,8 @@
-# Centroidal momentum optimizer (paper section IV), CasADi + Ipopt. Instantiate with the robot:
+# Centroidal momentum optimizer (paper section IV), CasADi + Ipopt alone. Instantiate with the
+# robot:
 #   opt = hydra.utils.instantiate(cfg.optimizer, robot=hydra.utils.instantiate(cfg.robot))
-# Every key below is a field of planner.optimizer.OptimizerConfig, and this file is the one
-# source of its defaults (see docs/optimizer.md).
+# Every key below is a field of planner.optimizer.OptimizerConfig; its defaults are fast.yaml's,
+# which is this file with the fast path's keys over it (see docs/optimizer.md).
 _target_: planner.optimizer.CentroidalOptimizer
 _convert_: all
 # time step [s]; a transition = 2 phases of steps_per_phase intervals (1 s each)
@@ -31,12 +32,13 @@ cop_margin: 1.0
 torsion_factor: 0.6
 # largest recomputed constraint violation of a feasible result (planner.optimizer.check)
 feasibility_tol: 1.0e-3
-# auto: one NLP per contact structure for transitions (<= per_structure_max_intervals), one per
-# horizon length for longer sequences; shared | per_structure force one or the other
+# auto: one NLP per contact structure up to per_structure_max_intervals (transitions), beyond
+# that whole sequences are composed per contact pattern; shared (all contacts on every interval,
+# inactive ones fixed at zero) | per_structure force one or the other
 structure: auto
 per_structure_max_intervals: 10
 solver: ipopt
-# Ipopt options; an override of some (ipopt_tight.yaml, optimizer.ipopt.tol=...) keeps the rest
+# Ipopt options; an override of some (optimizer.ipopt.tol=...) keeps the rest
 ipopt:
   tol: 1.0e-4
   acceptable_tol: 1.0e-3
@@ -54,3 +56,9 @@ ipopt:
 # casadi-jit) | a directory. Same answers bit for bit; each NLP compiles once per machine
 # (8-20 s), later processes load it in about 30 ms (planner/optimizer/compiled.py)
 jit: false
+# the fast path's keys (fast.yaml), off: Ipopt alone labels every transition
+solver_options: {}
+reach_certificate: false
+momentum_certificate: "off"
+ipopt_from_speed: null
+fallback: none

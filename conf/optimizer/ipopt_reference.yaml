@@ -1,6 +1,5 @@
-# The reference of the fast path's agreement gate (issue 14, benchmarks/agreement.py): Ipopt at
-# tol 1e-8, every other option as in ipopt.yaml. About 1.1-1.5x ipopt.yaml's time; a reference,
-# not a labeller.
+# The reference of the fast path's agreement gate (benchmarks/optimizer.py): Ipopt at tol 1e-8,
+# every other option as in ipopt.yaml; a reference, not a labeller.
 defaults:
   - ipopt
   - _self_

@@ -7,7 +7,7 @@ mappings (``weights``, ``ipopt``) may arrive as plain dicts or OmegaConf contain
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import asdict, dataclass, field, fields, replace
+from dataclasses import asdict, dataclass, fields, replace
 from typing import Any
 
 from planner.conf import defaults, yaml_defaults
@@ -21,7 +21,8 @@ OBJECTIVE_UNITS = "si"
 #: Name of the time integration scheme; written to every result and plan file.
 INTEGRATION = "semi_implicit_euler"
 
-_CONF = "optimizer/ipopt.yaml"
+#: the commands' optimizer: ipopt.yaml with the fast path's keys over it
+_CONF = "optimizer/fast.yaml"
 
 #: Where the linear-momentum certificate runs (OptimizerConfig.momentum_certificate)
 MOMENTUM_CERTIFICATE = ("off", "fallback", "first")
@@ -30,9 +31,9 @@ MOMENTUM_CERTIFICATE = ("off", "fallback", "first")
 @dataclass(frozen=True)
 @yaml_defaults(_CONF, key="weights")
 class Weights:
-    """Objective weights (defaults: ``weights`` of conf/optimizer/ipopt.yaml; see
-    docs/optimizer.md). Momenta, rates and torques are weighed in SI units, forces in body
-    weights (``OBJECTIVE_UNITS``).
+    """Objective weights (defaults: conf/optimizer/ipopt.yaml's ``weights``, which fast.yaml
+    keeps; see docs/optimizer.md). Momenta, rates and torques are weighed in SI units, forces
+    in body weights (``OBJECTIVE_UNITS``).
 
     Attributes:
         lin_mom: on ||l||^2 [(kg m/s)^2].
@@ -73,7 +74,9 @@ def _triple(name: str, value: Sequence[float]) -> tuple[float, float, float]:
 @yaml_defaults(_CONF)
 class OptimizerConfig:
     """Timing, bounds and solver settings of :class:`planner.optimizer.CentroidalOptimizer`;
-    the defaults are conf/optimizer/ipopt.yaml's.
+    the defaults are conf/optimizer/fast.yaml's (the commands' optimizer), ipopt.yaml's keys
+    with the fast path's over them; ``**defaults("optimizer/ipopt.yaml")`` asks for Ipopt
+    alone.
 
     Attributes:
         dt: time step [s].
@@ -92,11 +95,10 @@ class OptimizerConfig:
             [m], [m/s], body weights; see planner.optimizer.check).
         structure: "shared" (one NLP per horizon length; inactive contacts fixed at zero through
             bounds), "per_structure" (one NLP per contact pattern, inactive contacts omitted) or
-            "auto": per structure up to ``per_structure_max_intervals`` intervals (transitions:
-            few patterns, measured 24 % faster solves), shared beyond (sequences: one build per
-            length instead of one per sequence). Whole sequences solved by Ipopt take the
-            mapped builds of ``CentroidalOptimizer.sequences`` instead (per contact pattern by
-            default, docs/optimizer.md#whole-sequence-confirmation).
+            "auto": per structure up to ``per_structure_max_intervals`` intervals (transitions),
+            shared beyond. Whole sequences beyond the per-structure horizon are composed per
+            contact pattern and solved by Ipopt instead (``CentroidalOptimizer.sequences``,
+            docs/optimizer.md#whole-sequence-confirmation).
         per_structure_max_intervals: horizon threshold of "auto" [intervals].
         solver: "ipopt" or "fatrop" (CasADi nlpsol plugin name).
         ipopt: Ipopt options (without the "ipopt." prefix), merged over the defaults
@@ -107,15 +109,13 @@ class OptimizerConfig:
         reach_certificate: before solving, look for a proof that no CoM meets the reach limits
             and the CoM box within ``feasibility_tol`` at some knot (planner.optimizer.fast);
             a transition so proved infeasible is not solved. Never rejects a transition whose
-            solution the checker would accept. Off here (not in ipopt.yaml: dataset v3's bound
-            config); conf/optimizer/fast.yaml turns it on.
+            solution the checker would accept.
         momentum_certificate: "off", "fallback" or "first": look for a proof that no force in
             the friction pyramids moves the CoM within reach into the CoM box (the LP of
             planner.optimizer.momentum, which relaxes the checker's own limits), either where a
             fast solve failed, before its Ipopt fallback ("fallback"), or before any solve
             ("first"). A transition so proved infeasible is not solved (further). Never rejects
-            a transition whose solution the checker would accept. Off here; fast.yaml turns it
-            on.
+            a transition whose solution the checker would accept.
         ipopt_from_speed: transitions whose initial CoM speed exceeds this [m/s] skip the fast
             solver and are solved by Ipopt (``ipopt`` options), after the momentum certificate
             when it is on; None: never. Only with ``fallback: ipopt``, on the builds that the
@@ -129,9 +129,9 @@ class OptimizerConfig:
             the compiled solvers on disk (planner.optimizer.compiled): False (off), True (the
             default cache directory, ``$DYNCONTACT_JIT_CACHE`` or
             ``~/.cache/dyncontact/casadi-jit``) or a directory; the strings true / false / on /
-            off / yes / no / 1 / 0 are booleans. The same answers bit for bit; the first build
-            of each NLP on a machine compiles for 8-20 s, every later process loads it in about
-            30 ms. Where there is no compiler the solvers are built uncompiled, with a warning.
+            off / yes / no / 1 / 0 are booleans. The same answers bit for bit; each NLP compiles
+            once per machine and later processes load it. Where there is no compiler the solvers
+            are built uncompiled, with a warning.
     """
 
     dt: float
@@ -148,12 +148,12 @@ class OptimizerConfig:
     per_structure_max_intervals: int
     solver: str
     ipopt: dict[str, Any]
-    solver_options: dict[str, Any] = field(default_factory=dict)
-    reach_certificate: bool = False
-    momentum_certificate: str = "off"
-    ipopt_from_speed: float | None = None
-    fallback: str = "none"
-    jit: bool | str = False
+    solver_options: dict[str, Any]
+    reach_certificate: bool
+    momentum_certificate: str
+    ipopt_from_speed: float | None
+    fallback: str
+    jit: bool | str
 
     def __post_init__(self) -> None:
         w = self.weights
