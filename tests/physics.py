@@ -7,7 +7,7 @@ import numpy as np
 
 from planner.geometry import rpy_to_matrix
 from planner.optimizer import INTEGRATION, OptimizerConfig, check_trajectory
-from planner.optimizer.buckets import SEQUENCE_STOP
+from planner.optimizer.sequence import SEQUENCE_STOP
 from planner.robot import EFFECTORS, Robot
 
 #: largest dynamics residual of a converged solve ([m], [m/s], [m^2/s])

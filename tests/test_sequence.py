@@ -1,4 +1,4 @@
-"""Mapped whole-sequence NLPs: the same NLP as the direct SX build, reused across lengths."""
+"""Whole-sequence NLPs composed per contact pattern: the per-structure SX build's NLP."""
 
 from __future__ import annotations
 
@@ -6,18 +6,18 @@ import casadi as ca
 import numpy as np
 import pytest
 
+from planner.conf import defaults
 from planner.optimizer import CentroidalOptimizer, OptimizerConfig
-from planner.optimizer.buckets import (
+from planner.optimizer.problem import assemble, build_nlp
+from planner.optimizer.schedule import build_schedule
+from planner.optimizer.sequence import (
     SEQUENCE_IPOPT,
     SEQUENCE_REFINE,
     MappedSequences,
-    pad_arguments,
-    truncated,
+    compose,
+    groups,
+    pattern_layout,
 )
-from planner.optimizer.patterns import compose_patterns, groups, pattern_layout
-from planner.optimizer.problem import assemble, build_nlp
-from planner.optimizer.schedule import build_schedule
-from planner.optimizer.sequence import compose, shared_layout, stage_functions
 from planner.robot import Robot
 from tests.physics import TOL_SEQUENCE, assert_physical, objective_from_trajectory
 from tests.problems import flat_stance, nominal_com, slope_stance, step, wall_palm
@@ -43,22 +43,10 @@ def walk(moves: int, palm: bool = False) -> list:
 
 
 def direct(robot: Robot) -> CentroidalOptimizer:
-    """The per-length SX build (the path before the mapped one)."""
-    opt = CentroidalOptimizer(robot)
-    opt.sequences.patterns, opt.sequences.bucket = False, 0
-    return opt
-
-
-def mapped(robot: Robot) -> CentroidalOptimizer:
-    """The shared mapped build (all four effectors on every interval), one per length."""
-    opt = CentroidalOptimizer(robot)
-    opt.sequences.patterns = False
-    return opt
-
-
-@pytest.mark.parametrize("n", [2, 5, 12])
-def test_layout_is_the_direct_builds(robot, n):
-    assert shared_layout(n) == build_nlp(n, robot, OptimizerConfig())[1]
+    """The per-structure SX build of the whole horizon, solved by Ipopt."""
+    return CentroidalOptimizer(
+        robot, **{**defaults("optimizer/ipopt.yaml"), "structure": "per_structure"}
+    )
 
 
 def _assert_derivatives_equal(sx: dict, lay, p: np.ndarray, fns: dict) -> None:
@@ -82,17 +70,6 @@ def _assert_derivatives_equal(sx: dict, lay, p: np.ndarray, fns: dict) -> None:
         np.testing.assert_allclose(b, a, rtol=1e-10, atol=1e-9 * max(1.0, np.abs(a).max()))
 
 
-def test_mapped_derivatives_equal_the_direct_builds(robot):
-    """The shared mapped NLP's functions are the shared SX build's."""
-    cfg = OptimizerConfig()
-    stances = walk(2, palm=True)
-    sched = build_schedule(stances, robot, cfg, settle=True)
-    n = sched.n_intervals
-    sx, lay = build_nlp(n, robot, cfg)
-    args = assemble(lay, sched, robot, cfg, nominal_com(stances[0], robot), ZERO)
-    _assert_derivatives_equal(sx, lay, args["p"], compose(n, stage_functions(robot, cfg))[1])
-
-
 def test_pattern_nlp_is_the_per_structure_build(robot):
     """Per-pattern composition: build_nlp(n, masks)'s layout and functions, groups covering the
     horizon once (one pattern each, interval 0 alone), and only the first interval's pattern
@@ -104,25 +81,24 @@ def test_pattern_nlp_is_the_per_structure_build(robot):
     sx, lay = build_nlp(sched.n_intervals, robot, cfg, masks)
     assert pattern_layout(masks) == lay
     gr = groups(masks)
-    assert gr[0] == (0, [0]) and all(v == 1 for v, _ in gr[1:])
+    assert gr[0] == (True, [0]) and not any(first for first, _ in gr[1:])
     assert sorted(k for _, ks in gr for k in ks) == list(range(len(masks)))
     assert all(len({masks[k] for k in ks}) == 1 for _, ks in gr)
     assert len({masks[ks[0]] for _, ks in gr[1:]}) == len(gr) - 1  # one group per pattern
     # patterns recur apart, so the stage-order index vectors are exercised below
     assert any(ks != list(range(ks[0], ks[-1] + 1)) for _, ks in gr)
     seq = MappedSequences(robot, cfg, lambda: ("ipopt", {}))
-    _, fns = compose_patterns(masks, seq.stages)
+    _, fns = compose(masks, seq.stages)
     args = assemble(lay, sched, robot, cfg, nominal_com(stances[0], robot), ZERO)
     _assert_derivatives_equal(sx, lay, args["p"], fns)
-    assert sorted(v for _, v in seq._stages) == [0] + [1] * len(set(masks[1:]))
+    assert sorted(first for _, first in seq._stages) == [False] * len(set(masks[1:])) + [True]
 
 
-@pytest.mark.parametrize("patterns", [False, True])
 @pytest.mark.parametrize("kind", ["walk", "palm_walk", "slope"])
-def test_same_optimum_as_the_direct_build(robot, kind, patterns):
-    """The mapped NLP (shared or per pattern) is the direct one: same objective (rel 1e-6),
-    same trajectory, and the physics recomputed from the returned arrays holds (both solved to
-    Ipopt's tolerance: without the sequences' acceptable stop)."""
+def test_same_optimum_as_the_direct_build(robot, kind):
+    """The mapped NLP is the direct one: same objective (rel 1e-6), same trajectory, and the
+    physics recomputed from the returned arrays holds (both solved to Ipopt's tolerance:
+    without the sequences' acceptable stop)."""
     if kind == "slope":
         st = slope_stance(np.deg2rad(10.0), mu=0.6)
         stances = [st, st.with_contact(step(st, "left_foot", 0.15)[1])]
@@ -131,17 +107,15 @@ def test_same_optimum_as_the_direct_build(robot, kind, patterns):
     com, vel = nominal_com(stances[0], robot), np.array([0.1, 0.0, 0.0])
     ref = direct(robot).solve_sequence(stances, com, vel)
     opt = CentroidalOptimizer(robot)
-    opt.sequences.patterns, opt.sequences.ipopt = patterns, dict(SEQUENCE_REFINE)
+    opt.sequences.ipopt = dict(SEQUENCE_REFINE)
     res = opt.solve_sequence(stances, com, vel)
     sched = build_schedule(stances, robot, opt.config, settle=True)
-    key = ("sequence_patterns", sched.masks()) if patterns else ("sequence", len(sched.masks()))
-    assert list(opt.builds) == [key]
+    assert list(opt.builds) == [("sequence", sched.masks())]
     assert ref.feasible and res.feasible, (ref.message, res.message)
     assert res.objective == pytest.approx(ref.objective, rel=1e-6)
-    # per pattern the KKT system differs (no fixed contacts), so do Ipopt's iterates: the
+    # the Ipopt options differ (the sequences' refinement rule), so do Ipopt's iterates: the
     # optimum agrees within the solver tolerance, not to rounding
-    atol = 2e-5 if patterns else 1e-6
-    np.testing.assert_allclose(res.trajectory.com, ref.trajectory.com, atol=atol)
+    np.testing.assert_allclose(res.trajectory.com, ref.trajectory.com, atol=2e-5)
     assert_physical(res, robot, final_rest=True)
     assert res.objective == pytest.approx(
         objective_from_trajectory(res.trajectory, robot, opt.config), rel=1e-6
@@ -181,55 +155,11 @@ def test_acceptable_stop_is_within_the_agreement_gate(robot):
     assert fired >= 1
 
 
-def test_shorter_sequence_in_a_bucket_and_two_lengths_share_one_build(robot):
-    """Bucket of 40 intervals: sequences of 25 and 35 intervals both solve in the one build, the
-    padding adds nothing to the objective (the direct build's optimum within solver
-    tolerance), and the trajectories have the sequences' own lengths."""
-    opt = mapped(robot)
-    opt.sequences.bucket = 40
-    ref = direct(robot)
-    for moves in (2, 3):
-        stances = walk(moves)
-        com = nominal_com(stances[0], robot)
-        res = opt.solve_sequence(stances, com, ZERO)
-        want = ref.solve_sequence(stances, com, ZERO)
-        assert res.feasible, res.message
-        assert res.trajectory.n_intervals == 10 * moves + 5 < 40
-        assert res.objective == pytest.approx(want.objective, rel=1e-4)
-        assert_physical(res, robot, True, tol_dyn=TOL_SEQUENCE, tol_path=TOL_SEQUENCE)
-        assert res.objective == pytest.approx(
-            objective_from_trajectory(res.trajectory, robot, opt.config), rel=1e-6
-        )
-    assert opt.build_count == 1 and list(opt.builds) == [("sequence", 40)]
-    again = opt.solve_sequence(stances, com + 0.01, ZERO)  # re-solving never rebuilds
-    assert again.feasible and opt.build_count == 1
-
-
-def test_padding_arguments_hold_the_last_state(robot):
-    """Padding intervals: contacts fixed at zero, path rows unbounded, the guess holds x_n and
-    the switch ``on`` is 1 exactly on the real intervals."""
-    cfg = OptimizerConfig()
-    stances = walk(1)
-    sched = build_schedule(stances, robot, cfg, settle=True)
-    n, big = sched.n_intervals, 20
-    lay = shared_layout(big)
-    args = assemble(truncated(lay, n), sched, robot, cfg, nominal_com(stances[0], robot), ZERO)
-    out = pad_arguments(args, lay, n)
-    np.testing.assert_array_equal(out["p"][lay.np :], [1.0] * n + [0.0] * (big - n))
-    for k in range(n, big):
-        u = lay.u[k][0]
-        assert np.all(out["lbx"][u : u + 24] == 0) and np.all(out["ubx"][u : u + 24] == 0)
-        g = lay.g_friction[k][0]
-        assert np.all(np.isinf(out["lbg"][g : g + 24]))
-        np.testing.assert_array_equal(out["x0"][lay.x[k + 1] : lay.x[k + 1] + 9][3:6], 0.0)
-
-
 def test_pattern_builds_reuse_stage_functions_and_never_rebuild(robot):
     """Per-pattern builds: one per pattern sequence (two lengths: two builds), the second
     builds no stage function its patterns share with the first, and re-solving an instance of
     a built sequence (another start CoM) never rebuilds."""
     opt = CentroidalOptimizer(robot)
-    opt.sequences.patterns = True
     stances = walk(3)
     com = nominal_com(stances[0], robot)
     assert opt.solve_sequence(stances[:3], com, ZERO).feasible
@@ -241,12 +171,12 @@ def test_pattern_builds_reuse_stage_functions_and_never_rebuild(robot):
     assert again.feasible and opt.build_count == 2
 
 
-def test_pattern_builds_are_the_default_and_the_latest_few_are_kept(robot):
-    """Sequences build per pattern by default; only the latest ``sequences.pattern_builds``
-    pattern sequences stay cached (each confirmed plan has its own), and the build time of
-    those dropped still counts in ``build_time_s``."""
+def test_only_the_latest_few_pattern_builds_are_kept(robot):
+    """Only the latest ``sequences.pattern_builds`` pattern sequences stay cached (each
+    confirmed plan has its own), and the build time of those dropped still counts in
+    ``build_time_s``."""
     opt = CentroidalOptimizer(robot)
-    assert opt.sequences.patterns and opt.sequences.ipopt == SEQUENCE_IPOPT
+    assert opt.sequences.ipopt == SEQUENCE_IPOPT
     assert SEQUENCE_IPOPT["min_refinement_steps"] == 0
     assert opt.sequences.pattern_builds == 4
     opt.sequences.pattern_builds = 2
@@ -257,7 +187,7 @@ def test_pattern_builds_are_the_default_and_the_latest_few_are_kept(robot):
         assert opt.solve_sequence(stances[:n], com, ZERO).feasible
         spent.append(opt.build_time_s)
     assert opt.build_count == 3 and len(opt.builds) == 2
-    assert [k[0] for k in opt.builds] == ["sequence_patterns"] * 2
+    assert [k[0] for k in opt.builds] == ["sequence"] * 2
     assert spent[0] < spent[1] < spent[2]  # nothing lost with the evicted build
     assert opt.solve_sequence(stances[:4], com + 0.01, ZERO).feasible
     assert opt.build_count == 3  # the latest is still cached
@@ -269,7 +199,7 @@ def test_sequences_run_to_at_least_100_iterations_unless_told():
     """ipopt.yaml caps transitions at 50 Ipopt iterations, which feasible 25-contact sequences
     reach; sequences get SEQUENCE_MIN_ITER, a larger cap of the optimizer stays, and
     ``sequences.ipopt`` sets its own."""
-    opt = CentroidalOptimizer(Robot())
+    opt = CentroidalOptimizer(Robot(), **defaults("optimizer/ipopt.yaml"))
     assert opt.config.ipopt_options["max_iter"] == 50
     assert opt.sequences.options()["ipopt"]["max_iter"] == 100
     reference = CentroidalOptimizer(Robot(), ipopt={**opt.config.ipopt_options, "max_iter": 300})

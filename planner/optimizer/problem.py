@@ -62,8 +62,10 @@ class Built:
     plugin: str = "ipopt"
 
 
-def _stage_functions(robot: Robot, config: OptimizerConfig) -> dict[str, ca.Function]:
-    """SX functions of one knot / contact / interval, inlined into the NLP stage by stage."""
+def stage_parts(robot: Robot, config: OptimizerConfig) -> dict[str, ca.Function]:
+    """SX functions of one knot (reach, box), one contact per effector (world force, moment,
+    friction rows, cost) and one interval's dynamics ("dyn"): what :func:`build_nlp` inlines
+    stage by stage and :mod:`planner.optimizer.stages` differentiates per interval."""
     dt, w = config.dt, config.weights
     gn = float(np.linalg.norm(robot.gravity))
     # the NLP holds scaled quantities; M^2 and (M |g|)^2 make their squares SI ones
@@ -125,7 +127,7 @@ def build_nlp(
         config: weights, dt.
         masks: per-interval active pattern (EFFECTORS order); None = all present (shared build).
     """
-    fns = _stage_functions(robot, config)
+    fns = stage_parts(robot, config)
     lay = Layout(n=n)
     xs: list[ca.SX] = []
     ps: list[ca.SX] = []

@@ -1,257 +1,299 @@
-"""Whole-sequence NLPs composed from one stage function mapped over the horizon (no rebuilds).
+"""The whole-sequence NLP: one mapped stage function per contact pattern, built per sequence.
 
-The shared NLP of :func:`planner.optimizer.problem.build_nlp` (``masks=None``: every interval
-carries all four end-effectors) is a chain of identical stages. Interval k contributes the
-variables ``z_k = [x_k (9), u_k (4 x 6), s_k (6)]`` and the rows ``[gap_k, wrench_k,
-friction_k, reach(x_k), box(x_k)]`` (no knot rows at k = 0, where x_0 is fixed); the last knot
-adds ``[reach(x_N), box(x_N)]``. Here that chain is one MX graph: the SX stage function (built
-once per optimizer) called through ``Function.map``, so composing N intervals costs
-milliseconds instead of the seconds of expanding N stages into one SX graph and differentiating
-it. The derivatives Ipopt needs are composed the same way from the stage's own sparse SX
-Jacobian, gradient and Hessian (``jac_g``, ``grad_f``, ``hess_lag`` nlpsol options): CasADi's
-MX AD would evaluate them through dense directional sweeps, about 10x slower per call.
-
-A stage's Lagrangian is linear in ``x_{k+1}`` (it enters only its gap row), so the Hessian is
-block diagonal in the ``z_k`` and its nonzeros are the stages' in order; the Jacobian's are a
-fixed permutation of the stages', computed once per horizon with numpy.
-
-A per-interval parameter ``on`` multiplies the cost and the state increment (``x_{k+1} = x_k +
-on (F(x_k, u_k, s_k) - x_k)``): 1 on real intervals, 0 on the padding with which a bucket build
-hosts a shorter sequence (:mod:`planner.optimizer.buckets`). Variables, parameters and rows keep
-:func:`build_nlp`'s order and :class:`Layout`, so ``assemble``, ``unpack`` and the trajectory
-code apply unchanged.
+Interval k carries only its active effectors, like ``build_nlp(n, robot, config, masks)`` (the
+per-structure build), whose variables, parameters, rows and :class:`Layout` it keeps, plus the n
+switches ``on`` (all 1, :mod:`planner.optimizer.stages`) appended to p. The NLP is composed of
+one ``Function.map`` of each pattern's SX stage function over all the intervals with that
+pattern (:func:`groups`), whose outputs index vectors put back into stage order: composing a
+sequence costs milliseconds instead of the seconds of expanding it into one SX graph. A stage's
+Lagrangian is linear in ``x_{k+1}``, so the Hessian is block diagonal in the ``z_k``.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import time
+from collections.abc import Callable
+from typing import Any
 
 import casadi as ca
 import numpy as np
 
-from planner.robot import EFFECTORS, Robot
+from planner.robot import Robot
 
 from .config import OptimizerConfig
-from .problem import (
-    NE,
-    NG_BOX,
-    NG_FRICTION,
-    NP_CONTACT,
-    NP_KNOT,
-    NU,
-    NX,
-    Layout,
-    _stage_functions,
-)
+from .problem import NE, NG_FRICTION, NP_KNOT, NU, NX, Built, Layout, Masks, assemble, stage_parts
+from .schedule import Schedule
+from .stages import NG_KNOT, NPS, StageFunctions, stage_functions
 
-NZ = NX + NE * NU + 6  # variables of one interval: x_k, u_k (all effectors), s_k
-NPS = NP_KNOT + NP_CONTACT * NE  # parameters of one interval: knot k's, then its contacts'
-ROWS_FIRST = NX + 6 + NE * NG_FRICTION  # gap, wrench sums, friction
-NG_KNOT = NE + NG_BOX  # reach (one per effector), CoM box
-ROWS_INNER = ROWS_FIRST + NG_KNOT
-ALL = (True,) * NE  # every effector carried: the shared NLP's interval
+#: Linear solves of whole sequences: ``min_refinement_steps: 0`` refines a linear solve only
+#: where its residual asks for it (Ipopt's ``residual_ratio_max``), not at least once: the same
+#: iterates and optima in less time per iteration (docs/optimizer.md#whole-sequence-confirmation)
+SEQUENCE_REFINE: dict[str, Any] = {"min_refinement_steps": 0}
+
+#: Ipopt's "acceptable" stop of whole sequences, at the agreement gate's accuracy (1e-3 relative
+#: objective, 1 mm, 1 mm/s): an iterate whose objective changed by at most 1e-4 relative, with
+#: unscaled constraint violation <= 1e-5 and complementarity <= 1e-4, ends the solve
+#: (``Solved_To_Acceptable_Level``; the checker still recomputes every constraint). The scaled
+#: overall error is left out (``acceptable_tol`` 1e20): its dual part stays at 1e-2 to 1e-1 in the
+#: interior-point tail until the last full step, a tail that moves the objective by about 3e-4.
+SEQUENCE_STOP: dict[str, Any] = {
+    "acceptable_tol": 1e20,
+    "acceptable_iter": 1,
+    "acceptable_obj_change_tol": 1e-4,
+    "acceptable_constr_viol_tol": 1e-5,
+    "acceptable_compl_inf_tol": 1e-4,
+}
+
+#: Ipopt options of whole sequences over the optimizer's: the refinement rule and the stop above
+SEQUENCE_IPOPT: dict[str, Any] = {**SEQUENCE_REFINE, **SEQUENCE_STOP}
+
+#: Ipopt's iteration cap of whole sequences at least: feasible 25-contact plans need up to about
+#: 50 iterations (a larger cap of the optimizer's stays)
+SEQUENCE_MIN_ITER = 100
+
+#: sequence builds kept (the most recent): each plan the planner confirms has its own pattern
+#: sequence, so an unbounded cache would grow with every plan of a long run
+PATTERN_BUILDS = 4
+
+#: (mask, first interval) -> the stage functions of such an interval
+Stages = Callable[[tuple[bool, ...], bool], StageFunctions]
 
 
-@dataclass
-class StageFunctions:
-    """SX functions of one interval and of the last knot, with their sparse derivatives.
+def _sizes(masks: Masks) -> tuple[np.ndarray, np.ndarray]:
+    """(first variable, first row) of every interval k = 0..n (n: the last knot's)."""
+    m = np.array([sum(mk) for mk in masks])
+    nz = NX + NU * m + 6
+    rows = NX + 6 + NG_FRICTION * m + np.where(np.arange(len(m)) > 0, NG_KNOT, 0)
+    return np.concatenate([[0], np.cumsum(nz)]), np.concatenate([[0], np.cumsum(rows)])
 
-    ``value[i](z, xn, p, on) -> (g, c)``, ``jac[i] -> dg/d[z, xn]``, ``grad[i] -> dc/dz``,
-    ``hess[i](z, p, on, sigma, lam) -> triu d2(sigma c + lam' g)/dz2`` with i = 0 for the first
-    interval (no knot rows) and 1 for the others (None where not built); ``c`` already
-    includes dt and ``on``.
-    ``knot(x, pk) -> g``, ``knot_jac``, ``knot_hess(x, pk, lam)`` for the last knot.
+
+def pattern_layout(masks: Masks) -> Layout:
+    """The :class:`Layout` of ``build_nlp(len(masks), ..., masks)``, computed without building.
+
+    ``np`` excludes the n switches ``on``, which follow the other parameters.
     """
-
-    value: tuple[ca.Function | None, ca.Function | None]
-    jac: tuple[ca.Function | None, ca.Function | None]
-    grad: tuple[ca.Function | None, ca.Function | None]
-    hess: tuple[ca.Function | None, ca.Function | None]
-    knot: ca.Function
-    knot_jac: ca.Function
-    knot_hess: ca.Function
-
-
-def _stage_expressions(
-    robot: Robot,
-    config: OptimizerConfig,
-    mask: tuple[bool, ...] = ALL,
-    base: dict[str, ca.Function] | None = None,
-) -> tuple[list, list, ca.SX, ca.Function]:
-    """Symbols [z, xn, p, on], rows [gap, wrench, friction, knot], the weighted cost and the
-    knot function (reach, box) of an interval whose active effectors are ``mask`` (EFFECTORS
-    order): z holds only their u, and only their friction rows exist (the per-structure
-    build's interval); p holds every effector's contact parameters, as in the shared NLP.
-    ``base``: the knot, contact and dynamics functions of ``robot`` and ``config`` when the
-    caller has them (``problem._stage_functions``), else built here."""
-    fns = base if base is not None else _stage_functions(robot, config)
-    active = [j for j in range(NE) if mask[j]]
-    nz = NX + NU * len(active) + 6
-    z, xn = ca.SX.sym("z", nz), ca.SX.sym("xn", NX)
-    p, on = ca.SX.sym("p", NPS), ca.SX.sym("on")
-    x, u, s = z[0:NX], z[NX : nz - 6], z[nz - 6 :]
-    pk, pc = p[0:NP_KNOT], p[NP_KNOT:]
-    fsum, msum = ca.SX.zeros(3), ca.SX.zeros(3)
-    fric, costs = [], []
-    for i, j in enumerate(active):
-        e = EFFECTORS[j]
-        q = pc[NP_CONTACT * j : NP_CONTACT * (j + 1)]
-        fw, mom, fr, cost = fns[e](x, u[NU * i : NU * (i + 1)], q)
-        fsum, msum = fsum + fw, msum + mom
-        fric.append(fr)
-        costs.append(cost)
-    x_next, cost = fns["dyn"](x, s[0:3], s[3:6])
-    costs.append(cost)
-    # on = 1: x_{k+1} = F(x_k, ...); on = 0 (padding): x_{k+1} = x_k, the state is held
-    gap = xn - (x + on * (x_next - x))
-    reach, box = fns["knot"](x, pk)
-    rows = [gap, s - ca.vertcat(fsum, msum), *fric, reach, box]
-    return [z, xn, p, on], rows, config.dt * on * ca.sum1(ca.vertcat(*costs)), fns["knot"]
-
-
-def stage_functions(
-    robot: Robot,
-    config: OptimizerConfig,
-    mask: tuple[bool, ...] = ALL,
-    variants: tuple[int, ...] = (0, 1),
-    base: dict[str, ca.Function] | None = None,
-) -> StageFunctions:
-    """Build the stage functions and their derivatives (SX, once per optimizer and contact
-    pattern ``mask``; ~6 ms per variant). ``variants`` (0: first interval, 1: the others)
-    names those built; the others are None (a sequence has one first interval, so the
-    per-pattern builds need variant 0 of one pattern only). ``base`` as in
-    :func:`_stage_expressions` (the same for every pattern: built once per optimizer)."""
-    (z, xn, p, on), rows, cost, knot = _stage_expressions(robot, config, mask, base)
-    sigma = ca.SX.sym("sigma")
-    value, jac, grad, hess = [None, None], [None, None], [None, None], [None, None]
-    for i in variants:
-        name, g = ("first", ca.vertcat(*rows[:-2])) if i == 0 else ("inner", ca.vertcat(*rows))
-        lam = ca.SX.sym("lam", g.shape[0])
-        lag = sigma * cost + ca.dot(lam, g)
-        # the Lagrangian is linear in x_{k+1}: the Hessian is block diagonal in the z_k
-        if ca.jacobian(ca.gradient(lag, xn), ca.vertcat(z, xn)).nnz():
-            raise RuntimeError("stage Lagrangian not linear in x_{k+1}: compose() needs it")
-        value[i] = ca.Function(f"{name}_value", [z, xn, p, on], [g, cost])
-        jac[i] = ca.Function(f"{name}_jac", [z, xn, p, on], [ca.jacobian(g, ca.vertcat(z, xn))])
-        grad[i] = ca.Function(f"{name}_grad", [z, xn, p, on], [ca.gradient(cost, z)])
-        h = ca.triu(ca.hessian(lag, z)[0])
-        hess[i] = ca.Function(f"{name}_hess", [z, p, on, sigma, lam], [h])
-    x, pk = ca.SX.sym("x", NX), ca.SX.sym("pk", NP_KNOT)
-    gk = ca.vertcat(*knot(x, pk))
-    lam_k = ca.SX.sym("lam", NG_KNOT)
-    return StageFunctions(
-        value=(value[0], value[1]),
-        jac=(jac[0], jac[1]),
-        grad=(grad[0], grad[1]),
-        hess=(hess[0], hess[1]),
-        knot=ca.Function("knot", [x, pk], [gk]),
-        knot_jac=ca.Function("knot_jac", [x, pk], [ca.jacobian(gk, x)]),
-        knot_hess=ca.Function(
-            "knot_hess", [x, pk, lam_k], [ca.triu(ca.hessian(ca.dot(lam_k, gk), x)[0])]
-        ),
-    )
-
-
-def row_offset(k: int, n: int) -> int:
-    """First constraint row of interval k (k = n: the last knot's rows) of an n-interval NLP."""
-    return 0 if k == 0 else ROWS_FIRST + ROWS_INNER * (min(k, n) - 1)
-
-
-def shared_layout(n: int) -> Layout:
-    """The :class:`Layout` of ``build_nlp(n, ..., masks=None)``, computed without building it.
-
-    ``np`` excludes the n padding switches ``on``, which follow the other parameters.
-    """
-    lay = Layout(n=n, nx=NZ * n + NX, np=NPS * n + NP_KNOT, ng=row_offset(n, n) + NG_KNOT)
+    n = len(masks)
+    off, roff = _sizes(masks)
+    lay = Layout(n=n, nx=int(off[n]) + NX, np=NPS * n + NP_KNOT, ng=int(roff[n]) + NG_KNOT)
     for k in range(n + 1):
-        lay.x.append(NZ * k)
+        lay.x.append(int(off[k]))
         lay.p_knot.append(NPS * k)
-        knot = row_offset(k, n) + (ROWS_FIRST if k < n else 0)
+        knot = int(roff[k + 1]) - NG_KNOT if 0 < k < n else int(roff[k])
         lay.g_reach.append(knot if k else None)
         lay.g_box.append(knot + NE if k else None)
         if k == n:
             break
-        lay.u.append([NZ * k + NX + NU * j for j in range(NE)])
-        lay.s.append(NZ * k + NX + NE * NU)
+        active = [j for j in range(NE) if masks[k][j]]
+        g = int(roff[k])
+        slot = {j: i for i, j in enumerate(active)}
+        lay.u.append([int(off[k]) + NX + NU * slot[j] if j in slot else None for j in range(NE)])
+        lay.s.append(int(off[k]) + NX + NU * len(active))
         lay.p_contact.append(NPS * k + NP_KNOT)
-        g = row_offset(k, n)
         lay.g_gap.append(g)
         lay.g_wrench.append(g + NX)
-        lay.g_friction.append([g + NX + 6 + NG_FRICTION * j for j in range(NE)])
+        lay.g_friction.append(
+            [g + NX + 6 + NG_FRICTION * slot[j] if j in slot else None for j in range(NE)]
+        )
     return lay
 
 
-def _jacobian_pattern(n: int, st: StageFunctions) -> tuple[ca.Sparsity, list[int]]:
+def _jacobian_pattern(masks: Masks, stages: Stages) -> tuple[ca.Sparsity, list[int]]:
     """Sparsity of dg/dw and the permutation from stage-ordered to CCS-ordered nonzeros."""
+    n = len(masks)
+    off, roff = _sizes(masks)
     rows, cols = [], []
     for k in range(n + 1):
-        sp = st.knot_jac.sparsity_out(0) if k == n else st.jac[min(k, 1)].sparsity_out(0)
-        r, c = sp.get_triplet()
-        rows.append(np.asarray(r) + row_offset(k, n))
-        cols.append(np.asarray(c) + NZ * k)
+        st = stages(masks[min(k, n - 1)], k == 0)
+        sp = st.knot_jac.sparsity_out(0) if k == n else st.jac.sparsity_out(0)
+        r, c = (np.asarray(v) for v in sp.get_triplet())
+        nz = int(off[k + 1] - off[k]) if k < n else NX
+        # columns [0, nz) are z_k's, the rest x_{k+1}'s (the next interval's first NX)
+        cols.append(np.where(c < nz, off[k] + c, off[min(k + 1, n)] + c - nz))
+        rows.append(r + roff[k])
     row, col = np.concatenate(rows), np.concatenate(cols)
     perm = np.lexsort((row, col))  # column-major order, rows ascending within a column
-    ncol = NZ * n + NX
+    ncol = int(off[n]) + NX
     colind = np.concatenate([[0], np.cumsum(np.bincount(col, minlength=ncol))])
-    sp = ca.Sparsity(row_offset(n, n) + NG_KNOT, ncol, colind.tolist(), row[perm].tolist())
+    sp = ca.Sparsity(int(roff[n]) + NG_KNOT, ncol, colind.tolist(), row[perm].tolist())
     return sp, perm.tolist()
 
 
-def _split(w: ca.MX, p: ca.MX, lam: ca.MX, n: int) -> dict[str, ca.MX]:
-    """Stage-wise views of the NLP vectors: columns are intervals."""
-    z = ca.reshape(w[: NZ * n], NZ, n)
-    ni = ROWS_INNER * (n - 1)
-    return {
-        "z": z,
-        "xn": ca.horzcat(z[0:NX, 1:], w[NZ * n :]),
-        "x_last": w[NZ * n :],
-        "p": ca.reshape(p[: NPS * n], NPS, n),
-        "pk_last": p[NPS * n : NPS * n + NP_KNOT],
-        "on": p[NPS * n + NP_KNOT :].T,
-        "lam0": lam[:ROWS_FIRST],
-        "lam": ca.reshape(lam[ROWS_FIRST : ROWS_FIRST + ni], ROWS_INNER, n - 1),
-        "lam_last": lam[ROWS_FIRST + ni :],
-    }
+def groups(masks: Masks) -> list[tuple[bool, list[int]]]:
+    """(first, intervals) solved by one mapped stage function each: interval 0 alone (it has no
+    knot rows), then the other intervals grouped by pattern, in the order of each pattern's
+    first interval."""
+    by: dict[tuple[bool, ...], list[int]] = {}
+    for k in range(1, len(masks)):
+        by.setdefault(masks[k], []).append(k)
+    return [(True, [0])] + [(False, ks) for ks in by.values()]
 
 
-def _nonzeros(*blocks: ca.MX) -> ca.MX:
-    return ca.vertcat(*[b.nz[:] for b in blocks])
+def _ranges(starts: np.ndarray, ks: list[int], size: int) -> list[int]:
+    """Indices ``starts[k] .. starts[k] + size`` for every k of ``ks``, in that order."""
+    return (np.asarray(starts)[ks][:, None] + np.arange(size)).ravel().tolist()
 
 
-def compose(n: int, st: StageFunctions) -> tuple[dict[str, ca.MX], dict[str, ca.Function]]:
-    """The n-interval NLP {x, p, f, g} and its derivative functions (nlpsol options), as MX
-    graphs of mapped stage functions."""
+def _group_views(w, p, lam, masks: Masks, ks: list[int]) -> tuple[list, ca.MX]:
+    """[z, xn, p, on] of intervals ``ks`` (one column each) and their multipliers."""
+    n, (off, roff) = len(masks), _sizes(masks)
+    k0, L = ks[0], len(ks)
+    nz, rows = int(off[k0 + 1] - off[k0]), int(roff[k0 + 1] - roff[k0])
+    z = ca.reshape(w[_ranges(off, ks, nz)], nz, L)
+    xn = ca.reshape(w[_ranges(off[1:], ks, NX)], NX, L)
+    pv = ca.reshape(p[_ranges(NPS * np.arange(n), ks, NPS)], NPS, L)
+    on = ca.reshape(p[[NPS * n + NP_KNOT + k for k in ks]], 1, L)
+    lam_r = ca.reshape(lam[_ranges(roff, ks, rows)], rows, L)
+    return [z, xn, pv, on], lam_r
+
+
+def _stage_order(blocks: list[tuple[list[int], np.ndarray, int]], total: int) -> list[int]:
+    """Positions in the concatenated group outputs of every stage-ordered entry.
+
+    ``blocks``: per group (its intervals, each interval's first stage-ordered entry, entries per
+    interval), in concatenation order; a group's output holds interval after interval.
+    """
+    pos, at = np.empty(total, dtype=np.int64), 0
+    for ks, first, size in blocks:
+        for i, k in enumerate(ks):
+            pos[first[k] : first[k] + size] = at + i * size + np.arange(size)
+        at += len(ks) * size
+    return pos.tolist()
+
+
+def compose(masks: Masks, stages: Stages) -> tuple[dict[str, ca.MX], dict[str, ca.Function]]:
+    """The NLP {x, p, f, g} of a sequence with patterns ``masks`` and its derivative functions
+    (nlpsol options ``grad_f``, ``jac_g``, ``hess_lag``), as MX graphs of one mapped stage
+    function per pattern (:func:`groups`): a few maps however often the patterns alternate."""
+    n = len(masks)
     if n < 2:
         raise ValueError(f"a mapped sequence NLP needs >= 2 intervals, got {n}")
-    w = ca.MX.sym("x", NZ * n + NX)
+    off, roff = _sizes(masks)
+    w = ca.MX.sym("x", int(off[n]) + NX)
     p = ca.MX.sym("p", NPS * n + NP_KNOT + n)
-    lam, sigma = ca.MX.sym("lam_g", row_offset(n, n) + NG_KNOT), ca.MX.sym("lam_f")
-    v = _split(w, p, lam, n)
-    first = [v["z"][:, 0], v["xn"][:, 0], v["p"][:, 0], v["on"][0]]
-    rest = [v["z"][:, 1:], v["xn"][:, 1:], v["p"][:, 1:], v["on"][1:]]
-    last = [v["x_last"], v["pk_last"]]
-    g0, c0 = st.value[0](*first)
-    g1, c1 = st.value[1].map(n - 1)(*rest)
-    f, g = c0 + ca.sum2(c1), ca.vertcat(g0, ca.vec(g1), st.knot(*last))
-    grad = ca.vertcat(st.grad[0](*first), ca.vec(st.grad[1].map(n - 1)(*rest)), ca.DM.zeros(NX))
-    jac_sp, perm = _jacobian_pattern(n, st)
-    jnz = _nonzeros(st.jac[0](*first), st.jac[1].map(n - 1)(*rest), st.knot_jac(*last))
-    h0 = st.hess[0](first[0], first[2], first[3], sigma, v["lam0"])
-    h1 = st.hess[1].map(n - 1)(rest[0], rest[2], rest[3], sigma, v["lam"])
-    hn = st.knot_hess(*last, v["lam_last"])
-    blocks = [st.hess[0].sparsity_out(0)] + [st.hess[1].sparsity_out(0)] * (n - 1)
-    hess_sp = ca.diagcat(*blocks, st.knot_hess.sparsity_out(0))
+    lam, sigma = ca.MX.sym("lam_g", int(roff[n]) + NG_KNOT), ca.MX.sym("lam_f")
+    f, g, grad, jnz, hnz = 0, [], [], [], []
+    nnz_j, nnz_h, blocks = np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64), []
+    for first, ks in groups(masks):
+        st = stages(masks[ks[0]], first)
+        args, lam_r = _group_views(w, p, lam, masks, ks)
+        call = (lambda fn: fn) if len(ks) == 1 else (lambda fn: fn.map(len(ks)))  # noqa: B023
+        gi, ci = call(st.value)(*args)
+        f += ca.sum2(ci)
+        g.append(ca.vec(gi))
+        grad.append(ca.vec(call(st.grad)(*args)))
+        jnz.append(call(st.jac)(*args).nz[:])
+        hnz.append(call(st.hess)(args[0], args[2], args[3], sigma, lam_r).nz[:])
+        nnz_j[ks], nnz_h[ks] = st.jac.nnz_out(0), st.hess.nnz_out(0)
+        blocks.append((ks, st.hess.sparsity_out(0)))
+    first_j = np.concatenate([[0], np.cumsum(nnz_j)])
+    first_h = np.concatenate([[0], np.cumsum(nnz_h)])
+    sizes = [(ks, int(nnz_j[ks[0]]), int(nnz_h[ks[0]])) for ks, _ in blocks]
+    row_pos = _stage_order(
+        [(ks, roff, int(roff[ks[0] + 1] - roff[ks[0]])) for ks, _ in blocks], int(roff[n])
+    )
+    var_pos = _stage_order(
+        [(ks, off, int(off[ks[0] + 1] - off[ks[0]])) for ks, _ in blocks], int(off[n])
+    )
+    j_pos = _stage_order([(ks, first_j, nj) for ks, nj, _ in sizes], int(first_j[n]))
+    h_pos = _stage_order([(ks, first_h, nh) for ks, _, nh in sizes], int(first_h[n]))
+    hsp = [None] * n
+    for ks, sp in blocks:
+        for k in ks:
+            hsp[k] = sp
+    st = stages(masks[-1], False)
+    last = [w[int(off[n]) :], p[NPS * n : NPS * n + NP_KNOT]]
+    g_all = ca.vertcat(ca.vertcat(*g)[row_pos], st.knot(*last))
+    jac_sp, perm = _jacobian_pattern(masks, stages)
+    # perm indexes the stage-ordered nonzeros, the last knot's after the intervals': the
+    # intervals' are looked up in the grouped outputs, the knot's follow them unchanged
+    nj, perm = int(first_j[n]), np.asarray(perm)
+    j_index = np.where(perm < nj, np.asarray(j_pos)[np.minimum(perm, nj - 1)], perm).tolist()
+    j_all = ca.vertcat(ca.vertcat(*jnz), st.knot_jac(*last).nz[:])
+    hsp.append(st.knot_hess.sparsity_out(0))
+    h_all = ca.vertcat(ca.vertcat(*hnz)[h_pos], st.knot_hess(*last, lam[int(roff[n]) :]).nz[:])
     fns = {
-        "grad_f": ca.Function("nlp_grad_f", [w, p], [f, grad], ["x", "p"], ["f", "grad_f_x"]),
+        "grad_f": ca.Function(
+            "nlp_grad_f",
+            [w, p],
+            [f, ca.vertcat(ca.vertcat(*grad)[var_pos], ca.DM.zeros(NX))],
+            ["x", "p"],
+            ["f", "grad_f_x"],
+        ),
         "jac_g": ca.Function(
-            "nlp_jac_g", [w, p], [g, ca.MX(jac_sp, jnz[perm])], ["x", "p"], ["g", "jac_g_x"]
+            "nlp_jac_g",
+            [w, p],
+            [g_all, ca.MX(jac_sp, j_all[j_index])],
+            ["x", "p"],
+            ["g", "jac_g_x"],
         ),
         "hess_lag": ca.Function(
             "nlp_hess_l",
             [w, p, sigma, lam],
-            [ca.MX(hess_sp, _nonzeros(h0, h1, hn))],
+            [ca.MX(ca.diagcat(*hsp), h_all)],
             ["x", "p", "lam_f", "lam_g"],
             ["hess_gamma_x_x"],
         ),
     }
-    return {"x": w, "p": p, "f": f, "g": g}, fns
+    return {"x": w, "p": p, "f": f, "g": g_all}, fns
+
+
+class MappedSequences:
+    """Whole-sequence solvers, one per contact-pattern sequence, built on first use; their stage
+    functions are cached per pattern, shared by every sequence.
+
+    Args:
+        robot: robot model.
+        config: optimizer configuration (weights, dt).
+        solver_options: ``() -> (plugin, nlpsol options)`` of the optimizer (Ipopt).
+    """
+
+    def __init__(
+        self,
+        robot: Robot,
+        config: OptimizerConfig,
+        solver_options: Callable[[], tuple[str, dict[str, Any]]],
+    ) -> None:
+        self.robot, self.config = robot, config
+        #: sequence builds the optimizer keeps, the most recent (``PATTERN_BUILDS``)
+        self.pattern_builds = PATTERN_BUILDS
+        #: Ipopt options of sequence builds, over the optimizer's (``SEQUENCE_IPOPT``)
+        self.ipopt: dict[str, Any] = dict(SEQUENCE_IPOPT)
+        self._options = solver_options
+        self._stages: dict[tuple, StageFunctions] = {}
+        self._parts: dict[str, ca.Function] | None = None  # shared by every pattern's stages
+
+    def stages(self, mask: tuple[bool, ...], first: bool) -> StageFunctions:
+        """The stage functions of an interval with active effectors ``mask`` (cached), the
+        first interval's (no knot rows) or an inner one's."""
+        key = (mask, first)
+        if key not in self._stages:
+            if self._parts is None:
+                self._parts = stage_parts(self.robot, self.config)
+            self._stages[key] = stage_functions(self.config, mask, first, self._parts)
+        return self._stages[key]
+
+    def options(self) -> dict[str, Any]:
+        """nlpsol options of sequence builds: the optimizer's Ipopt ones, ``self.ipopt`` over
+        its ``ipopt`` options, and at least ``SEQUENCE_MIN_ITER`` iterations unless
+        ``self.ipopt`` sets ``max_iter``."""
+        opts = dict(self._options()[1])
+        ipopt = {**opts.get("ipopt", {}), **self.ipopt}
+        if "max_iter" not in self.ipopt:
+            ipopt["max_iter"] = max(int(ipopt.get("max_iter", 3000)), SEQUENCE_MIN_ITER)
+        opts["ipopt"] = ipopt
+        return opts
+
+    def build(self, masks: Masks) -> Built:
+        """Compose and initialise the solver of a sequence of patterns ``masks`` (timed,
+        ``build_s`` [s])."""
+        t0 = time.perf_counter()
+        nlp, fns = compose(masks, self.stages)
+        solver = ca.nlpsol("sequence", "ipopt", nlp, {**self.options(), **fns})
+        return Built(solver, pattern_layout(masks), time.perf_counter() - t0, ("sequence", masks))
+
+    def arguments(
+        self, built: Built, sched: Schedule, com_world: np.ndarray, com_vel_world: np.ndarray
+    ) -> dict[str, np.ndarray]:
+        """Solver arguments of a schedule in its build: ``assemble``'s, ``on`` all 1."""
+        args = assemble(built.layout, sched, self.robot, self.config, com_world, com_vel_world)
+        return {**args, "p": np.concatenate([args["p"], np.ones(sched.n_intervals)])}

@@ -12,7 +12,6 @@ import numpy as np
 from planner.contact import Stance
 from planner.robot import EFFECTORS, Robot
 
-from .buckets import MappedSequences
 from .compiled import compile_cache
 from .config import OptimizerConfig
 from .fast import fatrop_options, reach_certificate, solver_options
@@ -22,6 +21,7 @@ from .outcome import certified, checked_solve
 from .problem import Built, Masks, assemble, build_nlp, masks_key
 from .result import SequenceResult, TransitionResult
 from .schedule import Move, Schedule, build_schedule, transition_schedule
+from .sequence import MappedSequences
 
 
 class CentroidalOptimizer:
@@ -31,13 +31,14 @@ class CentroidalOptimizer:
 
         opt = CentroidalOptimizer(robot)                       # defaults
         opt = CentroidalOptimizer(robot, cfg, dt=0.2)           # config plus field overrides
-        opt = hydra.utils.instantiate(cfg.optimizer, robot=robot)   # conf/optimizer/ipopt.yaml
+        opt = hydra.utils.instantiate(cfg.optimizer, robot=robot)   # conf/optimizer/fast.yaml
         res = opt.solve_transition(stance, ("left_foot", new_contact), com, com_vel)
 
     The NLP is built once per horizon length and contact structure (``config.structure``: by
-    default per structure for transitions; for sequences one mapped build per sequence of
-    contact patterns, the latest ``sequences.pattern_builds`` kept), cached in ``self.builds``;
-    ``build_count`` counts builds, and solving more instances never rebuilds a cached one.
+    default per structure for transitions; whole sequences beyond the per-structure horizon one
+    mapped build per sequence of contact patterns, the latest ``sequences.pattern_builds``
+    kept), cached in ``self.builds``; ``build_count`` counts builds, and solving more instances
+    never rebuilds a cached one.
 
     Args:
         robot: robot model.
@@ -60,9 +61,8 @@ class CentroidalOptimizer:
         self.robot = robot
         self.config = config.with_overrides(**overrides) if overrides else config
         self.builds: dict[tuple, Built] = {}
-        self._evicted_build_s = 0.0  # build time [s] of pattern builds no longer cached
+        self._evicted_build_s = 0.0  # build time [s] of sequence builds no longer cached
         self.build_count = 0
-        # whole sequences: one mapped build per horizon bucket (planner/optimizer/buckets.py)
         self.sequences = MappedSequences(
             self.robot, self.config, lambda: self._solver_options("ipopt")
         )
@@ -118,33 +118,21 @@ class CentroidalOptimizer:
         return self.compiled.nlpsol(name, plugin, nlp, opts)
 
     def maps_sequence(self, sched: Schedule) -> bool:
-        """Whether a schedule is solved in a mapped bucket build (whole sequences of shared
-        structure, which always use Ipopt; ``sequences.bucket = 0`` turns it off)."""
+        """Whether a schedule is solved in a mapped sequence build (whole sequences beyond the
+        per-structure horizon, always by Ipopt)."""
         n = sched.n_intervals
-        return (
-            sched.final_rest
-            and self.sequences.bucket > 0
-            and n >= 2
-            and not self.config.per_structure(n)
-        )
+        return sched.final_rest and n >= 2 and not self.config.per_structure(n)
 
-    def sequence_built(self, n_intervals: int, masks: Masks | None = None) -> Built:
-        """The cached mapped build of a sequence: of its patterns ``masks`` when
-        ``sequences.patterns`` (and masks are given), else the bucket hosting ``n_intervals``."""
-        if masks is not None and self.sequences.patterns:
-            key: tuple = ("sequence_patterns", masks_key(masks))
-            make = lambda: self.sequences.build_patterns(key[1])  # noqa: E731
-        else:
-            key = ("sequence", self.sequences.horizon(n_intervals))
-            make = lambda: self.sequences.build(key[1])  # noqa: E731
+    def sequence_built(self, masks: Masks) -> Built:
+        """The cached mapped build of a sequence of contact patterns ``masks``; the oldest
+        builds beyond ``sequences.pattern_builds`` are dropped."""
+        key: tuple = ("sequence", masks_key(masks))
         if key not in self.builds:
-            self.builds[key] = make()
+            self.builds[key] = self.sequences.build(key[1])
             self.build_count += 1
-            if key[0] == "sequence_patterns":
-                kept = [k for k in self.builds if k[0] == "sequence_patterns"]
-                drop = max(0, len(kept) - self.sequences.pattern_builds)
-                for old in kept[:drop]:  # oldest first
-                    self._evicted_build_s += self.builds.pop(old).build_s
+            kept = [k for k in self.builds if k[0] == "sequence"]
+            for old in kept[: max(0, len(kept) - self.sequences.pattern_builds)]:  # oldest first
+                self._evicted_build_s += self.builds.pop(old).build_s
         return self.builds[key]
 
     def fallback_solver(self, key: tuple) -> ca.Function:
@@ -159,7 +147,7 @@ class CentroidalOptimizer:
 
     @property
     def build_time_s(self) -> float:
-        """Total NLP build time so far [s], evicted pattern builds included."""
+        """Total NLP build time so far [s], evicted sequence builds included."""
         return self._evicted_build_s + sum(b.build_s for b in self.builds.values())
 
     # ------------------------------------------------------------------------------ solving
@@ -229,7 +217,7 @@ class CentroidalOptimizer:
         CoM velocity is zero. The CoM box binds at the end of every transition
         (``box_every_transition``) and at the last knot.
         """
-        keep_freed_memory()  # ~10 % of a confirmation was page faults (planner.optimizer.heap)
+        keep_freed_memory()  # a confirmation's factorisations reuse their pages (heap.py)
         try:
             sched = build_schedule(list(stances), self.robot, self.config, settle=True)
         except Exception as exc:
@@ -281,9 +269,8 @@ class CentroidalOptimizer:
         check_s = time.perf_counter() - t0  # solve times exclude the build and assemble
         fast = False
         if self.maps_sequence(sched):
-            built, args = self.sequences.arguments(
-                self.sequence_built(sched.n_intervals, sched.masks()), sched, com_w, vel_w
-            )
+            built = self.sequence_built(sched.masks())
+            args = self.sequences.arguments(built, sched, com_w, vel_w)
         else:
             knots = [[e in c for e in EFFECTORS] for c in sched.knot_contacts]
             built = self.built(sched.n_intervals, sched.masks(), knots)
