@@ -1,15 +1,15 @@
-"""Compiled NLP solvers: CasADi's jit through the system C compiler, cached on disk (issue 14).
+"""Compiled NLP solvers: CasADi's jit through the system C compiler, cached on disk.
 
 CasADi evaluates an SX function in its virtual machine; compiled, the same expression graph runs
-as straight-line C. The NLP functions (objective, constraints, their Jacobian and the Lagrangian
-Hessian) are about a quarter of a fatrop transition solve, and compiling them at ``-O2`` cuts
-that part by about half, but the compilation takes 8-20 s per NLP (docs/optimizer.md). So a
-compiled solver is serialized with a link to its library (``jit_serialize: link``) and loaded
-by every later process in about 30 ms, as fast as building it from its expressions.
+as straight-line C, which shortens the NLP functions' share of a fatrop transition solve
+(objective, constraints, their Jacobian and the Lagrangian Hessian), but compiling takes seconds
+per NLP (docs/optimizer.md). So a compiled solver is serialized with a link to its library
+(``jit_serialize: link``) and loaded by every later process as fast as it is built from its
+expressions.
 
-A cache entry is ``<key>.casadi`` (the serialized solver, about 3 MB), the library it links by
-its absolute path, ``nlp_<key>_<pid>_<tag>.so`` (about 0.5 MB; a moved cache compiles again),
-and ``<key>.lock`` (empty), which makes processes that meet the same NLP at once take turns.
+A cache entry is ``<key>.casadi`` (the serialized solver), the library it links by its absolute
+path, ``nlp_<key>_<pid>_<tag>.so`` (a moved cache compiles again), and ``<key>.lock`` (empty),
+which makes processes that meet the same NLP at once take turns.
 The key is a hash of everything the solver is made of: the CasADi version, the plugin, its
 options, the compiler, its flags and the serialized NLP expressions. A change to the formulation
 or the options gives a new key, so a stale entry is never loaded.

@@ -1,13 +1,12 @@
 """Keep freed memory in the process heap while whole sequences are solved.
 
-A whole-sequence confirmation (235 intervals: a KKT system of about 19,000 rows) allocates and
-frees its factorisation's workspace at every Ipopt iteration, about 6 MB. glibc serves blocks of
-that size with ``mmap`` and returns them with ``munmap`` on free, so every iteration touches fresh
-pages: about 58,000 page faults per confirmation, 0.17 s of kernel time out of 1.7 s (measured
-with ``getrusage`` and ``/usr/bin/time`` on benchmarks/confirmation.py's plan 0;
-docs/optimizer.md). Raising glibc's mmap and trim thresholds keeps those blocks in the heap, so
-the second iteration reuses the first one's pages. Arithmetic is untouched: the solves return
-the same iterates bit for bit.
+A whole-sequence confirmation (a KKT system of thousands of rows) allocates and frees its
+factorisation's workspace, megabytes, at every Ipopt iteration. glibc serves blocks of that size
+with ``mmap`` and returns them with ``munmap`` on free, so every iteration touches fresh pages
+and page faults take a share of the solve (benchmarks/confirmation.py's ``plain_malloc``).
+Raising glibc's mmap and trim thresholds keeps those blocks in the heap, so the second iteration
+reuses the first one's pages. Arithmetic is untouched: the solves return the same iterates bit
+for bit.
 
 Transitions (a few hundred rows) allocate below glibc's thresholds already, so data generation
 gains nothing and never calls this. ``DYNCONTACT_KEEP_MALLOC=1`` leaves the allocator as it is.

@@ -98,8 +98,8 @@ class MomentumLP:
 class _Rows:
     """Sparse rows built from dense blocks on a few columns, with their lower and upper bounds.
 
-    ``add`` records plain lists and the matrix is assembled once: a schedule's LP has about 50
-    blocks, and numpy's per-call cost on each took as long as HiGHS's solve of the LP."""
+    ``add`` records plain lists and the matrix is assembled once: numpy's per-call cost on each
+    of a schedule's many small blocks would rival HiGHS's solve of the LP."""
 
     def __init__(self) -> None:
         self.cols: list[int] = []  # every entry's column, row by row
@@ -221,8 +221,8 @@ class MomentumCertifier:
     def certify(self, lp: MomentumLP) -> str | None:
         """HiGHS's status when it proves ``lp`` infeasible, else None (which proves nothing).
 
-        Solved without presolve (about 30 % faster on these LPs); the few that HiGHS then ends
-        with status "Unknown" are solved again with presolve."""
+        Solved without presolve (faster on these LPs); the few that HiGHS then ends with status
+        "Unknown" are solved again with presolve."""
         status = self._solve(lp, presolve=False)
         if status == "Unknown":
             status = self._solve(lp, presolve=True)

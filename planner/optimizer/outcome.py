@@ -60,7 +60,6 @@ def checked_solve(
     status = str(stats.get("return_status", "unknown"))
     success = bool(stats.get("success", False)) or status in SUCCESS
     if resolved_on_failure and not success:
-        # a third of a category 0 run's fatrop solves stall (104 of 336 in 300 rows)
         res = TransitionResult.failed(status, f"solver: {status}")
         res.iterations = int(stats.get("iter_count", -1))
         res.solve_time_s, res.solver = solve_s, name
