@@ -198,7 +198,7 @@ def plan_mip(
         seed: SCIP's random seed shift.
         options: :class:`MipOptions` or a mapping of its fields (defaults conf/mip/default.yaml).
         optimizer_config: timing, CoM box and reach settings shared with the optimizer that
-            confirms the plan (defaults conf/optimizer/ipopt.yaml).
+            confirms the plan (defaults conf/optimizer/fast.yaml).
 
     Returns:
         A :class:`MipResult`; ``found`` False when SCIP proves infeasibility or stops without a
