@@ -16,7 +16,6 @@ from planner.optimizer.sequence import (
     MappedSequences,
     compose,
     groups,
-    pattern_layout,
 )
 from planner.robot import Robot
 from tests.physics import TOL_SEQUENCE, assert_physical, objective_from_trajectory
@@ -70,6 +69,19 @@ def _assert_derivatives_equal(sx: dict, lay, p: np.ndarray, fns: dict) -> None:
         np.testing.assert_allclose(b, a, rtol=1e-10, atol=1e-9 * max(1.0, np.abs(a).max()))
 
 
+def _assert_layout_names_the_symbols(sx: dict, lay) -> None:
+    """The layout's sizes are build_nlp's and its starts index build_nlp's symbols: x_k, u_k of
+    each effector, s_k and the knot and contact parameters."""
+    x, p = sx["x"], sx["p"]
+    assert (x.shape[0], p.shape[0], sx["g"].shape[0]) == (lay.nx, lay.np, lay.ng)
+    for k in range(lay.n + 1):
+        assert str(x[lay.x[k]]) == f"x{k}_0" and str(p[lay.p_knot[k]]) == f"pk{k}_0"
+        if k < lay.n:
+            assert str(x[lay.s[k]]) == f"s{k}_0" and str(p[lay.p_contact[k]]) == f"pc{k}_0"
+            for j, i in enumerate(lay.u[k]):
+                assert i is None or str(x[i]) == f"u{k}_{j}_0"
+
+
 def test_pattern_nlp_is_the_per_structure_build(robot):
     """Per-pattern composition: build_nlp(n, masks)'s layout and functions, groups covering the
     horizon once (one pattern each, interval 0 alone), and only the first interval's pattern
@@ -79,7 +91,7 @@ def test_pattern_nlp_is_the_per_structure_build(robot):
     sched = build_schedule(stances, robot, cfg, settle=True)
     masks = sched.masks()
     sx, lay = build_nlp(sched.n_intervals, robot, cfg, masks)
-    assert pattern_layout(masks) == lay
+    _assert_layout_names_the_symbols(sx, lay)
     gr = groups(masks)
     assert gr[0] == (True, [0]) and not any(first for first, _ in gr[1:])
     assert sorted(k for _, ks in gr for k in ks) == list(range(len(masks)))
@@ -88,6 +100,7 @@ def test_pattern_nlp_is_the_per_structure_build(robot):
     # patterns recur apart, so the stage-order index vectors are exercised below
     assert any(ks != list(range(ks[0], ks[-1] + 1)) for _, ks in gr)
     seq = MappedSequences(robot, cfg, lambda: ("ipopt", {}))
+    assert seq.build(masks).layout == lay
     _, fns = compose(masks, seq.stages)
     args = assemble(lay, sched, robot, cfg, nominal_com(stances[0], robot), ZERO)
     _assert_derivatives_equal(sx, lay, args["p"], fns)

@@ -25,7 +25,9 @@ from .schedule import Schedule
 NX, NU, NE = 9, 6, len(EFFECTORS)
 NP_CONTACT = 14  # p (3), R (9, column-major), pyramid coefficient, torsion coefficient [m]
 NP_KNOT = 3 * NE + 5  # reach centres (3 per effector), box centre (3), cos / sin heading
+NPS = NP_KNOT + NP_CONTACT * NE  # parameters of one interval: knot k's, then its contacts'
 NG_FRICTION, NG_BOX = 6, 3
+NG_KNOT = NE + NG_BOX  # rows of a knot: reach (one per effector), CoM box
 
 Masks = tuple[tuple[bool, ...], ...]
 
@@ -109,6 +111,42 @@ def stage_parts(robot: Robot, config: OptimizerConfig) -> dict[str, ca.Function]
     return fns
 
 
+def offsets(masks: Masks) -> tuple[np.ndarray, np.ndarray]:
+    """(first variable, first row) of every interval k = 0..n of an NLP with active patterns
+    ``masks`` (n: the last knot's)."""
+    m = np.array([sum(mk) for mk in masks])
+    nz = NX + NU * m + 6
+    rows = NX + 6 + NG_FRICTION * m + np.where(np.arange(len(m)) > 0, NG_KNOT, 0)
+    return np.concatenate([[0], np.cumsum(nz)]), np.concatenate([[0], np.cumsum(rows)])
+
+
+def layout(masks: Masks) -> Layout:
+    """The :class:`Layout` of the NLP of active patterns ``masks`` (one per interval), ordered
+    as :func:`build_nlp` builds it."""
+    n = len(masks)
+    off, roff = offsets(masks)
+    lay = Layout(n=n, nx=int(off[n]) + NX, np=NPS * n + NP_KNOT, ng=int(roff[n]) + NG_KNOT)
+    for k in range(n + 1):
+        lay.x.append(int(off[k]))
+        lay.p_knot.append(NPS * k)
+        knot = int(roff[k + 1]) - NG_KNOT if 0 < k < n else int(roff[k])
+        lay.g_reach.append(knot if k else None)
+        lay.g_box.append(knot + NE if k else None)
+        if k == n:
+            break
+        g = int(roff[k])
+        slot = {j: i for i, j in enumerate(j for j in range(NE) if masks[k][j])}
+        lay.u.append([int(off[k]) + NX + NU * slot[j] if j in slot else None for j in range(NE)])
+        lay.s.append(int(off[k]) + NX + NU * len(slot))
+        lay.p_contact.append(NPS * k + NP_KNOT)
+        lay.g_gap.append(g)
+        lay.g_wrench.append(g + NX)
+        lay.g_friction.append(
+            [g + NX + 6 + NG_FRICTION * slot[j] if j in slot else None for j in range(NE)]
+        )
+    return lay
+
+
 def build_nlp(
     n: int, robot: Robot, config: OptimizerConfig, masks: Masks | None = None
 ) -> tuple[dict[str, ca.SX], Layout]:
@@ -127,67 +165,40 @@ def build_nlp(
         config: weights, dt.
         masks: per-interval active pattern (EFFECTORS order); None = all present (shared build).
     """
+    masks = ((True,) * NE,) * n if masks is None else masks
     fns = stage_parts(robot, config)
-    lay = Layout(n=n)
-    xs: list[ca.SX] = []
-    ps: list[ca.SX] = []
-    gs: list[ca.SX] = []
-    costs: list[ca.SX] = []
-    sizes = {"x": 0, "p": 0, "g": 0}
-
-    def add(kind: str, store: list, item: ca.SX) -> int:
-        store.append(item)
-        sizes[kind] += item.shape[0]
-        return sizes[kind] - item.shape[0]
-
     x_k = ca.SX.sym("x0", NX)
-    lay.x.append(add("x", xs, x_k))
+    xs, ps, gs, costs = [x_k], [], [], []
     for k in range(n + 1):
         pk = ca.SX.sym(f"pk{k}", NP_KNOT)
-        lay.p_knot.append(add("p", ps, pk))
-        fric_rows: list[tuple[int, ca.SX]] = []
+        ps.append(pk)
         if k < n:
             pc = ca.SX.sym(f"pc{k}", NP_CONTACT * NE)
-            lay.p_contact.append(add("p", ps, pc))
-            u_idx: list[int | None] = []
-            fsum, msum = ca.SX.zeros(3), ca.SX.zeros(3)
+            ps.append(pc)
+            fsum, msum, fric_rows = ca.SX.zeros(3), ca.SX.zeros(3), []
             for j, e in enumerate(EFFECTORS):
-                if masks is not None and not masks[k][j]:
-                    u_idx.append(None)
+                if not masks[k][j]:
                     continue
                 u = ca.SX.sym(f"u{k}_{j}", NU)
-                u_idx.append(add("x", xs, u))
+                xs.append(u)
                 fw, mom, fric, cost = fns[e](x_k, u, pc[NP_CONTACT * j : NP_CONTACT * (j + 1)])
                 fsum, msum = fsum + fw, msum + mom
-                fric_rows.append((j, fric))
+                fric_rows.append(fric)
                 costs.append(cost)
-            lay.u.append(u_idx)
             s_k = ca.SX.sym(f"s{k}", 6)  # a variable: the squared sums stay 6x6 blocks
-            lay.s.append(add("x", xs, s_k))
-            wrench, wrench_def = s_k, s_k - ca.vertcat(fsum, msum)
-            x_next_expr, cost = fns["dyn"](x_k, wrench[0:3], wrench[3:6])
+            x_next_expr, cost = fns["dyn"](x_k, s_k[0:3], s_k[3:6])
             costs.append(cost)
             x_next = ca.SX.sym(f"x{k + 1}", NX)
-            lay.x.append(add("x", xs, x_next))
-            lay.g_gap.append(add("g", gs, x_next - x_next_expr))
-            lay.g_wrench.append(add("g", gs, wrench_def))
-            fr_idx: list[int | None] = [None] * NE
-            for j, fric in fric_rows:
-                fr_idx[j] = add("g", gs, fric)
-            lay.g_friction.append(fr_idx)
+            xs += [s_k, x_next]
+            gs += [x_next - x_next_expr, s_k - ca.vertcat(fsum, msum), *fric_rows]
         if k >= 1:  # x_0 is fixed by its bounds: no path constraints there
-            reach, box = fns["knot"](x_k, pk)
-            lay.g_reach.append(add("g", gs, reach))
-            lay.g_box.append(add("g", gs, box))
-        else:
-            lay.g_reach.append(None)
-            lay.g_box.append(None)
+            gs += list(fns["knot"](x_k, pk))
         if k == n:
             break
         x_k = x_next
-    lay.nx, lay.np, lay.ng = sizes["x"], sizes["p"], sizes["g"]
     f = config.dt * ca.sum1(ca.vertcat(*costs))
-    return {"x": ca.vertcat(*xs), "p": ca.vertcat(*ps), "f": f, "g": ca.vertcat(*gs)}, lay
+    nlp = {"x": ca.vertcat(*xs), "p": ca.vertcat(*ps), "f": f, "g": ca.vertcat(*gs)}
+    return nlp, layout(masks)
 
 
 _EYE_F = np.eye(3).reshape(-1, order="F")

@@ -1,7 +1,7 @@
 """The whole-sequence NLP: one mapped stage function per contact pattern, built per sequence.
 
 Interval k carries only its active effectors, like ``build_nlp(n, robot, config, masks)`` (the
-per-structure build), whose variables, parameters, rows and :class:`Layout` it keeps, plus the n
+per-structure build), whose variables, parameters, rows and :func:`layout` it keeps, plus the n
 switches ``on`` (all 1, :mod:`planner.optimizer.stages`) appended to p. The NLP is composed of
 one ``Function.map`` of each pattern's SX stage function over all the intervals with that
 pattern (:func:`groups`), whose outputs index vectors put back into stage order: composing a
@@ -21,9 +21,9 @@ import numpy as np
 from planner.robot import Robot
 
 from .config import OptimizerConfig
-from .problem import NE, NG_FRICTION, NP_KNOT, NU, NX, Built, Layout, Masks, assemble, stage_parts
+from .problem import NG_KNOT, NP_KNOT, NPS, NX, Built, Masks, assemble, layout, offsets, stage_parts
 from .schedule import Schedule
-from .stages import NG_KNOT, NPS, StageFunctions, stage_functions
+from .stages import StageFunctions, stage_functions
 
 #: Linear solves of whole sequences: ``min_refinement_steps: 0`` refines a linear solve only
 #: where its residual asks for it (Ipopt's ``residual_ratio_max``), not at least once: the same
@@ -59,48 +59,10 @@ PATTERN_BUILDS = 4
 Stages = Callable[[tuple[bool, ...], bool], StageFunctions]
 
 
-def _sizes(masks: Masks) -> tuple[np.ndarray, np.ndarray]:
-    """(first variable, first row) of every interval k = 0..n (n: the last knot's)."""
-    m = np.array([sum(mk) for mk in masks])
-    nz = NX + NU * m + 6
-    rows = NX + 6 + NG_FRICTION * m + np.where(np.arange(len(m)) > 0, NG_KNOT, 0)
-    return np.concatenate([[0], np.cumsum(nz)]), np.concatenate([[0], np.cumsum(rows)])
-
-
-def pattern_layout(masks: Masks) -> Layout:
-    """The :class:`Layout` of ``build_nlp(len(masks), ..., masks)``, computed without building.
-
-    ``np`` excludes the n switches ``on``, which follow the other parameters.
-    """
-    n = len(masks)
-    off, roff = _sizes(masks)
-    lay = Layout(n=n, nx=int(off[n]) + NX, np=NPS * n + NP_KNOT, ng=int(roff[n]) + NG_KNOT)
-    for k in range(n + 1):
-        lay.x.append(int(off[k]))
-        lay.p_knot.append(NPS * k)
-        knot = int(roff[k + 1]) - NG_KNOT if 0 < k < n else int(roff[k])
-        lay.g_reach.append(knot if k else None)
-        lay.g_box.append(knot + NE if k else None)
-        if k == n:
-            break
-        active = [j for j in range(NE) if masks[k][j]]
-        g = int(roff[k])
-        slot = {j: i for i, j in enumerate(active)}
-        lay.u.append([int(off[k]) + NX + NU * slot[j] if j in slot else None for j in range(NE)])
-        lay.s.append(int(off[k]) + NX + NU * len(active))
-        lay.p_contact.append(NPS * k + NP_KNOT)
-        lay.g_gap.append(g)
-        lay.g_wrench.append(g + NX)
-        lay.g_friction.append(
-            [g + NX + 6 + NG_FRICTION * slot[j] if j in slot else None for j in range(NE)]
-        )
-    return lay
-
-
 def _jacobian_pattern(masks: Masks, stages: Stages) -> tuple[ca.Sparsity, list[int]]:
     """Sparsity of dg/dw and the permutation from stage-ordered to CCS-ordered nonzeros."""
     n = len(masks)
-    off, roff = _sizes(masks)
+    off, roff = offsets(masks)
     rows, cols = [], []
     for k in range(n + 1):
         st = stages(masks[min(k, n - 1)], k == 0)
@@ -135,7 +97,7 @@ def _ranges(starts: np.ndarray, ks: list[int], size: int) -> list[int]:
 
 def _group_views(w, p, lam, masks: Masks, ks: list[int]) -> tuple[list, ca.MX]:
     """[z, xn, p, on] of intervals ``ks`` (one column each) and their multipliers."""
-    n, (off, roff) = len(masks), _sizes(masks)
+    n, (off, roff) = len(masks), offsets(masks)
     k0, L = ks[0], len(ks)
     nz, rows = int(off[k0 + 1] - off[k0]), int(roff[k0 + 1] - roff[k0])
     z = ca.reshape(w[_ranges(off, ks, nz)], nz, L)
@@ -167,7 +129,7 @@ def compose(masks: Masks, stages: Stages) -> tuple[dict[str, ca.MX], dict[str, c
     n = len(masks)
     if n < 2:
         raise ValueError(f"a mapped sequence NLP needs >= 2 intervals, got {n}")
-    off, roff = _sizes(masks)
+    off, roff = offsets(masks)
     w = ca.MX.sym("x", int(off[n]) + NX)
     p = ca.MX.sym("p", NPS * n + NP_KNOT + n)
     lam, sigma = ca.MX.sym("lam_g", int(roff[n]) + NG_KNOT), ca.MX.sym("lam_f")
@@ -289,7 +251,7 @@ class MappedSequences:
         t0 = time.perf_counter()
         nlp, fns = compose(masks, self.stages)
         solver = ca.nlpsol("sequence", "ipopt", nlp, {**self.options(), **fns})
-        return Built(solver, pattern_layout(masks), time.perf_counter() - t0, ("sequence", masks))
+        return Built(solver, layout(masks), time.perf_counter() - t0, ("sequence", masks))
 
     def arguments(
         self, built: Built, sched: Schedule, com_world: np.ndarray, com_vel_world: np.ndarray

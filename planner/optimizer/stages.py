@@ -22,10 +22,7 @@ import casadi as ca
 from planner.robot import EFFECTORS
 
 from .config import OptimizerConfig
-from .problem import NE, NG_BOX, NP_CONTACT, NP_KNOT, NU, NX
-
-NPS = NP_KNOT + NP_CONTACT * NE  # parameters of one interval: knot k's, then its contacts'
-NG_KNOT = NE + NG_BOX  # rows of a knot: reach (one per effector), CoM box
+from .problem import NE, NG_KNOT, NP_CONTACT, NP_KNOT, NPS, NU, NX
 
 
 @dataclass
