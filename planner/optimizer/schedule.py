@@ -118,13 +118,29 @@ def build_schedule(
     """
     if len(stances) < 1 or any(not isinstance(s, Stance) for s in stances):
         raise OptimizerError("stances must be a non-empty list of Stance objects")
+    moves = [move_between(a, b) for a, b in itertools.pairwise(stances)]
+    return _schedule(list(stances), moves, robot, config, settle)
+
+
+def transition_schedule(
+    stance: Stance, move: Move, robot: Robot, config: OptimizerConfig
+) -> Schedule:
+    """Schedule of one contact transition (no final rest constraint)."""
+    if not isinstance(stance, Stance):
+        raise OptimizerError(f"stance must be a Stance, got {type(stance).__name__}")
+    return _schedule([stance, apply_move(stance, move)], [move], robot, config, False)
+
+
+def _schedule(
+    stances: list[Stance], moves: list[Move], robot: Robot, config: OptimizerConfig, settle: bool
+) -> Schedule:
+    """The schedule of ``stances`` joined by ``moves`` (one fewer), settled if ``settle``."""
     steps = config.steps_per_phase
     intervals: list[dict[str, Contact]] = []
     ends: list[Stance] = []  # stance reached at the end of each block
     starts: list[int] = []
     begins: list[Stance] = []
-    for a, b in itertools.pairwise(stances):
-        move = move_between(a, b)
+    for a, b, move in zip(stances[:-1], stances[1:], moves, strict=True):
         starts.append(len(intervals))
         begins.append(a)
         intervals += _transition_intervals(a, move, steps)
@@ -153,29 +169,6 @@ def build_schedule(
     for end, b in zip(bounds, ends, strict=True):
         knots[end].update(dict(b.items()))
     return Schedule(intervals, knots, heading, box, starts, final_rest=settle)
-
-
-def transition_schedule(
-    stance: Stance, move: Move, robot: Robot, config: OptimizerConfig
-) -> Schedule:
-    """Schedule of one contact transition (no final rest constraint)."""
-    if not isinstance(stance, Stance):
-        raise OptimizerError(f"stance must be a Stance, got {type(stance).__name__}")
-    after = apply_move(stance, move)
-    steps = config.steps_per_phase
-    intervals = _transition_intervals(stance, move, steps)
-    n = len(intervals)
-    knots: list[dict[str, Contact]] = [{} for _ in range(n + 1)]
-    for k in range(1, n + 1):
-        knots[k].update(intervals[k - 1])
-        if k < n:
-            knots[k].update(intervals[k])
-    knots[n].update(dict(after.items()))
-    heading = np.full(n + 1, stance.feet_yaw())
-    heading[n] = after.feet_yaw()
-    box = np.full((n + 1, 3), np.nan)
-    box[n] = _box_center(after, robot)
-    return Schedule(intervals, knots, heading, box, [0], final_rest=False)
 
 
 def shoulder_offset_world(robot: Robot, effector: str, heading: float) -> np.ndarray:
