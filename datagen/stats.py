@@ -16,6 +16,7 @@ import pyarrow.parquet as pq
 
 from datagen.shards import DatasetVersion
 from datagen.verify import read_manifest, verify_version
+from planner.tables import markdown
 
 
 def summarize(version_dir: str | Path) -> list[dict]:
@@ -58,26 +59,31 @@ def summarize(version_dir: str | Path) -> list[dict]:
     return out
 
 
+#: the summary's columns: key, header, number format
+COLUMNS = [
+    ("category", "cat"),
+    ("rows", "rows"),
+    ("from_other_runs", "others"),
+    ("shards", "shards"),
+    ("feasible_fraction", "feasible", ".1%"),
+    ("scenes", "scenes"),
+    ("solve_ms_median", "ms/solve", ".1f"),
+    ("solve_ms_p90", "p90 ms", ".1f"),
+    ("iterations_median", "iters", ".0f"),
+    ("objective_mean", "mean obj", ".2f"),
+    ("final_speed_median", "spd med", ".3f"),
+    ("final_speed_p90", "spd p90", ".3f"),
+]
+
+
 def format_table(rows: list[dict]) -> str:
-    head = (
-        f"{'cat':>3} {'rows':>8} {'others':>7} {'shards':>6} {'feasible':>8} {'scenes':>6} "
-        f"{'ms/solve':>8} {'p90 ms':>7} {'iters':>5} {'mean obj':>9} {'spd med':>7} {'spd p90':>7}"
-    )
-    lines = [head]
-    for r in rows:
-        lines.append(
-            f"{r['category']:>3} {r['rows']:>8} {r['from_other_runs']:>7} {r['shards']:>6} "
-            f"{r['feasible_fraction']:>8.1%} {r['scenes']:>6} {r['solve_ms_median']:>8.1f} "
-            f"{r['solve_ms_p90']:>7.1f} {r['iterations_median']:>5.0f} "
-            f"{r['objective_mean']:>9.2f} {r['final_speed_median']:>7.3f} "
-            f"{r['final_speed_p90']:>7.3f}"
-        )
-    lines.append(
-        "(mean obj: the feasible rows' objective; spd med, p90: their final CoM speed [m/s])"
-    )
+    """The per-category summary as a Markdown table, a legend and the total below it."""
     total = sum(r["rows"] for r in rows)
-    lines.append(f"total {total} rows in {len(rows)} categories")
-    return "\n".join(lines)
+    return (
+        markdown(rows, COLUMNS)
+        + "\n(mean obj: the feasible rows' objective; spd med, p90: their final CoM speed [m/s])"
+        + f"\ntotal {total} rows in {len(rows)} categories"
+    )
 
 
 def verify(version_dir: str | Path) -> int:

@@ -18,9 +18,9 @@ from omegaconf import DictConfig
 
 from planner.errors import ConfigError
 from planner.experiments import aggregate as agg
-from planner.experiments.plots import figure, save
 from planner.experiments.records import load_records
-from planner.experiments.tables import write_table
+from planner.plots import figure, save
+from planner.tables import write_table
 
 COLUMNS = [
     ("scenes", "scenes"),

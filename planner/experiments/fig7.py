@@ -22,12 +22,12 @@ from omegaconf import DictConfig, OmegaConf
 
 from planner.errors import DyncontactError
 from planner.experiments import aggregate as agg
-from planner.experiments.plots import figure, save
 from planner.experiments.protocol import seeds
-from planner.experiments.tables import write_table
 from planner.experiments.trial import Trial
 from planner.plan import compute_metrics, dynamics_steps
+from planner.plots import figure, save
 from planner.robot import PALMS
+from planner.tables import write_table
 
 COLUMNS = [
     ("arm", "arm"),

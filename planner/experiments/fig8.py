@@ -14,11 +14,11 @@ from pathlib import Path
 from omegaconf import DictConfig, OmegaConf
 
 from planner.experiments import aggregate as agg
-from planner.experiments.plots import figure, save
 from planner.experiments.protocol import seeds
-from planner.experiments.tables import write_table
 from planner.experiments.trial import Trial
 from planner.plan import METRICS
+from planner.plots import figure, save
+from planner.tables import write_table
 
 #: Fig. 8 columns 4-12, in the paper's order (plan-file metric names)
 PAPER_COLUMNS = ("planning", "dynamics", "tested", *METRICS)
