@@ -1,17 +1,14 @@
-"""The code's shape: dependencies point one way, functions fit on a screen, no path hacks."""
+"""The code's shape: functions fit on a screen, no path hacks (the import graph:
+tests/test_imports.py)."""
 
 from __future__ import annotations
 
 import ast
-import subprocess
-import sys
 
 import pytest
 
 from tests.conftest import ROOT
 
-#: entry-point scripts of the planner: the only places allowed to wire a registered model in
-PLANNER_ENTRY_POINTS = {"run.py", "evaluate.py"}
 MAX_FUNCTION_LINES = 80
 #: the search loop is one function on purpose (its state lives in locals for speed)
 LONG_ALLOWED = {("planner/search/ana_star.py", "AnaStar.run")}
@@ -20,46 +17,6 @@ LONG_ALLOWED = {("planner/search/ana_star.py", "AnaStar.run")}
 def python_files(*folders: str):
     for folder in folders:
         yield from sorted((ROOT / folder).rglob("*.py"))
-
-
-def imported_modules(path) -> set[str]:
-    tree = ast.parse(path.read_text())
-    out = set()
-    for node in ast.walk(tree):
-        if isinstance(node, ast.Import):
-            out.update(a.name.split(".")[0] for a in node.names)
-        elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
-            out.add(node.module.split(".")[0])
-    return out
-
-
-def test_planner_library_imports_neither_models_nor_datagen():
-    offenders = {
-        str(p.relative_to(ROOT)): sorted(imported_modules(p) & {"models", "datagen"})
-        for p in python_files("planner")
-        if p.name not in PLANNER_ENTRY_POINTS or p.parent != ROOT / "planner"
-    }
-    offenders = {k: v for k, v in offenders.items() if v}
-    assert offenders == {}, f"planner library modules import models/datagen: {offenders}"
-
-
-def test_planner_import_chain_is_free_of_torch_lightning_mlflow():
-    """Importing every planner library module pulls in no learning or tracking stack."""
-    mods = [
-        ".".join(p.relative_to(ROOT).with_suffix("").parts).removesuffix(".__init__")
-        for p in python_files("planner")
-        if p.name not in PLANNER_ENTRY_POINTS | {"show.py"}
-    ]
-    code = (
-        "import importlib, sys\n"
-        f"for m in {mods!r}: importlib.import_module(m)\n"
-        "bad = sorted(m for m in ('torch', 'lightning', 'mlflow', 'models', 'datagen') "
-        "if m in sys.modules)\n"
-        "print(','.join(bad))\n"
-    )
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
-    assert out.returncode == 0, out.stderr
-    assert out.stdout.strip() == "", f"planner imports pulled in: {out.stdout.strip()}"
 
 
 def long_functions(path):

@@ -122,17 +122,23 @@ def test_rubble_field_plan_goes_to_the_sequence_optimizer():
     assert out.result.max_violation <= OptimizerConfig().feasibility_tol
 
 
-def test_measure_trial_confirms_the_reported_and_the_first_solution(tmp_path):
-    from planner.mip.measure import run, table
+def test_fig7_mip_trial_confirms_the_reported_and_the_first_solution(tmp_path):
+    from hydra import compose, initialize_config_dir
 
-    opts = {"solutions": 2}  # stop at SCIP's second incumbent: a first and a reported one
-    (rec,) = run(tmp_path / "m.jsonl", seeds=(0,), contacts=(12,), cap_s=20.0, options=opts)
-    assert rec["found"] and rec["footsteps_ok"], rec["status"]
-    assert 0 < rec["build_s"] <= rec["first_solution_s"] <= rec["solve_s"] + 1e-9
-    assert rec["confirmed"] and rec["first_confirmed"], (rec["confirm_status"], rec)
-    assert rec["confirm_s"] > 0 and rec["first_confirm_s"] > 0
-    assert "| 12 | 1/1 |" in table([rec])
-    assert run(tmp_path / "m.jsonl", seeds=(0,), contacts=(12,)) == [rec]  # resumed, not rerun
+    from planner.evaluate import run
+
+    overrides = ["experiment=fig7", f"out_root={tmp_path}", "seeds=1", "time_limit=60"]
+    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
+        cfg = compose("evaluate", overrides=[*overrides, "arms=[mip]", "mip_contacts=[12]"])
+    cfg.mip = {"solutions": 2}  # stop at SCIP's second incumbent: a first and a reported one
+    out = run(cfg)
+    (rec,) = out["records"]
+    assert rec["planning_success"] and rec["footsteps_ok"], rec["mip"]["status"]
+    assert 0 < rec["mip"]["build_s"] <= rec["first_incumbent_s"] <= rec["mip"]["solve_s"] + 1e-9
+    assert rec["confirmed"] and rec["first_incumbent_confirmed"], rec
+    assert rec["confirmations"][0]["wall_s"] > 0 and rec["first_incumbent_confirm_s"] > 0
+    assert "| 12 | 1/1 |" in out["table"]  # fig7's MIP table (docs/mip.md's)
+    assert run(cfg)["ran"] == 0  # resumed, not rerun
 
 
 def test_options_come_from_the_conf_node():

@@ -14,7 +14,7 @@ from pathlib import Path
 from omegaconf import DictConfig, OmegaConf
 
 from planner.experiments import aggregate as agg
-from planner.experiments.protocol import seeds
+from planner.experiments.configs import seeds
 from planner.experiments.trial import Trial
 from planner.plan import METRICS
 from planner.plots import figure, save

@@ -43,16 +43,6 @@ def out_dir(cfg: DictConfig) -> Path:
     return Path(str(cfg.out_root)) / str(cfg.name)
 
 
-def seeds(cfg: DictConfig) -> list[int]:
-    """``seeds``: a count N (seeds 0..N-1) or an explicit list."""
-    s = cfg.seeds
-    if isinstance(s, int) and not isinstance(s, bool) and s > 0:
-        return list(range(s))
-    if OmegaConf.is_list(s) and len(s) and all(isinstance(x, int) for x in s):
-        return [int(x) for x in s]
-    raise ConfigError(f"seeds must be a positive count or a list of integers, got {s!r}")
-
-
 def plan_config(cfg: DictConfig, trial: Trial, cache: dict | None = None) -> dict:
     """The resolved plan config of ``trial`` (composed once per scene and planner)."""
     cache = {} if cache is None else cache

@@ -156,7 +156,7 @@ def run_job(job: dict) -> dict:
     started = time.time()
     t0 = time.perf_counter()
     if trial.planner == "mip":
-        from planner.experiments.fig7 import mip_trial
+        from planner.experiments.mip_arm import mip_trial
 
         body = mip_trial(cfg, trial, job.get("mip_options"))
     else:
@@ -173,6 +173,7 @@ def run_job(job: dict) -> dict:
         "budget_s": float(cfg.time_limit),
         "config": job["config"],
         "model": job.get("model"),
+        "mip_options": job.get("mip_options"),  # what a resumed run is checked against
         "code_version": job.get("code_version"),
         "machine": job.get("machine"),
     }

@@ -8,7 +8,7 @@ Public API:
     plan_mip(env, robot, n_contacts, time_limit_s, seed=0, options=None) -> MipResult;
     confirm(res, optimizer, start_com) -> Confirmation; check_footsteps(env, stances, ...);
     plan_and_confirm(env, robot, optimizer, n_contacts, cap_s, seed, options) -> MipAttempt
-    (one trial's solve, shared by Fig. 7's MIP arm and planner.mip.measure);
+    (one trial's solve: Fig. 7's MIP arm, planner/experiments/mip_arm.py);
     MipOptions (conf/mip/default.yaml).
 """
 

@@ -1,8 +1,7 @@
 """One MIP trial's solve: plan with a given number of contacts, confirm the reported plan.
 
-The one solve path of Fig. 7's MIP arm (:func:`planner.experiments.fig7.mip_trial`) and of the
-standalone measurement (:mod:`planner.mip.measure`, docs/mip.md's tables), so both time the
-same calls and record SCIP's first incumbent and its time to the gap limit the same way.
+The solve path of Fig. 7's MIP arm (:func:`planner.experiments.mip_arm.mip_trial`), with
+SCIP's first incumbent and its time to the gap limit.
 """
 
 from __future__ import annotations
