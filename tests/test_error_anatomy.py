@@ -1,21 +1,12 @@
-"""benchmarks/error_anatomy.py: the moving rows' summary, checked against what it must be by
+"""studies/error_anatomy.py: the moving rows' summary, checked against what it must be by
 construction (its forced acceleration is planner.forced's, tests/test_forced.py)."""
 
 from __future__ import annotations
 
-import importlib.util
-
 import numpy as np
 import pytest
 
-from tests.conftest import ROOT
-
-# a script, not a package module: loaded from its file
-_spec = importlib.util.spec_from_file_location(
-    "error_anatomy", ROOT / "benchmarks" / "error_anatomy.py"
-)
-ea = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(ea)
+from studies import error_anatomy as ea
 
 
 def test_moving_rows_summary_by_construction():

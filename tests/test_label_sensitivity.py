@@ -1,22 +1,15 @@
-"""benchmarks/label_sensitivity.py: perturbations of the stated size that keep contacts on their
+"""studies/label_sensitivity.py: perturbations of the stated size that keep contacts on their
 surfaces, and a zero perturbation that changes no label (real solves of real rows)."""
 
 from __future__ import annotations
-
-import importlib.util
 
 import numpy as np
 import pyarrow.parquet as pq
 import pytest
 
 from datagen.rows import row_problem
+from studies import label_sensitivity as ls
 from tests.conftest import ROOT
-
-_spec = importlib.util.spec_from_file_location(
-    "label_sensitivity", ROOT / "benchmarks" / "label_sensitivity.py"
-)
-ls = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(ls)
 
 ROWS = ROOT / "tests" / "data" / "v3" / "category=2"
 

@@ -41,13 +41,15 @@ def long_functions(path):
 def test_functions_fit_on_a_screen():
     found = [
         f
-        for p in python_files("planner", "datagen", "models", "benchmarks")
+        for p in python_files("planner", "datagen", "models", "benchmarks", "studies")
         for f in long_functions(p)
     ]
     assert found == [], f"functions longer than {MAX_FUNCTION_LINES} lines: {found}"
 
 
-@pytest.mark.parametrize("folder", ["planner", "datagen", "models", "benchmarks", "tests"])
+@pytest.mark.parametrize(
+    "folder", ["planner", "datagen", "models", "benchmarks", "studies", "tests"]
+)
 def test_no_sys_path_edits(folder):
     """The package is installed editable: scripts import it without touching sys.path."""
     hits = [

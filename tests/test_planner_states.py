@@ -1,4 +1,4 @@
-"""benchmarks/planner_states.py: the classifier's skill on the planner's own queries, per scene.
+"""studies/planner_states.py: the classifier's skill on the planner's own queries, per scene.
 
 The per-scene figures of the script's JSON line are recounted by hand from the labelled queries
 it saved (real planning runs, real optimizer solves, the bundled default model)."""
@@ -14,23 +14,17 @@ import sys
 import numpy as np
 import pytest
 
-from models.query_scores import classifier_row, paired_differences, score
 from planner.bundle import DEFAULT_THRESHOLD, load_bundle
 from planner.errors import ConfigError, UnknownChoiceError
-from planner.experiments.queries import (
-    build_env,
-    env_config,
-    held_out_seeds,
-    load_queries,
-    trained_scenes,
-)
 from planner.transitions.categories import FEATURE_DIMS
+from studies.queries import build_env, env_config, held_out_seeds, load_queries, trained_scenes
+from studies.query_scores import classifier_row, paired_differences, score
 from tests.conftest import ROOT
 
-MODEL = ROOT / "models" / "zoo" / "cdyn-mlp3x256"
-#: all-infeasible queries (the slope) beside mostly feasible ones (rubble) in the tiny runs so
-#: far: the per-scene rows meet the n/a cases, the pooled row has both classes in unequal counts
-#: (with equal ones, balanced accuracy and accuracy can coincide)
+MODEL = ROOT / "models" / "zoo" / "cdyn-v4-resmlp"
+#: infeasible queries (the slope) beside mostly feasible ones (rubble): the per-scene rows meet
+#: the n/a cases, the pooled row has both classes in unequal counts (with equal ones, balanced
+#: accuracy and accuracy can coincide)
 SCENES = ["steep_slope", "rubble_field", "rubble_corridor"]
 
 
@@ -38,7 +32,7 @@ def run_script(*args: str) -> tuple[dict, str]:
     """(the script's last line, its JSON object; all it printed)."""
     env = {**os.environ, "PYTHONPATH": str(ROOT), "OMP_NUM_THREADS": "1"}
     out = subprocess.run(
-        [sys.executable, str(ROOT / "benchmarks" / "planner_states.py"), *args],
+        [sys.executable, "-m", "studies.planner_states", *args],
         capture_output=True,
         text=True,
         cwd=ROOT,
@@ -102,7 +96,7 @@ def test_per_scene_metrics_recount_from_saved_queries(tmp_path):
     cl = out["classifier"]
     cats = sorted(int(k) for k in cl["pooled"])
     assert cats, "the planner asked nothing"
-    # bundle.json's stored threshold (none in this bundle: the default), read apart from the code
+    # bundle.json's stored thresholds (the default where none), read apart from the code
     stored = json.loads((MODEL / "bundle.json").read_text())["categories"]
     asked = dict.fromkeys(SCENES, 0)
     for k in cats:
@@ -134,7 +128,7 @@ def test_per_scene_metrics_recount_from_saved_queries(tmp_path):
 
 
 def test_query_file_without_scene_names(tmp_path):
-    """A file saved before queries kept their scene name: read as planned on the one --scene,
+    """A file without scene names: read as planned on the one --scene,
     an error naming the file and field with several; a missing field is named."""
     old = {
         "x0": np.zeros((2, 3)),

@@ -1,25 +1,17 @@
-"""benchmarks/regression_recipes.py: recipes and seed ensembles scored on the zoo's split.
+"""studies/regression.py: recipes and seed ensembles scored on the zoo's split.
 
 Real training (a few optimizer steps) on the tiny committed v3 rows; the figures the script
 reports are recomputed from the networks it returns."""
 
 from __future__ import annotations
 
-import importlib.util
-
 import numpy as np
 import pytest
 from hydra import compose, initialize_config_dir
 
 from models.metrics import regressor_metrics
+from studies import regression as rr
 from tests.conftest import ROOT
-
-# a script, not a package module: loaded from its file
-_spec = importlib.util.spec_from_file_location(
-    "regression_recipes", ROOT / "benchmarks" / "regression_recipes.py"
-)
-rr = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(rr)
 
 
 def _cfg(*overrides: str):

@@ -1,7 +1,7 @@
 """The classifier's skill and the regressor's error on the transitions the learned planner asks
 about, on held-out scenes (hard ones included), beside the held-out-scene figures.
 
-    python benchmarks/planner_states.py [--model default]
+    python -m studies.planner_states [--model default]
         [--scene tilted_random_v4,steep_slope,rubble_field] [--seeds 10] [--seed-offset 10000]
         [--search-s 2] [--per-category 60] [--threshold P] [--data DIR] [--save q.npz]
         [--compare NAME,...] [--queries q.npz]
@@ -14,7 +14,7 @@ has tiles tilted up to the foot's 35 deg limit, ``steep_slope`` is the paper's 3
 the friction coefficient of conf/env/steep_slope.yaml, 0.5; each scene's mu is printed) and
 records every transition batch the oracle evaluates. Seeds are held out: they run from
 ``--seed-offset``, and a seed in any scored bundle's stored training or validation split is
-skipped (why this makes them held out: planner/experiments/queries.py). It then draws up to
+skipped (why this makes them held out: studies/queries.py). It then draws up to
 ``--per-category`` queries per scene and category (seeded), labels each with the centroidal
 optimizer (a real solve of exactly that query), and prints:
 
@@ -33,8 +33,8 @@ optimizer (a real solve of exactly that query), and prints:
 queries and prints each one's per-query velocity error minus the first model's, with a 90 %
 interval that resamples the planner's scenes; ``--save`` keeps the labelled queries (with each
 query's scene name and seed) and ``--queries`` scores on saved ones without planning again (a
-file saved before queries kept their scene name needs the one ``--scene`` it was planned on).
-The last line is one JSON object. The scores are models/query_scores.py's.
+file without scene names needs the one ``--scene`` it was planned on). The tables are Markdown;
+the last line is one JSON object. The scores are studies/query_scores.py's.
 """
 
 from __future__ import annotations
@@ -49,11 +49,14 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import numpy as np
 
-from models.query_scores import classifier_scores, held_out, paired_differences, score
 from models.resolve import resolve_model
 from planner.bundle import load_bundle
 from planner.errors import ConfigError
-from planner.experiments.queries import (
+from planner.optimizer import CentroidalOptimizer
+from planner.oracles.learned import bundle_thresholds
+from planner.robot import Robot
+from planner.tables import markdown
+from studies.queries import (
     env_config,
     held_out_seeds,
     label_queries,
@@ -61,9 +64,7 @@ from planner.experiments.queries import (
     planner_queries,
     trained_scenes,
 )
-from planner.optimizer import CentroidalOptimizer
-from planner.oracles.learned import bundle_thresholds
-from planner.robot import Robot
+from studies.query_scores import classifier_scores, held_out, paired_differences, score
 
 ROOT = Path(__file__).resolve().parents[1]
 DEFAULT_SCENES = "tilted_random_v4,steep_slope,rubble_field"
@@ -128,57 +129,82 @@ def labelled_queries(args: argparse.Namespace, models: dict) -> tuple[dict, dict
     return labelled, {"planned": seeds, "skipped": skipped, "refused": refused}
 
 
-def _fmt(v, f: str, none: str = "-") -> str:
-    return none if v is None else format(v, f)
+#: per category: the planner-query figures, then the held-out ones (keys ``held_*``)
+SCORE_COLUMNS = [
+    ("cat", "cat"),
+    ("queries", "planner queries"),
+    ("labelled", "labelled"),
+    ("accuracy", "acc", ".1%"),
+    ("mae_com_mm", "CoM mm", ".1f"),
+    ("mae_vel_mm_s", "vel mm/s", ".1f"),
+    ("speed0_median", "speed0", ".2f"),
+    ("speed_final_median", "speed1", ".2f"),
+    ("held_mae_com_mm", "held-out CoM mm", ".1f"),
+    ("held_mae_vel_mm_s", "held-out vel mm/s", ".1f"),
+    ("held_speed0_median", "held-out speed0", ".2f"),
+    ("held_speed_final_median", "held-out speed1", ".2f"),
+]
+PAIRED_COLUMNS = [
+    ("cat", "cat"),
+    ("mean", "mean", "+.1f"),
+    ("interval", "interval"),
+    ("scenes", "scenes"),
+]
+CLASSIFIER_COLUMNS = [
+    ("scene", "scene"),
+    ("mu", "mu"),
+    ("cat", "cat"),
+    ("queries", "queries"),
+    ("labelled", "labelled"),
+    ("feasible_rate", "feasible", ".1%"),
+    ("accuracy", "acc", ".1%"),
+    ("balanced_accuracy", "bal acc", ".3f"),
+    ("roc_auc", "ROC-AUC", ".3f"),
+    ("infeasible_recall", "infeasible recall", ".1%"),
+    ("threshold", "threshold", ".3f"),
+]
 
 
 def print_tables(scores: dict, held: dict, dirs: dict, paired: dict) -> None:
     """Per model: the planner-query figures beside the held-out ones; then the paired
     differences against the first model."""
-    fmt = _fmt
     for name, planner in scores.items():
-        print(f"{name}: on the planner's queries || on {dirs[name]}'s held-out scenes")
-        print(
-            "cat | planner queries | labelled | acc | CoM mm | vel mm/s | speed0 | speed1 || "
-            "CoM mm | vel mm/s | speed0 | speed1"
-        )
-        for cat, r in planner.items():
-            h = held[name].get(cat, {})
-            print(
-                f"{cat} | {r['queries']} | {r['labelled']} | {r['accuracy']:.1%} | "
-                f"{fmt(r['mae_com_mm'], '.1f')} | {fmt(r['mae_vel_mm_s'], '.1f')} | "
-                f"{r['speed0_median']:.2f} | {fmt(r['speed_final_median'], '.2f')} || "
-                f"{fmt(h.get('mae_com_mm'), '.1f')} | {fmt(h.get('mae_vel_mm_s'), '.1f')} | "
-                f"{fmt(h.get('speed0_median'), '.2f')} | {fmt(h.get('speed_final_median'), '.2f')}",
-                flush=True,
-            )
-    for name, rows in paired.items():
-        if not rows:
+        rows = [
+            {"cat": cat, **r, **{f"held_{k}": v for k, v in held[name].get(cat, {}).items()}}
+            for cat, r in planner.items()
+        ]
+        note = f"{name}: on the planner's queries, then on {dirs[name]}'s held-out scenes"
+        print(markdown(rows, SCORE_COLUMNS, note), flush=True)
+    for name, by_cat in paired.items():
+        if not by_cat:
             print(f"{name}: no paired figures (queries saved without their scene seeds)")
             continue
-        print(
+        rows = [
+            {"cat": cat, **d, "interval": f"{d['lo']:+.1f} to {d['hi']:+.1f}"}
+            for cat, d in by_cat.items()
+        ]
+        note = (
             f"{name} minus {next(iter(scores))}: vel mm/s on the same queries, 90 % scene interval"
         )
-        print("cat | mean | interval | scenes")
-        for cat, d in rows.items():
-            print(f"{cat} | {d['mean']:+.1f} | {d['lo']:+.1f} to {d['hi']:+.1f} | {d['scenes']}")
+        print(markdown(rows, PAIRED_COLUMNS, note))
 
 
 def print_classifier(name: str, cl: dict, mu: dict[str, str]) -> None:
-    """The classifier table of :func:`classifier_scores`: per scene and category, then pooled."""
-    print(f"{name}: classifier on the planner's queries, at its threshold (feasible: base rate)")
-    print("scene | mu | cat | queries | labelled | feasible | acc | bal acc | ROC-AUC | "
-          "infeasible recall | threshold")  # fmt: skip
-    rows = [(s, mu.get(s, "?"), c, r) for s, by in cl["scenes"].items() for c, r in by.items()]
-    for s, m, cat, r in [*rows, *(("all", "-", c, r) for c, r in cl["pooled"].items())]:
-        na = f"n/a ({r['na']})"
-        print(
-            f"{s} | {m} | {cat} | {_fmt(r['queries'], 'd')} | {r['labelled']} | "
-            f"{_fmt(r['feasible_rate'], '.1%', na)} | {_fmt(r['accuracy'], '.1%', na)} | "
-            f"{_fmt(r['balanced_accuracy'], '.3f', na)} | {_fmt(r['roc_auc'], '.3f', na)} | "
-            f"{_fmt(r['infeasible_recall'], '.1%', na)} | {r['threshold']:.3f}",
-            flush=True,
-        )
+    """The classifier table of :func:`classifier_scores`: per scene and category, then pooled;
+    a score that needs a class the rows lack is n/a with the reason."""
+    scored = [(s, mu.get(s, "?"), c, r) for s, by in cl["scenes"].items() for c, r in by.items()]
+    scored += [("all", "-", c, r) for c, r in cl["pooled"].items()]
+    rows = [
+        {
+            "scene": s,
+            "mu": m,
+            "cat": cat,
+            **{k: f"n/a ({r['na']})" if v is None and k != "queries" else v for k, v in r.items()},
+        }
+        for s, m, cat, r in scored
+    ]
+    note = f"{name}: classifier on the planner's queries, at its threshold (feasible: base rate)"
+    print(markdown(rows, CLASSIFIER_COLUMNS, note), flush=True)
 
 
 def main() -> None:

@@ -1,6 +1,6 @@
 """Where a model's held-out regression error sits: scenes, speeds, unbalanceable stances.
 
-    python benchmarks/error_anatomy.py [--model default] [--data DIR]
+    python -m studies.error_anatomy [--model default] [--data DIR]
         [--categories 0,1,...] [--mu 0.5] [--split test|val|train]
 
 For each category, on the model's own held-out scenes (the split stored in the bundle; ``--data``

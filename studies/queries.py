@@ -215,8 +215,8 @@ def categories(labelled: dict[str, np.ndarray]) -> list[int]:
 def load_queries(path: str | Path, scenes: list[str]) -> dict[str, np.ndarray]:
     """Labelled queries saved from :func:`label_queries`, checked field by field.
 
-    A file saved before queries kept their scene name (no ``scene{k}``) is read as planned on
-    the one scene of ``scenes``; with several, which one is unknown and it is an error.
+    A file without scene names (no ``scene{k}``) is read as planned on the one scene of
+    ``scenes``; with several, which one is unknown and it is an error.
     """
     path = Path(path)
     try:
@@ -245,7 +245,7 @@ def load_queries(path: str | Path, scenes: list[str]) -> dict[str, np.ndarray]:
 
 
 def _old_file_scene(out: dict, path: Path, k: int, scenes: list[str]) -> None:
-    """Fill category ``k``'s scene fields of a file saved before scene names, from the one
+    """Fill category ``k``'s scene fields of a file without scene names from the one
     ``--scene`` it was planned on."""
     if len(scenes) != 1:
         raise ConfigError(

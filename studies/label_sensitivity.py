@@ -1,6 +1,6 @@
 """How much a transition's final CoM velocity label moves when its problem moves a little.
 
-    python benchmarks/label_sensitivity.py [--data datasets/v4-heldout] [--categories 2,9]
+    python -m studies.label_sensitivity [--data datasets/v4-heldout] [--categories 2,9]
         [--rows 40] [--delta 0.005] [--dvel 0.02] [--model default]
 
 A regressor's held-out error on the rows that end in motion is 100+ mm/s. Whether that is label

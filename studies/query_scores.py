@@ -1,8 +1,8 @@
 """A bundle's scores on the transitions the learned planner asks about (the labelled queries of
-planner/experiments/queries.py), beside its Fig. 9 figures on a dataset's held-out scenes.
+studies/queries.py), beside its Fig. 9 figures on a dataset's held-out scenes.
 
-Used by benchmarks/planner_states.py, whose command line, JSON keys and tables these rows fill.
-Errors are per optimizer-feasible query (an infeasible query has no label to compare with).
+The rows of studies/planner_states.py's JSON keys and tables. Errors are per
+optimizer-feasible query (an infeasible query has no label to compare with).
 """
 
 from __future__ import annotations
@@ -13,7 +13,7 @@ import numpy as np
 
 from models.bootstrap import scene_bootstrap
 from models.metrics import classifier_metrics, missing_class, regressor_metrics, row_abs_error
-from planner.experiments.queries import categories
+from studies.queries import categories
 
 
 def score(bundle, labelled: dict[str, np.ndarray], thresholds: dict[int, float]) -> dict:
