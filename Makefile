@@ -36,13 +36,15 @@ format: setup
 	$(BIN)/ruff format .
 	$(BIN)/ruff check --fix .
 
-# Every speed benchmark; each prints its figures and ends with one JSON line.
+# Every benchmark; each prints its figures and ends with one JSON line.
 bench: setup
 	$(PYTHON) benchmarks/optimizer.py
+	$(PYTHON) benchmarks/confirmation.py
 	$(PYTHON) benchmarks/planning.py
 	$(PYTHON) benchmarks/generation.py
 	$(PYTHON) benchmarks/inference.py
-	$(PYTHON) benchmarks/learned_planner.py
+	$(PYTHON) benchmarks/training.py
+	$(PYTHON) benchmarks/soak.py
 
 # The MLflow UI on the local SQLite store, for comparing runs and registered models.
 mlflow-ui: setup
