@@ -30,17 +30,11 @@ def index_entry(
 
     With ``data_dir`` the entry also gets the bundle's per-category scores on its held-out
     (test) and validation scenes of that dataset, and its inference time per sample at batch 1
-    and 64 measured here (:func:`models.timing.inference_us_per_sample`).
+    and 64 measured here (:func:`models.timing.inference_us_per_sample`), and the bundle folder
+    its model card (:mod:`models.card`), whose checksum the entry lists with the other files.
     """
     bundle_dir = Path(bundle_dir)
     meta = json.loads((bundle_dir / BUNDLE_FILE).read_text())
-    files = []
-    for p in sorted(bundle_dir.iterdir()):
-        if p.is_file():
-            entry = {"name": p.name, "sha256": sha256(p)}
-            if url_prefix:
-                entry["url"] = f"{url_prefix.rstrip('/')}/{p.name}"
-            files.append(entry)
     out = {
         "name": name,
         "version": version,
@@ -49,7 +43,17 @@ def index_entry(
         "metrics": {k: round(float(v), 5) for k, v in meta.get("metrics", {}).items()},
     }
     if data_dir is not None:
+        from models.card import write_card
+
         out.update(scored_entry(bundle_dir, data_dir))
+        write_card(bundle_dir, meta, out)  # before the checksums: the card is one of the files
+    files = []
+    for p in sorted(bundle_dir.iterdir()):
+        if p.is_file():
+            entry = {"name": p.name, "sha256": sha256(p)}
+            if url_prefix:
+                entry["url"] = f"{url_prefix.rstrip('/')}/{p.name}"
+            files.append(entry)
     return {**out, "files": files}
 
 

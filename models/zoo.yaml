@@ -19,9 +19,9 @@ default: cdyn-v4-resmlp
 models:
 - name: cdyn-v4-resmlp
   version: 7
-  description: Residual MLP (256-wide stem, 4 pre-LayerNorm residual blocks) per network, trained
-    on dataset v4 at n = 48,000 (1,036,912 rows) with conf/train/default.yaml's recipe; float16
-    weights; thresholds at the planner's operating point (conf/threshold/default.yaml)
+  description: Residual MLP (256-wide stem, 4 pre-LayerNorm residual blocks) per network, trained on dataset
+    v4 at n = 48,000 (1,036,912 rows) with conf/train/default.yaml's recipe; float16 weights; thresholds
+    at the planner's operating point (conf/threshold/default.yaml)
   dataset_version: v4
   bundled: models/zoo/cdyn-v4-resmlp
   metrics:
@@ -293,6 +293,8 @@ models:
     batch1: 731.022
     batch64: 1161.105
   files:
+  - name: README.md
+    sha256: fe792a149d0290b9fd32112020b5732f7526243a61555e764f0c117f5b2f378f
   - name: bundle.json
     sha256: f3651519c241b649f5e7615f4a81c38afe0083a7b79ba431df1695756c1f77fd
   - name: cat0_classifier.npz

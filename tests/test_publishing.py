@@ -1,5 +1,5 @@
-"""Compact storage of a published bundle: float16 weights where they change nothing
-measurable on the held-out rows, recomputed here against the full-precision weights."""
+"""Publishing a zoo entry: compact float16 storage where it changes nothing measurable on the
+held-out rows (recomputed against the full-precision weights), and the model card."""
 
 from __future__ import annotations
 
@@ -90,3 +90,22 @@ def test_a_category_that_would_lose_keeps_float32(tmp_path, monkeypatch):
         assert all(z[n].dtype == np.float32 for n in z.files)
     with pytest.raises(UnknownChoiceError, match="float16"):
         publishing.compact(folder, HELDOUT, "int8")
+
+
+def test_every_entry_has_a_model_card_that_matches_its_scores():
+    """Each bundled zoo entry's README.md is the card of its published scores, listed (with its
+    checksum) among the entry's files."""
+    import yaml
+
+    from models.card import CARD_FILE, card_text
+
+    index = yaml.safe_load((ROOT / "models" / "zoo.yaml").read_text())
+    for entry in index["models"]:
+        folder = ROOT / entry["bundled"]
+        meta = json.loads((folder / "bundle.json").read_text())
+        text = (folder / CARD_FILE).read_text()
+        assert text == card_text(meta, entry)
+        assert CARD_FILE in {f["name"] for f in entry["files"]}
+        for k, s in entry["held_out"]["categories"].items():
+            row = next(ln for ln in text.splitlines() if ln.startswith(f"| {k} | {s['n']} |"))
+            assert f"| {s['mae_com_mm']:.1f} | {s['mae_com_vel_mm_s']:.1f} |" in row
