@@ -17,6 +17,7 @@ from models.bootstrap import (
     weighted_roc_auc,
 )
 from planner.errors import DyncontactError
+from planner.tables import markdown
 
 #: the paired quantities: (label, unit format); "com" and "vel" are the MAEs [mm], [mm/s]
 PAIRED = {
@@ -64,33 +65,33 @@ def paired_difference(
     return paired_interval(sa, sb, scenes, draws, seed, level)
 
 
-def _cell(v: float, fmt: str) -> str:
-    return "n/a" if not np.isfinite(v) else format(v, fmt.lstrip("+"))
+#: a model's scores in the comparison table
+SCORE_COLUMNS = (
+    ("category", "cat"),
+    ("model", "model"),
+    ("feasible_fraction", "base rate", ".1%"),
+    ("accuracy", "accuracy", ".1%"),
+    ("balanced_accuracy", "bal. acc.", ".3f"),
+    ("roc_auc", "ROC-AUC", ".3f"),
+    ("mae_com_mm", "CoM MAE mm", ".1f"),
+    ("mae_com_vel_mm_s", "vel MAE mm/s", ".1f"),
+)
 
 
-def _model_cells(r: dict | None) -> str:
-    if r is None:
-        return "- | - | - | - | - | -"
-    return (
-        f"{r['feasible_fraction']:.1%} | {r['accuracy']:.1%} | "
-        f"{_cell(r['balanced_accuracy'], '.3f')} | {_cell(r['roc_auc'], '.3f')} | "
-        f"{_cell(r['mae_com_mm'], '.1f')} | {_cell(r['mae_com_vel_mm_s'], '.1f')}"
-    )
-
-
-def _diff_cells(ref: dict | None, r: dict | None, draws: int, seed: int, level: float) -> str:
+def _diff_cells(ref: dict | None, r: dict | None, draws: int, seed: int, level: float) -> dict:
+    """{quantity: "difference (lo to hi)"} of model ``r`` against ``ref`` ("-": other rows)."""
     if r is None or ref is None or not same_rows(ref, r):  # different rows: no paired figure
-        return " | ".join("-" for _ in PAIRED)
-    cells = []
+        return dict.fromkeys(PAIRED, "-")
+    cells = {}
     for q, (_, fmt) in PAIRED.items():
         m, lo, hi = paired_difference(ref, r, q, draws, seed, level)
         if not np.isfinite(m):
-            cells.append("n/a")
+            cells[q] = "n/a"
         elif not np.isfinite(lo):  # no draw held both classes
-            cells.append(f"{m:{fmt}}")
+            cells[q] = f"{m:{fmt}}"
         else:
-            cells.append(f"{m:{fmt}} ({lo:{fmt}} to {hi:{fmt}})")
-    return " | ".join(cells)
+            cells[q] = f"{m:{fmt}} ({lo:{fmt}} to {hi:{fmt}})"
+    return cells
 
 
 def compare_markdown(
@@ -107,21 +108,35 @@ def compare_markdown(
     others = [n for n in names if n != ref_name]
     cats = sorted({r["category"] for t in tables.values() for r in t})
     row = {n: {r["category"]: r for r in tables[n]} for n in names}
-    cols = "base rate | accuracy | bal. acc. | ROC-AUC | CoM MAE mm | vel MAE mm/s"
-    lines = [f"#### Scores (reference: {ref_name})", "", "| cat | model | " + cols + " |"]
-    lines.append("|" + "---|" * 8)
-    for k in cats:
-        lines += [f"| {k} | {n} | {_model_cells(row[n].get(k))} |" for n in names]
+    # a model without rows in a category: "-"; a score its rows cannot define: "n/a"
+    absent = {q: "-" for q, *_ in SCORE_COLUMNS}
+    scores = [{**(row[n].get(k) or absent), "category": k, "model": n} for k in cats for n in names]
+    lines = [
+        f"#### Scores (reference: {ref_name})",
+        "",
+        markdown(scores, SCORE_COLUMNS, missing="n/a"),
+    ]
     if others:
-        diff_cols = " | ".join(f"{label} ({level:.0%} CI)" for label, _ in PAIRED.values())
-        lines += ["", f"#### Paired differences: model minus {ref_name}", ""]
-        lines += ["| cat | model | " + diff_cols + " |", "|" + "---|" * (2 + len(PAIRED))]
-        for k in cats:
-            for n in others:
-                cells = _diff_cells(row[ref_name].get(k), row[n].get(k), draws, seed, level)
-                lines.append(f"| {k} | {n} | {cells} |")
+        diff_cols = (
+            ("category", "cat"),
+            ("model", "model"),
+            *((q, f"{label} ({level:.0%} CI)") for q, (label, _) in PAIRED.items()),
+        )
+        diffs = [
+            {
+                "category": k,
+                "model": n,
+                **_diff_cells(row[ref_name].get(k), row[n].get(k), draws, seed, level),
+            }
+            for k in cats
+            for n in others
+        ]
         lines += [
+            f"#### Paired differences: model minus {ref_name}",
             "",
+            markdown(diffs, diff_cols),
+        ]
+        lines += [
             f"Intervals: {draws} scene resamples (seed {seed}), the same scenes for both models "
             "in each draw. Balanced accuracy and ROC-AUC: higher is better; MAEs: lower is "
             "better. '-': the models were scored on different rows (use split=unseen).",

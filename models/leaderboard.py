@@ -19,6 +19,7 @@ import math
 from collections.abc import Mapping
 
 from models.metrics import finite_or_none
+from planner.tables import markdown
 
 #: the per-category scores of a zoo entry's ``held_out`` / ``validation`` tables
 ENTRY_SCORES = (
@@ -35,7 +36,7 @@ ENTRY_SCORES = (
     "spearman_objective",
 )
 
-#: the headline metric (zoo entries before issue 15) that stands in for a leaderboard figure
+#: the headline metric that stands in for a leaderboard figure where an entry has no table
 HEADLINE_FALLBACK = {
     "mean_roc_auc": "mean_test_roc_auc",
     "min_roc_auc": "min_test_roc_auc",
@@ -99,8 +100,21 @@ def table_scores(rows: list[dict]) -> dict[int, dict]:
     return out
 
 
-def _fmt(v, spec: str) -> str:
-    return "-" if v is None else format(v, spec)
+#: the leaderboard's columns: an entry's held-out summary (:func:`summary`) and latency
+LEADERBOARD_COLUMNS = (
+    ("default", ""),
+    ("model", "model"),
+    ("dataset", "dataset"),
+    ("mean_balanced_accuracy", "bal. acc. mean", ".3f"),
+    ("min_balanced_accuracy", "bal. acc. min", ".3f"),
+    ("min_roc_auc", "ROC-AUC min", ".3f"),
+    ("min_spearman_objective", "obj. Spearman min", ".3f"),
+    ("max_median_re_objective", "obj. median rel. err. max", ".1%"),
+    ("max_mae_com_mm", "CoM MAE max mm", ".1f"),
+    ("max_mae_com_vel_mm_s", "vel MAE max mm/s", ".1f"),
+    ("batch1", "us/sample b1", ".1f"),
+    ("batch64", "us/sample b64", ".2f"),
+)
 
 
 def leaderboard(entries: Mapping, default: str | None) -> str:
@@ -109,26 +123,20 @@ def leaderboard(entries: Mapping, default: str | None) -> str:
     the worst CoM and velocity MAE, and the inference time per sample; ``*`` marks the default.
     Entries without the per-category figures fall back to their headline metrics where those
     hold the figure, else print ``-``."""
-    head = (
-        "| | model | dataset | bal. acc. mean | bal. acc. min | ROC-AUC min | obj. Spearman min | "
-        "obj. median rel. err. max | CoM MAE max mm | vel MAE max mm/s | us/sample b1 | "
-        "us/sample b64 |"
-    )
-    lines = [head, "|" + "---|" * 12]
+    rows = []
     for e in entries.values():
         per_category = e.held_out.get("categories", {})
         s = summary(per_category)
         for key, headline in HEADLINE_FALLBACK.items():
-            if not per_category:  # an entry published before the per-category figures
+            if not per_category:  # an entry published without the per-category figures
                 s[key] = e.metrics.get(headline)
-        t = e.inference_us
-        lines.append(
-            f"| {'*' if e.name == default else ''} | {e.name} v{e.version} | "
-            f"{e.dataset_version} | {_fmt(s['mean_balanced_accuracy'], '.3f')} | "
-            f"{_fmt(s['min_balanced_accuracy'], '.3f')} | {_fmt(s['min_roc_auc'], '.3f')} | "
-            f"{_fmt(s['min_spearman_objective'], '.3f')} | "
-            f"{_fmt(s['max_median_re_objective'], '.1%')} | {_fmt(s['max_mae_com_mm'], '.1f')} | "
-            f"{_fmt(s['max_mae_com_vel_mm_s'], '.1f')} | {_fmt(t.get('batch1'), '.1f')} | "
-            f"{_fmt(t.get('batch64'), '.2f')} |"
+        rows.append(
+            {
+                **s,
+                **e.inference_us,
+                "default": "*" if e.name == default else "",
+                "model": f"{e.name} v{e.version}",
+                "dataset": e.dataset_version,
+            }
         )
-    return "\n".join(lines)
+    return markdown(rows, LEADERBOARD_COLUMNS).rstrip("\n")

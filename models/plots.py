@@ -1,4 +1,5 @@
-"""Report figures: a confusion matrix and predicted-vs-actual objective (matplotlib PNGs)."""
+"""The models' figures (a confusion matrix, predicted against actual objective, calibration),
+drawn with the one plotting helper, :mod:`planner.plots`."""
 
 from __future__ import annotations
 
@@ -6,20 +7,13 @@ from pathlib import Path
 
 import numpy as np
 
-
-def _plt():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
+from planner.plots import figure, save
 
 
 def confusion_png(m: dict, path: Path, title: str) -> Path:
-    plt = _plt()
     cm = np.array([[m["tn"], m["fp"]], [m["fn"], m["tp"]]])
-    fig, ax = plt.subplots(figsize=(3.6, 3.2), dpi=120)
+    fig = figure(3.6, 3.2)
+    ax = fig.add_subplot()
     ax.imshow(cm, cmap="Blues")
     for (i, j), v in np.ndenumerate(cm):
         ax.text(j, i, str(v), ha="center", va="center")
@@ -28,25 +22,19 @@ def confusion_png(m: dict, path: Path, title: str) -> Path:
     ax.set_xlabel("predicted")
     ax.set_ylabel("actual")
     ax.set_title(f"{title}: accuracy {m['accuracy']:.1%}")
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
-    return path
+    return save(fig, path)
 
 
 def objective_png(actual: np.ndarray, pred: np.ndarray, path: Path, title: str) -> Path:
-    plt = _plt()
-    fig, ax = plt.subplots(figsize=(3.8, 3.6), dpi=120)
+    fig = figure(3.8, 3.6)
+    ax = fig.add_subplot()
     ax.scatter(actual, pred, s=4, alpha=0.5)
     hi = float(max(np.max(actual, initial=1.0), np.max(pred, initial=1.0)))
     ax.plot([0, hi], [0, hi], "k--", linewidth=0.8)
     ax.set_xlabel("actual objective")
     ax.set_ylabel("predicted objective")
     ax.set_title(title)
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
-    return path
+    return save(fig, path)
 
 
 def reliability_png(curves: dict[int, dict], path: Path, title: str) -> Path:
@@ -57,11 +45,11 @@ def reliability_png(curves: dict[int, dict], path: Path, title: str) -> Path:
     Args:
         curves: {category: :func:`models.metrics.reliability` of its rows, plus "base_rate"}.
     """
-    plt = _plt()
     cats = sorted(curves)
     cols = min(5, max(1, len(cats)))
     rows = -(-len(cats) // cols) or 1
-    fig, axes = plt.subplots(rows, cols, figsize=(2.6 * cols, 2.6 * rows), dpi=110, squeeze=False)
+    fig = figure(2.6 * cols, 2.6 * rows)
+    axes = fig.subplots(rows, cols, squeeze=False)
     for ax in axes.flat[len(cats) :]:
         ax.set_axis_off()
     for ax, k in zip(axes.flat, cats, strict=False):
@@ -80,7 +68,4 @@ def reliability_png(curves: dict[int, dict], path: Path, title: str) -> Path:
     for ax in axes[:, 0]:
         ax.set_ylabel("observed feasible", fontsize=7)
     fig.suptitle(title, fontsize=9)
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
-    return path
+    return save(fig, path)

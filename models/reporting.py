@@ -33,6 +33,8 @@ from models.metrics import (
 )
 from planner.bundle import ModelBundle
 from planner.errors import DyncontactError, UnknownChoiceError
+from planner.tables import cell
+from planner.tables import markdown as markdown_table
 
 #: Fig. 9 of the paper: accuracy [%], mean actual objective, MAE objective, CoM [mm], vel [mm/s]
 PAPER = {
@@ -228,54 +230,79 @@ def evaluate(
     return rows
 
 
-def _pct(v: float) -> str:
-    return "n/a" if not np.isfinite(v) else f"{v:.1%}"
+def _with_paper(key: str, spec: str, paper_spec: str | None = None):
+    """A column cell "ours (paper)" of ``key`` and ``paper_<key>``."""
+    return lambda r: f"{cell(r[key], spec)} ({cell(r['paper_' + key], paper_spec or spec)})"
 
 
-def _num(v: float, fmt: str = ".3f") -> str:
-    return "n/a" if not np.isfinite(v) else format(v, fmt)
+#: the Fig. 9 table: ours beside the paper's, and the scene-bootstrap intervals
+FIG9_COLUMNS = (
+    ("category", "cat"),
+    ("test_rows", "test rows"),
+    ("feasible_fraction", "feasible base rate", ".1%"),
+    ("_accuracy", "accuracy (paper)"),
+    ("_mean_objective", "mean objective (paper)"),
+    ("_mae_objective", "MAE objective (paper)"),
+    ("_mae_com_mm", "MAE CoM mm (paper)"),
+    ("_mae_com_vel_mm_s", "MAE vel mm/s (paper)"),
+    ("test_scenes", "test scenes"),
+    ("_com_ci", f"CoM mm {CI_LEVEL:.0%} CI"),
+    ("_vel_ci", f"vel mm/s {CI_LEVEL:.0%} CI"),
+)
+OBJECTIVE_COLUMNS = (
+    ("category", "cat"),
+    ("median_objective", "median objective", ".2f"),
+    ("mean_objective", "mean objective", ".1f"),
+    ("mae_objective", "MAE", ".1f"),
+    ("median_ae_objective", "median abs. error", ".3f"),
+    ("median_re_objective", "median rel. error", ".1%"),
+    ("spearman_objective", "Spearman", ".3f"),
+)
+CLASSIFIER_COLUMNS = (
+    ("category", "cat"),
+    ("test_rows", "rows"),
+    ("feasible_fraction", "feasible base rate", ".1%"),
+    ("accuracy", "accuracy", ".1%"),
+    ("_balanced_accuracy", "balanced accuracy"),
+    ("_roc_auc", "ROC-AUC"),
+    ("infeasible_precision", "infeasible precision", ".3f"),
+    ("infeasible_recall", "infeasible recall", ".3f"),
+    ("brier", "Brier", ".4f"),
+    ("threshold", "threshold", ".3f"),
+)
 
 
-def classifier_markdown(rows: list[dict]) -> list[str]:
+def _cells(r: dict) -> dict:
+    """A report row with the composite cells of :data:`FIG9_COLUMNS` and the classifier's."""
+    note = f" ({r['roc_auc_note']})" if r["roc_auc_note"] else ""
+    out = {
+        **r,
+        "_accuracy": _with_paper("accuracy", ".1%")(r),
+        "_mean_objective": _with_paper("mean_objective", ".2f")(r),
+        "_mae_objective": _with_paper("mae_objective", ".3f", ".2f")(r),
+        "_mae_com_mm": _with_paper("mae_com_mm", ".1f")(r),
+        "_mae_com_vel_mm_s": _with_paper("mae_com_vel_mm_s", ".1f")(r),
+        "_balanced_accuracy": cell(r["balanced_accuracy"], ".3f", "n/a") + note,
+        "_roc_auc": cell(r["roc_auc"], ".3f", "n/a") + note,
+    }
+    for q in ("com", "vel"):
+        key = "mae_com_mm" if q == "com" else "mae_com_vel_mm_s"
+        out[f"_{q}_ci"] = f"{cell(r[key + '_lo'], '.1f')}-{cell(r[key + '_hi'], '.1f')}"
+    return out
+
+
+def classifier_markdown(rows: list[dict]) -> str:
     """The classifier table: accuracy beside its base rate, and the scores the base rate
     cannot meet (n/a with the reason where a class is absent)."""
-    lines = [
-        "| cat | rows | feasible base rate | accuracy | balanced accuracy | ROC-AUC | "
-        "infeasible precision | infeasible recall | Brier | threshold |",
-        "|" + "---|" * 10,
-    ]
-    for r in rows:
-        note = f" ({r['roc_auc_note']})" if r["roc_auc_note"] else ""
-        lines.append(
-            f"| {r['category']} | {r['test_rows']} | {_pct(r['feasible_fraction'])} | "
-            f"{_pct(r['accuracy'])} | {_num(r['balanced_accuracy'])}{note} | "
-            f"{_num(r['roc_auc'])}{note} | {_num(r['infeasible_precision'])} | "
-            f"{_num(r['infeasible_recall'])} | {_num(r['brier'], '.4f')} | "
-            f"{r['threshold']:.3f} |"
-        )
-    return lines
+    return markdown_table([_cells(r) for r in rows], CLASSIFIER_COLUMNS, missing="n/a")
 
 
 def markdown(rows: list[dict], title: str) -> str:
-    head = (
-        "| cat | test rows | feasible base rate | accuracy (paper) | mean objective (paper) | "
-        "MAE objective (paper) | MAE CoM mm (paper) | MAE vel mm/s (paper) | test scenes | "
-        f"CoM mm {CI_LEVEL:.0%} CI | vel mm/s {CI_LEVEL:.0%} CI |"
-    )
-    lines = [f"### {title}", "", head, "|" + "---|" * 11]
-    for r in rows:
-        lines.append(
-            f"| {r['category']} | {r['test_rows']} | {r['feasible_fraction']:.1%} | "
-            f"{r['accuracy']:.1%} ({r['paper_accuracy']:.1%}) | "
-            f"{r['mean_objective']:.2f} ({r['paper_mean_objective']:.2f}) | "
-            f"{r['mae_objective']:.3f} ({r['paper_mae_objective']:.2f}) | "
-            f"{r['mae_com_mm']:.1f} ({r['paper_mae_com_mm']:.1f}) | "
-            f"{r['mae_com_vel_mm_s']:.1f} ({r['paper_mae_com_vel_mm_s']:.1f}) | "
-            f"{r['test_scenes']} | {r['mae_com_mm_lo']:.1f}-{r['mae_com_mm_hi']:.1f} | "
-            f"{r['mae_com_vel_mm_s_lo']:.1f}-{r['mae_com_vel_mm_s_hi']:.1f} |"
-        )
-    lines += [
+    cells = [_cells(r) for r in rows]
+    lines = [
+        f"### {title}",
         "",
+        markdown_table(cells, FIG9_COLUMNS),
         "Objectives are in the paper's SI units, times dt = 0.2 s. The "
         f"{CI_LEVEL:.0%} intervals resample the test scenes (rows of a scene stay together). "
         "An accuracy is only as good as its distance from the feasible base rate (a classifier "
@@ -283,17 +310,7 @@ def markdown(rows: list[dict], title: str) -> str:
         "",
         "#### Objective",
         "",
-        "| cat | median objective | mean objective | MAE | median abs. error | "
-        "median rel. error | Spearman |",
-        "|" + "---|" * 7,
-        *(
-            f"| {r['category']} | {_num(r['median_objective'], '.2f')} | "
-            f"{_num(r['mean_objective'], '.1f')} | {_num(r['mae_objective'], '.1f')} | "
-            f"{_num(r['median_ae_objective'], '.3f')} | {_pct(r['median_re_objective'])} | "
-            f"{_num(r['spearman_objective'])} |"
-            for r in rows
-        ),
-        "",
+        markdown_table(cells, OBJECTIVE_COLUMNS, missing="n/a"),
         "Which figures compare with the paper's: the final CoM and velocity MAE are the same "
         "quantities in the same units, on other random scenes. The objective's MAE does not: "
         "the objective is heavy-tailed (its mean is many times its median), so its MAE is set "
@@ -304,8 +321,7 @@ def markdown(rows: list[dict], title: str) -> str:
         "",
         "#### Feasibility classifier",
         "",
-        *classifier_markdown(rows),
-        "",
+        classifier_markdown(rows),
         "Infeasible is the positive class of precision and recall: infeasible recall is the "
         "share of infeasible transitions the planner rejects. Balanced accuracy is the mean of "
         "the feasible and infeasible recalls (0.5 for a constant answer). Scores at the "

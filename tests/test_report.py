@@ -290,9 +290,11 @@ def test_report_prints_base_rates_scores_and_calibration(calibrated, tmp_path):
             assert r["balanced_accuracy"] == pytest.approx(bal, abs=1e-12)
     text = out["text"]
     assert "| cat | rows | feasible base rate | accuracy | balanced accuracy | ROC-AUC |" in text
-    for line in text.splitlines():  # every accuracy printed has its base rate in the row
-        if line.startswith("| 2 |"):
-            assert f"{rows[2]['feasible_fraction']:.1%}" in line
+    acc = f"{rows[2]['accuracy']:.1%}"
+    printed = [ln for ln in text.splitlines() if ln.startswith("| 2 |") and acc in ln]
+    assert len(printed) == 2  # the Fig. 9 and the classifier tables
+    for line in printed:  # every accuracy printed has its base rate in the row
+        assert f"{rows[2]['feasible_fraction']:.1%}" in line
     with open(tmp_path / "r.csv") as f:
         header = f.readline().strip().split(",")
     assert header[2:6] == ["feasible_fraction", "accuracy", "paper_accuracy", "balanced_accuracy"]
@@ -369,12 +371,13 @@ def test_zoo_publish_list_and_rank(calibrated, tmp_path):
     board = [ln for ln in res.stdout.splitlines() if ln.startswith("| ")]
     held = entry["held_out"]["categories"][0]
     # the published entry: its headline metrics where they hold the figure, else "-"
-    assert board[1] == "|  | cdyn-mlp3x256 v4 | v3 | - | - | 0.786 | 0.152 | 9.9 | 8.7 | - | - |"
+    assert board[1] == "|  | cdyn-mlp3x256 v4 | v3 | - | - | 0.152 | - | - | 9.9 | 8.7 | - | - |"
     # the new one: its held-out scenes here are category 0's, all feasible: scores n/a ("-")
     assert held["roc_auc"] is None and held["balanced_accuracy"] is None
     t = entry["inference_us_per_sample"]
     assert board[2] == (
-        f"| * | cdyn-cal v1 | v3 | - | - | - | - | {held['mae_com_mm']:.1f} | "
+        f"| * | cdyn-cal v1 | v3 | - | - | - | {held['spearman_objective']:.3f} | "
+        f"{held['median_re_objective']:.1%} | {held['mae_com_mm']:.1f} | "
         f"{held['mae_com_vel_mm_s']:.1f} | {t['batch1']:.1f} | {t['batch64']:.2f} |"
     )
     res = subprocess.run([*run, "rank"], cwd=ROOT, capture_output=True, text=True, timeout=60)
