@@ -20,7 +20,8 @@ import numpy as np
 
 from models.resolve import resolve_model
 from models.timing import time_calls
-from planner.bundle import encode_inputs, load_bundle
+from planner.bundle import load_bundle
+from planner.network import encode_inputs
 from planner.transitions import FEATURE_DIMS
 
 BATCHES = (1, 16, 64, 256)

@@ -54,7 +54,7 @@ from datagen.sampler import SamplerConfig
 from datagen.unit import UnitResult, UnitTask
 from planner.robot import FEET, PALMS
 from planner.transitions import TransitionModel, encode_batch
-from planner.transitions.categories import CATEGORIES, needs_walls, palms_before
+from planner.transitions.categories import CATEGORIES
 
 
 @dataclass
@@ -87,8 +87,8 @@ class UnitCollector:
             np.random.SeedSequence([task.seed, task.category, task.unit])
         )
         self.robot, self.opt = robot_and_optimizer(self.cfg)
-        self.need_palms = palms_before(self.k)
-        self.need_walls = needs_walls(self.k)
+        self.need_palms = CATEGORIES[self.k].palms_before
+        self.need_walls = CATEGORIES[self.k].walls_needed
         self.model: TransitionModel | None = None
         self.frontier: list[_State] = []
         self.scene_seed, self.scenes = -1, 0

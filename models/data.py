@@ -20,9 +20,9 @@ from datagen.errors import DatasetError
 from datagen.schema import read_metadata
 from datagen.split import scene_parts
 from datagen.verify import verify_category
-from planner.bundle import encode_inputs, log_objective, objective_median
 from planner.errors import DyncontactError
 from planner.forced import physics_spec
+from planner.network import encode_inputs, log_objective, objective_median
 from planner.transitions.categories import CATEGORIES
 
 TARGETS = ("objective", "com.x", "com.y", "com.z", "com_vel.x", "com_vel.y", "com_vel.z")
@@ -187,7 +187,7 @@ class TransitionDataModule(L.LightningDataModule):
     Args:
         data: the category's rows; split: (train, val, test) indices from :func:`split_by_scene`.
         task: ``classifier`` or ``regressor``.
-        encoding: ``raw``, ``sincos`` or ``rotation`` inputs (the architecture's).
+        encoding: the architecture's input encoding (``raw``).
         angle_margin: duplication band [rad] (raw only); batch_size: minibatch size (both
             ``train.*`` of conf/train/default.yaml).
         physics: append the physics features (planner.forced) of the category's held and

@@ -7,8 +7,8 @@ from dataclasses import dataclass
 import torch
 from torch import nn
 
-from planner.bundle import ENCODINGS
 from planner.errors import UnknownChoiceError
+from planner.network import ENCODINGS
 
 
 @dataclass(frozen=True)
@@ -20,8 +20,7 @@ class MLPSpec:
         hidden: hidden layer widths (plain MLP) or the block width repeated ``blocks`` times.
         residual: residual blocks (LayerNorm, Linear, ReLU, Linear) instead of plain layers.
         blocks: number of residual blocks (residual only).
-        encoding: ``raw`` angles, ``sincos`` (each angle replaced by its sine and cosine) or
-            ``rotation`` (each contact orientation as its frame's x axis and normal).
+        encoding: ``raw`` angles (planner.network.ENCODINGS).
         dropout: dropout probability after each hidden ReLU while training (plain MLP only; an
             identity at inference, so the exported bundle is unchanged).
         physics: append the forced CoM accelerations of the held and the final stance to the

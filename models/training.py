@@ -24,7 +24,7 @@ from models.nets import MLPSpec, export_ops
 from models.plots import confusion_png, objective_png
 from models.provenance import check_resumed_build, data_provenance
 from models.tracking import flatten, setup
-from planner.bundle import Network
+from planner.network import Network
 
 
 def fit_network(

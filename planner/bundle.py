@@ -3,9 +3,8 @@
 A bundle is a folder with ``bundle.json`` and one ``.npz`` weight file per network. Loading it
 needs numpy only (no torch, no unpickling): the JSON lists each network's layers as plain ops
 (``linear``, ``relu``, ``layernorm``, ``residual``) whose arrays are named entries of its npz.
-
-The networks and how they run are :mod:`planner.network`'s (float32, input encodings, output
-un-scaling); this module reads, checks and serves them.
+The networks and how they run are :mod:`planner.network`'s; this module reads, checks and serves
+them.
 """
 
 from __future__ import annotations
@@ -18,42 +17,14 @@ from pathlib import Path
 import numpy as np
 
 from planner.errors import DyncontactError, UnknownChoiceError
-from planner.network import (
-    ENCODINGS,
-    BundleError,
-    Network,
-    check_physics,
-    encode_inputs,
-    log_objective,
-    objective_from_log,
-    objective_median,
-)
+from planner.network import BundleError, Network, check_encoding, check_physics
 from planner.optimizer.config import OBJECTIVE_UNITS
-
-# re-exported: the network names were defined here before planner.network held them
-__all__ = [
-    "BUNDLE_FILE",
-    "BUNDLE_SCHEMA",
-    "DEFAULT_THRESHOLD",
-    "ENCODINGS",
-    "REPLACE_COMMAND",
-    "BundleError",
-    "ModelBundle",
-    "Network",
-    "QueryError",
-    "check_finite",
-    "encode_inputs",
-    "load_bundle",
-    "log_objective",
-    "objective_from_log",
-    "objective_median",
-]
 
 BUNDLE_SCHEMA = "dyncontact.bundle/1"
 BUNDLE_FILE = "bundle.json"
 #: a command that gives a bundle in the current format (named when an older bundle is refused)
 REPLACE_COMMAND = "python models/zoo.py download cdyn-mlp3x256"
-#: the feasibility threshold of a category whose bundle stores none (bundles before issue 15)
+#: the feasibility threshold of a category whose bundle stores none
 DEFAULT_THRESHOLD = 0.5
 
 
@@ -99,6 +70,7 @@ class ModelBundle:
                 f"{meta_path}: {where} has no {kind} entry with file, input and layers"
             )
         try:
+            check_encoding(spec["input"])
             check_physics(spec["input"].get("physics"), len(_feature_names(int(cat))))
         except BundleError as exc:
             raise BundleError(f"{meta_path}: {where} {kind}: {exc}") from None
@@ -127,10 +99,8 @@ class ModelBundle:
 
     def threshold(self, category: int) -> float:
         """The category's feasibility threshold: the probability at or above which the planner
-        counts a transition feasible. ``bundle.json`` stores it per category (``threshold.value``,
-        chosen on validation scenes for a stated rate of infeasible transitions passed as
-        feasible, see models/bundling.py); a bundle or category without one gets
-        ``DEFAULT_THRESHOLD``."""
+        counts a transition feasible (``threshold.value`` in ``bundle.json``, chosen by
+        models/bundling.py); ``DEFAULT_THRESHOLD`` where none is stored."""
         self.net(category, "classifier")  # an unknown category is an error naming the valid ones
         entry = self.meta["categories"][str(category)].get("threshold") or {}
         value = entry.get("value") if isinstance(entry, Mapping) else None
@@ -233,8 +203,7 @@ def _load_weights(f: Path) -> dict[str, np.ndarray]:
         with np.load(f, allow_pickle=False) as z:
             return {k: z[k].astype(np.float32) for k in z.files}
     except (ValueError, OSError, EOFError, zipfile.BadZipFile, AttributeError) as exc:
-        # ValueError: "Cannot load file containing pickled data when allow_pickle=False" (a
-        # pickle file, or an object array inside the npz), or a non-numeric dtype;
+        # ValueError: pickled data (a pickle file, an object array) or a non-numeric dtype;
         # AttributeError: np.load returned a single array, not an npz archive
         raise BundleError(
             f"{f}: refused as a weight file ({exc}); bundles hold plain numeric arrays and "

@@ -1,8 +1,9 @@
-"""The project's Hydra config folder, the one source of every default.
+"""The project's Hydra config folder, the one source of every default, and the objects a composed
+config builds.
 
-The dataclasses that configs build (``OptimizerConfig``, ``PlannerParams``, ``SamplerConfig``,
-...) take their defaults from the YAML files under ``conf/`` through :func:`defaults`, so a
-default is written once, in the file a user reads and overrides.
+The dataclasses that configs build (``OptimizerConfig``, ``PlannerParams``, ...) take their
+defaults from the YAML files under ``conf/`` through :func:`yaml_defaults`, so a default is
+written once, in the file a user reads and overrides.
 """
 
 from __future__ import annotations
@@ -12,7 +13,7 @@ from pathlib import Path
 
 import yaml
 
-from planner.errors import ConfigError
+from planner.errors import ConfigError, DyncontactError
 
 #: ``conf/`` at the repository root (the package is installed editable from it).
 CONF_DIR = Path(__file__).resolve().parents[1] / "conf"
@@ -103,3 +104,28 @@ def yaml_defaults(group_file: str, key: str | None = None):
         return cls
 
     return deco
+
+
+def instantiate(node, **kwargs):
+    """``hydra.utils.instantiate``, but a DyncontactError raised by the target (an unknown scene,
+    an unknown solver) comes out as itself, not wrapped in Hydra's InstantiationException."""
+    from hydra.errors import InstantiationException
+    from hydra.utils import instantiate as hydra_instantiate
+
+    try:
+        return hydra_instantiate(node, **kwargs)
+    except InstantiationException as exc:
+        cause = exc.__cause__
+        while cause is not None and not isinstance(cause, DyncontactError):
+            cause = cause.__cause__
+        if cause is None:
+            raise
+        raise cause from exc
+
+
+def build_scene(cfg):
+    """(env, robot, optimizer) of a composed config; optimizer None without one."""
+    env = instantiate(cfg.env)
+    robot = instantiate(cfg.robot)
+    optimizer = instantiate(cfg.optimizer, robot=robot) if cfg.get("optimizer") else None
+    return env, robot, optimizer

@@ -13,16 +13,17 @@ from __future__ import annotations
 
 import time
 from collections.abc import Mapping
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, fields
+from pathlib import Path
 
 import numpy as np
 
-from planner.conf import yaml_defaults
+from planner.conf import build_scene, yaml_defaults
 from planner.contact import Stance
 from planner.errors import ConfigError
 from planner.oracles.base import DynamicsOracle, TransitionBatch
 from planner.prechecks import check_problem
-from planner.robot import Robot
+from planner.robot import FEET, Robot
 from planner.search.ana_star import AnaStar, SearchContext, SearchResult, Solution
 from planner.search.heuristic import make_heuristic
 from planner.search.state import SearchState, StateGrid
@@ -38,13 +39,12 @@ class PlannerParams:
     Attributes:
         w_s: fixed cost per contact transition (eq. 6) [m].
         w_dyn: weight of the dynamics cost (eq. 6) [m per objective unit].
-        dyn_scale: d_dyn = dyn_scale x the oracle's objective: the factor that brings the SI
-            objective to the paper's magnitude (Fig. 9's mean actual objectives over the
-            dataset's), which keeps the paper's balance between w_s and w_dyn d_dyn.
+        dyn_scale: d_dyn = dyn_scale x the oracle's objective (brings the SI objective to the
+            paper's magnitude, keeping its balance between w_s and w_dyn d_dyn).
         epsilon: epsilon-greedy probability of expanding a random open state.
         time_limit: search budget [s].
-        max_expansions: stop after this many expansions (None: only the time limit); a budget
-            that does not depend on the machine's speed, for reproducible runs and tests.
+        max_expansions: stop after this many expansions (None: only the time limit): a
+            machine-independent budget.
         heuristic: ``dijkstra`` or ``euclidean``.
         palm_weight: weight of a palm in the weighted mean contact position (feet: 1).
         grid_position: duplicate-detection cell [m]; grid_yaw_deg: yaw cell [deg].
@@ -75,7 +75,7 @@ class PlannerParams:
             if k in kw and kw[k] is not None and not float(kw[k]) >= 0:
                 raise ConfigError(f"planner.{k} must be >= 0, got {kw[k]!r}")
         tl = kw.get("time_limit")
-        if tl is not None and not float(tl) > 0:  # 0 s would end the search before it starts
+        if tl is not None and not float(tl) > 0:
             raise ConfigError(f"planner.time_limit (time_limit=) must be > 0 [s], got {tl!r}")
         m = kw.get("max_expansions")
         if m is not None and not (isinstance(m, int) and not isinstance(m, bool) and m > 0):
@@ -96,7 +96,6 @@ class PlanResult:
         tested_sequences: number of whole-sequence optimizations run (Fig. 8 column 3).
         dynamics_s: wall time of those optimizations, builds included [s].
         message: human-readable outcome.
-        confirmations: (solution index, wall [s], feasible) of each optimization, in order.
     """
 
     search: SearchResult
@@ -105,7 +104,6 @@ class PlanResult:
     tested_sequences: int = 0
     dynamics_s: float = 0.0
     message: str = ""
-    confirmations: list[tuple[int, float, bool]] = field(default_factory=list)
 
     @property
     def planning_success(self) -> bool:
@@ -138,9 +136,7 @@ class ContactPlanner:
         seed: seed of the epsilon-greedy choice.
 
     Raises:
-        TerrainError: before any search, when the start stance is off its surfaces or not
-            statically balanced, or no ground surface reaches the goal
-            (:mod:`planner.prechecks`).
+        TerrainError: before any search, from :func:`planner.prechecks.check_problem`.
     """
 
     def __init__(
@@ -153,7 +149,7 @@ class ContactPlanner:
         optimizer=None,
         seed: int = 0,
     ):
-        check_problem(env, robot)  # a start off its surfaces or an unreachable goal: say so now
+        check_problem(env, robot)
         self.env, self.robot, self.transitions, self.oracle = env, robot, transitions, oracle
         self.params = params or PlannerParams()
         self.optimizer, self.seed = optimizer, int(seed)
@@ -167,15 +163,30 @@ class ContactPlanner:
         self.start_com = env.start_com(robot.com_height)
         self._h: dict[int, float] = {}
 
+    @classmethod
+    def from_config(cls, cfg, model: str | Path | None = None) -> ContactPlanner:
+        """The planner of a composed plan config (env, robot, optimizer, transitions, planner,
+        seed); ``model``: the learned oracle's bundle folder (``planner=learned``), else None."""
+        from hydra.utils import get_method
+        from omegaconf import OmegaConf
+
+        env, robot, optimizer = build_scene(cfg)
+        transitions = TransitionModel.from_config(
+            env, robot, OmegaConf.to_container(cfg.transitions, resolve=True)
+        )
+        oracle_cfg = OmegaConf.to_container(cfg.planner.oracle, resolve=True)
+        # the oracle factory gets live objects (robot, optimizer): call _target_ ourselves
+        factory = get_method(oracle_cfg.pop("_target_", "planner.oracles.make_oracle"))
+        model = None if model is None else str(model)
+        oracle = factory(robot=robot, optimizer=optimizer, model=model, **oracle_cfg)
+        params = PlannerParams.from_config(OmegaConf.to_container(cfg.planner, resolve=True))
+        return cls(env, robot, transitions, oracle, params, optimizer, seed=int(cfg.seed))
+
     # -- SearchProblem ---------------------------------------------------------------------------
     def weighted_xy(self, stance: Stance) -> np.ndarray:
         """Weighted mean contact position on the XY plane [m]."""
-        w = np.array(
-            [
-                1.0 if c.effector.endswith("foot") else self.params.palm_weight
-                for c in stance.contacts
-            ]
-        )
+        palm = self.params.palm_weight
+        w = np.array([1.0 if c.effector in FEET else palm for c in stance.contacts])
         p = np.array([c.position[:2] for c in stance.contacts])
         return w @ p / w.sum()
 
@@ -263,8 +274,7 @@ class ContactPlanner:
         ).run()
 
     def confirm(self, solution: Solution):
-        """Whole-sequence optimization of one solution: (SequenceResult, wall [s], build
-        included)."""
+        """Whole-sequence optimization of one solution: (SequenceResult, wall [s])."""
         t0 = time.perf_counter()
         stances = [s.stance for s in solution.state.path()]
         res = self.optimizer.solve_sequence(stances, self.start_com, np.zeros(3))
@@ -276,8 +286,7 @@ class ContactPlanner:
         Args:
             search: the ANA* result.
             cache: solution index -> :meth:`confirm`'s (result, wall [s]); entries found there
-                are not solved again but their wall counts in ``dynamics_s`` (the experiments
-                confirm in both orders without solving a sequence twice).
+                are not solved again but their wall counts in ``dynamics_s``.
         """
         out = PlanResult(search)
         sols: list[Solution] = search.solutions
@@ -299,7 +308,6 @@ class ContactPlanner:
             res, wall = cache[i]
             out.tested_sequences += 1
             out.dynamics_s += wall
-            out.confirmations.append((i, wall, bool(res.feasible)))
             if out.sequence is None or res.feasible:
                 out.sequence, out.chosen = res, i
             if res.feasible:

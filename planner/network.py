@@ -1,15 +1,13 @@
-"""One exported network run with numpy: input encodings, the objective's log units, layer ops.
+"""One exported network run with numpy: inputs, the objective's log units, layer ops.
 
-Networks run in float32, as trained. Inputs are standardised with the statistics stored in the
-bundle; an optional ``sincos`` or ``rotation`` encoding (see :func:`encode_inputs`) replaces
-the angle features before standardisation. Regressor outputs are
-(objective, com xyz, com_vel xyz) in the canonical frame: the objective through a ReLU (never
-negative), then un-scaled with the stored output scale and offset and, when the output spec has
-``objective_log1p``, taken back from log units (:func:`objective_from_log`); when it has a
-``com_anchor`` (the input columns of the final left and right foot positions), the CoM was
-learned relative to the final feet mean, which is added back.
-
-:mod:`planner.bundle` reads these networks from a bundle folder.
+Networks run in float32, as trained. Inputs are the raw canonical features (the only encoding,
+:data:`ENCODINGS`), plus the physics features when the input spec has ``physics``, standardised
+with the statistics stored in the bundle. Regressor outputs are (objective, com xyz, com_vel xyz)
+in the canonical frame: the objective through a ReLU (never negative), then un-scaled with the
+stored output scale and offset and, when the output spec has ``objective_log1p``, taken back from
+log units (:func:`objective_from_log`); when it has a ``com_anchor`` (the input columns of the
+final left and right foot positions), the CoM was learned relative to the final feet mean, which
+is added back.
 """
 
 from __future__ import annotations
@@ -19,41 +17,37 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from planner.errors import DyncontactError, UnknownChoiceError
+from planner.errors import DyncontactError
 from planner.forced import physics_features
-from planner.geometry import rpy_to_matrix
 
 
 class BundleError(DyncontactError):
     """A model bundle folder is missing files or has an unknown format."""
 
 
-ENCODINGS = ("raw", "sincos", "rotation")
+ENCODINGS = ("raw",)
 
 
 def encode_inputs(x: np.ndarray, spec: Mapping) -> np.ndarray:
-    """Apply the input encoding of ``spec`` to the angle columns ``angle_idx``, then append
-    the physics features if ``spec`` has ``physics``.
-
-    ``raw`` keeps the angles; ``sincos`` replaces each by its sine and cosine; ``rotation``
-    replaces each (roll, pitch, yaw) triple by the contact frame's x axis and normal (the first
-    and third columns of R = Rz Ry Rx, 6 values): continuous, and the normal that sets the
-    friction cone is an input instead of a trigonometric function the network must learn.
-    ``physics`` (:func:`planner.forced.physics_spec`) appends the forced CoM accelerations
-    [m/s^2] of the held and the final stance (:func:`planner.forced.physics_features`).
-    """
+    """The network inputs of canonical features ``x`` (N, dim): the features, then, if ``spec``
+    has ``physics`` (:func:`planner.forced.physics_spec`), the forced CoM accelerations
+    [m/s^2] of the held and the final stance (:func:`planner.forced.physics_features`)."""
+    check_encoding(spec)
     x = np.asarray(x, dtype=np.float64)
-    enc = _encode_angles(x, spec)
     phys = spec.get("physics")
-    if phys is None:
-        return enc
-    return np.concatenate([enc, physics_features(x, phys)], axis=1)
+    return x if phys is None else np.concatenate([x, physics_features(x, phys)], axis=1)
+
+
+def check_encoding(spec: Mapping) -> None:
+    """Raise :class:`BundleError` unless the input spec's ``encoding`` is one of ENCODINGS."""
+    enc = spec.get("encoding", "raw")
+    if enc not in ENCODINGS:
+        raise BundleError(f"input encoding {enc!r} is not supported; valid: {', '.join(ENCODINGS)}")
 
 
 def check_physics(phys, dim: int) -> None:
     """Raise :class:`BundleError` unless ``phys`` (an input spec's ``physics``; None: absent)
-    names (roll, pitch, yaw) column triples of a ``dim``-feature vector. Checked once, when a
-    bundle loads (:class:`planner.bundle.ModelBundle`), not on every query."""
+    names (roll, pitch, yaw) column triples of a ``dim``-feature vector."""
     if phys is None:
         return
     if not isinstance(phys, Mapping) or not {"mu", "held", "final"} <= set(phys):
@@ -67,24 +61,6 @@ def check_physics(phys, dim: int) -> None:
                 f"input.physics.{key} must list (roll, pitch, yaw) column triples in [0, {dim}); "
                 f"got {phys[key]!r}"
             )
-
-
-def _encode_angles(x: np.ndarray, spec: Mapping) -> np.ndarray:
-    enc = spec.get("encoding", "raw")
-    if enc == "raw":
-        return x
-    idx = np.asarray(spec["angle_idx"], dtype=int)
-    keep = np.setdiff1d(np.arange(x.shape[1]), idx)
-    if enc == "sincos":
-        return np.concatenate([x[:, keep], np.sin(x[:, idx]), np.cos(x[:, idx])], axis=1)
-    if enc != "rotation":
-        raise UnknownChoiceError("input encoding", enc, ENCODINGS)
-    if len(idx) % 3 or np.any(np.diff(idx.reshape(-1, 3), axis=1) != 1):
-        raise BundleError(f"rotation encoding needs consecutive roll, pitch, yaw columns: {idx}")
-    rpy = x[:, idx].reshape(len(x), -1, 3)
-    rot = rpy_to_matrix(rpy)  # (N, poses, 3, 3)
-    axes = np.concatenate([rot[..., :, 0], rot[..., :, 2]], axis=-1).reshape(len(x), -1)
-    return np.concatenate([x[:, keep], axes], axis=1)
 
 
 def objective_median(objective: np.ndarray) -> float:

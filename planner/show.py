@@ -3,16 +3,16 @@
 from __future__ import annotations
 
 import hydra
-from hydra.utils import instantiate
 from omegaconf import DictConfig
+
+from planner.conf import build_scene
 
 
 def show(cfg: DictConfig) -> dict:
     """Build the configured scene and write its HTML and PNG views; returns their paths."""
     from planner.viewer import render
 
-    env = instantiate(cfg.env)
-    robot = instantiate(cfg.robot)
+    env, robot, _ = build_scene(cfg)
     html, png = render(env, cfg.out, robot=robot)
     return {"env": env.name, "surfaces": len(env.surfaces), "html": str(html), "png": str(png)}
 

@@ -13,6 +13,7 @@ import numpy as np
 
 from planner.atomic import atomic_path
 from planner.contact import Contact
+from planner.plan_file import plan_contacts
 from planner.robot import Robot
 from planner.terrain import Environment
 
@@ -184,9 +185,6 @@ def render(
         com_paths: label -> (T, 3) CoM positions [m] in the world frame.
         robot: gives the support rectangle sizes (default :class:`Robot`).
 
-    Each file is written atomically: a run killed while writing leaves the previous file or
-    none, never a half-written one.
-
     Returns:
         (html path, png path).
     """
@@ -194,10 +192,20 @@ def render(
     contacts = list(env.start.contacts if contacts is None else contacts)
     com_paths = dict(com_paths or {})
     stem = Path(out_stem)
-    stem.parent.mkdir(parents=True, exist_ok=True)
     html, png = stem.with_suffix(".html"), stem.with_suffix(".png")
     fig = _figure(env, contacts, com_paths, robot)
-    with atomic_path(html) as tmp:  # each file whole or the previous one (planner.atomic)
+    with atomic_path(html) as tmp:
         fig.write_html(tmp, include_plotlyjs=True, full_html=True)
     _png(env, contacts, com_paths, robot, png)
     return html, png
+
+
+def render_plan(env: Environment, robot: Robot, result, out_stem: str | Path) -> tuple[Path, Path]:
+    """:func:`render` of a :class:`planner.contact_planner.PlanResult`: its contacts, the CoM
+    the oracle predicted at each state and the optimized CoM trajectory."""
+    path = result.path()
+    paths = {"predicted CoM": np.array([s.com for s in path])} if path else {}
+    traj = getattr(result.sequence, "trajectory", None)
+    if traj is not None and np.all(np.isfinite(traj.com)):
+        paths["optimized CoM"] = traj.com
+    return render(env, out_stem, plan_contacts(path) or None, paths, robot)

@@ -19,7 +19,7 @@ from hydra import compose, initialize_config_dir
 
 from planner.atomic import atomic_path
 from planner.errors import ConfigError, TerrainError, UnknownChoiceError
-from planner.plan import write_plan
+from planner.plan_file import write_plan
 from planner.run import run
 from tests.conftest import CONF, ROOT
 from tests.problems import flat_env
@@ -35,7 +35,7 @@ def child_env() -> dict[str, str]:
 
 PLAN_WRITER = """
 import sys
-from planner.plan import write_plan
+from planner.plan_file import write_plan
 pad = [[float(i), i * 0.5] for i in range(60_000)]
 for version in range(1, 10**6):
     write_plan({"schema": "dyncontact.plan/1", "version": version, "pad": pad}, sys.argv[1])

@@ -30,10 +30,10 @@ from models.metrics import (
 )
 from models.module import MODULE_KEYS
 from models.nets import MLPSpec, export_ops
-from planner.bundle import Network, encode_inputs
 from planner.conf import defaults
 from planner.errors import ConfigError, DyncontactError
 from planner.forced import physics_spec
+from planner.network import Network, encode_inputs
 from planner.transitions.categories import CATEGORIES
 from tests.conftest import CONF, ROOT
 from tests.problems import write_bundle_json
@@ -114,16 +114,12 @@ def test_dropout_trains_but_exports_as_identity():
         MLPSpec(name="res", hidden=[32], residual=True, blocks=1, dropout=0.1)
 
 
-def test_angle_duplication_and_sincos():
+def test_angle_duplication():
     x = np.array([[0.0, 3.1, 0.2], [0.0, -3.0, 0.2], [0.0, 0.1, 0.2]])
     extra, src = duplicate_wrapped_angles(x, np.array([1]), margin=0.35)
     assert sorted(src.tolist()) == [0, 1]
     assert np.allclose(np.sort(extra[:, 1]), np.sort([3.1 - 2 * np.pi, -3.0 + 2 * np.pi]))
-    enc = encode_inputs(x, {"encoding": "sincos", "angle_idx": [1]})
-    assert enc.shape == (3, 4) and np.allclose(enc[:, 2] ** 2 + enc[:, 3] ** 2, 1.0)
-    shifted = x.copy()
-    shifted[:, 1] += 2 * np.pi
-    assert np.allclose(encode_inputs(shifted, {"encoding": "sincos", "angle_idx": [1]}), enc)
+    np.testing.assert_array_equal(encode_inputs(x, {"encoding": "raw", "angle_idx": [1]}), x)
 
 
 def test_metrics_against_hand_computed_values():
@@ -485,25 +481,20 @@ def test_bundle_loading_never_unpickles(tmp_path):
         ModelBundle(tmp_path)
 
 
-def test_rotation_encoding_is_the_frame_and_ignores_euler_aliases():
-    rng = np.random.default_rng(1)
-    rpy = rng.uniform(-np.pi, np.pi, size=(50, 3))
-    x = np.concatenate([rng.normal(size=(50, 3)), rpy, rng.normal(size=(50, 2))], axis=1)
-    spec = {"encoding": "rotation", "angle_idx": [3, 4, 5]}
-    enc = encode_inputs(x, spec)
-    assert enc.shape == (50, 3 + 2 + 6)
-    x_axis, normal = enc[:, 5:8], enc[:, 8:11]
-    assert np.allclose(np.linalg.norm(x_axis, axis=1), 1.0)
-    assert np.allclose(np.linalg.norm(normal, axis=1), 1.0)
-    assert np.allclose(np.sum(x_axis * normal, axis=1), 0.0, atol=1e-12)
-    np.testing.assert_array_equal(enc[:, :5], x[:, [0, 1, 2, 6, 7]])
-    # (r + pi, pi - p, y + pi) is the same rotation: raw angles differ, the encoding does not
-    alias = x.copy()
-    alias[:, 3:6] = rpy + np.array([np.pi, 0.0, np.pi])
-    alias[:, 4] = np.pi - rpy[:, 1]
-    np.testing.assert_allclose(encode_inputs(alias, spec), enc, atol=1e-12)
-    with pytest.raises(Exception, match="consecutive roll, pitch, yaw"):
-        encode_inputs(x, {"encoding": "rotation", "angle_idx": [3, 5, 6]})
+@pytest.mark.parametrize("encoding", ["sincos", "rotation"])
+def test_bundle_with_a_removed_input_encoding_is_refused(tmp_path, encoding):
+    from planner.bundle import BundleError, ModelBundle
+    from planner.errors import UnknownChoiceError
+
+    spec = MLPSpec(name="mlp3x256", hidden=[256, 256, 256])
+    ops, arrays = export_ops(spec.build(24, 1))
+    np.savez(tmp_path / "c.npz", **arrays)
+    np.savez(tmp_path / "r.npz", **arrays)
+    write_bundle_json(tmp_path, ops, 24, "old", ("c.npz", "r.npz"), encoding=encoding)
+    with pytest.raises(BundleError, match=rf"input encoding '{encoding}'.*valid: raw"):
+        ModelBundle(tmp_path)
+    with pytest.raises(UnknownChoiceError, match="valid choices: raw"):
+        MLPSpec(name="old", hidden=[8], encoding=encoding)
 
 
 def test_regressor_loss_choices_and_input_noise():

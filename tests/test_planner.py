@@ -15,7 +15,7 @@ from planner.geometry import rpy_to_matrix
 from planner.optimizer import CentroidalOptimizer
 from planner.optimizer.check import dynamics_residuals
 from planner.oracles import make_oracle
-from planner.plan import METRICS, SCHEMA, read_plan
+from planner.plan_file import METRICS, SCHEMA, read_plan
 from planner.robot import Robot
 from planner.run import run
 from planner.scenes import make_scene

@@ -11,7 +11,9 @@ from scipy.sparse.csgraph import dijkstra
 
 from planner.contact import Contact, Stance
 from planner.scenes import make_scene
-from planner.search import AnaStar, DijkstraHeuristic, EuclideanHeuristic, StateGrid
+from planner.search.ana_star import AnaStar
+from planner.search.heuristic import DijkstraHeuristic, EuclideanHeuristic
+from planner.search.state import StateGrid
 
 
 class GridGraph:

@@ -1,9 +1,9 @@
 """Fig. 8: the quasi-static and the learned planner on rubble field and rubble corridor.
 
 Per scene and planner: the paper's 12 columns (success counts, mean tested sequences, the
-dynamics objective and the motion metrics of :func:`planner.plan.compute_metrics`), the honest
-timings (first solution, first confirmed plan: medians over all trials with a failure as the
-budget, its p90, the confirmed count) and the share of plans that use palms; the paper's row
+dynamics objective and the motion metrics of :func:`planner.plan_file.compute_metrics`), the
+honest timings (first solution, first confirmed plan: medians over all trials with a failure as
+the budget, its p90, the confirmed count) and the share of plans that use palms; the paper's row
 beside ours (``paper:`` in conf/experiment/fig8.yaml).
 """
 
@@ -16,7 +16,7 @@ from omegaconf import DictConfig, OmegaConf
 from planner.experiments import aggregate as agg
 from planner.experiments.configs import seeds
 from planner.experiments.trial import Trial
-from planner.plan import METRICS
+from planner.plan_file import METRICS
 from planner.plots import figure, save
 from planner.tables import write_table
 

@@ -18,7 +18,7 @@ import numpy as np
 from omegaconf import DictConfig
 
 from planner.errors import DyncontactError
-from planner.plan import compute_metrics, dynamics_steps
+from planner.plan_file import compute_metrics, dynamics_steps
 from planner.robot import PALMS
 
 #: the solver table's columns (:func:`mip_rows`); times [s] are mean ± std over the solved
@@ -52,7 +52,7 @@ def mip_trial(cfg: DictConfig, trial, options: dict | None) -> dict:
     """One MIP trial of ``trial`` (a :class:`planner.experiments.trial.Trial`): plan with its
     ``n_contacts`` contacts, confirm the reported plan, recheck its footholds and confirm SCIP's
     first incumbent (see the module docstring)."""
-    from planner.planning import build_scene
+    from planner.conf import build_scene
 
     plan_and_confirm = require_mip()
     t0 = time.perf_counter()

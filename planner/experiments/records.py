@@ -16,7 +16,7 @@ import subprocess
 from pathlib import Path
 
 from planner.atomic import write_text
-from planner.plan import _clean
+from planner.plan_file import _clean
 
 SCHEMA = "dyncontact.trial/1"
 

@@ -20,7 +20,7 @@ import os
 import time
 from dataclasses import asdict, dataclass
 
-from planner.plan import num_contacts, plan_to_dict
+from planner.plan_file import num_contacts, plan_to_dict
 from planner.robot import PALMS
 
 
@@ -148,7 +148,7 @@ def run_job(job: dict) -> dict:
     """
     from omegaconf import OmegaConf
 
-    from planner.planning import build
+    from planner.contact_planner import ContactPlanner
 
     os.environ.setdefault("OMP_NUM_THREADS", "1")
     trial = Trial(**job["trial"])
@@ -160,7 +160,7 @@ def run_job(job: dict) -> dict:
 
         body = mip_trial(cfg, trial, job.get("mip_options"))
     else:
-        _, _, _, planner = build(cfg, job.get("model"))
+        planner = ContactPlanner.from_config(cfg, job.get("model"))
         setup_s = time.perf_counter() - t0
         body = {"setup_s": setup_s, **search_trial(planner, name=trial.planner)}
     return {

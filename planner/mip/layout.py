@@ -1,9 +1,9 @@
 """The MIP's fixed structure: footholds, which are in contact on each interval, step limits.
 
-A plan of ``n_contacts`` contacts (the project's count, :func:`planner.plan.num_contacts`: the
-2 start contacts plus one per step) has N = n_contacts - 2 steps, the feet alternating from
-``first_foot``. Footholds: 0 = the start contact of the first moving foot, 1 = that of the
-other foot, 1 + j = step j (j = 1..N). Timing is the whole-sequence optimizer's
+A plan of ``n_contacts`` contacts (the project's count, :func:`planner.plan_file.num_contacts`:
+the 2 start contacts plus one per step) has N = n_contacts - 2 steps, the feet alternating from
+``first_foot``. Footholds: 0 = the start contact of the first moving foot, 1 = that of the other
+foot, 1 + j = step j (j = 1..N). Timing is the whole-sequence optimizer's
 (:func:`planner.optimizer.schedule.build_schedule`): step j takes ``2 * steps_per_phase``
 intervals of ``dt``, the first half with both feet down, the second with the moving foot in the
 air; ``settle_steps`` intervals in the last stance follow, ending at rest.

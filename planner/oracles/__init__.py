@@ -1,10 +1,6 @@
-"""Dynamics oracles of the planner: ``optimizer``, ``quasi_static`` and ``learned``.
+"""The planner's dynamics oracles (``planner=<kind>``): optimizer, quasi_static and learned.
 
-Public API:
-    DynamicsOracle, TransitionBatch, OracleResult: the batched interface.
-    OptimizerOracle, QuasiStaticOracle, LearnedOracle; TransitionPredictor, the interface the
-        learned oracle queries (planner.bundle.ModelBundle implements it).
-    ORACLES, make_oracle: the registry selected by ``planner=<kind>``.
+Each evaluates one expansion's transitions in one batched call (:mod:`planner.oracles.base`).
 """
 
 from __future__ import annotations
@@ -13,44 +9,32 @@ import inspect
 
 from planner.bundle import load_bundle
 from planner.errors import ConfigError, UnknownChoiceError
-from planner.oracles.base import DynamicsOracle, OracleResult, TransitionBatch
-from planner.oracles.learned import LearnedOracle, TransitionPredictor
+from planner.oracles.base import DynamicsOracle, TransitionBatch
+from planner.oracles.learned import LearnedOracle
 from planner.oracles.optimizer import OptimizerOracle
 from planner.oracles.quasi_static import QuasiStaticOracle
 
-ORACLES = ("optimizer", "quasi_static", "learned")
+_CLASSES = {"optimizer": OptimizerOracle, "quasi_static": QuasiStaticOracle}
+_CLASSES["learned"] = LearnedOracle
 
 
 def make_oracle(
-    kind: str,
-    robot=None,
-    optimizer=None,
-    model=None,
-    bundle=None,
-    **options,
+    kind: str, robot=None, optimizer=None, model=None, bundle=None, **options
 ) -> DynamicsOracle:
     """Build the oracle named ``kind``.
 
     Args:
-        kind: one of ``ORACLES``.
+        kind: ``optimizer``, ``quasi_static`` or ``learned``.
         robot: the robot model (quasi_static).
-        optimizer: a CentroidalOptimizer (optimizer).
+        optimizer: a CentroidalOptimizer (optimizer, quasi_static).
         model: a model bundle folder (learned; the entry points resolve ``model=`` to one).
         bundle: an already loaded TransitionPredictor (learned; takes precedence over ``model``).
-        **options: the oracle's own options (n_edges, threshold, ...).
+        **options: the oracle's own options (threshold, tol, ...).
     """
-    classes = {
-        "quasi_static": QuasiStaticOracle,
-        "optimizer": OptimizerOracle,
-        "learned": LearnedOracle,
-    }
-    if kind not in classes:
-        raise UnknownChoiceError("planner oracle", kind, ORACLES)
-    valid = [
-        p
-        for p in inspect.signature(classes[kind]).parameters
-        if p not in ("robot", "optimizer", "bundle")
-    ]
+    if kind not in _CLASSES:
+        raise UnknownChoiceError("planner oracle", kind, _CLASSES)
+    params = inspect.signature(_CLASSES[kind]).parameters
+    valid = [p for p in params if p not in ("robot", "optimizer", "bundle")]
     unknown = sorted(set(options) - set(valid))
     if unknown:  # a typo such as planner.oracle.treshold must not pass silently
         raise ConfigError(f"unknown option(s) {unknown} of the {kind} oracle; valid: {valid}")
@@ -67,14 +51,4 @@ def make_oracle(
     return LearnedOracle(bundle, **options)
 
 
-__all__ = [
-    "ORACLES",
-    "DynamicsOracle",
-    "LearnedOracle",
-    "OptimizerOracle",
-    "OracleResult",
-    "QuasiStaticOracle",
-    "TransitionBatch",
-    "TransitionPredictor",
-    "make_oracle",
-]
+__all__ = ["LearnedOracle", "QuasiStaticOracle", "TransitionBatch", "make_oracle"]

@@ -1,8 +1,7 @@
 """Learned oracle (paper section VII): networks predict feasibility, objective and CoM state.
 
-The oracle only needs the small :class:`TransitionPredictor` interface;
-:class:`planner.bundle.ModelBundle` (numpy, no torch) is the implementation the project ships.
-This module imports no torch, lightning or mlflow.
+The oracle needs only the :class:`TransitionPredictor` interface, which
+:class:`planner.bundle.ModelBundle` (numpy, no torch) implements.
 """
 
 from __future__ import annotations
@@ -15,6 +14,7 @@ import numpy as np
 
 from planner.bundle import BUNDLE_FILE, DEFAULT_THRESHOLD, BundleError
 from planner.errors import ConfigError
+from planner.network import encode_inputs
 from planner.oracles.base import DynamicsOracle, OracleResult, TransitionBatch
 from planner.transitions.categories import (
     FEATURE_DIMS,
@@ -80,8 +80,6 @@ def _check_bundle(bundle) -> None:
 def _check_input_size(net, k: int, kind: str, where: str) -> None:
     """The encoded features of category ``k`` match the network's stored input statistics and
     its first linear layer."""
-    from planner.bundle import encode_inputs
-
     n = encode_inputs(np.zeros((1, FEATURE_DIMS[k])), net.spec["input"]).shape[1]
     sizes = {"input mean": len(net.spec["input"].get("mean", ())) or n}
     first = next((op for op in net.spec["layers"] if op.get("op") == "linear"), None)
@@ -110,10 +108,8 @@ class LearnedOracle(DynamicsOracle):
     Args:
         bundle: a :class:`TransitionPredictor` (a :class:`planner.bundle.ModelBundle`).
         threshold: probability at or above which a transition counts as feasible, for every
-            category. None (the default, ``planner.oracle.threshold: null``): each category's
-            threshold stored in the bundle (chosen on validation scenes for a stated rate of
-            infeasible transitions passed as feasible), 0.5 where the bundle stores none. A
-            number overrides the stored ones, with a warning naming them.
+            category. None: each category's threshold stored in the bundle (0.5 where none
+            is); a number overrides the stored ones, with a warning naming them.
     """
 
     name = "learned"

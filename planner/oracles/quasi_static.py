@@ -36,8 +36,9 @@ import numpy as np
 from planner.conf import defaults
 from planner.contact import Stance
 from planner.optimizer.config import OptimizerConfig
+from planner.oracles.balance_rows import BalanceProblem
 from planner.oracles.base import DynamicsOracle, OracleResult, TransitionBatch
-from planner.oracles.static_balance import BalanceProblem, BalanceSolution, StaticBalanceLP
+from planner.oracles.static_balance import BalanceSolution, StaticBalanceLP
 from planner.robot import Robot
 
 _CONF = "planner/quasi_static.yaml"

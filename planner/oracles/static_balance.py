@@ -21,8 +21,6 @@ from scipy.sparse import block_diag
 from planner.errors import ConfigError
 from planner.oracles.balance_rows import NV, BalanceProblem, BalanceRows
 
-__all__ = ["BalanceProblem", "BalanceSolution", "StaticBalanceLP"]
-
 
 @dataclass
 class BalanceSolution:

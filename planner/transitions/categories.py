@@ -45,9 +45,7 @@ from planner.robot import EFFECTORS, FEET, MIRROR, PALMS
 Move = tuple[str, Contact | None]
 
 
-_FEET2 = ("left_foot", "right_foot")
-_ONE_PALM = (*_FEET2, "left_palm")
-_TWO_PALMS = (*_FEET2, "left_palm", "right_palm")
+_ONE_PALM = (*FEET, "left_palm")
 _POSE = ("x", "y", "z", "roll", "pitch", "yaw")
 
 
@@ -113,16 +111,16 @@ class Category:
 
 
 CATEGORIES: tuple[Category, ...] = (
-    Category(0, "feet", "move a foot", _FEET2, "left_foot"),
-    Category(1, "feet", "add a palm", _FEET2, "left_palm"),
+    Category(0, "feet", "move a foot", FEET, "left_foot"),
+    Category(1, "feet", "add a palm", FEET, "left_palm"),
     Category(2, "feet + one palm", "move the inner foot", _ONE_PALM, "left_foot"),
     Category(3, "feet + one palm", "move the outer foot", _ONE_PALM, "right_foot"),
     Category(4, "feet + one palm", "break the palm", _ONE_PALM, "left_palm", new=False),
     Category(5, "feet + one palm", "move the palm", _ONE_PALM, "left_palm"),
     Category(6, "feet + one palm", "add the other palm", _ONE_PALM, "right_palm"),
-    Category(7, "feet + both palms", "move a foot", _TWO_PALMS, "left_foot"),
-    Category(8, "feet + both palms", "break a palm", _TWO_PALMS, "left_palm", new=False),
-    Category(9, "feet + both palms", "move a palm", _TWO_PALMS, "left_palm"),
+    Category(7, "feet + both palms", "move a foot", EFFECTORS, "left_foot"),
+    Category(8, "feet + both palms", "break a palm", EFFECTORS, "left_palm", new=False),
+    Category(9, "feet + both palms", "move a palm", EFFECTORS, "left_palm"),
 )
 FEATURE_DIMS: tuple[int, ...] = tuple(c.dim for c in CATEGORIES)
 
@@ -130,16 +128,6 @@ FEATURE_DIMS: tuple[int, ...] = tuple(c.dim for c in CATEGORIES)
 def feature_names(category: int) -> list[str]:
     """Names of the entries of a category's feature vector (see :class:`Category`)."""
     return CATEGORIES[category].feature_names()
-
-
-def palms_before(category: int) -> int:
-    """Palms in contact before a ``category`` transition (:attr:`Category.palms_before`)."""
-    return CATEGORIES[category].palms_before
-
-
-def needs_walls(category: int) -> int:
-    """Walls a scene needs for ``category`` (:attr:`Category.walls_needed`)."""
-    return CATEGORIES[category].walls_needed
 
 
 _FLIP = np.array([1.0, -1.0, 1.0])
@@ -291,34 +279,3 @@ def com_state_to_world(
     p = np.where(m, np.atleast_2d(com_c) * _FLIP, np.atleast_2d(com_c)) @ R.T + origin
     v = np.where(m, np.atleast_2d(com_vel_c) * _FLIP, np.atleast_2d(com_vel_c)) @ R.T
     return p, v
-
-
-def mirror_contact(contact: Contact) -> Contact:
-    """The contact reflected about the world x-z plane, with the mirrored effector name."""
-    return Contact(
-        MIRROR[contact.effector],
-        contact.position * _FLIP,
-        wrap_angle(contact.rpy * _FLIP_RPY),
-        contact.surface,
-        contact.mu,
-    )
-
-
-__all__ = [
-    "CATEGORIES",
-    "FEATURE_DIMS",
-    "PALMS",
-    "Category",
-    "Move",
-    "canonical_frame",
-    "classify",
-    "com_state_to_world",
-    "encode_batch",
-    "feature_names",
-    "mirror_contact",
-    "needs_walls",
-    "palms_before",
-    "poses_to_canonical",
-    "transition_features",
-    "vectors_to_canonical",
-]

@@ -1,4 +1,4 @@
-"""Plan files (schema ``dyncontact.plan/1``): writer, reader and the Fig. 8 metrics.
+"""Plan files (schema ``dyncontact.plan/1``): writer, reader, the Fig. 8 metrics and a summary.
 
 Keys: schema, env, seed, planner, model, surfaces, robot, success, solutions,
 tested_sequences, contacts, timings, dynamics, metrics; plus planning_success, message, stances,
@@ -30,54 +30,27 @@ from planner.geometry import rpy_to_matrix
 from planner.robot import Robot
 
 SCHEMA = "dyncontact.plan/1"
-REQUIRED = (
-    "schema",
-    "env",
-    "seed",
-    "planner",
-    "model",
-    "surfaces",
-    "robot",
-    "success",
-    "solutions",
-    "tested_sequences",
-    "contacts",
-    "timings",
-    "dynamics",
-    "metrics",
-)
-METRICS = (
-    "objective",
-    "lin_mom",
-    "lin_mom_rate",
-    "ang_mom",
-    "ang_mom_rate",
-    "force_rms",
-    "torque",
-    "lateral_force",
-    "cop_clearance",
-)
-
-
-def _f(x) -> float | None:
-    x = float(x)
-    return x if np.isfinite(x) else None
+REQUIRED = ("schema", "env", "seed", "planner", "model", "surfaces", "robot", "success")
+REQUIRED += ("solutions", "tested_sequences", "contacts", "timings", "dynamics", "metrics")
+METRICS = ("objective", "lin_mom", "lin_mom_rate", "ang_mom", "ang_mom_rate", "force_rms")
+METRICS += ("torque", "lateral_force", "cop_clearance")
 
 
 def _contact(c) -> dict:
-    return {
-        "effector": c.effector,
-        "position": [float(v) for v in c.position],
-        "rpy": [float(v) for v in c.rpy],
-        "surface": c.surface,
-    }
+    """A contact as plan files list it (its friction is its surface's)."""
+    return {k: v for k, v in c.to_dict().items() if k != "mu"}
+
+
+def plan_contacts(path) -> list:
+    """The contacts of a search path: the start stance's, then each move's new contact."""
+    if not path:
+        return []
+    return [*path[0].stance.contacts, *(s.move[1] for s in path[1:] if s.move and s.move[1])]
 
 
 def num_contacts(path) -> int:
     """Contacts of a sequence: the start stance's plus one per move to a new contact."""
-    if not path:
-        return 0
-    return len(path[0].stance) + sum(1 for s in path[1:] if s.move and s.move[1] is not None)
+    return len(plan_contacts(path))
 
 
 def _clean(obj):
@@ -121,9 +94,9 @@ def dynamics_steps(traj) -> list[dict]:
 def compute_metrics(
     steps: list[Mapping], support: Mapping[str, list[float]], weight: float, objective: float | None
 ) -> dict[str, float | None]:
-    """Fig. 8 columns 4-12 from plan-file steps (see module docstring)."""
+    """Fig. 8 columns 4-12 from plan-file steps (see module docstring); ``weight`` [N]."""
     if len(steps) < 2:
-        return {k: None for k in METRICS}
+        return dict.fromkeys(METRICS)
     t = np.array([s["t"] for s in steps])
     lin = np.array([s["lin_mom"] for s in steps])
     ang = np.array([s["ang_mom"] for s in steps])
@@ -168,21 +141,16 @@ def plan_to_dict(
     seed: int,
     model=None,
     timings: Mapping | None = None,
-    integration: str = "semi_implicit_euler",
     dt: float = 0.2,
 ) -> dict:
-    """The plan-file dictionary of a :class:`planner.contact_planner.PlanResult`."""
+    """The plan-file dictionary of a :class:`planner.contact_planner.PlanResult`; ``dt`` [s]."""
     path = result.path()
-    contacts = list(path[0].stance.contacts) if path else []
-    for s in path[1:]:
-        if s.move is not None and s.move[1] is not None:
-            contacts.append(s.move[1])
     seq = result.sequence
     traj = getattr(seq, "trajectory", None)
     steps = dynamics_steps(traj) if traj is not None else []
-    objective = _f(seq.objective) if seq is not None else None
+    objective = float(seq.objective) if seq is not None else np.nan
+    objective = objective if np.isfinite(objective) else None
     support = robot.support_dict()
-    sols = result.search.solutions
     mu = sorted({float(s.mu) for s in env.surfaces})
     return {
         "schema": SCHEMA,
@@ -206,10 +174,10 @@ def plan_to_dict(
                 "cost": float(s.cost),
                 "num_contacts": num_contacts(s.state.path()),
             }
-            for s in sols
+            for s in result.search.solutions
         ],
         "tested_sequences": int(result.tested_sequences),
-        "contacts": [_contact(c) for c in contacts],
+        "contacts": [_contact(c) for c in plan_contacts(path)],
         "stances": [[_contact(c) for c in s.stance.contacts] for s in path],
         "predicted_com": [[float(v) for v in s.com] for s in path],
         "timings": dict(timings or {}),
@@ -217,12 +185,12 @@ def plan_to_dict(
             "dt": float(dt),
             "feasible": bool(result.dynamics_feasible),
             "objective": objective,
-            "integration": getattr(traj, "integration", integration),
+            "integration": getattr(traj, "integration", "semi_implicit_euler"),
             "steps": steps,
         },
         "metrics": compute_metrics(steps, support, robot.weight, objective)
         if result.dynamics_feasible
-        else {k: None for k in METRICS},
+        else dict.fromkeys(METRICS),
         "search": {
             "expansions": result.search.expansions,
             "generated": result.search.generated,
@@ -234,8 +202,7 @@ def plan_to_dict(
 
 
 def write_plan(data: Mapping, path: str | Path) -> Path:
-    """Write a plan dictionary as strict JSON, atomically (:mod:`planner.atomic`): a run killed
-    while writing leaves the previous file, or none, never a half-written one."""
+    """Write a plan dictionary as strict JSON, atomically (:mod:`planner.atomic`)."""
     return write_text(path, json.dumps(_clean(data), indent=1, allow_nan=False))
 
 
@@ -248,3 +215,28 @@ def read_plan(path: str | Path) -> dict:
     if data["schema"] != SCHEMA:
         raise DyncontactError(f"{path}: schema {data['schema']!r}, expected {SCHEMA!r}")
     return data
+
+
+def summary(data: dict) -> str:
+    """One screen of text about a plan dictionary."""
+    t = data["timings"]
+
+    def s(x, fmt="{:.3f} s"):
+        return "-" if x is None else fmt.format(x)
+
+    lines = [
+        f"dyncontact plan: env={data['env']} planner={data['planner']} seed={data['seed']}",
+        f"  success:        {data['success']}  ({data['message']})",
+        f"  solutions:      {len(data['solutions'])} improving; contacts in the plan: "
+        f"{len(data['contacts'])}; sequences optimized: {data['tested_sequences']}",
+        f"  first solution: {s(t['first_solution_s'])}",
+        f"  planning time:  {s(t['planning_s'])}  ({data['search']['expansions']} expansions)",
+        f"  dynamics time:  {s(t['dynamics_s'])}",
+        f"  objective:      {s(data['dynamics']['objective'], '{:.2f}')}",
+    ]
+    if data["solutions"]:
+        costs = ", ".join(f"{x['cost']:.2f}@{x['found_at_s']:.2f}s" for x in data["solutions"][-5:])
+        lines.append(f"  costs (last 5): {costs}")
+    for k, v in data.get("files", {}).items():
+        lines.append(f"  {k + ':':15} {v}")
+    return "\n".join(lines)
