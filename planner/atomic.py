@@ -1,9 +1,6 @@
 """Atomic file writes: a reader (or a run killed mid-write) sees the previous file or the new one,
-never a half-written one.
-
-Each write goes to a hidden temporary file in the target's folder (same file system, so the
-rename is atomic), is flushed to disk, then renamed over the target with :func:`os.replace`. A
-process killed before the rename leaves at most a ``.<name>.*.tmp`` file beside the target.
+never a half-written one. Each write goes to a hidden ``.<name>.*.tmp`` file in the target's
+folder (same file system), is flushed to disk, then renamed over the target (:func:`os.replace`).
 """
 
 from __future__ import annotations

@@ -2,9 +2,8 @@
 
 ``<name>`` is a file of conf/experiment/ (fig8, fig7, fig10, smoke). Stores one JSON record per
 trial under ``results/<name>/trials/`` (an interrupted run resumes), runs trials in ``workers=``
-processes with a progress line per trial, writes the table (markdown and CSV) and the PNG plots
-under ``results/<name>/`` and prints the table. ``run(cfg)`` is the plain function tests import;
-the work is :func:`planner.experiments.protocol.evaluate`.
+processes, writes the table (markdown and CSV) and the PNG plots under ``results/<name>/`` and
+prints the table; the work is :func:`planner.experiments.protocol.evaluate`.
 """
 
 from __future__ import annotations
@@ -22,9 +21,9 @@ from planner.experiments.protocol import evaluate
 
 
 def run(cfg: DictConfig, progress=None) -> dict:
-    """Resolve ``model=`` to a bundle folder when the experiment has learned-planner trials,
-    then evaluate. As in planner/run.py, the entry point is where the model registry meets the
-    planner."""
+    """Resolve ``model=`` to a bundle folder when the experiment has learned-planner trials (as
+    in planner/run.py, the entry point is where the model registry meets the planner), then
+    evaluate."""
     model = None
     if cfg.get("model") is not None and "learned" in _planners(cfg):
         from models.resolve import resolve_model

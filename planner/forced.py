@@ -12,10 +12,8 @@ corner rays, this is a nonnegative least-squares problem in the ray weights (the
 -g onto the sum of the cones, which is unique). It ignores moments and reach: a necessary
 condition for standing still, not a sufficient one.
 
-These vectors are the ``physics`` input features of a network (:func:`physics_features`): the
-transition categories' held stance (the initial contacts without the one that moves or breaks)
-and final stance, computed from the contact orientations in the canonical features, so a
-bundle computes them from the same feature vector the planner gives it.
+These vectors, of a transition's held and final stance, are the ``physics`` input features of a
+network (:func:`physics_features`), computed from the contact orientations in the features.
 """
 
 from __future__ import annotations
@@ -28,8 +26,8 @@ from scipy.optimize import nnls
 from planner.geometry import rpy_to_matrix
 
 G = 9.81  # [m/s^2]
-#: the friction coefficient the physics features assume (rows do not store friction; the
-#: datasets' tilted_random scenes all have mu = 0.5)
+#: the friction coefficient the physics features assume (rows store none; the training scenes'
+#: is 0.5)
 FEATURE_MU = 0.5
 _EZ = np.array([0.0, 0.0, 1.0])
 

@@ -1,9 +1,7 @@
-"""Checks of a planning problem made before any search: a start stance on its surfaces, a goal
-region some ground surface reaches, and a statically balanced start.
-
-Each failure is a :class:`planner.errors.TerrainError` naming the scene, the contact or goal and
-the value, so a bad environment file is reported at once instead of as a search that finds
-nothing after its whole time limit.
+"""Checks of a planning problem made before any search, so that a bad environment file is
+reported at once (a :class:`planner.errors.TerrainError` naming the scene, the contact or goal
+and the value), not as a search that finds nothing: a start stance on its surfaces and statically
+balanced, and a goal region some ground surface reaches.
 """
 
 from __future__ import annotations

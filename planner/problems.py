@@ -1,8 +1,6 @@
-"""Standard transition problems: plain functions making stances, moves, initial states and a
-flat scene, shared by the tests (tests/problems.py) and the benchmarks.
-
-Conventions: feet 0.2 m apart (y = +-0.1 m) at the origin, facing +x, CoM at the nominal height
-``robot.com_height`` above the mean feet position.
+"""Standard transition problems shared by the tests and the benchmarks: stances, moves, initial
+states and a flat scene. Feet 0.2 m apart at the origin, facing +x, CoM ``robot.com_height``
+above the mean feet position.
 """
 
 from __future__ import annotations
@@ -12,8 +10,9 @@ import numpy as np
 from planner.contact import Contact, Stance
 from planner.geometry import frame_from_normal, matrix_to_rpy, rot_x, rot_y, rot_z
 from planner.robot import MIRROR, Robot
-
-HALF_WIDTH = 0.1  # [m] lateral offset of each foot from the feet centre
+from planner.scenes.base import FOOT_HALF_WIDTH as HALF_WIDTH
+from planner.scenes.base import stance_on, tile
+from planner.terrain import Environment, GoalRegion
 
 
 def foot(
@@ -111,8 +110,5 @@ def tilted_rpy(roll: float, pitch: float, yaw: float = 0.0) -> np.ndarray:
 
 def flat_env(length: float = 2.4, width: float = 1.2, goal_x: float = 1.2):
     """A flat slab of ``length`` x ``width`` [m] around the start stance, goal at ``goal_x``."""
-    from planner.scenes.base import stance_on, tile
-    from planner.terrain import Environment, GoalRegion
-
     surfaces = (tile(0, (0.5 * length - 0.4, 0.0, 0.0), (length, width)),)
     return Environment("flat", surfaces, stance_on(surfaces, (0.0, 0.0)), GoalRegion((goal_x, 0.0)))

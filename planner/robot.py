@@ -72,16 +72,9 @@ class Robot:
                     f"robot.{key} must be (min, max) with 0 <= min < max, got {(lo, hi)!r}"
                 )
         # Hydra passes lists: store tuples so the dataclass stays hashable and immutable.
-        for key in (
-            "gravity",
-            "foot_size",
-            "palm_size",
-            "leg_reach",
-            "arm_reach",
-            "hip_offset",
-            "shoulder_offset",
-        ):
-            object.__setattr__(self, key, tuple(float(v) for v in getattr(self, key)))
+        for key, val in vars(self).items():
+            if not isinstance(val, (str, int, float)):
+                object.__setattr__(self, key, tuple(float(v) for v in val))
 
     @property
     def weight(self) -> float:

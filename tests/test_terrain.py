@@ -10,9 +10,12 @@ import yaml
 
 from planner.errors import TerrainError
 from planner.geometry import frame_from_normal, matrix_to_rpy, rot_x, rot_y, rpy_to_matrix
+from planner.robot import Robot
 from planner.scenes import make_scene
 from planner.terrain import Environment, Surface
 from planner.terrain.surface import rectangle
+from planner.transitions.foot import KinematicLimits
+from planner.transitions.palm import PalmDirections, PalmTransitions
 
 SQUARE = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]]
 
@@ -137,21 +140,24 @@ def test_footprint_inside_any_orientation():
     assert got.any() and (~got).any()
 
 
-def test_raycast_hits_front_of_walls_only():
+def test_palm_ray_cast_hits_front_of_walls_only():
     env = make_scene("rubble_corridor")
+    robot = Robot()
+    palm = PalmTransitions(env, robot, PalmDirections.from_config(), KinematicLimits.from_config())
     q = env.queries
-    o = np.array([[1.0, 0.2, 1.3], [1.0, -0.2, 1.3], [1.0, 0.0, 1.3]])
+    o = np.array([1.0, 0.0, 1.3])
     d = np.array([[0.0, 1.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]])
-    idx, pts, dist = q.raycast(o, d)
+    idx, pts, dist = palm.cast(o, d, np.inf)
     assert env.surfaces[idx[0]].kind == "wall" and env.surfaces[idx[1]].kind == "wall"
     assert idx[2] == -1
     assert np.allclose(q.points_inside(idx[:2], pts[:2], margin=-1e-7), True)
-    assert np.allclose(np.linalg.norm(pts[:2] - o[:2], axis=1), dist[:2])
-    # from behind a wall (outside the corridor) the ray hits no front face
-    idx_b, _, _ = q.raycast(
-        np.array([[1.0, 2.0, 1.3]]), np.array([[0.0, -1.0, 0.0]]), max_distance=1.0
-    )
+    assert np.allclose(np.linalg.norm(pts[:2] - o, axis=1), dist[:2])
+    # from behind a wall (outside the corridor) the ray passes its back face
+    behind = np.array([1.0, 2.0, 1.3])
+    idx_b, _, _ = palm.cast(behind, np.array([[0.0, -1.0, 0.0]]), 1.0)
     assert idx_b[0] == -1
+    idx_b, pts_b, _ = palm.cast(behind, np.array([[0.0, -1.0, 0.0]]), 5.0)
+    assert env.surfaces[idx_b[0]].kind == "wall" and pts_b[0, 1] < 0  # the far wall's front
 
 
 def test_box_collision_against_walls():

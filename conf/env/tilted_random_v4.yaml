@@ -13,7 +13,7 @@ max_step_height: 0.35
 # wall distance from the centre line [m]: from arm-reach minimum to past its maximum
 wall_distance: [0.35, 1.05]
 wall_yaw_deg: 45.0
-# walls tilted about their normal and leaned within +/- this angle [deg] (v3: the ground's 20)
+# walls tilted about their normal and leaned within +/- this angle [deg]
 wall_tilt_deg: 35.0
 # a scene-wide roll and pitch within +/- this angle [deg] added to the tiles past the first row:
 # both feet on tiles tilted the same way, which independent tilts seldom give

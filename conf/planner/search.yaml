@@ -4,8 +4,7 @@
 w_s: 3.0
 w_dyn: 0.1
 # d_dyn = dyn_scale x objective: brings the optimizer's SI objective to the paper's magnitude
-# (Fig. 9's mean actual objectives over dataset v3's, categories 0-3: 2.1), which keeps the
-# paper's balance between w_s and w_dyn d_dyn
+# (Fig. 9's mean actual objectives), which keeps the paper's balance between w_s and w_dyn d_dyn
 dyn_scale: 2.0
 # probability of expanding a random open state (epsilon-greedy ANA*)
 epsilon: 0.1

@@ -1,37 +1,28 @@
 """Rows of the static balance LP: the optimizer's contact model and the CoM's region, linear.
 
-A :class:`BalanceProblem` asks for a static CoM ``c`` [m] (velocity 0) and contact wrenches of
-the ``held`` contacts that balance gravity, with ``c`` inside the reach limits of the ``reach``
-contacts and (optionally) inside the optimizer's CoM box. The contact model is the optimizer's
-(planner/optimizer/problem.py): per contact, in its frame, a force F [body weights] in the inner
-square pyramid ``|F_x|, |F_y| <= mu / sqrt(2) F_z``, a CoP z in the support rectangle (times
-``cop_margin``) and a torque T about the normal with ``|T| <= ct F_z``,
-``ct = torsion_factor mu min(l_x, l_y) / 2``. The moment of a contact about its origin is
-``(z_y F_z, -z_x F_z, z_x F_y - z_y F_x + T)``: bilinear. The LP uses ``p = z F_z`` and the
-total normal moment ``m_z`` as variables, which makes the first two rows linear, and bounds
-the lever term ``|z_x F_y| <= min(h_x |F_y|, a |p_x|)`` (``|z_x| <= h_x``,
-``|F_y| <= a F_z``) by ``s h_x |F_y| + (1 - s) a |p_x|`` for a share ``s`` in [0, 1]:
+A :class:`BalanceProblem` asks for a static CoM ``c`` [m] and wrenches of the ``held`` contacts
+that balance gravity, with ``c`` within the reach of the ``reach`` contacts and (optionally) in
+the optimizer's CoM box. The contact model is planner/optimizer/problem.py's: per contact, in its
+frame, a force F [body weights] in the pyramid ``|F_x|, |F_y| <= a F_z`` (a = mu / sqrt(2)), a
+CoP z in the support rectangle (half sizes h, times ``cop_margin``) and a torque T about the
+normal with ``|T| <= ct F_z``, ``ct = torsion_factor mu min(l_x, l_y) / 2``. The moment about the
+contact origin, ``(z_y F_z, -z_x F_z, z_x F_y - z_y F_x + T)``, is bilinear; with ``p = z F_z``
+and the total normal moment ``m_z`` as variables it is linear, and the lever term is bounded by
+a share ``s`` in [0, 1]:
 
     |m_z| + s (h_x |F_y| + h_y |F_x|) + (1 - s) a (|p_x| + |p_y|) <= ct F_z
 
-so every LP solution maps to an optimizer-admissible (F, z, T) (``T = m_z - z_x F_y + z_y F_x``)
-and the LP is an inner, sound approximation (the exact set is not convex: two forces with
-opposite tangential parts at opposite CoPs make a couple that no single CoP carries). s = 0
-keeps the whole pyramid for a CoP near the centre (slopes), s = 1 the whole rectangle for small
-tangential forces (one foot on flat ground); the problems one share refuses are solved again
-with the next of ``lever_shares``, and a problem is feasible when one share finds it so.
+so every LP answer maps to an optimizer-admissible (F, z, T) with ``T = m_z - z_x F_y + z_y F_x``
+(an inner approximation: the exact set is not convex). s = 0 keeps the whole pyramid (slopes),
+s = 1 the whole rectangle (one foot on flat ground); a problem is feasible when one of
+``lever_shares`` finds it so.
 
 Reach, as the optimizer's knot constraints: ``||c - q|| <= r_max`` with q the foot position, or
-for a palm the palm position minus the shoulder's offset from the CoM at the stance heading
-(planner.optimizer.schedule.shoulder_offset_world). The balls enter the LP as tangent planes,
-starting from 14 directions and refined by cutting planes until the returned CoM is within
-``reach_tol`` of every ball (exact up to that tolerance). The (non-convex) minimum reach enters
-as the sufficient half-space ``n . (c - q) >= r_min`` (n: the contact normal): the CoM (or
-shoulder) at least r_min off the contact's plane. The CoM box is the optimizer's final box
+the palm position minus the shoulder's offset from the CoM
+(planner.optimizer.schedule.shoulder_offset_world), as tangent planes in 14 directions refined by
+cutting planes to ``reach_tol``; the minimum reach as the sufficient half-space
+``n . (c - q) >= r_min`` (n: the contact normal). The CoM box is the optimizer's final box
 (``final_com_lo/hi`` in the heading frame around the feet mean + com_height).
-
-:class:`BalanceRows` builds them; :class:`planner.oracles.static_balance.StaticBalanceLP` stacks
-them into one LP per batch and solves it.
 """
 
 from __future__ import annotations

@@ -1,30 +1,19 @@
-"""Quasi-static oracle: a contact transition is feasible when it can be walked statically (paper
-section VIII's baseline, with the optimizer's contact and kinematic model).
+"""Quasi-static oracle (paper section VIII's baseline): a transition is feasible when it can be
+walked statically with the optimizer's contact and kinematic model.
 
-The optimizer's transition from stance S0 by the move (e, target) to S1 (planner/optimizer/
-schedule.py) has phase 1 in S0 (the CoM shifts), phase 2 in the held stance H = S0 without e
-(e in the air; a palm being added: H = S0; a palm being broken: H = S1), and touchdown at its
-last knot. Its knot constraints bound the CoM by the reach of S0's contacts (at the heading of
-S0) up to lift-off, of H during the swing, and of S1 (at the heading of S1) plus the CoM box at
-touchdown. Quasi-statically (velocity 0 throughout) the CoM c is held still from lift-off to
-touchdown, so c must be
+The optimizer's move (e, target) from S0 to S1 (planner/optimizer/schedule.py) is phase 1 in S0,
+phase 2 in the held stance H = S0 without e (a palm being added: H = S0; broken: H = S1) and
+touchdown at its last knot. With the CoM c still from lift-off to touchdown, c must be
 
-* statically balanced on H (planner.oracles.static_balance: the optimizer's inner friction
-  pyramid, CoP rectangle and torsion limit, one LP);
-* within reach of every contact of S0 at S0's heading (lift-off: e is still at its old place)
-  and of S1 at S1's heading (touchdown: e at its target), hence of H;
+* statically balanced on H (:mod:`planner.oracles.static_balance`, one LP);
+* within reach of S0's contacts at S0's heading and of S1's at S1's heading;
 * inside the optimizer's final CoM box of S1 (``com_box``; the box binds at touchdown).
 
-Continuity: for a fixed stance S, the set B(S) of static CoMs balanced on S and within its
-reach limits (max-reach balls, min-reach half-spaces) is convex: it is the projection of a
-polyhedron (forces, c) intersected with convex sets of c. H is a subset of S0 and of S1, so a
-c balanced on H is balanced on S0 and S1 (the other contacts carry nothing). The parent's CoM
-c0 was this oracle's answer for the move into S0, so it lies in B(S0), and c lies in B(S0)
-too: the straight line c0 -> c stays in B(S0) (phase 1), c is held through the swing, and after
-touchdown c lies in B(S1), where the next transition starts. So the continuity is implied and
-not checked, except at the root, whose CoM (the scene's nominal start CoM) is not this oracle's
-answer: there it is checked once (balanced on S0 and within reach, c fixed). The CoM after the
-transition, reported as ``com`` (velocity 0, objective 0), is c.
+Continuity is implied, not checked: the static CoMs balanced on a stance S and within its reach
+form a convex set B(S) (a polyhedron's projection intersected with convex sets), and H is part of
+S0 and S1, so c lies in B(S0) and B(S1); the parent's CoM, this oracle's answer for the move into
+S0, lies in B(S0) too, so the straight path to c stays in B(S0). Only the root's CoM (the scene's
+nominal start CoM) is checked, once. The reported ``com`` is c (velocity 0, objective 0).
 """
 
 from __future__ import annotations
@@ -41,12 +30,10 @@ from planner.oracles.base import DynamicsOracle, OracleResult, TransitionBatch
 from planner.oracles.static_balance import BalanceSolution, StaticBalanceLP
 from planner.robot import Robot
 
-_CONF = "planner/quasi_static.yaml"
-
 
 def _options() -> dict:
     """The oracle's defaults: conf/planner/quasi_static.yaml's ``oracle`` keys."""
-    opts = defaults(_CONF)["oracle"]
+    opts = defaults("planner/quasi_static.yaml")["oracle"]
     for k in ("_target_", "kind"):
         opts.pop(k, None)
     return opts
@@ -59,13 +46,8 @@ class QuasiStaticOracle(DynamicsOracle):
         robot: mass, gravity, supports, reach limits, shoulder offsets, com_height.
         optimizer: a CentroidalOptimizer or an OptimizerConfig whose constraint parameters
             (cop_margin, torsion_factor, final_com_lo/hi) apply; None: the config defaults.
-        tol: largest total LP slack of a feasible transition [body weights, m].
-        lever_shares: shares of the torsion's lever-term bound charged to the tangential force
-            (1) rather than to the CoP offset (0), tried in turn (static_balance's ``s``).
-        com_box: also require the optimizer's final CoM box of the stance after the move.
-        reach_tol: largest reach-ball violation of a returned CoM [m].
-        max_cut_rounds: cutting-plane rounds of the reach balls.
-        (None: the value in conf/planner/quasi_static.yaml.)
+        tol, lever_shares, com_box, reach_tol, max_cut_rounds: as in
+            conf/planner/quasi_static.yaml (None: the value there).
     """
 
     name = "quasi_static"

@@ -26,17 +26,12 @@ def tilted_random(
 ) -> Environment:
     """A grid of ground tiles, each tilted randomly in x and y, and up to one wall per side.
 
-    Each wall exists with ``wall_probability``; its distance from the path's centre line is uniform
-    in ``wall_distance`` [m] and its orientation is rotated about vertical by up to
-    +/- wall_yaw_deg and tilted and leaned within +/- ``wall_tilt_deg`` [deg] (None: like the
-    ground, ``max_tilt_deg``). With ``max_step_height`` [m] > 0 every tile but the first row is
-    raised by a uniform height in [0, max_step_height], so neighbouring tiles make steps up and
-    down of up to that height (the transition model's ``max_step_height`` is the edge of the step
-    set). With ``slope_deg`` [deg] > 0 the scene also has a slope: one roll and pitch, uniform in
-    +/- slope_deg, added to every tile past the first row, so that both feet can stand on tiles
-    tilted the same way (independent tilts seldom do). The first tile row is flat and at height 0
-    so that every scene has a valid start stance. Reproducible from ``seed``; the defaults give
-    dataset v3's scenes, draw for draw.
+    Walls: see :func:`_walls` (``wall_tilt_deg`` None: ``max_tilt_deg``). With
+    ``max_step_height`` [m] > 0 every tile but the first row is raised by a uniform height in
+    [0, max_step_height]; with ``slope_deg`` [deg] > 0 one roll and pitch, uniform in
+    +/- slope_deg, is added to every tile past the first row, so that both feet can stand on
+    tiles tilted the same way. The first row is flat and at height 0 (a valid start stance).
+    Reproducible from ``seed``.
     """
     rng = np.random.default_rng(seed)
     tilts = random_tilts(rng, rows * cols, max_tilt_deg)
@@ -116,7 +111,7 @@ def _walls(rng, first_id, length, pitch, distance, yaw_deg, probability, tilt_de
 def _steps_and_slope(rng, tilts: np.ndarray, cols: int, step: float, slope_deg: float):
     """Tile heights [m] (tiles past the first row U(0, step)) and, in place, the scene's slope
     added to those tiles' ``tilts`` [rad]. Drawn after the walls and only when asked for, so
-    that the defaults keep v3's scenes draw for draw."""
+    that turning them off leaves the other draws as they are."""
     heights = np.zeros(len(tilts))
     if step > 0.0:
         heights[cols:] = rng.uniform(0.0, step, size=len(tilts) - cols)

@@ -40,16 +40,12 @@ class SearchContext:
 
 
 class SearchProblem(Protocol):
+    """The graph: ``successors`` yields (child state, edge cost >= 0) pairs."""
+
     def start(self) -> Any: ...
-
     def key(self, state: Any) -> Hashable: ...
-
-    def successors(self, state: Any, ctx: SearchContext) -> Iterable[tuple[Any, float]]:
-        """(child state, edge cost >= 0) pairs."""
-        ...
-
+    def successors(self, state: Any, ctx: SearchContext) -> Iterable[tuple[Any, float]]: ...
     def heuristic(self, state: Any) -> float: ...
-
     def is_goal(self, state: Any) -> bool: ...
 
 
@@ -73,10 +69,6 @@ class SearchResult:
     exhausted: bool = False
     timed_out: bool = False
 
-    @property
-    def best(self) -> Solution | None:
-        return self.solutions[-1] if self.solutions else None
-
 
 class AnaStar:
     """Anytime search over a :class:`SearchProblem`.
@@ -84,9 +76,9 @@ class AnaStar:
     Args:
         problem: the graph.
         epsilon: probability of expanding a random open state (0 <= epsilon < 1).
-        seed: seed of the epsilon-greedy random generator (reproducible searches).
+        seed: seed of the epsilon-greedy random generator.
         time_limit: wall-clock budget [s].
-        max_expansions: optional cap on expansions (None: unlimited).
+        max_expansions: cap on expansions (None: unlimited).
     """
 
     def __init__(

@@ -68,7 +68,3 @@ class SearchState:
             out.append(s)
             s = s.parent
         return out[::-1]
-
-    @property
-    def depth(self) -> int:
-        return len(self.path()) - 1

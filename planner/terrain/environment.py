@@ -17,7 +17,7 @@ from planner.errors import DyncontactError, TerrainError
 from planner.terrain.surface import Surface
 
 SCHEMA = "dyncontact.env/1"
-#: YAML's safe loader, in C when libyaml is there (same types, about 10x faster on scene files)
+#: YAML's safe loader, in C when libyaml is there (same types, faster)
 LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
@@ -64,10 +64,10 @@ class Environment:
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "surfaces", tuple(self.surfaces))
-        ids = [s.id for s in self.surfaces]
-        dup = sorted({str(i) for i in ids if ids.count(i) > 1})
+        ids = [str(s.id) for s in self.surfaces]  # as text: 1 and "1" name one surface in a plan
+        dup = sorted({i for i in ids if ids.count(i) > 1})
         if dup:
-            raise TerrainError(f"duplicate surface ids {dup}", source=self.name)
+            raise TerrainError(f"duplicate surface ids {dup}", source=self.source or self.name)
 
     # -- lookup ---------------------------------------------------------------------------------
     def surface(self, surface_id) -> Surface:
@@ -141,10 +141,6 @@ class Environment:
                 f"'surfaces' must be a non-empty list, got {surfaces_in!r}", source=src
             )
         surfaces = tuple(Surface.from_dict(s, source=src) for s in surfaces_in)
-        ids = [str(s.id) for s in surfaces]
-        dup = sorted({i for i in ids if ids.count(i) > 1})
-        if dup:  # ids are compared as text: 1 and "1" would name the same surface in a plan
-            raise TerrainError(f"duplicate surface ids {dup}", source=src)
         start = _start_from(d["start"], surfaces, src)
         goal = _goal_from(d["goal"], src)
         meta = d.get("meta") or {}

@@ -1,13 +1,12 @@
 """Vectorised geometric queries on a set of surfaces (paper section V).
 
 All inputs are batches: K query points or poses at once, tested against every surface with numpy
-broadcasting. Ray casting uses a trimesh mesh of the polygons.
+broadcasting.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
-from functools import cached_property
 
 import numpy as np
 
@@ -134,58 +133,6 @@ class TerrainQueries:
         inside = np.all((dist >= margin) | ~valid, axis=1)
         plane = np.abs(np.einsum("ki,ki->k", points - V[:, 0], self.normals[s]))
         return (surface >= 0) & inside & (plane <= plane_tol)
-
-    # -- ray casting ----------------------------------------------------------------------------
-    @cached_property
-    def _mesh(self):
-        import trimesh
-
-        verts, faces, owner = [], [], []
-        base = 0
-        for i, srf in enumerate(self.surfaces):
-            n = len(srf.vertices)
-            verts.append(srf.vertices)
-            faces.extend([base, base + j, base + j + 1] for j in range(1, n - 1))
-            owner.extend([i] * (n - 2))
-            base += n
-        mesh = trimesh.Trimesh(np.concatenate(verts), np.array(faces), process=False)
-        return mesh, np.array(owner)
-
-    def raycast(
-        self,
-        origins: np.ndarray,
-        directions: np.ndarray,
-        kind: str | None = "wall",
-        max_distance: float = np.inf,
-    ):
-        """First hit of rays on the front side of surfaces of ``kind``.
-
-        Args:
-            origins: (K, 3) ray origins [m] (for palms: the approximate shoulder).
-            directions: (K, 3) ray directions (need not be unit).
-            kind: restrict hits to this kind (None: any).
-            max_distance: hits farther than this [m] count as misses.
-
-        Returns:
-            (index (K,) int, -1 on a miss; points (K, 3) [m], NaN on a miss; distance (K,) [m]).
-        """
-        mesh, owner = self._mesh
-        o = np.asarray(origins, dtype=float)
-        d = np.asarray(directions, dtype=float)
-        d = d / np.linalg.norm(d, axis=1, keepdims=True)
-        k = len(o)
-        out_i, out_p, out_d = np.full(k, -1), np.full((k, 3), np.nan), np.full(k, np.inf)
-        tri, ray, loc = mesh.ray.intersects_id(o, d, multiple_hits=True, return_locations=True)
-        if len(tri):
-            srf = owner[tri]
-            front = np.einsum("ki,ki->k", d[ray], self.normals[srf]) < 0
-            keep = front & ((self.kinds[srf] == kind) if kind is not None else True)
-            dist = np.linalg.norm(loc - o[ray], axis=1)
-            keep &= dist <= max_distance
-            for r, s, p, dd in zip(ray[keep], srf[keep], loc[keep], dist[keep], strict=True):
-                if dd < out_d[r]:
-                    out_i[r], out_p[r], out_d[r] = s, p, dd
-        return out_i, out_p, out_d
 
     # -- collision ------------------------------------------------------------------------------
     def box_collides(self, centers: np.ndarray, yaw: np.ndarray, half_extents, kind=None):

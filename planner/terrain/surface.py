@@ -105,11 +105,6 @@ class Surface:
         return self.vertices.mean(axis=0)
 
     @property
-    def area(self) -> float:
-        """Polygon area [m^2]."""
-        return float(np.linalg.norm(polygon_area_normal(self.vertices)))
-
-    @property
     def tilt(self) -> float:
         """Angle between the normal and world z [rad] (0 for flat ground, pi/2 for walls)."""
         return float(np.arccos(np.clip(self.normal[2], -1.0, 1.0)))

@@ -150,16 +150,12 @@ class FootTransitions:
 
     def _placed(self, foot: str, other: Contact):
         """The step set placed on the terrain from ``other``: (positions, yaws, surfaces, frames,
-        footprint inside, {row: Contact}), or None when no step lands on the ground.
-
-        It depends on the other foot's pose alone, and walks meet the same pose again and again
-        (a foot that stays while the other moves, states of one stance at other CoM states):
-        cached per pose for the scene (contacts are immutable, so they are shared too).
-        """
+        footprint inside, {row: Contact}), or None when no step lands on the ground. Cached per
+        pose of the other foot, which searches meet again and again (contacts are immutable)."""
         key = (foot, other.position.tobytes(), other.rpy.tobytes())
         if key in self._cache:
             return self._cache[key]
-        if len(self._cache) >= _CACHE_SIZE:  # a bound, never reached by a work unit
+        if len(self._cache) >= _CACHE_SIZE:
             self._cache.clear()
         st = self._steps[foot]
         yaw_o = other.yaw

@@ -27,16 +27,8 @@ class Candidates:
 
 
 class TransitionModel:
-    """Foot and palm transitions of a scene (conf/transitions/*.yaml).
-
-    Args:
-        env: the scene.
-        robot: the robot model.
-        steps: the foot step set.
-        palm: the palm ray fan.
-        limits: kinematic limits.
-        use_palms: generate palm actions (only where the scene has walls).
-    """
+    """Foot and palm transitions of a scene (conf/transitions/*.yaml); palm actions only with
+    ``use_palms`` and where the scene has walls."""
 
     def __init__(
         self,

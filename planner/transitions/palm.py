@@ -89,8 +89,7 @@ class PalmTransitions:
         self._cache: dict[tuple, tuple | None] = {}
 
     def cast(self, origin: np.ndarray, dirs: np.ndarray, max_distance: float):
-        """First front-side wall hit of rays from one origin (the same answer as
-        ``TerrainQueries.raycast(kind="wall")``, vectorised over the few walls).
+        """First front-side wall hit of rays from one origin, vectorised over the few walls.
 
         Args:
             origin: (3,) ray origin [m]; dirs: (D, 3) unit directions; max_distance: [m].
@@ -146,16 +145,13 @@ class PalmTransitions:
 
     def _hits(self, stance: Stance, palm: str):
         """The fan's wall hits from ``stance``'s feet: (surfaces, points, frames, footprint
-        inside, rounded points, {row: Contact}), or None when no ray reaches a wall.
-
-        It depends on the feet alone, which many states share (a palm added or broken, one
-        stance at other CoM states): cached per pair of feet poses for the scene.
-        """
+        inside, rounded points, {row: Contact}), or None when no ray reaches a wall. Cached per
+        pair of feet poses, which many states share."""
         feet = [stance[f] for f in ("left_foot", "right_foot")]
         key = (palm, *[b for c in feet for b in (c.position.tobytes(), c.rpy.tobytes())])
         if key in self._cache:
             return self._cache[key]
-        if len(self._cache) >= _CACHE_SIZE:  # a bound, never reached by a work unit
+        if len(self._cache) >= _CACHE_SIZE:
             self._cache.clear()
         r, q = self.robot, self.env.queries
         heading = stance.feet_yaw()
