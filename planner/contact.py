@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from planner.errors import DyncontactError
-from planner.geometry import rpy_to_matrix, wrap_angle
+from planner.geometry import mean_yaw, rpy_to_matrix, wrap_angle
 from planner.robot import EFFECTORS, FEET, PALMS, check_effector
 
 
@@ -146,8 +146,7 @@ class Stance(Mapping):
 
     def feet_yaw(self) -> float:
         """Mean feet yaw [rad], averaged on the circle."""
-        a, b = self["left_foot"].yaw, self["right_foot"].yaw
-        return float(wrap_angle(a + 0.5 * wrap_angle(b - a)))
+        return float(mean_yaw(self["left_foot"].yaw, self["right_foot"].yaw))
 
     def mean_position(self) -> np.ndarray:
         """Mean position of all contacting end-effectors [m]."""

@@ -34,23 +34,10 @@ from planner.transitions.model import TransitionModel
 @dataclass(frozen=True)
 @yaml_defaults("planner/search.yaml")
 class PlannerParams:
-    """Search parameters; the defaults are conf/planner/search.yaml's.
-
-    Attributes:
-        w_s: fixed cost per contact transition (eq. 6) [m].
-        w_dyn: weight of the dynamics cost (eq. 6) [m per objective unit].
-        dyn_scale: d_dyn = dyn_scale x the oracle's objective (brings the SI objective to the
-            paper's magnitude, keeping its balance between w_s and w_dyn d_dyn).
-        epsilon: epsilon-greedy probability of expanding a random open state.
-        time_limit: search budget [s].
-        max_expansions: stop after this many expansions (None: only the time limit): a
-            machine-independent budget.
-        heuristic: ``dijkstra`` or ``euclidean``.
-        palm_weight: weight of a palm in the weighted mean contact position (feet: 1).
-        grid_position: duplicate-detection cell [m]; grid_yaw_deg: yaw cell [deg].
-        max_sequences: most solutions given to the final sequence optimization (None: all).
-        heuristic_options: keyword options of the heuristic (resolution, yaw_bins, ...).
-    """
+    """Search parameters, each set and described in conf/planner/search.yaml: eq. (6)'s w_s [m],
+    w_dyn and dyn_scale, epsilon, time_limit [s], max_expansions (None: the time limit alone),
+    the heuristic and its options, palm_weight, the duplicate-detection grid (grid_position [m],
+    grid_yaw_deg [deg]) and max_sequences (None: every solution may be optimized)."""
 
     w_s: float
     w_dyn: float
@@ -124,16 +111,9 @@ class PlanResult:
 
 
 class ContactPlanner:
-    """ANA* contact planner over a scene with a dynamics oracle.
-
-    Args:
-        env: the scene.
-        robot: the robot model.
-        transitions: the transition model.
-        oracle: the dynamics oracle evaluating each expansion's children.
-        params: search parameters.
-        optimizer: CentroidalOptimizer for the final sequence optimization (None: skip it).
-        seed: seed of the epsilon-greedy choice.
+    """ANA* contact planner over a scene with a dynamics oracle evaluating each expansion's
+    children; ``optimizer`` (a CentroidalOptimizer, None: skip it) runs the final sequence
+    optimization, ``seed`` seeds the epsilon-greedy choice.
 
     Raises:
         TerrainError: before any search, from :func:`planner.prechecks.check_problem`.

@@ -16,6 +16,11 @@ def wrap_angle(angle: np.ndarray | float) -> np.ndarray | float:
     return (np.asarray(angle) + np.pi) % TWO_PI - np.pi
 
 
+def mean_yaw(yaw_a: np.ndarray | float, yaw_b: np.ndarray | float) -> np.ndarray:
+    """Circular mean of two yaws [rad]."""
+    return wrap_angle(yaw_a + 0.5 * wrap_angle(np.asarray(yaw_b) - yaw_a))
+
+
 def rot_x(a: float) -> np.ndarray:
     c, s = np.cos(a), np.sin(a)
     return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])

@@ -179,7 +179,6 @@ def render(
     """Write ``<out_stem>.html`` (plotly, JavaScript embedded: offline) and ``<out_stem>.png``.
 
     Args:
-        env: the scene.
         out_stem: output path without suffix; parent folders are created.
         contacts: contacts to draw (a plan's sequence; the start stance when None).
         com_paths: label -> (T, 3) CoM positions [m] in the world frame.

@@ -65,12 +65,8 @@ class BalanceProblem:
 
 
 class BalanceRows:
-    """The LP rows of one contact (wrench map and cone rows) and of a problem's CoM region.
-
-    Args:
-        robot: supports, reach limits, gravity, shoulder offsets.
-        config: the optimizer's config (cop_margin, torsion_factor, final_com_lo/hi).
-    """
+    """The LP rows of one contact (wrench map and cone rows) and of a problem's CoM region,
+    from the robot and the optimizer's config (cop_margin, torsion_factor, final_com_lo/hi)."""
 
     def __init__(self, robot: Robot, config: OptimizerConfig):
         self.robot: Robot = robot

@@ -11,11 +11,8 @@ from planner.oracles.base import DynamicsOracle, OracleResult, TransitionBatch
 class OptimizerOracle(DynamicsOracle):
     """Solves each transition with ``optimizer.solve_transition`` (paper section VI).
 
-    Transitions left when the batch's deadline passes are reported infeasible, so the planner's
-    time limit holds even though one solve takes tens of milliseconds.
-
-    Args:
-        optimizer: a :class:`planner.optimizer.CentroidalOptimizer`.
+    Transitions left when the batch's deadline passes are reported infeasible, so that the
+    planner's time limit holds.
     """
 
     name = "optimizer"

@@ -38,8 +38,7 @@ class StaticBalanceLP(BalanceRows):
     """Builds and solves :class:`BalanceProblem` batches (see the module docstring).
 
     Args:
-        robot: supports, reach limits, gravity, shoulder offsets.
-        config: the optimizer's config (cop_margin, torsion_factor, final_com_lo/hi).
+        robot, config: as for :class:`BalanceRows`.
         lever_shares: the shares s tried in turn (each in [0, 1]).
         tol: largest total slack of a feasible problem [body weights, m].
         reach_tol: largest reach-ball violation of a returned CoM [m].

@@ -7,6 +7,7 @@ import numpy as np
 from planner.contact import Contact, Stance
 from planner.errors import TerrainError
 from planner.geometry import frame_from_normal, matrix_to_rpy, rot_x, rot_y, rot_z
+from planner.terrain import Environment, GoalRegion
 from planner.terrain.queries import TerrainQueries
 from planner.terrain.surface import Surface, rectangle
 
@@ -56,6 +57,14 @@ def stance_on(surfaces, center_xy, yaw: float = 0.0) -> Stance:
             Contact(eff, [p[0], p[1], zz], matrix_to_rpy(R), surfaces[i].id, surfaces[i].mu)
         )
     return Stance(tuple(contacts))
+
+
+def scene(name: str, surfaces, goal_x: float, radius: float, **meta) -> Environment:
+    """A generated scene: the feet start at the origin facing +x, the goal disc is centred at
+    (goal_x, 0) [m]; ``meta`` (the generator's parameters) is kept for provenance."""
+    surfaces = tuple(surfaces)
+    start, goal = stance_on(surfaces, (0.0, 0.0)), GoalRegion((goal_x, 0.0), radius)
+    return Environment(name, surfaces, start, goal, {"generator": name, **meta})
 
 
 def random_tilts(rng: np.random.Generator, n: int, max_tilt_deg: float) -> np.ndarray:

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from planner.scenes.base import random_tilts, stance_on, tile, wall
-from planner.terrain import Environment, GoalRegion
+from planner.scenes.base import random_tilts, scene, tile, wall
+from planner.terrain import Environment
 
 
 def _tiles(
@@ -18,26 +18,15 @@ def _tiles(
     max_tilt_deg: float,
     start_tilt_deg: float,
     mu: float,
-    first_id: int = 0,
 ):
     tilts = random_tilts(rng, rows * cols, max_tilt_deg)
     # the start row is tilted less, so that the robot can stand still at the start
     tilts[:cols] *= start_tilt_deg / max_tilt_deg
-    y0 = -0.5 * (cols - 1) * pitch_y
+    y0, size = -0.5 * (cols - 1) * pitch_y, (pitch_x - gap, pitch_y - gap)
     out = []
-    for r in range(rows):
-        for c in range(cols):
-            i = r * cols + c
-            out.append(
-                tile(
-                    first_id + i,
-                    (r * pitch_x, y0 + c * pitch_y, 0.0),
-                    (pitch_x - gap, pitch_y - gap),
-                    roll=tilts[i, 0],
-                    pitch=tilts[i, 1],
-                    mu=mu,
-                )
-            )
+    for i, (r, c) in enumerate((r, c) for r in range(rows) for c in range(cols)):
+        roll, pitch = tilts[i]
+        out.append(tile(i, (r * pitch_x, y0 + c * pitch_y, 0.0), size, roll, pitch, mu=mu))
     return out
 
 
@@ -60,17 +49,8 @@ def rubble_field(
     (about 3.4 m away, as in the paper). Reproducible from ``seed``.
     """
     rng = np.random.default_rng(seed)
-    surfaces = tuple(
-        _tiles(rng, rows, cols, pitch_x, pitch_y, gap, max_tilt_deg, start_tilt_deg, mu)
-    )
-    meta = {"generator": "rubble_field", "seed": seed, "max_tilt_deg": max_tilt_deg}
-    return Environment(
-        "rubble_field",
-        surfaces,
-        stance_on(surfaces, (0.0, 0.0)),
-        GoalRegion((goal_x, 0.0), 0.25),
-        meta,
-    )
+    ground = _tiles(rng, rows, cols, pitch_x, pitch_y, gap, max_tilt_deg, start_tilt_deg, mu)
+    return scene("rubble_field", ground, goal_x, 0.25, seed=seed, max_tilt_deg=max_tilt_deg)
 
 
 def rubble_corridor(
@@ -116,17 +96,5 @@ def rubble_corridor(
                     mu=mu,
                 )
             )
-    surfaces = (*ground, *walls)
-    meta = {
-        "generator": "rubble_corridor",
-        "seed": seed,
-        "max_tilt_deg": max_tilt_deg,
-        "wall_distance": wall_distance,
-    }
-    return Environment(
-        "rubble_corridor",
-        surfaces,
-        stance_on(surfaces, (0.0, 0.0)),
-        GoalRegion((goal_x, 0.0), 0.25),
-        meta,
-    )
+    meta = {"seed": seed, "max_tilt_deg": max_tilt_deg, "wall_distance": wall_distance}
+    return scene("rubble_corridor", (*ground, *walls), goal_x, 0.25, **meta)

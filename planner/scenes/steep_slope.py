@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from planner.scenes.base import stance_on, tile
-from planner.terrain import Environment, GoalRegion
+from planner.scenes.base import scene, tile
+from planner.terrain import Environment
 
 
 def steep_slope(
@@ -25,12 +25,5 @@ def steep_slope(
     # pitch > 0 about y turns +x downwards: the slope descends along +x
     slope = tile(1, (x0 + 0.5 * run, 0.0, -0.5 * drop), (length, width), pitch=a, mu=mu)
     bottom = tile(2, (x0 + run + 0.5 * landing, 0.0, -drop), (landing, width), mu=mu)
-    surfaces = (top, slope, bottom)
-    meta = {"generator": "steep_slope", "angle_deg": angle_deg, "length": length}
-    return Environment(
-        "steep_slope",
-        surfaces,
-        stance_on(surfaces, (0.0, 0.0)),
-        GoalRegion((x0 + run + 0.5, 0.0), 0.3),
-        meta,
-    )
+    meta = {"angle_deg": angle_deg, "length": length}
+    return scene("steep_slope", (top, slope, bottom), x0 + run + 0.5, 0.3, **meta)

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from planner.scenes.base import random_tilts, stance_on, tile, wall
-from planner.terrain import Environment, GoalRegion
+from planner.scenes.base import random_tilts, scene, tile, wall
+from planner.terrain import Environment
 
 
 def tilted_random(
@@ -48,37 +48,15 @@ def tilted_random(
         mu,
     )
     heights = _steps_and_slope(rng, tilts, cols, max_step_height, slope_deg)
-    y0 = -0.5 * (cols - 1) * pitch
-    surfaces = []
-    for r in range(rows):
-        for c in range(cols):
-            i = r * cols + c
-            surfaces.append(
-                tile(
-                    i,
-                    ((r - 0.5) * pitch, y0 + c * pitch, heights[i]),
-                    (pitch - gap, pitch - gap),
-                    roll=tilts[i, 0],
-                    pitch=tilts[i, 1],
-                    mu=mu,
-                )
-            )
-    surfaces = tuple(surfaces + walls)
-    meta = {
-        "generator": "tilted_random",
-        "seed": seed,
-        "max_tilt_deg": max_tilt_deg,
-        "walls": len(walls),
-    }
+    y0, size = -0.5 * (cols - 1) * pitch, (pitch - gap, pitch - gap)
+    ground = []
+    for i, (r, c) in enumerate((r, c) for r in range(rows) for c in range(cols)):
+        center = ((r - 0.5) * pitch, y0 + c * pitch, heights[i])
+        ground.append(tile(i, center, size, tilts[i, 0], tilts[i, 1], mu=mu))
+    meta = {"seed": seed, "max_tilt_deg": max_tilt_deg, "walls": len(walls)}
     if max_step_height > 0.0 or slope_deg > 0.0:
         meta.update(max_step_height=max_step_height, slope_deg=slope_deg)
-    return Environment(
-        "tilted_random",
-        surfaces,
-        stance_on(surfaces, (0.0, 0.0)),
-        GoalRegion((goal_distance, 0.0), 0.3),
-        meta,
-    )
+    return scene("tilted_random", ground + walls, goal_distance, 0.3, **meta)
 
 
 def _walls(rng, first_id, length, pitch, distance, yaw_deg, probability, tilt_deg, mu) -> list:

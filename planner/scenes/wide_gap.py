@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from planner.scenes.base import stance_on, tile
-from planner.terrain import Environment, GoalRegion
+from planner.scenes.base import scene, tile
+from planner.terrain import Environment
 
 
 def wide_gap(
@@ -23,12 +23,5 @@ def wide_gap(
     near = tile(0, (gap_start - 0.5 * length_before, 0.0, 0.0), (length_before, width), mu=mu)
     x_far = gap_start + gap
     far = tile(1, (x_far + 0.5 * length_after, 0.0, 0.0), (length_after, width), mu=mu)
-    surfaces = (near, far)
-    meta = {"generator": "wide_gap", "gap": gap, "gap_start": gap_start}
-    return Environment(
-        "wide_gap",
-        surfaces,
-        stance_on(surfaces, (0.0, 0.0)),
-        GoalRegion((x_far + goal_after, 0.0), 0.3),
-        meta,
-    )
+    meta = {"gap": gap, "gap_start": gap_start}
+    return scene("wide_gap", (near, far), x_far + goal_after, 0.3, **meta)

@@ -74,7 +74,6 @@ class AnaStar:
     """Anytime search over a :class:`SearchProblem`.
 
     Args:
-        problem: the graph.
         epsilon: probability of expanding a random open state (0 <= epsilon < 1).
         seed: seed of the epsilon-greedy random generator.
         time_limit: wall-clock budget [s].

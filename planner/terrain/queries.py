@@ -16,11 +16,7 @@ EPS = 1e-9
 
 
 class TerrainQueries:
-    """Batched geometry over ``surfaces`` (indices below refer to that sequence).
-
-    Args:
-        surfaces: the terrain polygons.
-    """
+    """Batched geometry over ``surfaces`` (indices below refer to that sequence)."""
 
     def __init__(self, surfaces: Sequence[Surface]):
         self.surfaces = tuple(surfaces)

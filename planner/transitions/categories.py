@@ -216,8 +216,7 @@ def encode_batch(
     """Features of many transitions from one stance and one initial CoM state.
 
     Args:
-        stance: the initial stance.
-        moves: K moves of that stance.
+        moves: K moves of ``stance``.
         com: initial CoM position [m], world; com_vel: initial CoM velocity [m/s], world.
 
     Returns:

@@ -13,7 +13,7 @@ import numpy as np
 from planner.conf import defaults
 from planner.contact import Contact, Stance
 from planner.errors import ConfigError
-from planner.geometry import frame_from_normal, matrix_to_rpy, wrap_angle
+from planner.geometry import frame_from_normal, matrix_to_rpy, mean_yaw, wrap_angle
 from planner.robot import PALMS, Robot
 from planner.terrain import Environment
 
@@ -50,11 +50,6 @@ class KinematicLimits:
                 f"valid: {sorted(names)}"
             )
         return cls(**{k: float(v) for k, v in cfg.items()})
-
-
-def heading_mean(yaw_a: np.ndarray, yaw_b: np.ndarray | float) -> np.ndarray:
-    """Circular mean of two yaws [rad] (as :meth:`Stance.feet_yaw`)."""
-    return wrap_angle(yaw_a + 0.5 * wrap_angle(np.asarray(yaw_b) - yaw_a))
 
 
 def rotate_z(v_local: np.ndarray, yaw: np.ndarray) -> np.ndarray:
@@ -108,14 +103,8 @@ def reach_ok(dist: np.ndarray, reach: tuple[float, float]) -> np.ndarray:
 
 
 class FootTransitions:
-    """Foot candidates of a stance from a step set, filtered on terrain and kinematics.
-
-    Args:
-        env: the scene (ground surfaces are the foot candidates' supports).
-        robot: reach limits, foot size, tilt limit.
-        steps: the foot step set.
-        limits: kinematic limits.
-    """
+    """Foot candidates of a stance from a step set, filtered on the scene's ground surfaces and
+    on kinematics (the robot's reach limits, foot size and tilt limit)."""
 
     def __init__(self, env: Environment, robot: Robot, steps, limits: KinematicLimits):
         self.env, self.robot, self.steps, self.limits = env, robot, steps, limits
@@ -201,7 +190,7 @@ class FootTransitions:
             np.full(k, other.yaw),
             r.foot_size,
         )
-        heading = heading_mean(yaw, other.yaw)
+        heading = mean_yaw(yaw, other.yaw)
         for palm in PALMS:
             if palm in stance:
                 sh = shoulder_world(r, palm, mean, heading)

@@ -20,7 +20,7 @@ from planner.errors import ConfigError
 from planner.geometry import frame_from_normal, matrix_to_rpy
 from planner.robot import Robot
 from planner.terrain import Environment
-from planner.transitions.foot import KinematicLimits, shoulder_world
+from planner.transitions.foot import KinematicLimits, rotate_z, shoulder_world
 
 
 @dataclass(frozen=True)
@@ -68,14 +68,8 @@ _CACHE_SIZE = 4096
 
 
 class PalmTransitions:
-    """Palm candidates of a stance by ray casting against the scene's walls.
-
-    Args:
-        env: the scene; without walls there are no palm candidates.
-        robot: shoulder offset, arm reach, palm size.
-        directions: the ray fan.
-        limits: kinematic limits (palm margin, no-op distance).
-    """
+    """Palm candidates of a stance by ray casting against the scene's walls (none without
+    walls), with the robot's shoulder offset, arm reach and palm size."""
 
     def __init__(
         self, env: Environment, robot: Robot, directions: PalmDirections, limits: KinematicLimits
@@ -156,9 +150,8 @@ class PalmTransitions:
         r, q = self.robot, self.env.queries
         heading = stance.feet_yaw()
         origin = shoulder_world(r, palm, stance.feet_mean(), np.array([heading]))[0]
-        c, s = np.cos(heading), np.sin(heading)
         loc = self._local[palm]
-        dirs = np.c_[c * loc[:, 0] - s * loc[:, 1], s * loc[:, 0] + c * loc[:, 1], loc[:, 2]]
+        dirs = rotate_z(loc, np.full(len(loc), heading))
         idx, pts, dist = self.cast(origin, dirs, r.arm_reach[1])
         ok = (idx >= 0) & (dist >= r.arm_reach[0]) & (dist <= r.arm_reach[1])
         hits = None
