@@ -8,6 +8,9 @@ written once, in the file a user reads and overrides.
 
 from __future__ import annotations
 
+import copy
+import inspect
+from dataclasses import field
 from functools import cache
 from pathlib import Path
 
@@ -33,8 +36,6 @@ def _composed(group_file: str) -> dict:
     """The keys of ``conf/<group_file>`` over those of the same-group options its ``defaults``
     list names, merged as Hydra merges them (mappings key by key, ``_self_`` last unless
     placed); entries of other groups are not followed."""
-    import copy
-
     data = copy.deepcopy(_load(CONF_DIR / group_file))
     chain = data.pop("defaults", None) or []
     out: dict = {}
@@ -78,9 +79,6 @@ def yaml_defaults(group_file: str, key: str | None = None):
     A YAML key that is not a field is an error, so the file and the class cannot drift apart;
     a field the YAML lacks keeps the default written in the class (or none).
     """
-    import copy
-    import inspect
-    from dataclasses import field
 
     def deco(cls):
         data = defaults(group_file)

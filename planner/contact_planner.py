@@ -175,15 +175,11 @@ class ContactPlanner:
 
     def start(self) -> SearchState:
         s = self.env.start
+        xy, yaw = self.weighted_xy(s), s.feet_yaw()
         st = SearchState(
-            s,
-            self.start_com.copy(),
-            np.zeros(3),
-            key=self.grid.key(s),
-            xy=self.weighted_xy(s),
-            yaw=s.feet_yaw(),
+            s, self.start_com.copy(), np.zeros(3), key=self.grid.key(s), xy=xy, yaw=yaw
         )
-        self._h[id(st)] = float(self._h_of(self.heuristic_fn.distance(st.xy[None], st.yaw))[0])
+        self._h[id(st)] = float(self._h_of(self.heuristic_fn.distance(xy[None], yaw))[0])
         return st
 
     def key(self, state: SearchState):

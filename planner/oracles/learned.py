@@ -26,13 +26,10 @@ from planner.transitions.categories import (
 
 @runtime_checkable
 class TransitionPredictor(Protocol):
-    """Per-category classifier and regressor, queried in the canonical frame.
-
-    ``predict(category, X)`` takes the (n, FEATURE_DIMS[category]) features of
-    :mod:`planner.transitions.categories` and returns (prob (n,) feasibility probability,
-    objective (n,) >= 0, com (n, 3) [m], com_vel (n, 3) [m/s]), CoM state after the transition in
-    the canonical (mirrored) frame.
-    """
+    """Per-category classifier and regressor: ``predict(category, X)`` takes the
+    (n, FEATURE_DIMS[category]) canonical features of :mod:`planner.transitions.categories` and
+    returns (feasibility probability (n,), objective (n,) >= 0, com (n, 3) [m], com_vel (n, 3)
+    [m/s]), the CoM state after the transition in the canonical (mirrored) frame."""
 
     def predict(
         self, category: int, X: np.ndarray

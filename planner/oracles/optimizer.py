@@ -21,7 +21,7 @@ class OptimizerOracle(DynamicsOracle):
         if optimizer is None:
             raise ConfigError("planner=optimizer needs a centroidal optimizer (conf/optimizer/)")
         self.optimizer = optimizer
-        self.calls, self.time_s, self.skipped = 0, 0.0, 0
+        self.calls, self.time_s = 0, 0.0
 
     def evaluate(self, batch: TransitionBatch) -> OracleResult:
         t0 = time.perf_counter()
@@ -29,7 +29,6 @@ class OptimizerOracle(DynamicsOracle):
         out = OracleResult.empty(k)
         for i, move in enumerate(batch.moves):
             if time.perf_counter() >= batch.deadline:
-                self.skipped += k - i
                 break
             res = self.optimizer.solve_transition(batch.stance, move, batch.com, batch.com_vel)
             self.calls += 1

@@ -94,8 +94,8 @@ def shoulder_world(robot: Robot, palm: str, feet_mean: np.ndarray, heading: np.n
     return np.asarray(feet_mean) + rotate_z(robot.shoulder_in_feet_frame(palm), heading)
 
 
-#: other-foot poses whose placed step sets a FootTransitions keeps
-_CACHE_SIZE = 4096
+#: entries a FootTransitions or PalmTransitions cache keeps (poses of the feet)
+CACHE_SIZE = 4096
 
 
 def reach_ok(dist: np.ndarray, reach: tuple[float, float]) -> np.ndarray:
@@ -144,7 +144,7 @@ class FootTransitions:
         key = (foot, other.position.tobytes(), other.rpy.tobytes())
         if key in self._cache:
             return self._cache[key]
-        if len(self._cache) >= _CACHE_SIZE:
+        if len(self._cache) >= CACHE_SIZE:
             self._cache.clear()
         st = self._steps[foot]
         yaw_o = other.yaw

@@ -20,7 +20,7 @@ from planner.errors import ConfigError
 from planner.geometry import frame_from_normal, matrix_to_rpy
 from planner.robot import Robot
 from planner.terrain import Environment
-from planner.transitions.foot import KinematicLimits, rotate_z, shoulder_world
+from planner.transitions.foot import CACHE_SIZE, KinematicLimits, rotate_z, shoulder_world
 
 
 @dataclass(frozen=True)
@@ -61,10 +61,6 @@ class PalmDirections:
             axis=-1,
         )
         return d.reshape(-1, 3)
-
-
-#: pairs of feet poses whose wall hits a PalmTransitions keeps
-_CACHE_SIZE = 4096
 
 
 class PalmTransitions:
@@ -145,7 +141,7 @@ class PalmTransitions:
         key = (palm, *[b for c in feet for b in (c.position.tobytes(), c.rpy.tobytes())])
         if key in self._cache:
             return self._cache[key]
-        if len(self._cache) >= _CACHE_SIZE:
+        if len(self._cache) >= CACHE_SIZE:
             self._cache.clear()
         r, q = self.robot, self.env.queries
         heading = stance.feet_yaw()
