@@ -1,18 +1,22 @@
-"""The project's Hydra config folder, the one source of every default.
+"""The project's Hydra config folder, the one source of every default, and the objects a composed
+config builds.
 
-The dataclasses that configs build (``OptimizerConfig``, ``PlannerParams``, ``SamplerConfig``,
-...) take their defaults from the YAML files under ``conf/`` through :func:`defaults`, so a
-default is written once, in the file a user reads and overrides.
+The dataclasses that configs build (``OptimizerConfig``, ``PlannerParams``, ...) take their
+defaults from the YAML files under ``conf/`` through :func:`yaml_defaults`, so a default is
+written once, in the file a user reads and overrides.
 """
 
 from __future__ import annotations
 
+import copy
+import inspect
+from dataclasses import field
 from functools import cache
 from pathlib import Path
 
 import yaml
 
-from planner.errors import ConfigError
+from planner.errors import ConfigError, DyncontactError
 
 #: ``conf/`` at the repository root (the package is installed editable from it).
 CONF_DIR = Path(__file__).resolve().parents[1] / "conf"
@@ -32,8 +36,6 @@ def _composed(group_file: str) -> dict:
     """The keys of ``conf/<group_file>`` over those of the same-group options its ``defaults``
     list names, merged as Hydra merges them (mappings key by key, ``_self_`` last unless
     placed); entries of other groups are not followed."""
-    import copy
-
     data = copy.deepcopy(_load(CONF_DIR / group_file))
     chain = data.pop("defaults", None) or []
     out: dict = {}
@@ -77,9 +79,6 @@ def yaml_defaults(group_file: str, key: str | None = None):
     A YAML key that is not a field is an error, so the file and the class cannot drift apart;
     a field the YAML lacks keeps the default written in the class (or none).
     """
-    import copy
-    import inspect
-    from dataclasses import field
 
     def deco(cls):
         data = defaults(group_file)
@@ -103,3 +102,28 @@ def yaml_defaults(group_file: str, key: str | None = None):
         return cls
 
     return deco
+
+
+def instantiate(node, **kwargs):
+    """``hydra.utils.instantiate``, but a DyncontactError raised by the target (an unknown scene,
+    an unknown solver) comes out as itself, not wrapped in Hydra's InstantiationException."""
+    from hydra.errors import InstantiationException
+    from hydra.utils import instantiate as hydra_instantiate
+
+    try:
+        return hydra_instantiate(node, **kwargs)
+    except InstantiationException as exc:
+        cause = exc.__cause__
+        while cause is not None and not isinstance(cause, DyncontactError):
+            cause = cause.__cause__
+        if cause is None:
+            raise
+        raise cause from exc
+
+
+def build_scene(cfg):
+    """(env, robot, optimizer) of a composed config; optimizer None without one."""
+    env = instantiate(cfg.env)
+    robot = instantiate(cfg.robot)
+    optimizer = instantiate(cfg.optimizer, robot=robot) if cfg.get("optimizer") else None
+    return env, robot, optimizer

@@ -13,7 +13,7 @@ import numpy as np
 from planner.conf import defaults
 from planner.contact import Contact, Stance
 from planner.errors import ConfigError
-from planner.geometry import frame_from_normal, matrix_to_rpy, wrap_angle
+from planner.geometry import frame_from_normal, matrix_to_rpy, mean_yaw, wrap_angle
 from planner.robot import PALMS, Robot
 from planner.terrain import Environment
 
@@ -50,11 +50,6 @@ class KinematicLimits:
                 f"valid: {sorted(names)}"
             )
         return cls(**{k: float(v) for k, v in cfg.items()})
-
-
-def heading_mean(yaw_a: np.ndarray, yaw_b: np.ndarray | float) -> np.ndarray:
-    """Circular mean of two yaws [rad] (as :meth:`Stance.feet_yaw`)."""
-    return wrap_angle(yaw_a + 0.5 * wrap_angle(np.asarray(yaw_b) - yaw_a))
 
 
 def rotate_z(v_local: np.ndarray, yaw: np.ndarray) -> np.ndarray:
@@ -99,8 +94,8 @@ def shoulder_world(robot: Robot, palm: str, feet_mean: np.ndarray, heading: np.n
     return np.asarray(feet_mean) + rotate_z(robot.shoulder_in_feet_frame(palm), heading)
 
 
-#: other-foot poses whose placed step sets a FootTransitions keeps
-_CACHE_SIZE = 4096
+#: entries a FootTransitions or PalmTransitions cache keeps (poses of the feet)
+CACHE_SIZE = 4096
 
 
 def reach_ok(dist: np.ndarray, reach: tuple[float, float]) -> np.ndarray:
@@ -108,14 +103,8 @@ def reach_ok(dist: np.ndarray, reach: tuple[float, float]) -> np.ndarray:
 
 
 class FootTransitions:
-    """Foot candidates of a stance from a step set, filtered on terrain and kinematics.
-
-    Args:
-        env: the scene (ground surfaces are the foot candidates' supports).
-        robot: reach limits, foot size, tilt limit.
-        steps: the foot step set.
-        limits: kinematic limits.
-    """
+    """Foot candidates of a stance from a step set, filtered on the scene's ground surfaces and
+    on kinematics (the robot's reach limits, foot size and tilt limit)."""
 
     def __init__(self, env: Environment, robot: Robot, steps, limits: KinematicLimits):
         self.env, self.robot, self.steps, self.limits = env, robot, steps, limits
@@ -150,16 +139,12 @@ class FootTransitions:
 
     def _placed(self, foot: str, other: Contact):
         """The step set placed on the terrain from ``other``: (positions, yaws, surfaces, frames,
-        footprint inside, {row: Contact}), or None when no step lands on the ground.
-
-        It depends on the other foot's pose alone, and walks meet the same pose again and again
-        (a foot that stays while the other moves, states of one stance at other CoM states):
-        cached per pose for the scene (contacts are immutable, so they are shared too).
-        """
+        footprint inside, {row: Contact}), or None when no step lands on the ground. Cached per
+        pose of the other foot, which searches meet again and again (contacts are immutable)."""
         key = (foot, other.position.tobytes(), other.rpy.tobytes())
         if key in self._cache:
             return self._cache[key]
-        if len(self._cache) >= _CACHE_SIZE:  # a bound, never reached by a work unit
+        if len(self._cache) >= CACHE_SIZE:
             self._cache.clear()
         st = self._steps[foot]
         yaw_o = other.yaw
@@ -205,7 +190,7 @@ class FootTransitions:
             np.full(k, other.yaw),
             r.foot_size,
         )
-        heading = heading_mean(yaw, other.yaw)
+        heading = mean_yaw(yaw, other.yaw)
         for palm in PALMS:
             if palm in stance:
                 sh = shoulder_world(r, palm, mean, heading)

@@ -20,7 +20,7 @@ from planner.errors import ConfigError
 from planner.geometry import frame_from_normal, matrix_to_rpy
 from planner.robot import Robot
 from planner.terrain import Environment
-from planner.transitions.foot import KinematicLimits, shoulder_world
+from planner.transitions.foot import CACHE_SIZE, KinematicLimits, rotate_z, shoulder_world
 
 
 @dataclass(frozen=True)
@@ -63,19 +63,9 @@ class PalmDirections:
         return d.reshape(-1, 3)
 
 
-#: pairs of feet poses whose wall hits a PalmTransitions keeps
-_CACHE_SIZE = 4096
-
-
 class PalmTransitions:
-    """Palm candidates of a stance by ray casting against the scene's walls.
-
-    Args:
-        env: the scene; without walls there are no palm candidates.
-        robot: shoulder offset, arm reach, palm size.
-        directions: the ray fan.
-        limits: kinematic limits (palm margin, no-op distance).
-    """
+    """Palm candidates of a stance by ray casting against the scene's walls (none without
+    walls), with the robot's shoulder offset, arm reach and palm size."""
 
     def __init__(
         self, env: Environment, robot: Robot, directions: PalmDirections, limits: KinematicLimits
@@ -89,8 +79,7 @@ class PalmTransitions:
         self._cache: dict[tuple, tuple | None] = {}
 
     def cast(self, origin: np.ndarray, dirs: np.ndarray, max_distance: float):
-        """First front-side wall hit of rays from one origin (the same answer as
-        ``TerrainQueries.raycast(kind="wall")``, vectorised over the few walls).
+        """First front-side wall hit of rays from one origin, vectorised over the few walls.
 
         Args:
             origin: (3,) ray origin [m]; dirs: (D, 3) unit directions; max_distance: [m].
@@ -146,23 +135,19 @@ class PalmTransitions:
 
     def _hits(self, stance: Stance, palm: str):
         """The fan's wall hits from ``stance``'s feet: (surfaces, points, frames, footprint
-        inside, rounded points, {row: Contact}), or None when no ray reaches a wall.
-
-        It depends on the feet alone, which many states share (a palm added or broken, one
-        stance at other CoM states): cached per pair of feet poses for the scene.
-        """
+        inside, rounded points, {row: Contact}), or None when no ray reaches a wall. Cached per
+        pair of feet poses, which many states share."""
         feet = [stance[f] for f in ("left_foot", "right_foot")]
         key = (palm, *[b for c in feet for b in (c.position.tobytes(), c.rpy.tobytes())])
         if key in self._cache:
             return self._cache[key]
-        if len(self._cache) >= _CACHE_SIZE:  # a bound, never reached by a work unit
+        if len(self._cache) >= CACHE_SIZE:
             self._cache.clear()
         r, q = self.robot, self.env.queries
         heading = stance.feet_yaw()
         origin = shoulder_world(r, palm, stance.feet_mean(), np.array([heading]))[0]
-        c, s = np.cos(heading), np.sin(heading)
         loc = self._local[palm]
-        dirs = np.c_[c * loc[:, 0] - s * loc[:, 1], s * loc[:, 0] + c * loc[:, 1], loc[:, 2]]
+        dirs = rotate_z(loc, np.full(len(loc), heading))
         idx, pts, dist = self.cast(origin, dirs, r.arm_reach[1])
         ok = (idx >= 0) & (dist >= r.arm_reach[0]) & (dist <= r.arm_reach[1])
         hits = None
