@@ -79,6 +79,19 @@ def rank_key(per_category: Mapping) -> tuple[float, float, float]:
     )
 
 
+#: the default's latency budget [us per sample] at batch 1 and 64 (numpy, one thread): the
+#: planner queries one transition at a time in its greedy phase and batches of tens otherwise
+LATENCY_BUDGET_US = {"batch1": 100.0, "batch64": 10.0}
+
+
+def within_budget(inference_us: Mapping, budget: Mapping = LATENCY_BUDGET_US) -> bool:
+    """Whether an entry's published inference times meet every batch size's budget (an entry
+    without a time does not)."""
+    return all(
+        inference_us.get(b) is not None and float(inference_us[b]) <= t for b, t in budget.items()
+    )
+
+
 def rank(validation: Mapping[str, Mapping]) -> list[str]:
     """Model names, best first, by :func:`rank_key` of their validation scores
     ({name: {category: {score: value}}}); ties keep the given order."""

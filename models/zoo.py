@@ -75,7 +75,7 @@ def comparable_rows(entries, default: str | None) -> str | None:
 
 def rank_text(index) -> str:
     """The entries best first on their validation scores, and which one the rule picks."""
-    from models.leaderboard import rank, rank_key
+    from models.leaderboard import LATENCY_BUDGET_US, rank, rank_key, within_budget
 
     entries, _ = load_index(index)
     default = zoo_default(index)
@@ -97,7 +97,18 @@ def rank_text(index) -> str:
     lines += [f"-  {n}: no validation scores published" for n in unscored]
     best = order[0] if order else None
     lines.append(f"best on validation: {best or 'none (no entry has validation scores)'}")
-    lines.append(f"index default: {default}" + ("" if best in (None, default) else " (differs)"))
+    fast = [n for n in order if within_budget(entries[n].inference_us)]
+    budget = ", ".join(f"{t:g} us at {b}" for b, t in LATENCY_BUDGET_US.items())
+    pick = fast[0] if fast else None
+    lines.append(f"best within the latency budget ({budget}): {pick or 'none'}")
+    if pick is not None and best is not None and pick != best:
+        (b0, a0, c0), (b1, a1, c1) = rank_key(scored[best]), rank_key(scored[pick])
+        lines.append(
+            f"the faster choice costs: min bal. acc. {b1 - b0:+.3f}, min ROC-AUC {a1 - a0:+.3f}, "
+            f"max CoM MAE {c0 - c1:+.1f} mm"
+        )
+    chosen = pick or best
+    lines.append(f"index default: {default}" + ("" if chosen in (None, default) else " (differs)"))
     return "\n".join(lines)
 
 

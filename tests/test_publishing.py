@@ -109,3 +109,31 @@ def test_every_entry_has_a_model_card_that_matches_its_scores():
         for k, s in entry["held_out"]["categories"].items():
             row = next(ln for ln in text.splitlines() if ln.startswith(f"| {k} | {s['n']} |"))
             assert f"| {s['mae_com_mm']:.1f} | {s['mae_com_vel_mm_s']:.1f} |" in row
+
+
+def test_rank_names_the_best_entry_within_the_latency_budget(tmp_path):
+    """The best-scoring entry is too slow: rank names the best one within the budget and what
+    the faster choice costs in score."""
+    import yaml
+
+    from models.leaderboard import LATENCY_BUDGET_US, within_budget
+    from models.zoo import rank_text
+
+    index = yaml.safe_load((ROOT / "models" / "zoo.yaml").read_text())
+    base = next(e for e in index["models"] if e.get("validation"))
+    slow, fast = (yaml.safe_load(yaml.safe_dump(base)) for _ in range(2))
+    slow.update(name="slow", inference_us_per_sample={"batch1": 500.0, "batch64": 50.0})
+    fast.update(name="fast", inference_us_per_sample={"batch1": 80.0, "batch64": 8.0})
+    for c in fast["validation"]["categories"].values():  # worse by 0.01 everywhere
+        c["balanced_accuracy"] = (
+            None if c["balanced_accuracy"] is None else c["balanced_accuracy"] - 0.01
+        )
+    index.update(models=[slow, fast], default="fast")
+    (tmp_path / "zoo.yaml").write_text(yaml.safe_dump(index))
+    text = rank_text(tmp_path / "zoo.yaml")
+    assert "1. slow" in text and "2. fast" in text and "best on validation: slow" in text
+    assert "best within the latency budget (100 us at batch1, 10 us at batch64): fast" in text
+    assert "the faster choice costs: min bal. acc. -0.010" in text
+    assert text.endswith("index default: fast")
+    assert within_budget(LATENCY_BUDGET_US) and not within_budget({"batch1": 101.0, "batch64": 1})
+    assert not within_budget({"batch1": 50.0})  # no batch-64 time: not known to be fast
