@@ -7,7 +7,7 @@ export OMP_NUM_THREADS ?= 1
 export DVC_NO_ANALYTICS ?= 1
 export MPLBACKEND ?= Agg
 
-.PHONY: setup demo test lint format bench mlflow-ui data data-v3 train clean
+.PHONY: setup demo test lint format bench mlflow-ui data train clean
 
 # Create .venv only if missing, then install the project and its pinned dependencies.
 $(VENV)/.installed: pyproject.toml constraints.txt
@@ -51,14 +51,10 @@ mlflow-ui: setup
 	$(BIN)/mlflow ui --backend-store-uri sqlite:///mlflow.db \
 		--default-artifact-root ./mlartifacts --host 127.0.0.1 --port 5000
 
-# Dataset v4 (n = 24,000 rows per category at least, dvc.yaml's n_v4; the paper's 100,000 is 16 CPU hours): pulled from the DVC remote you configure, or rebuilt
-# (resumable) without one, then checked against the committed manifest (datasets/README.md).
+# Dataset v4 (at least dvc.yaml's n_v4 = 48,000 rows per category): pulled from the DVC remote
+# you configure, or rebuilt (resumable) without one, then checked against the committed manifest.
 data: setup
 	$(PYTHON) datagen/fetch.py
-
-# Dataset v3, the version the previous default model cdyn-mlp3x256 (zoo version 4) is trained on.
-data-v3: setup
-	$(BIN)/dvc repro datagen_v3
 
 # The zoo on v4 (make data first): four architectures (resmlp_physics among them), same
 # recipe, each registered as cdyn-v4-<arch> with its bundle in models/zoo/ (dvc.yaml's train

@@ -4,17 +4,12 @@
 # The datagen stage resumes into its category folders (persist: the shards are never deleted
 # before a run; a version is bound to its generator config).
 vars:
-  - n: 20000
-    # dataset v4's n (rows per category, own plus the other runs' steering rows). The committed
-    # build (datasets/v4/manifest.json) was built at n_v4_first = 6,000 (128,125 rows, 29 min on
-    # 2 cores) and grown in place to n_v4_second = 12,000 (261,339 rows, 28 min more), n_v4_third
-    # = 24,000 (527,453 rows, 60 min more) and n_v4 = 48,000 (1,036,912 rows, about 3 h more in
-    # several interrupted, resumed runs). A run cuts its last unit at exactly n rows, so a grown
-    # build is not a fresh n = 48,000 build: the stage replays the four steps, and a rebuild
-    # gives the committed shards. The paper's size is 100,000 (about 2.2 M rows, 16 CPU hours at
-    # 36-40 rows/s/core): add a step with n_v4: 100000 (it grows this build) and
-    # `dvc repro datagen_v4`
-    n_v4_first: 6000
+  # Dataset v4's n (rows per category, own plus the other runs' steering rows). The committed
+  # build (datasets/v4/_manifest.json) is n = 6,000 grown in place to 12,000, 24,000 and 48,000
+  # (1,036,912 rows). A run cuts its last unit at exactly n rows, so a grown build is not a fresh
+  # n = 48,000 build: the stage replays the four steps, and a rebuild gives the committed shards.
+  # The paper's size, 100,000 (about 2.2 M rows, 16 CPU hours), is one more step that grows it.
+  - n_v4_first: 6000
     n_v4_second: 12000
     n_v4_third: 24000
     n_v4: 48000
@@ -25,21 +20,28 @@ vars:
     zoo_version: v4
 
 stages:
-  # The current dataset version, built as one whole version: the categories run one after
-  # another and each counts the steering rows the runs before it left in its folder. v3 is
-  # bound to the Ipopt labeller it was built with (optimizer=ipopt), not to the fast default.
-  datagen_v3:
+  # Dataset v4, built as one whole version (category=all): the categories run one after another
+  # and each counts the steering rows the runs before it left in its folder. Its scenes reach the
+  # feasibility boundary (conf/env/tilted_random_v4.yaml, conf/datagen/v4.yaml); the fast solve
+  # path (the default) labels it.
+  datagen_v4:
     cmd: >-
-      python datagen/run.py category=all n=${n} version=v3 seed=${seed}
-      shard_size=${shard_size} workers=${workers} progress=false optimizer=ipopt
-      env=tilted_random datagen=default
+      python datagen/run.py category=all n=${n_v4_first} version=v4 seed=${seed}
+      shard_size=${shard_size} workers=${workers} progress=false
+      && python datagen/run.py category=all n=${n_v4_second} version=v4 seed=${seed}
+      shard_size=${shard_size} workers=${workers} progress=false
+      && python datagen/run.py category=all n=${n_v4_third} version=v4 seed=${seed}
+      shard_size=${shard_size} workers=${workers} progress=false
+      && python datagen/run.py category=all n=${n_v4} version=v4 seed=${seed}
+      shard_size=${shard_size} workers=${workers} progress=false
+    # labelled with the momentum certificate (fast.yaml's default): it writes the same rows and
+    # labels as without it (datagen.shards.NON_BINDING) but its own status and iterations
+    # columns of the infeasible rows it proves, which the manifest's labels_sha256 covers
     # what decides the labels: the label code's import graph (tests/test_dvc.py checks it), not
     # the search, the oracles or the docs, whose changes leave a dataset as it is
     deps: &label_code
       - datagen/__init__.py
       - datagen/blas.py
-      - datagen/build.py
-      - datagen/collect.py
       - datagen/errors.py
       - datagen/executor.py
       - datagen/faults.py
@@ -48,7 +50,6 @@ stages:
       - datagen/objects.py
       - datagen/rows.py
       - datagen/run.py
-      - datagen/sampler.py
       - datagen/schema.py
       - datagen/shards.py
       - datagen/summary.py
@@ -71,53 +72,6 @@ stages:
     params:
       - conf/generate.yaml:
           - seed
-      - conf/datagen/default.yaml:
-      - conf/optimizer/ipopt.yaml:
-      - conf/robot/humanoid.yaml:
-      - conf/transitions/paper38.yaml:
-      - conf/env/tilted_random.yaml:
-    outs:
-      - datasets/v3/category=0:
-          persist: true
-      - datasets/v3/category=1:
-          persist: true
-      - datasets/v3/category=2:
-          persist: true
-      - datasets/v3/category=3:
-          persist: true
-      - datasets/v3/category=4:
-          persist: true
-      - datasets/v3/category=5:
-          persist: true
-      - datasets/v3/category=6:
-          persist: true
-      - datasets/v3/category=7:
-          persist: true
-      - datasets/v3/category=8:
-          persist: true
-      - datasets/v3/category=9:
-          persist: true
-
-  # Dataset v4 (issue 15): the scenes widened to the feasibility boundary (conf/env/
-  # tilted_random_v4.yaml, conf/datagen/v4.yaml), labelled by the fast solve path (the default).
-  datagen_v4:
-    cmd: >-
-      python datagen/run.py category=all n=${n_v4_first} version=v4 seed=${seed}
-      shard_size=${shard_size} workers=${workers} progress=false
-      && python datagen/run.py category=all n=${n_v4_second} version=v4 seed=${seed}
-      shard_size=${shard_size} workers=${workers} progress=false
-      && python datagen/run.py category=all n=${n_v4_third} version=v4 seed=${seed}
-      shard_size=${shard_size} workers=${workers} progress=false
-      && python datagen/run.py category=all n=${n_v4} version=v4 seed=${seed}
-      shard_size=${shard_size} workers=${workers} progress=false
-    # labelled with the momentum certificate (fast.yaml's default): it writes the same rows and
-    # labels as without it (datagen.shards.NON_BINDING) but its own status and iterations
-    # columns of the infeasible rows it proves, which the manifest's labels_sha256 covers
-    deps: *label_code
-    params:
-      - conf/generate.yaml:
-          - seed
-      - conf/datagen/default.yaml:
       - conf/datagen/v4.yaml:
       - conf/optimizer/ipopt.yaml:
       - conf/optimizer/fast.yaml:

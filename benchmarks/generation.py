@@ -105,14 +105,14 @@ def run_once(
 
 def time_build(rows: int) -> dict:
     """A category=all build of ``rows`` per category against ten separate category runs."""
-    from datagen.build import build_all
+    from datagen.generate import generate_all
 
     with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
         gen = generator_config(compose("generate"))
     kw = dict(seed=0, shard_size=rows, generator=gen, executor="local", workers=1, progress=False)
     with tempfile.TemporaryDirectory() as out:
         t0 = time.perf_counter()
-        b = build_all(n=rows, version="bench", out_dir=out, **kw)
+        b = generate_all(n=rows, version="bench", out_dir=out, **kw)
         build_s = time.perf_counter() - t0
     sep_s = 0.0
     for k in range(10):

@@ -1,8 +1,7 @@
 # python datagen/run.py category=7 n=100000 [seed= workers= shard_size= version= out_dir= executor=local|ray]
 # Collects labelled transitions of one category by running the planner's expansion with the
 # optimizer in the loop on random tilted_random scenes (paper section VII, Fig. 3).
-# The defaults build dataset v4 (its scenes and sampler: env=tilted_random_v4 datagen=v4); v3 is
-# `version=v3 env=tilted_random datagen=default optimizer=ipopt` (dvc.yaml's datagen_v3).
+# The defaults build dataset v4 (its scenes and walk: env=tilted_random_v4 datagen=v4).
 # A new version may add optimizer.ipopt_from_speed=0.2 (moving starts to Ipopt: 1.7-2x the rows
 # per second on v4's scenes; it changes which solver labels a row, so v4 cannot take it).
 defaults:
@@ -14,7 +13,7 @@ defaults:
   - hydra: dyncontact
   - _self_
 
-# transition category 0..9 (Fig. 3), or all: every category, in datagen.build.BUILD_ORDER,
+# transition category 0..9 (Fig. 3), or all: every category, in datagen.generate.ORDER,
 # counting the steering rows of earlier categories' runs toward later ones
 category: 0
 # total rows wanted for this category in this version

@@ -1,10 +1,17 @@
-"""Generate one category's labelled transitions into a dataset version (resumable).
+"""Generate labelled transitions into a dataset version: one category, or all (resumable).
 
-A run holds the category's writer lock (datagen.lock), first undoes what a killed run left
+A category's run holds its writer lock (datagen.lock), first undoes what a killed run left
 (:meth:`datagen.shards.DatasetVersion.recover`), then goes on from the first work unit no shard
 holds. Units that crashed or had optimizer faults (datagen.faults) are recorded in their shard
-and the run goes on; a run stops when ``max_crashed_units`` units in a row crash (a broken
+and the run goes on; it stops when ``max_crashed_units`` units in a row crash (a broken
 config), or when an executor loses a unit (:class:`datagen.errors.UnitsLostError`).
+
+With ``keep_steering`` a run also writes its steering solves as rows of their own categories;
+a run of one category cannot count those toward its ``n`` and stay deterministic when runs of
+several categories go in parallel. :func:`generate_all` can: it runs the categories one after
+another in :data:`ORDER`, and category ``k``'s own target is ``n`` minus the rows the runs
+before it left in its folder, the same on every re-run and resume of the same command (runs
+after ``k`` may add more, so a category can end with more than ``n``).
 """
 
 from __future__ import annotations
@@ -13,14 +20,18 @@ import itertools
 import time
 from collections.abc import Mapping
 
-from datagen.collect import UnitResult, UnitTask, collect_unit
 from datagen.errors import RunConfigError, TaskLostError, UnitsLostError
 from datagen.executor import run_ordered
 from datagen.shards import DatasetVersion
-from datagen.summary import GenerateSummary
+from datagen.summary import CategorySummary, VersionSummary
+from datagen.unit import UnitResult, UnitTask, run_unit
 from planner.errors import ConfigError
 from planner.transitions import FEATURE_DIMS
 from planner.transitions.categories import feature_names
+
+#: palm-rich categories first: their steering solves (adding palms, moving feet with and without
+#: palms) fill the categories that run after them
+ORDER = (9, 8, 7, 6, 5, 4, 3, 2, 1, 0)
 
 
 def generate(
@@ -39,7 +50,7 @@ def generate(
     max_empty_units: int = 200,
     max_crashed_units: int = 10,
     progress: bool = True,
-) -> GenerateSummary:
+) -> CategorySummary:
     """Collect ``n`` rows of ``category`` into ``<out_dir>/<version>``, continuing a stopped run.
 
     Args:
@@ -79,21 +90,44 @@ def generate(
     }
     limits = (max_empty_units, max_crashed_units)
     with store.writer(category) as lock:
-        summary = GenerateSummary(category, str(store.dir), 0, lock_line=lock.line())
+        summary = CategorySummary(category, str(store.dir), 0, lock_line=lock.line())
         summary.recovered = store.recover()
         return _collect(store, summary, n, shard_size, bound, run_opts, limits, progress)
 
 
+def generate_all(*, n: int, version: str, out_dir: str, **run_kwargs) -> VersionSummary:
+    """Generate every category of ``version`` up to ``n`` rows each, in :data:`ORDER`.
+
+    Args:
+        n, version, out_dir: as :func:`generate`.
+        run_kwargs: the other arguments of :func:`generate` but ``category``.
+    """
+    store = DatasetVersion(out_dir, version)
+    summary = VersionSummary(str(store.dir), int(n))
+    t0 = time.perf_counter()
+    for k in ORDER:
+        others = sum(s.rows for s in store.shards(k) if s.source != k)
+        summary.targets[k] = max(0, int(n) - others)
+        summary.runs.append(
+            generate(
+                category=k, n=summary.targets[k], version=version, out_dir=out_dir, **run_kwargs
+            )
+        )
+    summary.wall_s = time.perf_counter() - t0
+    summary.rows = {k: sum(s.rows for s in store.shards(k)) for k in store.categories()}
+    return summary
+
+
 def _collect(
     store: DatasetVersion,
-    summary: GenerateSummary,
+    summary: CategorySummary,
     n: int,
     shard_size: int,
     bound: dict,
     run_opts: dict,
     limits: tuple[int, int],
     progress: bool,
-) -> GenerateSummary:
+) -> CategorySummary:
     """The body of :func:`generate`, under the category's writer lock: go on from the first
     work unit that no shard of the category holds."""
     category = summary.category
@@ -109,7 +143,7 @@ def _collect(
     bar = _bar(n, done, category) if progress else None
     t0 = time.perf_counter()
     try:
-        for res in run_ordered(collect_unit, tasks, **run_opts):
+        for res in run_ordered(run_unit, tasks, **run_opts):
             taken = cutter.add(res)
             if bar is not None:
                 _show_progress(bar, taken, cutter, done)
@@ -137,7 +171,7 @@ class _ShardCutter:
     def __init__(
         self,
         store: DatasetVersion,
-        summary: GenerateSummary,
+        summary: CategorySummary,
         n: int,
         shard_size: int,
         bound: dict,

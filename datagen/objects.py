@@ -14,7 +14,7 @@ from planner.terrain import Environment
 #: The optimizer's fixed formulation, recorded in a version's generator config beside its
 #: options (datagen.run.generator_config) and dropped before the optimizer is built: the
 #: objective's units, which readers check (datagen.schema.require_current), and its lifted wrench
-#: sums, which the bound config of dataset v3 states, so that v3 still resumes and re-runs.
+#: sums; both are keys of v4's bound config.
 OPTIMIZER_FORMULATION = {"objective_units": OBJECTIVE_UNITS, "lift_wrench": True}
 
 _PROCESS_CACHE: dict[str, tuple] = {}

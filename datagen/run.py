@@ -1,6 +1,6 @@
 """``python datagen/run.py category=7 n=100000``: generate labelled transitions of one category.
 
-``category=all`` builds every category of the version (datagen.build).
+``category=all`` generates every category of the version (:func:`datagen.generate.generate_all`).
 """
 
 from __future__ import annotations
@@ -9,15 +9,14 @@ import hydra
 from omegaconf import DictConfig, OmegaConf
 
 from datagen import blas
-from datagen.build import BuildSummary, build_all
 from datagen.errors import RunConfigError
 from datagen.executor import EXECUTORS
-from datagen.generate import generate
+from datagen.generate import generate, generate_all
 from datagen.objects import OPTIMIZER_FORMULATION
-from datagen.summary import GenerateSummary
+from datagen.summary import CategorySummary, VersionSummary
 from planner.cli import call_or_exit
 
-CATEGORY_CHOICES = "valid choices: 0..9 or all (every category, datagen.build)"
+CATEGORY_CHOICES = "valid choices: 0..9 or all (every category)"
 
 
 def generator_config(cfg: DictConfig) -> dict:
@@ -66,11 +65,11 @@ def checked_options(cfg: DictConfig) -> dict:
     )
 
 
-def run(cfg: DictConfig) -> GenerateSummary | BuildSummary:
+def run(cfg: DictConfig) -> CategorySummary | VersionSummary:
     """Plain function behind the entry point (tests call it with a composed config)."""
     category = cfg.category
     if category == "all":
-        return build_all(**checked_options(cfg))
+        return generate_all(**checked_options(cfg))
     if isinstance(category, str) and category.isdigit():
         category = int(category)
     if not isinstance(category, int) or isinstance(category, bool) or category not in range(10):

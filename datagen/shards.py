@@ -60,13 +60,14 @@ def flatten(d: Mapping, prefix: str = "") -> dict[str, object]:
     return out
 
 
-#: Generator-config keys that do not bind a version: they change how a verdict is reached, not
-#: which rows are written nor any feature or label (x, feasible, objective, com, com_vel). The
-#: momentum certificate proves infeasible what the Ipopt fallback would find infeasible; v4
-#: rebuilt with it gave the same 42,855 rows and labels bit for bit (docs/optimizer.md). The
-#: compiled solvers (``optimizer.jit``) solve bit for bit as the uncompiled ones
-#: (tests/test_compiled.py). Each shard still records the value it was written with.
-NON_BINDING = ("optimizer.momentum_certificate", "optimizer.jit")
+#: Generator-config keys that do not bind a version: they change how a verdict is reached or
+#: which class reads the walk's parameters, not which rows are written nor any feature or label.
+#: The momentum certificate proves infeasible what the Ipopt fallback would find infeasible (v4
+#: rebuilt with it gave the same rows and labels bit for bit, docs/optimizer.md); the compiled
+#: solvers (``optimizer.jit``) solve bit for bit as the uncompiled ones (tests/test_compiled.py);
+#: ``datagen._target_`` names code (v4's shards record the class's earlier path). Each shard
+#: still records the value it was written with.
+NON_BINDING = ("optimizer.momentum_certificate", "optimizer.jit", "datagen._target_")
 
 
 def config_differences(old: Mapping, new: Mapping) -> dict[str, tuple[object, object]]:

@@ -1,4 +1,5 @@
-"""What a run of one category did, as the lines ``python datagen/run.py`` prints."""
+"""What a run did, one category's or a whole version's, as the lines ``python datagen/run.py``
+prints."""
 
 from __future__ import annotations
 
@@ -8,8 +9,9 @@ from datagen.faults import UnitFault, fault_lines
 
 
 @dataclass
-class GenerateSummary:
-    """What a run did: rows written now and in total, solves, time, faults and recovery."""
+class CategorySummary:
+    """What a run of one category did: rows written now and in total, solves, time, faults and
+    recovery."""
 
     category: int
     version_dir: str
@@ -64,3 +66,38 @@ class GenerateSummary:
             *([self.lock_line] if self.lock_line else []),
             *[f"  recovered: {r}" for r in self.recovered],
         ]
+
+
+@dataclass
+class VersionSummary:
+    """What a whole-version run (``category=all``) did."""
+
+    version_dir: str
+    n: int
+    runs: list[CategorySummary] = field(default_factory=list)
+    targets: dict[int, int] = field(default_factory=dict)  # own rows asked of each category
+    rows: dict[int, int] = field(default_factory=dict)  # rows per category at the end
+    wall_s: float = 0.0
+
+    @property
+    def rows_new(self) -> int:
+        """Rows this run wrote, in all categories."""
+        return sum(r.rows_all for r in self.runs)
+
+    @property
+    def solves(self) -> int:
+        return sum(r.solves for r in self.runs)
+
+    def lines(self) -> list[str]:
+        rate = self.rows_new / self.wall_s if self.wall_s else float("nan")
+        out = [
+            f"all categories: {sum(self.rows.values())} rows in {self.version_dir} "
+            f"(at least {self.n} per category)",
+            f"  this build: {self.rows_new} rows, {self.solves} solves, {self.wall_s:.1f} s, "
+            f"{rate:.1f} rows/s",
+            "  cat   own target   rows",
+        ]
+        out += [
+            f"  {k:>3} {self.targets.get(k, 0):>12} {self.rows.get(k, 0):>6}" for k in range(10)
+        ]
+        return out

@@ -1,43 +1,21 @@
-"""The walk of one work unit: explore a random scene with the optimizer in the loop.
+"""How a work unit explores: a random scene walked with the optimizer in the loop.
 
-How states are sampled (paper section VII): a unit builds one ``tilted_random`` scene from its own
-seed and runs the planner's expansion from the start stance, every edge evaluated by the
-centroidal optimizer. A frontier holds the dynamically feasible states reached so far, each with
-the CoM position and velocity the optimizer returned for the transition into it, so the initial
-CoM states of the rows are those the planner really meets. Each step picks a frontier state (the
-newest, or a random one with probability ``random_expand``), generates every transition of it
-with the planner's transition model, and
+A unit builds one ``tilted_random`` scene from its own seed and runs the planner's expansion from
+the start stance, every edge solved by the centroidal optimizer (paper section VII). A frontier
+holds the feasible states reached so far, each with the CoM position and velocity the optimizer
+returned for the transition into it, so the rows start from the CoM states the planner meets.
+Each step picks a frontier state (the newest, or a random one with probability
+``random_expand``), generates its transitions with the planner's transition model, and
 
-- solves up to ``targets_per_state`` random, not yet solved candidates of the requested
-  category: each solve is a row, and each feasible one adds its child state to the frontier (so
-  the walk goes on through target transitions and wastes no solve);
-- when the state offers no unsolved target transition, solves one steering transition toward a
-  stance that does: adding a palm when the category needs more palms in contact, breaking one
-  when it needs fewer, else moving a foot.
+- solves up to ``targets_per_state`` unsolved candidates of the requested category: each solve
+  is a row, and each feasible one adds its child state to the frontier;
+- when the state offers no unsolved target, solves one steering transition toward a stance that
+  does: adding a palm when the category needs more palms in contact, breaking one when it needs
+  fewer, else moving a foot.
 
-No transition is solved twice from the same state, so the rows of a unit are distinct. With
-``dedupe`` a unit also never keeps two equal states (same stance, CoM within 1 mm and 1 mm/s:
-walks that come back to a stance, such as adding and breaking a palm at rest) and never solves
-two candidates with equal canonical features: such pairs carry the same label and only repeat
-information (without it, 22 % of category 1's rows had a twin closer than 0.01 standard
-deviations).
-
-With ``steer_patience`` a unit that has made that many steering solves in a row without reaching
-a target transition draws a new scene (next seed of the unit's own sequence) and walks on from
-its start: some scenes have walls that one palm cannot reach, and a walk there wastes its solves.
-A unit's rows may therefore come from several scenes; each row carries its ``scene_seed``.
-
-With ``walk_before_palms`` N a unit of a palm category (1-9) first walks a random 0..N foot steps
-in each scene before it solves targets or steers toward palms, so that palm transitions start
-from moving states, as in the planner: without it the walk adds its palm at the start, and palm
-categories start at a median CoM speed of 0.03-0.09 m/s where the learned planner queries them
-at 0.3-0.8 m/s (benchmarks/planner_states.py).
-
-With ``keep_steering`` steering solves are rows of their own categories
-(``UnitResult.side_rows``); without it they are the only solves not kept. ``UnitResult.solves``
-counts all solves so that a run reports the fraction that ended in the dataset.
-
-:func:`datagen.collect.collect_unit` runs a :class:`UnitCollector` and turns a crash into a fault.
+No transition is solved twice from one state. What each parameter of :class:`WalkConfig` adds
+(dedupe, scene redraws, walks before and with palms, starts in motion, kept steering rows) is
+said beside its key in conf/datagen/v4.yaml.
 """
 
 from __future__ import annotations
@@ -50,11 +28,31 @@ import numpy as np
 from datagen.faults import UnitFault, checked_solve, transition_of
 from datagen.objects import build_scene, robot_and_optimizer
 from datagen.rows import feature_key, solve_row, state_key
-from datagen.sampler import SamplerConfig
-from datagen.unit import UnitResult, UnitTask
+from planner.conf import yaml_defaults
 from planner.robot import FEET, PALMS
 from planner.transitions import TransitionModel, encode_batch
 from planner.transitions.categories import CATEGORIES
+
+
+@dataclass(frozen=True)
+@yaml_defaults("datagen/v4.yaml")
+class WalkConfig:
+    """A work unit's exploration parameters; each key, its default and what it does are in
+    conf/datagen/v4.yaml."""
+
+    rows_per_unit: int
+    max_solves_per_unit: int
+    targets_per_state: int
+    random_expand: float
+    max_com_speed: float  # [m/s]
+    scene_tries: int
+    dedupe: bool
+    steer_patience: int | None
+    keep_steering: bool
+    walk_before_palms: int
+    start_com_speed: tuple[float, float]  # (lo, hi) [m/s]
+    walk_with_palms: int
+    target_motion: float
 
 
 @dataclass
@@ -69,23 +67,27 @@ class _State:
     used: set = field(default_factory=set)  # candidate indices already solved from here
 
 
-class UnitCollector:
+class Walk:
     """One work unit's exploration: the current scene, its frontier and what has been solved.
 
     The steps draw from one random generator in a fixed order, which is what makes a unit's rows
-    a function of its seed alone.
+    a function of ``(seed, category, unit)`` alone.
+
+    Args:
+        category: the transition category whose rows the unit collects.
+        seed: the version's base seed.
+        unit: the work unit's number.
+        config: the version's bound generator config (plain JSON types).
     """
 
-    def __init__(self, task: UnitTask):
-        self.task = task
-        self.cfg = task.config
-        self.k = task.category
-        self.sampler = SamplerConfig(
+    def __init__(self, category: int, seed: int, unit: int, config: dict):
+        self.unit = unit
+        self.cfg = config
+        self.k = category
+        self.params = WalkConfig(
             **{k: v for k, v in self.cfg["datagen"].items() if k != "_target_"}
         )
-        self.rng = np.random.default_rng(
-            np.random.SeedSequence([task.seed, task.category, task.unit])
-        )
+        self.rng = np.random.default_rng(np.random.SeedSequence([seed, category, unit]))
         self.robot, self.opt = robot_and_optimizer(self.cfg)
         self.need_palms = CATEGORIES[self.k].palms_before
         self.need_walls = CATEGORIES[self.k].walls_needed
@@ -95,7 +97,7 @@ class UnitCollector:
         self.walk_steps = 0  # foot steps the current scene walks before steering toward palms
         self.held_steps = 0  # foot steps it then makes with the category's palms held
         moves_palm = CATEGORIES[self.k].moved in PALMS
-        self.walks_held = bool(self.sampler.walk_with_palms and self.need_palms and moves_palm)
+        self.walks_held = bool(self.params.walk_with_palms and self.need_palms and moves_palm)
         self.seen_states: set = set()
         self.seen_x: set = set()
         self.seen_side: set = set()
@@ -104,9 +106,9 @@ class UnitCollector:
         self.solves, self.solve_s, self.steering = 0, 0.0, 0
         self.faults: list[UnitFault] = []
 
-    def run(self) -> UnitResult:
+    def run(self) -> None:
         """Expand frontier states until the unit has its rows or has spent its solves."""
-        s = self.sampler
+        s = self.params
         self.draw_scene()
         while len(self.rows) < s.rows_per_unit and self.solves < s.max_solves_per_unit:
             if not self.frontier or (s.steer_patience and self.steering >= s.steer_patience):
@@ -122,17 +124,13 @@ class UnitCollector:
                 continue
             if not self.steer(state, walking):
                 self.frontier.pop(i)
-        t = self.task
-        return UnitResult(
-            t.unit, self.rows, self.solves, self.solve_s, self.scenes, self.side, self.faults
-        )
 
     def draw_scene(self) -> None:
         """A new scene from the unit's seed sequence (redrawn while it has too few walls for the
         category's palms), its start state as the only frontier state."""
         self.scenes += 1
         self.steering = 0
-        for _ in range(self.sampler.scene_tries):
+        for _ in range(self.params.scene_tries):
             self.scene_seed = int(self.rng.integers(2**31 - 1))
             env = build_scene(self.cfg["env"], self.scene_seed)
             if len(env.walls) >= self.need_walls:
@@ -140,15 +138,15 @@ class UnitCollector:
         self.model = TransitionModel.from_config(env, self.robot, self.cfg["transitions"])
         com = env.start_com(self.robot.com_height)
         self.frontier = [_State(env.start, com, self.start_com_vel())]
-        if self.sampler.walk_before_palms and self.k:
-            self.walk_steps = int(self.rng.integers(self.sampler.walk_before_palms + 1))
+        if self.params.walk_before_palms and self.k:
+            self.walk_steps = int(self.rng.integers(self.params.walk_before_palms + 1))
         if self.walks_held:
-            self.held_steps = int(self.rng.integers(self.sampler.walk_with_palms + 1))
+            self.held_steps = int(self.rng.integers(self.params.walk_with_palms + 1))
 
     def start_com_vel(self) -> np.ndarray:
-        """The start state's CoM velocity [m/s], world frame: at rest unless ``start_com_speed``
-        asks for motion (drawn only then, so that v3's units keep their draws)."""
-        lo, hi = (float(v) for v in self.sampler.start_com_speed)
+        """The start state's CoM velocity [m/s], world frame: at rest, drawing nothing, unless
+        ``start_com_speed`` asks for motion."""
+        lo, hi = (float(v) for v in self.params.start_com_speed)
         if hi <= 0.0:
             return np.zeros(3)
         speed, heading = self.rng.uniform(lo, hi), self.rng.uniform(-np.pi, np.pi)
@@ -157,7 +155,7 @@ class UnitCollector:
     def in_motion(self, state: _State) -> _State:
         """``state``, or with probability ``target_motion`` the same stance and CoM position
         moving at a velocity drawn as the start's; it shares the candidates solved."""
-        p = self.sampler.target_motion
+        p = self.params.target_motion
         if p <= 0.0 or self.rng.uniform() >= p:
             return state
         vel = self.start_com_vel()
@@ -169,7 +167,7 @@ class UnitCollector:
     def pick(self) -> int:
         """Index of the frontier state to expand: the newest, or with probability
         ``random_expand`` a random one (one whose walk is done, once there is one)."""
-        if self.rng.uniform() >= self.sampler.random_expand:
+        if self.rng.uniform() >= self.params.random_expand:
             return len(self.frontier) - 1
         walk = self.walk_steps
         done = [j for j, st in enumerate(self.frontier) if st.depth >= walk] if walk else []
@@ -198,7 +196,7 @@ class UnitCollector:
             return False
         idx, X = groups[self.k]
         fresh = [j for j, c in enumerate(idx) if int(c) not in state.used]
-        if self.sampler.dedupe:  # an equal canonical input was solved already: same label
+        if self.params.dedupe:  # an equal canonical input was solved already: same label
             for j in fresh:
                 if feature_key(X[j]) in self.seen_x:
                     state.used.add(int(idx[j]))
@@ -206,15 +204,15 @@ class UnitCollector:
         if not fresh:
             return False
         self.steering = 0
-        size = min(self.sampler.targets_per_state, len(fresh))
+        size = min(self.params.targets_per_state, len(fresh))
         for j in self.rng.choice(fresh, size=size, replace=False):
             c = int(idx[j])
-            if self.sampler.dedupe:
+            if self.params.dedupe:
                 self.seen_x.add(feature_key(X[j]))
             res = self.solve(state, c)
             if res is not None:
                 self.rows.append(self.row(state, c, bool(mirrored[c]), X[j], res))
-            if len(self.rows) >= self.sampler.rows_per_unit:
+            if len(self.rows) >= self.params.rows_per_unit:
                 break
         return True
 
@@ -241,7 +239,7 @@ class UnitCollector:
         c = int(self.rng.choice(want))
         res = self.solve(state, c)
         self.steering += 0 if walking else 1
-        if self.sampler.keep_steering and res is not None:
+        if self.params.keep_steering and res is not None:
             self.keep_side_row(state, c, res)
         return True
 
@@ -257,16 +255,16 @@ class UnitCollector:
         self.solve_s += res.solve_time_s
         if fault is not None:
             where = transition_of(*args, self.scene_seed)
-            self.faults.append(UnitFault(self.task.unit, "solve", fault, where))
+            self.faults.append(UnitFault(self.unit, "solve", fault, where))
             return None
-        if not (res.feasible and float(np.linalg.norm(res.com_vel)) <= self.sampler.max_com_speed):
+        if not (res.feasible and float(np.linalg.norm(res.com_vel)) <= self.params.max_com_speed):
             return res
         stance = cands.stances[c]
         held = (
             -1 if len(stance.palms) != self.need_palms else state.held + 1 if state.held >= 0 else 0
         )
         child = _State(stance, np.asarray(res.com), np.asarray(res.com_vel), state.depth + 1, held)
-        if self.sampler.dedupe:
+        if self.params.dedupe:
             key = state_key(child.stance, child.com, child.com_vel)
             if key in self.seen_states:
                 return res
@@ -282,13 +280,13 @@ class UnitCollector:
         jdx, jX = groups[j]
         x = jX[int(np.flatnonzero(jdx == c)[0])]
         key = (j, feature_key(x))
-        if self.sampler.dedupe and key in self.seen_side:
+        if self.params.dedupe and key in self.seen_side:
             return
         self.seen_side.add(key)
         self.side.setdefault(j, []).append(self.row(state, c, bool(mirrored[c]), x, res))
 
     def row(self, state: _State, c: int, mirrored: bool, x: np.ndarray, res) -> dict:
         """The shard row of the solve of candidate ``c`` of ``state``."""
-        move, unit = state.cands.moves[c], self.task.unit
+        move, unit = state.cands.moves[c], self.unit
         args = (state.stance, state.com, state.com_vel, move, mirrored, x, res)
         return solve_row(*args, scene_seed=self.scene_seed, unit=unit)

@@ -78,7 +78,7 @@ def test_entry_points_are_thin_hydra_wrappers(script: Path):
         ("planner.optimizer:OptimizerConfig", "optimizer/fast.yaml"),
         ("planner.robot:Robot", "robot/humanoid.yaml"),
         ("planner.contact_planner:PlannerParams", "planner/search.yaml"),
-        ("datagen.collect:SamplerConfig", "datagen/default.yaml"),
+        ("datagen.walk:WalkConfig", "datagen/v4.yaml"),
         ("planner.mip:MipOptions", "mip/default.yaml"),
     ],
 )

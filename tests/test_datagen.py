@@ -223,11 +223,11 @@ def _bound_and_current(version: str, overrides: list[str]) -> tuple[dict, dict]:
     return bound, json.loads(json.dumps({"seed": int(cfg.seed), **generator_config(cfg)}))
 
 
-@pytest.mark.parametrize("stage,version", [("datagen_v3", "v3"), ("datagen_v4", "v4")])
+@pytest.mark.parametrize("stage,version", [("datagen_v4", "v4")])
 def test_the_datagen_stages_resume_their_versions(stage, version):
-    """`make data` (dvc repro datagen_v3 / datagen_v4) goes on with the published version: the
-    generator config of every run of the stage's command (v4: built, then grown in place) is
-    the one the version is bound to."""
+    """`make data` (dvc repro datagen_v4) goes on with the published version: the generator
+    config of every run of the stage's command (built, then grown in place) is the one the
+    version is bound to."""
     import yaml
 
     spec = yaml.safe_load((ROOT / "dvc.yaml").read_text())
@@ -292,15 +292,21 @@ def test_a_shard_of_a_retired_format_is_refused_where_it_is_read(tmp_path, units
     assert repr(units) in str(err.value)
 
 
-#: the mechanics below are v3's sampler on v3's scenes (tests/test_datagen_v4.py: v4's additions)
-V3_GENERATOR = ("env=tilted_random", "datagen=default")
+#: the mechanics below: walks that start at rest, solve at rest and steer at once, on the
+#: ground-tilt scenes (tests/test_datagen_v4.py: the moving starts and the held palms walk)
+AT_REST = (
+    "env=tilted_random",
+    "datagen.start_com_speed=[0.0,0.0]",
+    "datagen.walk_with_palms=0",
+    "datagen.target_motion=0.0",
+)
 
 
 def _unit(category: int, *overrides: str):
-    from datagen.collect import UnitTask, collect_unit
+    from datagen.unit import UnitTask, run_unit
 
-    cfg = generator_config(config("/unused", f"category={category}", *V3_GENERATOR, *overrides))
-    return collect_unit(UnitTask(category, 0, 0, cfg))
+    cfg = generator_config(config("/unused", f"category={category}", *AT_REST, *overrides))
+    return run_unit(UnitTask(category, 0, 0, cfg))
 
 
 def test_dedupe_keeps_no_two_equal_inputs_in_a_unit():
@@ -386,13 +392,13 @@ def test_multirun_sweep_with_the_joblib_launcher(tmp_path):
 def test_fixture_rows_regenerate_exactly_from_their_bound_config():
     """Unit 0 of category 3 of the fixture (tests/data/v3), collected again from the generator
     config its shard carries, gives the same rows."""
-    from datagen.collect import UnitTask, collect_unit
+    from datagen.unit import UnitTask, run_unit
 
     (shard,) = [s for s in DatasetVersion(ROOT / "tests" / "data", "v3").shards(3) if s.source == 3]
     t = pq.read_table(shard.path)
     cfg = read_metadata(t.schema)["config"]
     stored = t.filter(pc.equal(t.column("unit"), 0))
-    res = collect_unit(UnitTask(3, int(cfg["seed"]), 0, cfg))
+    res = run_unit(UnitTask(3, int(cfg["seed"]), 0, cfg))
     assert len(res.rows) == stored.num_rows == cfg["datagen"]["rows_per_unit"]
     np.testing.assert_array_equal(
         np.array([r["x"] for r in res.rows]), np.array(stored.column("x").to_pylist())

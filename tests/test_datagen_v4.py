@@ -19,10 +19,10 @@ from tests.conftest import generate_config as config
 
 
 def _unit(category: int, *overrides: str):
-    from datagen.collect import UnitTask, collect_unit
+    from datagen.unit import UnitTask, run_unit
 
     cfg = generator_config(config("/unused", f"category={category}", *overrides))
-    return collect_unit(UnitTask(category, 0, 0, cfg)), cfg
+    return run_unit(UnitTask(category, 0, 0, cfg)), cfg
 
 
 def test_v4_scenes_reach_the_transition_models_limits():

@@ -64,23 +64,23 @@ def run_killing_a_worker(out, *overrides):
             result.append(exc)
 
     t0 = time.monotonic()  # units an earlier run queued beyond its rows may still be running
-    while ray_workers_running("collect_unit") and time.monotonic() - t0 < 60:
+    while ray_workers_running("run_unit") and time.monotonic() - t0 < 60:
         time.sleep(0.05)
     th = threading.Thread(target=target)
     th.start()
     killed = None
     while th.is_alive() and killed is None:
-        running = ray_workers_running("collect_unit")
+        running = ray_workers_running("run_unit")
         if running:
             running[0].send_signal(signal.SIGKILL)
             killed = running[0].pid
         time.sleep(0.01)
     th.join(timeout=300)
-    assert killed is not None, "no Ray worker ran collect_unit"
+    assert killed is not None, "no Ray worker ran run_unit"
     return result[0], killed
 
 
-# each scene takes a second to draw, so the worker killed while it runs collect_unit is mid-unit
+# each scene takes a second to draw, so the worker killed while it runs run_unit is mid-unit
 # (without it the kill could land as the unit returns, and nothing would be lost)
 RAY_RUN = (
     "category=4",
@@ -103,7 +103,7 @@ def test_a_killed_ray_worker_is_retried_or_the_run_names_the_lost_units(tmp_path
     want = keyed_rows(tmp_path / "local" / "v4")
     summary, pid = run_killing_a_worker(tmp_path / "retried", *RAY_RUN)
     assert summary.rows_total == 6 and keyed_rows(tmp_path / "retried" / "v4") == want
-    print(f"\nkilled Ray worker pid {pid} running collect_unit: retried, rows == local run's")
+    print(f"\nkilled Ray worker pid {pid} running run_unit: retried, rows == local run's")
     out = tmp_path / "no_retries"
     err, pid = run_killing_a_worker(out, *RAY_RUN, "ray.max_retries=0")
     assert isinstance(err, UnitsLostError), err

@@ -36,7 +36,6 @@ def project_copy(tmp_path) -> Path:
     spec = yaml.safe_load((dst / "dvc.yaml").read_text())
     spec["vars"][0].update(
         {
-            "n": 2,
             "n_v4_first": 2,
             "n_v4_second": 2,
             "n_v4_third": 2,
@@ -47,8 +46,8 @@ def project_copy(tmp_path) -> Path:
         }
     )
     (dst / "dvc.yaml").write_text(yaml.safe_dump(spec, sort_keys=False))
-    (dst / "conf" / "datagen" / "default.yaml").write_text(
-        (ROOT / "conf" / "datagen" / "default.yaml")
+    (dst / "conf" / "datagen" / "v4.yaml").write_text(
+        (ROOT / "conf" / "datagen" / "v4.yaml")
         .read_text()
         .replace("rows_per_unit: 48", "rows_per_unit: 2")
         .replace("max_solves_per_unit: 200", "max_solves_per_unit: 16")
@@ -57,7 +56,7 @@ def project_copy(tmp_path) -> Path:
 
 
 DVC = str(Path(sys.executable).parent / "dvc")
-LABEL_STAGES = ("datagen_v3", "datagen_v4")
+LABEL_STAGES = ("datagen_v4",)
 
 
 def dvc_env(project: Path) -> dict:
@@ -79,13 +78,13 @@ def init_dvc(p: Path, env: dict) -> None:
 #: a real work unit of each kind (a foot move, palms added and broken), then the modules loaded
 _LABEL_MODULES = """
 import sys
-from datagen.collect import UnitTask, collect_unit
+from datagen.unit import UnitTask, run_unit
 from datagen.run import generator_config
 from tests.conftest import generate_config
 for k in (0, 1):
     over = ("datagen.max_solves_per_unit=40", f"category={k}")
     cfg = generator_config(generate_config("/unused", *over))
-    assert collect_unit(UnitTask(k, 0, 0, cfg)).rows
+    assert run_unit(UnitTask(k, 0, 0, cfg)).rows
 for name, m in sorted(sys.modules.items()):
     if name.split(".")[0] in ("planner", "datagen") and getattr(m, "__file__", None):
         print(m.__file__)
@@ -97,9 +96,9 @@ def covered(path: str, deps: list[str]) -> bool:
 
 
 def test_label_stages_depend_on_the_label_code_only():
-    """Every module a labelling run imports is a dep of both datagen stages, and the search, the
+    """Every module a labelling run imports is a dep of the datagen stage, and the search, the
     oracles, the planner's front end and the docs are not: changing them leaves a dataset
-    valid (issue 15)."""
+    valid."""
     res = subprocess.run(
         [sys.executable, "-c", _LABEL_MODULES],
         cwd=ROOT,
@@ -156,27 +155,27 @@ def test_dvc_repro_push_pull(project_copy, tmp_path):
     names = dict(re.findall(r'(node\d+)\["([^"]+)"\]', md))
     edges = {(names[a], names[b]) for a, b in re.findall(r"(node\d+)-->(node\d+)", md)}
     assert {("datagen_v4", "train"), ("train", "report"), ("heldout_v4", "report")} <= edges, edges
-    out = sh(dvc, "repro", "datagen_v3", cwd=p, env=env)
-    assert "datagen_v3" in out
-    shard = p / "datasets" / "v3" / "category=0" / "part-00000.parquet"
+    out = sh(dvc, "repro", "datagen_v4", cwd=p, env=env)
+    assert "datagen_v4" in out
+    shard = p / "datasets" / "v4" / "category=0" / "part-00000.parquet"
     assert shard.exists() and (p / "dvc.lock").exists()
     lock = yaml.safe_load((p / "dvc.lock").read_text())
-    assert all(f"datasets/v3/category={k}" in str(lock) for k in range(10))
-    assert "up to date" in sh(dvc, "status", "datagen_v3", cwd=p, env=env).lower()
+    assert all(f"datasets/v4/category={k}" in str(lock) for k in range(10))
+    assert "up to date" in sh(dvc, "status", "datagen_v4", cwd=p, env=env).lower()
     # nothing changed: repro does not rerun the stage
-    again = sh(dvc, "repro", "datagen_v3", cwd=p, env=env)
+    again = sh(dvc, "repro", "datagen_v4", cwd=p, env=env)
     assert "didn't change, skipping" in again, again
-    sh(dvc, "push", "datagen_v3", cwd=p, env=env)
-    shutil.rmtree(p / "datasets" / "v3" / "category=0")
-    sh(dvc, "pull", "datagen_v3", cwd=p, env=env)
+    sh(dvc, "push", "datagen_v4", cwd=p, env=env)
+    shutil.rmtree(p / "datasets" / "v4" / "category=0")
+    sh(dvc, "pull", "datagen_v4", cwd=p, env=env)
     assert shard.exists()
     # a changed generator parameter makes the stage stale
     # the search and the docs are not label code: the stage stays up to date
     (p / "planner" / "search" / "ana_star.py").write_text("# another search\n")
-    assert "up to date" in sh(dvc, "status", "datagen_v3", cwd=p, env=env).lower()
-    cfg = p / "conf" / "datagen" / "default.yaml"
+    assert "up to date" in sh(dvc, "status", "datagen_v4", cwd=p, env=env).lower()
+    cfg = p / "conf" / "datagen" / "v4.yaml"
     cfg.write_text(cfg.read_text().replace("targets_per_state: 4", "targets_per_state: 3"))
-    assert "datagen_v3" in sh(dvc, "status", "datagen_v3", cwd=p, env=env)
+    assert "datagen_v4" in sh(dvc, "status", "datagen_v4", cwd=p, env=env)
 
 
 def test_make_data_rebuilds_without_a_remote_and_pulls_with_one(project_copy, tmp_path):

@@ -124,12 +124,12 @@ def test_a_rebuild_repeats_the_committed_held_out_rows(tmp_path):
 UNIT = """
 import datagen, json, numpy as np
 from datagen.blas import kernel
-from datagen.collect import UnitTask, collect_unit
+from datagen.unit import UnitTask, run_unit
 from datagen.run import generator_config
 from hydra import compose, initialize_config_dir
 with initialize_config_dir(config_dir="{conf}", version_base="1.3"):
     cfg = generator_config(compose("generate", overrides=["category=9"]))
-res = collect_unit(UnitTask(9, 0, 6, cfg))
+res = run_unit(UnitTask(9, 0, 6, cfg))
 cols = {cols}
 rows = [{{c: np.asarray(r[c]).tolist() for c in cols}} for r in res.rows]
 print(json.dumps({{"kernel": kernel(), "rows": rows}}))
