@@ -8,8 +8,8 @@ folder for each category with (a) the local executor and one worker, (b) the loc
 with all cores and (c) Ray on a local cluster with all cores; the JSON line gives (b) and (c)
 per core as a fraction of (a) (the parallel efficiency). (a) is repeated, interleaved category
 by category in the same process, with ``optimizer=<--baseline>`` (default ipopt, the previous
-default; ``none`` skips it; ``v3``: dataset v3's generator, ``env=tilted_random
-datagen=default``, with the default optimizer, which measures what v4's wider scenes and palm
+default; ``none`` skips it; ``v3``: dataset v3's generator, ``env=tilted_random`` with walks
+at rest, with the default optimizer, which measures what v4's wider scenes and palm
 walks cost against v3's; ``no_momentum``: the fast path without its momentum certificate), and
 ``--set`` overrides apply to the generator under test only. One-worker runs also report CPU
 time (time.process_time: the worker is this process), which a machine shared with other work
@@ -43,7 +43,12 @@ from planner.conf import CONF_DIR
 
 #: baselines that are a generator, not an optimizer: their overrides of conf/generate.yaml
 GENERATOR_BASELINES = {
-    "v3": ["env=tilted_random", "datagen=default"],
+    "v3": [
+        "env=tilted_random",
+        "datagen.start_com_speed=[0.0,0.0]",
+        "datagen.walk_with_palms=0",
+        "datagen.target_motion=0.0",
+    ],
     # the fast path without its linear-momentum certificate (the one dataset v4 was built with)
     "no_momentum": ["optimizer.momentum_certificate=off"],
 }
