@@ -46,6 +46,7 @@ stages:
       - datagen/executor.py
       - datagen/faults.py
       - datagen/generate.py
+      - datagen/layout.py
       - datagen/lock.py
       - datagen/objects.py
       - datagen/rows.py
@@ -101,8 +102,8 @@ stages:
       - datasets/v4/category=9:
           persist: true
 
-  # v4's validation and test rows (datagen.split.scene_parts), committed in git (cache: false) so
-  # that the reports run on a fresh clone without the training rows.
+  # v4's validation and test rows (datagen.split.scene_parts), one folder per split, committed in
+  # git (cache: false) so that the reports run on a fresh clone without the training rows.
   heldout_v4:
     cmd: python datagen/heldout.py datasets/v4 datasets/v4-heldout
     deps:
@@ -117,6 +118,8 @@ stages:
       - datasets/v4/category=8
       - datasets/v4/category=9
       - datagen/heldout.py
+      - datagen/layout.py
+      - datagen/schema.py
       - datagen/split.py
     params:
       - conf/train/default.yaml:

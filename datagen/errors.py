@@ -8,6 +8,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 
+from datagen.layout import MANIFEST
 from planner.errors import ConfigError, DyncontactError
 
 
@@ -54,7 +55,7 @@ class VerifyError(DatasetError):
         self.problems = list(problems)
         lines = "\n".join(f"  {f}: {why}" for f, why in self.problems)
         super().__init__(
-            f"{version_dir}: {len(self.problems)} file(s) disagree with manifest.json:\n{lines}\n"
+            f"{version_dir}: {len(self.problems)} file(s) disagree with {MANIFEST}:\n{lines}\n"
             "See datasets/README.md, 'Verifying and recovering'."
         )
 

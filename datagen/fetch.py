@@ -23,6 +23,7 @@ from pathlib import Path
 import pyarrow.parquet as pq
 
 from datagen.blas import PINNED_CORETYPE
+from datagen.layout import MANIFEST, shard_files
 from datagen.roundoff import RTOL, roundoff_problems
 from datagen.verify import listed_shards, verify_version
 
@@ -83,7 +84,7 @@ def fetch(
 ) -> int:
     """Pull or rebuild ``stage``, then check ``version_dir`` (relative to ``root``); exit status.
     A rebuild prints its progress every ``every_s`` seconds (:func:`rebuild`)."""
-    manifest = root / version_dir / "manifest.json"
+    manifest = root / version_dir / MANIFEST
     committed = json.loads(manifest.read_text()) if manifest.exists() else None
     names = remotes(root)
     if names:
@@ -111,7 +112,7 @@ def rows_on_disk(version_dir: Path) -> int:
     """Rows of the complete shards in ``version_dir`` (their Parquet footers; a shard being
     written is a temporary file until it is complete)."""
     rows = 0
-    for path in version_dir.glob("category=*/part-*.parquet"):
+    for path in shard_files(version_dir):
         try:
             rows += pq.ParquetFile(path).metadata.num_rows
         except Exception:  # replaced or removed while read: counted at the next look
@@ -161,9 +162,9 @@ def check(
     """
     problems = [f"{f}: {why}" for f, why in verify_version(version_dir)]
     if committed is None:
-        print(f"{version_dir}: no committed manifest.json; checked against the rebuilt one only")
+        print(f"{version_dir}: no committed {MANIFEST}; checked against the rebuilt one only")
     else:
-        current = json.loads((version_dir / "manifest.json").read_text())
+        current = json.loads((version_dir / MANIFEST).read_text())
         diffs = manifest_differences(committed, current, key)
         if diffs and not problems and key == "labels_sha256" and not pinned(current):
             heldout_dir = heldout_dir or version_dir.with_name(f"{version_dir.name}-heldout")
@@ -185,7 +186,7 @@ def check(
             print(kernel_hint(current), file=sys.stderr)
         print(f"{version_dir}: {len(problems)} problem(s); see datasets/README.md", file=sys.stderr)
         return 1
-    rows = json.loads((version_dir / "manifest.json").read_text())["rows"]
+    rows = json.loads((version_dir / MANIFEST).read_text())["rows"]
     print(f"{version_dir}: {rows} rows, every shard as in the committed manifest ({key}, rows)")
     return 0
 

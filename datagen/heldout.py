@@ -1,11 +1,13 @@
 """``python datagen/heldout.py datasets/v4 datasets/v4-heldout``: v4's validation and test rows.
 
 Keeps, shard by shard, the rows of the scenes that :func:`datagen.split.scene_parts` puts on the
-validation or test side, with each shard's schema and metadata, and writes a manifest of its own
-(which the loaders verify) and ``heldout.json`` (the source version, its manifest's sha256, the
-split). The Fig. 9 report, the zoo leaderboard and the planner-state comparisons then run on a
-fresh clone that has these rows in git and not the training rows. The fractions and the split
-seed default to conf/train/default.yaml's, so the rows are those a training run holds out.
+validation or test side, one folder per split (``split=val``, ``split=test``: datagen.layout),
+with each shard's metadata; ``x`` is stored as a variable-length list (the same values) so that
+every category's rows share one schema and load as one table. It writes a manifest of its own
+(which the loaders verify) and ``_heldout.json`` (the source version, its manifest's sha256, the
+split). The reports then run on a fresh clone that has these rows in git and not the training
+rows. The fractions and the split seed default to conf/train/default.yaml's, so the rows are
+those a training run holds out.
 """
 
 from __future__ import annotations
@@ -17,10 +19,11 @@ from pathlib import Path
 
 import pyarrow.parquet as pq
 
+from datagen import layout
 from datagen.errors import DatasetError
-from datagen.schema import with_labels_sha256
+from datagen.schema import with_labels_sha256, with_shared_x
 from datagen.shards import DatasetVersion
-from datagen.split import heldout_mask
+from datagen.split import PARTS, scene_parts
 from datagen.verify import sha256
 from planner.atomic import atomic_path, write_text
 from planner.conf import defaults
@@ -43,32 +46,34 @@ def export_heldout(src: str | Path, dst: str | Path, fractions=None, seed=None) 
     fractions, seed = tuple(fractions or f0), s0 if seed is None else int(seed)
     store = DatasetVersion(src.parent, src.name)
     if not store.manifest_path.exists():
-        raise DatasetError(f"{src}: no manifest.json (build the version first: make data)")
+        raise DatasetError(f"{src}: no {layout.MANIFEST} (build the version first: make data)")
     out = DatasetVersion(dst.parent, dst.name)
-    for old in out.dir.glob("category=*/part-*.parquet"):  # a previous export's shards
+    for old in layout.shard_files(out.dir):  # a previous export's shards
         old.unlink()
     rows = {}
     for k in store.categories():
         rows[k] = 0
         for shard in store.shards(k, current=True):
             t = pq.read_table(shard.path)
-            keep = t.filter(heldout_mask(t.column("scene_seed").to_numpy(), fractions, seed))
-            if keep.num_rows == 0:
-                continue
-            keep = with_labels_sha256(keep.replace_schema_metadata(t.schema.metadata))
-            path = out.category_dir(k) / shard.path.name
-            path.parent.mkdir(parents=True, exist_ok=True)
-            with atomic_path(path) as tmp:
-                pq.write_table(keep, tmp, compression="zstd")
-            rows[k] += keep.num_rows
+            parts = scene_parts(t.column("scene_seed").to_numpy(), fractions, seed)
+            for split in layout.SPLITS:
+                keep = t.filter(parts == PARTS.index(split))
+                if keep.num_rows == 0:
+                    continue
+                keep = keep.replace_schema_metadata(t.schema.metadata)
+                keep = with_labels_sha256(with_shared_x(keep))
+                path = layout.category_dir(out.dir, k, split) / shard.path.name
+                with atomic_path(path) as tmp:
+                    pq.write_table(keep, tmp, compression="zstd")
+                rows[k] += keep.num_rows
     out.write_manifest(store.stored_config())
     info = {
         "source": src.name,
         "source_manifest_sha256": sha256(store.manifest_path),
-        "split": {"fractions": list(fractions), "seed": seed, "parts": ["val", "test"]},
+        "split": {"fractions": list(fractions), "seed": seed, "parts": list(layout.SPLITS)},
         "rows": {str(k): n for k, n in rows.items()},
     }
-    write_text(out.dir / "heldout.json", json.dumps(info, indent=1) + "\n")
+    write_text(out.dir / layout.HELDOUT_INFO, json.dumps(info, indent=1) + "\n")
     return rows
 
 

@@ -19,7 +19,8 @@ import numpy as np
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from datagen.split import heldout_mask
+from datagen import layout
+from datagen.split import PARTS, scene_parts
 from datagen.verify import listed_shards
 
 #: tolerances of the floating-point columns, far above round-off and far below a label's meaning
@@ -73,28 +74,30 @@ def roundoff_problems(version_dir: Path, committed: dict, heldout_dir: Path) -> 
     Args:
         version_dir: the rebuilt version (its manifest rebuilt from its shards).
         committed: the manifest committed in git.
-        heldout_dir: the committed held-out rows of that version (with ``heldout.json``).
+        heldout_dir: the committed held-out rows of that version (with ``_heldout.json``).
     """
-    current = json.loads((version_dir / "manifest.json").read_text())
+    current = json.loads((version_dir / layout.MANIFEST).read_text())
     a, b = shard_counts(current), shard_counts(committed)
     problems = [
         f"{f}: rows, feasible {a.get(f)} != committed {b[f]}" for f in sorted(b) if a.get(f) != b[f]
     ]
     problems += [f"{f}: not in the committed manifest" for f in sorted(set(a) - set(b))]
-    info_path = heldout_dir / "heldout.json"
+    info_path = heldout_dir / layout.HELDOUT_INFO
     if not info_path.exists():
-        return [*problems, f"{heldout_dir}: no heldout.json (no committed rows to compare)"], 0
+        why = f"no {layout.HELDOUT_INFO} (no committed rows to compare)"
+        return [*problems, f"{heldout_dir}: {why}"], 0
     split = json.loads(info_path.read_text())["split"]
     compared = 0
-    for path in sorted(heldout_dir.glob("category=*/part-*.parquet")):
+    for path in layout.shard_files(heldout_dir):
         name = str(path.relative_to(heldout_dir))
-        src = version_dir / name
+        src = layout.category_dir(version_dir, layout.category_of(path)) / path.name
         if not src.exists():
             problems.append(f"{name}: the rebuild has no such shard")
             continue
         t = pq.read_table(src)
-        mask = heldout_mask(t.column("scene_seed").to_numpy(), split["fractions"], split["seed"])
+        parts = scene_parts(t.column("scene_seed").to_numpy(), split["fractions"], split["seed"])
         old = pq.read_table(path)
-        problems += table_problems(t.filter(mask), old, name)
+        new = t.filter(parts == PARTS.index(layout.split_of(path)))
+        problems += table_problems(new, old, name)
         compared += old.num_rows
     return problems, compared

@@ -109,6 +109,19 @@ def with_labels_sha256(table: pa.Table) -> pa.Table:
     return table.replace_schema_metadata(meta)
 
 
+def with_shared_x(table: pa.Table) -> pa.Table:
+    """``table`` with ``x`` as a variable-length list of the same float32 values, the one type
+    that the rows of every category share (a fixed-size list has the category's size in its
+    type, so the categories of a version do not load as one table)."""
+    i = table.schema.get_field_index("x")
+    field = table.schema.field(i)
+    if not pa.types.is_fixed_size_list(field.type):
+        return table
+    shared = pa.list_(field.type.value_field)
+    out = table.set_column(i, field.with_type(shared), table.column(i).cast(shared))
+    return out.replace_schema_metadata(table.schema.metadata)
+
+
 def read_metadata(schema: pa.Schema) -> dict:
     """Decode :func:`shard_metadata` from a Parquet file's schema."""
     raw = {k.decode(): v.decode() for k, v in (schema.metadata or {}).items()}

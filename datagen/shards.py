@@ -1,13 +1,13 @@
-"""A dataset version on disk: Hive-style Parquet shards per category plus a manifest.
+"""A dataset version on disk: Hive-style Parquet shards per category plus a manifest
+(datagen.layout says where each file is).
 
-Layout: ``<out_dir>/<version>/category=<k>/part-<nnnnn>.parquet`` and
-``<out_dir>/<version>/manifest.json``. Shards are written to a temporary file and renamed, so a
-stopped run never leaves a partial shard. Each shard records the range of work units it holds,
-which is what resuming relies on; the manifest is a summary rebuilt from the shards under the
-version lock, in the same hold as the rename (several categories may be generated at once into
-one version), so that a reader holding the lock never sees a shard the manifest does not list.
-A run killed between the rename and the manifest leaves a stale manifest, which the next run
-rebuilds (:meth:`DatasetVersion.recover`).
+Shards are written to a temporary file and renamed, so a stopped run never leaves a partial
+shard. Each shard records the range of work units it holds, which is what resuming relies on;
+the manifest is a summary rebuilt from the shards under the version lock, in the same hold as
+the rename (several categories may be generated at once into one version), so that a reader
+holding the lock never sees a shard the manifest does not list. A run killed between the rename
+and the manifest leaves a stale manifest, which the next run rebuilds
+(:meth:`DatasetVersion.recover`).
 """
 
 from __future__ import annotations
@@ -21,7 +21,7 @@ from pathlib import Path
 
 import pyarrow.parquet as pq
 
-from datagen import blas
+from datagen import blas, layout
 from datagen.errors import ConfigMismatchError, DatasetError
 from datagen.lock import writer_lock
 from datagen.schema import (
@@ -32,7 +32,7 @@ from datagen.schema import (
     with_labels_sha256,
 )
 from datagen.validate import validate_values
-from datagen.verify import TEMPORARY_GLOBS, sha256, verify_category
+from datagen.verify import sha256, verify_category
 from planner.atomic import atomic_path, write_text
 
 
@@ -83,17 +83,18 @@ class DatasetVersion:
 
     Args:
         root: the datasets folder (``out_dir``).
-        version: version name, e.g. ``v3``.
+        version: version name, e.g. ``v4``.
     """
 
     def __init__(self, root: str | Path, version: str):
         self.root = Path(root)
         self.version = version
         self.dir = self.root / version
-        self.manifest_path = self.dir / "manifest.json"
+        self.manifest_path = self.dir / layout.MANIFEST
 
     def category_dir(self, category: int) -> Path:
-        return self.dir / f"category={category}"
+        """The folder a run writes ``category``'s shards to."""
+        return layout.category_dir(self.dir, category)
 
     @contextmanager
     def lock(self):
@@ -118,7 +119,7 @@ class DatasetVersion:
         if current:
             verify_category(self.dir, category)
         out = []
-        for path in sorted(self.category_dir(category).glob("part-*.parquet")):
+        for path in layout.shard_files(self.dir, category):
             try:
                 f = pq.ParquetFile(path)
                 meta = read_metadata(f.schema_arrow)
@@ -141,15 +142,14 @@ class DatasetVersion:
         return out
 
     def categories(self) -> list[int]:
-        return sorted(int(p.name.split("=")[1]) for p in self.dir.glob("category=*") if p.is_dir())
+        return layout.categories(self.dir)
 
     def stored_config(self) -> dict | None:
         """The generator config this version is bound to (None for a new version)."""
         if self.manifest_path.exists():
             return json.loads(self.manifest_path.read_text())["config"]
-        for k in self.categories():
-            for path in sorted(self.category_dir(k).glob("part-*.parquet")):
-                return read_metadata(pq.ParquetFile(path).schema_arrow)["config"]
+        for path in layout.shard_files(self.dir):
+            return read_metadata(pq.ParquetFile(path).schema_arrow)["config"]
         return None
 
     def check_config(self, config: Mapping) -> None:
@@ -227,7 +227,7 @@ class DatasetVersion:
         return gone
 
     def write_manifest(self, config: Mapping | None = None) -> dict:
-        """Rebuild manifest.json from the shards on disk (under the version lock)."""
+        """Rebuild the manifest from the shards on disk (under the version lock)."""
         with self.lock():
             return self._rebuild_manifest(config)
 
@@ -267,6 +267,13 @@ class DatasetVersion:
             "categories": cats,
             "config": config,
         }
+        split_rows: dict[str, int] = {}
+        for entry in (e for c in cats.values() for e in c["shards"]):
+            if (split := layout.split_of(entry["file"])) is not None:
+                split_rows[split] = split_rows.get(split, 0) + entry["rows"]
+        if split_rows:  # held-out rows: the rows of each split folder
+            order = sorted(split_rows, key=layout.split_rank)
+            manifest["splits"] = {k: {"rows": split_rows[k]} for k in order}
         write_text(self.manifest_path, json.dumps(manifest, indent=1, sort_keys=False))
         return manifest
 
@@ -283,17 +290,17 @@ class DatasetVersion:
         that does not list exactly the shards on disk. Returns what was done."""
         done = []
         with self.lock():
-            for pattern in TEMPORARY_GLOBS:
+            for pattern in layout.TEMPORARY_GLOBS:
                 for p in self.dir.glob(pattern):
                     p.unlink()
                     done.append(f"removed {p.relative_to(self.dir)}")
             if self._manifest_is_stale():
                 self._rebuild_manifest()
-                done.append("rebuilt manifest.json, which did not list the shards on disk")
+                done.append(f"rebuilt {layout.MANIFEST}, which did not list the shards on disk")
         return done
 
     def _manifest_is_stale(self) -> bool:
-        on_disk = {str(p.relative_to(self.dir)) for p in self.dir.glob("category=*/part-*.parquet")}
+        on_disk = {str(p.relative_to(self.dir)) for p in layout.shard_files(self.dir)}
         if not self.manifest_path.exists():
             return bool(on_disk)
         manifest = json.loads(self.manifest_path.read_text())

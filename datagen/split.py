@@ -1,10 +1,9 @@
 """Which side of the train/validation/test split a scene is on, from its seed alone.
 
-Dataset v4's split (models.data.split_by_scene for v4, and datagen/heldout.py, which commits
-v4's validation and test rows): a scene's part is a hash of its ``scene_seed`` and the split
-seed, so it does not depend on which other scenes a category holds, and the held-out rows of a
-full build are exactly the validation and test rows a training run on it sees. v3 keeps its
-shuffle of the category's scenes (models.data.split_by_scene without a version).
+A scene's part is a hash of its ``scene_seed`` and the split seed, so it does not depend on
+which other scenes a category holds, and the held-out rows of a full build (datagen/heldout.py)
+are exactly the validation and test rows a training run on it sees
+(models.data.split_by_scene).
 """
 
 from __future__ import annotations
@@ -14,9 +13,10 @@ from collections.abc import Sequence
 import numpy as np
 
 from datagen.errors import DatasetError
+from datagen.layout import SPLITS
 
 #: the parts, in the order of the fractions
-PARTS = ("train", "val", "test")
+PARTS = ("train", *SPLITS)
 
 _MASK = np.uint64(0xFFFFFFFFFFFFFFFF)
 
@@ -50,8 +50,3 @@ def scene_parts(
     u = (h >> np.uint64(11)).astype(np.float64) / float(1 << 53)  # uniform in [0, 1)
     edges = np.cumsum(f[:2]) / f.sum()
     return np.searchsorted(edges, u, side="right").astype(np.int8)
-
-
-def heldout_mask(scene_seed: np.ndarray, fractions=(0.8, 0.1, 0.1), seed: int = 0) -> np.ndarray:
-    """Rows of validation and test scenes (what datasets/v4-heldout commits)."""
-    return scene_parts(scene_seed, fractions, seed) > 0

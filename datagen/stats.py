@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 import pyarrow.parquet as pq
 
+from datagen.layout import MANIFEST
 from datagen.shards import DatasetVersion
 from datagen.verify import read_manifest, verify_version
 from planner.tables import markdown
@@ -30,7 +31,7 @@ def summarize(version_dir: str | Path) -> list[dict]:
         if not shards:
             continue
         t = pq.read_table(
-            store.category_dir(k),
+            [s.path for s in shards],
             columns=["feasible", "solve_ms", "iterations", "scene_seed", "objective", "com_vel"],
         )
         ms = t.column("solve_ms").to_numpy()
@@ -95,21 +96,21 @@ def verify(version_dir: str | Path) -> int:
         bad = len({f for f, _ in problems})
         print(f"{version_dir}: {bad} bad file(s); see datasets/README.md", file=sys.stderr)
         return 1
-    if not (Path(version_dir) / "manifest.json").exists():
+    if not (Path(version_dir) / MANIFEST).exists():
         print(f"{version_dir}: no shards yet")
         return 0
     m = read_manifest(Path(version_dir))
     shards = sum(len(c["shards"]) for c in m["categories"].values())
     print(
         f"{version_dir}: {shards} shards in {len(m['categories'])} categories, {m['rows']} rows: "
-        "every shard readable, valid and as in manifest.json (sha256, rows)"
+        f"every shard readable, valid and as in {MANIFEST} (sha256, rows)"
     )
     return 0
 
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("version_dir", help="a dataset version folder, e.g. datasets/v3")
+    ap.add_argument("version_dir", help="a dataset version folder, e.g. datasets/v4")
     ap.add_argument("--verify", action="store_true", help="check the shards against the manifest")
     args = ap.parse_args(argv)
     if not Path(args.version_dir).is_dir():

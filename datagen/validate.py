@@ -1,8 +1,8 @@
 """Validation of one shard's content, shared by the writer and every reader.
 
 A shard is refused, naming the file, the field and the value, when it is not a Parquet file of
-the current format (``dyncontact.schema``, objective units), belongs to another category, lacks
-a column, has an input ``x`` of another size (or other feature names) than its category's, or
+the current format (datagen.schema.require_current), belongs to another category, lacks a
+column, has an input ``x`` of another size (or other feature names) than its category's, or
 holds a non-finite input or label: ``x`` must be finite in every row, and ``objective``,
 ``com`` and ``com_vel`` finite in every feasible row (they are null in infeasible rows).
 """
@@ -50,11 +50,10 @@ def validate_shard(path: Path | str, category: int) -> dict:
     missing = [c for c in COLUMNS if c not in schema.names]
     if missing:
         raise ShardError(path, "columns", f"missing {missing}", f"all of {list(COLUMNS)}")
-    size = getattr(schema.field("x").type, "list_size", None)
-    if size != FEATURE_DIMS[category]:
-        raise ShardError(
-            path, "x", f"of size {size}", f"{FEATURE_DIMS[category]} for category {category}"
-        )
+    x_type = schema.field("x").type
+    shared = pa.types.is_list(x_type)  # held-out rows: datagen.schema.with_shared_x
+    if not shared:
+        _check_size(path, category, getattr(x_type, "list_size", None))
     if meta["feature_names"] != feature_names(category):
         raise ShardError(
             path, "dyncontact.feature_names", "not the category's", str(feature_names(category))
@@ -63,8 +62,20 @@ def validate_shard(path: Path | str, category: int) -> dict:
         table = f.read(columns=["x", "feasible", *LABELS])
     except Exception as exc:
         raise ShardError(path, "file", f"unreadable ({exc})", "a Parquet shard") from None
+    if shared and table.num_rows:
+        sizes = sorted(set(pc.list_value_length(table.column("x")).to_pylist()), key=str)
+        _check_size(path, category, sizes[0] if len(sizes) == 1 else sizes)
     validate_values(table, path)
     return meta
+
+
+def _check_size(path: Path, category: int, size) -> None:
+    """Refuse an input ``x`` of another size than the category's (of a variable-length ``x``:
+    the sizes of its rows)."""
+    if size != FEATURE_DIMS[category]:
+        raise ShardError(
+            path, "x", f"of size {size}", f"{FEATURE_DIMS[category]} for category {category}"
+        )
 
 
 def _metadata(path: Path, schema: pa.Schema) -> dict:

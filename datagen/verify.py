@@ -1,11 +1,11 @@
 """A dataset version checked against its manifest, and compared with another row for row.
 
-``manifest.json`` lists every shard with its row count and sha256. :func:`verify_version` (what
-``python datagen/stats.py --verify`` runs) names every file that disagrees: a shard that is
-missing, truncated or altered (sha256, row count), unreadable or invalid
-(:func:`datagen.validate.validate_shard`), a shard file the manifest does not list (an extra
-one), and a temporary file a stopped run left. :func:`verify_category` is the loaders' check of
-one category.
+The manifest (``_manifest.json``) lists every shard with its row count and sha256.
+:func:`verify_version` (what ``python datagen/stats.py --verify`` runs) names every file that
+disagrees: a shard that is missing, truncated or altered (sha256, row count), unreadable or
+invalid (:func:`datagen.validate.validate_shard`), a shard file the manifest does not list (an
+extra one), and a temporary file a stopped run left. :func:`verify_category` is the loaders'
+check of one category.
 
 The row key (:func:`keyed_rows`) is ``(category, source category, unit, index)``: the folder a
 row is in, the category whose run produced it (``dyncontact.source_category``), its work unit,
@@ -24,11 +24,9 @@ from pathlib import Path
 import pyarrow.parquet as pq
 
 from datagen.errors import DatasetError, ShardError, VerifyError
+from datagen.layout import MANIFEST, TEMPORARY_GLOBS, category_of, shard_files
 from datagen.schema import DATASET_SCHEMA, read_metadata
 from datagen.validate import validate_shard
-
-#: temporary files of a write in progress (datagen.shards): none is left once a run has ended
-TEMPORARY_GLOBS = ("category=*/.part-*.tmp", ".manifest.json.*.tmp")
 
 
 def sha256(path: Path) -> str:
@@ -45,16 +43,16 @@ def read_manifest(version_dir: Path) -> dict:
     Raises:
         VerifyError: it is missing, unreadable, or of another dataset schema.
     """
-    path = Path(version_dir) / "manifest.json"
+    path = Path(version_dir) / MANIFEST
     try:
         manifest = json.loads(path.read_text())
     except FileNotFoundError:
-        raise VerifyError(version_dir, [("manifest.json", "missing")]) from None
+        raise VerifyError(version_dir, [(MANIFEST, "missing")]) from None
     except (OSError, ValueError) as exc:
-        raise VerifyError(version_dir, [("manifest.json", f"unreadable ({exc})")]) from None
+        raise VerifyError(version_dir, [(MANIFEST, f"unreadable ({exc})")]) from None
     if manifest.get("schema") != DATASET_SCHEMA:
         why = f"schema {manifest.get('schema')!r}, expected {DATASET_SCHEMA!r}"
-        raise VerifyError(version_dir, [("manifest.json", why)])
+        raise VerifyError(version_dir, [(MANIFEST, why)])
     return manifest
 
 
@@ -97,8 +95,8 @@ def verify_version(version_dir: Path | str) -> list[tuple[str, str]]:
     """Every file of a version that disagrees with its manifest, as ``(file, why)``; empty when
     the version is sound (see the module doc)."""
     d = Path(version_dir)
-    on_disk = {str(p.relative_to(d)) for p in d.glob("category=*/part-*.parquet")}
-    if not on_disk and not (d / "manifest.json").exists():
+    on_disk = {str(p.relative_to(d)) for p in shard_files(d)}
+    if not on_disk and not (d / MANIFEST).exists():
         return []  # a version without a shard yet: nothing to disagree
     try:
         manifest = read_manifest(d)
@@ -107,7 +105,7 @@ def verify_version(version_dir: Path | str) -> list[tuple[str, str]]:
     listed = listed_shards(manifest)
     problems = []
     for file in sorted(on_disk | set(listed)):
-        category = listed[file][0] if file in listed else int(file.split("/")[0].split("=")[1])
+        category = listed[file][0] if file in listed else category_of(file)
         entry = listed[file][1] if file in listed else None
         problems += [(file, why) for why in shard_problems(d, file, category, entry)]
     for pattern in TEMPORARY_GLOBS:
@@ -116,7 +114,7 @@ def verify_version(version_dir: Path | str) -> list[tuple[str, str]]:
         ]
     total = sum(e["rows"] for _, e in listed.values())
     if manifest.get("rows") != total:
-        problems.append(("manifest.json", f"rows {manifest.get('rows')}, its shards hold {total}"))
+        problems.append((MANIFEST, f"rows {manifest.get('rows')}, its shards hold {total}"))
     return problems
 
 
@@ -132,7 +130,7 @@ def verify_category(version_dir: Path | str, category: int) -> list[Path]:
             or altered (names every such file).
     """
     d = Path(version_dir)
-    files = sorted((d / f"category={category}").glob("part-*.parquet"))
+    files = shard_files(d, category)
     for path in files:
         validate_shard(path, category)
     listed = {f: e for f, (k, e) in listed_shards(read_manifest(d)).items() if k == category}
@@ -161,7 +159,7 @@ def keyed_rows(version_dir: Path | str, drop=("solve_ms",)) -> dict[tuple, dict]
 
 
 def _shard_rows(d: Path, drop) -> Iterator[tuple[dict, list[dict]]]:
-    for path in sorted(d.glob("category=*/part-*.parquet")):
+    for path in shard_files(d):
         try:
             t = pq.read_table(path)
         except Exception as exc:

@@ -17,6 +17,7 @@ import torch
 from torch.utils.data import DataLoader, TensorDataset
 
 from datagen.errors import DatasetError
+from datagen.layout import category_dir, shard_files
 from datagen.schema import read_metadata
 from datagen.split import scene_parts
 from datagen.verify import verify_category
@@ -75,8 +76,8 @@ def load_category(data_dir: str | Path, category: int) -> CategoryData:
         DatasetError: the shards are of a retired dataset format (names the command that
             builds the current one).
     """
-    d = Path(data_dir) / f"category={category}"
-    files = sorted(d.glob("part-*.parquet"))
+    d = category_dir(data_dir, category)
+    files = shard_files(data_dir, category)  # a held-out version: every split's
     if not files:
         raise NoShardsError(
             f"{d}: no shards of category {category} (generate them with "

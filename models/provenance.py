@@ -3,7 +3,7 @@ checked to be one build for every category when a bundle is assembled.
 
 A dataset version names a generator (``v4``), not a build: v4 was built at n = 6,000 and grown
 to 12,000, 24,000 and 48,000 in place, and each zoo version is trained on one of those. The
-manifest (``datasets/<version>/manifest.json``) lists every shard with its sha256, so its hash
+manifest (``datasets/<version>/_manifest.json``) lists every shard with its sha256, so its hash
 names the build, and the hash of one category's entry names the rows that category trained on.
 Both are hashes of canonical JSON, so re-indenting a manifest changes neither.
 """
@@ -14,9 +14,9 @@ import hashlib
 import json
 from pathlib import Path
 
+from datagen.layout import MANIFEST
 from planner.errors import DyncontactError
 
-MANIFEST = "manifest.json"
 FIELDS = ("manifest_sha256", "category_sha256", "manifest_rows", "category_rows")
 
 

@@ -40,7 +40,7 @@ models:
   held_out:
     split: test
     data: datasets/v4-heldout
-    manifest_sha256: 615747610033de1e6fed6f1f7058923e98866b263c618fca7d033239e8faa508
+    manifest_sha256: 111313cc518c60ba575b4bf6610815966422914716f4514dd26c1b841b89a124
     manifest_rows: 201324
     categories:
       0:
@@ -166,7 +166,7 @@ models:
   validation:
     split: val
     data: datasets/v4-heldout
-    manifest_sha256: 615747610033de1e6fed6f1f7058923e98866b263c618fca7d033239e8faa508
+    manifest_sha256: 111313cc518c60ba575b4bf6610815966422914716f4514dd26c1b841b89a124
     manifest_rows: 201324
     categories:
       0:

@@ -34,6 +34,7 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 import numpy as np
 import pyarrow.parquet as pq
 
+from datagen.layout import shard_files
 from datagen.rows import row_problem
 from models.metrics import MOVING
 from models.resolve import resolve_model
@@ -135,7 +136,7 @@ def main() -> None:
     out = {}
     for k in [int(c) for c in args.categories.split(",") if c]:
         val = set(bundle.meta["categories"][str(k)]["split"]["val_scenes"])
-        table = pq.read_table(Path(args.data) / f"category={k}").to_pylist()
+        table = pq.read_table(shard_files(args.data, k)).to_pylist()
         rows = [r for r in table if r["feasible"] and r["scene_seed"] in val]
         speed = np.array([np.linalg.norm(r["com_vel_world"]) for r in rows])
         rng = np.random.default_rng(args.seed)

@@ -10,6 +10,7 @@ import pyarrow.parquet as pq
 import pytest
 
 from datagen.errors import ConfigMismatchError, DatasetError
+from datagen.layout import MANIFEST
 from datagen.run import generator_config, run
 from datagen.schema import read_metadata
 from datagen.shards import DatasetVersion, config_differences, flatten, sha256
@@ -41,7 +42,7 @@ def test_shards_are_self_describing_and_labels_real(tmp_path):
     feet_mean = 0.5 * (x[:, 0:3] + x[:, 6:9])
     assert np.allclose(feet_mean[:, :2], 0.0, atol=1e-5)
     assert len(np.unique(x, axis=0)) == len(x)  # no transition is labelled twice
-    manifest = json.loads((v / "manifest.json").read_text())
+    manifest = json.loads((v / MANIFEST).read_text())
     shards = manifest["categories"]["0"]["shards"]
     assert manifest["categories"]["0"]["rows"] == 10
     assert all(sha256(v / sh["file"]) == sh["sha256"] for sh in shards)
@@ -219,7 +220,7 @@ def _bound_and_current(version: str, overrides: list[str]) -> tuple[dict, dict]:
     with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
         cfg = compose("generate", overrides=overrides)
     assert cfg.version == version
-    bound = json.loads((ROOT / "datasets" / version / "manifest.json").read_text())["config"]
+    bound = json.loads((ROOT / "datasets" / version / MANIFEST).read_text())["config"]
     return bound, json.loads(json.dumps({"seed": int(cfg.seed), **generator_config(cfg)}))
 
 
@@ -239,7 +240,7 @@ def test_the_datagen_stages_resume_their_versions(stage, version):
         bound, current = _bound_and_current(version, overrides)
         assert config_differences(bound, current) == {}, overrides
     if stage == "datagen_v4":  # the last run's n is the version's n
-        manifest = json.loads((ROOT / "datasets" / version / "manifest.json").read_text())
+        manifest = json.loads((ROOT / "datasets" / version / MANIFEST).read_text())
         n = int(next(o for o in runs[-1] if o.startswith("n=")).split("=")[1])
         assert min(c["rows"] for c in manifest["categories"].values()) == n
 
@@ -381,7 +382,7 @@ def test_multirun_sweep_with_the_joblib_launcher(tmp_path):
         timeout=300,
     )
     assert res.returncode == 0, res.stderr[-2000:]
-    manifest = json.loads((tmp_path / V / "manifest.json").read_text())
+    manifest = json.loads((tmp_path / V / MANIFEST).read_text())
     own = {k: v["rows"] - v["rows_from_other_runs"] for k, v in manifest["categories"].items()}
     assert {k: n for k, n in own.items() if n} == {"0": 3, "4": 3}
     # two concurrent runs added steering rows to shared folders without clashing

@@ -24,10 +24,11 @@ import pyarrow.parquet as pq
 import pytest
 
 from datagen.errors import LockHeldError, RunConfigError, ShardError, UnitsLostError, VerifyError
+from datagen.layout import MANIFEST, TEMPORARY_GLOBS
 from datagen.lock import process_exists
 from datagen.run import run
 from datagen.shards import DatasetVersion
-from datagen.verify import TEMPORARY_GLOBS, keyed_rows, sha256, verify_version
+from datagen.verify import keyed_rows, sha256, verify_version
 from tests.conftest import DATAGEN_SMALL, ROOT
 from tests.conftest import generate_config as config
 
@@ -319,7 +320,7 @@ def test_optimizer_faults_and_crashed_units_are_recorded_and_the_run_goes_on(tmp
 def reseal(version_dir: Path, file: str) -> None:
     """Update the manifest entry of ``file`` to its new sha256 and rows (a consistent version
     with bad content, as another program could write)."""
-    path = version_dir / "manifest.json"
+    path = version_dir / MANIFEST
     m = json.loads(path.read_text())
     for cat in m["categories"].values():
         for sh in cat["shards"]:

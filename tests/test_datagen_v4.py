@@ -9,6 +9,7 @@ import numpy as np
 import pyarrow.parquet as pq
 
 from datagen.heldout import export_heldout
+from datagen.layout import HELDOUT_INFO, MANIFEST
 from datagen.run import generator_config, run
 from datagen.schema import labels_sha256
 from datagen.split import scene_parts
@@ -107,13 +108,14 @@ def test_v4_split_is_a_function_of_the_scene_seed():
 
 def test_heldout_export_holds_exactly_the_val_and_test_rows(tmp_path):
     """The export of a small v4 build has the rows of the validation and test scenes of every
-    category, verifies against its own manifest, and its labels' hashes are those of its rows."""
+    category, one folder per split, verifies against its own manifest, and its labels' hashes
+    are those of its rows."""
     run(config(tmp_path, "category=5", "n=8", "shard_size=4", "workers=1"))
     src, dst = tmp_path / "v4", tmp_path / "v4-heldout"
     rows = export_heldout(src, dst, (0.5, 0.25, 0.25), 0)
     assert verify_version(dst) == [] and sum(rows.values()) > 0
-    manifest = json.loads((dst / "manifest.json").read_text())
-    info = json.loads((dst / "heldout.json").read_text())
+    manifest = json.loads((dst / MANIFEST).read_text())
+    info = json.loads((dst / HELDOUT_INFO).read_text())
     assert info["split"] == {"fractions": [0.5, 0.25, 0.25], "seed": 0, "parts": ["val", "test"]}
     for k in rows:
         full = load_category(src, k)
@@ -121,7 +123,8 @@ def test_heldout_export_holds_exactly_the_val_and_test_rows(tmp_path):
         if not rows[k]:
             assert len(va) + len(te) == 0
             continue
-        held = load_category(dst, k)
-        np.testing.assert_array_equal(held.x, full.x[np.sort(np.r_[va, te])])
+        held = load_category(dst, k)  # the validation rows, then the test rows
+        np.testing.assert_array_equal(held.x, full.x[np.r_[va, te]])
         for s in manifest["categories"][str(k)]["shards"]:
             assert s["labels_sha256"] == labels_sha256(pq.read_table(dst / s["file"]))
+            assert s["file"].startswith(("split=val/", "split=test/"))

@@ -14,6 +14,7 @@ from pathlib import Path
 import pytest
 import yaml
 
+from datagen.layout import MANIFEST
 from tests.conftest import ROOT
 
 
@@ -198,7 +199,7 @@ def test_make_data_rebuilds_without_a_remote_and_pulls_with_one(project_copy, tm
     assert first.stdout.splitlines()[0] == NO_REMOTE
     assert "rebuilding: " in first.stdout  # progress lines while dvc repro runs
     v4 = p / "datasets" / "v4"
-    assert (v4 / "category=9").is_dir() and (v4 / "manifest.json").exists()
+    assert (v4 / "category=9").is_dir() and (v4 / MANIFEST).exists()
     parts = [v4 / f"category={k}" for k in range(10)]
     for d in parts:
         shutil.rmtree(d)
@@ -210,10 +211,10 @@ def test_make_data_rebuilds_without_a_remote_and_pulls_with_one(project_copy, tm
         shutil.rmtree(d)
     pulled = make_data()
     assert "pulled datagen_v4" in pulled.stdout and "(sha256, rows)" in pulled.stdout
-    manifest = json.loads((v4 / "manifest.json").read_text())
+    manifest = json.loads((v4 / MANIFEST).read_text())
     shard = manifest["categories"]["9"]["shards"][0]
     shard["sha256"] = "0" * 64
-    (v4 / "manifest.json").write_text(json.dumps(manifest))
+    (v4 / MANIFEST).write_text(json.dumps(manifest))
     bad = make_data(code=1)
     assert f"BAD {v4}/{shard['file']}" in bad.stderr
 

@@ -385,9 +385,9 @@ def check_one_build_per_bundle(tmp_path, tiny_data, runs, client) -> None:
 
     grown = tmp_path / "grown" / "v3"
     shutil.copytree(tiny_data, grown)
-    manifest = json.loads((grown / "manifest.json").read_text())
+    manifest = json.loads((grown / "_manifest.json").read_text())
     manifest["rows"] += 1  # another build: the same rows suffice to train on
-    (grown / "manifest.json").write_text(json.dumps(manifest))
+    (grown / "_manifest.json").write_text(json.dumps(manifest))
     overrides = ("category=0", f"data={grown}", "max_epochs=1", "train.batch_size=64")
     new0 = train_category(mlflow_cfg(tmp_path, "train", *overrides))["run_id"]
     before = len(client.search_model_versions("name='cdyn-test'"))

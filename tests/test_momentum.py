@@ -12,6 +12,7 @@ import numpy as np
 import pyarrow.parquet as pq
 import pytest
 
+from datagen.layout import shard_files
 from datagen.rows import row_problem
 from planner.conf import defaults
 from planner.contact import Contact
@@ -135,7 +136,7 @@ def test_where_the_fast_path_uses_it(robot):
 
 
 def _heldout_rows(category: int, limit: int) -> list[tuple]:
-    rows = pq.read_table(HELDOUT / f"category={category}").to_pylist()[:limit]
+    rows = pq.read_table(shard_files(HELDOUT, category)).to_pylist()[:limit]
     return [(*row_problem(r), r) for r in rows]
 
 

@@ -18,7 +18,7 @@ FIXTURE = ROOT / "tests" / "data" / "v3"
 
 def test_provenance_names_the_build_and_the_category_rows(tmp_path):
     rec = data_provenance(FIXTURE, 0)
-    manifest = json.loads((FIXTURE / "manifest.json").read_text())
+    manifest = json.loads((FIXTURE / "_manifest.json").read_text())
     canonical = json.dumps(manifest, sort_keys=True, separators=(",", ":")).encode()
     assert rec["manifest_sha256"] == hashlib.sha256(canonical).hexdigest()
     assert rec["manifest_rows"] == manifest["rows"]
@@ -31,27 +31,27 @@ def test_provenance_names_the_build_and_the_category_rows(tmp_path):
     grown = tmp_path / "v3"
     shutil.copytree(FIXTURE, grown)
     manifest["categories"]["0"]["shards"].append({"file": "category=0/part-99999.parquet"})
-    (grown / "manifest.json").write_text(json.dumps(manifest))
+    (grown / "_manifest.json").write_text(json.dumps(manifest))
     g = data_provenance(grown, 0)
     assert g["manifest_sha256"] != rec["manifest_sha256"]
     assert g["category_sha256"] != rec["category_sha256"]
     assert data_provenance(grown, 2)["category_sha256"] == other["category_sha256"]
     # the same manifest re-indented is the same build
-    (grown / "manifest.json").write_text(json.dumps(manifest, indent=4))
+    (grown / "_manifest.json").write_text(json.dumps(manifest, indent=4))
     assert data_provenance(grown, 0) == g
     # a category the manifest does not list: the build is named, the category's fields not
     missing = data_provenance(grown, 7)
     assert missing["manifest_sha256"] == g["manifest_sha256"]
     assert missing["category_sha256"] is None and missing["category_rows"] is None
     # no manifest: nothing recorded, no error; a corrupt one: an error naming the file
-    (grown / "manifest.json").unlink()
+    (grown / "_manifest.json").unlink()
     assert set(data_provenance(grown, 0).values()) == {None}
-    (grown / "manifest.json").write_text("{not json")
-    with pytest.raises(DyncontactError, match=r"manifest.json: not a JSON manifest"):
+    (grown / "_manifest.json").write_text("{not json")
+    with pytest.raises(DyncontactError, match=r"_manifest.json: not a JSON manifest"):
         data_provenance(grown, 0)
     for bad in ("[1, 2]", '{"categories": null}'):
-        (grown / "manifest.json").write_text(bad)
-        with pytest.raises(DyncontactError, match=r"manifest.json: a manifest is a JSON object"):
+        (grown / "_manifest.json").write_text(bad)
+        with pytest.raises(DyncontactError, match=r"_manifest.json: a manifest is a JSON object"):
             data_provenance(grown, 0)
 
 

@@ -353,7 +353,7 @@ def test_zoo_publish_list_and_rank(calibrated, tmp_path):
     assert sorted(entry["held_out"]["categories"]) == [0]  # the bundle's test scenes here
     assert sorted(entry["validation"]["categories"]) == [0, 2, 3, 4]
     assert set(entry["inference_us_per_sample"]) == {"batch1", "batch64"}
-    manifest = json.loads((DATA / "manifest.json").read_bytes())
+    manifest = json.loads((DATA / "_manifest.json").read_bytes())
     for part in ("held_out", "validation"):  # the rows that scored it, recorded
         assert entry[part]["manifest_rows"] == manifest["rows"]
         assert entry[part]["manifest_sha256"] == data_provenance(DATA, 0)["manifest_sha256"]

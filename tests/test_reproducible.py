@@ -14,6 +14,7 @@ import pytest
 
 from datagen.blas import DECIDED, ENV, KEEP, PINNED_CORETYPE, cpu_has_avx512, pin
 from datagen.fetch import kernel_hint
+from datagen.layout import MANIFEST, shard_files
 from tests.conftest import ROOT, subprocess_env
 
 HELDOUT = ROOT / "datasets" / "v4-heldout"
@@ -101,12 +102,10 @@ def test_a_rebuild_repeats_the_committed_held_out_rows(tmp_path):
     assert res.returncode == 0, res.stderr[-2000:]
     (shard,) = (tmp_path / "v4" / "category=9").glob("part-*.parquet")
     new = pq.read_table(shard)
-    kernel = json.loads((tmp_path / "v4" / "manifest.json").read_text())["categories"]["9"]
+    kernel = json.loads((tmp_path / "v4" / MANIFEST).read_text())["categories"]["9"]
     kernel = kernel["shards"][0]["blas_kernel"]
     assert f"BLAS kernels: {kernel}" in res.stdout
-    old = pa.concat_tables(
-        [pq.read_table(p) for p in sorted((HELDOUT / "category=9").glob("part-*.parquet"))]
-    )
+    old = pa.concat_tables([pq.read_table(p) for p in shard_files(HELDOUT, 9)])
     scenes = set(new["scene_seed"].to_pylist()) & set(old["scene_seed"].to_pylist())
     a, b = _rows(new, scenes), _rows(old.filter(pa.compute.equal(old["unit"], 0)), scenes)
     assert len(a["feasible"]) >= 40 and len(a["feasible"]) == len(b["feasible"])
@@ -148,9 +147,7 @@ def test_the_pin_is_what_repeats_the_rows():
     """Category 9's unit 6 (a held-out scene) is where the kernels part: with the pinned ones
     its rows are the committed rows bit for bit; with this machine's Haswell kernels half of its
     rows differ in their last bits (and every one within round-off)."""
-    old = pa.concat_tables(
-        [pq.read_table(p) for p in sorted((HELDOUT / "category=9").glob("part-*.parquet"))]
-    )
+    old = pa.concat_tables([pq.read_table(p) for p in shard_files(HELDOUT, 9)])
     old = old.filter(pa.compute.equal(old["unit"], 6))
     kernel, pinned = _unit_six(**{KEEP: "0"})
     assert kernel == PINNED_CORETYPE
@@ -213,7 +210,7 @@ def test_a_rebuild_on_other_kernels_passes_within_round_off_only(tmp_path, capsy
     monkeypatch.setattr("datagen.blas.kernel", lambda: "Haswell")
     run(generate_config(tmp_path, "category=0", "n=8", "shard_size=8", "workers=1"))
     version = tmp_path / "v4"
-    committed = json.loads((version / "manifest.json").read_text())
+    committed = json.loads((version / MANIFEST).read_text())
     heldout = tmp_path / "v4-heldout"
     export_heldout(version, heldout, fractions=(0.0, 0.5, 0.5))  # every row held out
     (shard,) = (version / "category=0").glob("part-*.parquet")
