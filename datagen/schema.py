@@ -14,8 +14,9 @@ import pyarrow as pa
 
 SHARD_SCHEMA = "dyncontact.shard/1"
 DATASET_SCHEMA = "dyncontact.dataset/1"
-#: the command that builds the current dataset version (named in the refusal of older ones)
-REBUILD_COMMAND = "make data  (dvc repro datagen_v3)"
+#: the current dataset version and the command that gets it (named in the refusal of others)
+CURRENT_VERSION = "v4"
+REBUILD_COMMAND = "make data"
 
 
 def arrow_schema(input_size: int) -> pa.Schema:
@@ -136,35 +137,42 @@ def read_metadata(schema: pa.Schema) -> dict:
         # a shard that does not say holds its own category's rows
         "source": int(raw.get("dyncontact.source_category", raw["dyncontact.category"])),
         "faults": json.loads(raw.get("dyncontact.faults", "[]")),
-        # v4 on; v3's shards predate it
+        # None where the shard does not record them
         "labels_sha256": raw.get(LABELS_KEY.decode()),
-        # session 19 on; older shards do not say
         "blas_kernel": raw.get("dyncontact.blas_kernel"),
     }
 
 
 def require_current(meta: Mapping, shard: object) -> None:
-    """Refuse a shard of a retired dataset format, naming the shard, its version and the
-    command that builds the current one.
+    """Refuse a shard of a retired dataset, naming the shard, its version, the current version
+    and the command that gets it.
 
-    The current format records the optimizer's objective units in its generator config
-    (``optimizer.objective_units``, always ``planner.optimizer.OBJECTIVE_UNITS``); a shard that
-    records other units, or none, was labelled with another objective than the optimizer's.
+    A current shard records the optimizer's objective units in its generator config
+    (``optimizer.objective_units``, always ``planner.optimizer.OBJECTIVE_UNITS``: other units,
+    or none, are another objective than the optimizer's) and every parameter of the walk
+    (conf/datagen/v4.yaml: dataset v3's walk has no moving starts nor held palms walk).
 
     Args:
         meta: :func:`read_metadata` of the shard.
         shard: the shard's path, for the message.
     """
     from datagen.errors import DatasetError
+    from planner.conf import defaults
     from planner.optimizer import OBJECTIVE_UNITS
 
-    units = (meta.get("config", {}).get("optimizer") or {}).get("objective_units")
+    config = meta.get("config") or {}
+    units = (config.get("optimizer") or {}).get("objective_units")
+    missing = sorted(set(defaults("datagen/v4.yaml")) - set(config.get("datagen") or {}))
     if units != OBJECTIVE_UNITS:
-        raise DatasetError(
-            f"{shard}: dataset {meta.get('version')!r} is a retired format (optimizer "
-            f"objective_units {units!r}, current {OBJECTIVE_UNITS!r}); build the current "
-            f"dataset with `{REBUILD_COMMAND}`"
-        )
+        why = f"optimizer objective_units {units!r}, current {OBJECTIVE_UNITS!r}"
+    elif missing:
+        why = f"its walk has no {', '.join(missing)}"
+    else:
+        return
+    raise DatasetError(
+        f"{shard}: dataset {meta.get('version')!r} is a retired format ({why}); the current "
+        f"dataset is {CURRENT_VERSION}: get it with `{REBUILD_COMMAND}`"
+    )
 
 
 def rows_to_table(rows: Sequence[Mapping], input_size: int, meta: dict[bytes, bytes]) -> pa.Table:

@@ -22,8 +22,14 @@ from planner.optimizer.config import OBJECTIVE_UNITS
 
 BUNDLE_SCHEMA = "dyncontact.bundle/1"
 BUNDLE_FILE = "bundle.json"
-#: a command that gives a bundle in the current format (named when an older bundle is refused)
-REPLACE_COMMAND = "python models/zoo.py download cdyn-mlp3x256"
+#: the commands that give a current bundle (named when an older bundle is refused)
+REPLACE_COMMAND = "python models/zoo.py list"
+#: datasets whose bundles are no longer read
+RETIRED_DATASETS = ("v1", "v2", "v3")
+_CURRENT_MODELS = (
+    f"the current models are trained on dataset v4 (`{REPLACE_COMMAND}` lists them, "
+    "`model=default` plans with the default one)"
+)
 #: the feasibility threshold of a category whose bundle stores none
 DEFAULT_THRESHOLD = 0.5
 
@@ -147,7 +153,12 @@ def _read_meta(meta_path: Path) -> dict:
             f"{meta_path}: objective_units {units!r} (dataset "
             f"{meta.get('dataset_version')!r}); the planner's optimizer uses "
             f"{OBJECTIVE_UNITS!r}. Bundles trained on the retired scaled objective are no "
-            f"longer read: `{REPLACE_COMMAND}` gives the current default model"
+            f"longer read: {_CURRENT_MODELS}"
+        )
+    if meta.get("dataset_version") in RETIRED_DATASETS:
+        raise BundleError(
+            f"{meta_path}: trained on dataset {meta['dataset_version']!r}, which is retired: "
+            f"{_CURRENT_MODELS}"
         )
     if not isinstance(meta.get("categories"), dict):
         raise BundleError(f"{meta_path}: 'categories' must map category numbers to networks")

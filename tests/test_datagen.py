@@ -293,6 +293,31 @@ def test_a_shard_of_a_retired_format_is_refused_where_it_is_read(tmp_path, units
     assert repr(units) in str(err.value)
 
 
+def test_a_v3_shard_is_refused_naming_v4_and_make_data(tmp_path):
+    """Dataset v3 is retired: its walk predates the moving starts and the held palms walk, and
+    its shards are refused where they are read, naming v4 and the command that gets it."""
+    from datagen.stats import summarize
+    from models.data import load_category
+
+    run(config(tmp_path, "category=0", "n=2", "shard_size=2", "workers=1"))
+    path = tmp_path / V / "category=0" / "part-00000.parquet"
+    t = pq.read_table(path)
+    meta = dict(t.schema.metadata)
+    bound = json.loads(meta[b"dyncontact.generator_config"])
+    for key in ("start_com_speed", "walk_with_palms", "target_motion"):
+        del bound["datagen"][key]
+    meta[b"dyncontact.generator_config"] = json.dumps(bound).encode()
+    meta[b"dyncontact.version"] = b"v3"
+    pq.write_table(t.replace_schema_metadata(meta), path)
+    for read in (summarize, lambda d: load_category(d, 0)):
+        with pytest.raises(DatasetError) as err:
+            read(tmp_path / V)
+        msg = str(err.value)
+        assert msg.startswith(f"{path}: dataset 'v3' is a retired format")
+        assert "start_com_speed" in msg and "the current dataset is v4" in msg
+        assert "`make data`" in msg
+
+
 #: the mechanics below: walks that start at rest, solve at rest and steer at once, on the
 #: ground-tilt scenes (tests/test_datagen_v4.py: the moving starts and the held palms walk)
 AT_REST = (
@@ -391,23 +416,29 @@ def test_multirun_sweep_with_the_joblib_launcher(tmp_path):
 
 
 def test_fixture_rows_regenerate_exactly_from_their_bound_config():
-    """Unit 0 of category 3 of the fixture (tests/data/v3), collected again from the generator
-    config its shard carries, gives the same rows."""
+    """The first work unit of category 3 of the fixture (tests/data/v4), collected again from
+    the generator config its shard carries, gives the same rows."""
     from datagen.unit import UnitTask, run_unit
 
-    (shard,) = [s for s in DatasetVersion(ROOT / "tests" / "data", "v3").shards(3) if s.source == 3]
+    fixture = DatasetVersion(ROOT / "tests" / "data", "v4")
+    shard = next(s for s in fixture.shards(3) if s.source == 3)
     t = pq.read_table(shard.path)
     cfg = read_metadata(t.schema)["config"]
-    stored = t.filter(pc.equal(t.column("unit"), 0))
-    res = run_unit(UnitTask(3, int(cfg["seed"]), 0, cfg))
+    unit = shard.units[0]
+    stored = t.filter(pc.equal(t.column("unit"), unit))
+    res = run_unit(UnitTask(3, int(cfg["seed"]), unit, cfg))
     assert len(res.rows) == stored.num_rows == cfg["datagen"]["rows_per_unit"]
     np.testing.assert_array_equal(
         np.array([r["x"] for r in res.rows]), np.array(stored.column("x").to_pylist())
     )
+
+    def labels(values):  # an infeasible row's label is null: NaN here
+        return np.array([[np.nan] * 3 if v is None else v for v in values], dtype=float)
+
     for col in ("com", "com_vel"):
         np.testing.assert_allclose(
-            np.array([r[col] for r in res.rows], dtype=float),
-            np.array(stored.column(col).to_pylist(), dtype=float),
+            labels([r[col] for r in res.rows]),
+            labels(stored.column(col).to_pylist()),
             rtol=0,
             atol=1e-12,
         )

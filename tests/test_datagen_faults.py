@@ -368,7 +368,7 @@ def test_an_invalid_shard_is_refused_at_load_naming_it(tmp_path, case):
     from models.data import load_category
 
     v = tmp_path / V
-    shutil.copytree(ROOT / "tests" / "data" / "v3", v)  # the fixture
+    shutil.copytree(ROOT / "tests" / "data" / "v4", v)  # the fixture
     file = "category=4/part-00000.parquet"
     pq.write_table(_bad_table(pq.read_table(v / file), case), v / file)
     reseal(v, file)

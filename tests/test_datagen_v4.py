@@ -46,8 +46,8 @@ def test_v4_scenes_reach_the_transition_models_limits():
 
 
 def test_start_state_moves_at_the_asked_speed():
-    """With start_com_speed [v, v] the first rows of a scene start at speed v, horizontally; the
-    v3 sampler's (0, 0) starts at rest."""
+    """With start_com_speed [v, v] the first rows of a scene start at speed v, horizontally;
+    (0, 0) starts at rest."""
     for speed in (0.0, 0.6):
         u, _ = _unit(0, f"datagen.start_com_speed=[{speed},{speed}]", "datagen.rows_per_unit=3")
         v0 = np.array(u.rows[0]["com_vel0_world"])

@@ -20,8 +20,8 @@ from planner.bundle import BundleError, QueryError, load_bundle
 from planner.oracles.learned import LearnedOracle
 from tests.conftest import ROOT, subprocess_env
 
-ZOO = ROOT / "models" / "zoo" / "cdyn-mlp3x256"
-TINY = ROOT / "tests" / "data" / "v3"
+ZOO = ROOT / "models" / "zoo" / "cdyn-v4-resmlp"
+TINY = ROOT / "tests" / "data" / "v4"
 
 
 @pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGTERM], ids=["SIGKILL", "SIGTERM"])
@@ -139,6 +139,10 @@ def _units(meta):
     meta["objective_units"] = "scaled"
 
 
+def _v3(meta):
+    meta["dataset_version"] = "v3"
+
+
 def _missing(meta):
     del meta["categories"]["7"]
 
@@ -161,11 +165,24 @@ def _escape(meta):
             r"category 5: feature 2 is 'left_foot.w', the planner's is 'left_foot.z'",
         ),
         (_units, r"objective_units 'scaled'.*the planner's optimizer uses 'si'"),
+        (
+            _v3,
+            r"trained on dataset 'v3', which is retired: the current models are trained on "
+            r"dataset v4 \(`python models/zoo.py list` lists them, `model=default` plans",
+        ),
         (_missing, r"lacks categories \[7\]; the learned planner needs all of 0..9"),
         (_input_stats, r"category 2 regressor: input size \{'input mean': \d+\}"),
         (_escape, r"file '../../secret.npz' is not a plain file name inside the bundle"),
     ],
-    ids=["input-size", "feature-name", "objective-units", "missing-category", "stats", "path"],
+    ids=[
+        "input-size",
+        "feature-name",
+        "objective-units",
+        "dataset-v3",
+        "missing-category",
+        "stats",
+        "path",
+    ],
 )
 def test_mismatched_bundle_is_refused_before_planning(tmp_path, edit, message):
     folder = copy_bundle(tmp_path)

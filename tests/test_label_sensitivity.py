@@ -11,7 +11,7 @@ from datagen.rows import row_problem
 from studies import label_sensitivity as ls
 from tests.conftest import ROOT
 
-ROWS = ROOT / "tests" / "data" / "v3" / "category=2"
+ROWS = ROOT / "tests" / "data" / "v4" / "category=2"
 
 
 def _rows(n: int) -> list[dict]:

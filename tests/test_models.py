@@ -47,8 +47,8 @@ MODULE_ARGS = {k: v for k, v in defaults("train/default.yaml").items() if k in M
 @pytest.fixture(scope="session")
 def tiny_data():
     """Real rows of the current dataset format: whole scenes, about 300 rows in each of the
-    categories 0, 2, 3 and 4 (tests/data/v3)."""
-    return ROOT / "tests" / "data" / "v3"
+    categories 0, 2, 3 and 4 (tests/data/v4)."""
+    return ROOT / "tests" / "data" / "v4"
 
 
 def mlflow_cfg(tmp_path, name, *overrides):
@@ -213,7 +213,7 @@ def test_a_retired_dataset_format_is_refused(tiny_data, tmp_path):
 def test_scene_split_and_datamodule(tiny_data):
     data = load_category(tiny_data, 0)
     assert data.x.shape[1] == 24 and len(data.feature_names) == 24
-    assert data.version == "v3"
+    assert data.version == "v4"
     tr, va, te = split_by_scene(data.scene, (0.7, 0.15, 0.15), seed=0)
     s = [set(data.scene[i]) for i in (tr, va, te)]
     assert not (s[0] & s[1]) and not (s[0] & s[2]) and not (s[1] & s[2])
@@ -274,7 +274,7 @@ def test_train_register_resolve_report(tiny_data, tmp_path, monkeypatch):
     uri = f"sqlite:///{tmp_path}/mlflow.db"
     client = MlflowClient(tracking_uri=uri)
     run = client.get_run(runs[0])
-    assert run.data.tags["model"] == "mlp3x256" and run.data.tags["dataset_version"] == "v3"
+    assert run.data.tags["model"] == "mlp3x256" and run.data.tags["dataset_version"] == "v4"
     assert run.data.params["arch.hidden"] == "[256, 256, 256]"
     for m in ("test_accuracy", "test_brier", "test_mae_com_mm", "test_mae_com_vel_mm_s"):
         assert m in run.data.metrics
@@ -309,11 +309,11 @@ def test_train_register_resolve_report(tiny_data, tmp_path, monkeypatch):
         assert bundle.meta["categories"][str(k)]["build"] == data_provenance(tiny_data, k)
     assert run.data.tags["data.manifest_sha256"] == build["manifest_sha256"]
     # a registered name comes before the zoo's entry of that name
-    register_bundle(paths["cdyn-test"], "cdyn-mlp3x256", tracking_uri=uri)
-    assert load_bundle(resolve_model("cdyn-mlp3x256", uri)).categories == (0, 4)
+    register_bundle(paths["cdyn-test"], "cdyn-v4-resmlp", tracking_uri=uri)
+    assert load_bundle(resolve_model("cdyn-v4-resmlp", uri)).categories == (0, 4)
     with pytest.raises(UnknownChoiceError) as err:
         resolve_model("cdyn-nope", uri)
-    assert "cdyn-test (registered in" in str(err.value) and "cdyn-mlp3x256 (zoo)" in str(err.value)
+    assert "cdyn-test (registered in" in str(err.value) and "cdyn-v4-resmlp (zoo)" in str(err.value)
     data = load_category(tiny_data, 4)
     p, obj, com, vel = bundle.predict(4, data.x[:5])
     assert vel.shape == (5, 3)
@@ -383,7 +383,7 @@ def check_one_build_per_bundle(tmp_path, tiny_data, runs, client) -> None:
     from models.register import register
     from models.training import train_category
 
-    grown = tmp_path / "grown" / "v3"
+    grown = tmp_path / "grown" / "v4"
     shutil.copytree(tiny_data, grown)
     manifest = json.loads((grown / "_manifest.json").read_text())
     manifest["rows"] += 1  # another build: the same rows suffice to train on

@@ -13,7 +13,7 @@ from models.provenance import MixedBuildsError, check_same_build, common_build, 
 from planner.errors import DyncontactError
 from tests.conftest import ROOT
 
-FIXTURE = ROOT / "tests" / "data" / "v3"
+FIXTURE = ROOT / "tests" / "data" / "v4"
 
 
 def test_provenance_names_the_build_and_the_category_rows(tmp_path):
@@ -28,7 +28,7 @@ def test_provenance_names_the_build_and_the_category_rows(tmp_path):
     assert other["manifest_sha256"] == rec["manifest_sha256"]
     assert other["category_sha256"] != rec["category_sha256"]
     # a grown build (one more shard listed) is another build, and category 0's entry changes
-    grown = tmp_path / "v3"
+    grown = tmp_path / "v4"
     shutil.copytree(FIXTURE, grown)
     manifest["categories"]["0"]["shards"].append({"file": "category=0/part-99999.parquet"})
     (grown / "_manifest.json").write_text(json.dumps(manifest))

@@ -1,6 +1,6 @@
 """studies/regression.py: recipes and seed ensembles scored on the zoo's split.
 
-Real training (a few optimizer steps) on the tiny committed v3 rows; the figures the script
+Real training (a few optimizer steps) on the tiny committed v4 rows; the figures the script
 reports are recomputed from the networks it returns."""
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ def _cfg(*overrides: str):
         return compose(
             "train",
             overrides=[
-                f"data={ROOT / 'tests' / 'data' / 'v3'}",
+                f"data={ROOT / 'tests' / 'data' / 'v4'}",
                 "category=0",
                 "max_epochs=1",
                 "train.threads=1",

@@ -1,7 +1,7 @@
 """Classifier scores the base rate cannot meet, thresholds chosen on validation scenes and
 stored in the bundle, the paired scene-bootstrap comparison and the zoo leaderboard: numpy
 metrics against hand-computed values, and the published bundle on the fixture rows
-(tests/data/v3)."""
+(tests/data/v4)."""
 
 from __future__ import annotations
 
@@ -30,10 +30,9 @@ from planner.errors import ConfigError
 from tests.conftest import CONF, ROOT
 from tests.thresholds import check_threshold
 
-BUNDLED = ROOT / "models" / "zoo" / "cdyn-mlp3x256"
-DATA = ROOT / "tests" / "data" / "v3"
-#: the fixture's rate of infeasible rows passed: its categories hold 3-16 infeasible rows, and a
-#: rate resolves only on at least 1 / rate of them
+#: the published default bundle, which :func:`bundled` copies without its stored thresholds
+PUBLISHED = ROOT / "models" / "zoo" / "cdyn-v4-resmlp"
+DATA = ROOT / "tests" / "data" / "v4"
 #: a rule the fixture's few infeasible validation rows can resolve
 RULE = ThresholdRule(min_feasible_passed=0.5, min_infeasible=2)
 
@@ -140,7 +139,20 @@ def test_threshold_is_the_least_cost_one_above_the_floor():
 
 
 @pytest.fixture(scope="module")
-def calibrated_once(tmp_path_factory):
+def bundled(tmp_path_factory):
+    """The published bundle as published before bundles stored thresholds: every category at
+    the default 0.5."""
+    folder = tmp_path_factory.mktemp("published") / PUBLISHED.name
+    shutil.copytree(PUBLISHED, folder)
+    meta = json.loads((folder / "bundle.json").read_text())
+    for entry in meta["categories"].values():
+        entry.pop("threshold", None)
+    (folder / "bundle.json").write_text(json.dumps(meta))
+    return folder
+
+
+@pytest.fixture(scope="module")
+def calibrated_once(tmp_path_factory, bundled):
     """A copy of the published bundle whose validation scenes are every fixture scene that is
     not one of its test scenes (the published split holds no infeasible fixture row), with
     thresholds chosen on them. The published folder itself is never written."""
@@ -148,7 +160,7 @@ def calibrated_once(tmp_path_factory):
     from models.data import load_category
 
     folder = tmp_path_factory.mktemp("bundle") / "calibrated"
-    shutil.copytree(BUNDLED, folder)
+    shutil.copytree(bundled, folder)
     meta = json.loads((folder / "bundle.json").read_text())
     for k in (0, 2, 3, 4):
         split = meta["categories"][str(k)]["split"]
@@ -167,10 +179,10 @@ def calibrated(calibrated_once, tmp_path):
     return tmp_path / "calibrated", chosen
 
 
-def test_calibrated_bundle_stores_thresholds_old_ones_default(calibrated):
+def test_calibrated_bundle_stores_thresholds_old_ones_default(calibrated, bundled):
     folder, chosen = calibrated
-    old, new = load_bundle(BUNDLED), load_bundle(folder)
-    assert all(old.threshold(k) == 0.5 for k in old.categories)  # published before issue 15
+    old, new = load_bundle(bundled), load_bundle(folder)
+    assert all(old.threshold(k) == 0.5 for k in old.categories)  # published without them
     meta = json.loads((folder / "bundle.json").read_text())["categories"]
     for k in range(10):
         th = meta[str(k)]["threshold"]
@@ -210,7 +222,7 @@ def test_calibrated_bundle_stores_thresholds_old_ones_default(calibrated):
         load_bundle(folder)
 
 
-def test_learned_oracle_uses_the_bundle_thresholds_unless_set(calibrated, tmp_path):
+def test_learned_oracle_uses_the_bundle_thresholds_unless_set(calibrated, bundled, tmp_path):
     from planner.oracles import LearnedOracle, TransitionBatch, make_oracle
     from planner.robot import Robot
     from planner.scenes import make_scene
@@ -223,7 +235,7 @@ def test_learned_oracle_uses_the_bundle_thresholds_unless_set(calibrated, tmp_pa
     com = np.array([0.0, 0.0, 1.0])
     batch = TransitionBatch(env.start, cands.moves, cands.stances, com, np.zeros(3))
     folder = tmp_path / "set"
-    shutil.copytree(BUNDLED, folder)
+    shutil.copytree(bundled, folder)
     bundle = load_bundle(folder)
     _, _, groups = encode_batch(batch.stance, batch.moves, batch.com, batch.com_vel)
     prob = {k: bundle.predict(k, X)[0] for k, (_, X) in groups.items()}
@@ -251,8 +263,8 @@ def test_learned_oracle_uses_the_bundle_thresholds_unless_set(calibrated, tmp_pa
     assert not np.array_equal(want, every)  # the stored thresholds made a difference
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # an old bundle and 0.5: nothing is overridden
-        assert LearnedOracle(load_bundle(BUNDLED), 0.5).threshold == 0.5
-    assert LearnedOracle(load_bundle(BUNDLED)).thresholds == dict.fromkeys(range(10), 0.5)
+        assert LearnedOracle(load_bundle(bundled), 0.5).threshold == 0.5
+    assert LearnedOracle(load_bundle(bundled)).thresholds == dict.fromkeys(range(10), 0.5)
     with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
         cfg = compose("plan", overrides=["planner=learned"])
     assert cfg.planner.oracle.threshold is None  # the bundle's, by default
@@ -311,15 +323,15 @@ def test_output_names_keep_a_dotted_stem_and_touch_no_other_report(tmp_path):
     assert output(tmp_path / "f9.md", ".csv") == tmp_path / "f9.csv"  # a stem given as the .md
 
 
-def test_compare_pairs_against_the_best_on_validation(calibrated, tmp_path):
+def test_compare_pairs_against_the_best_on_validation(calibrated, bundled, tmp_path):
     from models.report import report
 
     folder, _ = calibrated
-    ov = ["split=all", "reference=best_val", f"compare=[{BUNDLED},{folder}]"]
+    ov = ["split=all", "reference=best_val", f"compare=[{bundled},{folder}]"]
     out = report(report_cfg(tmp_path, *ov))
-    # the calibrated copy passes fewer infeasible validation rows (category 4: balanced accuracy
-    # 0.5 at the published 0.5 threshold), so it is the best on validation
-    assert out["reference"] == str(folder)
+    # the published 0.5 thresholds pass fewer of the infeasible validation rows than the
+    # calibrated copy's: the published bundle is the best on validation
+    assert out["reference"] == str(bundled)
     text = out["text"]
     assert f"reference {out['reference']}: the best on validation scenes" in text
     scores, paired = text.split("Paired differences")
@@ -330,10 +342,9 @@ def test_compare_pairs_against_the_best_on_validation(calibrated, tmp_path):
     assert len(vel) == 1 and 0.0 < vel.pop() < 1e3
     # the same networks: ROC-AUC and MAEs differ by exactly 0; only the threshold moved
     row0 = next(ln for ln in paired.splitlines() if ln.startswith("| 0 |"))
-    # (category 0's few infeasible rows sit in few scenes: under 90 % of the scene draws hold
-    # both classes, so the ROC-AUC interval is left undefined rather than conditional)
     cells = [c.strip() for c in row0.strip("|").split("|")]
-    assert cells[3] == "+0.000" and cells[4] == cells[5] == "+0.0 (+0.0 to +0.0)"
+    assert cells[3] == "+0.000 (+0.000 to +0.000)"
+    assert cells[4] == cells[5] == "+0.0 (+0.0 to +0.0)"
     assert len(list(tmp_path.glob("r.*.calibration.png"))) == 2
     # a dotted stem: its own files, and the report of the plain stem left as it was
     before = (tmp_path / "r.compare.md").read_text()
@@ -343,14 +354,14 @@ def test_compare_pairs_against_the_best_on_validation(calibrated, tmp_path):
     assert (tmp_path / "r.compare.md").read_text() == before
 
 
-def test_zoo_publish_list_and_rank(calibrated, tmp_path):
+def test_zoo_publish_list_and_rank(calibrated, bundled, tmp_path):
     from models.leaderboard import rank
     from models.provenance import data_provenance
     from models.publishing import index_entry
 
     folder, _ = calibrated
     entry = index_entry(folder, "cdyn-cal", 1, "calibrated copy", data_dir=DATA)
-    assert sorted(entry["held_out"]["categories"]) == [0]  # the bundle's test scenes here
+    assert sorted(entry["held_out"]["categories"]) == [0, 2, 3, 4]  # the bundle's test scenes
     assert sorted(entry["validation"]["categories"]) == [0, 2, 3, 4]
     assert set(entry["inference_us_per_sample"]) == {"batch1", "batch64"}
     manifest = json.loads((DATA / "_manifest.json").read_bytes())
@@ -359,8 +370,10 @@ def test_zoo_publish_list_and_rank(calibrated, tmp_path):
         assert entry[part]["manifest_sha256"] == data_provenance(DATA, 0)["manifest_sha256"]
     assert all(v > 0 for v in entry["inference_us_per_sample"].values())
     index = yaml.safe_load((ROOT / "models" / "zoo.yaml").read_text())
-    index["models"] = [e for e in index["models"] if e["name"] == "cdyn-mlp3x256"]
-    index["models"][0]["bundled"] = str(BUNDLED)
+    index["models"] = [e for e in index["models"] if e["name"] == PUBLISHED.name]
+    for part in ("held_out", "validation", "inference_us_per_sample"):  # published without
+        index["models"][0].pop(part)
+    index["models"][0]["bundled"] = str(PUBLISHED)
     index["models"].append({**entry, "bundled": str(folder)})
     index["default"] = "cdyn-cal"
     path = tmp_path / "zoo.yaml"
@@ -369,21 +382,32 @@ def test_zoo_publish_list_and_rank(calibrated, tmp_path):
     res = subprocess.run([*run, "list"], cwd=ROOT, capture_output=True, text=True, timeout=60)
     assert res.returncode == 0, res.stderr
     board = [ln for ln in res.stdout.splitlines() if ln.startswith("| ")]
-    held = entry["held_out"]["categories"][0]
+    cats = entry["held_out"]["categories"]
     # the published entry: its headline metrics where they hold the figure, else "-"
-    assert board[1] == "|  | cdyn-mlp3x256 v4 | v3 | - | - | 0.152 | - | - | 9.9 | 8.7 | - | - |"
-    # the new one: its held-out scenes here are category 0's, all feasible: scores n/a ("-")
-    assert held["roc_auc"] is None and held["balanced_accuracy"] is None
+    pub = index["models"][0]
+    m = pub["metrics"]
+    assert board[1] == (
+        f"|  | {pub['name']} v{pub['version']} | v4 | - | - | {m['min_test_roc_auc']:.3f} | - | "
+        f"- | {m['max_test_mae_com_mm']:.1f} | {m['max_test_mae_com_vel_mm_s']:.1f} | - | - |"
+    )
+    # the new one: category 0's held-out scenes here are all feasible, its classifier scores n/a
+    # and out of the figures, which the other categories give
+    assert cats[0]["roc_auc"] is None and cats[0]["balanced_accuracy"] is None
+    bal = [c["balanced_accuracy"] for c in cats.values() if c["balanced_accuracy"] is not None]
+    auc = [c["roc_auc"] for c in cats.values() if c["roc_auc"] is not None]
+    worst = {key: [c[key] for c in cats.values()] for key in next(iter(cats.values()))}
     t = entry["inference_us_per_sample"]
+    assert bal and auc
     assert board[2] == (
-        f"| * | cdyn-cal v1 | v3 | - | - | - | {held['spearman_objective']:.3f} | "
-        f"{held['median_re_objective']:.1%} | {held['mae_com_mm']:.1f} | "
-        f"{held['mae_com_vel_mm_s']:.1f} | {t['batch1']:.1f} | {t['batch64']:.2f} |"
+        f"| * | cdyn-cal v1 | v4 | {np.mean(bal):.3f} | {min(bal):.3f} | {min(auc):.3f} | "
+        f"{min(worst['spearman_objective']):.3f} | {max(worst['median_re_objective']):.1%} | "
+        f"{max(worst['mae_com_mm']):.1f} | {max(worst['mae_com_vel_mm_s']):.1f} | "
+        f"{t['batch1']:.1f} | {t['batch64']:.2f} |"
     )
     res = subprocess.run([*run, "rank"], cwd=ROOT, capture_output=True, text=True, timeout=60)
     assert res.returncode == 0, res.stderr
     assert "best on validation: cdyn-cal" in res.stdout
-    assert "cdyn-mlp3x256: no validation scores published" in res.stdout
+    assert f"{PUBLISHED.name}: no validation scores published" in res.stdout
     better = {0: {"balanced_accuracy": 0.95, "roc_auc": 0.97, "mae_com_mm": 8.0}}
     worse_auc = {0: {"balanced_accuracy": 0.9504, "roc_auc": 0.90, "mae_com_mm": 5.0}}
     undefined = {0: {"balanced_accuracy": None, "roc_auc": None, "mae_com_mm": 1.0}}

@@ -18,7 +18,7 @@ from hydra import compose, initialize_config_dir
 
 from tests.conftest import CONF, ROOT
 
-TINY = ROOT / "tests" / "data" / "v3"
+TINY = ROOT / "tests" / "data" / "v4"
 START_TIMEOUT_S = 240  # a loaded 2-core machine; an idle one starts it in about 10 s
 
 
@@ -124,19 +124,19 @@ def test_train_register_and_plan_against_a_server(server, tmp_path, monkeypatch)
     # an unknown name through planner/run.py: the error lists the server's models and the zoo's
     with pytest.raises(UnknownChoiceError, match=r"cdyn-srv \(registered in http://127") as err:
         run(cfg("plan", *plan, "model=cdyn-nope"))
-    assert "cdyn-mlp3x256 (zoo)" in str(err.value)
+    assert "cdyn-v4-resmlp (zoo)" in str(err.value)
     # the planner finds the one-category model by name on the server, and refuses it
     with pytest.raises(BundleError, match=r"cdyn-srv.*lacks categories \[0, 1, 2, 3, 5"):
         run(cfg("plan", *plan, "model=cdyn-srv"))
     # the default model registered on the server: a bare name resolves there before the zoo
-    download_and_register("cdyn-mlp3x256", tracking_uri=uri)
-    data = run(cfg("plan", *plan, "model=cdyn-mlp3x256"))
-    assert data["solutions"] and data["model"] == "cdyn-mlp3x256"
-    assert resolve_model("cdyn-mlp3x256", uri).is_relative_to(tmp_path / "cache" / "registry")
+    download_and_register("cdyn-v4-resmlp", tracking_uri=uri)
+    data = run(cfg("plan", *plan, "model=cdyn-v4-resmlp"))
+    assert data["solutions"] and data["model"] == "cdyn-v4-resmlp"
+    assert resolve_model("cdyn-v4-resmlp", uri).is_relative_to(tmp_path / "cache" / "registry")
     print(
         f"over HTTP in {time.monotonic() - t0:.1f} s: trained run {trained['run_id']}, "
         f"registered cdyn-srv v{reg['version']}, resolved it to {folder}; the planner refused "
         f"it by name (category 4 only), listed the server's names for an unknown one "
-        f"({err.value}), and planned with cdyn-mlp3x256 registered on the "
+        f"({err.value}), and planned with cdyn-v4-resmlp registered on the "
         f"server: {data['message']}"
     )

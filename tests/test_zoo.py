@@ -28,7 +28,7 @@ from models.hub import (
 )
 from tests.conftest import CONF
 
-NAME = "cdyn-mlp3x256"
+NAME = "cdyn-v4-resmlp"
 
 
 def free_port() -> int:

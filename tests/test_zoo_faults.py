@@ -15,7 +15,7 @@ import yaml
 from models.download import ZooDownloadError
 from models.hub import INDEX, REPO, ZooChecksumError, ZooIndexError, fetch, load_index
 
-NAME = "cdyn-mlp3x256"
+NAME = "cdyn-v4-resmlp"
 #: the file the server breaks: late in the list, so earlier files have already arrived
 VICTIM = "cat6_regressor.npz"
 
