@@ -1,24 +1,13 @@
 """The BLAS kernels that a dataset's labels depend on, pinned so that a rebuild repeats them.
 
 numpy's OpenBLAS picks its kernels by CPU at load time (``Haswell`` on an AMD EPYC, ``SkylakeX``
-on an Intel Xeon with AVX-512), and the kernels sum in different orders. The rows of a transition
-are computed through such products (the NLP's parameters, the features, the states a walk carries
-on), so the same command on two CPUs gives rows that differ in their last bits (measured on dataset
-v4's category 9, 192 committed held-out rows rebuilt on an AMD EPYC: 12.5 % of the rows had a
-feature differing by at most 1.1e-16, and 20-24 % a label: the objective by at most 1.1e-14
-relative, CoM and velocity by 6e-16),
-and the manifest's ``labels_sha256`` of every shard differs. Pinned to ``SkylakeX``, the
-kernels dataset v4 was labelled with, the same rebuild gave all 192 rows bit for bit.
-
-:func:`pin` sets ``OPENBLAS_CORETYPE`` before numpy loads, where the CPU can run AVX-512
-kernels; the generator's worker processes follow the process that started them. Every work unit
-reports the kernels of the process it ran in (``UnitResult.blas_kernel``: on a Ray cluster that
-may be another machine, which decides for itself), and every shard records those of its units
-(``dyncontact.blas_kernel``, the manifest's ``blas_kernel``). :func:`kernel` says
-which kernels this process runs.
-
-Importing the ``datagen`` package calls :func:`pin` (datagen/__init__.py), so this module
-imports nothing that loads numpy.
+on an AVX-512 Xeon), and they sum in different orders, so the same command on two CPUs gives
+rows that differ in their last bits (on v4's category 9: features by up to 1.1e-16, objectives
+by 1.1e-14 relative) and other ``labels_sha256``. :func:`pin` sets ``OPENBLAS_CORETYPE`` to
+the kernels v4 was labelled with before numpy loads, where the CPU can run them; worker
+processes follow the process that started them. Units and shards record the kernels their rows
+were computed with (``UnitResult.blas_kernel``, ``dyncontact.blas_kernel``). Importing the
+``datagen`` package calls :func:`pin`, so this module imports nothing that loads numpy.
 """
 
 from __future__ import annotations

@@ -1,13 +1,10 @@
 """``make data``: dataset v4 from the DVC remote, or rebuilt, and checked against git either way.
 
-With a DVC remote configured (``dvc remote list`` names one), pulls the ``datagen_v4`` stage's
-shards; without one, or when the pull fails, says so in one line and rebuilds them with
-``dvc repro datagen_v4`` (which resumes a partial build). Then checks the shards against the
-manifest committed in git as it was before the run (sha256 and rows of every shard, no shard
-missing or extra) and reads each one (datagen.verify.verify_version). Exit status 0 only when
-both hold; DVC's own output is kept out of sight unless a step fails. A rebuild shows DVC's
-output and prints a progress line a minute (``--every``): rows on disk against the committed
-build's, the rate, the time left at that rate.
+With a DVC remote configured, pulls the ``datagen_v4`` stage's shards; without one, or when the
+pull fails, says so in one line and rebuilds them with ``dvc repro datagen_v4`` (which resumes a
+partial build), printing a progress line a minute. Then checks the shards against the manifest
+committed in git (sha256 and rows of every shard, none missing or extra) and reads each one
+(datagen.verify.verify_version); exit status 0 only when both hold.
 """
 
 from __future__ import annotations

@@ -56,7 +56,7 @@ def row_problem(row: dict, mu: float = 0.5) -> tuple[Stance, Move, np.ndarray, n
     com_vel0 [m/s]), read from its provenance columns, the inverse of :func:`solve_row`.
 
     Rows do not store friction: ``mu`` is given to every contact (the tilted_random scenes'
-    surfaces, which datasets v3 and v4 were generated on, all have mu = 0.5)."""
+    surfaces, which dataset v4 is generated on, all have mu = 0.5)."""
     stance = Stance(
         tuple(
             Contact(e, p[:3], p[3:], None, mu)

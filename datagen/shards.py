@@ -60,13 +60,10 @@ def flatten(d: Mapping, prefix: str = "") -> dict[str, object]:
     return out
 
 
-#: Generator-config keys that do not bind a version: they change how a verdict is reached or
-#: which class reads the walk's parameters, not which rows are written nor any feature or label.
-#: The momentum certificate proves infeasible what the Ipopt fallback would find infeasible (v4
-#: rebuilt with it gave the same rows and labels bit for bit, docs/optimizer.md); the compiled
-#: solvers (``optimizer.jit``) solve bit for bit as the uncompiled ones (tests/test_compiled.py);
-#: ``datagen._target_`` names code (v4's shards record the class's earlier path). Each shard
-#: still records the value it was written with.
+#: Generator-config keys that do not bind a version: how a verdict is reached (the momentum
+#: certificate, compiled solvers: the same rows bit for bit, docs/optimizer.md,
+#: tests/test_compiled.py) and which class reads the walk's parameters (v4's shards name its
+#: earlier module), not which rows are written. Each shard records the value it was written with.
 NON_BINDING = ("optimizer.momentum_certificate", "optimizer.jit", "datagen._target_")
 
 
