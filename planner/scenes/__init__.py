@@ -6,6 +6,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from planner.errors import UnknownChoiceError
+from planner.scenes.mesh import mesh_scene
 from planner.scenes.rubble import rubble_corridor, rubble_field
 from planner.scenes.steep_slope import steep_slope
 from planner.scenes.tilted_random import tilted_random
@@ -18,6 +19,7 @@ SCENES: dict[str, Callable[..., Environment]] = {
     "rubble_field": rubble_field,
     "rubble_corridor": rubble_corridor,
     "tilted_random": tilted_random,
+    "mesh": mesh_scene,
 }
 
 
