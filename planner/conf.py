@@ -121,9 +121,10 @@ def instantiate(node, **kwargs):
         raise cause from exc
 
 
-def build_scene(cfg):
-    """(env, robot, optimizer) of a composed config; optimizer None without one."""
-    env = instantiate(cfg.env)
+def build_scene(cfg, env=None):
+    """(env, robot, optimizer) of a composed config; optimizer None without one; ``env``, when
+    given, is used instead of ``cfg.env``."""
+    env = instantiate(cfg.env) if env is None else env
     robot = instantiate(cfg.robot)
     optimizer = instantiate(cfg.optimizer, robot=robot) if cfg.get("optimizer") else None
     return env, robot, optimizer

@@ -144,13 +144,16 @@ class ContactPlanner:
         self._h: dict[int, float] = {}
 
     @classmethod
-    def from_config(cls, cfg, model: str | Path | None = None) -> ContactPlanner:
+    def from_config(
+        cls, cfg, model: str | Path | None = None, env: Environment | None = None
+    ) -> ContactPlanner:
         """The planner of a composed plan config (env, robot, optimizer, transitions, planner,
-        seed); ``model``: the learned oracle's bundle folder (``planner=learned``), else None."""
+        seed); ``model``: the learned oracle's bundle folder (``planner=learned``), else None;
+        ``env``: the scene instead of ``cfg.env``."""
         from hydra.utils import get_method
         from omegaconf import OmegaConf
 
-        env, robot, optimizer = build_scene(cfg)
+        env, robot, optimizer = build_scene(cfg, env)
         transitions = TransitionModel.from_config(
             env, robot, OmegaConf.to_container(cfg.transitions, resolve=True)
         )

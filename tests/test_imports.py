@@ -16,9 +16,9 @@ from pathlib import Path
 from tests.conftest import ROOT
 
 PACKAGES = ("planner", "datagen", "models")
-#: the planner's entry-point scripts: where a ``model=`` reference meets the model registry,
-#: the one import of the models package the planner has (inside their ``run``)
-ENTRY_POINTS = {"planner.run": {"models.resolve"}, "planner.evaluate": {"models.resolve"}}
+#: the planner's entry points: where a ``model=`` reference meets the model registry, the one
+#: import of the models package the planner has (inside a function)
+ENTRY_POINTS = {"planner.api": {"models.resolve"}, "planner.evaluate": {"models.resolve"}}
 HEAVY = ("torch", "lightning", "mlflow")
 
 
