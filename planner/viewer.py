@@ -24,6 +24,11 @@ EFFECTOR_COLORS = {
     "right_palm": "magenta",
 }
 KIND_COLORS = {"ground": "#b9a88f", "wall": "#8fa3b9"}
+#: a mesh scene's planar regions (``env.meta["regions"]``), one shade each
+REGION_COLORS = {
+    "ground": ("#b9a88f", "#d2b98a", "#a39372", "#c9ad7f", "#8f8468", "#dcc7a1"),
+    "wall": ("#8fa3b9", "#7f96b3", "#a6b7cc", "#6f87a3", "#b3c2d6", "#93a8c6"),
+}
 PATH_COLORS = ("red", "blue", "orange", "black")
 
 
@@ -40,8 +45,17 @@ def _line3d(go, pts: np.ndarray, **kw):
     return go.Scatter3d(x=pts[:, 0], y=pts[:, 1], z=pts[:, 2], **kw)
 
 
+def surface_colors(env: Environment) -> list[str]:
+    """Each surface's colour: by kind, shaded by planar region in a mesh scene."""
+    regions = env.meta.get("regions")
+    if regions is None or len(regions) != len(env.surfaces):
+        return [KIND_COLORS[s.kind] for s in env.surfaces]
+    return [REGION_COLORS[s.kind][r % 6] for s, r in zip(env.surfaces, regions, strict=True)]
+
+
 def _surface_traces(go, env: Environment):
-    for s in env.surfaces:
+    regions = env.meta.get("regions") or [None] * len(env.surfaces)
+    for s, color, r in zip(env.surfaces, surface_colors(env), regions, strict=False):
         v = s.vertices
         n = len(v)
         yield go.Mesh3d(
@@ -51,11 +65,11 @@ def _surface_traces(go, env: Environment):
             i=[0] * (n - 2),
             j=list(range(1, n - 1)),
             k=list(range(2, n)),
-            color=KIND_COLORS[s.kind],
+            color=color,
             opacity=0.55 if s.kind == "wall" else 1.0,
             flatshading=True,
             name=f"{s.kind} {s.id}",
-            hovertext=f"{s.kind} {s.id} mu={s.mu}",
+            hovertext=f"{s.kind} {s.id} mu={s.mu}" + ("" if r is None else f" region {r}"),
             showlegend=False,
         )
         yield _line3d(
@@ -128,11 +142,11 @@ def _png(env: Environment, contacts, com_paths, robot: Robot, path: Path) -> Non
 
     fig = plt.figure(figsize=(10, 7), dpi=110)
     ax = fig.add_subplot(projection="3d")
-    for s in env.surfaces:
+    for s, color in zip(env.surfaces, surface_colors(env), strict=True):
         ax.add_collection3d(
             Poly3DCollection(
                 [s.vertices],
-                facecolor=KIND_COLORS[s.kind],
+                facecolor=color,
                 edgecolor="#555555",
                 linewidth=0.6,
                 alpha=0.45 if s.kind == "wall" else 0.9,

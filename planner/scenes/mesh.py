@@ -42,7 +42,7 @@ def mesh_scene(
         goal: [x, y] [m], the goal disc's centre; goal_radius [m].
         mu, foot_size, palm_size, limits: as in conf/env/mesh.yaml.
     """
-    surfaces, src = mesh_surfaces(path, limits, mu, foot_size, palm_size)
+    surfaces, src, region_of = mesh_surfaces(path, limits, mu, foot_size, palm_size)
     x, y, yaw = _numbers(start, 3, "env.start [x, y, yaw]", src)
     gx, gy = _numbers(goal, 2, "env.goal [x, y]", src)
     r = float(_numbers(goal_radius, 1, "env.goal_radius", src)[0])
@@ -54,4 +54,5 @@ def mesh_scene(
         raise TerrainError(f"env.start {[x, y, yaw]}: {exc.fault}", source=src) from None
     name = Path(src).stem if isinstance(path, (str, Path)) else "mesh"
     meta = {"generator": "mesh", "path": src, "limits": vars(MeshLimits.of(limits, src))}
+    meta["regions"] = region_of  # the planar region of each surface (the viewer's colours)
     return Environment(name, surfaces, stance, GoalRegion((gx, gy), r), meta, src)

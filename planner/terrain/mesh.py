@@ -132,9 +132,10 @@ def mesh_surfaces(
     mu: float = 0.5,
     foot_size: Sequence[float] | None = None,
     palm_size: Sequence[float] | None = None,
-) -> tuple[tuple[Surface, ...], str]:
-    """(surfaces, source) of a mesh file or ``trimesh.Trimesh``; ids 0, 1, ... in the order of
-    the regions' first faces. ``foot_size``/``palm_size`` [m]: the robot's (None: conf/robot).
+) -> tuple[tuple[Surface, ...], str, list[int]]:
+    """(surfaces, source, each surface's planar region) of a mesh file or ``trimesh.Trimesh``;
+    ids 0, 1, ... in the order of the regions' first faces. ``foot_size``/``palm_size`` [m]:
+    the robot's (None: conf/robot/humanoid.yaml).
 
     Raises:
         TerrainError: naming the file: a fault of :func:`read_mesh`, or no ground piece that
@@ -157,8 +158,11 @@ def mesh_surfaces(
     ground_z = np.cos(np.deg2rad(lim.ground_max_tilt_deg))
     wall_z = np.sin(np.deg2rad(lim.wall_tol_deg))
     out: list[Surface] = []
+    region_of: list[int] = []
     try:
-        for faces in regions.planar_regions(f, normals, np.deg2rad(lim.angle_tol_deg)):
+        for r, faces in enumerate(
+            regions.planar_regions(f, normals, np.deg2rad(lim.angle_tol_deg))
+        ):
             origin, frame = regions.region_frame(v, f[faces], area[faces], normals[faces])
             nz = frame[2, 2]
             kind = "ground" if nz >= ground_z else "wall" if abs(nz) <= wall_z else None
@@ -169,6 +173,7 @@ def mesh_surfaces(
                 if piece.area >= lim.min_area and regions.holds(piece, size[kind]):
                     verts = regions.to_world(piece, origin, frame)
                     out.append(Surface.create(len(out), verts, frame[:, 2], kind, mu, src))
+                    region_of.append(r)
     except shapely.errors.GEOSException as exc:
         raise TerrainError(f"cannot split the mesh into polygons: {exc}", source=src) from exc
     if not any(s.kind == "ground" for s in out):
@@ -179,7 +184,7 @@ def mesh_surfaces(
             f"({len(f)} faces, {len(out)} wall pieces)",
             source=src,
         )
-    return tuple(out), src
+    return tuple(out), src, region_of
 
 
 def surfaces_mesh(surfaces: Sequence[Surface]):
