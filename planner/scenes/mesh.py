@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from planner.errors import TerrainError
-from planner.scenes.base import stance_on
+from planner.scenes.base import FOOT_HALF_WIDTH, stance_on
 from planner.terrain import Environment, GoalRegion
 from planner.terrain.mesh import MeshLimits, mesh_surfaces
 
@@ -43,15 +43,19 @@ def mesh_scene(
         mu, foot_size, palm_size, limits: as in conf/env/mesh.yaml.
     """
     surfaces, src, region_of = mesh_surfaces(path, limits, mu, foot_size, palm_size)
-    x, y, yaw = _numbers(start, 3, "env.start [x, y, yaw]", src)
-    gx, gy = _numbers(goal, 2, "env.goal [x, y]", src)
+    x, y, yaw = _numbers(start, 3, "env.start [x, y, yaw]", src).tolist()
+    gx, gy = _numbers(goal, 2, "env.goal [x, y]", src).tolist()
     r = float(_numbers(goal_radius, 1, "env.goal_radius", src)[0])
     if r <= 0:
         raise TerrainError(f"env.goal_radius must be > 0 [m], got {goal_radius!r}", source=src)
     try:
         stance = stance_on(surfaces, (x, y), yaw)
-    except TerrainError as exc:
-        raise TerrainError(f"env.start {[x, y, yaw]}: {exc.fault}", source=src) from None
+    except TerrainError:
+        raise TerrainError(
+            f"env.start {[x, y, yaw]}: no ground surface under both feet "
+            f"(stance width {2 * FOOT_HALF_WIDTH:g} m)",
+            source=src,
+        ) from None
     name = Path(src).stem if isinstance(path, (str, Path)) else "mesh"
     meta = {"generator": "mesh", "path": src, "limits": vars(MeshLimits.of(limits, src))}
     meta["regions"] = region_of  # the planar region of each surface (the viewer's colours)

@@ -203,13 +203,14 @@ def surfaces_mesh(surfaces: Sequence[Surface]):
 
 def export_mesh(surfaces, path: str | Path) -> Path:
     """Write an environment's (or a sequence of surfaces') polygons as one mesh file; the
-    format is the suffix's (``.ply`` keeps float64 vertices, ``.stl`` float32, ``.obj`` 8
-    decimals). Returns the path."""
+    format is the suffix's (``.obj`` with 17 decimals: the round trip is exact; ``.ply`` and
+    ``.stl`` in float32). Returns the path."""
     path = Path(path)
     surfaces = getattr(surfaces, "surfaces", surfaces)
     path.parent.mkdir(parents=True, exist_ok=True)
     try:
-        surfaces_mesh(surfaces).export(path)
+        kw = {"digits": 17} if path.suffix.lower() == ".obj" else {}
+        surfaces_mesh(surfaces).export(path, **kw)
     except ValueError as exc:  # trimesh: an unknown export format
         raise TerrainError(f"cannot write the mesh: {exc}", source=str(path)) from exc
     return path
