@@ -24,8 +24,10 @@ from planner.errors import UnknownChoiceError
 from planner.plan_file import plan_contacts, plan_to_dict, write_plan
 from planner.robot import Robot
 from planner.terrain import Environment
+from planner.terrain.mesh import export_mesh
 
 ENV_SUFFIXES = (".yaml", ".yml", ".json")
+__all__ = ["Plan", "compose", "export_mesh", "load_model", "load_scene", "plan", "plan_config"]
 
 
 def compose(config: str = "plan", overrides: Sequence[str] = ()):
