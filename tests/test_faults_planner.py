@@ -157,7 +157,7 @@ QUICK = ["viewer=false", "+planner.max_expansions=5"]
         (
             ["env.name=moon_base"],
             UnknownChoiceError,
-            r"unknown scene 'moon_base'; valid choices: rubble_corridor, rubble_field, "
+            r"unknown scene 'moon_base'; valid choices: mesh, rubble_corridor, rubble_field, "
             r"steep_slope, tilted_random, wide_gap",
         ),
         (["env=file", "env.name={tmp}/none.yaml"], TerrainError, r"none\.yaml: cannot read"),

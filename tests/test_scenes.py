@@ -98,5 +98,5 @@ def test_start_stance_lies_on_its_surfaces(name):
 
 
 def test_unknown_scene_lists_choices():
-    with pytest.raises(UnknownChoiceError, match="valid choices: rubble_corridor, rubble_field"):
+    with pytest.raises(UnknownChoiceError, match=r"valid choices: .*rubble_corridor, rubble_field"):
         make_scene("moon")

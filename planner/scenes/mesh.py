@@ -12,6 +12,9 @@ from planner.scenes.base import FOOT_HALF_WIDTH, stance_on
 from planner.terrain import Environment, GoalRegion
 from planner.terrain.mesh import MeshLimits, mesh_surfaces
 
+#: the example mesh, written by examples/make_mesh.py
+EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "terrain.obj"
+
 
 def _numbers(value, n: int, what: str, src: str) -> np.ndarray:
     try:
@@ -24,9 +27,9 @@ def _numbers(value, n: int, what: str, src: str) -> np.ndarray:
 
 
 def mesh_scene(
-    path,
+    path=EXAMPLE,
     start: Sequence[float] = (0.0, 0.0, 0.0),
-    goal: Sequence[float] = (1.0, 0.0),
+    goal: Sequence[float] = (4.1, 0.0),
     goal_radius: float = 0.3,
     mu: float = 0.5,
     foot_size: Sequence[float] | None = None,
@@ -36,7 +39,8 @@ def mesh_scene(
     """The surfaces of a mesh (:func:`planner.terrain.mesh.mesh_surfaces`), a start and a goal.
 
     Args:
-        path: a mesh file (any format trimesh reads) or a ``trimesh.Trimesh``.
+        path: a mesh file (any format trimesh reads) or a ``trimesh.Trimesh`` (default: the
+            example mesh).
         start: [x, y, yaw] ([m], [m], [rad]): the feet are placed on the ground below (x, y),
             at the stance width, facing yaw.
         goal: [x, y] [m], the goal disc's centre; goal_radius [m].
