@@ -278,6 +278,8 @@ def test_publish_write_replaces_the_entry_of_its_name_and_keeps_the_rest(tmp_pat
 
     index = tmp_path / "zoo.yaml"
     original = (REPO / "models" / "zoo.yaml").read_text()
+    first = yaml.safe_load(original)["models"][0]  # and a second entry after it, renamed
+    original += yaml.safe_dump([{**first, "name": "cdyn-test-second"}], sort_keys=False)
     index.write_text(original)
     models = yaml.safe_load(original)["models"]
     name = models[0]["name"]
