@@ -163,16 +163,16 @@ stages:
       - models/data.py
       - models/module.py
       - models/nets.py
-      - models/training.py
+      - models/fit.py
       - models/train.py
       - models/metrics.py
       - models/plots.py
       - models/tracking.py
-      - models/bundling.py
+      - models/export.py
       - models/provenance.py
-      - models/registry.py
+      - models/tracking.py
       - models/register.py
-      - models/ensembling.py
+      - models/ensemble.py
       - models/ensemble.py
       - planner/bundle.py
       - planner/network.py
@@ -206,7 +206,7 @@ stages:
     deps:
       - models/zoo/cdyn-v4-resmlp
       - datasets/v4-heldout
-      - models/reporting.py
+      - models/scores.py
       - models/report.py
       - models/metrics.py
       - models/bootstrap.py

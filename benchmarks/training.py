@@ -8,7 +8,7 @@ For each architecture (conf/arch/<name>.yaml) and task it builds the training mo
 false and true, and runs ``--steps`` optimizer steps of each on the same batches: the first
 training batches of ``--category``'s rows in ``--data`` (the committed held-out rows by
 default, all of them standing in for training rows), encoded for the architecture by the data
-module training builds (models.training.data_module). The two
+module training builds (models.fit.data_module). The two
 alternate ``--repeats`` times in this process, so that both see the same load. A step is the
 forward pass, the loss, the backward pass and the optimizer step, one torch thread;
 Lightning's own per-step work and data loading are not in it. It prints the
@@ -32,9 +32,9 @@ import torch
 from omegaconf import OmegaConf
 
 from models.data import load_category
+from models.fit import data_module
 from models.module import MODULE_KEYS, TransitionNet
 from models.nets import MLPSpec
-from models.training import data_module
 from planner.conf import defaults
 
 TASKS = ("classifier", "regressor")

@@ -29,7 +29,7 @@ PAIRED = {
 
 
 def same_rows(a: dict, b: dict) -> bool:
-    """Whether two rows of :func:`models.reporting.evaluate` scored the same data rows."""
+    """Whether two rows of :func:`models.scores.evaluate` scored the same data rows."""
     ca, cb = a["_clf"], b["_clf"]
     return np.array_equal(ca["scene"], cb["scene"]) and np.array_equal(ca["y"], cb["y"])
 

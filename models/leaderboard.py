@@ -99,7 +99,7 @@ def rank(validation: Mapping[str, Mapping]) -> list[str]:
 
 
 def table_scores(rows: list[dict]) -> dict[int, dict]:
-    """{category: {score: value}} of rows of :func:`models.reporting.evaluate`, as a zoo entry
+    """{category: {score: value}} of rows of :func:`models.scores.evaluate`, as a zoo entry
     stores them (NaN as None: YAML and JSON keep no NaN)."""
     keys = {"n": "test_rows", "base_rate": "feasible_fraction"}
     out = {}

@@ -136,7 +136,7 @@ def scored_entry(bundle_dir: str | Path, data_dir: str | Path) -> dict:
     """``held_out``, ``validation`` and ``inference_us_per_sample`` of a zoo entry."""
     from models.leaderboard import table_scores
     from models.provenance import data_provenance
-    from models.reporting import evaluate
+    from models.scores import evaluate
     from models.timing import inference_us_per_sample
     from planner.bundle import load_bundle
 
@@ -175,7 +175,7 @@ def write_entry(index_path: str | Path, entry: dict) -> str:
 
     import yaml
 
-    from models.hub import ZooIndexError
+    from models.zoo_index import ZooIndexError
 
     path = Path(index_path)
     text = path.read_text()

@@ -20,11 +20,10 @@ def register(cfg: DictConfig) -> dict:
     import mlflow
     from mlflow import MlflowClient
 
-    from models.bundling import build_bundle, calibrate_thresholds, latest_runs
+    from models.export import build_bundle, calibrate_thresholds, latest_runs
     from models.metrics import ThresholdRule
     from models.provenance import check_same_build
-    from models.registry import register_bundle
-    from models.tracking import setup
+    from models.tracking import register_bundle, setup
 
     setup(cfg.mlflow.tracking_uri, cfg.mlflow.experiment, cfg.mlflow.artifact_root)
     client = MlflowClient(tracking_uri=mlflow.get_tracking_uri())

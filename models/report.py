@@ -32,8 +32,8 @@ def model_refs(cfg: DictConfig) -> list[str]:
 def report(cfg: DictConfig) -> dict:
     """Evaluate one model (or several with ``compare``); write markdown, CSV and calibration
     PNGs."""
-    from models.reporting import evaluate, markdown, write
     from models.resolve import resolve_model
+    from models.scores import evaluate, markdown, write
     from planner.bundle import load_bundle
 
     refs = model_refs(cfg)
@@ -65,7 +65,7 @@ def compare(cfg: DictConfig, bundles: dict, tables: dict, others: list) -> dict:
     from models.comparison import compare_markdown
     from models.leaderboard import rank, table_scores
     from models.plots import reliability_png
-    from models.reporting import CI_LEVEL, calibration_curves, evaluate, output
+    from models.scores import CI_LEVEL, calibration_curves, evaluate, output
 
     out = Path(str(cfg.out))
     out.parent.mkdir(parents=True, exist_ok=True)

@@ -23,10 +23,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from models.hub import cache_root, fetch, load_index, zoo_default
-from models.registry import client, local_copy, model_version, parse, registered_names
-from models.tracking import sqlite_file
+from models.tracking import client, local_copy, model_version, parse, registered_names, sqlite_file
 from models.tracking import tracking_uri as default_uri
+from models.zoo_index import cache_root, fetch, load_index, zoo_default
 from planner.bundle import BUNDLE_FILE, BundleError
 from planner.errors import UnknownChoiceError
 

@@ -9,7 +9,7 @@ import hydra
 from lightning.pytorch.utilities.exceptions import SIGTERMException
 from omegaconf import DictConfig
 
-from models.training import train_category
+from models.fit import train_category
 from planner.cli import call_or_exit
 
 

@@ -25,7 +25,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from models.hub import INDEX, download_and_register, load_index, zoo_default
+from models.zoo_index import INDEX, download_and_register, load_index, zoo_default
 from planner.errors import DyncontactError
 
 

@@ -106,7 +106,7 @@ class ModelBundle:
     def threshold(self, category: int) -> float:
         """The category's feasibility threshold: the probability at or above which the planner
         counts a transition feasible (``threshold.value`` in ``bundle.json``, chosen by
-        models/bundling.py); ``DEFAULT_THRESHOLD`` where none is stored."""
+        models/export.py); ``DEFAULT_THRESHOLD`` where none is stored."""
         self.net(category, "classifier")  # an unknown category is an error naming the valid ones
         entry = self.meta["categories"][str(category)].get("threshold") or {}
         value = entry.get("value") if isinstance(entry, Mapping) else None

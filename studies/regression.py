@@ -8,7 +8,7 @@ recipe and seed ensembles.
         [--recipe "base:" --recipe "l1:train.loss=l1" ...] [OVERRIDES ...]
 
 Both train the regressor of each category with the project's own code (the data module and
-``fit_exported`` of models/training.py: the exported numpy network the planner runs; conf/
+``fit_exported`` of models/fit.py: the exported numpy network the planner runs; conf/
 train.yaml with the Hydra OVERRIDES) and score the MAE of the final CoM [mm] and velocity
 [mm/s] (per-axis mean, as models/report.py). No MLflow run is written; nothing here is a
 registered model. Each ends with one JSON line.
@@ -47,8 +47,8 @@ import numpy as np
 from hydra.utils import instantiate
 
 from models.data import load_category, split_by_scene
+from models.fit import data_module, fit_exported, load_split
 from models.metrics import regressor_metrics
-from models.training import data_module, fit_exported, load_split
 from planner.experiments.configs import compose
 
 ROOT = Path(__file__).resolve().parents[1]

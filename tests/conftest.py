@@ -38,3 +38,12 @@ def subprocess_env() -> dict[str, str]:
     env.setdefault("OMP_NUM_THREADS", "1")
     env.pop("MLFLOW_TRACKING_URI", None)
     return env
+
+
+@pytest.fixture(autouse=True)
+def no_leaked_tracking_uri(monkeypatch):
+    """``mlflow.set_tracking_uri`` exports ``MLFLOW_TRACKING_URI``: one test's store must not
+    become the next test's default (the resolver reads that variable). Set and removed through
+    monkeypatch, the variable is absent again after every test."""
+    monkeypatch.setenv("MLFLOW_TRACKING_URI", "")
+    monkeypatch.delenv("MLFLOW_TRACKING_URI")

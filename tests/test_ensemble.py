@@ -1,4 +1,4 @@
-"""Ensemble bundles (models/ensembling.py): the planner's bundle averages the members' networks,
+"""Ensemble bundles (models/ensemble.py): the planner's bundle averages the members' networks,
 its spread is theirs, thresholds are chosen on the averaged probability, and members that
 cannot form one ensemble are refused with the file and field named."""
 
@@ -10,9 +10,9 @@ import shutil
 import numpy as np
 import pytest
 
-from models.bundling import calibrate_thresholds
 from models.data import load_category
-from models.ensembling import EnsembleError, build_ensemble, make_ensemble
+from models.ensemble import EnsembleError, build_ensemble, make_ensemble
+from models.export import calibrate_thresholds
 from models.metrics import ThresholdRule
 from planner.bundle import load_bundle
 from planner.oracles.learned import LearnedOracle
@@ -142,7 +142,7 @@ def test_the_entry_point_writes_and_registers_the_ensemble(members, tmp_path):
 def test_an_undefined_category_metric_is_left_out_of_the_summary():
     # category 9's test split can hold no infeasible row: its balanced accuracy and ROC-AUC are
     # NaN, and min() over a list holding NaN depends on the list's order
-    from models.bundling import summarize
+    from models.export import summarize
 
     per_cat = {
         "0": {"test_balanced_accuracy": 0.9, "test_mae_com_mm": 4.0},

@@ -238,8 +238,8 @@ def test_scene_split_and_datamodule(tiny_data):
 
 def train_and_register(tmp_path, tiny_data) -> dict[int, str]:
     """Train categories 0 and 4 for 2 epochs; register them as cdyn-test. Returns the runs."""
+    from models.fit import train_category
     from models.register import register
-    from models.training import train_category
 
     runs = {}
     for k in (0, 4):
@@ -262,10 +262,10 @@ def test_train_register_resolve_report(tiny_data, tmp_path, monkeypatch):
     from mlflow import MlflowClient
 
     from models.comparison import paired_difference
-    from models.registry import register_bundle
     from models.report import report
-    from models.reporting import evaluate
     from models.resolve import resolve_model
+    from models.scores import evaluate
+    from models.tracking import register_bundle
     from planner.bundle import load_bundle
     from planner.errors import UnknownChoiceError
 
@@ -379,9 +379,9 @@ def check_one_build_per_bundle(tmp_path, tiny_data, runs, client) -> None:
     import json
     import shutil
 
+    from models.fit import train_category
     from models.provenance import MixedBuildsError
     from models.register import register
-    from models.training import train_category
 
     grown = tmp_path / "grown" / "v4"
     shutil.copytree(tiny_data, grown)

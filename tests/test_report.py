@@ -156,8 +156,8 @@ def calibrated_once(tmp_path_factory, bundled):
     """A copy of the published bundle whose validation scenes are every fixture scene that is
     not one of its test scenes (the published split holds no infeasible fixture row), with
     thresholds chosen on them. The published folder itself is never written."""
-    from models.bundling import calibrate_thresholds
     from models.data import load_category
+    from models.export import calibrate_thresholds
 
     folder = tmp_path_factory.mktemp("bundle") / "calibrated"
     shutil.copytree(bundled, folder)
@@ -315,7 +315,7 @@ def test_report_prints_base_rates_scores_and_calibration(calibrated, tmp_path):
 def test_output_names_keep_a_dotted_stem_and_touch_no_other_report(tmp_path):
     """`out=reports/zoo.v5` writes zoo.v5.md, zoo.v5.compare.md, ...; it once wrote zoo.md and
     zoo.compare.md, over another report (Path.with_suffix replaced `.v5`)."""
-    from models.reporting import output
+    from models.scores import output
 
     assert output(tmp_path / "zoo.v5", ".compare.md") == tmp_path / "zoo.v5.compare.md"
     assert output(tmp_path / "zoo.v5", ".md") == tmp_path / "zoo.v5.md"
@@ -420,7 +420,7 @@ def test_scoring_by_scene_hash_takes_every_held_out_scene_of_the_data():
     test scenes; a bundle of a smaller build (fewer stored scenes) is scored on all of the
     data's, so the zoo's entries are scored on the same rows; a trained-on scene is refused."""
     from models.data import load_category
-    from models.reporting import hash_split_rows, split_rows
+    from models.scores import hash_split_rows, split_rows
     from planner.errors import DyncontactError
 
     heldout = ROOT / "datasets" / "v4-heldout"

@@ -82,10 +82,10 @@ def cfg(name: str, *overrides: str):
 
 
 def test_train_register_and_plan_against_a_server(server, tmp_path, monkeypatch):
-    from models.hub import download_and_register
+    from models.fit import train_category
     from models.register import register
     from models.resolve import resolve_model
-    from models.training import train_category
+    from models.zoo_index import download_and_register
     from planner.bundle import BundleError, load_bundle
     from planner.errors import UnknownChoiceError
     from planner.run import run

@@ -17,7 +17,7 @@ import pytest
 import yaml
 from hydra import compose, initialize_config_dir
 
-from models.hub import (
+from models.zoo_index import (
     INDEX,
     REPO,
     ZooChecksumError,
@@ -210,8 +210,8 @@ def test_bundled_file_with_another_checksum_is_refused(tmp_path):
 
 def test_default_names_the_index_default(tmp_path, monkeypatch):
     """``model=default`` is the zoo index's ``default:`` entry, the one source of that name."""
-    from models.hub import zoo_default
     from models.resolve import resolve_model
+    from models.zoo_index import zoo_default
 
     monkeypatch.chdir(tmp_path)  # no mlflow.db here: the zoo answers
     monkeypatch.delenv("MLFLOW_TRACKING_URI", raising=False)
@@ -225,8 +225,8 @@ def test_default_names_the_index_default(tmp_path, monkeypatch):
 def test_index_default_is_the_best_on_validation_and_shipped():
     """The committed index's default is the entry `zoo.py rank` puts first (validation scores
     only), it ships in the repository, and every scored entry was scored on the same split."""
-    from models.hub import zoo_default
     from models.leaderboard import rank
+    from models.zoo_index import zoo_default
 
     entries = load_index()[0]
     scored = {n: e.validation["categories"] for n, e in entries.items() if e.validation}
@@ -245,9 +245,9 @@ def test_index_default_is_the_best_on_validation_and_shipped():
 def test_default_scores_reproduce_from_the_committed_heldout_rows():
     """A fresh clone has v4's held-out rows: the default's published held-out and validation
     scores come out of them again (the same rows, the same scenes, the same numbers)."""
-    from models.hub import zoo_default
     from models.leaderboard import table_scores
-    from models.reporting import evaluate
+    from models.scores import evaluate
+    from models.zoo_index import zoo_default
     from planner.bundle import load_bundle
 
     entry = load_index()[0][zoo_default()]
@@ -300,7 +300,7 @@ def test_publish_write_replaces_the_entry_of_its_name_and_keeps_the_rest(tmp_pat
     second = f"- name: {models[1]['name']}\n"
     assert index.read_text().split(second, 1)[1] == original.split(second, 1)[1]
     assert index.read_text().split("models:\n", 1)[0] == original.split("models:\n", 1)[0]
-    from models.hub import zoo_default
+    from models.zoo_index import zoo_default
 
     assert load_index(index)[0][name].version == 99 and zoo_default(index) == after["default"]
 

@@ -13,7 +13,7 @@ import pytest
 import yaml
 
 from models.download import ZooDownloadError
-from models.hub import INDEX, REPO, ZooChecksumError, ZooIndexError, fetch, load_index
+from models.zoo_index import INDEX, REPO, ZooChecksumError, ZooIndexError, fetch, load_index
 
 NAME = "cdyn-v4-resmlp"
 #: the file the server breaks: late in the list, so earlier files have already arrived
@@ -89,7 +89,7 @@ FAULTS = {
 
 @pytest.mark.parametrize("fault", FAULTS)
 def test_bad_download_keeps_and_registers_nothing(zoo_server, tmp_path, fault):
-    from models.hub import download_and_register
+    from models.zoo_index import download_and_register
 
     server, index = zoo_server
     server.fault = fault

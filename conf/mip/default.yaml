@@ -1,4 +1,4 @@
-# Mixed-integer contact planner (issue 16, Fig. 7's baseline; docs/mip.md): feet only, point
+# Mixed-integer contact planner (Fig. 7's baseline; docs/mip.md): feet only, point
 # contacts at the whole-sequence optimizer's fixed timing, solved with SCIP (pyscipopt).
 # Every key is a field of planner.mip.MipOptions; plan_mip(..., options={...}) overrides them
 # (a composed node may be passed as is, or instantiated: hydra.utils.instantiate(cfg.mip)).

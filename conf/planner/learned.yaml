@@ -9,6 +9,6 @@ oracle:
   _target_: planner.oracles.make_oracle
   kind: learned
   # classifier probability at or above which a transition is feasible. null: each category's
-  # threshold stored in the bundle (chosen on validation scenes, models/bundling.py), 0.5 where
+  # threshold stored in the bundle (chosen on validation scenes, models/export.py), 0.5 where
   # the bundle has none; a number overrides them all (with a warning naming the stored ones)
   threshold: null

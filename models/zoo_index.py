@@ -257,7 +257,7 @@ def download_and_register(
 ):
     """Fetch and verify ``name``, then register it in MLflow under ``name`` (alias champion);
     nothing is registered when a check fails."""
-    from models.registry import register_bundle
+    from models.tracking import register_bundle
 
     folder = fetch(name, base_url, index, cache)
     entry = load_index(index)[0][name]
