@@ -7,6 +7,7 @@ import numpy as np
 
 from planner.geometry import rpy_to_matrix
 from planner.optimizer import INTEGRATION, OptimizerConfig, check_trajectory
+from planner.optimizer.check import dynamics_residuals
 from planner.optimizer.sequence import SEQUENCE_STOP
 from planner.robot import EFFECTORS, Robot
 
@@ -72,3 +73,78 @@ def objective_from_trajectory(traj, robot: Robot, config: OptimizerConfig) -> fl
         total += w.torque * traj.torque_n[k, j] ** 2
     assert np.allclose(traj.dt, config.dt)
     return float(config.dt * total)
+
+
+#: a flat three-row rubble field, goal 1.2 m ahead: a quick planning problem
+FLAT = [
+    "env=rubble_field",
+    "env.max_tilt_deg=0.001",
+    "+env.start_tilt_deg=0.0",
+    "+env.rows=3",
+    "+env.goal_x=1.2",
+]
+
+
+def check_plan_physics(data: dict, robot: Robot) -> None:
+    """Recompute the physics of a plan file from its numbers only."""
+    from planner.terrain import Environment
+
+    env = Environment.from_dict(
+        {
+            "surfaces": data["surfaces"],
+            "goal": data["goal"],
+            "start": data["stances"][0],
+            "name": data["env"],
+        }
+    )
+    steps = data["dynamics"]["steps"]
+    eff = ("left_foot", "right_foot", "left_palm", "right_palm")
+    n = len(steps) - 1
+    times = np.array([s["t"] for s in steps])
+    com = np.array([s["com"] for s in steps])
+    lin = np.array([s["lin_mom"] for s in steps])
+    ang = np.array([s["ang_mom"] for s in steps])
+    force, cop_w, tq_w = np.zeros((n, 4, 3)), np.zeros((n, 4, 3)), np.zeros((n, 4, 3))
+    weight = robot.weight
+    sid = {s.id: i for i, s in enumerate(env.surfaces)}
+    contact_poses = {
+        (c["effector"], tuple(np.round(c["position"], 9))): c["surface"] for c in data["contacts"]
+    }
+    for k, s in enumerate(steps[:-1]):
+        assert "left_foot" in s["contacts"] or "right_foot" in s["contacts"]
+        for e, c in s["contacts"].items():
+            R = rpy_to_matrix(np.asarray(c["rpy"]))
+            f = np.asarray(c["force"])
+            fc = R.T @ f / weight
+            srf = env.surface(contact_poses[(e, tuple(np.round(c["position"], 9)))])
+            # the contact presses on its surface: frame z along the surface normal, its friction
+            assert np.allclose(R[:, 2], srf.normal, atol=1e-9)
+            assert c["mu"] == srf.mu
+            assert fc[2] >= -1e-6
+            assert np.hypot(fc[0], fc[1]) <= srf.mu * fc[2] + 1e-3  # friction cone
+            half = 0.5 * np.asarray(data["robot"]["support"][e])
+            assert np.all(np.abs(c["cop"]) <= half + 1e-6)  # CoP in the rectangle
+            key = (e, tuple(np.round(c["position"], 9)))
+            assert key in contact_poses
+            i = sid[contact_poses[key]]
+            assert env.queries.footprint_inside(
+                np.array([i]),
+                np.asarray(c["position"])[None],
+                R[None],
+                tuple(data["robot"]["support"][e]),
+            )[0]
+            j = eff.index(e)
+            force[k, j] = f
+            cop_w[k, j] = np.asarray(c["position"]) + R[:, :2] @ np.asarray(c["cop"])
+            tq_w[k, j] = R[:, 2] * c["torque_n"]
+    res = dynamics_residuals(
+        times, com, lin, ang, force, cop_w, tq_w, robot.mass, np.asarray(data["robot"]["gravity"])
+    )
+    # whole sequences stop at Ipopt's acceptable level (SEQUENCE_STOP): residuals up to ~3e-5
+    assert max(float(np.abs(r).max()) for r in res) < TOL_SEQUENCE
+    assert np.abs(lin[-1] / robot.mass).max() < 1e-6  # comes to rest
+    assert env.goal.contains(
+        np.mean(
+            [c["position"] for c in data["stances"][-1] if c["effector"].endswith("foot")], axis=0
+        )
+    )

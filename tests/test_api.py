@@ -20,7 +20,7 @@ from planner.robot import Robot
 from planner.run import run
 from planner.scenes import make_scene
 from tests.conftest import CONF, ROOT, subprocess_env
-from tests.test_planner import FLAT, _check_physics
+from tests.physics import FLAT, check_plan_physics
 
 
 def readme_example() -> str:
@@ -48,7 +48,7 @@ def test_readme_example_runs_as_written(tmp_path):
     data = read_plan(tmp_path / "outputs" / "terrain_plan.json")
     assert data["schema"] == SCHEMA and data["success"] and data["env"] == "terrain"
     assert (tmp_path / "outputs" / "terrain_plan.png").is_file()
-    _check_physics(data, Robot())  # forces, cones, CoP, footprints, dynamics recomputed
+    check_plan_physics(data, Robot())  # forces, cones, CoP, footprints, dynamics recomputed
     mesh = trimesh.load(ROOT / "examples" / "terrain.obj")
     points = np.array([c["position"] for c in data["contacts"]])
     assert trimesh.proximity.closest_point(mesh, points)[1].max() < 1e-6  # on the mesh itself

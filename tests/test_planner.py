@@ -11,9 +11,7 @@ from hydra import compose, initialize_config_dir
 
 from planner.contact_planner import ContactPlanner, PlannerParams
 from planner.errors import ConfigError
-from planner.geometry import rpy_to_matrix
 from planner.optimizer import CentroidalOptimizer
-from planner.optimizer.check import dynamics_residuals
 from planner.oracles import make_oracle
 from planner.plan_file import METRICS, SCHEMA, read_plan
 from planner.robot import Robot
@@ -21,17 +19,10 @@ from planner.run import run
 from planner.scenes import make_scene
 from planner.transitions import TransitionModel
 from tests.conftest import CONF
-from tests.physics import TOL_SEQUENCE
+from tests.physics import FLAT, check_plan_physics
 from tests.problems import flat_env
 
 ROBOT = Robot()
-FLAT = [
-    "env=rubble_field",
-    "env.max_tilt_deg=0.001",
-    "+env.start_tilt_deg=0.0",
-    "+env.rows=3",
-    "+env.goal_x=1.2",
-]
 
 
 class FakeBundle:
@@ -133,7 +124,7 @@ def test_optimizer_planner_short_rubble_is_dynamically_feasible(tmp_path):
     data = run(cfg)
     assert data["success"], data["message"]
     assert data["dynamics"]["feasible"] and data["tested_sequences"] >= 1
-    _check_physics(data, ROBOT)
+    check_plan_physics(data, ROBOT)
 
 
 def test_plan_file_round_trip_and_physics(tmp_path):
@@ -164,72 +155,7 @@ def test_plan_file_round_trip_and_physics(tmp_path):
     assert [c["effector"] for c in data["contacts"][:2]] == ["left_foot", "right_foot"]
     assert data["solutions"][-1]["num_contacts"] == len(data["contacts"])
     assert out["timings"]["first_solution_s"] <= data["timings"]["planning_s"]
-    _check_physics(data, ROBOT)
-
-
-def _check_physics(data: dict, robot: Robot) -> None:
-    """Recompute the physics of a plan file from its numbers only."""
-    from planner.terrain import Environment
-
-    env = Environment.from_dict(
-        {
-            "surfaces": data["surfaces"],
-            "goal": data["goal"],
-            "start": data["stances"][0],
-            "name": data["env"],
-        }
-    )
-    steps = data["dynamics"]["steps"]
-    eff = ("left_foot", "right_foot", "left_palm", "right_palm")
-    n = len(steps) - 1
-    times = np.array([s["t"] for s in steps])
-    com = np.array([s["com"] for s in steps])
-    lin = np.array([s["lin_mom"] for s in steps])
-    ang = np.array([s["ang_mom"] for s in steps])
-    force, cop_w, tq_w = np.zeros((n, 4, 3)), np.zeros((n, 4, 3)), np.zeros((n, 4, 3))
-    weight = robot.weight
-    sid = {s.id: i for i, s in enumerate(env.surfaces)}
-    contact_poses = {
-        (c["effector"], tuple(np.round(c["position"], 9))): c["surface"] for c in data["contacts"]
-    }
-    for k, s in enumerate(steps[:-1]):
-        assert "left_foot" in s["contacts"] or "right_foot" in s["contacts"]
-        for e, c in s["contacts"].items():
-            R = rpy_to_matrix(np.asarray(c["rpy"]))
-            f = np.asarray(c["force"])
-            fc = R.T @ f / weight
-            srf = env.surface(contact_poses[(e, tuple(np.round(c["position"], 9)))])
-            # the contact presses on its surface: frame z along the surface normal, its friction
-            assert np.allclose(R[:, 2], srf.normal, atol=1e-9)
-            assert c["mu"] == srf.mu
-            assert fc[2] >= -1e-6
-            assert np.hypot(fc[0], fc[1]) <= srf.mu * fc[2] + 1e-3  # friction cone
-            half = 0.5 * np.asarray(data["robot"]["support"][e])
-            assert np.all(np.abs(c["cop"]) <= half + 1e-6)  # CoP in the rectangle
-            key = (e, tuple(np.round(c["position"], 9)))
-            assert key in contact_poses
-            i = sid[contact_poses[key]]
-            assert env.queries.footprint_inside(
-                np.array([i]),
-                np.asarray(c["position"])[None],
-                R[None],
-                tuple(data["robot"]["support"][e]),
-            )[0]
-            j = eff.index(e)
-            force[k, j] = f
-            cop_w[k, j] = np.asarray(c["position"]) + R[:, :2] @ np.asarray(c["cop"])
-            tq_w[k, j] = R[:, 2] * c["torque_n"]
-    res = dynamics_residuals(
-        times, com, lin, ang, force, cop_w, tq_w, robot.mass, np.asarray(data["robot"]["gravity"])
-    )
-    # whole sequences stop at Ipopt's acceptable level (SEQUENCE_STOP): residuals up to ~3e-5
-    assert max(float(np.abs(r).max()) for r in res) < TOL_SEQUENCE
-    assert np.abs(lin[-1] / robot.mass).max() < 1e-6  # comes to rest
-    assert env.goal.contains(
-        np.mean(
-            [c["position"] for c in data["stances"][-1] if c["effector"].endswith("foot")], axis=0
-        )
-    )
+    check_plan_physics(data, ROBOT)
 
 
 def test_oracle_option_typo_is_an_error():
