@@ -386,7 +386,7 @@ def parse_args() -> argparse.Namespace:
         help="dataset: transitions the planner met in tilted_random scenes, every category of "
         "--data (--n per category); synthetic: random stances; auto: dataset when present",
     )
-    ap.add_argument("--data", default="datasets/v3")
+    ap.add_argument("--data", default="datasets/v4-heldout/split=val")
     return ap.parse_args()
 
 

@@ -1,4 +1,4 @@
-"""``python models/report.py model=NAME data=datasets/v3``: the Fig. 9 table of a model.
+"""``python models/report.py model=NAME data=datasets/v4-heldout``: the Fig. 9 table of a model.
 
 ``python models/report.py compare=NAME1,NAME2`` puts models side by side. Each NAME is what
 :func:`models.resolve.resolve_model` accepts: a bundle folder, a registered model or a zoo name.
