@@ -25,3 +25,7 @@ kinematics:
   palm_margin: 0.0
   # a candidate closer than this to the effector's current pose [m] (and within 1 deg) is a no-op
   min_move: 0.025
+  # a foot step that overhangs its surface moves to the nearest fitting pose within it, at most
+  # this far [m] and turned by 0 or +/- adjust_yaw_deg [deg] (planner/transitions/adjust.py)
+  adjust_radius: 0.06
+  adjust_yaw_deg: 15.0

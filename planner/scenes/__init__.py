@@ -7,8 +7,9 @@ from pathlib import Path
 
 from planner.errors import UnknownChoiceError
 from planner.scenes.mesh import mesh_scene
-from planner.scenes.rubble import rubble_corridor, rubble_field
+from planner.scenes.rubble import rubble_corridor, rubble_field, rubble_gaps
 from planner.scenes.steep_slope import steep_slope
+from planner.scenes.stepping_stones import stepping_stones
 from planner.scenes.tilted_random import tilted_random
 from planner.scenes.wide_gap import wide_gap
 from planner.terrain import Environment
@@ -18,6 +19,8 @@ SCENES: dict[str, Callable[..., Environment]] = {
     "steep_slope": steep_slope,
     "rubble_field": rubble_field,
     "rubble_corridor": rubble_corridor,
+    "rubble_gaps": rubble_gaps,
+    "stepping_stones": stepping_stones,
     "tilted_random": tilted_random,
     "mesh": mesh_scene,
 }

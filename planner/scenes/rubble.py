@@ -53,6 +53,41 @@ def rubble_field(
     return scene("rubble_field", ground, goal_x, 0.25, seed=seed, max_tilt_deg=max_tilt_deg)
 
 
+def rubble_gaps(
+    seed: int = 0,
+    rows: int = 9,
+    length: tuple[float, float] = (0.36, 0.44),
+    width: tuple[float, float] = (0.46, 0.50),
+    gap: tuple[float, float] = (0.10, 0.15),
+    lateral_gap: float = 0.02,
+    max_tilt_deg: float = 20.0,
+    start_tilt_deg: float = 5.0,
+    goal_x: float = 3.7,
+    mu: float = 0.5,
+) -> Environment:
+    """Rubble with gaps: ``rows`` rows of two tilted tiles, the rows ``gap`` [m] apart along x.
+
+    Each row's tile length (along x) is uniform in ``length`` [m], each tile's width in
+    ``width`` [m], each gap in ``gap`` [m]; the two tiles of a row are ``lateral_gap`` [m] apart
+    at the centre line. Tilts as :func:`rubble_field`; the first row (centred at x = 0, where
+    the robot starts) within +/- start_tilt_deg. Reproducible from ``seed``.
+    """
+    rng = np.random.default_rng(seed)
+    lengths, gaps = rng.uniform(*length, rows), rng.uniform(*gap, rows)
+    widths = rng.uniform(*width, (rows, 2))
+    tilts = random_tilts(rng, 2 * rows, max_tilt_deg)
+    tilts[:2] *= start_tilt_deg / max_tilt_deg
+    out, x = [], -0.5 * lengths[0]
+    for r in range(rows):
+        for c, side in enumerate((1.0, -1.0)):
+            y = side * 0.5 * (lateral_gap + widths[r, c])
+            roll, pitch = tilts[2 * r + c]
+            size = (lengths[r], widths[r, c])
+            out.append(tile(2 * r + c, (x + 0.5 * lengths[r], y, 0.0), size, roll, pitch, mu=mu))
+        x += lengths[r] + gaps[r]
+    return scene("rubble_gaps", out, goal_x, 0.25, seed=seed, max_tilt_deg=max_tilt_deg)
+
+
 def rubble_corridor(
     seed: int = 0,
     rows: int = 7,

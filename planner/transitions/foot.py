@@ -16,6 +16,7 @@ from planner.errors import ConfigError
 from planner.geometry import frame_from_normal, matrix_to_rpy, mean_yaw, wrap_angle
 from planner.robot import PALMS, Robot
 from planner.terrain import Environment
+from planner.transitions.adjust import fit_inside
 
 
 @dataclass(frozen=True)
@@ -28,12 +29,17 @@ class KinematicLimits:
         palm_margin: same for palms [m].
         min_move: candidates closer than this to the effector's current position [m] (and within
             1 deg of its yaw) are no-ops and dropped.
+        adjust_radius: a foot candidate that overhangs its surface moves up to this far within
+            it to fit (:mod:`planner.transitions.adjust`; 0: dropped) [m].
+        adjust_yaw_deg: and turns by 0 or +/- this much [deg] (0: no turn).
     """
 
     max_step_height: float
     foot_margin: float
     palm_margin: float
     min_move: float
+    adjust_radius: float = 0.0
+    adjust_yaw_deg: float = 0.0
 
     @classmethod
     def from_config(cls, cfg: Mapping | None = None) -> KinematicLimits:
@@ -43,7 +49,8 @@ class KinematicLimits:
             cfg = defaults("transitions/paper60.yaml")["kinematics"]
         cfg = dict(cfg)
         names = {f.name for f in fields(cls)}
-        unknown, missing = set(cfg) - names, names - set(cfg)
+        optional = {"adjust_radius", "adjust_yaw_deg"}
+        unknown, missing = set(cfg) - names, names - optional - set(cfg)
         if unknown or missing:
             raise ConfigError(
                 f"kinematics option(s) unknown {sorted(unknown)}, missing {sorted(missing)}; "
@@ -163,9 +170,35 @@ class FootTransitions:
             ok = self.queries.footprint_inside(
                 idx, pos, R, self.robot.foot_size, self.limits.foot_margin
             )
+            if self.limits.adjust_radius > 0 and not np.all(ok):
+                ok |= self._adjust(~ok, idx, pos, yaw, R, n)
             placed = (pos, yaw, idx, R, ok, {})
         self._cache[key] = placed
         return placed
+
+    def _adjust(self, bad, idx, pos, yaw, R, n) -> np.ndarray:
+        """Move the overhanging rows ``bad`` of the placed steps, in place, where they can fit;
+        returns the rows moved."""
+        lim = self.limits
+        turn = np.deg2rad(lim.adjust_yaw_deg)
+        offsets = np.array([0.0, turn, -turn]) if turn > 0 else np.zeros(1)
+        rows = np.flatnonzero(bad)
+        p, y, r, fits = fit_inside(
+            self.queries,
+            idx[rows],
+            pos[rows],
+            yaw[rows],
+            n[rows],
+            self.robot.foot_size,
+            lim.foot_margin,
+            lim.adjust_radius,
+            offsets,
+        )
+        rows = rows[fits]
+        pos[rows], yaw[rows], R[rows] = p[fits], wrap_angle(y[fits]), r[fits]
+        moved = np.zeros(len(bad), dtype=bool)
+        moved[rows] = True
+        return moved
 
     def kinematic_ok(
         self, stance: Stance, foot: str, pos: np.ndarray, yaw: np.ndarray, other: Contact
