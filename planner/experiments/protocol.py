@@ -1,8 +1,10 @@
 """An experiment from its config (conf/evaluate.yaml + conf/experiment/<name>.yaml): trials,
 records, table and plots under ``<out_root>/<name>/``.
 
-Each kind (``fig8``, ``fig7``, ``fig10``) is a module of this package with ``trials(cfg)`` (the
-Trial list; empty for kinds that read another experiment's records) and ``report(records, cfg,
+Each kind (``fig8``, ``fig7``, ``fig10``, ``slope``) is a module of this package with
+``trials(cfg)`` (the Trial list; empty for kinds that read another experiment's records),
+optionally ``more_trials(cfg, records)`` (the next round's trials from the records so far, empty
+when done: a search over trials) and ``report(records, cfg,
 out_dir)`` (writes the table as markdown and CSV and the PNG plots, returns the markdown). A
 trial's plan config is conf/plan.yaml composed with ``env=<scene> planner=<planner> seed=<seed>``
 and the experiment's ``plan`` overrides, resolved, so every record carries the config it ran.
@@ -28,7 +30,7 @@ from planner.experiments.records import (
 from planner.experiments.runner import run_jobs
 from planner.experiments.trial import Trial
 
-KINDS = ("fig8", "fig7", "fig10")
+KINDS = ("fig8", "fig7", "fig10", "slope")
 
 
 def kind_module(kind: str):
@@ -48,7 +50,7 @@ def plan_config(cfg: DictConfig, trial: Trial, cache: dict | None = None) -> dic
     cache = {} if cache is None else cache
     # the MIP arm has no search: it needs only the scene, robot and optimizer of a plan config
     planner = "quasi_static" if trial.planner == "mip" else trial.planner
-    key = (trial.scene, planner)
+    key = (trial.scene, planner, trial.mu)
     if key not in cache:
         p = cfg.plan
         overrides = [
@@ -60,6 +62,8 @@ def plan_config(cfg: DictConfig, trial: Trial, cache: dict | None = None) -> dic
             "viewer=false",
             *[str(o) for o in p.overrides],
         ]
+        if trial.mu is not None:
+            overrides.append(f"env.mu={trial.mu}")
         if cfg.get("max_expansions") is not None:
             overrides.append(f"planner.max_expansions={int(cfg.max_expansions)}")
         cache[key] = OmegaConf.to_container(compose("plan", overrides), resolve=False)
@@ -122,13 +126,17 @@ def evaluate(cfg: DictConfig, model: str | Path | None = None, progress=None) ->
     """
     mod = kind_module(str(cfg.kind))
     folder = out_dir(cfg)
-    trials = mod.trials(cfg)
-    if any(t.planner == "learned" for t in trials) and model is None:
-        raise ConfigError("the learned planner's trials need model= (a bundle folder or name)")
-    jobs = make_jobs(cfg, trials, model)
-    check_resumable(jobs, folder)
-    counts = run_jobs(jobs, folder, workers=int(cfg.workers), progress=progress)
-    names = {j["name"] for j in jobs}
-    records = [r for r in load_records(folder) if r["name"] in names]
+    trials, names, records = mod.trials(cfg), set(), []
+    counts = {"ran": 0, "skipped": 0}
+    while trials:
+        if any(t.planner == "learned" for t in trials) and model is None:
+            raise ConfigError("the learned planner's trials need model= (a bundle folder or name)")
+        jobs = make_jobs(cfg, trials, model)
+        check_resumable(jobs, folder)
+        for k, v in run_jobs(jobs, folder, workers=int(cfg.workers), progress=progress).items():
+            counts[k] += v
+        names |= {j["name"] for j in jobs}
+        records = [r for r in load_records(folder) if r["name"] in names]
+        trials = mod.more_trials(cfg, records) if hasattr(mod, "more_trials") else []
     table, files = mod.report(records, cfg, folder)
     return {"out_dir": str(folder), **counts, "records": records, "table": table, "files": files}

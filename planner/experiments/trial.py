@@ -1,6 +1,6 @@
 """One trial of an experiment: search, confirm, optimize, and the record of it.
 
-A trial is (scene, seed, planner[, n_contacts]). The protocol (paper section VIII):
+A trial is (scene, seed, planner[, n_contacts][, mu]). The protocol (paper section VIII):
 
 1. ANA* searches the full budget and keeps every improving solution with the time it was found.
 2. **First confirmed plan**: the solutions are given to the whole-sequence optimizer in the
@@ -33,21 +33,24 @@ class Trial:
         seed: scene and search seed.
         planner: ``quasi_static``, ``learned``, ``optimizer`` (conf/planner/) or ``mip``.
         n_contacts: contacts given to the mixed-integer planner (``mip`` only).
+        mu: the scene's friction coefficient (``env.mu``; None: the scene's own).
     """
 
     scene: str
     seed: int
     planner: str
     n_contacts: int | None = None
+    mu: float | None = None
 
     @property
     def name(self) -> str:
         """File-name-safe id, e.g. ``rubble_field-s003-learned``."""
         tail = f"-n{self.n_contacts}" if self.n_contacts is not None else ""
+        tail += f"-mu{self.mu:.2f}" if self.mu is not None else ""
         return f"{self.scene}-s{self.seed:03d}-{self.planner}{tail}"
 
     def to_dict(self) -> dict:
-        return asdict(self)
+        return {k: v for k, v in asdict(self).items() if k != "mu" or v is not None}
 
 
 def confirm_in_order(planner, search, cache: dict) -> dict:
