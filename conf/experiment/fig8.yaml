@@ -1,9 +1,10 @@
 # @package _global_
 # Fig. 8: rubble field and rubble corridor, 50 seeds each, the quasi-static and the learned
-# planner, w_s 3, w_dyn 0.1, epsilon 0.1 (conf/evaluate.yaml's plan.overrides), 30 s search.
+# planner, w_s 3, w_dyn 0.1, epsilon 0.1 (conf/evaluate.yaml's plan.overrides), 30 s search;
+# rubble_gaps and stepping_stones are scenes beyond the paper's, without paper rows.
 name: fig8
 kind: fig8
-scenes: [rubble_field, rubble_corridor]
+scenes: [rubble_field, rubble_gaps, rubble_corridor, stepping_stones]
 planners: [quasi_static, learned]
 seeds: 50
 time_limit: 30

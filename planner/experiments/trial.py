@@ -20,8 +20,11 @@ import os
 import time
 from dataclasses import asdict, dataclass
 
+import numpy as np
+
+from planner.geometry import rpy_to_matrix
 from planner.plan_file import num_contacts, plan_to_dict
-from planner.robot import PALMS
+from planner.robot import FEET, PALMS
 
 
 @dataclass(frozen=True)
@@ -84,6 +87,19 @@ def confirm_in_order(planner, search, cache: dict) -> dict:
     }
 
 
+def feet_inside(env, robot, path) -> bool | None:
+    """Whether every foot of every stance of ``path`` lies wholly inside its surface, its support
+    rectangle rebuilt from the contact's rpy (None without a path)."""
+    feet = [c for s in path for c in s.stance.contacts if c.effector in FEET]
+    if not feet:
+        return None
+    index = {s.id: i for i, s in enumerate(env.surfaces)}
+    idx = np.array([index[c.surface] for c in feet])
+    R = rpy_to_matrix(np.array([c.rpy for c in feet]))
+    pos = np.array([c.position for c in feet])
+    return bool(np.all(env.queries.footprint_inside(idx, pos, R, robot.foot_size)))
+
+
 def search_trial(planner, *, name: str = "", time_limit: float | None = None) -> dict:
     """Search, confirm in the order found, optimize latest to first: a trial's measurements.
 
@@ -124,6 +140,7 @@ def search_trial(planner, *, name: str = "", time_limit: float | None = None) ->
         "dynamics_s": float(result.dynamics_s),
         "chosen_index": result.chosen if result.dynamics_feasible else None,
         "contacts": num_contacts(path) if path else None,
+        "feet_inside": feet_inside(planner.env, planner.robot, path),
         "uses_palms": any(c.effector in PALMS for s in path for c in s.stance.contacts)
         if path
         else None,

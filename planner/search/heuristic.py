@@ -47,8 +47,9 @@ class DijkstraHeuristic:
         box_half: tuple[float, float, float] = (0.15, 0.25, 0.6),
         box_lift: float = 0.3,
         yaw_cost: float = 0.0,
+        interpolate: bool = True,
     ):
-        self.res, self.nyaw = float(resolution), int(yaw_bins)
+        self.res, self.nyaw, self.interpolate = float(resolution), int(yaw_bins), bool(interpolate)
         lo, hi = env.bounds()
         self.origin = lo[:2] - padding
         self.shape = tuple(np.ceil((hi[:2] + padding - self.origin) / self.res).astype(int) + 1)
@@ -109,18 +110,35 @@ class DijkstraHeuristic:
     def distance(self, xy: np.ndarray, yaw: np.ndarray | float = 0.0) -> np.ndarray:
         """(K,) distance to go [m] at points (K, 2) and headings (K,) [rad] (inf if blocked).
 
+        With ``interpolate``, bilinear in the four cells around each point at its heading, so
+        that poses a few cm apart are told apart (a nearest-cell value makes plateaus the greedy
+        search wanders over); else, or where one of the four is blocked, the nearest cell.
         Points outside the grid use the nearest border cell plus the distance to it.
         """
         p = np.atleast_2d(xy)[:, :2]
+        hi = np.array(self.shape) - 1
         f = (p - self.origin) / self.res
-        i = np.clip(np.rint(f).astype(int), 0, np.array(self.shape) - 1)
+        i = np.clip(np.rint(f).astype(int), 0, hi)
         off = np.linalg.norm(p - (self.origin + self.res * i), axis=1)
         off = np.where(np.any((f < -0.5) | (f > np.array(self.shape) - 0.5), axis=1), off, 0.0)
         b = (
             np.rint(np.broadcast_to(yaw, (len(p),)) / (2 * np.pi / self.nyaw)).astype(int)
             % self.nyaw
         )
-        return self.dist[i[:, 0], i[:, 1], b] + off
+        lo = np.clip(np.floor(f).astype(int), 0, hi - 1)
+        w = np.clip(f - lo, 0.0, 1.0)
+        d = self.dist
+        cell = d[i[:, 0], i[:, 1], b]
+        if not self.interpolate:
+            return cell + off
+        with np.errstate(invalid="ignore"):  # a blocked (inf) corner at weight 0 gives NaN
+            near = (
+                (1 - w[:, 0]) * (1 - w[:, 1]) * d[lo[:, 0], lo[:, 1], b]
+                + w[:, 0] * (1 - w[:, 1]) * d[lo[:, 0] + 1, lo[:, 1], b]
+                + (1 - w[:, 0]) * w[:, 1] * d[lo[:, 0], lo[:, 1] + 1, b]
+                + w[:, 0] * w[:, 1] * d[lo[:, 0] + 1, lo[:, 1] + 1, b]
+            )
+        return np.where(np.isfinite(near) & (off == 0.0), near, cell + off)
 
 
 def make_heuristic(name: str, env: Environment, **options):
