@@ -14,7 +14,7 @@ time_limit: ${oc.select:time_limit,30}
 max_expansions: null
 # eq. (7) distance to go: dijkstra (floating box on an SE(2) grid) or euclidean
 heuristic: dijkstra
-heuristic_options: {resolution: 0.1, yaw_bins: 12, interpolate: true}
+heuristic_options: {resolution: 0.1, yaw_bins: 12, interpolate: false}
 # weight of a palm in the weighted mean contact position (feet: 1)
 palm_weight: 0.5
 # duplicate detection grid (paper's code: 0.05 m, 30 deg)

@@ -47,7 +47,7 @@ class DijkstraHeuristic:
         box_half: tuple[float, float, float] = (0.15, 0.25, 0.6),
         box_lift: float = 0.3,
         yaw_cost: float = 0.0,
-        interpolate: bool = True,
+        interpolate: bool = False,
     ):
         self.res, self.nyaw, self.interpolate = float(resolution), int(yaw_bins), bool(interpolate)
         lo, hi = env.bounds()
