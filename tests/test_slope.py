@@ -40,4 +40,5 @@ def test_the_grid_goes_up_until_a_confirmed_plan_then_runs_the_quasi_static_plan
     assert [(t.planner, t.mu) for t in slope.more_trials(cfg, recs)] == [("quasi_static", 0.6)]
     assert slope.more_trials(cfg, [*recs, _rec("quasi_static", 0.6, False)]) == []
     top = [_rec("learned", m, False) for m in slope._grid(cfg)]
-    assert slope.more_trials(cfg, top) == [] and slope._grid(cfg)[-1] == 1.0
+    assert [(t.planner, t.mu) for t in slope.more_trials(cfg, top)] == [("quasi_static", 1.0)]
+    assert slope.more_trials(cfg, [*top, _rec("quasi_static", 1.0, False)]) == []

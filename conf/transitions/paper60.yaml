@@ -26,6 +26,7 @@ kinematics:
   # a candidate closer than this to the effector's current pose [m] (and within 1 deg) is a no-op
   min_move: 0.025
   # a foot step that overhangs its surface moves to the nearest fitting pose within it, at most
-  # this far [m] and turned by 0 or +/- adjust_yaw_deg [deg] (planner/transitions/adjust.py)
-  adjust_radius: 0.06
-  adjust_yaw_deg: 15.0
+  # this far [m] and turned by 0 or +/- adjust_yaw_deg [deg] (planner/transitions/adjust.py);
+  # 0.03 m and no turn: 0.06 m and 15 deg tripled the candidates on rubble (stones: 0.03 is enough)
+  adjust_radius: 0.03
+  adjust_yaw_deg: 0.0

@@ -54,12 +54,15 @@ def trials(cfg: DictConfig) -> list[Trial]:
 
 def more_trials(cfg: DictConfig, records: list[dict]) -> list[Trial]:
     """The next grid point while the learned planner has confirmed nothing, then the
-    quasi-static planner at the lowest confirmed mu; empty when done."""
+    quasi-static planner at the lowest confirmed mu (the last grid point when none); empty when
+    done."""
     found = lowest_confirmed(records)
     if found is None:
         tried = max(r["mu"] for r in records if r["planner"] == "learned")
         later = [m for m in _grid(cfg) if m > tried + 1e-9]
-        return _at(cfg, "learned", later[0]) if later else []
+        if later:
+            return _at(cfg, "learned", later[0])
+        found = _grid(cfg)[-1]
     done = any(r["planner"] == "quasi_static" and r["mu"] == found for r in records)
     return [] if done else _at(cfg, "quasi_static", found)
 
