@@ -100,8 +100,9 @@ def test_steep_slope_has_no_quasi_static_plan(tmp_path, capsys):
     )
     data = run(cfg)
     assert not data["success"] and not data["planning_success"] and data["solutions"] == []
-    assert "no contact sequence reaches the goal" in data["message"]
-    assert data["timings"]["planning_s"] <= 2.2
+    # it searched its whole budget (stopped by the limit, not by an exhausted open list)
+    assert "no contact sequence reaches the goal (time limit reached)" in data["message"]
+    assert data["timings"]["planning_s"] >= 2.0
     assert data["search"]["expansions"] > 0  # it searched: candidates existed but none balanced
     assert read_plan(tmp_path / "slope.json")["contacts"] == []
 
