@@ -290,11 +290,11 @@ models:
         median_re_objective: 0.198423
         spearman_objective: 0.955762
   inference_us_per_sample:
-    batch1: 731.022
-    batch64: 1161.105
+    batch1: 724.495
+    batch64: 53.716
   files:
   - name: README.md
-    sha256: fe792a149d0290b9fd32112020b5732f7526243a61555e764f0c117f5b2f378f
+    sha256: 13a6ad65061b3caed74b5d790ca7a1da795543866bfdaf8a5f3db06d953c030f
   - name: bundle.json
     sha256: f3651519c241b649f5e7615f4a81c38afe0083a7b79ba431df1695756c1f77fd
   - name: cat0_classifier.npz
