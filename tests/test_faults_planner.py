@@ -158,7 +158,7 @@ QUICK = ["viewer=false", "+planner.max_expansions=5"]
             ["env.name=moon_base"],
             UnknownChoiceError,
             r"unknown scene 'moon_base'; valid choices: mesh, rubble_corridor, rubble_field, "
-            r"steep_slope, tilted_random, wide_gap",
+            r"rubble_gaps, steep_slope, stepping_stones, tilted_random, wide_gap",
         ),
         (["env=file", "env.name={tmp}/none.yaml"], TerrainError, r"none\.yaml: cannot read"),
         (
