@@ -37,7 +37,8 @@ class PlannerParams:
     """Search parameters, each set and described in conf/planner/search.yaml: eq. (6)'s w_s [m],
     w_dyn and dyn_scale, epsilon, time_limit [s], max_expansions (None: the time limit alone),
     the heuristic and its options, palm_weight, the duplicate-detection grid (grid_position [m],
-    grid_yaw_deg [deg]) and max_sequences (None: every solution may be optimized)."""
+    grid_yaw_deg [deg]), max_sequences (None: every solution may be optimized) and
+    confirm_best_of (confirmed from the latest feasible one back; the cheapest is reported)."""
 
     w_s: float
     w_dyn: float
@@ -50,6 +51,7 @@ class PlannerParams:
     grid_position: float
     grid_yaw_deg: float
     max_sequences: int | None
+    confirm_best_of: int
     heuristic_options: Mapping
 
     @classmethod
@@ -69,6 +71,9 @@ class PlannerParams:
             raise ConfigError(
                 f"planner.max_expansions must be a positive integer or null, got {m!r}"
             )
+        b = kw.get("confirm_best_of")
+        if b is not None and not (isinstance(b, int) and not isinstance(b, bool) and b >= 1):
+            raise ConfigError(f"planner.confirm_best_of must be an integer >= 1, got {b!r}")
         return cls(**kw)
 
 
@@ -260,7 +265,12 @@ class ContactPlanner:
         return res, time.perf_counter() - t0
 
     def optimize(self, search: SearchResult, cache: dict | None = None) -> PlanResult:
-        """Whole-sequence optimization from the latest solution back until one is feasible.
+        """Whole-sequence optimization from the latest solution back; the cheapest confirmed wins.
+
+        Solutions are confirmed from the latest back until one is feasible, then the next
+        ``confirm_best_of - 1`` earlier ones too, and the feasible one with the least confirmed
+        objective is reported: a late solution the regressor priced too cheap loses to an
+        earlier one that confirms cheaper.
 
         Args:
             search: the ANA* result.
@@ -281,20 +291,28 @@ class ContactPlanner:
         if self.params.max_sequences is not None:
             order = order[: int(self.params.max_sequences)]
         cache = {} if cache is None else cache
+        left = None  # confirmations still allowed once one is feasible
         for i in order:
             if i not in cache:
                 cache[i] = self.confirm(sols[i])
             res, wall = cache[i]
             out.tested_sequences += 1
             out.dynamics_s += wall
-            if out.sequence is None or res.feasible:
+            best = out.sequence
+            if best is None or (
+                res.feasible and (not best.feasible or res.objective < best.objective)
+            ):
                 out.sequence, out.chosen = res, i
-            if res.feasible:
-                break
+            if res.feasible and left is None:
+                left = int(self.params.confirm_best_of)
+            if left is not None:
+                left -= 1
+                if left <= 0:
+                    break
         if out.sequence.feasible:
             out.message = (
                 f"dynamically feasible plan: solution {out.chosen + 1} of {len(sols)}, "
-                f"{out.tested_sequences} sequence(s) optimized"
+                f"the cheapest confirmed of {out.tested_sequences} sequence(s) optimized"
             )
         else:
             out.message = (

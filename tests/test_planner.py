@@ -198,3 +198,28 @@ def test_expansion_budget_stops_the_search_and_is_validated():
     for bad in (0, -3, 2.5, True):
         with pytest.raises(ConfigError, match=r"planner\.max_expansions must be a positive"):
             PlannerParams.from_config({"max_expansions": bad})
+
+
+def test_reported_plan_is_the_cheapest_confirmed_of_the_latest_feasible_ones(optimizer):
+    env = flat_env(goal_x=1.0)
+    oracle = make_oracle("quasi_static", robot=ROBOT)
+    tm = TransitionModel.from_config(env, ROBOT, "paper60")
+    search = ContactPlanner(
+        env, ROBOT, tm, oracle, PlannerParams(time_limit=300.0, max_expansions=400), seed=0
+    ).search()
+    n = len(search.solutions)
+    assert n >= 3, f"the test needs several improving solutions, got {n}"
+    cache: dict = {}
+    for best_of in (1, 2, n):
+        params = PlannerParams(time_limit=300.0, confirm_best_of=best_of)
+        planner = ContactPlanner(env, ROBOT, tm, oracle, params, optimizer, seed=0)
+        res = planner.optimize(search, cache)
+        # recompute: from the latest back, the first feasible opens a window of best_of solutions
+        first = next(i for i in range(n - 1, -1, -1) if cache[i][0].feasible)
+        window = [i for i in range(first, max(first - best_of, -1), -1)]
+        feasible = [i for i in window if cache[i][0].feasible]
+        assert res.chosen == min(feasible, key=lambda i: cache[i][0].objective)
+        assert res.tested_sequences == (n - 1 - first) + len(window)
+        assert res.sequence is cache[res.chosen][0]
+    with pytest.raises(ConfigError, match="confirm_best_of"):
+        PlannerParams.from_config({"confirm_best_of": 0})

@@ -22,3 +22,6 @@ grid_position: 0.05
 grid_yaw_deg: 30.0
 # most solutions given to the final whole-sequence optimization (null: all, latest first)
 max_sequences: null
+# once a solution confirms (latest first), confirm this many in all from it back and report the
+# cheapest feasible: a late solution the regressor priced too cheap loses to an earlier one
+confirm_best_of: 3

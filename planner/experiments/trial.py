@@ -7,9 +7,10 @@ A trial is (scene, seed, planner[, n_contacts][, mu]). The protocol (paper secti
    order found until one is feasible. Its time is the search time at which that solution was
    found plus the wall time of every confirmation up to and including it (each NLP's build
    included): the time an anytime planner that confirms as it goes would hand over a plan.
-3. **Reported plan** (Fig. 8): the solutions are optimized from the latest back to the first
-   until one is feasible (:meth:`ContactPlanner.optimize`); its count of optimizations is Fig. 8
-   column 3. Results are cached by solution, so no sequence is solved twice between 2 and 3.
+3. **Reported plan** (Fig. 8): the solutions are optimized from the latest back until one is
+   feasible, then ``planner.confirm_best_of - 1`` earlier ones, and the cheapest feasible is
+   reported (:meth:`ContactPlanner.optimize`); its count of optimizations is Fig. 8 column 3.
+   Results are cached by solution, so no sequence is solved twice between 2 and 3.
 
 All times are [s]; a trial without a confirmed plan has ``first_confirmed_s`` None.
 """
@@ -133,6 +134,7 @@ def search_trial(planner, *, name: str = "", time_limit: float | None = None) ->
                 "wall_s": cache[i][1],
                 "feasible": bool(cache[i][0].feasible),
                 "status": cache[i][0].status,
+                "objective": float(cache[i][0].objective),
             }
             for i in order
         ],
