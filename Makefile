@@ -24,9 +24,10 @@ demo: setup
 	$(PYTHON) planner/run.py env=rubble_corridor planner=learned model=default \
 		time_limit=10 out=outputs/demo.json
 
-# The whole test suite (what CI runs).
+# The whole test suite (what CI runs), one worker process per core; a module's tests share one
+# worker, so its fixtures are built once.
 test: setup
-	$(PYTHON) -m pytest -q
+	$(PYTHON) -m pytest -q -n 2 --dist loadfile
 
 lint: setup
 	$(BIN)/ruff check .

@@ -91,7 +91,14 @@ def test_first_confirmed_time_is_search_time_plus_every_confirmation(smoke_run):
         assert rec["first_confirmed_s"] == pytest.approx(expect, rel=1e-9)
         latest = range(len(rec["solutions"]) - 1, -1, -1)[: rec["tested_sequences"]]
         assert rec["dynamics_s"] == pytest.approx(sum(walls[j]["wall_s"] for j in latest))
-        assert rec["chosen_index"] == latest[-1] and walls[latest[-1]]["feasible"]
+        # reported: from the latest back to the first feasible, then confirm_best_of - 1 more;
+        # the cheapest feasible of them
+        ok = [j for j in latest if walls[j]["feasible"]]
+        best_of = rec["config"]["planner"]["confirm_best_of"]
+        n_sol = len(rec["solutions"])
+        assert rec["tested_sequences"] == min(list(latest).index(ok[0]) + best_of, n_sol)
+        assert rec["chosen_index"] == min(ok, key=lambda j: walls[j]["objective"])
+        assert rec["actual_objective"] == pytest.approx(walls[rec["chosen_index"]]["objective"])
         assert rec["actual_objective"] == rec["metrics"]["objective"]
         if rec["planner"] == "learned":
             assert rec["predicted_objective_sum"] > 0
