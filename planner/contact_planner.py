@@ -37,8 +37,9 @@ class PlannerParams:
     """Search parameters, each set and described in conf/planner/search.yaml: eq. (6)'s w_s [m],
     w_dyn and dyn_scale, epsilon, time_limit [s], max_expansions (None: the time limit alone),
     the heuristic and its options, palm_weight, the duplicate-detection grid (grid_position [m],
-    grid_yaw_deg [deg]), max_sequences (None: every solution may be optimized) and
-    confirm_best_of (confirmed from the latest feasible one back; the cheapest is reported)."""
+    grid_yaw_deg [deg]), max_sequences (None: every solution may be optimized),
+    confirm_best_of (confirmed from the latest feasible one back; the cheapest is reported) and
+    greedy_weight (the search's order before its first solution; None: the paper's)."""
 
     w_s: float
     w_dyn: float
@@ -52,6 +53,7 @@ class PlannerParams:
     grid_yaw_deg: float
     max_sequences: int | None
     confirm_best_of: int
+    greedy_weight: float | None
     heuristic_options: Mapping
 
     @classmethod
@@ -254,7 +256,12 @@ class ContactPlanner:
         self._h.clear()
         tl = self.params.time_limit if time_limit is None else time_limit
         return AnaStar(
-            self, self.params.epsilon, self.seed, tl, max_expansions=self.params.max_expansions
+            self,
+            self.params.epsilon,
+            self.seed,
+            tl,
+            max_expansions=self.params.max_expansions,
+            greedy_weight=self.params.greedy_weight,
         ).run()
 
     def confirm(self, solution: Solution):

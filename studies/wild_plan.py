@@ -35,11 +35,12 @@ def main() -> None:
     ap.add_argument("--model", default="default")
     ap.add_argument("--expansions", type=int, default=None)
     ap.add_argument("--search-s", type=float, default=30.0)
+    ap.add_argument("--set", action="append", default=[], help="a plan config override")
     a = ap.parse_args()
     from pathlib import Path
 
     conf = str(Path(__file__).resolve().parents[1] / "conf")
-    over = [f"env={a.scene}", f"seed={a.seed}", "planner=learned", "optimizer=fast", *FIG8]
+    over = [f"env={a.scene}", f"seed={a.seed}", "planner=learned", "optimizer=fast", *FIG8, *a.set]
     if a.expansions is not None:
         over += [f"planner.max_expansions={a.expansions}", "time_limit=600"]
     else:
@@ -65,7 +66,10 @@ def main() -> None:
     oracle = make_oracle("optimizer", optimizer=planner.optimizer)
     com_seq, vel_seq = _contact_change_states(seq, len(path), planner.robot.mass)
     print(f"reported (latest feasible) solution {chosen}: objective {seq.objective:.0f}")
-    print("edge cat move              predicted  optimizer  feasible  CoM drift mm  vel drift mm/s")
+    print(
+        "edge cat move              predicted  optimizer  feasible  CoM drift mm  vel drift mm/s"
+        "  contact x y z [m]  tilt [deg]"
+    )
     tot_p = tot_o = 0.0
     for j in range(1, len(path)):
         parent, child = path[j - 1], path[j]
@@ -78,9 +82,12 @@ def main() -> None:
         dc = 1e3 * np.linalg.norm(child.com - com_seq[j]) if com_seq is not None else np.nan
         dv = 1e3 * np.linalg.norm(child.com_vel - vel_seq[j]) if vel_seq is not None else np.nan
         name = f"{child.move[0]}{'+' if child.move[1] is not None else '-'}"
+        c = child.move[1]
+        where = "" if c is None else " ".join(f"{v:6.2f}" for v in c.position)
+        tilt = "" if c is None else f"{np.degrees(np.hypot(c.rpy[0], c.rpy[1])):5.1f}"
         print(
             f"{j:4d} {cat:3d} {name:16s} {child.d_dyn:10.1f} {o:10.1f}  "
-            f"{bool(res.feasible[0])!s:8s} {dc:12.0f} {dv:14.0f}"
+            f"{bool(res.feasible[0])!s:8s} {dc:12.0f} {dv:14.0f}  {where}  {tilt}"
         )
     print(
         f"sums: predicted {tot_p:.0f}, single-transition optimizer {tot_o:.0f}, "

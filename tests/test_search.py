@@ -10,6 +10,7 @@ import pytest
 from scipy.sparse.csgraph import dijkstra
 
 from planner.contact import Contact, Stance
+from planner.errors import ConfigError
 from planner.scenes import make_scene
 from planner.search.ana_star import AnaStar
 from planner.search.heuristic import DijkstraHeuristic, EuclideanHeuristic
@@ -134,3 +135,26 @@ def test_dijkstra_heuristic_blocks_walls_and_keeps_gaps():
     assert np.isfinite(hg.distance(np.array([[0.85, 0.0]]), 0.0)[0])  # over the gap
     e = EuclideanHeuristic(gap)
     assert e.distance(np.array([[0.0, 0.0]]))[0] == pytest.approx(1.8 - 0.3)
+
+
+class DearShortcut(GridGraph):
+    """A grid whose diagonal, the greedy search's straight line to the goal, costs 1,000 a cell:
+    like a steep tile on the direct route, cheap only to a search blind to edge costs."""
+
+    def __init__(self, n=15):
+        super().__init__(n, seed=1)
+        for i in range(1, n - 1):
+            self.w[i, i] = 1000.0
+
+
+def test_greedy_weight_makes_the_first_solution_see_edge_costs():
+    g = DearShortcut()
+    first = {}
+    for w in (None, 1.0):
+        res = AnaStar(g, epsilon=0.0, time_limit=60.0, max_expansions=20000, greedy_weight=w).run()
+        first[w] = res.solutions[0]
+        assert res.exhausted and res.solutions[-1].cost == pytest.approx(g.optimum())
+    assert first[None].cost > 1000  # pure h walks the diagonal
+    assert first[1.0].cost < 3 * g.optimum()  # h + g / 1 is A*'s order: near the optimum
+    with pytest.raises(ConfigError, match="greedy_weight must be > 0"):
+        AnaStar(g, greedy_weight=0.0)

@@ -10,6 +10,9 @@ dyn_scale: 2.0
 epsilon: 0.1
 # search budget [s]
 time_limit: ${oc.select:time_limit,30}
+# before the first solution ANA* expands the least h + g / greedy_weight (null: least h, the
+# paper's greedy search, blind to edge costs until a solution exists)
+greedy_weight: null
 # stop after this many expansions (null: the time limit alone); machine-independent budget
 max_expansions: null
 # eq. (7) distance to go: dijkstra (floating box on an SE(2) grid) or euclidean

@@ -78,6 +78,9 @@ class AnaStar:
         seed: seed of the epsilon-greedy random generator.
         time_limit: wall-clock budget [s].
         max_expansions: cap on expansions (None: unlimited).
+        greedy_weight: W of the tie-break among equal e(s), which orders the whole search before
+            its first solution: h + g / W (None: h alone, the paper's greedy search, blind to
+            edge costs until a solution exists).
     """
 
     def __init__(
@@ -87,6 +90,7 @@ class AnaStar:
         seed: int = 0,
         time_limit: float = 30.0,
         max_expansions: int | None = None,
+        greedy_weight: float | None = None,
     ):
         if not 0.0 <= epsilon < 1.0:
             raise ConfigError(f"epsilon must be in [0, 1), got {epsilon!r}")
@@ -94,6 +98,9 @@ class AnaStar:
             raise ConfigError(f"time_limit must be > 0 [s], got {time_limit!r}")
         self.problem, self.epsilon, self.time_limit = problem, float(epsilon), float(time_limit)
         self.max_expansions = max_expansions
+        if greedy_weight is not None and not greedy_weight > 0:
+            raise ConfigError(f"greedy_weight must be > 0 or None, got {greedy_weight!r}")
+        self.inv_w = 0.0 if greedy_weight is None else 1.0 / float(greedy_weight)
         self.rng = np.random.default_rng(seed)
 
     def run(self) -> SearchResult:
@@ -115,9 +122,11 @@ class AnaStar:
             h = hval[k]
             return np.inf if h <= 0 else (G - g[k]) / h
 
+        inv_w = self.inv_w
+
         def push(k):
             version[k] = version.get(k, 0) + 1
-            heapq.heappush(heap, (-e_of(k), hval[k], next(tie), k, version[k]))
+            heapq.heappush(heap, (-e_of(k), hval[k] + inv_w * g[k], next(tie), k, version[k]))
             if k not in where:
                 where[k] = len(pool)
                 pool.append(k)
@@ -168,7 +177,7 @@ class AnaStar:
                 heap = []
                 for kk in pool:
                     version[kk] += 1
-                    heap.append((-e_of(kk), hval[kk], next(tie), kk, version[kk]))
+                    heap.append((-e_of(kk), hval[kk] + inv_w * g[kk], next(tie), kk, version[kk]))
                 heapq.heapify(heap)
                 continue
             res.expansions += 1
