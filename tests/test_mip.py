@@ -106,7 +106,9 @@ def test_layout_matches_the_optimizers_schedule():
 
 def test_rubble_field_plan_goes_to_the_sequence_optimizer():
     env = rubble_field(seed=0)
-    res = plan_mip(env, ROBOT, 12, 20.0, options={"solutions": 1})
+    # SCIP stops at its first incumbent (about 2 s alone); the limit only guards a stuck solve,
+    # so it leaves room for a machine shared with other jobs
+    res = plan_mip(env, ROBOT, 12, 120.0, options={"solutions": 1})
     assert res.found, res.message
     assert res.n_contacts == 12 and len(res.stances) == 11
     assert 0 < res.build_s <= res.first_solution_s <= res.solve_s + 1e-9

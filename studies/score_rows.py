@@ -1,0 +1,39 @@
+"""A bundle's regression scores on the test scenes of any dataset folder, such as a partial
+rebuild that a learning-curve run (``models/train.py train.max_rows=N``) is scored on.
+
+    python -m studies.score_rows --model default --data datasets/v4 --categories 2,3
+"""
+
+from __future__ import annotations
+
+import argparse
+
+import numpy as np
+
+from models.data import load_category, split_by_scene
+from models.metrics import regressor_metrics
+from models.resolve import resolve_model
+from planner.bundle import load_bundle
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--model", default="default")
+    ap.add_argument("--data", default="datasets/v4")
+    ap.add_argument("--categories", default="0,1,2,3,4,5,6,7,8,9")
+    a = ap.parse_args()
+    bundle = load_bundle(resolve_model(a.model, None))
+    for c in map(int, a.categories.split(",")):
+        d = load_category(a.data, c)
+        train, _, test = split_by_scene(d.scene, version=d.version)
+        test = test[d.feasible[test]]
+        _, obj, com, vel = bundle.predict(c, d.x[test])
+        m = regressor_metrics(d.y[test], np.column_stack([obj, com, vel]))
+        print(
+            f"category {c}: {len(test)} feasible test rows ({len(train)} training rows here): "
+            f"CoM MAE {m['mae_com_mm']:.1f} mm, velocity MAE {m['mae_com_vel_mm_s']:.1f} mm/s"
+        )
+
+
+if __name__ == "__main__":
+    main()
