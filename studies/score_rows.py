@@ -2,6 +2,10 @@
 rebuild that a learning-curve run (``models/train.py train.max_rows=N``) is scored on.
 
     python -m studies.score_rows --model default --data datasets/v4 --categories 2,3
+        [--max-rows N]
+
+``--max-rows N`` keeps the first whole scenes up to N rows, as ``train.max_rows=N`` does, so a
+learning-curve run and the bundle are scored on the same test rows.
 """
 
 from __future__ import annotations
@@ -10,7 +14,7 @@ import argparse
 
 import numpy as np
 
-from models.data import load_category, split_by_scene
+from models.data import first_scenes, load_category, split_by_scene
 from models.metrics import regressor_metrics
 from models.resolve import resolve_model
 from planner.bundle import load_bundle
@@ -21,10 +25,13 @@ def main() -> None:
     ap.add_argument("--model", default="default")
     ap.add_argument("--data", default="datasets/v4")
     ap.add_argument("--categories", default="0,1,2,3,4,5,6,7,8,9")
+    ap.add_argument("--max-rows", type=int, default=None)
     a = ap.parse_args()
     bundle = load_bundle(resolve_model(a.model, None))
     for c in map(int, a.categories.split(",")):
         d = load_category(a.data, c)
+        if a.max_rows is not None:
+            d = d.subset(first_scenes(d.scene, a.max_rows))
         train, _, test = split_by_scene(d.scene, version=d.version)
         test = test[d.feasible[test]]
         _, obj, com, vel = bundle.predict(c, d.x[test])
