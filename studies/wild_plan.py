@@ -15,6 +15,7 @@ dearer than predicted) or costly as a whole sequence (edges priced right, the su
 from __future__ import annotations
 
 import argparse
+from pathlib import Path
 
 import numpy as np
 from hydra import compose, initialize_config_dir
@@ -37,8 +38,6 @@ def main() -> None:
     ap.add_argument("--search-s", type=float, default=30.0)
     ap.add_argument("--set", action="append", default=[], help="a plan config override")
     a = ap.parse_args()
-    from pathlib import Path
-
     conf = str(Path(__file__).resolve().parents[1] / "conf")
     over = [f"env={a.scene}", f"seed={a.seed}", "planner=learned", "optimizer=fast", *FIG8, *a.set]
     if a.expansions is not None:

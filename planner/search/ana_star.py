@@ -124,9 +124,13 @@ class AnaStar:
 
         inv_w = self.inv_w
 
+        def entry(k):
+            """The heap entry of open key ``k`` at its current version."""
+            return (-e_of(k), hval[k] + inv_w * g[k], next(tie), k, version[k])
+
         def push(k):
             version[k] = version.get(k, 0) + 1
-            heapq.heappush(heap, (-e_of(k), hval[k] + inv_w * g[k], next(tie), k, version[k]))
+            heapq.heappush(heap, entry(k))
             if k not in where:
                 where[k] = len(pool)
                 pool.append(k)
@@ -177,7 +181,7 @@ class AnaStar:
                 heap = []
                 for kk in pool:
                     version[kk] += 1
-                    heap.append((-e_of(kk), hval[kk] + inv_w * g[kk], next(tie), kk, version[kk]))
+                    heap.append(entry(kk))
                 heapq.heapify(heap)
                 continue
             res.expansions += 1
