@@ -117,3 +117,19 @@ def test_a_yaml_key_that_is_no_field_is_refused(tmp_path, monkeypatch):
         @conf.yaml_defaults("g/x.yaml")
         class X:
             a: int
+
+
+def test_the_learned_planner_sees_edge_costs_before_its_first_solution():
+    """The learned planner orders its first search by h + g / 20; quasi-static keeps the paper's."""
+    from planner.contact_planner import PlannerParams
+
+    got = {}
+    for name in ("learned", "quasi_static"):
+        with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
+            cfg = compose("plan", overrides=[f"planner={name}"])
+        got[name] = PlannerParams.from_config(OmegaConf.to_container(cfg.planner, resolve=True))
+    assert got["learned"].greedy_weight == 20
+    assert got["quasi_static"].greedy_weight is None
+    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
+        paper = compose("plan", overrides=["planner=learned", "planner.greedy_weight=null"])
+    assert paper.planner.greedy_weight is None
