@@ -38,8 +38,8 @@ class PlannerParams:
     w_dyn and dyn_scale, epsilon, time_limit [s], max_expansions (None: the time limit alone),
     the heuristic and its options, palm_weight, the duplicate-detection grid (grid_position [m],
     grid_yaw_deg [deg]), max_sequences (None: every solution may be optimized),
-    confirm_best_of (confirmed from the latest feasible one back; the cheapest is reported) and
-    greedy_weight (the search's order before its first solution; None: the paper's)."""
+    confirm_best_of (confirmed from the latest feasible one back; the cheapest is reported),
+    greedy_weight and dear_ratio (the greedy phase's order and length; None: the paper's)."""
 
     w_s: float
     w_dyn: float
@@ -54,6 +54,7 @@ class PlannerParams:
     max_sequences: int | None
     confirm_best_of: int
     greedy_weight: float | None
+    dear_ratio: float | None
     heuristic_options: Mapping
 
     @classmethod
@@ -262,6 +263,7 @@ class ContactPlanner:
             tl,
             max_expansions=self.params.max_expansions,
             greedy_weight=self.params.greedy_weight,
+            dear_ratio=self.params.dear_ratio,
         ).run()
 
     def confirm(self, solution: Solution):

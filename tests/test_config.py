@@ -119,8 +119,9 @@ def test_a_yaml_key_that_is_no_field_is_refused(tmp_path, monkeypatch):
             a: int
 
 
-def test_the_learned_planner_sees_edge_costs_before_its_first_solution():
-    """The learned planner orders its first search by h + g / 20; quasi-static keeps the paper's."""
+def test_the_learned_planner_sees_edge_costs_after_a_dear_first_solution():
+    """After a first solution dearer than 30 h(start) the learned planner orders by h + g / 20;
+    the quasi-static planner keeps the paper's search."""
     from planner.contact_planner import PlannerParams
 
     got = {}
@@ -128,8 +129,11 @@ def test_the_learned_planner_sees_edge_costs_before_its_first_solution():
         with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
             cfg = compose("plan", overrides=[f"planner={name}"])
         got[name] = PlannerParams.from_config(OmegaConf.to_container(cfg.planner, resolve=True))
-    assert got["learned"].greedy_weight == 20
-    assert got["quasi_static"].greedy_weight is None
+    assert (got["learned"].greedy_weight, got["learned"].dear_ratio) == (20, 30)
+    assert (got["quasi_static"].greedy_weight, got["quasi_static"].dear_ratio) == (None, None)
     with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
-        paper = compose("plan", overrides=["planner=learned", "planner.greedy_weight=null"])
-    assert paper.planner.greedy_weight is None
+        paper = compose(
+            "plan",
+            overrides=["planner=learned", "planner.greedy_weight=null", "planner.dear_ratio=null"],
+        )
+    assert paper.planner.greedy_weight is None and paper.planner.dear_ratio is None

@@ -158,3 +158,28 @@ def test_greedy_weight_makes_the_first_solution_see_edge_costs():
     assert first[1.0].cost < 3 * g.optimum()  # h + g / 1 is A*'s order: near the optimum
     with pytest.raises(ConfigError, match="greedy_weight must be > 0"):
         AnaStar(g, greedy_weight=0.0)
+
+
+def run_of(g, **kw):
+    res = AnaStar(g, epsilon=0.0, time_limit=60.0, max_expansions=20000, **kw).run()
+    return res, [(x.cost, x.expansions) for x in res.solutions]
+
+
+def test_a_dear_first_solution_sends_the_search_back_to_a_cost_aware_order():
+    g = DearShortcut()
+    paper, paper_sols = run_of(g)
+    h0 = g.heuristic(g.start())
+    dear, dear_sols = run_of(g, greedy_weight=1.0, dear_ratio=5.0)
+    assert paper_sols[0][0] > 5.0 * h0  # the paper's first solution is dear ...
+    assert dear_sols[0] == paper_sols[0]  # ... and found the same way, as fast
+    # the next one is found in A*'s order (h + g / 1): the optimum, which ANA* reaches later
+    assert dear_sols[1][0] == pytest.approx(g.optimum())
+    assert paper_sols[1][0] > 1.05 * g.optimum()
+    assert len(dear_sols) == 2
+    assert dear.exhausted
+    # a first solution within the ratio leaves the paper's search as it is
+    _, cheap = run_of(g, greedy_weight=1.0, dear_ratio=paper_sols[0][0] / h0 + 1.0)
+    assert cheap == paper_sols
+    for bad in ({"dear_ratio": 0.5, "greedy_weight": 1.0}, {"dear_ratio": 5.0}):
+        with pytest.raises(ConfigError, match="dear_ratio must be >= 1 with a greedy_weight"):
+            AnaStar(g, **bad)

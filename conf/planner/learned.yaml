@@ -12,8 +12,9 @@ oracle:
   # threshold stored in the bundle (chosen on validation scenes, models/export.py), 0.5 where
   # the bundle has none; a number overrides them all (with a warning naming the stored ones)
   threshold: null
-# h + g / 20 before the first solution (conf/planner/search.yaml): the regressor prices a step
-# over a tile steeper than the friction angle at 10^3-10^4, and the paper's cost-blind greedy
-# phase can end on such a route with no time left to improve it (docs/results.md); null: the
-# paper's search
+# the paper's first solution; after one dearer than 30 h(start), h + g / 20 until a cheaper one
+# (conf/planner/search.yaml): the regressor prices a step over a tile steeper than the friction
+# angle at 10^3-10^4, and a cost-blind first route over one can leave no time to improve on it
+# (docs/results.md). planner.dear_ratio=null planner.greedy_weight=null: the paper's search
 greedy_weight: 20
+dear_ratio: 30

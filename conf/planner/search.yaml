@@ -10,9 +10,13 @@ dyn_scale: 2.0
 epsilon: 0.1
 # search budget [s]
 time_limit: ${oc.select:time_limit,30}
-# before the first solution ANA* expands the least h + g / greedy_weight (null: least h, the
-# paper's greedy search, blind to edge costs until a solution exists)
+# ANA*'s greedy phase (e(s) infinite for every state) expands the least h + g / greedy_weight
+# (null: least h, the paper's greedy search, blind to edge costs until a solution exists)
 greedy_weight: null
+# null: the greedy phase ends at the first solution, ordered by greedy_weight from the start.
+# R: it is the paper's (least h) until the first solution, and goes on ordered by greedy_weight,
+# pruned at G, while every solution found costs more than R h(start) (h: a lower bound)
+dear_ratio: null
 # stop after this many expansions (null: the time limit alone); machine-independent budget
 max_expansions: null
 # eq. (7) distance to go: dijkstra (floating box on an SE(2) grid) or euclidean

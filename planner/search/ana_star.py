@@ -6,6 +6,12 @@ search). Each solution lowers G; open states with g + h >= G are pruned and the 
 so solutions only improve. With probability epsilon (paper section V, [38]) a uniformly random open
 state is expanded instead; that never prunes anything, so ANA*'s guarantees hold.
 
+A greedy first solution can be dear, and with G far above every g(s) e(s) is nearly G / h(s):
+greedy again, so improving on it can take longer than the budget. ``dear_ratio`` R marks a
+solution costing more than R h(start) (h is a lower bound, so R bounds the suboptimality) as dear:
+while only dear solutions exist the search keeps e(s) infinite, pruned at G, and orders by
+h + g / W, which sees edge costs.
+
 The search is generic: a :class:`SearchProblem` gives the start, keys, successors, heuristic and
 goal test; payload states are opaque to it.
 """
@@ -78,9 +84,13 @@ class AnaStar:
         seed: seed of the epsilon-greedy random generator.
         time_limit: wall-clock budget [s].
         max_expansions: cap on expansions (None: unlimited).
-        greedy_weight: W of the tie-break among equal e(s), which orders the whole search before
-            its first solution: h + g / W (None: h alone, the paper's greedy search, blind to
-            edge costs until a solution exists).
+        greedy_weight: W of the tie-break among equal e(s), which orders the greedy phase (e(s)
+            infinite for every state): h + g / W (None: h alone, the paper's greedy search,
+            blind to edge costs until a solution exists).
+        dear_ratio: R, or None. None: the greedy phase ends with the first solution and W orders
+            it from the start. A number: the greedy phase before the first solution orders by
+            h alone (the paper's), and it goes on, ordered by h + g / W and pruned at G, while
+            every solution found costs more than R h(start).
     """
 
     def __init__(
@@ -91,6 +101,7 @@ class AnaStar:
         time_limit: float = 30.0,
         max_expansions: int | None = None,
         greedy_weight: float | None = None,
+        dear_ratio: float | None = None,
     ):
         if not 0.0 <= epsilon < 1.0:
             raise ConfigError(f"epsilon must be in [0, 1), got {epsilon!r}")
@@ -100,7 +111,13 @@ class AnaStar:
         self.max_expansions = max_expansions
         if greedy_weight is not None and not greedy_weight > 0:
             raise ConfigError(f"greedy_weight must be > 0 or None, got {greedy_weight!r}")
+        if dear_ratio is not None and not (dear_ratio >= 1 and greedy_weight is not None):
+            raise ConfigError(
+                f"dear_ratio must be >= 1 with a greedy_weight, or None; got {dear_ratio!r} "
+                f"(greedy_weight {greedy_weight!r})"
+            )
         self.inv_w = 0.0 if greedy_weight is None else 1.0 / float(greedy_weight)
+        self.dear_ratio = dear_ratio
         self.rng = np.random.default_rng(seed)
 
     def run(self) -> SearchResult:
@@ -118,11 +135,13 @@ class AnaStar:
         heap: list[tuple] = []
         tie = itertools.count()
 
+        # greedy: no solution within dear_ratio h(start) yet (e(s) is infinite for every state)
+        greedy = True
+        inv_w = self.inv_w if self.dear_ratio is None else 0.0
+
         def e_of(k):
             h = hval[k]
-            return np.inf if h <= 0 else (G - g[k]) / h
-
-        inv_w = self.inv_w
+            return np.inf if h <= 0 or greedy else (G - g[k]) / h
 
         def entry(k):
             """The heap entry of open key ``k`` at its current version."""
@@ -174,6 +193,11 @@ class AnaStar:
                 G = g[k]
                 sol = Solution(time.perf_counter() - t0, G, s, res.expansions, E)
                 res.solutions.append(sol)
+                if self.dear_ratio is None:
+                    greedy = False
+                else:
+                    greedy = G > self.dear_ratio * hval[k0]
+                    inv_w = self.inv_w
                 # prune and re-key: ANA*'s UpdateOpen
                 for kk in list(pool):
                     if g[kk] + hval[kk] >= G:
