@@ -12,7 +12,7 @@ one is dynamically feasible (section VIII).
 from __future__ import annotations
 
 import time
-from collections.abc import Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, fields
 from pathlib import Path
 
@@ -117,6 +117,38 @@ class PlanResult:
             return []
         return self.search.solutions[self.chosen].state.path()
 
+
+
+def cheapest_confirmed(
+    order: Iterable[int], outcome: Callable[[int], tuple[bool, float] | None], best_of: int
+) -> tuple[int | None, list[int]]:
+    """The reported plan's choice: solutions confirmed in ``order`` (latest first) until one is
+    feasible and ``best_of - 1`` more; the feasible one of least objective wins.
+
+    Args:
+        order: solution indices in the order they are confirmed.
+        outcome: index -> (feasible, objective), or None to stop before that index.
+        best_of: confirmations from the first feasible one on, itself included.
+
+    Returns:
+        (the chosen index, None when none is feasible; the indices confirmed, in order).
+    """
+    chosen, best, left, tried = None, np.inf, None, []
+    for i in order:
+        got = outcome(i)
+        if got is None:
+            break
+        tried.append(i)
+        feasible, objective = got
+        if feasible and objective < best:
+            chosen, best = i, objective
+        if feasible and left is None:
+            left = best_of
+        if left is not None:
+            left -= 1
+            if left <= 0:
+                break
+    return chosen, tried
 
 class ContactPlanner:
     """ANA* contact planner over a scene with a dynamics oracle evaluating each expansion's
@@ -300,24 +332,18 @@ class ContactPlanner:
         if self.params.max_sequences is not None:
             order = order[: int(self.params.max_sequences)]
         cache = {} if cache is None else cache
-        left = None  # confirmations still allowed once one is feasible
-        for i in order:
+
+        def outcome(i: int) -> tuple[bool, float]:
             if i not in cache:
                 cache[i] = self.confirm(sols[i])
             res, wall = cache[i]
             out.tested_sequences += 1
             out.dynamics_s += wall
-            best = out.sequence
-            if best is None or (
-                res.feasible and (not best.feasible or res.objective < best.objective)
-            ):
-                out.sequence, out.chosen = res, i
-            if res.feasible and left is None:
-                left = int(self.params.confirm_best_of)
-            if left is not None:
-                left -= 1
-                if left <= 0:
-                    break
+            return res.feasible, res.objective
+
+        chosen, tried = cheapest_confirmed(order, outcome, int(self.params.confirm_best_of))
+        out.chosen = tried[0] if chosen is None else chosen
+        out.sequence = cache[out.chosen][0]
         if out.sequence.feasible:
             out.message = (
                 f"dynamically feasible plan: solution {out.chosen + 1} of {len(sols)}, "

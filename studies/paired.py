@@ -19,6 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
+from planner.contact_planner import cheapest_confirmed
 from planner.experiments.records import load_records
 
 
@@ -44,24 +45,17 @@ def _ci(ratios: np.ndarray, rng) -> tuple[float, float, float]:
 
 def reported_with(r: dict, best_of: int) -> tuple[float | None, float]:
     """(objective, confirmation wall [s]) that ``confirm_best_of=best_of`` reports, from the
-    record's confirmations (latest first, as :meth:`ContactPlanner.optimize` runs them)."""
-    walls = {c["index"]: c for c in r["confirmations"]}
-    n = len(r["solutions"])
-    best, spent, left = None, 0.0, None
-    for i in range(n - 1, -1, -1):
-        c = walls.get(i)
-        if c is None:  # not confirmed by the run: a window larger than the run's
-            break
-        spent += c["wall_s"]
-        if c["feasible"] and (best is None or c["objective"] < best):
-            best = c["objective"]
-        if c["feasible"] and left is None:
-            left = best_of
-        if left is not None:
-            left -= 1
-            if left <= 0:
-                break
-    return best, spent
+    record's confirmations (latest first, as :meth:`ContactPlanner.optimize` runs them; a
+    window wider than the run's ends where its confirmations end)."""
+    done = {c["index"]: c for c in r["confirmations"]}
+
+    def outcome(i):
+        c = done.get(i)
+        return None if c is None else (c["feasible"], c["objective"])
+
+    chosen, tried = cheapest_confirmed(range(len(r["solutions"]) - 1, -1, -1), outcome, best_of)
+    spent = sum(done[i]["wall_s"] for i in tried)
+    return (None if chosen is None else done[chosen]["objective"]), spent
 
 
 def main() -> None:

@@ -223,3 +223,13 @@ def test_reported_plan_is_the_cheapest_confirmed_of_the_latest_feasible_ones(opt
         assert res.sequence is cache[res.chosen][0]
     with pytest.raises(ConfigError, match="confirm_best_of"):
         PlannerParams.from_config({"confirm_best_of": 0})
+
+
+def test_the_confirmation_window_of_a_replay_ends_where_its_records_end():
+    from planner.contact_planner import cheapest_confirmed
+
+    # latest first: 5 infeasible, 4 feasible (opens a window of 2), 3 cheaper, 2 cheapest
+    out = {5: (False, 1.0), 4: (True, 9.0), 3: (True, 7.0), 2: (True, 1.0)}
+    assert cheapest_confirmed([5, 4, 3, 2], out.get, 2) == (3, [5, 4, 3])
+    assert cheapest_confirmed([5, 4, 3, 2], out.get, 5) == (2, [5, 4, 3, 2])  # 1 is not recorded
+    assert cheapest_confirmed([5], out.get, 1) == (None, [5])
