@@ -57,11 +57,11 @@ mlflow-ui: setup
 data: setup
 	$(PYTHON) datagen/fetch.py
 
-# The zoo on v4 (make data first): four architectures (resmlp_physics among them), same
-# recipe, each registered as cdyn-v4-<arch> with its bundle in models/zoo/ (dvc.yaml's train
-# stage).
+# The zoo on v4 (make data first): four architectures with one recipe, each trained, registered
+# as cdyn-v4-<arch> and published into models/zoo/ and models/zoo.yaml before the next starts
+# (dvc.yaml's train stages; `dvc repro -s train@resmlp` makes one), then the ensemble.
 train: setup
-	$(BIN)/dvc repro train
+	$(BIN)/dvc repro -s train && $(BIN)/dvc repro -s ensemble
 
 clean:
 	rm -rf outputs multirun .pytest_cache

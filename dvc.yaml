@@ -18,6 +18,8 @@ vars:
     workers: 2
     # the version the published default model is trained on and reported against
     zoo_version: v4
+    # the version number the zoo's entries are published under (models/zoo.yaml)
+    zoo_release: 8
 
 stages:
   # Dataset v4, built as one whole version (category=all): the categories run one after another
@@ -129,73 +131,84 @@ stages:
       - datasets/v4-heldout:
           cache: false
 
-  # Train the zoo on the version: three architectures with the same recipe (both networks of
-  # all 10 categories, tracked in MLflow), register them and write their bundles into models/zoo/.
-  # The default (cdyn-v4-resmlp, the best on validation scenes) is git-tracked (cache: false);
-  # the others are DVC outputs (`dvc push` publishes them). Republish the index entries with
-  # `python models/zoo.py publish models/zoo/NAME NAME --version N --data datasets/v4-heldout`.
+  # Train the zoo on the version, one stage per architecture with the same recipe (both networks
+  # of all 10 categories, two at a time, tracked in MLflow), then register and publish the entry:
+  # its bundle folder in models/zoo/ (in git, float16 where that loses nothing measurable, its
+  # model card and checksums) and its models/zoo.yaml entry scored on the committed held-out
+  # rows. `dvc repro train@<arch>` makes one; `make train` makes all, each published as soon as
+  # it is trained, so a lost machine loses at most the one in training.
   train:
+    foreach:
+      mlp3x256: cdyn-v4-mlp3x256
+      resmlp: cdyn-v4-resmlp
+      mlp4x512: cdyn-v4-mlp4x512
+      resmlp_physics: cdyn-v4-resmlp-physics
+    do:
+      cmd: >-
+        python models/train.py -m category=0,1,2,3,4,5,6,7,8,9 arch=${key}
+        data=datasets/${zoo_version} train.threads=1 hydra/launcher=joblib
+        hydra.launcher.n_jobs=2
+        && python models/register.py name=${item} arch=${key} data=datasets/${zoo_version}
+        out=models/zoo/${item}
+        && python models/zoo.py publish models/zoo/${item} ${item} --version ${zoo_release}
+        --data datasets/${zoo_version}-heldout --write
+      deps:
+        - datasets/${zoo_version}/category=0
+        - datasets/${zoo_version}/category=1
+        - datasets/${zoo_version}/category=2
+        - datasets/${zoo_version}/category=3
+        - datasets/${zoo_version}/category=4
+        - datasets/${zoo_version}/category=5
+        - datasets/${zoo_version}/category=6
+        - datasets/${zoo_version}/category=7
+        - datasets/${zoo_version}/category=8
+        - datasets/${zoo_version}/category=9
+        - datasets/${zoo_version}-heldout
+        - models/data.py
+        - models/module.py
+        - models/nets.py
+        - models/fit.py
+        - models/train.py
+        - models/metrics.py
+        - models/plots.py
+        - models/tracking.py
+        - models/export.py
+        - models/provenance.py
+        - models/register.py
+        - models/publishing.py
+        - planner/bundle.py
+        - planner/network.py
+        - planner/forced.py
+        - planner/transitions/categories.py
+        - datagen/split.py
+      params:
+        - conf/train/default.yaml:
+        - conf/arch/${key}.yaml:
+        - conf/register.yaml:
+            - threshold
+      outs:
+        - models/zoo/${item}:
+            cache: false
+
+  # An ensemble of two published entries that reports the members' spread.
+  ensemble:
     cmd: >-
-      python models/train.py -m category=0,1,2,3,4,5,6,7,8,9
-      arch=mlp3x256,resmlp,mlp4x512,resmlp_physics data=datasets/${zoo_version} train.threads=1
-      && python models/register.py name=cdyn-v4-resmlp arch=resmlp data=datasets/${zoo_version}
-      out=models/zoo/cdyn-v4-resmlp
-      && python models/register.py name=cdyn-v4-mlp3x256 arch=mlp3x256
-      data=datasets/${zoo_version} out=models/zoo/cdyn-v4-mlp3x256
-      && python models/register.py name=cdyn-v4-mlp4x512 arch=mlp4x512
-      data=datasets/${zoo_version} out=models/zoo/cdyn-v4-mlp4x512
-      && python models/register.py name=cdyn-v4-resmlp-physics arch=resmlp_physics
-      data=datasets/${zoo_version} out=models/zoo/cdyn-v4-resmlp-physics
-      && python models/ensemble.py name=cdyn-v4-ensemble
+      python models/ensemble.py name=cdyn-v4-ensemble
       members=[models/zoo/cdyn-v4-resmlp,models/zoo/cdyn-v4-resmlp-physics]
       data=datasets/${zoo_version} out=models/zoo/cdyn-v4-ensemble
+      && python models/zoo.py publish models/zoo/cdyn-v4-ensemble cdyn-v4-ensemble
+      --version ${zoo_release} --data datasets/${zoo_version}-heldout --write
     deps:
-      - datasets/${zoo_version}/category=0
-      - datasets/${zoo_version}/category=1
-      - datasets/${zoo_version}/category=2
-      - datasets/${zoo_version}/category=3
-      - datasets/${zoo_version}/category=4
-      - datasets/${zoo_version}/category=5
-      - datasets/${zoo_version}/category=6
-      - datasets/${zoo_version}/category=7
-      - datasets/${zoo_version}/category=8
-      - datasets/${zoo_version}/category=9
-      - models/data.py
-      - models/module.py
-      - models/nets.py
-      - models/fit.py
-      - models/train.py
-      - models/metrics.py
-      - models/plots.py
-      - models/tracking.py
-      - models/export.py
-      - models/provenance.py
-      - models/tracking.py
-      - models/register.py
+      - models/zoo/cdyn-v4-resmlp
+      - models/zoo/cdyn-v4-resmlp-physics
       - models/ensemble.py
-      - models/ensemble.py
-      - planner/bundle.py
-      - planner/network.py
-      - planner/forced.py
-      - planner/transitions/categories.py
-      - datagen/split.py
+      - models/publishing.py
     params:
-      - conf/train/default.yaml:
-      - conf/arch/mlp3x256.yaml:
-      - conf/arch/resmlp.yaml:
-      - conf/arch/mlp4x512.yaml:
-      - conf/arch/resmlp_physics.yaml:
-      - conf/register.yaml:
-          - threshold
       - conf/ensemble.yaml:
           - threshold
     outs:
-      - models/zoo/cdyn-v4-resmlp:
+      - models/zoo/cdyn-v4-ensemble:
           cache: false
-      - models/zoo/cdyn-v4-mlp3x256
-      - models/zoo/cdyn-v4-mlp4x512
-      - models/zoo/cdyn-v4-resmlp-physics
-      - models/zoo/cdyn-v4-ensemble
 
   # The Fig. 9 table of the default bundle on v4's held-out (test) scenes, from the committed
   # held-out rows, so it reproduces on a fresh clone.

@@ -26,7 +26,8 @@ def index_entry(
     url_prefix: str | None = None,
     data_dir: str | Path | None = None,
 ) -> dict:
-    """A zoo.yaml entry for a bundle folder (file list with sha256), for publishing.
+    """A zoo.yaml entry for a bundle folder (file list with sha256), for publishing; a folder
+    under the repository's models/zoo/ is the entry's ``bundled`` folder (it ships in git).
 
     With ``data_dir`` the entry also gets the bundle's per-category scores on its held-out
     (test) and validation scenes of that dataset, and its inference time per sample at batch 1
@@ -40,6 +41,7 @@ def index_entry(
         "version": version,
         "description": description,
         "dataset_version": meta.get("dataset_version"),
+        **_bundled(bundle_dir),
         "metrics": {k: round(float(v), 5) for k, v in meta.get("metrics", {}).items()},
     }
     if data_dir is not None:
@@ -55,6 +57,17 @@ def index_entry(
                 entry["url"] = f"{url_prefix.rstrip('/')}/{p.name}"
             files.append(entry)
     return {**out, "files": files}
+
+
+def _bundled(bundle_dir: Path) -> dict:
+    """``{"bundled": <path from the repository root>}`` for a folder under models/zoo/, else {}."""
+    from models.zoo_index import REPO
+
+    try:
+        rel = bundle_dir.resolve().relative_to(REPO)
+    except ValueError:
+        return {}
+    return {"bundled": rel.as_posix()} if rel.parts[:2] == ("models", "zoo") else {}
 
 
 def compact(bundle_dir: str | Path, data_dir: str | Path, dtype: str = "float16") -> dict:

@@ -150,12 +150,14 @@ def test_dvc_repro_push_pull(project_copy, tmp_path):
     p = project_copy
     init_dvc(p, env)
     sh(dvc, "remote", "add", "-d", "local", str(tmp_path / "remote"), cwd=p, env=env)
-    # datagen_v4 feeds train (the zoo) and the held-out rows, which feed report (those train on
-    # real data: not run here)
+    # datagen_v4 feeds each architecture's train stage (the zoo) and the held-out rows, which feed
+    # the publishing of each and the report (those train on real data: not run here)
     md = sh(dvc, "dag", "--md", cwd=p, env=env)
     names = dict(re.findall(r'(node\d+)\["([^"]+)"\]', md))
     edges = {(names[a], names[b]) for a, b in re.findall(r"(node\d+)-->(node\d+)", md)}
-    assert {("datagen_v4", "train"), ("train", "report"), ("heldout_v4", "report")} <= edges, edges
+    want = {("datagen_v4", "train@resmlp"), ("train@resmlp", "report"), ("heldout_v4", "report")}
+    want |= {("heldout_v4", f"train@{a}") for a in ("mlp3x256", "mlp4x512", "resmlp_physics")}
+    assert want | {("train@resmlp", "ensemble")} <= edges, edges
     out = sh(dvc, "repro", "datagen_v4", cwd=p, env=env)
     assert "datagen_v4" in out
     shard = p / "datasets" / "v4" / "category=0" / "part-00000.parquet"

@@ -309,11 +309,23 @@ def test_publish_write_replaces_the_entry_of_its_name_and_keeps_the_rest(tmp_pat
     assert write_entry(index, extra) == "added"
     assert [m["name"] for m in yaml.safe_load(index.read_text())["models"]][-1] == extra["name"]
     assert "cdyn-test-extra" in load_index(index)[0]
+
     bad = tmp_path / "bad.yaml"
     bad.write_text("base_url: null\n")
     with pytest.raises(ZooIndexError, match=r"bad\.yaml: no top-level 'models:' list"):
         write_entry(bad, extra)
     assert bad.read_text() == "base_url: null\n"  # nothing written
+
+
+def test_a_bundle_published_from_models_zoo_ships_bundled(tmp_path):
+    """An entry published from a folder under models/zoo/ names it as its bundled folder, so a
+    fresh clone uses it without a mirror; a folder elsewhere is served by a mirror."""
+    from models.publishing import index_entry
+
+    folder = REPO / load_index()[0][NAME].bundled
+    assert index_entry(folder, NAME, 1, "")["bundled"] == f"models/zoo/{folder.name}"
+    shutil.copytree(folder, tmp_path / NAME)
+    assert "bundled" not in index_entry(tmp_path / NAME, NAME, 1, "")
 
 
 def test_rank_compares_only_entries_scored_on_the_same_rows(tmp_path):
