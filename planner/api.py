@@ -104,7 +104,7 @@ class Plan:
     """A planning run's result.
 
     Attributes:
-        result: the :class:`planner.contact_planner.PlanResult` (search and sequences).
+        result: the :class:`planner.confirmation.PlanResult` (search and sequences).
         env, robot: the scene and the robot it was planned for.
         planner: the oracle's name (``learned``, ``optimizer``, ``quasi_static``).
         seed: the search seed; model: the model reference (None without one).

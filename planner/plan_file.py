@@ -143,7 +143,7 @@ def plan_to_dict(
     timings: Mapping | None = None,
     dt: float = 0.2,
 ) -> dict:
-    """The plan-file dictionary of a :class:`planner.contact_planner.PlanResult`; ``dt`` [s]."""
+    """The plan-file dictionary of a :class:`planner.confirmation.PlanResult`; ``dt`` [s]."""
     path = result.path()
     seq = result.sequence
     traj = getattr(seq, "trajectory", None)

@@ -214,7 +214,7 @@ def render(
 
 
 def render_plan(env: Environment, robot: Robot, result, out_stem: str | Path) -> tuple[Path, Path]:
-    """:func:`render` of a :class:`planner.contact_planner.PlanResult`: its contacts, the CoM
+    """:func:`render` of a :class:`planner.confirmation.PlanResult`: its contacts, the CoM
     the oracle predicted at each state and the optimized CoM trajectory."""
     path = result.path()
     paths = {"predicted CoM": np.array([s.com for s in path])} if path else {}

@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from planner.contact_planner import cheapest_confirmed
+from planner.confirmation import cheapest_confirmed
 from planner.experiments.records import load_records
 
 

@@ -226,7 +226,7 @@ def test_reported_plan_is_the_cheapest_confirmed_of_the_latest_feasible_ones(opt
 
 
 def test_the_confirmation_window_of_a_replay_ends_where_its_records_end():
-    from planner.contact_planner import cheapest_confirmed
+    from planner.confirmation import cheapest_confirmed
 
     # latest first: 5 infeasible, 4 feasible (opens a window of 2), 3 cheaper, 2 cheapest
     out = {5: (False, 1.0), 4: (True, 9.0), 3: (True, 7.0), 2: (True, 1.0)}

@@ -167,7 +167,7 @@ def run_of(g, **kw):
 
 def test_a_dear_first_solution_sends_the_search_back_to_a_cost_aware_order():
     g = DearShortcut()
-    paper, paper_sols = run_of(g)
+    _, paper_sols = run_of(g)
     h0 = g.heuristic(g.start())
     dear, dear_sols = run_of(g, greedy_weight=1.0, dear_ratio=5.0)
     assert paper_sols[0][0] > 5.0 * h0  # the paper's first solution is dear ...
