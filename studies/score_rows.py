@@ -12,11 +12,9 @@ from __future__ import annotations
 
 import argparse
 
-import numpy as np
-
 from models.data import first_scenes, load_category, split_by_scene
-from models.metrics import regressor_metrics
 from models.resolve import resolve_model
+from models.scores import category_row
 from planner.bundle import load_bundle
 
 
@@ -33,12 +31,11 @@ def main() -> None:
         if a.max_rows is not None:
             d = d.subset(first_scenes(d.scene, a.max_rows))
         train, _, test = split_by_scene(d.scene, version=d.version)
-        test = test[d.feasible[test]]
-        _, obj, com, vel = bundle.predict(c, d.x[test])
-        m = regressor_metrics(d.y[test], np.column_stack([obj, com, vel]))
+        m = category_row(bundle, d, test)
         print(
-            f"category {c}: {len(test)} feasible test rows ({len(train)} training rows here): "
-            f"CoM MAE {m['mae_com_mm']:.1f} mm, velocity MAE {m['mae_com_vel_mm_s']:.1f} mm/s"
+            f"category {c}: {int(d.feasible[test].sum())} feasible test rows ({len(train)} "
+            f"training rows here): CoM MAE {m['mae_com_mm']:.1f} mm, velocity MAE "
+            f"{m['mae_com_vel_mm_s']:.1f} mm/s"
         )
 
 
