@@ -59,9 +59,9 @@ data: setup
 
 # The zoo on v4 (make data first): four architectures with one recipe, each trained, registered
 # as cdyn-v4-<arch> and published into models/zoo/ and models/zoo.yaml before the next starts
-# (dvc.yaml's train stages; `dvc repro -s train@resmlp` makes one), then the ensemble.
+# (dvc.yaml's train stages; `dvc repro -s train@resmlp` makes one).
 train: setup
-	$(BIN)/dvc repro -s train && $(BIN)/dvc repro -s ensemble
+	$(BIN)/dvc repro -s train
 
 clean:
 	rm -rf outputs multirun .pytest_cache

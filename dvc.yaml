@@ -141,7 +141,7 @@ stages:
     foreach:
       mlp3x256: cdyn-v4-mlp3x256
       resmlp: cdyn-v4-resmlp
-      mlp4x512: cdyn-v4-mlp4x512
+      mlp3x512: cdyn-v4-mlp3x512
       resmlp_physics: cdyn-v4-resmlp-physics
     do:
       cmd: >-
@@ -189,26 +189,6 @@ stages:
       outs:
         - models/zoo/${item}:
             cache: false
-
-  # An ensemble of two published entries that reports the members' spread.
-  ensemble:
-    cmd: >-
-      python models/ensemble.py name=cdyn-v4-ensemble
-      members=[models/zoo/cdyn-v4-resmlp,models/zoo/cdyn-v4-resmlp-physics]
-      data=datasets/${zoo_version} out=models/zoo/cdyn-v4-ensemble
-      && python models/zoo.py publish models/zoo/cdyn-v4-ensemble cdyn-v4-ensemble
-      --version ${zoo_release} --data datasets/${zoo_version}-heldout --write
-    deps:
-      - models/zoo/cdyn-v4-resmlp
-      - models/zoo/cdyn-v4-resmlp-physics
-      - models/ensemble.py
-      - models/publishing.py
-    params:
-      - conf/ensemble.yaml:
-          - threshold
-    outs:
-      - models/zoo/cdyn-v4-ensemble:
-          cache: false
 
   # The Fig. 9 table of the default bundle on v4's held-out (test) scenes, from the committed
   # held-out rows, so it reproduces on a fresh clone.

@@ -1,4 +1,4 @@
-# python models/ensemble.py name=cdyn-v4-ensemble members=[models/zoo/cdyn-v4-resmlp,models/zoo/cdyn-v4-resmlp-physics] out=models/zoo/cdyn-v4-ensemble
+# python models/ensemble.py name=resmlp-pair members=[models/zoo/cdyn-v4-resmlp,models/zoo/cdyn-v4-resmlp-physics] out=ensembles/resmlp-pair
 # An ensemble bundle: every category's classifier and regressor the average of the members'
 # (bundles trained on the same build with the same scene split); its spread is its uncertainty.
 defaults:

@@ -23,8 +23,9 @@ bootstrap:
   draws: 1000
   seed: 0
 # feasibility threshold of the classifier scores: null: each bundle's per category (0.5 where
-# it stores none), a number: that one for every category
-threshold: null
+# it stores none), a number: that one for every category (not `threshold`: the name of the
+# thresholds' config group, conf/threshold/, which a command-line override would select)
+fixed_threshold: null
 # output stem: writes <out>.md, <out>.csv and <out>.calibration.png
 out: outputs/report
 mlflow:

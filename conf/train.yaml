@@ -1,4 +1,4 @@
-# python models/train.py category=7 arch=mlp3x256 [data=datasets/v4 max_epochs=100]
+# python models/train.py category=7 arch=mlp3x256 [data=datasets/v4 max_epochs=30]
 # Sweep: python models/train.py -m category=0,1,2,3,4,5,6,7,8,9 arch=mlp3x256,resmlp
 defaults:
   # the network architecture (conf/arch/)
@@ -10,7 +10,8 @@ defaults:
 category: 0
 # a dataset version folder
 data: datasets/v4
-max_epochs: 100
+# the epoch budget (the cosine schedule ends at it)
+max_epochs: 30
 seed: 0
 mlflow:
   # null: $MLFLOW_TRACKING_URI, else sqlite:///mlflow.db at the project root

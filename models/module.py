@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import lightning as L
 import torch
 from torch import nn
@@ -10,6 +12,8 @@ from models.nets import MLPSpec
 from planner.errors import ConfigError, UnknownChoiceError
 
 REGRESSION_LOSSES = ("huber", "l1", "mse")
+#: learning-rate schedules: halve on a validation plateau, or warm up and anneal over the budget
+SCHEDULES = ("plateau", "cosine")
 #: the keys of conf/train/default.yaml that are TransitionNet's arguments (their defaults)
 MODULE_KEYS = (
     "lr",
@@ -20,6 +24,7 @@ MODULE_KEYS = (
     "input_noise",
     "objective_weight",
     "fused_adam",
+    "schedule",
 )
 
 
@@ -48,6 +53,11 @@ class TransitionNet(L.LightningModule):
             its per-tensor loop: the same update rule, rounded differently, so a run's
             trajectory differs from the loop's as a run with another seed's would. False for
             checkpoints that predate the option (they were trained with the loop).
+        schedule: one of ``SCHEDULES``: ``plateau`` halves the rate after ``lr_patience``
+            epochs without validation improvement; ``cosine`` warms up linearly to ``lr`` over
+            the first 10 % of the run's steps (``max_epochs``) and anneals it to zero by the
+            last along a half cosine, so a fixed epoch budget ends converged. ``plateau`` for
+            checkpoints that predate the option.
     """
 
     def __init__(
@@ -64,10 +74,13 @@ class TransitionNet(L.LightningModule):
         input_noise: float,
         objective_weight: float,
         fused_adam: bool = False,
+        schedule: str = "plateau",
     ):
         super().__init__()
         if loss not in REGRESSION_LOSSES:
             raise UnknownChoiceError("train.loss", loss, REGRESSION_LOSSES)
+        if schedule not in SCHEDULES:
+            raise UnknownChoiceError("train.schedule", schedule, SCHEDULES)
         if not float(objective_weight) > 0:
             raise ConfigError(f"train.objective_weight must be > 0, got {objective_weight!r}")
         # model args travel inside every checkpoint (logged to MLflow once, from the config)
@@ -137,6 +150,19 @@ class TransitionNet(L.LightningModule):
             weight_decay=self.hparams.weight_decay,
             fused=self.hparams.fused_adam or None,  # None: torch's default, the loop on CPU
         )
+        if self.hparams.schedule == "cosine":
+            total = max(1, int(self.trainer.estimated_stepping_batches))
+            warm = max(1, round(0.1 * total))
+
+            def rate(step: int) -> float:  # a factor of lr: linear warm-up, cosine to zero
+                if step < warm:
+                    return (step + 1) / warm
+                return 0.5 * (
+                    1.0 + math.cos(math.pi * min(1.0, (step - warm) / max(1, total - warm)))
+                )
+
+            cosine = torch.optim.lr_scheduler.LambdaLR(opt, rate)
+            return {"optimizer": opt, "lr_scheduler": {"scheduler": cosine, "interval": "step"}}
         sched = torch.optim.lr_scheduler.ReduceLROnPlateau(
             opt, factor=0.5, patience=self.hparams.lr_patience
         )

@@ -41,7 +41,7 @@ def report(cfg: DictConfig) -> dict:
     # split=unseen in a comparison: rows that none of the models trained on, the same for all
     others = list(bundles.values()) if cfg.split == "unseen" else []
     tables = {
-        ref: evaluate(b, cfg.data, cfg.split, unseen_by=others, threshold=cfg.threshold)
+        ref: evaluate(b, cfg.data, cfg.split, unseen_by=others, threshold=cfg.fixed_threshold)
         for ref, b in bundles.items()
     }
     if len(refs) == 1:
@@ -75,7 +75,9 @@ def compare(cfg: DictConfig, bundles: dict, tables: dict, others: list) -> dict:
     reference, note = refs[0], "the first model named"
     if cfg.reference == "best_val":
         val = {
-            r: table_scores(evaluate(b, cfg.data, "val", unseen_by=others, threshold=cfg.threshold))
+            r: table_scores(
+                evaluate(b, cfg.data, "val", unseen_by=others, threshold=cfg.fixed_threshold)
+            )
             for r, b in bundles.items()
         }
         reference, note = rank(val)[0], "the best on validation scenes"

@@ -322,7 +322,15 @@ def test_train_register_resolve_report(tiny_data, tmp_path, monkeypatch):
     check_export_matches_checkpoints(bundle, runs[4], data, tmp_path)
     mlflow.set_tracking_uri(uri)
     out = report(
-        mlflow_cfg(tmp_path, "report", "model=cdyn-test", f"data={tiny_data}", f"out={tmp_path}/f9")
+        # at training's threshold, 0.5 (the bundle's are chosen on validation scenes later)
+        mlflow_cfg(
+            tmp_path,
+            "report",
+            "model=cdyn-test",
+            f"data={tiny_data}",
+            f"out={tmp_path}/f9",
+            "fixed_threshold=0.5",
+        )
     )
     assert (tmp_path / "f9.md").exists() and (tmp_path / "f9.csv").exists()
     assert [r["category"] for r in out["rows"]] == [0, 4]

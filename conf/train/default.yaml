@@ -1,5 +1,5 @@
 # Optimisation and data handling for models/train.py.
-lr: 1.0e-3
+lr: 2.0e-3
 weight_decay: 5.0e-2
 # AdamW's fused implementation: the same update rule as its per-tensor loop, its step 2.3-3.2x
 # faster on CPU and a training step 1.15-1.38x (benchmarks/training.py); not bit for bit the
@@ -8,7 +8,13 @@ weight_decay: 5.0e-2
 fused_adam: true
 # halve the learning rate after this many epochs without validation improvement
 lr_patience: 5
-batch_size: 128
+# learning-rate schedule: plateau (halve after lr_patience epochs without validation
+# improvement) | cosine (linear warm-up over the first 10 % of the steps, a half cosine to zero
+# by max_epochs: a fixed budget that ends converged). cosine at lr 2e-3, batch 512 and 30 epochs
+# matched plateau at lr 1e-3, batch 128 and up to 100 epochs (zoo versions up to 7) on category
+# 7's validation scenes in 0.36x its wall time (python -m studies.regression recipes)
+schedule: cosine
+batch_size: 512
 # regressor loss on standardised targets: huber (delta in standard deviations) | l1 | mse;
 # l1 (the MAE the floors are stated in) scored 17-32 % lower CoM and velocity errors than huber
 # with delta 1 on dataset v4's validation scenes (benchmarks/regression_recipes.py, zoo version 3)

@@ -1,15 +1,18 @@
-"""``train.fused_adam``: AdamW's fused form is the same update rule as its per-tensor loop."""
+"""The training recipe's optimizer: AdamW's fused form is the same update rule as its
+per-tensor loop (``train.fused_adam``), and ``train.schedule``'s learning rate over a run."""
 
 from __future__ import annotations
 
 import pytest
 import torch
 
-from models.module import MODULE_KEYS, TransitionNet
+from models.module import MODULE_KEYS, SCHEDULES, TransitionNet
 from planner.conf import defaults
+from planner.errors import UnknownChoiceError
 
 TRAIN = defaults("train/default.yaml")
-ARGS = {k: TRAIN[k] for k in MODULE_KEYS}
+# optimizer-only tests build AdamW without a Trainer: the plateau schedule needs none
+ARGS = {k: TRAIN[k] for k in MODULE_KEYS} | {"schedule": "plateau"}
 SPEC = {k: v for k, v in defaults("arch/resmlp.yaml").items() if k != "_target_"}
 
 
@@ -58,3 +61,47 @@ def test_one_fused_step_is_the_loops_step(task):
     for a, b in zip(moved[False], moved[True], strict=True):
         assert a.abs().max() > 0.1 * lr  # both moved: Adam's step is about lr per element
         assert torch.allclose(a, b, rtol=1e-3, atol=1e-3 * lr)
+
+
+def test_an_unknown_schedule_names_the_choices():
+    with pytest.raises(UnknownChoiceError) as e:
+        module("regressor", schedule="exponential")
+    assert "train.schedule" in str(e.value) and all(c in str(e.value) for c in SCHEDULES)
+
+
+@pytest.mark.parametrize("epochs", [3, 1])
+def test_cosine_warms_up_then_anneals_to_zero_by_the_last_epoch(epochs):
+    """A real Lightning fit of ``epochs`` x 8 batches: the rate rises linearly to ``lr`` over
+    the first 10 % of the steps, then falls along a half cosine to about zero at the last, so
+    the epoch budget ends the schedule; a run of a few steps (tests, smoke runs) works too."""
+    import lightning as L
+    from torch.utils.data import DataLoader, TensorDataset
+
+    rates: list[float] = []
+
+    class Record(L.Callback):
+        def on_train_batch_start(self, trainer, *args):
+            rates.append(trainer.optimizers[0].param_groups[0]["lr"])
+
+    g = torch.Generator().manual_seed(0)
+    x, y = torch.randn(256, 12, generator=g), torch.randn(256, 7, generator=g)
+    loader = DataLoader(TensorDataset(x, y), batch_size=32)
+    net = module("regressor", schedule="cosine")
+    trainer = L.Trainer(
+        max_epochs=epochs,
+        accelerator="cpu",
+        logger=False,
+        enable_checkpointing=False,
+        enable_progress_bar=False,
+        enable_model_summary=False,
+        callbacks=[Record()],
+    )
+    trainer.fit(net, loader)
+    lr = TRAIN["lr"]
+    total = 8 * epochs
+    warm = max(1, round(0.1 * total))
+    assert len(rates) == total
+    assert rates[:warm] == pytest.approx([lr * (s + 1) / warm for s in range(warm)])
+    assert rates[warm - 1] == pytest.approx(lr)
+    assert all(a >= b for a, b in zip(rates[warm - 1 : -1], rates[warm:], strict=True))
+    assert rates[-1] < (0.01 if epochs == 3 else 0.05) * lr
