@@ -1,10 +1,10 @@
 """The model card of a zoo entry (``models/zoo/<name>/README.md``), written when it is published.
 
 The card has the form researchers know from public model hubs: YAML front matter (library,
-tags, datasets, metrics), then model details, intended use, training data, per-category
-evaluation on the held-out test scenes at the planner's thresholds, latency, storage and
-limitations. Every figure comes from the bundle's ``bundle.json`` and the scores publishing
-computed, so a card never disagrees with its entry.
+tags, datasets, metrics), then model details (architecture, inputs and outputs, training data,
+storage, latency), intended use, per-category evaluation on the held-out test scenes at the
+planner's thresholds and limitations. Every figure comes from the bundle's ``bundle.json`` and
+the scores publishing computed, so a card never disagrees with its entry.
 """
 
 from __future__ import annotations
@@ -80,8 +80,14 @@ def card_text(meta: dict, entry: dict) -> str:
         "`planner.transitions.categories.feature_names`). Outputs: the probability that the "
         "transition is dynamically feasible, its objective, the final CoM [m] and velocity "
         "[m/s] in the canonical frame.",
+        f"- Training data: dataset {meta.get('dataset_version')} (datasets/README.md), "
+        f"{build.get('manifest_rows', 0):,} rows, manifest sha256 "
+        f"`{str(build.get('manifest_sha256'))[:16]}`, split by scene (80/10/10).",
         f"- Weights: {'/'.join(dtypes)}; against full precision on the held-out rows, at most "
         f"{flips:.2%} of verdicts flip and each MAE moves by at most {change:.2%}.",
+        f"- Latency: {t.get('batch1', float('nan')):.1f} us per query at batch 1, "
+        f"{t.get('batch64', float('nan')):.2f} us per sample at batch 64 (numpy, one thread, "
+        "measured when published; benchmarks/inference.py).",
         "",
         "## Intended use",
         "",
@@ -89,27 +95,14 @@ def card_text(meta: dict, entry: dict) -> str:
         f"planner=learned model={name}`. It prices and screens contact transitions; the "
         "planner confirms the whole sequence with the centroidal optimizer.",
         "",
-        "## Training data",
-        "",
-        f"Dataset {meta.get('dataset_version')} (datasets/README.md): "
-        f"{build.get('manifest_rows', 0):,} rows, manifest sha256 "
-        f"`{str(build.get('manifest_sha256'))[:16]}`, split by scene (80/10/10).",
-        "",
         f"## Evaluation: {test.get('data', 'n/a')}, test scenes",
         "",
-        markdown(rows, CARD_COLUMNS),
+        markdown(rows, CARD_COLUMNS).rstrip("\n"),
         "",
         "Thresholds are the planner's operating point, chosen on validation scenes "
         "(conf/threshold/default.yaml). The objective is heavy-tailed: its median absolute "
         "error and rank correlation describe typical transitions; `models/report.py` gives "
         "the paper's MAE beside them.",
-        "",
-        "## Latency",
-        "",
-        f"{t.get('batch1', float('nan')):.1f} us per query at batch 1, "
-        f"{t.get('batch64', float('nan')):.2f} us per "
-        "sample at batch 64 (numpy, one thread, measured when published; "
-        "benchmarks/inference.py).",
         "",
         "## Limitations",
         "",
