@@ -294,7 +294,7 @@ models:
     batch64: 53.716
   files:
   - name: README.md
-    sha256: 13a6ad65061b3caed74b5d790ca7a1da795543866bfdaf8a5f3db06d953c030f
+    sha256: 11b56d5ed7a72d663fd522a3e51f5207e923166deb3fbe1edf5569bfec775733
   - name: bundle.json
     sha256: f3651519c241b649f5e7615f4a81c38afe0083a7b79ba431df1695756c1f77fd
   - name: cat0_classifier.npz
