@@ -141,7 +141,7 @@ stages:
     foreach:
       mlp3x256: cdyn-v4-mlp3x256
       resmlp: cdyn-v4-resmlp
-      mlp3x512: cdyn-v4-mlp3x512
+      mlp3x192: cdyn-v4-mlp3x192
       resmlp_physics: cdyn-v4-resmlp-physics
     do:
       cmd: >-
