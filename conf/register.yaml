@@ -14,7 +14,9 @@ name: cdyn-v4-${arch.name}
 data: datasets/v4
 runs: null
 alias: champion
-description: "${arch.name} trained on ${data}"
+description: "${arch.name} per network (conf/arch/${arch.name}.yaml), trained on ${data} with
+  conf/train/default.yaml's recipe; thresholds at the planner's operating point
+  (conf/threshold/default.yaml)"
 # also keep the bundle folder here (the zoo's bundled entry lives in models/zoo/)
 out: null
 mlflow:
