@@ -10,9 +10,9 @@ fused_adam: true
 lr_patience: 5
 # learning-rate schedule: plateau (halve after lr_patience epochs without validation
 # improvement) | cosine (linear warm-up over the first 10 % of the steps, a half cosine to zero
-# by max_epochs: a fixed budget that ends converged). cosine at lr 2e-3, batch 512 and 30 epochs
-# matched plateau at lr 1e-3, batch 128 and up to 100 epochs (zoo versions up to 7) on category
-# 7's validation scenes in 0.36x its wall time (python -m studies.regression recipes)
+# by max_epochs: a fixed budget that ends converged). With lr 2e-3, batch 512 and 30 epochs it
+# matches plateau at lr 1e-3, batch 128 and up to 100 epochs (zoo versions up to 7) in about
+# 0.4x the time (docs/results.md, "The recipe's budget")
 schedule: cosine
 batch_size: 512
 # regressor loss on standardised targets: huber (delta in standard deviations) | l1 | mse;
