@@ -44,12 +44,11 @@ def step_times(arch: str, task: str, fused: bool, batches, seed: int = 0) -> tup
     """(step [s], optimizer step [s]) of each batch, for a fresh module of ``arch``."""
     spec = {k: v for k, v in defaults(f"arch/{arch}.yaml").items() if k != "_target_"}
     train = defaults("train/default.yaml")
-    # only the optimizer is stepped here: the plateau schedule needs no Trainer
-    args = {k: train[k] for k in MODULE_KEYS} | {"fused_adam": fused, "schedule": "plateau"}
+    args = {k: train[k] for k in MODULE_KEYS} | {"fused_adam": fused}
     torch.manual_seed(seed)
     n_in = batches[0][0].shape[1]
     module = TransitionNet(spec, n_in, task, **args)
-    opt = module.configure_optimizers()["optimizer"]
+    opt = module.build_optimizer()
     step, opt_step = np.empty(len(batches)), np.empty(len(batches))
     for i, (x, y) in enumerate(batches):
         t0 = time.perf_counter()

@@ -143,13 +143,18 @@ class TransitionNet(L.LightningModule):
         )
         return loss
 
-    def configure_optimizers(self):
-        opt = torch.optim.AdamW(
+    def build_optimizer(self) -> torch.optim.AdamW:
+        """The recipe's AdamW over this network's parameters, without its schedule (which needs
+        the Trainer's step count): what ``configure_optimizers`` steps."""
+        return torch.optim.AdamW(
             self.parameters(),
             lr=self.hparams.lr,
             weight_decay=self.hparams.weight_decay,
             fused=self.hparams.fused_adam or None,  # None: torch's default, the loop on CPU
         )
+
+    def configure_optimizers(self):
+        opt = self.build_optimizer()
         if self.hparams.schedule == "cosine":
             total = max(1, int(self.trainer.estimated_stepping_batches))
             warm = max(1, round(0.1 * total))

@@ -11,8 +11,7 @@ from planner.conf import defaults
 from planner.errors import UnknownChoiceError
 
 TRAIN = defaults("train/default.yaml")
-# optimizer-only tests build AdamW without a Trainer: the plateau schedule needs none
-ARGS = {k: TRAIN[k] for k in MODULE_KEYS} | {"schedule": "plateau"}
+ARGS = {k: TRAIN[k] for k in MODULE_KEYS}
 SPEC = {k: v for k, v in defaults("arch/resmlp.yaml").items() if k != "_target_"}
 
 
@@ -23,7 +22,7 @@ def module(task: str, **over) -> TransitionNet:
 
 def test_the_default_trains_with_the_fused_form():
     assert TRAIN["fused_adam"] is True
-    opt = module("regressor").configure_optimizers()["optimizer"]
+    opt = module("regressor").build_optimizer()
     assert isinstance(opt, torch.optim.AdamW) and opt.defaults["fused"] is True
 
 
@@ -33,7 +32,7 @@ def test_checkpoints_without_the_option_keep_the_loop():
     torch.manual_seed(0)
     net = TransitionNet(SPEC, 12, "classifier", **args)
     assert net.hparams.get("fused_adam", False) is False
-    assert not net.configure_optimizers()["optimizer"].defaults["fused"]
+    assert not net.build_optimizer().defaults["fused"]
 
 
 @pytest.mark.parametrize("task", ["classifier", "regressor"])
@@ -51,7 +50,7 @@ def test_one_fused_step_is_the_loops_step(task):
     for fused in (False, True):
         net = module(task, fused_adam=fused)
         start = [p.detach().clone() for p in net.parameters()]
-        opt = net.configure_optimizers()["optimizer"]
+        opt = net.build_optimizer()
         for _ in range(2):  # the second step uses the first's moments
             opt.zero_grad()
             net.criterion(net(x), y).backward()
