@@ -1,10 +1,10 @@
 # Optimisation and data handling for models/train.py.
 lr: 2.0e-3
 weight_decay: 5.0e-2
-# AdamW's fused implementation: the same update rule as its per-tensor loop, its step 2.3-3.2x
-# faster on CPU and a training step 1.15-1.38x (benchmarks/training.py); not bit for bit the
-# loop's (rounding: runs differ as runs with other seeds do). Zoo versions up to 6 were trained
-# with the loop: train.fused_adam=false reproduces them
+# AdamW's fused implementation: the same update rule as its per-tensor loop, its optimizer step
+# 2.2-3.1x faster on CPU and a training step 1.03-1.09x at batch 512 (benchmarks/training.py);
+# not bit for bit the loop's (rounding: runs differ as runs with other seeds do). Zoo versions up
+# to 6 were trained with the loop: train.fused_adam=false reproduces them
 fused_adam: true
 # halve the learning rate after this many epochs without validation improvement
 lr_patience: 5
