@@ -185,7 +185,7 @@ stages:
         - conf/train/default.yaml:
         - conf/arch/${key}.yaml:
         - conf/register.yaml:
-            - threshold
+        - conf/threshold/default.yaml:
       outs:
         - models/zoo/${item}:
             cache: false

@@ -21,7 +21,6 @@ import pyarrow.parquet as pq
 
 from datagen.blas import PINNED_CORETYPE
 from datagen.layout import MANIFEST, shard_files
-from datagen.roundoff import RTOL, roundoff_problems
 from datagen.verify import listed_shards, verify_version
 
 STAGE = "datagen_v4"
@@ -146,46 +145,52 @@ def rebuild(
             print(progress_line(rows, total, time.monotonic() - t0, rows - start), flush=True)
 
 
-def check(
-    version_dir: Path, committed: dict | None, key: str = "sha256", heldout_dir: Path | None = None
-) -> int:
+def check(version_dir: Path, committed: dict | None, key: str = "sha256") -> int:
     """Shards of ``version_dir`` against the committed manifest (by ``key``, see
     :func:`manifest_differences`) and against their own (every file); exit status.
 
-    A rebuild computed with other BLAS kernels than the pinned ones (datagen.blas) cannot match
-    the committed ``labels_sha256``; it passes when every shard's rows and feasible count are
-    the committed ones and the committed held-out rows (``heldout_dir``, default
-    ``<version>-heldout`` beside it) agree within round-off (:mod:`datagen.roundoff`), and says so.
+    A rebuild computed with other BLAS kernels than the pinned ones (datagen.blas) is checked
+    against the committed reference build of its kernels (:func:`kernel_reference`) where there
+    is one: the rows' last bits differ between kernels, and through them some branches of the
+    search (v4 at n = 48,000 on Haswell kernels: 39 of 323 shards hold other row counts).
     """
     problems = [f"{f}: {why}" for f, why in verify_version(version_dir)]
+    current = None
     if committed is None:
         print(f"{version_dir}: no committed {MANIFEST}; checked against the rebuilt one only")
     else:
         current = json.loads((version_dir / MANIFEST).read_text())
-        diffs = manifest_differences(committed, current, key)
-        if diffs and not problems and key == "labels_sha256" and not pinned(current):
-            heldout_dir = heldout_dir or version_dir.with_name(f"{version_dir.name}-heldout")
-            near, compared = roundoff_problems(version_dir, committed, heldout_dir)
-            if not near:
-                print(
-                    f"{version_dir}: {len(diffs)} shard(s) with other labels_sha256, as rows of "
-                    f"other BLAS kernels have; every shard's rows and feasible count as "
-                    f"committed, and the {compared} committed held-out rows within round-off "
-                    f"(rtol {RTOL:g}): the same build, not bit for bit"
-                )
-                return 0
-            diffs += near
-        problems += diffs
+        if key == "labels_sha256" and not pinned(current):
+            committed = kernel_reference(version_dir, current) or committed
+        problems += manifest_differences(committed, current, key)
     for p in problems:
         print(f"BAD {version_dir}/{p}", file=sys.stderr)
     if problems:
-        if key == "labels_sha256" and committed is not None:
+        if current is not None and key == "labels_sha256":
             print(kernel_hint(current), file=sys.stderr)
         print(f"{version_dir}: {len(problems)} problem(s); see datasets/README.md", file=sys.stderr)
         return 1
     rows = json.loads((version_dir / MANIFEST).read_text())["rows"]
     print(f"{version_dir}: {rows} rows, every shard as in the committed manifest ({key}, rows)")
     return 0
+
+
+def kernels(manifest: dict) -> set[str]:
+    """The BLAS kernels a manifest's shards say they were computed with."""
+    return {str(e.get("blas_kernel")) for _, e in listed_shards(manifest).values()}
+
+
+def kernel_reference(version_dir: Path, current: dict) -> dict | None:
+    """The committed reference build of the kernels a rebuild ran (``_manifest-<kernels>.json``
+    beside the shards), or None. Other kernels change the rows' last bits, and with them some of
+    the search's branch choices, so such a rebuild is checked bit for bit against a build of its
+    own kernels, not against the pinned one."""
+    (kernel,) = kernels(current) if len(kernels(current)) == 1 else (None,)
+    path = version_dir / MANIFEST.replace(".json", f"-{kernel}.json")
+    if kernel is None or not path.exists():
+        return None
+    print(f"{version_dir}: rebuilt with BLAS kernels {kernel}: checked against {path.name}")
+    return json.loads(path.read_text())
 
 
 def pinned(manifest: dict) -> bool:
@@ -202,8 +207,9 @@ def kernel_hint(manifest: dict) -> str:
     return (
         f"rebuilt with BLAS kernels {', '.join(kernels)}; v4 was labelled with "
         f"{PINNED_CORETYPE} (datagen.blas): rows computed with other kernels (a CPU without "
-        "AVX-512, or DYNCONTACT_KEEP_BLAS=1) differ in their last bits, and their "
-        "labels_sha256 cannot match"
+        "AVX-512, or DYNCONTACT_KEEP_BLAS=1) differ in their last bits and cannot match its "
+        "labels_sha256; a build of other kernels is checked against _manifest-<kernels>.json "
+        "where one is committed"
     )
 
 

@@ -197,12 +197,15 @@ def _perturb(shard, column: str, row: int, factor: float | None = None) -> None:
     DatasetVersion(version.parent, version.name).write_manifest()
 
 
-def test_a_rebuild_on_other_kernels_passes_within_round_off_only(tmp_path, capsys, monkeypatch):
+def test_a_rebuild_on_other_kernels_is_checked_against_its_kernels_reference(
+    tmp_path, capsys, monkeypatch
+):
     """``make data``'s check (datagen.fetch.check) of a rebuild whose shards say they were
-    computed with other kernels than the pinned ones: a value moved by 1e-15 relative passes as
-    "not bit for bit", one moved by 1e-6 or a flipped verdict fails, naming the shard."""
+    computed with other kernels than the pinned ones: bit for bit against the committed
+    reference of those kernels (``_manifest-Haswell.json``) where there is one, so a value moved
+    by 1e-15 relative fails, naming the shard; without a reference it fails against the pinned
+    build, saying which kernels ran."""
     from datagen.fetch import check
-    from datagen.heldout import export_heldout
     from datagen.run import run
     from tests.conftest import generate_config
 
@@ -210,21 +213,21 @@ def test_a_rebuild_on_other_kernels_passes_within_round_off_only(tmp_path, capsy
     monkeypatch.setattr("datagen.blas.kernel", lambda: "Haswell")
     run(generate_config(tmp_path, "category=0", "n=8", "shard_size=8", "workers=1"))
     version = tmp_path / "v4"
-    committed = json.loads((version / MANIFEST).read_text())
-    heldout = tmp_path / "v4-heldout"
-    export_heldout(version, heldout, fractions=(0.0, 0.5, 0.5))  # every row held out
+    reference = json.loads((version / MANIFEST).read_text())
+    pinned_build = json.loads(json.dumps(reference))
+    for s in pinned_build["categories"]["0"]["shards"]:
+        s["labels_sha256"], s["blas_kernel"] = "0" * 64, PINNED_CORETYPE
+    assert check(version, pinned_build, "labels_sha256") == 1  # no reference of its kernels
+    err = capsys.readouterr().err
+    assert "category=0/part-00000.parquet: rows, labels_sha256" in err
+    assert "rebuilt with BLAS kernels Haswell" in err
+    (version / "_manifest-Haswell.json").write_text(json.dumps(reference))
+    assert check(version, pinned_build, "labels_sha256") == 0
+    out = capsys.readouterr().out
+    assert "checked against _manifest-Haswell.json" in out
+    assert "every shard as in the committed manifest" in out
     (shard,) = (version / "category=0").glob("part-*.parquet")
-    feasible = pq.read_table(shard).column("feasible").to_pylist()
-    row = feasible.index(True)
-    assert check(version, committed, "labels_sha256") == 0  # the same rows: bit for bit
-    assert "every shard as in the committed manifest" in capsys.readouterr().out
+    row = pq.read_table(shard).column("feasible").to_pylist().index(True)
     _perturb(shard, "objective", row, 1 + 1e-15)
-    assert check(version, committed, "labels_sha256") == 0
-    assert "not bit for bit" in capsys.readouterr().out
-    _perturb(shard, "objective", row, 1 + 1e-6)
-    assert check(version, committed, "labels_sha256") == 1
-    assert "column objective beyond round-off" in capsys.readouterr().err
-    _perturb(shard, "objective", row, 1 / (1 + 1e-6))
-    _perturb(shard, "feasible", feasible.index(False) if False in feasible else row)
-    assert check(version, committed, "labels_sha256") == 1
-    assert "category=0/part-00000.parquet: rows, feasible" in capsys.readouterr().err
+    assert check(version, pinned_build, "labels_sha256") == 1
+    assert "category=0/part-00000.parquet: rows, labels_sha256" in capsys.readouterr().err
