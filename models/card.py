@@ -9,6 +9,7 @@ the scores publishing computed, so a card never disagrees with its entry.
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 from planner.tables import markdown
@@ -42,6 +43,19 @@ def _arch(meta: dict) -> str:
     a = cat["regressor"]["arch"]
     blocks = f", {a['blocks']} residual blocks" if a.get("residual") else ""
     return f"{a['name']} (hidden {a['hidden']}{blocks}), one classifier and one regressor"
+
+
+def _build_file(version: str | None, sha: str | None) -> str:
+    """Names the reference build of other BLAS kernels (datasets/<version>/_manifest-<kernels>
+    .json, which no build overwrites) whose canonical hash is ``sha``: "the build of <file>, ",
+    else "" (the pinned kernels' build, ``_manifest.json``)."""
+    from models.provenance import _canonical_sha256
+    from models.zoo_index import REPO
+
+    for path in sorted((REPO / "datasets" / str(version)).glob("_manifest-*.json")):
+        if sha and _canonical_sha256(json.loads(path.read_bytes())) == sha:
+            return f"the build of `{path.relative_to(REPO).as_posix()}`, "
+    return ""
 
 
 def card_text(meta: dict, entry: dict) -> str:
@@ -81,6 +95,7 @@ def card_text(meta: dict, entry: dict) -> str:
         "transition is dynamically feasible, its objective, the final CoM [m] and velocity "
         "[m/s] in the canonical frame.",
         f"- Training data: dataset {meta.get('dataset_version')} (datasets/README.md), "
+        f"{_build_file(meta.get('dataset_version'), build.get('manifest_sha256'))}"
         f"{build.get('manifest_rows', 0):,} rows, manifest sha256 "
         f"`{str(build.get('manifest_sha256'))[:16]}`, split by scene (80/10/10).",
         f"- Weights: {'/'.join(dtypes)}; against full precision on the held-out rows, at most "

@@ -10,7 +10,9 @@ never on test ones, so that the published test figures stay unseen by the choice
 3. then the lowest worst-category final CoM MAE [mm].
 
 Categories where a score is n/a (a class absent from the validation scenes) are left out of that
-score's minimum; a model with no defined score ranks below every model that has one.
+score's minimum, and so, for the two classification scores, are categories with fewer than
+:data:`MIN_INFEASIBLE` infeasible rows, whose few rows cannot resolve them; a model with no
+defined score ranks below every model that has one.
 """
 
 from __future__ import annotations
@@ -45,6 +47,18 @@ HEADLINE_FALLBACK = {
 }
 
 
+#: the fewest infeasible rows a category needs for its balanced accuracy and ROC-AUC to count in
+#: a worst-category score (conf/threshold/default.yaml's ``min_infeasible``; the zoo's floors)
+MIN_INFEASIBLE = 20
+
+
+def _resolved(c: Mapping) -> bool:
+    """Whether a category's rows hold at least :data:`MIN_INFEASIBLE` infeasible ones (a table
+    without counts: assumed so)."""
+    n, rate = c.get("n"), c.get("base_rate")
+    return n is None or rate is None or round(n * (1.0 - rate)) >= MIN_INFEASIBLE
+
+
 def _finite(values) -> list[float]:
     return [float(v) for v in values if finite_or_none(v) is not None]
 
@@ -61,8 +75,10 @@ def summary(per_category: Mapping) -> dict[str, float | None]:
         ("spearman_objective", min),
         ("median_re_objective", max),
     )
+    classification = ("balanced_accuracy", "roc_auc")
     for q, worst in worst_of:
-        vals = _finite(c.get(q) for c in per_category.values())
+        cats = per_category.values()
+        vals = _finite(c.get(q) for c in cats if q not in classification or _resolved(c))
         out[f"mean_{q}"] = sum(vals) / len(vals) if vals else None
         out[f"{worst.__name__}_{q}"] = worst(vals) if vals else None
     return out

@@ -39,7 +39,7 @@ def index_entry(
     out = {
         "name": name,
         "version": version,
-        "description": description,
+        "description": description or meta.get("description", ""),  # default: the bundle's
         "dataset_version": meta.get("dataset_version"),
         **_bundled(bundle_dir),
         "metrics": {k: round(float(v), 5) for k, v in meta.get("metrics", {}).items()},
@@ -77,7 +77,8 @@ def compact(bundle_dir: str | Path, data_dir: str | Path, dtype: str = "float16"
     every row of ``data_dir`` (the held-out rows): verdicts at the category's threshold, the
     objective's, final CoM's and velocity's MAE on the feasible rows. A category whose verdicts
     flip or whose MAEs move beyond :data:`FLOAT16_TOLERANCE` keeps float32. ``bundle.json``
-    records, beside its other fields, ``storage``: the dtype and the agreement per category.
+    records, beside its other fields, ``storage``: the dtype and the agreement per category. A
+    bundle that has the record is already stored so, against its full precision: it is kept.
 
     Returns:
         The ``storage`` record.
@@ -92,6 +93,9 @@ def compact(bundle_dir: str | Path, data_dir: str | Path, dtype: str = "float16"
     if dtype not in DTYPES:
         raise UnknownChoiceError("weight dtype", dtype, DTYPES)
     bundle_dir = Path(bundle_dir)
+    stored = json.loads((bundle_dir / BUNDLE_FILE).read_text()).get("storage")
+    if stored is not None:  # cast again, its weights would be compared with themselves
+        return stored
     full, cast = load_bundle(bundle_dir), load_bundle(bundle_dir)
     for nets in cast.ensembles.values():
         for net in nets:
@@ -201,7 +205,7 @@ def write_entry(index_path: str | Path, entry: dict) -> str:
     if old is not None:
         kept = {k: old[k] for k in KEPT_KEYS if k in old}
         if not entry.get("description") and old.get("description"):
-            kept["description"] = old["description"]  # no --description: the published one
+            kept["description"] = old["description"]  # none given or in the bundle: the index's
         head = ("name", "version", "description", "dataset_version")
         entry = {
             **{k: kept.get(k, entry[k]) for k in head if k in entry},

@@ -126,7 +126,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("bundle_dir")
     p.add_argument("name")
     p.add_argument("--version", type=int, default=1)
-    p.add_argument("--description", default="")
+    p.add_argument("--description", default="", help="default: the bundle's (bundle.json)")
     p.add_argument("--data", default=None, help="dataset folder: add held-out/validation scores")
     p.add_argument(
         "--dtype",
@@ -138,7 +138,7 @@ def _parser() -> argparse.ArgumentParser:
         "--write",
         action="store_true",
         help="put the entry into the index (--index) in place of the one of its name, keeping "
-        "its bundled folder (and its description, without --description), instead of printing it",
+        "its bundled folder, instead of printing it",
     )
     return ap
 

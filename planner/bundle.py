@@ -115,8 +115,14 @@ class ModelBundle:
     def predict(self, category: int, X: np.ndarray):
         """(feasibility probability (K,), objective (K,), com (K, 3), com_vel (K, 3)),
         all in the canonical frame of the category's features ``X`` (K, dim)."""
-        p, y = self._outputs(category, X)
-        p, y = p.mean(axis=0), y.mean(axis=0)
+        cls, reg = self.members(category, "classifier"), self.members(category, "regressor")
+        if len(cls) == 1 == len(reg):  # one network per task: its outputs, nothing to average
+            X = np.atleast_2d(np.asarray(X, dtype=np.float64))
+            check_finite(category, X, self.name)  # NaN in, NaN out: the search would follow it
+            p, y = cls[0](X), reg[0](X)
+        else:
+            p, y = self._outputs(category, X)
+            p, y = p.mean(axis=0), y.mean(axis=0)
         return p, y[:, 0], y[:, 1:4], y[:, 4:7]
 
     def spread(self, category: int, X: np.ndarray):
@@ -224,6 +230,8 @@ def _load_weights(f: Path) -> dict[str, np.ndarray]:
 
 def check_finite(category: int, X: np.ndarray, model: str) -> None:
     """Raise :class:`QueryError` naming the features of ``X`` that hold NaN or inf."""
+    if np.isfinite(X).all():
+        return
     bad = ~np.isfinite(X)
     if bad.any():
         rows, cols = np.nonzero(bad)

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -93,7 +94,8 @@ def _run_ops(ops, h: np.ndarray, w: Mapping[str, np.ndarray]) -> np.ndarray:
     for op in ops:
         kind = op["op"]
         if kind == "linear":
-            h = h @ w[op["weight"]].T + w[op["bias"]]
+            h = h @ w[op["weight"]].T
+            h += w[op["bias"]]  # in place: the product is a fresh array
         elif kind == "relu":
             h = np.maximum(h, 0.0)
         elif kind == "layernorm":
@@ -109,18 +111,56 @@ def _run_ops(ops, h: np.ndarray, w: Mapping[str, np.ndarray]) -> np.ndarray:
     return h
 
 
+def _columns(cols) -> slice | np.ndarray:
+    """Column indices as a slice where they are consecutive (a view, not a gather), else an
+    index array."""
+    c = np.asarray(cols, dtype=int)
+    if c.size and np.array_equal(c, np.arange(c[0], c[0] + c.size)):
+        return slice(int(c[0]), int(c[0]) + c.size)
+    return c
+
+
 @dataclass
 class Network:
-    """One exported network: input spec, layer ops and weights."""
+    """One exported network: input spec, layer ops and weights.
+
+    The spec's statistics are read into arrays once, at the first call (a query at batch 1 is
+    mostly such overhead); the weights are looked up per call, so replacing them (a float16
+    check) takes effect.
+    """
 
     kind: str  # "classifier" or "regressor"
     spec: dict
     weights: dict[str, np.ndarray]
 
+    @cached_property
+    def _inputs(self) -> tuple[np.ndarray, np.ndarray, Mapping | None]:
+        inp = self.spec["input"]
+        check_encoding(inp)
+        return np.asarray(inp["mean"]), np.asarray(inp["std"]), inp.get("physics")
+
+    @cached_property
+    def _outputs(self) -> tuple:
+        o = self.spec["output"]
+        log1p = o.get("objective_log1p")
+        log1p_max = o.get("objective_log1p_max")
+        a = o.get("com_anchor")
+        anchor = None if a is None else (_columns(a["left"]), _columns(a["right"]))
+        return (
+            np.asarray(o["scale"]),
+            np.asarray(o["offset"]),
+            None if log1p is None else float(log1p),
+            None if log1p_max is None else float(log1p_max),
+            anchor,
+        )
+
     def forward(self, x: np.ndarray) -> np.ndarray:
         """Batched forward pass on raw canonical features (K, dim) -> raw outputs."""
-        inp = self.spec["input"]
-        h = (encode_inputs(x, inp) - np.asarray(inp["mean"])) / np.asarray(inp["std"])
+        mean, std, phys = self._inputs
+        x = np.asarray(x, dtype=np.float64)
+        if phys is not None:
+            x = np.concatenate([x, physics_features(x, phys)], axis=1)
+        h = (x - mean) / std
         # float32 like the trained torch networks: half the memory traffic of float64
         return _run_ops(self.spec["layers"], h.astype(np.float32), self.weights).astype(np.float64)
 
@@ -128,15 +168,18 @@ class Network:
         out = self.forward(np.atleast_2d(x))
         if self.kind == "classifier":
             return 1.0 / (1.0 + np.exp(-out[:, 0]))
-        o = self.spec["output"]
-        y = np.concatenate([np.maximum(out[:, :1], 0.0), out[:, 1:]], axis=1)
-        y = y * np.asarray(o["scale"]) + np.asarray(o["offset"])
-        if "objective_log1p" in o:
-            y[:, 0] = objective_from_log(
-                y[:, 0], float(o["objective_log1p"]), o.get("objective_log1p_max")
-            )
-        if "com_anchor" in o:  # the CoM was learned relative to the final feet mean
-            a = o["com_anchor"]
+        scale, offset, log1p, log1p_max, anchor = self._outputs
+        y = out  # a fresh float64 array (forward's cast): rewritten in place
+        np.maximum(y[:, :1], 0.0, out=y[:, :1])
+        y *= scale
+        y += offset
+        if log1p is not None:  # objective_from_log, in place
+            j = y[:, 0]
+            if log1p_max is not None:
+                np.minimum(j, log1p_max, out=j)
+            np.expm1(j, out=j)
+            j *= log1p
+        if anchor is not None:  # the CoM was learned relative to the final feet mean
             x = np.atleast_2d(x)
-            y[:, 1:4] += 0.5 * (x[:, a["left"]] + x[:, a["right"]])
+            y[:, 1:4] += 0.5 * (x[:, anchor[0]] + x[:, anchor[1]])
         return y

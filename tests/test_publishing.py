@@ -77,6 +77,8 @@ def test_float16_weights_agree_with_float32_on_the_heldout_rows(tmp_path):
     assert json.loads((folder / "bundle.json").read_text())["storage"] == json.loads(
         json.dumps(record)
     )
+    # published again: the record against full precision stays (not float16 against itself)
+    assert publishing.compact(folder, HELDOUT) == json.loads(json.dumps(record))
 
 
 def test_a_category_that_would_lose_keeps_float32(tmp_path, monkeypatch):

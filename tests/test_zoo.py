@@ -352,3 +352,22 @@ def test_rank_compares_only_entries_scored_on_the_same_rows(tmp_path):
     assert f"best on validation: {odd['name']}" not in text
     assert f"1. {odd['name']}" not in text
     assert f"(scored on other held-out rows): {odd['name']}." in list_text(tmp_path / "zoo.yaml")
+
+
+def test_the_ranking_leaves_out_classification_scores_few_infeasible_rows_cannot_resolve():
+    """A category with fewer than MIN_INFEASIBLE infeasible rows counts for the errors, not for
+    the worst balanced accuracy or ROC-AUC (the zoo's floors count the same categories)."""
+    from models.leaderboard import MIN_INFEASIBLE, rank, summary
+
+    few = 1.0 - (MIN_INFEASIBLE - 1) / 1000  # 19 of 1,000 rows infeasible
+    cats = {
+        0: {"n": 1000, "base_rate": 0.5, "balanced_accuracy": 0.95, "roc_auc": 0.99},
+        9: {"n": 1000, "base_rate": few, "balanced_accuracy": 0.5, "roc_auc": 0.2},
+    }
+    cats[0]["mae_com_mm"], cats[9]["mae_com_mm"] = 4.0, 9.0
+    s = summary(cats)
+    assert s["min_balanced_accuracy"] == 0.95 and s["min_roc_auc"] == 0.99
+    assert s["max_mae_com_mm"] == 9.0
+    resolved = {**cats, 9: {**cats[9], "base_rate": 1.0 - MIN_INFEASIBLE / 1000}}
+    assert summary(resolved)["min_roc_auc"] == 0.2
+    assert rank({"resolved": resolved, "few": cats}) == ["few", "resolved"]
