@@ -194,10 +194,10 @@ stages:
   # held-out rows, so it reproduces on a fresh clone.
   report:
     cmd: >-
-      python models/report.py model=models/zoo/cdyn-v4-resmlp data=datasets/v4-heldout
-      out=reports/cdyn-v4-resmlp
+      python models/report.py model=models/zoo/cdyn-v4-mlp3x256 data=datasets/v4-heldout
+      out=reports/cdyn-v4-mlp3x256
     deps:
-      - models/zoo/cdyn-v4-resmlp
+      - models/zoo/cdyn-v4-mlp3x256
       - datasets/v4-heldout
       - models/scores.py
       - models/report.py
@@ -211,10 +211,10 @@ stages:
     params:
       - conf/report.yaml:
     outs:
-      - reports/cdyn-v4-resmlp.md:
+      - reports/cdyn-v4-mlp3x256.md:
           cache: false
-      - reports/cdyn-v4-resmlp.calibration.png:
+      - reports/cdyn-v4-mlp3x256.calibration.png:
           cache: false
     plots:
-      - reports/cdyn-v4-resmlp.csv:
+      - reports/cdyn-v4-mlp3x256.csv:
           cache: false
