@@ -19,25 +19,24 @@ base_url: null
 default: cdyn-v4-mlp3x256
 models:
 - name: cdyn-v4-resmlp
-  version: 7
-  description: Residual MLP (256-wide stem, 4 pre-LayerNorm residual blocks) per network, trained on dataset
-    v4 at n = 48,000 (1,036,912 rows) with conf/train/default.yaml's recipe; float16 weights; thresholds
-    at the planner's operating point (conf/threshold/default.yaml)
+  version: 8
+  description: resmlp per network (conf/arch/resmlp.yaml), trained on datasets/v4 with conf/train/default.yaml's
+    recipe; thresholds at the planner's operating point (conf/threshold/default.yaml)
   dataset_version: v4
   bundled: models/zoo/cdyn-v4-resmlp
   metrics:
-    mean_test_accuracy: 0.96474
-    min_test_accuracy: 0.92202
-    mean_test_balanced_accuracy: 0.9236
-    min_test_balanced_accuracy: 0.53218
-    mean_test_roc_auc: 0.98401
-    min_test_roc_auc: 0.89778
-    mean_test_mae_objective: 696.97897
-    max_test_mae_objective: 1235.3557
-    mean_test_mae_com_mm: 6.91071
-    max_test_mae_com_mm: 9.15956
-    mean_test_mae_com_vel_mm_s: 13.14192
-    max_test_mae_com_vel_mm_s: 24.2281
+    mean_test_accuracy: 0.96319
+    min_test_accuracy: 0.91527
+    mean_test_balanced_accuracy: 0.91719
+    min_test_balanced_accuracy: 0.49979
+    mean_test_roc_auc: 0.98148
+    min_test_roc_auc: 0.87671
+    mean_test_mae_objective: 655.93377
+    max_test_mae_objective: 1038.05959
+    mean_test_mae_com_mm: 7.38408
+    max_test_mae_com_mm: 9.90491
+    mean_test_mae_com_vel_mm_s: 13.30296
+    max_test_mae_com_vel_mm_s: 24.25895
   held_out:
     split: test
     data: datasets/v4-heldout
@@ -47,123 +46,123 @@ models:
       0:
         n: 30684
         base_rate: 0.546148
-        accuracy: 0.991559
-        balanced_accuracy: 0.991332
-        roc_auc: 0.999741
-        mae_com_mm: 3.292302
-        mae_com_vel_mm_s: 10.125418
-        mae_objective: 844.433702
-        median_ae_objective: 0.496591
-        median_re_objective: 0.063195
-        spearman_objective: 0.996535
+        accuracy: 0.990581
+        balanced_accuracy: 0.990273
+        roc_auc: 0.999716
+        mae_com_mm: 3.736125
+        mae_com_vel_mm_s: 11.442831
+        mae_objective: 840.211787
+        median_ae_objective: 0.678307
+        median_re_objective: 0.091044
+        spearman_objective: 0.993318
       1:
         n: 8032
         base_rate: 0.723481
-        accuracy: 0.980204
-        balanced_accuracy: 0.979782
-        roc_auc: 0.998079
-        mae_com_mm: 4.803046
-        mae_com_vel_mm_s: 8.456212
-        mae_objective: 1141.7456
-        median_ae_objective: 0.161089
-        median_re_objective: 0.140175
-        spearman_objective: 0.981403
+        accuracy: 0.976718
+        balanced_accuracy: 0.97487
+        roc_auc: 0.99743
+        mae_com_mm: 5.016109
+        mae_com_vel_mm_s: 8.731788
+        mae_objective: 1037.9635
+        median_ae_objective: 0.179297
+        median_re_objective: 0.153056
+        spearman_objective: 0.978768
       2:
         n: 12901
         base_rate: 0.866444
-        accuracy: 0.964034
-        balanced_accuracy: 0.966726
-        roc_auc: 0.994987
-        mae_com_mm: 7.940232
-        mae_com_vel_mm_s: 24.229083
-        mae_objective: 1236.231112
-        median_ae_objective: 0.262829
-        median_re_objective: 0.128591
-        spearman_objective: 0.991285
+        accuracy: 0.967444
+        balanced_accuracy: 0.969676
+        roc_auc: 0.996383
+        mae_com_mm: 8.29112
+        mae_com_vel_mm_s: 24.258364
+        mae_objective: 993.819967
+        median_ae_objective: 0.30487
+        median_re_objective: 0.145108
+        spearman_objective: 0.989405
       3:
         n: 13684
         base_rate: 0.861444
-        accuracy: 0.972303
-        balanced_accuracy: 0.975294
-        roc_auc: 0.996544
-        mae_com_mm: 8.220094
-        mae_com_vel_mm_s: 21.724028
-        mae_objective: 1085.594728
-        median_ae_objective: 0.238285
-        median_re_objective: 0.10967
-        spearman_objective: 0.991212
+        accuracy: 0.969819
+        balanced_accuracy: 0.977614
+        roc_auc: 0.996816
+        mae_com_mm: 8.574126
+        mae_com_vel_mm_s: 21.682805
+        mae_objective: 974.767734
+        median_ae_objective: 0.264703
+        median_re_objective: 0.119365
+        spearman_objective: 0.989973
       4:
         n: 4151
         base_rate: 0.948205
-        accuracy: 0.961937
-        balanced_accuracy: 0.96234
-        roc_auc: 0.991882
-        mae_com_mm: 7.894252
-        mae_com_vel_mm_s: 9.959179
-        mae_objective: 562.926737
-        median_ae_objective: 0.732049
-        median_re_objective: 0.160367
-        spearman_objective: 0.985382
+        accuracy: 0.9735
+        balanced_accuracy: 0.964041
+        roc_auc: 0.992079
+        mae_com_mm: 8.924634
+        mae_com_vel_mm_s: 10.123545
+        mae_objective: 559.478164
+        median_ae_objective: 0.847203
+        median_re_objective: 0.188311
+        spearman_objective: 0.98197
       5:
         n: 4591
         base_rate: 0.992594
-        accuracy: 0.922021
-        balanced_accuracy: 0.96072
-        roc_auc: 0.98573
-        mae_com_mm: 9.159149
-        mae_com_vel_mm_s: 14.062469
-        mae_objective: 474.477911
-        median_ae_objective: 0.951568
-        median_re_objective: 0.260529
-        spearman_objective: 0.97006
+        accuracy: 0.915269
+        balanced_accuracy: 0.957318
+        roc_auc: 0.981741
+        mae_com_mm: 9.90493
+        mae_com_vel_mm_s: 13.803748
+        mae_objective: 478.557148
+        median_ae_objective: 1.29126
+        median_re_objective: 0.299958
+        spearman_objective: 0.963888
       6:
         n: 4387
         base_rate: 0.900388
-        accuracy: 0.950308
-        balanced_accuracy: 0.961212
-        roc_auc: 0.994272
-        mae_com_mm: 5.902316
-        mae_com_vel_mm_s: 8.484084
-        mae_objective: 530.173182
-        median_ae_objective: 0.285866
-        median_re_objective: 0.210193
-        spearman_objective: 0.963749
+        accuracy: 0.949852
+        balanced_accuracy: 0.952818
+        roc_auc: 0.994294
+        mae_com_mm: 5.95004
+        mae_com_vel_mm_s: 8.565571
+        mae_objective: 595.022895
+        median_ae_objective: 0.319842
+        median_re_objective: 0.246885
+        spearman_objective: 0.953801
       7:
         n: 9813
         base_rate: 0.99786
-        accuracy: 0.965454
-        balanced_accuracy: 0.98269
-        roc_auc: 0.997092
-        mae_com_mm: 6.703457
-        mae_com_vel_mm_s: 10.595143
-        mae_objective: 247.051807
-        median_ae_objective: 0.275779
-        median_re_objective: 0.191596
-        spearman_objective: 0.962976
+        accuracy: 0.936411
+        balanced_accuracy: 0.968137
+        roc_auc: 0.998099
+        mae_com_mm: 6.87338
+        mae_com_vel_mm_s: 10.43379
+        mae_objective: 235.981334
+        median_ae_objective: 0.299397
+        median_re_objective: 0.208587
+        spearman_objective: 0.959929
       8:
         n: 4799
         base_rate: 0.996874
-        accuracy: 0.994791
-        balanced_accuracy: 0.532184
-        roc_auc: 0.897784
-        mae_com_mm: 6.99644
-        mae_com_vel_mm_s: 8.836584
-        mae_objective: 448.779661
-        median_ae_objective: 0.559452
-        median_re_objective: 0.149642
-        spearman_objective: 0.978217
+        accuracy: 0.996458
+        balanced_accuracy: 0.499791
+        roc_auc: 0.876714
+        mae_com_mm: 7.931518
+        mae_com_vel_mm_s: 9.45219
+        mae_objective: 451.074508
+        median_ae_objective: 0.619737
+        median_re_objective: 0.162417
+        spearman_objective: 0.973386
       9:
         n: 4169
         base_rate: 1.0
-        accuracy: 0.944591
+        accuracy: 0.955625
         balanced_accuracy: null
         roc_auc: null
-        mae_com_mm: 8.198849
-        mae_com_vel_mm_s: 14.948261
-        mae_objective: 398.905352
-        median_ae_objective: 0.790177
-        median_re_objective: 0.205221
-        spearman_objective: 0.967613
+        mae_com_mm: 8.684216
+        mae_com_vel_mm_s: 14.600615
+        mae_objective: 395.871701
+        median_ae_objective: 0.916043
+        median_re_objective: 0.226463
+        spearman_objective: 0.963018
   validation:
     split: val
     data: datasets/v4-heldout
@@ -173,171 +172,171 @@ models:
       0:
         n: 30647
         base_rate: 0.561393
-        accuracy: 0.99243
-        balanced_accuracy: 0.992485
-        roc_auc: 0.999769
-        mae_com_mm: 3.648414
-        mae_com_vel_mm_s: 11.549184
-        mae_objective: 1210.865313
-        median_ae_objective: 0.557201
-        median_re_objective: 0.065376
-        spearman_objective: 0.996721
+        accuracy: 0.991125
+        balanced_accuracy: 0.991054
+        roc_auc: 0.999715
+        mae_com_mm: 4.023943
+        mae_com_vel_mm_s: 12.937123
+        mae_objective: 1207.514841
+        median_ae_objective: 0.726393
+        median_re_objective: 0.092983
+        spearman_objective: 0.993927
       1:
         n: 8960
         base_rate: 0.74029
-        accuracy: 0.981696
-        balanced_accuracy: 0.982895
-        roc_auc: 0.998512
-        mae_com_mm: 4.432075
-        mae_com_vel_mm_s: 6.176256
-        mae_objective: 934.830704
-        median_ae_objective: 0.151357
-        median_re_objective: 0.139594
-        spearman_objective: 0.980196
+        accuracy: 0.983371
+        balanced_accuracy: 0.985281
+        roc_auc: 0.998754
+        mae_com_mm: 4.538534
+        mae_com_vel_mm_s: 6.330668
+        mae_objective: 826.320078
+        median_ae_objective: 0.166613
+        median_re_objective: 0.155734
+        spearman_objective: 0.978466
       2:
         n: 15052
         base_rate: 0.878754
-        accuracy: 0.979139
-        balanced_accuracy: 0.982698
-        roc_auc: 0.997945
-        mae_com_mm: 7.042728
-        mae_com_vel_mm_s: 16.330449
-        mae_objective: 703.879753
-        median_ae_objective: 0.256347
-        median_re_objective: 0.123036
-        spearman_objective: 0.989201
+        accuracy: 0.979471
+        balanced_accuracy: 0.977928
+        roc_auc: 0.997166
+        mae_com_mm: 7.536597
+        mae_com_vel_mm_s: 16.740642
+        mae_objective: 800.713337
+        median_ae_objective: 0.282657
+        median_re_objective: 0.137436
+        spearman_objective: 0.987525
       3:
         n: 14921
         base_rate: 0.873467
-        accuracy: 0.983379
-        balanced_accuracy: 0.98573
-        roc_auc: 0.998063
-        mae_com_mm: 7.020123
-        mae_com_vel_mm_s: 17.921674
-        mae_objective: 880.154937
-        median_ae_objective: 0.223338
-        median_re_objective: 0.102847
-        spearman_objective: 0.991468
+        accuracy: 0.981436
+        balanced_accuracy: 0.984164
+        roc_auc: 0.998676
+        mae_com_mm: 7.231448
+        mae_com_vel_mm_s: 18.504048
+        mae_objective: 793.731417
+        median_ae_objective: 0.250208
+        median_re_objective: 0.114597
+        spearman_objective: 0.990793
       4:
         n: 4933
         base_rate: 0.961078
-        accuracy: 0.957632
-        balanced_accuracy: 0.962966
-        roc_auc: 0.99213
-        mae_com_mm: 7.88175
-        mae_com_vel_mm_s: 11.353378
-        mae_objective: 591.433993
-        median_ae_objective: 0.751669
-        median_re_objective: 0.158228
-        spearman_objective: 0.985391
+        accuracy: 0.96939
+        balanced_accuracy: 0.976579
+        roc_auc: 0.994204
+        mae_com_mm: 8.915289
+        mae_com_vel_mm_s: 11.908659
+        mae_objective: 725.493997
+        median_ae_objective: 0.845963
+        median_re_objective: 0.182354
+        spearman_objective: 0.982711
       5:
         n: 4204
         base_rate: 0.969791
-        accuracy: 0.921503
-        balanced_accuracy: 0.883242
-        roc_auc: 0.963092
-        mae_com_mm: 8.002755
-        mae_com_vel_mm_s: 11.008436
-        mae_objective: 1127.231362
-        median_ae_objective: 0.75497
-        median_re_objective: 0.241627
-        spearman_objective: 0.967081
+        accuracy: 0.921741
+        balanced_accuracy: 0.917694
+        roc_auc: 0.978458
+        mae_com_mm: 8.534607
+        mae_com_vel_mm_s: 11.148081
+        mae_objective: 1097.855317
+        median_ae_objective: 0.957057
+        median_re_objective: 0.255788
+        spearman_objective: 0.968238
       6:
         n: 4739
         base_rate: 0.924246
-        accuracy: 0.939228
-        balanced_accuracy: 0.95178
-        roc_auc: 0.989126
-        mae_com_mm: 5.744796
-        mae_com_vel_mm_s: 8.07347
-        mae_objective: 485.731237
-        median_ae_objective: 0.271959
-        median_re_objective: 0.198173
-        spearman_objective: 0.960599
+        accuracy: 0.95421
+        balanced_accuracy: 0.958606
+        roc_auc: 0.989933
+        mae_com_mm: 5.850174
+        mae_com_vel_mm_s: 7.925343
+        mae_objective: 479.570653
+        median_ae_objective: 0.313163
+        median_re_objective: 0.227359
+        spearman_objective: 0.957293
       7:
         n: 10220
         base_rate: 0.994521
-        accuracy: 0.961742
-        balanced_accuracy: 0.980765
-        roc_auc: 0.992161
-        mae_com_mm: 7.771657
-        mae_com_vel_mm_s: 12.965471
-        mae_objective: 548.886168
-        median_ae_objective: 0.273891
-        median_re_objective: 0.178978
-        spearman_objective: 0.967693
+        accuracy: 0.934051
+        balanced_accuracy: 0.940206
+        roc_auc: 0.98135
+        mae_com_mm: 8.215121
+        mae_com_vel_mm_s: 12.555831
+        mae_objective: 555.379254
+        median_ae_objective: 0.324731
+        median_re_objective: 0.208525
+        spearman_objective: 0.961756
       8:
         n: 5099
         base_rate: 0.99745
-        accuracy: 0.997647
-        balanced_accuracy: 0.615188
-        roc_auc: 0.899876
-        mae_com_mm: 7.485977
-        mae_com_vel_mm_s: 8.37934
-        mae_objective: 447.578467
-        median_ae_objective: 0.600841
-        median_re_objective: 0.148908
-        spearman_objective: 0.976924
+        accuracy: 0.997058
+        balanced_accuracy: 0.614893
+        roc_auc: 0.957183
+        mae_com_mm: 8.077295
+        mae_com_vel_mm_s: 8.606537
+        mae_objective: 451.182319
+        median_ae_objective: 0.676423
+        median_re_objective: 0.173319
+        spearman_objective: 0.974618
       9:
         n: 5338
         base_rate: 0.991383
-        accuracy: 0.947171
-        balanced_accuracy: 0.520803
-        roc_auc: 0.286232
-        mae_com_mm: 9.711708
-        mae_com_vel_mm_s: 17.996739
-        mae_objective: 895.609753
-        median_ae_objective: 0.965817
-        median_re_objective: 0.198423
-        spearman_objective: 0.955762
+        accuracy: 0.917947
+        balanced_accuracy: 0.678465
+        roc_auc: 0.873517
+        mae_com_mm: 10.441761
+        mae_com_vel_mm_s: 18.816483
+        mae_objective: 911.970978
+        median_ae_objective: 1.268293
+        median_re_objective: 0.243423
+        spearman_objective: 0.941902
   inference_us_per_sample:
-    batch1: 724.495
-    batch64: 53.716
+    batch1: 1039.365
+    batch64: 47.168
   files:
   - name: README.md
-    sha256: 11b56d5ed7a72d663fd522a3e51f5207e923166deb3fbe1edf5569bfec775733
+    sha256: da42e2fb6f15b0cd07778b8e23f11afbba36a9a52c42927da8183dc7e3d91be4
   - name: bundle.json
-    sha256: f3651519c241b649f5e7615f4a81c38afe0083a7b79ba431df1695756c1f77fd
+    sha256: f929f0efc02c6d1f7bbee7f3a0099bc5dac468a6d86bd8ead7995773e65ea652
   - name: cat0_classifier.npz
-    sha256: 7f5794d63c68513a262a50c56663699d83922e29dd370dd030335e43879c6a1d
+    sha256: 05b06092f670b23b9b9350a8ac2a7d3c999454f36a11a27f5d73200e4229ff87
   - name: cat0_regressor.npz
-    sha256: 6ed8baf7d11afca00002c2793033e5e652d00531fe9907a7c0300aa768fa5d22
+    sha256: 2711e469f96026bd289b17e5c8f98e2f12dffced9fc6adbb66a9a9d29fe1a428
   - name: cat1_classifier.npz
-    sha256: c10582bf0679e466e1e3d5a13241334d8f478bd30c398dfb9d5da33a4a206bb7
+    sha256: 34e5005562cf716fce0c66ef403c1d51cdc5475ab4fe3541eb4ac49724a274b2
   - name: cat1_regressor.npz
-    sha256: ce9325e428378c3177a85debcd02e2bdef4e9ac76af8e63bfb57792f0ab7e65b
+    sha256: dfe1681b71b66b8be384bca9cd0a8d44df89c95ec1f485af80410a081a7a7b34
   - name: cat2_classifier.npz
-    sha256: dad04b87c8319bc7ddecf1ddbd7e8ecdb5ab58ea3026860e92e4d315fb3efbcf
+    sha256: 6ea273218b193fdfd43a41b0e5bbf45b78223c707916ea12ca2be89a2025277b
   - name: cat2_regressor.npz
-    sha256: 89375a8de77c4f3dab11d52a3c57b197ebfab81734168a3eaed7ab4bf608d12b
+    sha256: 89d12c802810288a6e100f37cad01d76d4319fef86e949622a79d109e70f9e37
   - name: cat3_classifier.npz
-    sha256: 6ef7d8c9997198a345ea03a7b9a2991202cb3d460e2f3c144bca29bd1758ca84
+    sha256: 80797f9aea37c700de4c777ecf6ae69fdfc1a25cb59734bd2f83ed64c6412550
   - name: cat3_regressor.npz
-    sha256: d18d97e9e31af9ed6577ef75a1e6bbd780a995ed4fb2fe40ca737fb4e06c1b33
+    sha256: bf922275336e1d3c29eb4aaa9f00874a4bdf8bdef7e145473a7954a31ec765d4
   - name: cat4_classifier.npz
-    sha256: b01065c0e7d41e426857f5ee3c8bb8b2aed70a3eadeabb6d78c0120fc3cce509
+    sha256: 325f4524f680a79903941bfdb5440d6b4106f842dfd5bd04f46daadd42a7b783
   - name: cat4_regressor.npz
-    sha256: b658e4d4a9e511f102ce6845ef4f05e16a31f76277f474700bba116b3d6b3564
+    sha256: 44ff1a75c12f63d40bdb7fce9551ddc3345f1e2662a779414ed505fb565f4c40
   - name: cat5_classifier.npz
-    sha256: 15b8e04267a1b19254bdb3aac26bbdf37580a923abfc841757df656b2483c0c5
+    sha256: 31e314fc94f62f4137ed1d7acfd7bd7c2ebae4752938d58f1ec9084afe7795c3
   - name: cat5_regressor.npz
-    sha256: ec0fa38cc1b26813637043e1e52dd92d06474862512a720966a5171df9d558aa
+    sha256: a4c43a6d6cdf160b3f6019bcd5b57e3ef086e120395b20471cc731800955d879
   - name: cat6_classifier.npz
-    sha256: 10090f22e0f9bdbee41ffb82e9e9eac1a602550d86b1b3891b9d0ffff547001e
+    sha256: e5424dd59f93ebef65aa3d3a09e71f254750cfd1a8197b0b01a3f19a3fb324bb
   - name: cat6_regressor.npz
-    sha256: 46aebc9c51680d31329cf9e88892c74660701de9322bc79067adf442f7ebb1fd
+    sha256: a751b628d665af897db21977dd76e00237d3585bf62b2179a6db97e04f574869
   - name: cat7_classifier.npz
-    sha256: 3496ac42e32d553872f7226d1ace320348e9e32b6e7b6c450caed665768a6530
+    sha256: e2d7d74d1a4ef0c4ee650f4cfbe315be16e988ec0ca6807179ffc01d36b60a8b
   - name: cat7_regressor.npz
-    sha256: 131e1ac6d5c0a373139a344155883e3a1e9b5551db0018d4ca6a835c8706e5de
+    sha256: 5129122553c4d04934b150365922d2d0d27626bd01718afa7b61272ad6b21537
   - name: cat8_classifier.npz
-    sha256: 980ae7df9e8e4dbaf74a7224e10d518276c7c6a8d9f448b450dfaf92adbd44bd
+    sha256: e922ba1f96d8990fb9217ff1974488203007b6a4bf7aff6870d04db824fcaca7
   - name: cat8_regressor.npz
-    sha256: 411263bd794640c6d46d97f2c51a92042d96fb71a3dbf75f2fd3d20b151329bf
+    sha256: 14dc399effc8eb39c70939133d7a6fc679bdf2655d68a812696efc9e90e2b648
   - name: cat9_classifier.npz
-    sha256: b4b590df6424ca08fe33b1e9a185f2a24dba5bb329663e5291561482832c4ede
+    sha256: ac2f669c992cc7e4f5f35346dba89974b3477f36ea0e7c251f81825f3e27ae78
   - name: cat9_regressor.npz
-    sha256: cd4425ad9a48237da81196ddde781a62bd84b83bad4d34916398dceea0b76d65
+    sha256: a7fb7950ce3cd26f745f32709a939f965fc3a54a2234399b915a91766dd8dc73
 - name: cdyn-v4-mlp3x256
   version: 8
   description: mlp3x256 per network (conf/arch/mlp3x256.yaml), trained on datasets/v4 with conf/train/default.yaml's
