@@ -155,7 +155,7 @@ def test_dvc_repro_push_pull(project_copy, tmp_path):
     md = sh(dvc, "dag", "--md", cwd=p, env=env)
     names = dict(re.findall(r'(node\d+)\["([^"]+)"\]', md))
     edges = {(names[a], names[b]) for a, b in re.findall(r"(node\d+)-->(node\d+)", md)}
-    want = {("datagen_v4", "train@resmlp"), ("train@resmlp", "report"), ("heldout_v4", "report")}
+    want = {("datagen_v4", "train@resmlp"), ("train@mlp3x256", "report"), ("heldout_v4", "report")}
     want |= {("heldout_v4", f"train@{a}") for a in ("mlp3x256", "mlp3x192", "resmlp_physics")}
     assert want <= edges, edges
     out = sh(dvc, "repro", "datagen_v4", cwd=p, env=env)

@@ -152,7 +152,7 @@ QUICK = ["viewer=false", "+planner.max_expansions=5"]
         (
             ["planner=learned", "model=cdyn-nope", "mlflow.tracking_uri=sqlite:///{tmp}/none.db"],
             UnknownChoiceError,
-            r"unknown model 'cdyn-nope'; valid choices: cdyn-v4-resmlp \(zoo\)",
+            r"unknown model 'cdyn-nope'; valid choices: .*cdyn-v4-mlp3x256 \(zoo\)",
         ),
         (
             ["env.name=moon_base"],

@@ -329,9 +329,17 @@ def test_compare_pairs_against_the_best_on_validation(calibrated, bundled, tmp_p
     folder, _ = calibrated
     ov = ["split=all", "reference=best_val", f"compare=[{bundled},{folder}]"]
     out = report(report_cfg(tmp_path, *ov))
-    # the published 0.5 thresholds pass fewer of the infeasible validation rows than the
-    # calibrated copy's: the published bundle is the best on validation
-    assert out["reference"] == str(bundled)
+    # the reference is the one the ranking rule puts first on each bundle's validation scenes
+    # (a tie keeps the order named); the two differ only in their thresholds
+    from models.leaderboard import rank_key, table_scores
+    from models.scores import evaluate
+
+    key = {
+        str(p): rank_key(table_scores(evaluate(load_bundle(p), DATA, "val")))
+        for p in (bundled, folder)
+    }
+    best = str(folder) if key[str(folder)] > key[str(bundled)] else str(bundled)
+    assert out["reference"] == best
     text = out["text"]
     assert f"reference {out['reference']}: the best on validation scenes" in text
     scores, paired = text.split("Paired differences")
@@ -393,8 +401,12 @@ def test_zoo_publish_list_and_rank(calibrated, bundled, tmp_path):
     # the new one: category 0's held-out scenes here are all feasible, its classifier scores n/a
     # and out of the figures, which the other categories give
     assert cats[0]["roc_auc"] is None and cats[0]["balanced_accuracy"] is None
-    bal = [c["balanced_accuracy"] for c in cats.values() if c["balanced_accuracy"] is not None]
-    auc = [c["roc_auc"] for c in cats.values() if c["roc_auc"] is not None]
+    # the worst classification scores count only categories with enough infeasible rows
+    from models.leaderboard import MIN_INFEASIBLE
+
+    ok = [c for c in cats.values() if round(c["n"] * (1 - c["base_rate"])) >= MIN_INFEASIBLE]
+    bal = [c["balanced_accuracy"] for c in ok if c["balanced_accuracy"] is not None]
+    auc = [c["roc_auc"] for c in ok if c["roc_auc"] is not None]
     worst = {key: [c[key] for c in cats.values()] for key in next(iter(cats.values()))}
     t = entry["inference_us_per_sample"]
     assert bal and auc

@@ -224,12 +224,17 @@ def test_default_names_the_index_default(tmp_path, monkeypatch):
 
 def test_index_default_is_the_best_on_validation_and_shipped():
     """The committed index's default is the entry `zoo.py rank` puts first (validation scores
-    only), it ships in the repository, and every scored entry was scored on the same split."""
-    from models.leaderboard import rank
+    only) among those within the latency budget, it ships in the repository, and every scored
+    entry was scored on the same split."""
+    from models.leaderboard import rank, within_budget
     from models.zoo_index import zoo_default
 
     entries = load_index()[0]
-    scored = {n: e.validation["categories"] for n, e in entries.items() if e.validation}
+    scored = {
+        n: e.validation["categories"]
+        for n, e in entries.items()
+        if e.validation and within_budget(e.inference_us)
+    }
     assert scored and rank(scored)[0] == zoo_default()
     assert entries[zoo_default()].bundled
     assert {e.validation["split"] for e in entries.values() if e.validation} == {"val"}
