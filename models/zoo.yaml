@@ -290,11 +290,11 @@ models:
         median_re_objective: 0.243423
         spearman_objective: 0.941902
   inference_us_per_sample:
-    batch1: 1039.365
-    batch64: 47.168
+    batch1: 520.826
+    batch64: 48.017
   files:
   - name: README.md
-    sha256: da42e2fb6f15b0cd07778b8e23f11afbba36a9a52c42927da8183dc7e3d91be4
+    sha256: 3a67fe0bed620c3763a18353a2b6b1d89ee3db6059c0020e15000f5ce9145f4c
   - name: bundle.json
     sha256: f929f0efc02c6d1f7bbee7f3a0099bc5dac468a6d86bd8ead7995773e65ea652
   - name: cat0_classifier.npz
@@ -975,3 +975,322 @@ models:
     sha256: b3f237304e4dd26a7e62b63e85af466802b514bcf9bc5d1d789d03980aa4c991
   - name: cat9_regressor.npz
     sha256: 805d7ab0a48280a13b091cca086f8862e43b71c21bca27c5cd7433dd335eb2d2
+- name: cdyn-v4-resmlp-physics
+  version: 8
+  description: resmlp_physics per network (conf/arch/resmlp_physics.yaml), trained on datasets/v4 with
+    conf/train/default.yaml's recipe; thresholds at the planner's operating point (conf/threshold/default.yaml)
+  dataset_version: v4
+  bundled: models/zoo/cdyn-v4-resmlp-physics
+  metrics:
+    mean_test_accuracy: 0.96552
+    min_test_accuracy: 0.93524
+    mean_test_balanced_accuracy: 0.91195
+    min_test_balanced_accuracy: 0.5
+    mean_test_roc_auc: 0.99017
+    min_test_roc_auc: 0.95874
+    mean_test_mae_objective: 676.59615
+    max_test_mae_objective: 1091.8937
+    mean_test_mae_com_mm: 7.2707
+    max_test_mae_com_mm: 9.71697
+    mean_test_mae_com_vel_mm_s: 12.54867
+    max_test_mae_com_vel_mm_s: 23.38656
+  held_out:
+    split: test
+    data: datasets/v4-heldout
+    manifest_sha256: 111313cc518c60ba575b4bf6610815966422914716f4514dd26c1b841b89a124
+    manifest_rows: 201324
+    categories:
+      0:
+        n: 30684
+        base_rate: 0.546148
+        accuracy: 0.992602
+        balanced_accuracy: 0.992548
+        roc_auc: 0.999711
+        mae_com_mm: 3.56664
+        mae_com_vel_mm_s: 10.840295
+        mae_objective: 909.679685
+        median_ae_objective: 0.593042
+        median_re_objective: 0.084902
+        spearman_objective: 0.993798
+      1:
+        n: 8032
+        base_rate: 0.723481
+        accuracy: 0.978088
+        balanced_accuracy: 0.977485
+        roc_auc: 0.997847
+        mae_com_mm: 4.981678
+        mae_com_vel_mm_s: 8.566047
+        mae_objective: 1092.085386
+        median_ae_objective: 0.188723
+        median_re_objective: 0.160167
+        spearman_objective: 0.979022
+      2:
+        n: 12901
+        base_rate: 0.866444
+        accuracy: 0.968375
+        balanced_accuracy: 0.971195
+        roc_auc: 0.997298
+        mae_com_mm: 8.2293
+        mae_com_vel_mm_s: 23.386172
+        mae_objective: 1020.219945
+        median_ae_objective: 0.312683
+        median_re_objective: 0.147038
+        spearman_objective: 0.989545
+      3:
+        n: 13684
+        base_rate: 0.861444
+        accuracy: 0.959442
+        balanced_accuracy: 0.971369
+        roc_auc: 0.996927
+        mae_com_mm: 8.438799
+        mae_com_vel_mm_s: 21.635858
+        mae_objective: 982.295828
+        median_ae_objective: 0.245162
+        median_re_objective: 0.110799
+        spearman_objective: 0.990759
+      4:
+        n: 4151
+        base_rate: 0.948205
+        accuracy: 0.947483
+        balanced_accuracy: 0.965711
+        roc_auc: 0.99631
+        mae_com_mm: 8.543395
+        mae_com_vel_mm_s: 9.244769
+        mae_objective: 538.161666
+        median_ae_objective: 0.717662
+        median_re_objective: 0.176803
+        spearman_objective: 0.98201
+      5:
+        n: 4591
+        base_rate: 0.992594
+        accuracy: 0.941843
+        balanced_accuracy: 0.868531
+        roc_auc: 0.967445
+        mae_com_mm: 9.716714
+        mae_com_vel_mm_s: 10.726741
+        mae_objective: 586.112265
+        median_ae_objective: 1.09905
+        median_re_objective: 0.270024
+        spearman_objective: 0.967534
+      6:
+        n: 4387
+        base_rate: 0.900388
+        accuracy: 0.948028
+        balanced_accuracy: 0.967069
+        roc_auc: 0.99749
+        mae_com_mm: 6.02013
+        mae_com_vel_mm_s: 8.525232
+        mae_objective: 603.845606
+        median_ae_objective: 0.306796
+        median_re_objective: 0.239022
+        spearman_objective: 0.955941
+      7:
+        n: 9813
+        base_rate: 0.99786
+        accuracy: 0.98716
+        balanced_accuracy: 0.993566
+        roc_auc: 0.999781
+        mae_com_mm: 6.762987
+        mae_com_vel_mm_s: 10.144838
+        mae_objective: 203.854065
+        median_ae_objective: 0.286356
+        median_re_objective: 0.200132
+        spearman_objective: 0.959389
+      8:
+        n: 4799
+        base_rate: 0.996874
+        accuracy: 0.996874
+        balanced_accuracy: 0.5
+        roc_auc: 0.958751
+        mae_com_mm: 7.54619
+        mae_com_vel_mm_s: 8.177676
+        mae_objective: 435.893003
+        median_ae_objective: 0.571638
+        median_re_objective: 0.154217
+        spearman_objective: 0.977272
+      9:
+        n: 4169
+        base_rate: 1.0
+        accuracy: 0.935236
+        balanced_accuracy: null
+        roc_auc: null
+        mae_com_mm: 8.944452
+        mae_com_vel_mm_s: 14.298804
+        mae_objective: 397.660373
+        median_ae_objective: 0.810055
+        median_re_objective: 0.204161
+        spearman_objective: 0.970271
+  validation:
+    split: val
+    data: datasets/v4-heldout
+    manifest_sha256: 111313cc518c60ba575b4bf6610815966422914716f4514dd26c1b841b89a124
+    manifest_rows: 201324
+    categories:
+      0:
+        n: 30647
+        base_rate: 0.561393
+        accuracy: 0.992397
+        balanced_accuracy: 0.992619
+        roc_auc: 0.999769
+        mae_com_mm: 3.822489
+        mae_com_vel_mm_s: 12.297027
+        mae_objective: 1273.7645
+        median_ae_objective: 0.642234
+        median_re_objective: 0.086796
+        spearman_objective: 0.994049
+      1:
+        n: 8960
+        base_rate: 0.74029
+        accuracy: 0.986272
+        balanced_accuracy: 0.987241
+        roc_auc: 0.999142
+        mae_com_mm: 4.393214
+        mae_com_vel_mm_s: 6.290261
+        mae_objective: 900.700911
+        median_ae_objective: 0.177048
+        median_re_objective: 0.166253
+        spearman_objective: 0.977481
+      2:
+        n: 15052
+        base_rate: 0.878754
+        accuracy: 0.978342
+        balanced_accuracy: 0.980828
+        roc_auc: 0.997961
+        mae_com_mm: 7.36946
+        mae_com_vel_mm_s: 16.512517
+        mae_objective: 685.224539
+        median_ae_objective: 0.289564
+        median_re_objective: 0.141623
+        spearman_objective: 0.986852
+      3:
+        n: 14921
+        base_rate: 0.873467
+        accuracy: 0.972991
+        balanced_accuracy: 0.980689
+        roc_auc: 0.998004
+        mae_com_mm: 7.247295
+        mae_com_vel_mm_s: 17.922112
+        mae_objective: 792.279562
+        median_ae_objective: 0.230174
+        median_re_objective: 0.106678
+        spearman_objective: 0.991026
+      4:
+        n: 4933
+        base_rate: 0.961078
+        accuracy: 0.944456
+        balanced_accuracy: 0.961108
+        roc_auc: 0.992315
+        mae_com_mm: 8.411943
+        mae_com_vel_mm_s: 10.91612
+        mae_objective: 700.809035
+        median_ae_objective: 0.761289
+        median_re_objective: 0.176879
+        spearman_objective: 0.983256
+      5:
+        n: 4204
+        base_rate: 0.969791
+        accuracy: 0.933397
+        balanced_accuracy: 0.958032
+        roc_auc: 0.991999
+        mae_com_mm: 8.454511
+        mae_com_vel_mm_s: 9.946988
+        mae_objective: 1137.598832
+        median_ae_objective: 0.877943
+        median_re_objective: 0.231226
+        spearman_objective: 0.969036
+      6:
+        n: 4739
+        base_rate: 0.924246
+        accuracy: 0.950622
+        balanced_accuracy: 0.966895
+        roc_auc: 0.993525
+        mae_com_mm: 5.987426
+        mae_com_vel_mm_s: 8.065539
+        mae_objective: 453.275304
+        median_ae_objective: 0.306137
+        median_re_objective: 0.230785
+        spearman_objective: 0.955599
+      7:
+        n: 10220
+        base_rate: 0.994521
+        accuracy: 0.981115
+        balanced_accuracy: 0.981626
+        roc_auc: 0.995634
+        mae_com_mm: 7.9582
+        mae_com_vel_mm_s: 11.766958
+        mae_objective: 513.878066
+        median_ae_objective: 0.308893
+        median_re_objective: 0.202817
+        spearman_objective: 0.961213
+      8:
+        n: 5099
+        base_rate: 0.99745
+        accuracy: 0.99745
+        balanced_accuracy: 0.5
+        roc_auc: 0.955942
+        mae_com_mm: 7.989497
+        mae_com_vel_mm_s: 7.998974
+        mae_objective: 452.918893
+        median_ae_objective: 0.607105
+        median_re_objective: 0.153315
+        spearman_objective: 0.976955
+      9:
+        n: 5338
+        base_rate: 0.991383
+        accuracy: 0.920195
+        balanced_accuracy: 0.83045
+        roc_auc: 0.949411
+        mae_com_mm: 9.84348
+        mae_com_vel_mm_s: 16.215349
+        mae_objective: 902.919406
+        median_ae_objective: 1.019162
+        median_re_objective: 0.21726
+        spearman_objective: 0.952483
+  inference_us_per_sample:
+    batch1: 1032.687
+    batch64: 139.401
+  files:
+  - name: README.md
+    sha256: 811062112ca2b7fff1fe208d32f57a9c98b12f06091eba90c3dfc1286b39a11b
+  - name: bundle.json
+    sha256: 751fd37f08bc4a4801de260647ebb7fc1761173417cefadef65174638224e6e7
+  - name: cat0_classifier.npz
+    sha256: 2cf1b79849e71b5f167ed5d22dc796a60f3f82721614af5067a98c69bed01282
+  - name: cat0_regressor.npz
+    sha256: 47a03aa83032e4a7bfb516b0ed1e37f7a0590ef339d0e594cc4366d2f7111604
+  - name: cat1_classifier.npz
+    sha256: 5824cb9ebf6668fa4ec897efe0e69f189de2259daf62c2332f28dd2504d8a9f9
+  - name: cat1_regressor.npz
+    sha256: ef3aee6a2c45d99316e21d7a2a75630ccce4c614de004686a86c8f0536ad0ebf
+  - name: cat2_classifier.npz
+    sha256: ffc843a5e7bb6b52b9b92d8626e722181df458fc2d2a1b21fdd89a52a45aedfd
+  - name: cat2_regressor.npz
+    sha256: ffe66ccfe945f07b5c5c8120eb49b05539e30dedda89b5bbea78063ed33b6533
+  - name: cat3_classifier.npz
+    sha256: 28aa1957ae96b5e446d3f22d0cd7c03036a126f3be5ef5ce24ac05b4fdf8e792
+  - name: cat3_regressor.npz
+    sha256: 4db6662384aabde28904ff7b220a2e57ae0fe3893e4397054893c9c086b8852d
+  - name: cat4_classifier.npz
+    sha256: 48086832f102ea7b9bc0e994c85baf1d6a8a45d4f82801a3a61c996b960785ea
+  - name: cat4_regressor.npz
+    sha256: 416a1faf22586689f5a07d9494223a5fadc0dee02a1fdcf3e2f9d34ba5fbfe18
+  - name: cat5_classifier.npz
+    sha256: 53be5d42c69c979582f4576f61c689cd0ad434542415537a7b690bad6e17a64b
+  - name: cat5_regressor.npz
+    sha256: f0c904434fad5f40903c1cc5d1e1b794825ad43a54aba336008a7993f845bdee
+  - name: cat6_classifier.npz
+    sha256: fd63f77dda9ef205759f81bbf458f50d742c1a02fbb53c7ce5db5264b8f5c491
+  - name: cat6_regressor.npz
+    sha256: f24e5be087ad22ea1f514f4ab3fe6790250fc52f4196a619b9829bade6a5c079
+  - name: cat7_classifier.npz
+    sha256: 7d5098048f86279119c14a14e8686ec80a9cff88b475f8f9649cca7083ebc5c6
+  - name: cat7_regressor.npz
+    sha256: 1211eaae72481da50717089298a3a7d9670dd31d593b731b617863cd27e386c2
+  - name: cat8_classifier.npz
+    sha256: b01ec039eff7c4a13dc89016e3420308c5b0799e68b17e6158188af69a012ff1
+  - name: cat8_regressor.npz
+    sha256: a02100c31219fd73a576969b836d7903082c656b5e0dc1e44f4f70d233512c3c
+  - name: cat9_classifier.npz
+    sha256: 0e4a9002804d596940c82efd6fe13b82954940973a7bfe46076d4fdc01430936
+  - name: cat9_regressor.npz
+    sha256: 407e677e70d9c6a0119f3f8feff7925fa1dfd09168ac587e9bd2a84a5dc53d2e
