@@ -177,7 +177,7 @@ def check(version_dir: Path, committed: dict | None, key: str = "sha256") -> int
 
 def kernels(manifest: dict) -> set[str]:
     """The BLAS kernels a manifest's shards say they were computed with."""
-    return {str(e.get("blas_kernel")) for _, e in listed_shards(manifest).values()}
+    return {str(e.get("blas_kernel", "not recorded")) for _, e in listed_shards(manifest).values()}
 
 
 def kernel_reference(version_dir: Path, current: dict) -> dict | None:
@@ -185,9 +185,12 @@ def kernel_reference(version_dir: Path, current: dict) -> dict | None:
     beside the shards), or None. Other kernels change the rows' last bits, and with them some of
     the search's branch choices, so such a rebuild is checked bit for bit against a build of its
     own kernels, not against the pinned one."""
-    (kernel,) = kernels(current) if len(kernels(current)) == 1 else (None,)
+    ran = kernels(current)
+    if len(ran) != 1:
+        return None
+    (kernel,) = ran
     path = version_dir / MANIFEST.replace(".json", f"-{kernel}.json")
-    if kernel is None or not path.exists():
+    if not path.exists():
         return None
     print(f"{version_dir}: rebuilt with BLAS kernels {kernel}: checked against {path.name}")
     return json.loads(path.read_text())
@@ -201,11 +204,8 @@ def pinned(manifest: dict) -> bool:
 def kernel_hint(manifest: dict) -> str:
     """Which BLAS kernels a rebuild's shards (its ``manifest``) were computed with, against the
     pinned ones."""
-    kernels = sorted(
-        {str(e.get("blas_kernel", "not recorded")) for _, e in listed_shards(manifest).values()}
-    )
     return (
-        f"rebuilt with BLAS kernels {', '.join(kernels)}; v4 was labelled with "
+        f"rebuilt with BLAS kernels {', '.join(sorted(kernels(manifest)))}; v4 was labelled with "
         f"{PINNED_CORETYPE} (datagen.blas): rows computed with other kernels (a CPU without "
         "AVX-512, or DYNCONTACT_KEEP_BLAS=1) differ in their last bits and cannot match its "
         "labels_sha256; a build of other kernels is checked against _manifest-<kernels>.json "

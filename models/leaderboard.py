@@ -76,9 +76,10 @@ def summary(per_category: Mapping) -> dict[str, float | None]:
         ("median_re_objective", max),
     )
     classification = ("balanced_accuracy", "roc_auc")
+    resolved = [c for c in per_category.values() if _resolved(c)]
     for q, worst in worst_of:
-        cats = per_category.values()
-        vals = _finite(c.get(q) for c in cats if q not in classification or _resolved(c))
+        cats = resolved if q in classification else per_category.values()
+        vals = _finite(c.get(q) for c in cats)
         out[f"mean_{q}"] = sum(vals) / len(vals) if vals else None
         out[f"{worst.__name__}_{q}"] = worst(vals) if vals else None
     return out

@@ -115,30 +115,26 @@ class ModelBundle:
     def predict(self, category: int, X: np.ndarray):
         """(feasibility probability (K,), objective (K,), com (K, 3), com_vel (K, 3)),
         all in the canonical frame of the category's features ``X`` (K, dim)."""
-        cls, reg = self.members(category, "classifier"), self.members(category, "regressor")
-        if len(cls) == 1 == len(reg):  # one network per task: its outputs, nothing to average
-            X = np.atleast_2d(np.asarray(X, dtype=np.float64))
-            check_finite(category, X, self.name)  # NaN in, NaN out: the search would follow it
-            p, y = cls[0](X), reg[0](X)
-        else:
-            p, y = self._outputs(category, X)
-            p, y = p.mean(axis=0), y.mean(axis=0)
+        ps, ys = self._outputs(category, X)
+        # one network per task: its outputs as they are (a mean of one, without the copies)
+        p = ps[0] if len(ps) == 1 else np.mean(ps, axis=0)
+        y = ys[0] if len(ys) == 1 else np.mean(ys, axis=0)
         return p, y[:, 0], y[:, 1:4], y[:, 4:7]
 
     def spread(self, category: int, X: np.ndarray):
         """The ensemble's uncertainty: the standard deviation over its members of each output
         of :meth:`predict` (probability (K,), objective (K,), com (K, 3) [m], com_vel (K, 3)
         [m/s]); zero for a bundle of one network per task."""
-        p, y = self._outputs(category, X)
-        p, y = p.std(axis=0), y.std(axis=0)
+        ps, ys = self._outputs(category, X)
+        p, y = np.std(ps, axis=0), np.std(ys, axis=0)
         return p, y[:, 0], y[:, 1:4], y[:, 4:7]
 
-    def _outputs(self, category: int, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Every member's (probability (M, K), regressor outputs (M, K, 7))."""
+    def _outputs(self, category: int, X: np.ndarray) -> tuple[list, list]:
+        """Every member's probability (K,) and regressor outputs (K, 7)."""
         X = np.atleast_2d(np.asarray(X, dtype=np.float64))
         check_finite(category, X, self.name)  # NaN in, NaN out: the search would follow it
-        p = np.stack([net(X) for net in self.members(category, "classifier")])
-        y = np.stack([net(X) for net in self.members(category, "regressor")])
+        p = [net(X) for net in self.members(category, "classifier")]
+        y = [net(X) for net in self.members(category, "regressor")]
         return p, y
 
 
@@ -232,15 +228,13 @@ def check_finite(category: int, X: np.ndarray, model: str) -> None:
     """Raise :class:`QueryError` naming the features of ``X`` that hold NaN or inf."""
     if np.isfinite(X).all():
         return
-    bad = ~np.isfinite(X)
-    if bad.any():
-        rows, cols = np.nonzero(bad)
-        names = _feature_names(category)
-        which = sorted({names[c] if c < len(names) else f"column {c}" for c in cols})
-        raise QueryError(
-            f"model {model}, category {category}: non-finite inputs in {len(set(rows))} of "
-            f"{len(X)} rows, features {which} (first: row {rows[0]}, value {X[rows[0], cols[0]]})"
-        )
+    rows, cols = np.nonzero(~np.isfinite(X))
+    names = _feature_names(category)
+    which = sorted({names[c] if c < len(names) else f"column {c}" for c in cols})
+    raise QueryError(
+        f"model {model}, category {category}: non-finite inputs in {len(set(rows))} of "
+        f"{len(X)} rows, features {which} (first: row {rows[0]}, value {X[rows[0], cols[0]]})"
+    )
 
 
 def _feature_names(category: int) -> list[str]:

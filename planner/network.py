@@ -134,10 +134,9 @@ class Network:
     weights: dict[str, np.ndarray]
 
     @cached_property
-    def _inputs(self) -> tuple[np.ndarray, np.ndarray, Mapping | None]:
+    def _standardisation(self) -> tuple[np.ndarray, np.ndarray]:
         inp = self.spec["input"]
-        check_encoding(inp)
-        return np.asarray(inp["mean"]), np.asarray(inp["std"]), inp.get("physics")
+        return np.asarray(inp["mean"]), np.asarray(inp["std"])
 
     @cached_property
     def _outputs(self) -> tuple:
@@ -156,11 +155,8 @@ class Network:
 
     def forward(self, x: np.ndarray) -> np.ndarray:
         """Batched forward pass on raw canonical features (K, dim) -> raw outputs."""
-        mean, std, phys = self._inputs
-        x = np.asarray(x, dtype=np.float64)
-        if phys is not None:
-            x = np.concatenate([x, physics_features(x, phys)], axis=1)
-        h = (x - mean) / std
+        mean, std = self._standardisation
+        h = (encode_inputs(x, self.spec["input"]) - mean) / std
         # float32 like the trained torch networks: half the memory traffic of float64
         return _run_ops(self.spec["layers"], h.astype(np.float32), self.weights).astype(np.float64)
 
@@ -173,12 +169,8 @@ class Network:
         np.maximum(y[:, :1], 0.0, out=y[:, :1])
         y *= scale
         y += offset
-        if log1p is not None:  # objective_from_log, in place
-            j = y[:, 0]
-            if log1p_max is not None:
-                np.minimum(j, log1p_max, out=j)
-            np.expm1(j, out=j)
-            j *= log1p
+        if log1p is not None:
+            y[:, 0] = objective_from_log(y[:, 0], log1p, log1p_max)
         if anchor is not None:  # the CoM was learned relative to the final feet mean
             x = np.atleast_2d(x)
             y[:, 1:4] += 0.5 * (x[:, anchor[0]] + x[:, anchor[1]])
