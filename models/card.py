@@ -49,11 +49,11 @@ def _build_file(version: str | None, sha: str | None) -> str:
     """Names the reference build of other BLAS kernels (datasets/<version>/_manifest-<kernels>
     .json, which no build overwrites) whose canonical hash is ``sha``: "the build of <file>, ",
     else "" (the pinned kernels' build, ``_manifest.json``)."""
-    from models.provenance import _canonical_sha256
+    from models.provenance import canonical_sha256
     from models.zoo_index import REPO
 
     for path in sorted((REPO / "datasets" / str(version)).glob("_manifest-*.json")):
-        if sha and _canonical_sha256(json.loads(path.read_bytes())) == sha:
+        if sha and canonical_sha256(json.loads(path.read_bytes())) == sha:
             return f"the build of `{path.relative_to(REPO).as_posix()}`, "
     return ""
 

@@ -25,7 +25,7 @@ class MixedBuildsError(DyncontactError):
     recorded none), or its thresholds would be chosen on another build."""
 
 
-def _canonical_sha256(obj) -> str:
+def canonical_sha256(obj) -> str:
     return hashlib.sha256(
         json.dumps(obj, sort_keys=True, separators=(",", ":")).encode()
     ).hexdigest()
@@ -55,11 +55,11 @@ def data_provenance(data_dir: str | Path, category: int) -> dict:
     cats = manifest.get("categories") if isinstance(manifest, dict) else None
     if not isinstance(cats, dict):
         raise DyncontactError(f"{path}: a manifest is a JSON object with a 'categories' object")
-    out["manifest_sha256"] = _canonical_sha256(manifest)
+    out["manifest_sha256"] = canonical_sha256(manifest)
     out["manifest_rows"] = manifest.get("rows")
     entry = cats.get(str(category))
     if isinstance(entry, dict):
-        out["category_sha256"] = _canonical_sha256(entry)
+        out["category_sha256"] = canonical_sha256(entry)
         out["category_rows"] = entry.get("rows")
     return out
 
